@@ -2,7 +2,7 @@
 //! the default 20 x 20 grid. Run with `cargo bench --bench contact`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench::contact::{
+use frogbench_engine::contact::{
     fastsim, kalker_coefficients, Creepage, Curvatures, FastsimOptions, Flexibilities, HertzPatch,
     MaterialPair, TractionBound,
 };
@@ -38,11 +38,11 @@ fn bench(c: &mut Criterion) {
 /// The whole evaluation of one wheel on the crossing in the transition zone, where the wheel
 /// touches wing and nose at once: search on both bodies, Hertz and FASTSIM on each patch.
 fn full_evaluation(c: &mut Criterion) {
-    use frogbench::contact::search::WheelPlacement;
-    use frogbench::contact::search::{search, SearchSettings, SurfaceTable, DEFAULT_GRID};
-    use frogbench::contact::wheel_rail::WheelRailContact;
-    use frogbench::contact::WheelsetKinematics;
-    use frogbench::session::Session;
+    use frogbench_engine::contact::search::WheelPlacement;
+    use frogbench_engine::contact::search::{search, SearchSettings, SurfaceTable, DEFAULT_GRID};
+    use frogbench_engine::contact::wheel_rail::WheelRailContact;
+    use frogbench_engine::contact::WheelsetKinematics;
+    use frogbench_engine::session::Session;
 
     let s = Session::default_session();
     let base = std::path::Path::new(".");

@@ -2,7 +2,7 @@
 //! each zone (it is called for every time step of a simulation).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench::geometry::{reference_design, Crossing, CrossingGeometry};
+use frogbench_engine::geometry::{reference_design, Crossing, CrossingGeometry};
 
 fn build(c: &mut Criterion) {
     for name in ["ref_1in15_bspline", "ref_1in15_semi_ellipse"] {

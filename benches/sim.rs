@@ -3,8 +3,8 @@
 //! design (rail tables, model, static equilibrium). Run with `cargo bench --bench sim`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench::session::Session;
-use frogbench::sim::Prepared;
+use frogbench_engine::session::Session;
+use frogbench_engine::sim::Prepared;
 use std::path::Path;
 use std::time::Duration;
 

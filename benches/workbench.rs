@@ -15,11 +15,11 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use frogbench::app::{update, Action, App, Effect};
-use frogbench::qs::QuasiStatic;
-use frogbench::run::dynamic::MovingTrack;
-use frogbench::run::fe::FeRunner;
-use frogbench::run::{Models, RunModel};
-use frogbench::session::Session;
+use frogbench_engine::qs::QuasiStatic;
+use frogbench_engine::run::dynamic::MovingTrack;
+use frogbench_engine::run::fe::FeRunner;
+use frogbench_engine::run::{Models, RunModel};
+use frogbench_engine::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -27,7 +27,7 @@ use std::sync::Arc;
 fn press(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, action: Action) {
     let mut fx = update(app, action);
     while let Some(e) = fx.pop() {
-        let design = |r: &frogbench::run::RunRequest, reference| Action::RunFinished {
+        let design = |r: &frogbench_engine::run::RunRequest, reference| Action::RunFinished {
             generation: r.generation,
             reference,
             result: model.run(r).map(Arc::new).map_err(|e| e.to_string()),
@@ -44,7 +44,7 @@ fn press(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, action: Action)
     }
 }
 
-fn fe_done(fe: &mut FeRunner, r: &frogbench::run::fe::FeRequest, reference: bool) -> Action {
+fn fe_done(fe: &mut FeRunner, r: &frogbench_engine::run::fe::FeRequest, reference: bool) -> Action {
     Action::FeRunFinished {
         generation: r.generation,
         reference,

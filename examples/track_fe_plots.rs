@@ -4,8 +4,10 @@
 //!
 //! Run: `cargo run --release --example track_fe_plots`.
 
-use frogbench::fsutil::atomic_write;
-use frogbench::track::fe::{load_case, receptance, simulate, FeRunResult, Kelvin, TrackModel};
+use frogbench_engine::fsutil::atomic_write;
+use frogbench_engine::track::fe::{
+    load_case, receptance, simulate, FeRunResult, Kelvin, TrackModel,
+};
 use std::fmt::Write;
 use std::path::Path;
 

@@ -1,22 +1,8 @@
-//! frogbench: design of railway crossing noses and of the track elasticity under them.
+//! frogbench: the command line and the terminal workbench on top of `frogbench_engine`.
 //!
-//! The engine (profiles, geometry, contact, models, damage, optimisation) never prints and never
-//! touches the terminal; the CLI and the workbench sit on top. See `docs/` for the conventions.
-
-pub mod contact;
-pub mod damage;
-pub mod datafile;
-pub mod export;
-pub mod fsutil;
-pub mod geometry;
-pub mod optim;
-pub mod profile;
-pub mod qs;
-pub mod run;
-pub mod session;
-pub mod sim;
-pub mod track;
-pub mod vehicle;
+//! `app` is the workbench's pure state and actions, `ui` draws one frame from it, `tui` owns
+//! the terminal, the threads and the files, `cli` parses the command line. The computations
+//! are in the engine crate. See `docs/architecture.md`.
 
 pub mod app;
 pub mod cli;

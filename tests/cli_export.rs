@@ -3,8 +3,8 @@
 
 mod common;
 use common::{bad_input, frogbench, json, temp_dir};
-use frogbench::export::dxf::read_dxf;
-use frogbench::profile::io::{read_profile, Placement, ReadOptions};
+use frogbench_engine::export::dxf::read_dxf;
+use frogbench_engine::profile::io::{read_profile, Placement, ReadOptions};
 
 fn s(p: &std::path::Path) -> &str {
     p.to_str().unwrap()
@@ -132,7 +132,7 @@ fn slcs_export_is_usable_as_the_measured_crossing_of_a_session() {
         .all(|f| std::path::Path::new(f["path"].as_str().unwrap()).exists()));
     // A session using the two slice sets as its crossing: the nose top at section III is
     // the parametric design's (-5 mm), the flangeway 42 mm (cli_geometry's values).
-    let text = frogbench::session::DEFAULT_TOML.replacen(
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         &format!(
             "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [\

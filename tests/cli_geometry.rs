@@ -46,7 +46,7 @@ fn measured_crossing_from_slcs_files() {
     // nose rises along x, so its top at +100 mm is above its top at -100 mm.
     let d = temp_dir("measured");
     let root = env!("CARGO_MANIFEST_DIR");
-    let text = frogbench::session::DEFAULT_TOML.replacen(
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         &format!(
             "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{{ path = \"{root}/profiles/measured/cross_nose.slcs\", body = \"nose_rail\" }}]"
@@ -66,7 +66,8 @@ fn measured_crossing_from_slcs_files() {
 fn bad_session_files_name_file_line_and_key() {
     let d = temp_dir("badsession");
     let f = d.join("s.toml");
-    let text = frogbench::session::DEFAULT_TOML.replacen("friction = 0.4", "friction = \"x\"", 1);
+    let text =
+        frogbench_engine::session::DEFAULT_TOML.replacen("friction = 0.4", "friction = \"x\"", 1);
     std::fs::write(&f, &text).unwrap();
     let line = text
         .lines()
@@ -78,7 +79,7 @@ fn bad_session_files_name_file_line_and_key() {
         &["geometry", p, "--at", "0"],
         &[&format!("{p}:{line}"), "run.friction"],
     );
-    let text = frogbench::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 20.0", 1);
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 20.0", 1);
     std::fs::write(&f, &text).unwrap();
     bad_input(&["geometry", p, "--check"], &["h_mm", "20"]);
     bad_input(

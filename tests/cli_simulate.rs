@@ -47,7 +47,7 @@ fn simulate_json_contract() {
 fn a_modified_design_is_normalised_by_its_reference() {
     // Raising the nose (h 9 -> 10 mm) raises the pressure and T-gamma (Paper D 5.2): the
     // objective against the automatically chosen reference ref_1in15_bspline exceeds 1.
-    let text = frogbench::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 10.0", 1);
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 10.0", 1);
     let path = temp("raised.toml");
     std::fs::write(&path, text).unwrap();
     let v = json(&["simulate", path.to_str().unwrap(), "--json"]);
@@ -80,7 +80,7 @@ fn bad_input_is_reported_in_one_line() {
     let (code, _, err) = frogbench(&["simulate", "no/such/session.toml"]);
     assert_eq!(code, 2);
     assert_eq!(err.trim().lines().count(), 1, "{err}");
-    let text = frogbench::session::DEFAULT_TOML.replacen(
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
         "reference_design = \"auto\"",
         "reference_design = \"ref_nowhere\"",
         1,

@@ -7,7 +7,7 @@
 
 mod common;
 
-use frogbench::session::Session;
+use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -135,13 +135,13 @@ fn workspace(tag: &str) -> (PathBuf, PathBuf) {
     let dir = common::temp_dir(tag);
     std::fs::create_dir_all(dir.join("sessions")).unwrap();
     let file = dir.join("sessions/work.toml");
-    std::fs::write(&file, frogbench::session::DEFAULT_TOML).unwrap();
+    std::fs::write(&file, frogbench_engine::session::DEFAULT_TOML).unwrap();
     (dir, file)
 }
 
 fn h_mm(s: &Session) -> f64 {
     match s.crossing.nose {
-        frogbench::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
+        frogbench_engine::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
         _ => f64::NAN,
     }
 }
@@ -252,7 +252,7 @@ fn an_external_edit_reloads_and_an_invalid_one_is_rejected() {
     let text = std::fs::read_to_string(&file).unwrap();
     let edited = text.replace("h_mm = 9.0", "h_mm = 12.0");
     assert_ne!(edited, text);
-    frogbench::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
+    frogbench_engine::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
     let s = t.wait("the reload", |s| {
         s.contains("reloaded") && s.contains("12.00")
     });
@@ -343,7 +343,8 @@ fn run_an_optimisation_in_the_view_store_it_apply_it_and_stop_another() {
     });
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(saved.history.len(), 1);
-    let entry = frogbench::optim::problems::HistoryEntry::from_table(&saved.history[0]).unwrap();
+    let entry =
+        frogbench_engine::optim::problems::HistoryEntry::from_table(&saved.history[0]).unwrap();
     assert_eq!(
         (entry.problem.as_str(), entry.starts),
         ("elasticity-pads", 3)

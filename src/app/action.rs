@@ -2,13 +2,13 @@
 //! update ([`Effect`]).
 
 use super::export::ExportRequest;
-use crate::export::SessionExport;
-use crate::optim::problems::{OptimiseRequest, Optimised};
-use crate::optim::{History, IterationRecord};
-use crate::run::fe::FeRequest;
-use crate::run::{RunRequest, RunResult};
-use crate::session::Session;
-use crate::track::fe::FeRunResult;
+use frogbench_engine::export::SessionExport;
+use frogbench_engine::optim::problems::{OptimiseRequest, Optimised};
+use frogbench_engine::optim::{History, IterationRecord};
+use frogbench_engine::run::fe::FeRequest;
+use frogbench_engine::run::{RunRequest, RunResult};
+use frogbench_engine::session::Session;
+use frogbench_engine::track::fe::FeRunResult;
 use std::path::PathBuf;
 use std::sync::Arc;
 

@@ -3,8 +3,8 @@
 
 use super::update::Effect;
 use super::{App, Level, Prompt};
-use crate::export::{ExportFormat, SessionExport};
-use crate::session::Session;
+use frogbench_engine::export::{ExportFormat, SessionExport};
+use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
 
 /// An export for the `tui` to write: the session's design at the design view's sections,

@@ -3,9 +3,9 @@
 //! (latest wins, like the design runs) and their results against the unedited case.
 
 use super::{App, Effect, RunStatus};
-use crate::run::fe::{unedited, FePanel, FeRequest};
-use crate::session::{Session, SleeperEdit};
-use crate::track::fe::FeRunResult;
+use frogbench_engine::run::fe::{unedited, FePanel, FeRequest};
+use frogbench_engine::session::{Session, SleeperEdit};
+use frogbench_engine::track::fe::FeRunResult;
 use std::sync::Arc;
 
 /// A column of the sleeper table that can be edited.

@@ -26,9 +26,11 @@ pub use select::Target;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
 
-use crate::geometry::{reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS};
-use crate::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
-use crate::session::Session;
+use frogbench_engine::geometry::{
+    reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS,
+};
+use frogbench_engine::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
+use frogbench_engine::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -226,7 +228,11 @@ pub fn reference_for(session: &Session) -> CrossingDesign {
         .iter()
         .find(|(n, _)| *n == design.name)
         .and_then(|(n, _)| reference_design(n).ok())
-        .or_else(|| crate::sim::reference::reference_of(session).ok().flatten())
+        .or_else(|| {
+            frogbench_engine::sim::reference::reference_of(session)
+                .ok()
+                .flatten()
+        })
         .unwrap_or_else(|| design.clone())
 }
 
@@ -334,7 +340,7 @@ impl App {
         let geo = self
             .reference_crossing
             .as_deref()
-            .map(|c| c as &dyn crate::geometry::CrossingGeometry);
+            .map(|c| c as &dyn frogbench_engine::geometry::CrossingGeometry);
         let r = self.reference_result.as_deref();
         self.reference_constraints = constraints(&self.reference, geo, r);
     }
@@ -348,7 +354,7 @@ impl App {
         let geo = self
             .crossing
             .as_deref()
-            .map(|c| c as &dyn crate::geometry::CrossingGeometry);
+            .map(|c| c as &dyn frogbench_engine::geometry::CrossingGeometry);
         self.constraints = constraints(&self.session.crossing, geo, fresh);
         // Compare only with the reference run of the same model.
         let reference = self

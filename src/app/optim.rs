@@ -2,9 +2,9 @@
 //! history files opened by path, weight sweeps among them), the running optimisation, the
 //! selected history and iteration.
 
-use crate::optim::problems::elasticity::ElasticityVariant;
-use crate::optim::problems::{ProblemKind, SweepRecord};
-use crate::optim::{History, IterationRecord};
+use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
+use frogbench_engine::optim::problems::{ProblemKind, SweepRecord};
+use frogbench_engine::optim::{History, IterationRecord};
 use std::path::PathBuf;
 
 /// One history the view lists.
@@ -269,7 +269,7 @@ pub const LIVE: &str = "running:";
 /// entry (`optim::problems::HistoryEntry`, written by `frogbench optimise` and the workbench),
 /// or the table itself read as a bare `History`.
 fn session_entries(k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
-    if let Ok(e) = crate::optim::problems::HistoryEntry::from_table(t) {
+    if let Ok(e) = frogbench_engine::optim::problems::HistoryEntry::from_table(t) {
         if let Some(sweep) = e.sweep {
             return vec![HistoryEntry {
                 source: format!("session #{} weight sweep", k + 1),
@@ -324,7 +324,7 @@ pub fn evaluations(h: &History) -> usize {
 
 /// Termination as text ("running or unknown" when absent).
 pub fn termination(h: &History) -> String {
-    use crate::optim::Termination as T;
+    use frogbench_engine::optim::Termination as T;
     match &h.termination {
         None => "unknown".into(),
         Some(T::Converged) => "converged".into(),
@@ -341,7 +341,7 @@ pub fn termination(h: &History) -> String {
 /// for tests.
 #[cfg(test)]
 pub(crate) fn synthetic_history() -> History {
-    use crate::optim::{DesignVariable, PointRecord, Termination};
+    use frogbench_engine::optim::{DesignVariable, PointRecord, Termination};
     let point = |x: [f64; 3], f: f64, g: [f64; 2]| PointRecord {
         x: x.to_vec(),
         objective: Some(f),

@@ -1,9 +1,9 @@
 //! The update logic as pure functions: actions in, state and effects out.
 
 use super::*;
-use crate::geometry::BodyKind;
-use crate::geometry::NoseSection;
-use crate::run::{BodySeries, RunResult};
+use frogbench_engine::geometry::BodyKind;
+use frogbench_engine::geometry::NoseSection;
+use frogbench_engine::run::{BodySeries, RunResult};
 
 pub(super) fn app() -> App {
     App::new(
@@ -292,7 +292,7 @@ fn views_selection_sections_and_help() {
 #[test]
 fn the_semi_ellipse_nose_offers_its_semi_axes() {
     let mut s = Session::default_session();
-    s.crossing = crate::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+    s.crossing = frogbench_engine::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
     let a = App::new(s, None, PathBuf::from("."));
     let keys: Vec<&str> = a.fields().iter().map(|f| f.key).collect();
     assert_eq!(
@@ -325,7 +325,8 @@ fn extreme_typed_values_never_panic() {
     use ratatui::backend::TestBackend;
     let semi = {
         let mut s = Session::default_session();
-        s.crossing = crate::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+        s.crossing =
+            frogbench_engine::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
         s
     };
     for session in [Session::default_session(), semi] {

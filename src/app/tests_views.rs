@@ -3,9 +3,9 @@
 
 use super::tests::{app, key};
 use super::*;
-use crate::run::fe::{FeRequest, FeRunner};
-use crate::run::ModelKind;
-use crate::session::SleeperEdit;
+use frogbench_engine::run::fe::{FeRequest, FeRunner};
+use frogbench_engine::run::ModelKind;
+use frogbench_engine::session::SleeperEdit;
 
 fn fe_runs(fx: &[Effect]) -> Vec<(u64, bool)> {
     fx.iter()
@@ -132,7 +132,7 @@ fn pads_stay_positive_and_a_pad_back_at_the_case_value_is_no_edit() {
     assert!(edits(&a).is_empty());
 }
 
-fn fe_result(session: &Session) -> Arc<crate::track::fe::FeRunResult> {
+fn fe_result(session: &Session) -> Arc<frogbench_engine::track::fe::FeRunResult> {
     let req = FeRequest {
         generation: 0,
         session: session.clone(),
@@ -217,7 +217,7 @@ fn the_model_switch_reruns_both_with_the_dynamic_model_and_ignores_late_results(
     // The FE model does not depend on it and is not re-run.
     assert!(fe_runs(&fx).is_empty());
     // A quasi-static answer to the earlier request is ignored.
-    let old = crate::run::RunResult {
+    let old = frogbench_engine::run::RunResult {
         generation: g,
         model: "quasi-static",
         x: vec![],
@@ -292,7 +292,7 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     assert_eq!(super::tests::runs(&fx).len(), 1);
     assert_eq!(a.view, View::Design);
     match a.session.crossing.nose {
-        crate::geometry::NoseSection::BSpline {
+        frogbench_engine::geometry::NoseSection::BSpline {
             h_mm, t_mm, lambda, ..
         } => assert_eq!((h_mm, t_mm, lambda), (10.0, 2.5, 0.4)),
         _ => panic!("B-spline nose expected"),

@@ -2,8 +2,8 @@
 
 pub use super::action::{Action, Effect, Loaded};
 use super::{fe, fields, App, Level, Prompt, RunStatus, Target, View};
-use crate::run::{RunRequest, RunResult};
-use crate::session::{resolve, Session};
+use frogbench_engine::run::{RunRequest, RunResult};
+use frogbench_engine::session::{resolve, Session};
 use std::path::PathBuf;
 use std::sync::Arc;
 

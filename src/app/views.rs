@@ -3,8 +3,8 @@
 use super::optim::Running;
 use super::update::{Action, Effect};
 use super::{fe, App, Level, Prompt, View};
-use crate::optim::problems::elasticity::ElasticityVariant;
-use crate::optim::problems::{OptimiseRequest, Optimised, ProblemKind};
+use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
+use frogbench_engine::optim::problems::{OptimiseRequest, Optimised, ProblemKind};
 
 /// The problems (and problem IV's variants) the start key can run, in the order `p` cycles.
 const CHOICES: [(ProblemKind, ElasticityVariant); 7] = [
@@ -135,9 +135,9 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::HistoryRead { path, result } => {
-            match result
-                .and_then(|t| crate::optim::History::from_toml(&t).map_err(|e| e.to_string()))
-            {
+            match result.and_then(|t| {
+                frogbench_engine::optim::History::from_toml(&t).map_err(|e| e.to_string())
+            }) {
                 Ok(h) => {
                     app.say(Level::Info, format!("opened history {}", path.display()));
                     app.optim.add_file(path, h);

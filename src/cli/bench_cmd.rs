@@ -2,8 +2,8 @@
 //! configuration, and the real-time factor (simulated time / wall time).
 
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::sim::{Prepared, SimError};
 use clap::Args;
+use frogbench_engine::sim::{Prepared, SimError};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write;

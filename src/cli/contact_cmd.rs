@@ -1,11 +1,11 @@
 //! `frogbench contact ...`: Hertz and FASTSIM calculators and quasi-static contact sweeps.
 
 use super::{round, to_json, CliError, CmdResult};
-use crate::contact::{
+use clap::{Args, Subcommand, ValueEnum};
+use frogbench_engine::contact::{
     fastsim, kalker_coefficients, Creepage, Curvatures, FastsimOptions, Flexibilities, HertzPatch,
     Material, MaterialPair, TractionBound,
 };
-use clap::{Args, Subcommand, ValueEnum};
 use serde::Serialize;
 use std::fmt::Write;
 

@@ -4,10 +4,10 @@
 
 use super::optimise_cmd::problem_error;
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::optim::problems::doe::{paper_d_doe, DoeResponse};
-use crate::optim::problems::plots::grid_svg;
-use crate::optim::{DoeAnalysis, DoeFactor};
 use clap::Args;
+use frogbench_engine::optim::problems::doe::{paper_d_doe, DoeResponse};
+use frogbench_engine::optim::problems::plots::grid_svg;
+use frogbench_engine::optim::{DoeAnalysis, DoeFactor};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -98,7 +98,7 @@ pub fn run(a: DoeArgs) -> CmdResult {
                 ]
             })
             .collect();
-        crate::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
+        frogbench_engine::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     let report = DoeReport {

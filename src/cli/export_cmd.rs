@@ -2,9 +2,11 @@
 //! at chosen sections, or the whole crossing as `.slcs` slice sets (`docs/export.md`).
 
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport};
-use crate::geometry::BodyKind;
 use clap::{Args, ValueEnum};
+use frogbench_engine::export::{
+    export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
+};
+use frogbench_engine::geometry::BodyKind;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;

@@ -2,8 +2,8 @@
 //! crossing, geometric constraints.
 
 use super::{load_session, points_mm, round, to_json, CliError, CmdResult};
-use crate::geometry::{check, BodyKind, CrossingGeometry};
 use clap::{ArgGroup, Args};
+use frogbench_engine::geometry::{check, BodyKind, CrossingGeometry};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;

@@ -164,14 +164,14 @@ fn one_line(s: &str) -> String {
 /// start from; load warnings go to standard error.
 fn load_session(
     path: Option<&std::path::Path>,
-) -> Result<(crate::session::Session, std::path::PathBuf), CliError> {
+) -> Result<(frogbench_engine::session::Session, std::path::PathBuf), CliError> {
     match path {
         None => Ok((
-            crate::session::Session::default_session(),
+            frogbench_engine::session::Session::default_session(),
             std::path::PathBuf::from("."),
         )),
         Some(p) => {
-            let loaded = crate::session::Session::load(p).map_err(CliError::input)?;
+            let loaded = frogbench_engine::session::Session::load(p).map_err(CliError::input)?;
             for w in &loaded.warnings {
                 eprintln!("frogbench: warning: {w}");
             }
@@ -200,7 +200,7 @@ fn round(v: f64, digits: i32) -> f64 {
 }
 
 /// Points in mm rounded to 1e-6 mm.
-fn points_mm(p: &crate::profile::Profile) -> Vec<[f64; 2]> {
+fn points_mm(p: &frogbench_engine::profile::Profile) -> Vec<[f64; 2]> {
     p.points_mm()
         .into_iter()
         .map(|q| [round(q[0], 6), round(q[1], 6)])

@@ -4,14 +4,16 @@
 //! with MAM or COBYLA, a progress bar on stderr, the history into the session (`--save`).
 
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::optim::problems::elasticity::ElasticityVariant;
-use crate::optim::problems::{build, plots, HistoryEntry, Observed, ProblemError, ProblemKind};
-use crate::optim::{
+use clap::{Args, ValueEnum};
+use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
+use frogbench_engine::optim::problems::{
+    build, plots, HistoryEntry, Observed, ProblemError, ProblemKind,
+};
+use frogbench_engine::optim::{
     multi_start, Cobyla, CobylaSettings, DesignVariable, History, IterationRecord, Mam,
     MamSettings, MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
 };
-use crate::session::Session;
-use clap::{Args, ValueEnum};
+use frogbench_engine::session::Session;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;
@@ -447,7 +449,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     };
     if let Some(path) = &a.plot {
         let svg = plots::history_svg(&best.history, &format!("Problem {}", p.name()));
-        crate::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_engine::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {

@@ -6,11 +6,11 @@ use super::optimise_cmd::{
     named, optim_error, optimiser, problem_error, progress, save_session, NamedValue, SearchArgs,
 };
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::optim::problems::{
+use clap::Args;
+use frogbench_engine::optim::problems::{
     plots, HistoryEntry, ModelProblem, Observed, SemiEllipseProblem, SweepRecord,
 };
-use crate::optim::{weight_sweep, BiObjectiveProblem};
-use clap::Args;
+use frogbench_engine::optim::{weight_sweep, BiObjectiveProblem};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -115,7 +115,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
     };
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
-        crate::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_engine::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {
@@ -123,7 +123,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         let b = sweep.points.get(best);
         let entry = HistoryEntry {
             kind: "pareto".into(),
-            problem: crate::optim::Problem::name(&problem),
+            problem: frogbench_engine::optim::Problem::name(&problem),
             method: method.name().into(),
             seed: a.search.seed,
             starts: a.search.starts.unwrap_or(1),

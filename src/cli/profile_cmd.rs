@@ -1,8 +1,8 @@
 //! `frogbench profile ...`: show a library or file profile with its kinks and key dimensions.
 
 use super::{points_mm, round, to_json, CliError, CmdResult};
-use crate::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
 use clap::{Args, Subcommand, ValueEnum};
+use frogbench_engine::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
 use serde::Serialize;
 use std::fmt::Write;
 

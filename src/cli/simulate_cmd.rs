@@ -3,11 +3,11 @@
 
 use super::geometry_cmd::ConstraintReport;
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::geometry::check;
-use crate::session::{ProfileRef, Session};
-use crate::sim::reference::{reference_of, Assessment, ReferenceCache};
-use crate::sim::SimError;
 use clap::Args;
+use frogbench_engine::geometry::check;
+use frogbench_engine::session::{ProfileRef, Session};
+use frogbench_engine::sim::reference::{reference_of, Assessment, ReferenceCache};
+use frogbench_engine::sim::SimError;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -44,7 +44,7 @@ pub struct DerailmentReport {
     /// "crossing" or "opposite".
     pub wheel: &'static str,
     /// What happened.
-    pub reason: crate::sim::DerailmentReason,
+    pub reason: frogbench_engine::sim::DerailmentReason,
 }
 
 /// The `simulate --json` report (SI at the engine, mm / kN / MPa / N here).
@@ -278,6 +278,6 @@ pub fn run(a: SimulateArgs) -> CmdResult {
 }
 
 fn write_series(path: &Path, a: &Assessment) -> Result<(), CliError> {
-    crate::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
+    frogbench_engine::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }

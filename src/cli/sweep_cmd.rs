@@ -3,12 +3,12 @@
 
 use super::geometry_cmd::parse_sweep;
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::contact::search::{SurfaceTable, DEFAULT_GRID};
-use crate::contact::sweep::{
+use clap::Args;
+use frogbench_engine::contact::search::{SurfaceTable, DEFAULT_GRID};
+use frogbench_engine::contact::sweep::{
     contact_at_shift, equivalent_conicity, interpolate, WheelContact, WheelsetGeometry,
 };
-use crate::geometry::{BodyKind, CrossingGeometry};
-use clap::Args;
+use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -230,9 +230,9 @@ fn x_sweep(a: &SweepArgs, st: &Setup, xs: &[f64]) -> CmdResult {
         let Some(p) = contact_at_shift(&st.g, &st.wheel, &refs, &st.plain, shift) else {
             continue;
         };
-        let wheel_z = crate::contact::search::touching_height(
+        let wheel_z = frogbench_engine::contact::search::touching_height(
             &st.wheel,
-            crate::contact::search::WheelPlacement {
+            frogbench_engine::contact::search::WheelPlacement {
                 y: st.g.tape_y + shift,
                 z: 0.0,
                 roll: p.roll,

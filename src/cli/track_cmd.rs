@@ -2,9 +2,11 @@
 //! receptance, passage of the vehicle over the crossing with per-sleeper pads and USPs).
 
 use super::{load_session, round, to_json, CliError, CmdResult};
-use crate::track::fe::outputs::FeSeries;
-use crate::track::fe::{self, receptance, simulate, static_response, FeCase, TrackModel};
 use clap::{Args, Subcommand};
+use frogbench_engine::track::fe::outputs::FeSeries;
+use frogbench_engine::track::fe::{
+    self, receptance, simulate, static_response, FeCase, TrackModel,
+};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -269,7 +271,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     let r = simulate(&model, &vehicle, &trajectory, &settings).map_err(CliError::input)?;
     if let Some(path) = &a.series {
         let text = series_csv(&r.series);
-        crate::fsutil::atomic_write(path, text.as_bytes())
+        frogbench_engine::fsutil::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
     }
     if a.case.json {

@@ -3,9 +3,10 @@
 //! open on (crossing at its control sections, constraint values) and the CLI help.
 
 use super::geometry_cmd::sample;
-use crate::geometry::check;
-use crate::session::Session;
+use frogbench_engine::geometry::check;
+use frogbench_engine::session::Session;
 use std::fmt::Write;
+use std::io::IsTerminal;
 use std::process::ExitCode;
 
 /// The text printed instead of the workbench when there is no terminal: session summary and
@@ -79,7 +80,22 @@ pub fn summary(session: &Session) -> String {
     s
 }
 
-/// Opens the workbench (see [`crate::tui::run`]).
+/// Opens the workbench (see [`crate::tui::run`]) when standard output is a terminal; else
+/// prints the [`summary`] of the session it would open on (exit 2 if that cannot be loaded).
 pub fn open(opts: crate::tui::Options) -> ExitCode {
-    crate::tui::run(opts)
+    if std::io::stdout().is_terminal() {
+        return crate::tui::run(opts);
+    }
+    let session = match &opts.session {
+        None => Session::default_session(),
+        Some(p) => match Session::load(p) {
+            Ok(l) => l.session,
+            Err(e) => {
+                eprintln!("frogbench: error: {e}");
+                return ExitCode::from(2);
+            }
+        },
+    };
+    print!("{}", summary(&session));
+    ExitCode::SUCCESS
 }

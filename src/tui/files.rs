@@ -3,9 +3,11 @@
 
 use crate::app::export::ExportRequest;
 use crate::app::{Action, Loaded, RECOVERY_HEADER};
-use crate::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport};
-use crate::fsutil::atomic_write;
-use crate::session::Session;
+use frogbench_engine::export::{
+    export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
+};
+use frogbench_engine::fsutil::atomic_write;
+use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
 
 /// Name of the recovery file in the sessions folder.

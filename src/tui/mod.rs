@@ -12,15 +12,14 @@ pub use files::{recovery_path, sessions_dir, RECOVERY_FILE};
 pub use terminal::{restore, TerminalGuard};
 
 use crate::app::{action_for_key, update, Action, App, Effect, Level};
-use crate::optim::problems::{optimise, OptimiseRequest, Optimised, Progress};
-use crate::optim::{History, IterationRecord};
-use crate::run::{ModelKind, Models, RunModel, RunResult};
-use crate::session::Session;
-use crate::track::fe::FeRunResult;
 use crate::ui::{self, Theme};
+use frogbench_engine::optim::problems::{optimise, OptimiseRequest, Optimised, Progress};
+use frogbench_engine::optim::{History, IterationRecord};
+use frogbench_engine::run::{ModelKind, Models, RunModel, RunResult};
+use frogbench_engine::session::Session;
+use frogbench_engine::track::fe::FeRunResult;
 use ratatui::crossterm::event::{self, Event};
 use std::collections::{BTreeMap, VecDeque};
-use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -82,8 +81,8 @@ pub struct Options {
 }
 
 /// Opens the workbench with both models behind the live re-runs (quasi-static first;
-/// `FROGBENCH_MODEL=dynamic` starts with the moving-track passage; `m` switches); when
-/// standard output is not a terminal, prints the session summary instead.
+/// `FROGBENCH_MODEL=dynamic` starts with the moving-track passage; `m` switches). Standard
+/// output must be a terminal (`crate::cli::workbench::open` prints a summary otherwise).
 pub fn run(opts: Options) -> ExitCode {
     run_with(opts, Box::new(Models::new()))
 }
@@ -100,10 +99,6 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
             }
         },
     };
-    if !std::io::stdout().is_terminal() {
-        print!("{}", crate::cli::workbench::summary(&session));
-        return ExitCode::SUCCESS;
-    }
     let mut app = App::new(session, path, sessions_dir());
     if let Some(w) = warning {
         app.say(Level::Error, format!("warning: {w}"));
@@ -129,8 +124,8 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
 
 struct Loop {
     app: App,
-    worker: Worker<crate::run::RunRequest>,
-    fe_worker: Worker<crate::run::fe::FeRequest>,
+    worker: Worker<frogbench_engine::run::RunRequest>,
+    fe_worker: Worker<frogbench_engine::run::fe::FeRequest>,
     watcher: FileWatcher,
     pending: BTreeMap<PathBuf, Instant>,
     tx: Sender<Msg>,

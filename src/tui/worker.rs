@@ -4,8 +4,8 @@
 //! generation, and the app shows it only if it still matches the design on screen.
 
 use super::Msg;
-use crate::run::fe::{FeRequest, FeRunner};
-use crate::run::{RunModel, RunRequest};
+use frogbench_engine::run::fe::{FeRequest, FeRunner};
+use frogbench_engine::run::{RunModel, RunRequest};
 use std::sync::mpsc::Sender;
 use std::sync::{Arc, Condvar, Mutex};
 use std::time::Instant;
@@ -181,7 +181,7 @@ impl<J: Job> Drop for Worker<J> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::run::{RunError, RunResult, XGrid};
+    use frogbench_engine::run::{RunError, RunResult, XGrid};
     use std::sync::mpsc::channel;
     use std::time::Duration;
 
@@ -215,7 +215,7 @@ mod tests {
     fn req(generation: u64) -> RunRequest {
         RunRequest {
             generation,
-            session: crate::session::Session::default_session(),
+            session: frogbench_engine::session::Session::default_session(),
             base: ".".into(),
             grid: XGrid::fast(),
             model: Default::default(),

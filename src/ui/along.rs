@@ -4,8 +4,8 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use crate::geometry::{BodyKind, CrossingGeometry};
-use crate::run::RunResult;
+use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
+use frogbench_engine::run::RunResult;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;

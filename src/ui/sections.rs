@@ -4,7 +4,7 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use crate::geometry::{
+use frogbench_engine::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
     GAUGE_LINE_DEPTH,
 };

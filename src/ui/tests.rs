@@ -4,11 +4,11 @@
 
 use super::*;
 use crate::app::{update, Action, App, Key, KeyCode};
-use crate::qs::QuasiStatic;
-use crate::run::dynamic::MovingTrack;
-use crate::run::fe::FeRunner;
-use crate::run::{Models, RunModel, RunRequest};
-use crate::session::Session;
+use frogbench_engine::qs::QuasiStatic;
+use frogbench_engine::run::dynamic::MovingTrack;
+use frogbench_engine::run::fe::FeRunner;
+use frogbench_engine::run::{Models, RunModel, RunRequest};
+use frogbench_engine::session::Session;
 use ratatui::backend::TestBackend;
 use ratatui::style::Color;
 use ratatui::Terminal;
@@ -265,7 +265,7 @@ fn design_view_with_the_dynamic_model_120x40() {
 
 #[test]
 fn a_running_optimisation_shows_its_progress_in_the_view_and_the_status_line() {
-    use crate::optim::IterationRecord;
+    use frogbench_engine::optim::IterationRecord;
     let mut app = ready();
     press(&mut app, Key::ch('g'));
     for (iteration, evaluations, best) in [(0, 7, 1.0), (1, 14, 0.8125)] {
@@ -298,7 +298,7 @@ fn a_running_optimisation_shows_its_progress_in_the_view_and_the_status_line() {
 #[test]
 fn a_weight_sweep_shows_the_pairs_and_the_compromise_set_120x40() {
     let mut app = crate::app::App::new(
-        crate::session::Session::load(std::path::Path::new(
+        frogbench_engine::session::Session::load(std::path::Path::new(
             "docs/screenshots/optimised_session.toml",
         ))
         .unwrap()

@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use thiserror::Error;
 
 /// The arc-chain data (EN 13674-1 head contours; source in `profiles/rails/NOTICE.md`).
-const RAIL_ARCS: &str = include_str!("../../profiles/rails/rail_arcs.txt");
+const RAIL_ARCS: &str = include_str!("../../../../profiles/rails/rail_arcs.txt");
 
 /// Height below the rail top at which the gauge point and the head width are taken, m.
 pub const GAUGE_POINT_DEPTH: f64 = 0.014;

@@ -20,7 +20,7 @@ use thiserror::Error;
 pub const SCHEMA: u32 = 1;
 
 /// The embedded default session (identical to `sessions/default.toml`).
-pub const DEFAULT_TOML: &str = include_str!("../sessions/default.toml");
+pub const DEFAULT_TOML: &str = include_str!("../../../sessions/default.toml");
 
 /// A complete design session.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

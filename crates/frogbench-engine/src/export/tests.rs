@@ -335,7 +335,7 @@ fn slice_positions_are_anchored_at_tp() {
 #[test]
 fn measured_crossing_templates_and_errors() {
     // The CONTACT testbank's artificial nose (slices from -100 to 100 mm): a nose before TP.
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = std::path::Path::new(crate::REPO_ROOT);
     let set = read_slcs(
         root.join("profiles/measured/cross_nose.slcs"),
         &ReadOptions::default(),

@@ -54,7 +54,7 @@ fn dip() -> Trajectory {
 }
 
 fn case_path() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("profiles/tracks/fe_1in9_paper_b.toml")
+    Path::new(crate::REPO_ROOT).join("profiles/tracks/fe_1in9_paper_b.toml")
 }
 
 fn reference_case() -> FeCase {

@@ -54,8 +54,9 @@ pub fn parse_case(text: &str, path: &Path) -> Result<FeCase, FeError> {
 /// The reference case of Paper B (`profiles/tracks/fe_1in9_paper_b.toml` with its VDBWN table),
 /// compiled in, so that it loads from any working directory.
 pub fn reference_case() -> Result<FeCase, FeError> {
-    const CASE: &str = include_str!("../../../../profiles/tracks/fe_1in9_paper_b.toml");
-    const VDBWN: &str = include_str!("../../../../profiles/tracks/vdbwn_1in9_engineering.csv");
+    const CASE: &str = include_str!("../../../../../../profiles/tracks/fe_1in9_paper_b.toml");
+    const VDBWN: &str =
+        include_str!("../../../../../../profiles/tracks/vdbwn_1in9_engineering.csv");
     let path = Path::new("profiles/tracks/fe_1in9_paper_b.toml");
     parse_case_with(CASE, path, &|p: &Path| {
         if p.file_name() == Some(std::ffi::OsStr::new("vdbwn_1in9_engineering.csv")) {

@@ -7,7 +7,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 /// A sample file in `profiles/measured/`.
 pub(crate) fn measured(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    Path::new(crate::REPO_ROOT)
         .join("profiles/measured")
         .join(name)
 }

@@ -9,19 +9,19 @@ use serde::{Deserialize, Serialize};
 pub const REFERENCE_DESIGNS: [(&str, &str); 4] = [
     (
         "ref_1in15_semi_ellipse",
-        include_str!("../../profiles/crossings/ref_1in15_semi_ellipse.toml"),
+        include_str!("../../../../profiles/crossings/ref_1in15_semi_ellipse.toml"),
     ),
     (
         "ref_1in15_bspline",
-        include_str!("../../profiles/crossings/ref_1in15_bspline.toml"),
+        include_str!("../../../../profiles/crossings/ref_1in15_bspline.toml"),
     ),
     (
         "ref_1in9_bspline",
-        include_str!("../../profiles/crossings/ref_1in9_bspline.toml"),
+        include_str!("../../../../profiles/crossings/ref_1in9_bspline.toml"),
     ),
     (
         "ref_1in12_60e1_bspline",
-        include_str!("../../profiles/crossings/ref_1in12_60e1_bspline.toml"),
+        include_str!("../../../../profiles/crossings/ref_1in12_60e1_bspline.toml"),
     ),
 ];
 

@@ -19,10 +19,10 @@ pub const GRAVITY: f64 = 9.81;
 
 /// The built-in vehicle files: `(name, TOML text)`.
 pub const BUILTIN_VEHICLES: [(&str, &str); 2] = [
-    ("virm", include_str!("../profiles/vehicles/virm.toml")),
+    ("virm", include_str!("../../../profiles/vehicles/virm.toml")),
     (
         "manchester",
-        include_str!("../profiles/vehicles/manchester.toml"),
+        include_str!("../../../profiles/vehicles/manchester.toml"),
     ),
 ];
 

@@ -178,7 +178,7 @@ mod tests {
     #[test]
     #[ignore]
     fn write_passage_plots() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/plots");
+        let dir = Path::new(crate::REPO_ROOT).join("docs/plots");
         std::fs::create_dir_all(&dir).unwrap();
         let mut cache = ReferenceCache::default();
         let s = Session::default_session();

@@ -29,7 +29,8 @@ use serde::Deserialize;
 use std::path::Path;
 
 /// The built-in track data file (`profiles/tracks/ballasted_54e1.toml`).
-pub const DEFAULT_TRACK_TOML: &str = include_str!("../../profiles/tracks/ballasted_54e1.toml");
+pub const DEFAULT_TRACK_TOML: &str =
+    include_str!("../../../../profiles/tracks/ballasted_54e1.toml");
 /// Name of the built-in track data.
 pub const DEFAULT_TRACK_NAME: &str = "ballasted_54e1";
 

@@ -393,7 +393,7 @@ mod tests {
     #[ignore]
     fn write_reference_plots() {
         let (b, e) = refs();
-        let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/plots");
+        let dir = std::path::Path::new(crate::REPO_ROOT).join("docs/plots");
         std::fs::create_dir_all(&dir).unwrap();
         let series = [
             ("B-spline reference [9, 2, 1/3] (Paper E)", &b),

@@ -21,7 +21,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
-const TABLE_TEXT: &str = include_str!("../../profiles/tables/kalker_coefficients.txt");
+const TABLE_TEXT: &str = include_str!("../../../../profiles/tables/kalker_coefficients.txt");
 
 /// Kalker's linear creepage coefficients (dimensionless).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -23,7 +23,7 @@ use std::path::{Path, PathBuf};
 /// new s1002 profile"), and like HIT in Paper D its impact comes earlier than S1002's on the
 /// reference crossing (353 against 377 mm from TP).
 pub const WORN_WHEEL_FILE: &str = "profiles/measured/Car7216_0001r.whl";
-const WORN_WHEEL_TEXT: &str = include_str!("../../../profiles/measured/Car7216_0001r.whl");
+const WORN_WHEEL_TEXT: &str = include_str!("../../../../../profiles/measured/Car7216_0001r.whl");
 
 /// A wheel profile of a case set, with the label it has in results and scenarios.
 #[derive(Debug, Clone)]

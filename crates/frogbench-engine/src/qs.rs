@@ -275,7 +275,7 @@ mod measured_tests {
         let req = RunRequest {
             generation: 1,
             session: s,
-            base: env!("CARGO_MANIFEST_DIR").into(),
+            base: crate::REPO_ROOT.into(),
             grid: XGrid {
                 start: -0.1,
                 end: 0.1,
