@@ -46,8 +46,11 @@ fn full_evaluation(c: &mut Criterion) {
 
     let s = Session::default_session();
     let base = std::path::Path::new(".");
-    let wheel = SurfaceTable::from_profile(&s.wheel_profile(base).unwrap(), DEFAULT_GRID);
-    let geo = s.geometry(base).unwrap();
+    let wheel = SurfaceTable::from_profile(
+        &frogbench_engine::run::inputs::wheel_profile(&s, base).unwrap(),
+        DEFAULT_GRID,
+    );
+    let geo = frogbench_engine::run::inputs::crossing_geometry(&s, base).unwrap();
     let model = WheelRailContact::new(wheel, 0.46, 0.4, 0.7175);
     let kin = WheelsetKinematics::straight(38.9, 0.46);
     // Find a position in the transition with two loaded patches (scan 250..450 mm).

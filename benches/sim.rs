@@ -14,7 +14,7 @@ fn passage(c: &mut Criterion) {
     for model in ["wheelset", "bogie", "vehicle"] {
         let mut s = Session::default_session();
         s.vehicle.model = model.into();
-        let p = Prepared::new(&s, Path::new(".")).unwrap();
+        let p = frogbench_engine::run::inputs::prepare(&s, Path::new(".")).unwrap();
         g.bench_function(model, |b| b.iter(|| black_box(p.run().unwrap())));
     }
     g.finish();
@@ -25,7 +25,7 @@ fn prepare(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     let s = Session::default_session();
     g.bench_function("wheelset", |b| {
-        b.iter(|| Prepared::new(black_box(&s), Path::new(".")).unwrap())
+        b.iter(|| frogbench_engine::run::inputs::prepare(black_box(&s), Path::new(".")).unwrap())
     });
     g.finish();
 }

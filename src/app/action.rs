@@ -5,7 +5,7 @@ use super::export::ExportRequest;
 use frogbench_engine::export::SessionExport;
 use frogbench_engine::optim::problems::{OptimiseRequest, Optimised};
 use frogbench_engine::optim::{History, IterationRecord};
-use frogbench_engine::run::fe::FeRequest;
+use frogbench_engine::run::fe::{FePanel, FeRequest};
 use frogbench_engine::run::{RunRequest, RunResult};
 use frogbench_engine::session::Session;
 use frogbench_engine::track::fe::FeRunResult;
@@ -115,6 +115,13 @@ pub enum Action {
         /// Duration, ms.
         ms: u64,
     },
+    /// The session's FE case file was read (answer to [`Effect::ReadFeCase`]).
+    FeCaseRead {
+        /// The `track.fe_case` that was read.
+        fe_case: String,
+        /// Its crossing panel (without the session's edits) or why it could not be read.
+        result: Result<Arc<FePanel>, String>,
+    },
     /// A history file was read (answer to [`Effect::ReadHistory`]).
     HistoryRead {
         /// The file.
@@ -161,6 +168,13 @@ pub enum Effect {
     RunFe(Box<FeRequest>),
     /// Run the FE track model on the unedited case (the reference).
     RunFeReference(Box<FeRequest>),
+    /// Read the FE case file of this session (answered by [`Action::FeCaseRead`]).
+    ReadFeCase {
+        /// The session (its `track.fe_case`).
+        session: Box<Session>,
+        /// Folder a relative `track.fe_case` starts from.
+        base: PathBuf,
+    },
     /// Read this history file (answered by [`Action::HistoryRead`]).
     ReadHistory(PathBuf),
     /// Write this export (answered by [`Action::Exported`]).

@@ -61,8 +61,11 @@ pub struct SleeperCell {
 /// The FE state of the workbench.
 #[derive(Debug, Clone)]
 pub struct FeState {
-    /// The session's case without edits (its sleepers), or why it cannot be read.
+    /// The session's case without edits (its sleepers), or why it cannot be read (or that it
+    /// is being read: [`FeState::reading`]).
     pub panel: Result<Arc<FePanel>, String>,
+    /// Whether the case file is being read ([`Effect::ReadFeCase`] not answered yet).
+    pub reading: bool,
     /// The column selected in the sleeper table.
     pub column: SleeperColumn,
     /// Generation of the FE inputs on screen.
@@ -84,10 +87,12 @@ fn inputs(s: &Session) -> (String, Vec<SleeperEdit>) {
 }
 
 impl FeState {
-    /// The FE state of a workbench on `session` (the case read from `base`).
-    pub fn new(session: &Session, base: &std::path::Path) -> FeState {
+    /// The FE state of a workbench on `session`: the built-in case's panel, or, for a case
+    /// file, "being read" until the start effects have read it ([`changed`]).
+    pub fn new(session: &Session) -> FeState {
         FeState {
-            panel: FePanel::of_session(session, base).map(Arc::new),
+            panel: panel_without_files(session),
+            reading: false,
             column: SleeperColumn::Pad,
             generation: 0,
             inputs: inputs(session),
@@ -208,9 +213,18 @@ pub fn check_typed(column: SleeperColumn, v: f64) -> Result<Option<f64>, String>
     }
 }
 
-/// After a change of the session: re-reads the case when `fe_case` changed, and asks for an
-/// FE run when the FE inputs changed (`force`: in any case, with the reference, e.g. at
-/// start).
+/// The panel of the built-in case (no file involved), or "being read" for a case file.
+fn panel_without_files(s: &Session) -> Result<Arc<FePanel>, String> {
+    if s.track.fe_case.is_empty() {
+        FePanel::of_session(s, std::path::Path::new(".")).map(Arc::new)
+    } else {
+        Err(format!("reading {} ...", s.track.fe_case))
+    }
+}
+
+/// After a change of the session: asks for the case file to be read when `fe_case` changed
+/// (or at start, `force`), and for an FE run when the FE inputs changed (`force`: in any
+/// case, with the reference, e.g. at start).
 pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     let now = inputs(&app.session);
     if now == app.fe.inputs && !force {
@@ -219,7 +233,15 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     let mut out = Vec::new();
     let case_changed = now.0 != app.fe.inputs.0;
     if case_changed {
-        app.fe.panel = FePanel::of_session(&app.session, &app.base).map(Arc::new);
+        app.fe.panel = panel_without_files(&app.session);
+        app.fe.reading = false;
+    }
+    if (case_changed || force) && !now.0.is_empty() {
+        app.fe.reading = true;
+        out.push(Effect::ReadFeCase {
+            session: Box::new(unedited(&app.session)),
+            base: app.base.clone(),
+        });
     }
     if case_changed || force {
         app.fe.reference_generation += 1;
@@ -231,7 +253,7 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     }
     app.fe.inputs = now;
     app.fe.generation += 1;
-    if let Err(why) = &app.fe.panel {
+    if let (Err(why), false) = (&app.fe.panel, app.fe.reading) {
         app.fe.run = RunStatus::Failed {
             why: format!("FE case: {why}"),
         };
@@ -246,6 +268,20 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
         base: app.base.clone(),
     })));
     out
+}
+
+/// The case file was read: its panel is shown when it is still the session's case.
+pub(super) fn case_read(app: &mut App, fe_case: &str, result: Result<Arc<FePanel>, String>) {
+    if fe_case != app.fe.inputs.0 {
+        return;
+    }
+    app.fe.reading = false;
+    if let Err(why) = &result {
+        app.fe.run = RunStatus::Failed {
+            why: format!("FE case: {why}"),
+        };
+    }
+    app.fe.panel = result;
 }
 
 /// A finished FE run: shown only when it belongs to the inputs on screen (latest wins).

@@ -229,7 +229,7 @@ pub fn reference_for(session: &Session) -> CrossingDesign {
         .find(|(n, _)| *n == design.name)
         .and_then(|(n, _)| reference_design(n).ok())
         .or_else(|| {
-            frogbench_engine::sim::reference::reference_of(session)
+            frogbench_engine::run::assess::reference_of(session)
                 .ok()
                 .flatten()
         })
@@ -245,7 +245,7 @@ impl App {
             .filter(|d| !d.as_os_str().is_empty())
             .map_or_else(|| PathBuf::from("."), |d| d.to_path_buf());
         let reference = reference_for(&session);
-        let fe = FeState::new(&session, &base);
+        let fe = FeState::new(&session);
         let mut optim = OptimState::default();
         optim.refresh(&session.history);
         let mut app = App {

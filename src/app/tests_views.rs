@@ -3,7 +3,7 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_engine::run::fe::{FeRequest, FeRunner};
+use frogbench_engine::run::fe::{FePanel, FeRequest, FeRunner};
 use frogbench_engine::run::ModelKind;
 use frogbench_engine::session::SleeperEdit;
 
@@ -55,6 +55,56 @@ fn start_runs_the_fe_reference_and_the_fe_case() {
     update(&mut a, Action::Start);
     let fx = key(&mut a, Key::ch('-'));
     assert_eq!(fe_runs(&fx), vec![(2, false)]);
+}
+
+#[test]
+fn a_case_file_is_read_by_an_effect_not_by_update() {
+    // `App::new` and `update` read no file: a session naming an FE case file shows "reading"
+    // until the start's `ReadFeCase` effect is answered; an answer for another case is ignored.
+    let mut s = Session::default_session();
+    s.track.fe_case = "no/such/case.toml".into();
+    let mut a = App::new(s, None, PathBuf::from("/tmp/fb-sessions"));
+    assert!(a.fe.panel.as_ref().is_err_and(|e| e.contains("reading")));
+    let fx = update(&mut a, Action::Start);
+    let read = fx.iter().find_map(|e| match e {
+        Effect::ReadFeCase { session, .. } => Some(session.track.fe_case.clone()),
+        _ => None,
+    });
+    assert_eq!(read.as_deref(), Some("no/such/case.toml"));
+    assert!(a.fe.reading);
+    assert!(
+        matches!(a.fe.run, RunStatus::Running { .. }),
+        "{:?}",
+        a.fe.run
+    );
+    let panel = FePanel::of_session(&Session::default_session(), std::path::Path::new("."));
+    let panel = Arc::new(panel.unwrap());
+    update(
+        &mut a,
+        Action::FeCaseRead {
+            fe_case: "other.toml".into(),
+            result: Ok(panel.clone()),
+        },
+    );
+    assert!(a.fe.reading && a.fe.panel.is_err());
+    update(
+        &mut a,
+        Action::FeCaseRead {
+            fe_case: "no/such/case.toml".into(),
+            result: Ok(panel),
+        },
+    );
+    assert!(!a.fe.reading);
+    assert_eq!(a.fe.sleepers(), 11);
+    // A failed read is shown as the FE run's failure.
+    update(
+        &mut a,
+        Action::FeCaseRead {
+            fe_case: "no/such/case.toml".into(),
+            result: Err("no/such/case.toml: not found".into()),
+        },
+    );
+    assert!(matches!(&a.fe.run, RunStatus::Failed { why } if why.contains("not found")));
 }
 
 #[test]

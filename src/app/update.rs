@@ -2,8 +2,9 @@
 
 pub use super::action::{Action, Effect, Loaded};
 use super::{fe, fields, App, Level, Prompt, RunStatus, Target, View};
+use frogbench_engine::fsutil::resolve;
 use frogbench_engine::run::{RunRequest, RunResult};
-use frogbench_engine::session::{resolve, Session};
+use frogbench_engine::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -107,7 +108,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::OptimisationProgress(_)
         | Action::OptimisationFinished(_)
         | Action::HistoryRead { .. }
-        | Action::FeRunFinished { .. }) => super::views::handle(app, a),
+        | Action::FeRunFinished { .. }
+        | Action::FeCaseRead { .. }) => super::views::handle(app, a),
         Action::Undo => undo_redo(app, true),
         Action::Redo => undo_redo(app, false),
         Action::ResetField => {

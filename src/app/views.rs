@@ -172,6 +172,10 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             fe::finished(app, generation, reference, result, ms);
             vec![]
         }
+        Action::FeCaseRead { fe_case, result } => {
+            fe::case_read(app, &fe_case, result);
+            vec![]
+        }
         _ => vec![],
     }
 }

@@ -3,7 +3,7 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::sim::{Prepared, SimError};
+use frogbench_engine::sim::SimError;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -65,7 +65,7 @@ pub fn run(a: BenchArgs) -> CmdResult {
         let mut s = session.clone();
         s.vehicle.model = model.clone();
         let t = Instant::now();
-        let p = Prepared::new(&s, &base).map_err(sim_error)?;
+        let p = frogbench_engine::run::inputs::prepare(&s, &base).map_err(sim_error)?;
         let prepare_ms = t.elapsed().as_secs_f64() * 1e3;
         // One untimed warm-up passage.
         let first = p.run().map_err(sim_error)?;

@@ -155,7 +155,8 @@ pub fn run(a: GeometryArgs) -> CmdResult {
         );
         return Ok(s);
     }
-    let geo = session.geometry(&base).map_err(CliError::input)?;
+    let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+        .map_err(CliError::input)?;
     if let Some(x_mm) = a.at {
         if !x_mm.is_finite() {
             return Err(CliError::Input(format!(

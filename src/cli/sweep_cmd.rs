@@ -9,6 +9,7 @@ use frogbench_engine::contact::sweep::{
     contact_at_shift, equivalent_conicity, interpolate, WheelContact, WheelsetGeometry,
 };
 use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
+use frogbench_engine::run::inputs;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -96,18 +97,13 @@ struct Setup {
 
 fn setup(a: &SweepArgs) -> Result<Setup, CliError> {
     let (s, base) = load_session(a.session.as_deref())?;
-    let wheel = s.wheel_profile(&base).map_err(CliError::input)?;
-    let plain = s.rail_profile(&base).map_err(CliError::input)?;
-    let g = WheelsetGeometry::new(
-        s.track.gauge_mm * 1e-3,
-        s.vehicle.flange_back_distance_mm * 1e-3,
-        s.vehicle.wheel_radius_mm * 1e-3,
-    );
+    let wheel = inputs::wheel_profile(&s, &base).map_err(CliError::input)?;
+    let plain = inputs::rail_profile(&s, &base).map_err(CliError::input)?;
     Ok(Setup {
-        g,
+        g: inputs::wheelset_geometry(&s),
         wheel: SurfaceTable::from_profile(&wheel, DEFAULT_GRID),
         plain: SurfaceTable::from_profile(&plain, DEFAULT_GRID),
-        geo: s.geometry(&base).map_err(CliError::input)?,
+        geo: inputs::crossing_geometry(&s, &base).map_err(CliError::input)?,
     })
 }
 

@@ -4,9 +4,7 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
 use frogbench_engine::track::fe::outputs::FeSeries;
-use frogbench_engine::track::fe::{
-    self, receptance, simulate, static_response, FeCase, TrackModel,
-};
+use frogbench_engine::track::fe::{receptance, simulate, static_response, FeCase, TrackModel};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -72,7 +70,7 @@ pub fn run(cmd: TrackCommand) -> CmdResult {
 /// that is empty, with the session's `track.fe_sleepers` edits).
 pub fn session_case(session: Option<&Path>) -> Result<FeCase, CliError> {
     let (s, base) = load_session(session)?;
-    fe::session_case(&s, &base).map_err(CliError::input)
+    frogbench_engine::run::inputs::fe_case(&s, &base).map_err(CliError::input)
 }
 
 fn middle_support(m: &TrackModel) -> f64 {

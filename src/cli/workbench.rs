@@ -33,7 +33,7 @@ pub fn summary(session: &Session) -> String {
         session.vehicle.static_wheel_load_kn,
         session.run.speed_kmh
     );
-    match session.geometry(std::path::Path::new(".")) {
+    match frogbench_engine::run::inputs::crossing_geometry(session, std::path::Path::new(".")) {
         Ok(geo) => {
             let _ = writeln!(
                 s,

@@ -15,6 +15,7 @@ use crate::app::{action_for_key, update, Action, App, Effect, Level};
 use crate::ui::{self, Theme};
 use frogbench_engine::optim::problems::{optimise, OptimiseRequest, Optimised, Progress};
 use frogbench_engine::optim::{History, IterationRecord};
+use frogbench_engine::run::fe::FePanel;
 use frogbench_engine::run::{ModelKind, Models, RunModel, RunResult};
 use frogbench_engine::session::Session;
 use frogbench_engine::track::fe::FeRunResult;
@@ -151,6 +152,11 @@ impl Loop {
             Effect::RunReference(req) => self.worker.submit(*req, true),
             Effect::RunFe(req) => self.fe_worker.submit(*req, false),
             Effect::RunFeReference(req) => self.fe_worker.submit(*req, true),
+            Effect::ReadFeCase { session, base } => {
+                let fe_case = session.track.fe_case.clone();
+                let result = FePanel::of_session(&session, &base).map(Arc::new);
+                return Some(Action::FeCaseRead { fe_case, result });
+            }
             Effect::ReadHistory(path) => {
                 let result = std::fs::read_to_string(&path).map_err(|e| e.to_string());
                 return Some(Action::HistoryRead { path, result });

@@ -1,4 +1,4 @@
-//! File helpers shared by every writer: atomic writes and content checksums.
+//! File helpers: atomic writes, content checksums, and paths relative to a folder.
 
 use std::fs::OpenOptions;
 use std::io::Write;
@@ -93,5 +93,16 @@ mod tests {
             .join("frogbench-no-such-dir-xyz")
             .join("f.txt");
         assert!(atomic_write(&p, b"x").is_err());
+    }
+}
+
+/// The file `p` names, relative to the folder `base` unless `p` is absolute (how sessions and
+/// data files name the files they refer to).
+pub fn resolve(base: &Path, p: &str) -> PathBuf {
+    let q = Path::new(p);
+    if q.is_absolute() {
+        q.to_path_buf()
+    } else {
+        base.join(q)
     }
 }

@@ -17,7 +17,6 @@ pub mod fsutil;
 pub mod geometry;
 pub mod optim;
 pub mod profile;
-pub mod qs;
 pub mod run;
 pub mod session;
 pub mod sim;

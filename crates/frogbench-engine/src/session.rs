@@ -6,14 +6,10 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
-use crate::fsutil::{atomic_write, checksum};
-use crate::geometry::{
-    BodyKind, Crossing, CrossingDesign, CrossingGeometry, MeasuredCrossing, MeasuredSource,
-};
-use crate::profile::io::{read_profile, read_slcs, ReadOptions};
-use crate::profile::{rail, s1002, Profile, ProfileKind};
+use crate::fsutil::{atomic_write, checksum, resolve};
+use crate::geometry::{BodyKind, CrossingDesign};
 use serde::{Deserialize, Serialize};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use thiserror::Error;
 
 /// The schema version this build reads and writes.
@@ -139,24 +135,9 @@ pub struct TrackSettings {
     /// built-in Paper B reference case (`profiles/tracks/fe_1in9_paper_b.toml`).
     pub fe_case: String,
     /// Per-sleeper edits of the FE track model's crossing panel (`[[track.fe_sleepers]]`),
-    /// applied on top of `fe_case`; see `track::fe::edits`.
+    /// applied on top of `fe_case` ([`SleeperEdit`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub fe_sleepers: Vec<SleeperEdit>,
-}
-
-/// An edit of one crossing sleeper of the FE track model (Paper B 6.2 optimises each sleeper's
-/// pad and USP): absent values keep the case's.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SleeperEdit {
-    /// Crossing sleeper number, from 1 at the start of the case's crossing panel.
-    pub sleeper: usize,
-    /// Rail-pad stiffness, MN/m.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub pad_stiffness_mn_per_m: Option<f64>,
-    /// Under-sleeper-pad bedding modulus, MN/m3 (0 removes the USP).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub usp_modulus_mn_per_m3: Option<f64>,
 }
 
 impl Default for TrackSettings {
@@ -497,115 +478,12 @@ impl Session {
             .map(|_| ())
             .map_err(|e| bad("crossing", e.to_string()))
     }
-
-    /// The wheel profile (library or file; files relative to `base`, the session's folder).
-    pub fn wheel_profile(&self, base: &Path) -> Result<Profile, SessionError> {
-        self.load_ref(
-            "profiles.wheel",
-            &self.profiles.wheel,
-            ProfileKind::Wheel,
-            base,
-        )
-    }
-
-    /// The through-route rail profile in track coordinates (library rails with the crossing's
-    /// rail inclination).
-    pub fn rail_profile(&self, base: &Path) -> Result<Profile, SessionError> {
-        self.load_ref(
-            "profiles.rail",
-            &self.profiles.rail,
-            ProfileKind::Rail,
-            base,
-        )
-    }
-
-    fn load_ref(
-        &self,
-        key: &str,
-        r: &ProfileRef,
-        kind: ProfileKind,
-        base: &Path,
-    ) -> Result<Profile, SessionError> {
-        let bad = |why: String| SessionError::Invalid {
-            path: self.name.clone(),
-            key: key.to_string(),
-            why,
-        };
-        if let Some(p) = &r.path {
-            let opts = ReadOptions {
-                kind: Some(kind),
-                ..ReadOptions::default()
-            };
-            return read_profile(resolve(base, p), &opts).map_err(|e| bad(e.to_string()));
-        }
-        let name = r.library.as_deref().unwrap_or_default();
-        match kind {
-            ProfileKind::Wheel if name.eq_ignore_ascii_case("s1002") => {
-                s1002::profile(0.2e-3).map_err(|e| bad(e.to_string()))
-            }
-            ProfileKind::Wheel => Err(bad(format!(
-                "unknown library wheel {name:?}: expected \"S1002\" or a file `path`"
-            ))),
-            ProfileKind::Rail => {
-                let head = rail::head(name).map_err(|e| bad(e.to_string()))?;
-                let incl = rail::inclination_one_in(self.crossing.inclination_one_in);
-                head.track_profile(incl, rail::DEFAULT_STEP)
-                    .map_err(|e| bad(e.to_string()))
-            }
-        }
-    }
-
-    /// The crossing geometry: the measured crossing when `profiles.measured_crossing` names
-    /// slice files, otherwise the parametric crossing of `[crossing]`.
-    pub fn geometry(&self, base: &Path) -> Result<Box<dyn CrossingGeometry>, SessionError> {
-        if self.profiles.measured_crossing.is_empty() {
-            let c = Crossing::new(&self.crossing).map_err(|e| SessionError::Invalid {
-                path: self.name.clone(),
-                key: "crossing".into(),
-                why: e.to_string(),
-            })?;
-            return Ok(Box::new(c));
-        }
-        let mut sources = Vec::new();
-        for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
-            let key = format!("profiles.measured_crossing[{i}]");
-            let bad = |why: String| SessionError::Invalid {
-                path: self.name.clone(),
-                key: key.clone(),
-                why,
-            };
-            let (Some(p), Some(kind)) = (&r.path, r.body) else {
-                return Err(bad("needs `path` and `body`".into()));
-            };
-            let set = read_slcs(resolve(base, p), &ReadOptions::default())
-                .map_err(|e| bad(e.to_string()))?;
-            sources.push(MeasuredSource {
-                kind,
-                part_kinds: Vec::new(),
-                set,
-            });
-        }
-        let m = MeasuredCrossing::new(sources).map_err(|e| SessionError::Invalid {
-            path: self.name.clone(),
-            key: "profiles.measured_crossing".into(),
-            why: e.to_string(),
-        })?;
-        Ok(Box::new(m))
-    }
-}
-
-/// `p` relative to `base` unless absolute.
-pub fn resolve(base: &Path, p: &str) -> PathBuf {
-    let q = Path::new(p);
-    if q.is_absolute() {
-        q.to_path_buf()
-    } else {
-        base.join(q)
-    }
 }
 
 mod simulation;
-pub use simulation::{IrregularitySpec, Numerics, RailSide};
+pub use crate::sim::Numerics;
+pub use crate::track::fe::SleeperEdit;
+pub use simulation::{IrregularitySpec, RailSide};
 
 #[cfg(test)]
 mod tests;

@@ -234,7 +234,7 @@ impl VehicleData {
         if let Some(d) = VehicleData::builtin(name) {
             return Ok(d);
         }
-        let path = crate::session::resolve(base, file);
+        let path = crate::fsutil::resolve(base, file);
         VehicleData::parse(&datafile::read(&path)?, &path.display().to_string())
     }
 

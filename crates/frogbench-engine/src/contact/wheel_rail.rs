@@ -301,11 +301,11 @@ mod tests {
         // wheel rolls on the wing rail after TP, then on the nose; in between both carry it
         // (Paper C Figure C-23, Paper D 5). Two-patch positions must exist and lie between TP
         // and the last position with wing contact.
-        use crate::session::Session;
-        let s = Session::default_session();
-        let base = std::path::Path::new(".");
-        let wheel = SurfaceTable::from_profile(&s.wheel_profile(base).unwrap(), DEFAULT_GRID);
-        let geo = s.geometry(base).unwrap();
+        use crate::geometry::{reference_design, Crossing, CrossingGeometry};
+        let design = reference_design("ref_1in15_bspline").unwrap();
+        let s1002 = crate::profile::s1002::profile(0.2e-3).unwrap();
+        let wheel = SurfaceTable::from_profile(&s1002, DEFAULT_GRID);
+        let geo = Crossing::new(&design).unwrap();
         let m = WheelRailContact::new(wheel, 0.46, 0.4, 0.7175);
         let kin = WheelsetKinematics::straight(38.9, 0.46);
         let (mut sc, mut out) = (Vec::new(), Vec::new());

@@ -50,8 +50,7 @@ pub fn export_session(
         }
         d
     } else {
-        measured = session
-            .geometry(base)
+        measured = crate::run::inputs::crossing_geometry(session, base)
             .map_err(|e| bad("measured crossing", &e))?;
         ExportDesign::measured(&session.name, measured.as_ref())
     };
@@ -60,7 +59,7 @@ pub fn export_session(
         ReferenceChoice::Named(name) => Some(
             reference_design(name).map_err(|e| bad("reference", &format!("{e} (or 'none')")))?,
         ),
-        ReferenceChoice::Session => crate::sim::reference::reference_of(session)
+        ReferenceChoice::Session => crate::run::assess::reference_of(session)
             .map_err(|e| bad("run.reference_design", &e))?,
     };
     let reference_crossing = match &reference_design_of {

@@ -1,7 +1,7 @@
 //! The moving-track passage (`crate::sim`) behind the workbench's live view: one passage of
 //! the session's vehicle over the crossing, its damage indices (`crate::damage`) and the
 //! objective and dynamic constraints against the reference design run by the same model
-//! (`crate::sim::reference`, cached so that each reference passage runs once).
+//! (`crate::run::assess`, cached so that each reference passage runs once).
 //!
 //! The series shown are the 500 Hz low-pass filtered force, pressure S and T-gamma W of the
 //! crossing-side bodies (as the thesis plots them), sampled at the passage's output rate,
@@ -15,11 +15,11 @@
 //! equilibrium the run starts from is computed at its first position, so this changes only
 //! the run-in length. The session's own range is used when it is shorter.
 
+use super::assess::{Assessment, ReferenceCache};
 use super::{BodySeries, Impact, RunError, RunModel, RunRequest, RunResult};
 use crate::damage::CONTACT_FRACTION;
 use crate::geometry::BodyKind;
 use crate::session::Session;
-use crate::sim::reference::{Assessment, ReferenceCache};
 use crate::sim::series::Channel;
 use crate::sim::SimError;
 use std::sync::Mutex;

@@ -7,10 +7,9 @@
 //! session's case without its per-sleeper edits, run by the same model (as `frogbench track
 //! simulate` does).
 
+use super::inputs::fe_case as session_case;
 use crate::session::Session;
-use crate::track::fe::{
-    session_case, FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator,
-};
+use crate::track::fe::{FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator};
 use std::path::{Path, PathBuf};
 
 /// One crossing sleeper of the case, before the session's edits (data units at the edge).

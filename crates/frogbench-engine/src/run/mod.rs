@@ -3,15 +3,19 @@
 //! and the models that can answer ([`RunModel`]).
 //!
 //! The workbench only knows these types. Two models implement [`RunModel`]: the fast
-//! quasi-static evaluator ([`crate::qs::QuasiStatic`]) and the moving-track passage
+//! quasi-static evaluator ([`quasi_static::QuasiStatic`]) and the moving-track passage
 //! ([`dynamic::MovingTrack`]); [`Models`] holds both and answers each request with the one it
 //! names ([`ModelKind`]). The FE track model has its own request and runner ([`fe`]), for the
 //! track view. Everything is SI inside; series that a model does not compute (e.g. T-gamma in
 //! a quasi-static run) are `None`, never zeros.
 
+pub mod assess;
 pub mod dynamic;
 pub mod fe;
+pub mod inputs;
 mod objectives;
+pub mod plot;
+pub mod quasi_static;
 
 pub use objectives::{constraints, ks, objectives, Objective, KS_RHO};
 
@@ -264,7 +268,7 @@ pub trait RunModel: Send + Sync {
 #[derive(Debug, Default)]
 pub struct Models {
     /// The quasi-static evaluator.
-    pub quasi_static: crate::qs::QuasiStatic,
+    pub quasi_static: quasi_static::QuasiStatic,
     /// The moving-track passage (fast configuration).
     pub dynamic: dynamic::MovingTrack,
 }
@@ -273,7 +277,7 @@ impl Models {
     /// Both models, the moving track in its fast configuration.
     pub fn new() -> Models {
         Models {
-            quasi_static: crate::qs::QuasiStatic::default(),
+            quasi_static: quasi_static::QuasiStatic::default(),
             dynamic: dynamic::MovingTrack::new(true),
         }
     }
@@ -292,5 +296,7 @@ impl RunModel for Models {
     }
 }
 
+#[cfg(test)]
+mod passage_tests;
 #[cfg(test)]
 mod tests;

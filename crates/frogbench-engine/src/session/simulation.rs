@@ -42,35 +42,6 @@ pub struct IrregularitySpec {
     pub file: Option<String>,
 }
 
-/// Numerical settings of the moving-track simulation (docs/simulation.md).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Numerics {
-    /// The crossing zone `[start, end]`, m from TP: small time step there, and the range of
-    /// the damage indices.
-    pub fine_zone_m: [f64; 2],
-    /// Time step in the crossing zone, microseconds (must divide the output period).
-    pub fine_step_us: f64,
-    /// Time step elsewhere, microseconds (must divide the output period).
-    pub far_step_us: f64,
-    /// Spacing of the tabulated rail bodies along the crossing, mm.
-    pub table_step_mm: f64,
-    /// FASTSIM elements per direction.
-    pub fastsim_grid: usize,
-}
-
-impl Default for Numerics {
-    fn default() -> Self {
-        Numerics {
-            fine_zone_m: [-1.0, 1.5],
-            fine_step_us: 50.0,
-            far_step_us: 200.0,
-            table_step_mm: 10.0,
-            fastsim_grid: 20,
-        }
-    }
-}
-
 impl Session {
     /// Checks the vehicle frame, the objective and the numerics, naming the key.
     pub(super) fn validate_simulation(&self, origin: &str) -> Result<(), SessionError> {

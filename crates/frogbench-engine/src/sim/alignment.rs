@@ -189,7 +189,7 @@ fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
             let Some(f) = &s.file else {
                 return Err("a measured irregularity needs `file`".into());
             };
-            let (x, v) = read_two_columns(&crate::session::resolve(base, f))?;
+            let (x, v) = read_two_columns(&crate::fsutil::resolve(base, f))?;
             Shape::Measured { x, v }
         }
         k => {

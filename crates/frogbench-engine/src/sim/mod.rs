@@ -6,33 +6,32 @@
 //! rail (opposite wheel). Output: the leading wheelset's series at the output rate
 //! ([`series::Series`]); the damage indices are in `crate::damage`.
 //!
-//! Use: [`Prepared::new`] once per design (tabulates the rail bodies, builds the model, finds
-//! the static equilibrium), then [`Prepared::run`] (any number of times: it does not change the
-//! prepared state). [`simulate`] does both.
+//! Use: [`Prepared::new`] once per design with its [`PassageInputs`] (tabulates the rail
+//! bodies, builds the model, finds the static equilibrium), then [`Prepared::run`] (any number
+//! of times: it does not change the prepared state). The inputs of a session's design are
+//! built by `crate::run::inputs`; the assessment against the reference design (damage
+//! indices, objective) is `crate::run::assess`.
 
 pub mod alignment;
 pub mod assemble;
 pub mod integrate;
 pub mod model;
-pub mod plot;
+mod numerics;
 pub mod rails;
-pub mod reference;
 pub mod series;
 mod statics;
 pub mod wheel;
 
-#[cfg(test)]
-mod tests;
+pub use numerics::Numerics;
 
 use crate::contact::search::{SurfaceTable, DEFAULT_GRID};
 use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::wheel_rail::WheelRailContact;
 use crate::contact::{ContactError, FastsimOptions, TractionBound};
 use crate::geometry::{BodyKind, CrossingGeometry};
-use crate::session::Session;
+use crate::profile::Profile;
 use crate::track::moving::{Kelvin, MovingTrack, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
-use std::path::Path;
 use std::sync::Arc;
 use thiserror::Error;
 
@@ -122,55 +121,73 @@ fn input(e: impl std::fmt::Display) -> SimError {
     SimError::Input(e.to_string())
 }
 
-impl Prepared {
-    /// Prepares the session's design; relative paths start at `base`.
-    pub fn new(s: &Session, base: &Path) -> Result<Prepared, SimError> {
-        let wheel = s.wheel_profile(base).map_err(input)?;
-        let vehicle_data = VehicleData::load(&s.vehicle.file, base).map_err(input)?;
-        Prepared::with_parts(s, base, &wheel, &vehicle_data)
-    }
+/// Everything a passage needs, loaded and in SI (built from a session by
+/// `crate::run::inputs::prepare_with`, the one place that reads sessions).
+#[derive(Clone)]
+pub struct PassageInputs<'a> {
+    /// The wheel profile (tape-circle convention).
+    pub wheel: &'a Profile,
+    /// The plain (stock) rail profile in track coordinates, used when the crossing geometry
+    /// has no closure rail.
+    pub rail: &'a Profile,
+    /// The crossing geometry under the crossing-side wheel.
+    pub geometry: Arc<dyn CrossingGeometry>,
+    /// The vehicle configuration.
+    pub vehicle: VehicleModel,
+    /// The vehicle's masses, inertias and suspensions.
+    pub vehicle_data: &'a VehicleData,
+    /// The track data (rail, sleepers, check rail).
+    pub track_data: &'a TrackData,
+    /// Vertical rail pad (N/m, N s/m).
+    pub rail_pad: Kelvin,
+    /// Vertical ballast per rail seat (N/m, N s/m).
+    pub ballast: Kelvin,
+    /// Track gauge, m.
+    pub gauge: f64,
+    /// Flange-back distance of the wheelsets, m.
+    pub flange_back_distance: f64,
+    /// Nominal wheel rolling radius, m.
+    pub wheel_radius: f64,
+    /// Static wheel load, N.
+    pub static_wheel_load: f64,
+    /// Wheel-rail friction coefficient.
+    pub friction: f64,
+    /// Train speed, m/s.
+    pub speed: f64,
+    /// Start of the passage, m from TP.
+    pub x_start: f64,
+    /// End of the passage, m from TP.
+    pub x_end: f64,
+    /// Output sampling rate, Hz.
+    pub output_rate: f64,
+    /// Time steps, crossing zone, rail tabulation, FASTSIM grid (units in the field names).
+    pub numerics: Numerics,
+    /// The track alignment (rail offsets along the track).
+    pub alignment: alignment::Alignment,
+}
 
-    /// As [`Prepared::new`] with the wheel profile (tape-circle convention) and the vehicle
-    /// data given instead of read from the session (for wheel-profile sets and tests).
-    pub fn with_parts(
-        s: &Session,
-        base: &Path,
-        wheel: &crate::profile::Profile,
-        vehicle_data: &VehicleData,
-    ) -> Result<Prepared, SimError> {
-        let rail = s.rail_profile(base).map_err(input)?;
-        let geo: Arc<dyn CrossingGeometry> = Arc::from(s.geometry(base).map_err(input)?);
-        let vehicle =
-            VehicleModel::parse(&s.vehicle.model, s.vehicle.frame == "sprung").map_err(input)?;
-        let track_data = TrackData::load(&s.track.file, base).map_err(input)?;
-        let t = &s.track;
-        let track = MovingTrack::new(
-            &track_data,
-            Kelvin {
-                k: t.rail_pad_stiffness_mn_per_m * 1e6,
-                c: t.rail_pad_damping_kns_per_m * 1e3,
-            },
-            Kelvin {
-                k: t.ballast_stiffness_mn_per_m * 1e6,
-                c: t.ballast_damping_kns_per_m * 1e3,
-            },
-        );
-        let r = &s.run;
-        let n = &r.numerics;
-        let r0 = s.vehicle.wheel_radius_mm * 1e-3;
-        let gauge = t.gauge_mm * 1e-3;
-        let q = s.vehicle.static_wheel_load_kn * 1e3;
-        let geom = WheelsetGeometry::new(gauge, s.vehicle.flange_back_distance_mm * 1e-3, r0);
+impl Prepared {
+    /// Prepares a passage: tabulates the rail bodies, builds the model and finds the static
+    /// equilibrium.
+    pub fn new(p: PassageInputs<'_>) -> Result<Prepared, SimError> {
+        let geo = p.geometry;
+        let vehicle = p.vehicle;
+        let track = MovingTrack::new(p.track_data, p.rail_pad, p.ballast);
+        let n = &p.numerics;
+        let r0 = p.wheel_radius;
+        let gauge = p.gauge;
+        let q = p.static_wheel_load;
+        let geom = WheelsetGeometry::new(gauge, p.flange_back_distance, r0);
         let mut contact = WheelRailContact::new(
-            SurfaceTable::from_profile(wheel, DEFAULT_GRID),
+            SurfaceTable::from_profile(p.wheel, DEFAULT_GRID),
             r0,
-            r.friction,
+            p.friction,
             0.5 * gauge,
         );
         contact.fastsim =
             FastsimOptions::new(n.fastsim_grid, n.fastsim_grid, TractionBound::Parabolic)
                 .map_err(input)?;
-        let asm = assemble::assemble(vehicle, vehicle_data, q, r0).map_err(|e| input(e.0))?;
+        let asm = assemble::assemble(vehicle, p.vehicle_data, q, r0).map_err(|e| input(e.0))?;
         let tables = rails::RailTables::new(geo.as_ref(), n.table_step_mm * 1e-3, DEFAULT_GRID);
         let stock = match tables.closure_rail() {
             Some(t) => rails::RailView {
@@ -180,7 +197,7 @@ impl Prepared {
             },
             None => rails::RailView::single(
                 BodyKind::PlainRail,
-                &rail,
+                p.rail,
                 DEFAULT_GRID,
                 rails::VERSION_STOCK,
             )
@@ -209,7 +226,7 @@ impl Prepared {
                 ],
             })
             .collect::<Vec<_>>();
-        let speed = r.speed_kmh / 3.6;
+        let speed = p.speed;
         let mut m = model::Model {
             n: nb + 2 * sets.len() * model::NT,
             sets,
@@ -221,18 +238,17 @@ impl Prepared {
             geom,
             half_gauge: 0.5 * gauge,
             speed,
-            x_start: r.x_start_m,
+            x_start: p.x_start,
             rails: Arc::new(tables),
             stock,
-            check: model::CheckRail::new(&track_data.check_rail),
-            alignment: alignment::Alignment::new(&r.alignment, &r.irregularities, base)
-                .map_err(|e| input(format!("run.alignment: {e}")))?,
+            check: model::CheckRail::new(&p.track_data.check_rail),
+            alignment: p.alignment,
         };
         m.init_masses();
         let (q0, v0) = statics::equilibrium(&mut m, q)?;
-        let period = 1.0 / r.output_rate_hz;
+        let period = 1.0 / p.output_rate;
         let sub = |us: f64| ((period * 1e6 / us).round() as usize).max(1);
-        let duration = (r.x_end_m - r.x_start_m) / speed;
+        let duration = (p.x_end - p.x_start) / speed;
         let stepping = integrate::Stepping {
             period,
             fine_sub: sub(n.fine_step_us),
@@ -295,9 +311,4 @@ impl Prepared {
             model: self.vehicle,
         })
     }
-}
-
-/// Prepares and runs the session's passage.
-pub fn simulate(s: &Session, base: &Path) -> Result<Passage, SimError> {
-    Prepared::new(s, base)?.run()
 }

@@ -177,7 +177,7 @@ impl TrackData {
         if file.is_empty() || file == DEFAULT_TRACK_NAME {
             return Ok(TrackData::builtin());
         }
-        let path = crate::session::resolve(base, file);
+        let path = crate::fsutil::resolve(base, file);
         TrackData::parse(&datafile::read(&path)?, &path.display().to_string())
     }
 }

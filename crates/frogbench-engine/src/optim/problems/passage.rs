@@ -9,9 +9,9 @@ use crate::damage::{evaluate, Indices};
 use crate::geometry::CrossingDesign;
 use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
+use crate::run::inputs::{self, damage_settings, impact_zone};
 use crate::session::Session;
-use crate::sim::reference::damage_settings;
-use crate::sim::{Prepared, SimError};
+use crate::sim::SimError;
 use crate::vehicle::VehicleData;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -37,9 +37,8 @@ pub struct WheelCase {
 impl WheelCase {
     /// The session's own wheel profile, labelled `label`.
     pub fn of_session(s: &Session, base: &Path, label: &str) -> Result<Self, ProblemError> {
-        let profile = s
-            .wheel_profile(base)
-            .map_err(|e| ProblemError::Input(e.to_string()))?;
+        let profile =
+            inputs::wheel_profile(s, base).map_err(|e| ProblemError::Input(e.to_string()))?;
         Ok(Self {
             label: label.into(),
             profile,
@@ -125,7 +124,7 @@ impl CaseSet {
         if wheels.is_empty() || alignments.is_empty() {
             return Err(ProblemError::Input("no wheel or no alignment".into()));
         }
-        let vehicle = VehicleData::load(&session.vehicle.file, base)
+        let vehicle = inputs::vehicle_data(session, base)
             .map_err(|e| ProblemError::Input(format!("vehicle.file: {e}")))?;
         let mut s = session.clone();
         s.profiles.measured_crossing.clear();
@@ -213,15 +212,14 @@ impl CaseSet {
         s.crossing = design.clone();
         s.run.alignment = c.alignment.clone();
         let prepared =
-            Prepared::with_parts(&s, &self.base, &self.wheels[c.wheel].profile, &self.vehicle)?;
+            inputs::prepare_with(&s, &self.base, &self.wheels[c.wheel].profile, &self.vehicle)?;
         let passage = prepared.run()?;
         let (indices, _) = evaluate(&passage, &damage_settings(&s));
-        let z = s.run.impact_zone_mm;
         let objectives = objectives(
             &indices,
             reference.unwrap_or(&indices),
             self.weights,
-            (z[0] * 1e-3, z[1] * 1e-3),
+            impact_zone(&s),
             prepared.geometry(),
         );
         Ok(CaseResult {

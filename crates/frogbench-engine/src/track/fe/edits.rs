@@ -5,11 +5,24 @@
 //! Crossing sleepers are numbered from 1 at the start of the case's crossing panel
 //! (`[track.crossing]`, Paper B Figure B-5: 11 sleepers in the 1:9 reference case).
 
-use super::case::{load_case, reference_case, FeCase};
 use super::model::{Kelvin, TrackModel};
 use super::FeError;
-use crate::session::{resolve, Session, SleeperEdit};
-use std::path::Path;
+use serde::{Deserialize, Serialize};
+
+/// An edit of one crossing sleeper of the FE track model (Paper B 6.2 optimises each sleeper's
+/// pad and USP): absent values keep the case's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SleeperEdit {
+    /// Crossing sleeper number, from 1 at the start of the case's crossing panel.
+    pub sleeper: usize,
+    /// Rail-pad stiffness, MN/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pad_stiffness_mn_per_m: Option<f64>,
+    /// Under-sleeper-pad bedding modulus, MN/m3 (0 removes the USP).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub usp_modulus_mn_per_m3: Option<f64>,
+}
 
 /// Damping given to an under-sleeper pad added by an edit, N s/m per m2 of bearing area
 /// (Paper B variants v03/v04: 48 kNs/m3).
@@ -91,20 +104,9 @@ pub fn apply_sleeper_edits(model: &mut TrackModel, edits: &[SleeperEdit]) -> Res
     Ok(())
 }
 
-/// The FE case of a session: `track.fe_case` (relative to `base`, the session's folder) or the
-/// built-in Paper B reference case when that is empty, with `track.fe_sleepers` applied.
-pub fn session_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
-    let mut case = if s.track.fe_case.is_empty() {
-        reference_case()?
-    } else {
-        load_case(&resolve(base, &s.track.fe_case))?
-    };
-    apply_sleeper_edits(&mut case.model, &s.track.fe_sleepers)?;
-    Ok(case)
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::case::reference_case;
     use super::*;
 
     fn edit(sleeper: usize, pad: Option<f64>, usp: Option<f64>) -> SleeperEdit {

@@ -36,7 +36,7 @@ pub mod trajectory;
 pub mod vehicle;
 
 pub use case::{load_case, load_model, parse_case, read_mm_table, reference_case, FeCase};
-pub use edits::{apply_sleeper_edits, session_case, USP_DAMPING_PER_AREA};
+pub use edits::{apply_sleeper_edits, SleeperEdit, USP_DAMPING_PER_AREA};
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};
 pub use newmark::{simulate, Newmark, SimSettings, Simulator};
 pub use outputs::{

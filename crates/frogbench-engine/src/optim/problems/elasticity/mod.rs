@@ -14,6 +14,7 @@ pub use variant::{
 
 use super::{ModelProblem, ProblemError};
 use crate::optim::{DesignVariable, Evaluation, Problem};
+use crate::run::inputs::fe_case;
 use crate::session::{Session, SleeperEdit};
 use crate::track::fe::{
     self, FeError, FeRunResult, FeVehicle, ObjectiveWeights, ReferenceForces, SimSettings,
@@ -87,10 +88,10 @@ impl ElasticityProblem {
         variant: ElasticityVariant,
         options: &ElasticityOptions,
     ) -> Result<ElasticityProblem, ProblemError> {
-        let case = fe::session_case(session, base).map_err(input)?;
+        let case = fe_case(session, base).map_err(input)?;
         let mut unedited = session.clone();
         unedited.track.fe_sleepers.clear();
-        let reference_model = fe::session_case(&unedited, base).map_err(input)?.model;
+        let reference_model = fe_case(&unedited, base).map_err(input)?.model;
         let case_name = if session.track.fe_case.is_empty() {
             PathBuf::from("<built-in Paper B case>")
         } else {

@@ -92,7 +92,7 @@ fn bad_sessions_are_input_errors() {
     );
 }
 
-/// `apply` writes edits that `session_case` turns into exactly the model `evaluate` runs, keeps
+/// `apply` writes edits that `run::inputs::fe_case` turns into exactly the model `evaluate` runs, keeps
 /// what the session said about properties that are not variables, and the evaluation equals a
 /// passage of that model.
 #[test]
@@ -124,7 +124,7 @@ fn apply_round_trips_through_the_session() {
         .collect();
     let applied = p.apply(&s, &x).unwrap();
     assert_eq!(applied.track.fe_sleepers.len(), 11);
-    let from_session = fe::session_case(&applied, base).unwrap().model;
+    let from_session = crate::run::inputs::fe_case(&applied, base).unwrap().model;
     assert_eq!(from_session, p.model_at(&x).unwrap());
     // Homogeneous pads keep the session's USP on sleeper 2.
     let h = ElasticityProblem::from_session(&s, base, ElasticityVariant::HomogeneousPads).unwrap();
@@ -137,7 +137,7 @@ fn apply_round_trips_through_the_session() {
         .unwrap();
     assert_eq!(e2.usp_modulus_mn_per_m3, Some(150.0));
     assert_eq!(e2.pad_stiffness_mn_per_m, Some(120.0));
-    let model = fe::session_case(&applied, base).unwrap().model;
+    let model = crate::run::inputs::fe_case(&applied, base).unwrap().model;
     assert_eq!(model, h.model_at(&[120.0]).unwrap());
     // The problem's evaluation equals a passage of that model.
     let case = fe::reference_case().unwrap();

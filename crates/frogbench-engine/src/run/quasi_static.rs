@@ -3,19 +3,19 @@
 //!
 //! At each `x` of the grid the rail bodies are tabulated, the wheel (centred wheelset, no roll,
 //! at the session's nominal radius) is lowered until the vertical Hertz forces on all bodies
-//! carry the static wheel load ([`WheelRailContact::height_for_load`]), and every loaded patch
+//! carry the static wheel load ([`crate::contact::wheel_rail::WheelRailContact::height_for_load`]; inputs from
+//! [`super::inputs::contact_inputs`]), and every loaded patch
 //! gives its body's normal force, Hertz peak pressure S and contact position. No dynamics: no
 //! impact amplification, no T-gamma (the creepages of a straight, steady wheelset vanish), so
 //! the results are labelled "quasi-static" wherever they are shown. The dynamic moving-track
 //! model implements the same [`RunModel`] and can replace it.
 
+use super::inputs::{contact_inputs, ContactInputs};
+use super::{BodySeries, RunError, RunModel, RunRequest, RunResult};
 use crate::contact::search::{
     search, GeometricContact, SurfaceTable, WheelPlacement, DEFAULT_GRID,
 };
-use crate::contact::sweep::WheelsetGeometry;
-use crate::contact::wheel_rail::WheelRailContact;
-use crate::geometry::{BodyKind, CrossingGeometry};
-use crate::run::{BodySeries, RunError, RunModel, RunRequest, RunResult};
+use crate::geometry::BodyKind;
 
 /// The order in which body series are reported.
 const BODY_ORDER: [BodyKind; 4] = [
@@ -39,68 +39,41 @@ struct Sample {
     per_body: [[f64; 4]; 4],
 }
 
-struct Setup {
-    model: WheelRailContact,
-    geo: Box<dyn CrossingGeometry>,
-    at: WheelPlacement,
-    load: f64,
-}
-
 impl QuasiStatic {
-    fn setup(req: &RunRequest) -> Result<Setup, RunError> {
-        let s = &req.session;
-        let setup = |e: crate::session::SessionError| RunError::Setup(e.to_string());
-        let wheel = s.wheel_profile(&req.base).map_err(setup)?;
-        let geo = s.geometry(&req.base).map_err(setup)?;
-        let g = WheelsetGeometry::new(
-            s.track.gauge_mm * 1e-3,
-            s.vehicle.flange_back_distance_mm * 1e-3,
-            s.vehicle.wheel_radius_mm * 1e-3,
-        );
-        let model = WheelRailContact::new(
-            SurfaceTable::from_profile(&wheel, DEFAULT_GRID),
-            g.r0,
-            s.run.friction,
-            0.5 * s.track.gauge_mm * 1e-3,
-        );
-        Ok(Setup {
-            model,
-            geo,
-            at: WheelPlacement {
-                y: g.tape_y,
-                z: 0.0,
-                roll: 0.0,
-            },
-            load: s.vehicle.static_wheel_load_kn * 1e3,
-        })
+    fn setup(req: &RunRequest) -> Result<ContactInputs, RunError> {
+        contact_inputs(&req.session, &req.base).map_err(|e| RunError::Setup(e.to_string()))
     }
 
-    fn sample(st: &Setup, x: f64, scratch: &mut Vec<GeometricContact>) -> Result<Sample, RunError> {
+    fn sample(
+        st: &ContactInputs,
+        x: f64,
+        scratch: &mut Vec<GeometricContact>,
+    ) -> Result<Sample, RunError> {
         let fail = |e: crate::contact::ContactError| RunError::At {
             x_mm: x * 1e3,
             why: e.to_string(),
         };
-        let bodies = st.geo.bodies_at(x);
+        let bodies = st.geometry.bodies_at(x);
         let tables: Vec<SurfaceTable> = bodies
             .iter()
             .map(|b| SurfaceTable::from_profile(&b.profile, DEFAULT_GRID))
             .collect();
         let refs: Vec<&SurfaceTable> = tables.iter().collect();
         let z = st
-            .model
-            .height_for_load(st.at, &refs, st.load)
+            .contact
+            .height_for_load(st.placement, &refs, st.static_wheel_load)
             .map_err(fail)?;
         search(
-            &st.model.wheel,
-            WheelPlacement { z, ..st.at },
+            &st.contact.wheel,
+            WheelPlacement { z, ..st.placement },
             &refs,
-            &st.model.search,
+            &st.contact.search,
             scratch,
         );
         let mut per_body = [[f64::NAN; 4]; 4];
         let mut biggest = [0.0f64; 4];
         for c in scratch.iter().filter(|c| c.penetration > 0.0) {
-            let n = st.model.normal_patch(c).map_err(fail)?;
+            let n = st.contact.normal_patch(c).map_err(fail)?;
             let Some(k) = BODY_ORDER.iter().position(|&k| k == bodies[c.body].kind) else {
                 continue;
             };

@@ -1,12 +1,16 @@
-//! Physics tests of the moving-track simulation (sources and tolerances in each test).
+//! Physics tests of the moving-track simulation of a session's design, through the adapter
+//! (sources and tolerances in each test).
 
-use super::reference::damage_settings;
-use super::series::Channel;
-use super::*;
+use super::inputs::{damage_settings, prepare, prepare_with, simulate};
 use crate::damage::{evaluate, Indices};
 use crate::geometry::{reference_design, NoseSection};
 use crate::profile::{Profile, ProfileKind};
+use crate::session::Session;
 use crate::session::{IrregularitySpec, RailSide};
+use crate::sim::series::Channel;
+use crate::sim::{DerailmentReason, Passage};
+use crate::vehicle::VehicleData;
+use std::path::Path;
 
 fn base() -> &'static Path {
     Path::new(".")
@@ -122,7 +126,7 @@ fn free_conical_wheelset_runs_with_klingels_wavelength() {
     ] {
         *k = 0.0;
     }
-    let p = Prepared::with_parts(&s, base(), &cone(lambda), &v)
+    let p = prepare_with(&s, base(), &cone(lambda), &v)
         .unwrap()
         .run()
         .unwrap();
@@ -176,7 +180,7 @@ fn caches_do_not_change_the_result() {
     // The contact caches (wheel.rs) against full evaluation at every step: the indices agree
     // within 0.1 % (the caches' stated errors are 1e-5 relative and about 1 N).
     let s = Session::default_session();
-    let mut p = Prepared::new(&s, base()).unwrap();
+    let mut p = prepare(&s, base()).unwrap();
     let cached = p.run().unwrap();
     p.set_caching(false);
     let full = p.run().unwrap();

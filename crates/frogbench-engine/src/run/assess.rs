@@ -2,21 +2,13 @@
 //! reference design computed by the same model (PHYSICS.md 6), with a cache of reference runs
 //! so that an optimiser or the workbench computes each reference once.
 
-use super::{Passage, Prepared, SimError};
+use super::inputs::{damage_settings, impact_zone, prepare};
 use crate::damage::objective::{objectives, Objectives};
-use crate::damage::{evaluate, DamageSettings, Filtered, Indices};
+use crate::damage::{evaluate, Filtered, Indices};
 use crate::geometry::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
 use crate::session::Session;
+use crate::sim::{Passage, SimError};
 use std::path::Path;
-
-/// The damage settings of a session.
-pub fn damage_settings(s: &Session) -> DamageSettings {
-    DamageSettings {
-        lowpass_hz: s.run.lowpass_hz,
-        zone: (s.run.numerics.fine_zone_m[0], s.run.numerics.fine_zone_m[1]),
-        rho: crate::damage::ks::RHO,
-    }
-}
 
 fn same_family(a: &CrossingDesign, b: &CrossingDesign) -> bool {
     let kind = |d: &CrossingDesign| matches!(d.nose, NoseSection::BSpline { .. });
@@ -104,7 +96,7 @@ impl ReferenceCache {
         if let Some((_, i)) = self.entries.iter().find(|(k, _)| *k == key) {
             return Ok(i.clone());
         }
-        let p = Prepared::new(&r, base)?.run()?;
+        let p = prepare(&r, base)?.run()?;
         let (i, _) = evaluate(&p, &damage_settings(&r));
         self.runs += 1;
         self.entries.push((key, i.clone()));
@@ -113,16 +105,15 @@ impl ReferenceCache {
 
     /// Simulates and assesses the session's design.
     pub fn assess(&mut self, s: &Session, base: &Path) -> Result<Assessment, SimError> {
-        let prepared = Prepared::new(s, base)?;
+        let prepared = prepare(s, base)?;
         let passage = prepared.run()?;
         let (indices, filtered) = evaluate(&passage, &damage_settings(s));
         let reference = self.reference(s, base, &indices)?;
-        let z = s.run.impact_zone_mm;
         let objectives = objectives(
             &indices,
             &reference,
             s.run.objective_weights,
-            (z[0] * 1e-3, z[1] * 1e-3),
+            impact_zone(s),
             prepared.geometry(),
         );
         Ok(Assessment {

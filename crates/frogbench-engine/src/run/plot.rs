@@ -5,9 +5,9 @@
 //! and the vertical trajectory of the crossing-side wheel. Reuses the SVG writer of
 //! `geometry::plot`. Returns the SVG text; writing it is the caller's business.
 
-use super::reference::Assessment;
-use super::series::Channel;
+use super::assess::Assessment;
 use crate::geometry::plot::{document, text, Frame, COLOURS};
+use crate::sim::series::Channel;
 
 /// One panel: y label, y range and step, and how to read a channel (`None`: the wheel
 /// trajectory, drawn once per passage).
@@ -157,8 +157,8 @@ pub fn passage_svg(title: &str, series: &[(&str, &Assessment)], x_range: (f64, f
 mod tests {
     use super::*;
     use crate::geometry::NoseSection;
+    use crate::run::assess::ReferenceCache;
     use crate::session::Session;
-    use crate::sim::reference::ReferenceCache;
     use std::path::Path;
 
     #[test]
@@ -173,7 +173,7 @@ mod tests {
         assert!(svg.contains("polyline"));
     }
 
-    /// `cargo test --release --lib sim::plot -- --ignored` rewrites the passage plots of
+    /// `cargo test --release --lib run::plot -- --ignored` rewrites the passage plots of
     /// `docs/plots/`.
     #[test]
     #[ignore]

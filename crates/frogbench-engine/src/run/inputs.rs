@@ -1,0 +1,276 @@
+//! The one adapter from a session to model inputs: every model input that a session describes
+//! is built here, and nothing below `run` reads a [`Session`]. It loads the profiles (library
+//! or file), the crossing geometry (parametric or measured), the vehicle and track data files
+//! and the FE case with the session's sleeper edits, converts the session's edge units (mm,
+//! kN, km/h, MN/m) to SI once, and builds the track alignment. Relative file names start at
+//! `base`, the session file's folder.
+
+use crate::contact::search::{SurfaceTable, WheelPlacement, DEFAULT_GRID};
+use crate::contact::sweep::WheelsetGeometry;
+use crate::contact::wheel_rail::WheelRailContact;
+use crate::damage::DamageSettings;
+use crate::fsutil::resolve;
+use crate::geometry::{Crossing, CrossingGeometry, MeasuredCrossing, MeasuredSource};
+use crate::profile::io::{read_profile, read_slcs, ReadOptions};
+use crate::profile::{rail, s1002, Profile, ProfileKind};
+use crate::session::{ProfileRef, Session, SessionError};
+use crate::sim::alignment::Alignment;
+use crate::sim::{Passage, PassageInputs, Prepared, SimError};
+use crate::track::fe::{apply_sleeper_edits, load_case, reference_case, FeCase, FeError};
+use crate::track::moving::{Kelvin, TrackData};
+use crate::vehicle::{VehicleData, VehicleModel};
+use std::path::Path;
+use std::sync::Arc;
+
+fn invalid(s: &Session, key: &str, why: impl std::fmt::Display) -> SessionError {
+    SessionError::Invalid {
+        path: s.name.clone(),
+        key: key.to_string(),
+        why: why.to_string(),
+    }
+}
+
+fn load_ref(
+    s: &Session,
+    key: &str,
+    r: &ProfileRef,
+    kind: ProfileKind,
+    base: &Path,
+) -> Result<Profile, SessionError> {
+    let bad = |why: String| invalid(s, key, why);
+    if let Some(p) = &r.path {
+        let opts = ReadOptions {
+            kind: Some(kind),
+            ..ReadOptions::default()
+        };
+        return read_profile(resolve(base, p), &opts).map_err(|e| bad(e.to_string()));
+    }
+    let name = r.library.as_deref().unwrap_or_default();
+    match kind {
+        ProfileKind::Wheel if name.eq_ignore_ascii_case("s1002") => {
+            s1002::profile(0.2e-3).map_err(|e| bad(e.to_string()))
+        }
+        ProfileKind::Wheel => Err(bad(format!(
+            "unknown library wheel {name:?}: expected \"S1002\" or a file `path`"
+        ))),
+        ProfileKind::Rail => {
+            let head = rail::head(name).map_err(|e| bad(e.to_string()))?;
+            let incl = rail::inclination_one_in(s.crossing.inclination_one_in);
+            head.track_profile(incl, rail::DEFAULT_STEP)
+                .map_err(|e| bad(e.to_string()))
+        }
+    }
+}
+
+/// The session's wheel profile (`profiles.wheel`: library or file).
+pub fn wheel_profile(s: &Session, base: &Path) -> Result<Profile, SessionError> {
+    load_ref(
+        s,
+        "profiles.wheel",
+        &s.profiles.wheel,
+        ProfileKind::Wheel,
+        base,
+    )
+}
+
+/// The through-route rail profile (`profiles.rail`) in track coordinates (library rails with
+/// the crossing's rail inclination).
+pub fn rail_profile(s: &Session, base: &Path) -> Result<Profile, SessionError> {
+    load_ref(
+        s,
+        "profiles.rail",
+        &s.profiles.rail,
+        ProfileKind::Rail,
+        base,
+    )
+}
+
+/// The crossing geometry: the measured crossing when `profiles.measured_crossing` names slice
+/// files, otherwise the parametric crossing of `[crossing]`.
+pub fn crossing_geometry(
+    s: &Session,
+    base: &Path,
+) -> Result<Box<dyn CrossingGeometry>, SessionError> {
+    if s.profiles.measured_crossing.is_empty() {
+        let c = Crossing::new(&s.crossing).map_err(|e| invalid(s, "crossing", e))?;
+        return Ok(Box::new(c));
+    }
+    let mut sources = Vec::new();
+    for (i, r) in s.profiles.measured_crossing.iter().enumerate() {
+        let key = format!("profiles.measured_crossing[{i}]");
+        let (Some(p), Some(kind)) = (&r.path, r.body) else {
+            return Err(invalid(s, &key, "needs `path` and `body`"));
+        };
+        let set = read_slcs(resolve(base, p), &ReadOptions::default())
+            .map_err(|e| invalid(s, &key, e))?;
+        sources.push(MeasuredSource {
+            kind,
+            part_kinds: Vec::new(),
+            set,
+        });
+    }
+    let m =
+        MeasuredCrossing::new(sources).map_err(|e| invalid(s, "profiles.measured_crossing", e))?;
+    Ok(Box::new(m))
+}
+
+/// The wheelset's lateral geometry from `track.gauge_mm`, `vehicle.flange_back_distance_mm`
+/// and `vehicle.wheel_radius_mm` (SI).
+pub fn wheelset_geometry(s: &Session) -> WheelsetGeometry {
+    WheelsetGeometry::new(
+        s.track.gauge_mm * 1e-3,
+        s.vehicle.flange_back_distance_mm * 1e-3,
+        s.vehicle.wheel_radius_mm * 1e-3,
+    )
+}
+
+/// The static wheel load `vehicle.static_wheel_load_kn`, N.
+pub fn static_wheel_load(s: &Session) -> f64 {
+    s.vehicle.static_wheel_load_kn * 1e3
+}
+
+/// The crossing-side wheel's contact inputs of a quasi-static evaluation or a contact sweep:
+/// the wheel's contact model, the crossing geometry, the centred wheel's placement and the
+/// static load, all SI.
+pub struct ContactInputs {
+    /// The wheel's contact model (wheel surface, radius, friction, half gauge).
+    pub contact: WheelRailContact,
+    /// The crossing geometry.
+    pub geometry: Box<dyn CrossingGeometry>,
+    /// The wheelset's lateral geometry.
+    pub wheelset: WheelsetGeometry,
+    /// The centred wheel's placement in the rail frame (tape circle over the rail, no roll).
+    pub placement: WheelPlacement,
+    /// The static wheel load, N.
+    pub static_wheel_load: f64,
+}
+
+/// The contact model of `wheel` with the session's radius, friction and half gauge.
+pub fn wheel_rail_contact(s: &Session, wheel: &Profile) -> WheelRailContact {
+    let g = wheelset_geometry(s);
+    WheelRailContact::new(
+        SurfaceTable::from_profile(wheel, DEFAULT_GRID),
+        g.r0,
+        s.run.friction,
+        0.5 * s.track.gauge_mm * 1e-3,
+    )
+}
+
+/// The [`ContactInputs`] of the session's design.
+pub fn contact_inputs(s: &Session, base: &Path) -> Result<ContactInputs, SessionError> {
+    let wheel = wheel_profile(s, base)?;
+    let geometry = crossing_geometry(s, base)?;
+    let wheelset = wheelset_geometry(s);
+    Ok(ContactInputs {
+        contact: wheel_rail_contact(s, &wheel),
+        geometry,
+        placement: WheelPlacement {
+            y: wheelset.tape_y,
+            z: 0.0,
+            roll: 0.0,
+        },
+        wheelset,
+        static_wheel_load: static_wheel_load(s),
+    })
+}
+
+/// The vehicle configuration of `vehicle.model` and `vehicle.frame`.
+pub fn vehicle_model(s: &Session) -> Result<VehicleModel, SimError> {
+    VehicleModel::parse(&s.vehicle.model, s.vehicle.frame == "sprung")
+        .map_err(|e| SimError::Input(e.to_string()))
+}
+
+/// The vehicle data of `vehicle.file` (the built-in coach when empty).
+pub fn vehicle_data(s: &Session, base: &Path) -> Result<VehicleData, SimError> {
+    VehicleData::load(&s.vehicle.file, base).map_err(|e| SimError::Input(e.to_string()))
+}
+
+/// Prepares the session's passage, reading every file it names.
+pub fn prepare(s: &Session, base: &Path) -> Result<Prepared, SimError> {
+    let wheel = wheel_profile(s, base).map_err(sim_input)?;
+    let vehicle_data = vehicle_data(s, base)?;
+    prepare_with(s, base, &wheel, &vehicle_data)
+}
+
+/// As [`prepare`] with the wheel profile (tape-circle convention) and the vehicle data given
+/// instead of read from the session (wheel-profile sets of the optimisation problems, tests).
+pub fn prepare_with(
+    s: &Session,
+    base: &Path,
+    wheel: &Profile,
+    vehicle_data: &VehicleData,
+) -> Result<Prepared, SimError> {
+    let rail = rail_profile(s, base).map_err(sim_input)?;
+    let geometry: Arc<dyn CrossingGeometry> =
+        Arc::from(crossing_geometry(s, base).map_err(sim_input)?);
+    let vehicle = vehicle_model(s)?;
+    let track_data = TrackData::load(&s.track.file, base).map_err(sim_input)?;
+    let t = &s.track;
+    let r = &s.run;
+    let alignment = Alignment::new(&r.alignment, &r.irregularities, base)
+        .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?;
+    Prepared::new(PassageInputs {
+        wheel,
+        rail: &rail,
+        geometry,
+        vehicle,
+        vehicle_data,
+        track_data: &track_data,
+        rail_pad: Kelvin {
+            k: t.rail_pad_stiffness_mn_per_m * 1e6,
+            c: t.rail_pad_damping_kns_per_m * 1e3,
+        },
+        ballast: Kelvin {
+            k: t.ballast_stiffness_mn_per_m * 1e6,
+            c: t.ballast_damping_kns_per_m * 1e3,
+        },
+        gauge: t.gauge_mm * 1e-3,
+        flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
+        wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
+        static_wheel_load: static_wheel_load(s),
+        friction: r.friction,
+        speed: r.speed_kmh / 3.6,
+        x_start: r.x_start_m,
+        x_end: r.x_end_m,
+        output_rate: r.output_rate_hz,
+        numerics: r.numerics.clone(),
+        alignment,
+    })
+}
+
+/// Prepares and runs the session's passage.
+pub fn simulate(s: &Session, base: &Path) -> Result<Passage, SimError> {
+    prepare(s, base)?.run()
+}
+
+/// The FE case of a session: `track.fe_case` (relative to `base`) or the built-in Paper B
+/// reference case when that is empty, with `track.fe_sleepers` applied.
+pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
+    let mut case = if s.track.fe_case.is_empty() {
+        reference_case()?
+    } else {
+        load_case(&resolve(base, &s.track.fe_case))?
+    };
+    apply_sleeper_edits(&mut case.model, &s.track.fe_sleepers)?;
+    Ok(case)
+}
+
+/// The damage settings of the session's passages: `run.lowpass_hz`, the crossing zone
+/// `run.numerics.fine_zone_m` and the KS parameter.
+pub fn damage_settings(s: &Session) -> DamageSettings {
+    DamageSettings {
+        lowpass_hz: s.run.lowpass_hz,
+        zone: (s.run.numerics.fine_zone_m[0], s.run.numerics.fine_zone_m[1]),
+        rho: crate::damage::ks::RHO,
+    }
+}
+
+/// The allowed zone of the impact location `run.impact_zone_mm`, m from TP.
+pub fn impact_zone(s: &Session) -> (f64, f64) {
+    let z = s.run.impact_zone_mm;
+    (z[0] * 1e-3, z[1] * 1e-3)
+}
+
+fn sim_input(e: impl std::fmt::Display) -> SimError {
+    SimError::Input(e.to_string())
+}
