@@ -49,7 +49,7 @@ fn csv_writes_one_file_per_section_at_the_default_and_control_sections() {
         assert_eq!(p.points().len() as u64, f["points"].as_u64().unwrap());
     }
     // Section III (300 mm): nose top h = 9 mm above the gauge line, i.e. z = -5 mm
-    // (PHYSICS.md 2; the same value `geometry --at 300` reports).
+    // (Paper E 4; the same value `geometry --at 300` reports).
     let p = read_profile(d.join("frog_nose_x300.csv"), &opts).unwrap();
     assert!(
         (p.bbox().z_max * 1e3 + 5.0).abs() < 1e-3,

@@ -6,7 +6,7 @@ use common::{bad_input, json, temp_dir};
 #[test]
 fn at_reports_the_contract_fields() {
     // Default session: 1:15 B-spline reference; 300 mm after TP is section III: nose width
-    // 300/15 = 20 mm, nose top h = 9 mm above the gauge line = -5 mm (PHYSICS.md 2).
+    // 300/15 = 20 mm, nose top h = 9 mm above the gauge line = -5 mm (Paper E 4).
     let v = json(&["geometry", "--at", "300", "--json"]);
     assert!((v["nose_width_mm"].as_f64().unwrap() - 20.0).abs() < 1e-3);
     assert!((v["nose_top_mm"].as_f64().unwrap() + 5.0).abs() < 1e-3);

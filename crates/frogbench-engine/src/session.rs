@@ -192,7 +192,7 @@ pub struct RunSettings {
     pub output_rate_hz: f64,
     /// Cut-off of the zero-phase low-pass filter applied before the damage indices, Hz.
     pub lowpass_hz: f64,
-    /// Weights `[w1, w2]` of the objective `w1 S/S* + w2 W/W*` (PHYSICS.md 6).
+    /// Weights `[w1, w2]` of the objective `w1 S/S* + w2 W/W*` (Paper C eq. 14).
     pub objective_weights: [f64; 2],
     /// The reference design the objectives are normalised by: a name of
     /// `profiles/crossings/` (e.g. "ref_1in15_bspline"), "auto" (the reference with the same

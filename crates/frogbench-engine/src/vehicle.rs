@@ -1,5 +1,6 @@
-//! Vehicle data (PHYSICS.md 4): wheelsets, bogie frames and the car body as rigid bodies with
-//! primary and secondary suspensions (Kelvin elements), read from `profiles/vehicles/*.toml`.
+//! Vehicle data (thesis 2.2; docs/simulation.md 1): wheelsets, bogie frames and the car body as
+//! rigid bodies with primary and secondary suspensions (Kelvin elements), read from
+//! `profiles/vehicles/*.toml`.
 //!
 //! Configurations ([`VehicleModel`]): one wheelset under the static load through its primary
 //! suspension to a frame that is fixed (moves with the track centre line) or sprung (a mass

@@ -1,4 +1,4 @@
-//! Creepages from wheelset kinematics, and the energy index T-gamma (PHYSICS.md 3).
+//! Creepages from wheelset kinematics, and the energy index T-gamma (thesis eq. 2.5).
 //!
 //! Axes: `x` forward (direction of travel), `y` lateral, `z` up, right-handed; the wheelset
 //! axle lies along `y`. Creepage is the rigid slip velocity of the wheel material point at the
@@ -145,7 +145,7 @@ impl WheelsetKinematics {
 }
 
 /// Energy dissipation per unit rolling distance ("T-gamma"), `W = |Fx xi + Fy eta|`, N = J/m,
-/// with forces in N and creepages dimensionless; the spin term is neglected (PHYSICS.md 3,
+/// with forces in N and creepages dimensionless; the spin term is neglected (through route,
 /// thesis eq. 2.5). With forces on the wheel in Kalker's convention the sum is <= 0 whenever
 /// the creep forces dissipate, so `W = -(Fx xi + Fy eta)`; the absolute value makes `W >= 0`
 /// whichever body the forces are taken on. NaN inputs give NaN.
@@ -252,7 +252,7 @@ mod tests {
 
     #[test]
     fn energy_dissipation_is_non_negative() {
-        // PHYSICS.md 3: W = Fx gx + Fy gy; FASTSIM forces oppose the creepage, so
+        // Thesis eq. 2.5: W = Fx gx + Fy gy; FASTSIM forces oppose the creepage, so
         // W = -(Fx xi + Fy eta) >= 0. Tolerance 1e-12 relative.
         let mat = MaterialPair::steel();
         let (a, b) = (6e-3, 5e-3);

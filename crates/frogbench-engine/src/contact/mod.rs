@@ -1,5 +1,5 @@
 //! Wheel-rail contact: the normal problem (Hertz) and the tangential problem (Kalker's linear
-//! theory and FASTSIM), PHYSICS.md 3.
+//! theory and FASTSIM), as in Papers C 3 and D 2; docs/contact.md.
 //!
 //! Conventions:
 //! - SI units throughout: m, N, Pa, rad; curvatures in 1/m, spin creepage in 1/m.

@@ -1,4 +1,4 @@
-//! Kreisselmeier-Steinhauser aggregation of a time history (Paper C eq. 12-13; PHYSICS.md 6).
+//! Kreisselmeier-Steinhauser aggregation of a time history (Paper C eq. 12-13).
 
 /// The thesis' rho (its mu): 50 (Paper C 5.3).
 pub const RHO: f64 = 50.0;

@@ -1,4 +1,4 @@
-//! Damage indices of a passage (PHYSICS.md 3, 4, 6; Papers C 5, D 3, E 5), from the series of
+//! Damage indices of a passage (thesis eq. 2.4-2.5; Papers C 5, D 3, E 5), from the series of
 //! the leading wheelset's crossing-side wheel (the opposite wheel for the danger zone and the
 //! check rail):
 //!

@@ -1,4 +1,4 @@
-//! The objective and the dynamic constraints of a design (PHYSICS.md 6; Paper C 5.3-5.4,
+//! The objective and the dynamic constraints of a design (Paper C 5.3-5.4,
 //! Paper E 5.1.3), all written `g <= 1`, normalised by the reference design's indices computed
 //! by the same model:
 //!

@@ -1,5 +1,5 @@
-//! Export of a crossing design for the grinding shop and for other packages (FORMATS.md
-//! "Outputs"; `docs/export.md` shows examples):
+//! Export of a crossing design for the grinding shop and for other packages (`docs/export.md`
+//! describes the formats and shows examples):
 //!
 //! - grinding templates: the nose-rail (optionally also the wing-rail) cross-section at chosen
 //!   distances from TP, as CSV ([`csv`], one file per section and rail), DXF R12 ([`dxf`], all
@@ -35,7 +35,7 @@ use crate::profile::io::IoError;
 use std::path::PathBuf;
 use thiserror::Error;
 
-/// Default template sections, m from TP (FORMATS.md: 300, 600, 900 mm); the design's control
+/// Default template sections, m from TP (docs/export.md: 300, 600, 900 mm); the design's control
 /// sections are added to them.
 pub const DEFAULT_SECTIONS: [f64; 3] = [0.3, 0.6, 0.9];
 

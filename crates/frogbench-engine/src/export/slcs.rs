@@ -1,5 +1,5 @@
-//! The whole crossing as CONTACT `.slcs` slice sets (FORMATS.md), one per rail: the nose rail
-//! (`<stem>_nose.slcs`) and the wing rail (`<stem>_wing.slcs`), each with its slice files in
+//! The whole crossing as CONTACT `.slcs` slice sets (docs/geometry.md 14), one per rail: the nose
+//! rail (`<stem>_nose.slcs`) and the wing rail (`<stem>_wing.slcs`), each with its slice files in
 //! the folder of the same name, written by [`crate::profile::io::write_slcs`].
 //!
 //! Slices lie on a grid of the chosen step anchored at TP (`x = k * step`) over the crossing's

@@ -1,4 +1,4 @@
-//! Geometric constraints of a crossing design, written `g <= 1` (PHYSICS.md 6; Paper C 5.1
+//! Geometric constraints of a crossing design, written `g <= 1` (Paper C 5.1
 //! and 5.4, Paper E 5.1.3): side limits, convex nose cross-sections (no zig-zag), a monotone
 //! non-decreasing height profile, `a1 <= a2` and `b1 <= b2` for the semi-ellipse, and a
 //! flangeway of at least 34 mm. They need no simulation.

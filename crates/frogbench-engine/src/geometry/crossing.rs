@@ -10,7 +10,7 @@ use super::{Body, BodyKind, CrossingGeometry, GeometryError, GAUGE_LINE_DEPTH};
 use crate::profile::rail;
 use crate::profile::{Profile, ProfileKind};
 
-/// Longitudinal zone of the crossing (PHYSICS.md 2).
+/// Longitudinal zone of the crossing (docs/geometry.md section 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Zone {
     /// `x < x_knuckle`: the closure rail.

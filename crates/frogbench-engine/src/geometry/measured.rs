@@ -2,12 +2,12 @@
 //! a nose slice set and a wing slice set, used in place of the parametric crossing.
 //!
 //! Between slices each lateral part (the stretch of a slice profile between two consecutive
-//! features) is resampled at equal fractions of its summed chord length and every resampled
-//! point is interpolated along the track with a natural cubic spline through the slices
-//! (FORMATS.md `.slcs`). A part is present in a slice when both of its bounding features have a
-//! non-negative chord length, and along the track only between slices where it is present;
-//! an absent part interrupts the profile (e.g. the flangeway), which splits it into bodies.
-//! Outside the slice range the end slices continue unchanged.
+//! features) is resampled at equal fractions of its summed chord length and every resampled point
+//! is interpolated along the track with a natural cubic spline through the slices (`.slcs`:
+//! docs/geometry.md 14). A part is present in a slice when both of its bounding features have a
+//! non-negative chord length, and along the track only between slices where it is present; an
+//! absent part interrupts the profile (e.g. the flangeway), which splits it into bodies. Outside
+//! the slice range the end slices continue unchanged.
 
 use super::{Body, BodyKind, CrossingGeometry, GeometryError};
 use crate::profile::slices::SliceSet;

@@ -1,7 +1,7 @@
 //! Crossing geometry: the rail bodies under the crossing-side wheel of a fixed common crossing,
 //! as a function of the distance `x` from the nose point TP.
 //!
-//! Conventions (PHYSICS.md 1 and 2; `docs/geometry.md` explains every choice):
+//! Conventions (`docs/geometry.md` explains every choice):
 //!
 //! - SI inside (m). Millimetres only in the serde design struct ([`CrossingDesign`]), whose
 //!   fields say so in their names.
@@ -10,7 +10,7 @@
 //!   the running edge (gauge point) of the through route. `z` up, `z = 0` the nominal rail top.
 //! - A body is a [`Profile`] of kind [`ProfileKind::Rail`](crate::profile::ProfileKind) in those
 //!   track coordinates.
-//! - Zones (PHYSICS.md 2): `x < x_knuckle` closure rail; `x_knuckle <= x < 0` wing rail only;
+//! - Zones (docs/geometry.md 1): `x < x_knuckle` closure rail; `x_knuckle <= x < 0` wing rail only;
 //!   `0 <= x <= x_end` nose rail and wing rail; `x > x_end` plain rail.
 //!
 //! Two implementations of [`CrossingGeometry`]: the parametric [`Crossing`] built from a
@@ -42,7 +42,7 @@ use crate::profile::rail::RailError;
 use crate::profile::{Profile, ProfileError};
 use thiserror::Error;
 
-/// Depth of the gauge-point line below the nominal rail top, m (PHYSICS.md 1). Nose heights are
+/// Depth of the gauge-point line below the nominal rail top, m (Paper E 4). Nose heights are
 /// measured from this line.
 pub const GAUGE_LINE_DEPTH: f64 = 0.014;
 

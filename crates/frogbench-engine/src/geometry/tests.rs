@@ -1,4 +1,4 @@
-//! Tests of the parametric crossing against the definitions of PHYSICS.md 2 and the thesis.
+//! Tests of the parametric crossing against the definitions of docs/geometry.md and the thesis.
 
 use super::constraints::dent_depth;
 use super::*;
@@ -91,7 +91,7 @@ fn closure_wing_and_plain_rail_join_continuously() {
 
 #[test]
 fn control_section_widths_are_x_over_alpha() {
-    // PHYSICS.md 2: sections I, II, III, IV where the nose is 0, 10, 20 and 70 mm wide.
+    // Thesis Figure 5.1: sections I, II, III, IV where the nose is 0, 10, 20 and 70 mm wide.
     for (name, alpha) in [("ref_1in15_bspline", 15.0), ("ref_1in9_bspline", 9.0)] {
         let c = crossing(name);
         for w_mm in [0.0, 10.0, 20.0, 40.0, 70.0] {

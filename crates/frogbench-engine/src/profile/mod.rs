@@ -1,12 +1,12 @@
 //! Profiles: 2-D curves in the (y, z) plane of a wheel or a rail, in metres.
 //!
-//! Conventions (PHYSICS.md 1, FORMATS.md): `y` lateral, positive towards the field side of the
-//! crossing-side rail; `z` vertical, up. A rail profile is the head contour with the gauge point
-//! (14 mm below the top, on the gauge side) at `y = 0` and the nominal top at `z = 0`. A wheel
-//! profile is in the tape-circle convention: `y = S` (0 at the tape circle, flange at `y < 0`,
-//! flange back at `y = -70 mm`) and `z = -F(S)`, the height of the wheel surface above the tape
-//! circle's lowest point, so that the flange tip of an S1002 wheel is at `z = -28 mm` and the
-//! rolling radius is `r(y) = r0 - z(y)`.
+//! Conventions (README "Data conventions", docs/geometry.md 14): `y` lateral, positive towards the
+//! field side of the crossing-side rail; `z` vertical, up. A rail profile is the head contour with
+//! the gauge point (14 mm below the top, on the gauge side) at `y = 0` and the nominal top at
+//! `z = 0`. A wheel profile is in the tape-circle convention: `y = S` (0 at the tape circle, flange
+//! at `y < 0`, flange back at `y = -70 mm`) and `z = -F(S)`, the height of the wheel surface above
+//! the tape circle's lowest point, so that the flange tip of an S1002 wheel is at `z = -28 mm` and
+//! the rolling radius is `r(y) = r0 - z(y)`.
 //!
 //! A profile is kept as the ordered points it was given (after normalisation) split into smooth
 //! *pieces* at break points: kinks (jumps of the tangent) and curvature jumps of analytic

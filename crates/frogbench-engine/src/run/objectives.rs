@@ -1,6 +1,6 @@
-//! Objectives and constraints of a run, compared with the reference design's run
-//! (PHYSICS.md 6: objectives are normalised by the reference design's values computed by the
-//! same model, never typed in).
+//! Objectives and constraints of a run, compared with the reference design's run (Paper B eq. 5,
+//! Paper C eq. 14: objectives are normalised by the reference design's values computed by the same
+//! model, never typed in).
 
 use super::RunResult;
 use crate::geometry::{

@@ -1,4 +1,4 @@
-//! Track alignment: rigid offsets of the rails along the track (PHYSICS.md 4; Paper D 6,
+//! Track alignment: rigid offsets of the rails along the track (docs/simulation.md 1; Paper D 6,
 //! Paper E 3.2). Offsets are in each rail's own frame: lateral positive towards that rail's
 //! field side, vertical positive up, m.
 //!

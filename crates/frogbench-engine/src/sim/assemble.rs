@@ -1,5 +1,5 @@
 //! The rigid bodies and suspension elements of a vehicle configuration (small motions about
-//! the nominal position, PHYSICS.md 4).
+//! the nominal position, docs/simulation.md 1).
 //!
 //! Every body has five coordinates, in this order: lateral `y` (towards the crossing side),
 //! vertical `z` (up), roll about `x` (the crossing side up), pitch about `y` (for a wheelset:

@@ -1,5 +1,5 @@
 //! The moving-track vehicle-turnout simulation (thesis 2.2; Papers C 3, D 2, E 3;
-//! PHYSICS.md 4; docs/simulation.md): a vehicle configuration (one wheelset, a bogie, the full
+//! docs/simulation.md): a vehicle configuration (one wheelset, a bogie, the full
 //! vehicle) runs at constant speed over the crossing; under every wheel a moving track; the
 //! wheel-rail contact of every wheel at every step through the contact module, on the rail
 //! bodies of the crossing geometry (crossing-side wheel) or the plain stock rail and the check

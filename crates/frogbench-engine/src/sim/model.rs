@@ -1,5 +1,5 @@
 //! The equations of motion: vehicle bodies, suspensions, wheel-rail contact of every wheel
-//! and the moving track under it (PHYSICS.md 4). The mass matrix is diagonal (small motions,
+//! and the moving track under it (thesis 2.2). The mass matrix is diagonal (small motions,
 //! principal axes), so the model only assembles generalised forces.
 //!
 //! Wheel placement in the rail's own frame (lateral positive towards that rail's field side;

@@ -1,5 +1,5 @@
 //! A design's assessment: passage, damage indices, and the objective normalised by the
-//! reference design computed by the same model (PHYSICS.md 6), with a cache of reference runs
+//! reference design computed by the same model (Paper C eq. 14), with a cache of reference runs
 //! so that an optimiser or the workbench computes each reference once.
 
 use super::{Passage, Prepared, SimError};

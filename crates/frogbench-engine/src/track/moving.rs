@@ -1,4 +1,4 @@
-//! The "moving track" of the vehicle-turnout model (thesis 2.2; Papers C 3, D 2; PHYSICS.md 4):
+//! The "moving track" of the vehicle-turnout model (thesis 2.2; Papers C 3, D 2):
 //! under each wheel a rigid rail mass and a sleeper mass travelling with the wheel, connected
 //! by linear spring-dampers rail-sleeper (rail pad) and sleeper-ground (ballast), vertically and
 //! laterally. Uniform along the track by definition.

@@ -1,6 +1,6 @@
 //! The passages a design is judged by: a set of cases (wheel profile x track alignment), each
 //! one moving-track passage, with the reference design's damage indices per case computed once
-//! by the same model (PHYSICS.md 6: objectives normalised by the reference, never typed in).
+//! by the same model (Paper C eq. 14: objectives normalised by the reference, never typed in).
 //! The cases of one design run in parallel (rayon).
 
 use super::ProblemError;

@@ -4,7 +4,7 @@
 //! [`IoError`] naming the file, the 1-based line where there is one, and the reason. No input
 //! makes a reader panic: truncated, empty and binary files give errors.
 //!
-//! # Normalisation on reading (FORMATS.md "Normalise on reading")
+//! # Normalisation on reading (for users: `docs/geometry.md` section 14)
 //!
 //! Each format is first brought into "file axes, z up, metres": SIMPACK's own preprocessing
 //! (`shift`, `rotate`, `bound`, `mirror.y`, `mirror.z`, `inversion`, `units.len.f`) is applied,

@@ -1,4 +1,4 @@
-//! CONTACT `.slcs` files: a variable rail profile as slices along the track (FORMATS.md).
+//! CONTACT `.slcs` files: a variable rail profile as slices along the track (docs/geometry.md 14).
 //!
 //! ```text
 //! % comments start with %; free text after the leading numbers of a line is ignored

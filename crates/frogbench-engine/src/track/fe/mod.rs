@@ -1,4 +1,4 @@
-//! 2-D finite-element model of a crossing (thesis Papers A and B; PHYSICS.md 5 and 6).
+//! 2-D finite-element model of a crossing (thesis 2.1; Papers A and B; docs/track_fe.md).
 //!
 //! The rail is a beam (Timoshenko by default, Euler-Bernoulli on request) of elements of about
 //! 0.1 m over some 50 m, on discrete supports: rail pad, sleeper mass, optional under-sleeper

@@ -7,7 +7,7 @@ use std::str::FromStr;
 
 /// Lower bound of a rail-pad stiffness, MN/m. ENGINEERING CHOICE: Paper B's Table B-4 (the
 /// bounds) is not printed in the thesis; 50 MN/m is a very soft pad, below the "soft" 65 MN/m
-/// of Zhai et al. (2004) (shared/reference/parameters.md). Paper B's pads reach their lower bound
+/// of Zhai et al. (2004) (docs/parameters.md). Paper B's pads reach their lower bound
 /// while the rail deflection, pad compression and rail moment constraints become active; here the
 /// rail-deflection limit (Ur) binds before it, near 110 MN/m (see docs/optim.md, "Problem IV").
 pub const PAD_STIFFNESS_MIN_MN_PER_M: f64 = 50.0;
@@ -17,7 +17,7 @@ pub const PAD_STIFFNESS_MIN_MN_PER_M: f64 = 50.0;
 pub const PAD_STIFFNESS_MAX_MN_PER_M: f64 = 3032.0;
 
 /// Lower bound of a USP bedding modulus, MN/m3: a very soft USP, 0.05 N/mm3 (voestalpine and
-/// Getzner product data, EN 16730; shared/reference/parameters.md). ENGINEERING CHOICE (Table
+/// Getzner product data, EN 16730; docs/parameters.md). ENGINEERING CHOICE (Table
 /// B-4 not printed); Paper B's optima, 83-300 MN/m3, lie inside.
 pub const USP_MODULUS_MIN_MN_PER_M3: f64 = 50.0;
 
