@@ -15,6 +15,7 @@ pub mod datafile;
 pub mod export;
 pub mod fsutil;
 pub mod geometry;
+mod linalg;
 pub mod optim;
 pub mod profile;
 pub mod run;

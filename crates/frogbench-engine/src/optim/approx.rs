@@ -108,7 +108,7 @@ impl Monomial {
             })
             .collect();
         let t: Vec<f64> = values.iter().map(|v| (v + shift).ln()).collect();
-        let c = super::linalg::weighted_least_squares(&rows, &t, weights, ridge)?;
+        let c = crate::linalg::weighted_least_squares(&rows, &t, weights, ridge)?;
         let exponents: Vec<f64> = c[1..].iter().zip(hz).map(|(b, h)| b / h).collect();
         let ln_a0 = c[0] - exponents.iter().zip(zm).map(|(a, m)| a * m).sum::<f64>();
         let mut m = Self {

@@ -14,7 +14,6 @@ mod baseline;
 mod doe;
 mod error;
 mod executor;
-mod linalg;
 mod mam;
 mod moves;
 mod multistart;

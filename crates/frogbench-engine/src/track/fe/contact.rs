@@ -15,8 +15,8 @@
 
 use super::assemble::Assembly;
 use super::factor::{SpdFactor, BLOCK};
-use super::vehicle::solve_dense;
 use super::FeError;
+use crate::linalg::solve as solve_dense;
 
 /// Relative size below which column entries are dropped.
 const WINDOW_TOL: f64 = 1e-13;

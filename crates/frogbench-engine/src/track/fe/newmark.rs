@@ -18,8 +18,9 @@ use super::outputs::{finish, FeRunResult, FinishInput};
 pub use super::settings::{Newmark, SimSettings};
 use super::static_::static_solve;
 use super::trajectory::Trajectory;
-use super::vehicle::{inverse_dense, FeVehicle};
+use super::vehicle::FeVehicle;
 use super::FeError;
+use crate::linalg::inverse as inverse_dense;
 
 /// Newmark integration constants.
 #[derive(Debug, Clone, Copy)]

@@ -235,7 +235,7 @@ impl VehicleMatrices {
                     a[r * nf + s] = self.k[i * n + j];
                 }
             }
-            let x = solve_dense(nf, &a, &b)?;
+            let x = crate::linalg::solve(nf, &a, &b)?;
             for (r, &i) in free.iter().enumerate() {
                 q[i] = x[r];
             }
@@ -254,54 +254,6 @@ impl VehicleMatrices {
                 .collect(),
         )
     }
-}
-
-/// Solves the dense system `a x = b` (row-major n x n) by Gaussian elimination with partial
-/// pivoting; `None` if singular.
-pub(crate) fn solve_dense(n: usize, a: &[f64], b: &[f64]) -> Option<Vec<f64>> {
-    let mut m = a.to_vec();
-    let mut x = b.to_vec();
-    let scale = a.iter().fold(0.0f64, |s, v| s.max(v.abs()));
-    for col in 0..n {
-        let p = (col..n).max_by(|&i, &j| m[i * n + col].abs().total_cmp(&m[j * n + col].abs()))?;
-        if m[p * n + col].abs() <= 1e-14 * scale || m[p * n + col].is_nan() {
-            return None;
-        }
-        if p != col {
-            for j in 0..n {
-                m.swap(p * n + j, col * n + j);
-            }
-            x.swap(p, col);
-        }
-        for i in col + 1..n {
-            let f = m[i * n + col] / m[col * n + col];
-            if f != 0.0 {
-                for j in col..n {
-                    m[i * n + j] -= f * m[col * n + j];
-                }
-                x[i] -= f * x[col];
-            }
-        }
-    }
-    for i in (0..n).rev() {
-        let s: f64 = (i + 1..n).map(|j| m[i * n + j] * x[j]).sum();
-        x[i] = (x[i] - s) / m[i * n + i];
-    }
-    Some(x)
-}
-
-/// Dense inverse (row-major) by solving for the unit vectors; `None` if singular.
-pub(crate) fn inverse_dense(n: usize, a: &[f64]) -> Option<Vec<f64>> {
-    let mut inv = vec![0.0; n * n];
-    for j in 0..n {
-        let mut e = vec![0.0; n];
-        e[j] = 1.0;
-        let col = solve_dense(n, a, &e)?;
-        for i in 0..n {
-            inv[i * n + j] = col[i];
-        }
-    }
-    Some(inv)
 }
 
 /// Hertz constant `C_H` (N/m^1.5) of two bodies of Young's modulus `e` (Pa) and Poisson's
