@@ -3,7 +3,7 @@
 //!
 //! The simplified theory replaces the elastic half-space by independent springs: the surface
 //! displacement is `u = L p` with one flexibility per creepage, `L1 = 8a/(3 C11 G)`,
-//! `L2 = 8a/(3 C22 G)`, `L3 = pi a sqrt(a/b) / (4 C23 G)` (reference/kalker_hertz.txt section 2),
+//! `L2 = 8a/(3 C22 G)`, `L3 = pi a sqrt(a/b) / (4 C23 G)` (docs/reference/kalker_hertz.txt section 2),
 //! chosen so that the linear limit reproduces Kalker's linear theory for `Fx`, `Fy`.
 //!
 //! The patch is cut into `ny` lateral strips of equal width; each strip `|y| < b`, of half-length

@@ -25,7 +25,7 @@ fn creep(xi: f64, eta: f64, phi: f64) -> Creepage {
 
 #[test]
 fn small_creepage_gives_kalkers_linear_theory() {
-    // Kalker linear theory (reference/kalker_hertz.txt section 1): Fx = -G c^2 C11 xi,
+    // Kalker linear theory (docs/reference/kalker_hertz.txt section 1): Fx = -G c^2 C11 xi,
     // Fy = -G c^2 C22 eta - G c^3 C23 phi. FASTSIM's flexibilities (section 2) reproduce these
     // in the continuum limit; 40 x 40 grid, tolerance 1 % (Fx, Fy from eta) and 2 % (spin).
     let mat = MaterialPair::steel();

@@ -7,7 +7,7 @@ fn rel(x: f64, y: f64) -> f64 {
     ((x - y) / y).abs()
 }
 
-/// `reference/kalker_hertz.txt` section 3: theta [deg], m, n, r.
+/// `docs/reference/kalker_hertz.txt` section 3: theta [deg], m, n, r.
 const TABLE: [[f64; 4]; 21] = [
     [0.5, 60.9690, 0.1022, 0.0812],
     [1.0, 36.9319, 0.1313, 0.1211],
@@ -34,7 +34,7 @@ const TABLE: [[f64; 4]; 21] = [
 
 #[test]
 fn matches_the_m_n_r_table_in_both_orientations() {
-    // Source: reference/kalker_hertz.txt section 3 (Johnson ch. 4, elliptic integrals), values
+    // Source: docs/reference/kalker_hertz.txt section 3 (Johnson ch. 4, elliptic integrals), values
     // to 4 decimals; tolerance 1e-3 relative. A + B = 1, 3F/(4E*(A+B)) = 1e-6, so that
     // a = m * 1e-2 m, b = n * 1e-2 m, delta = r * 1e-4 m. theta <= 2 deg has A/B < 1e-3, below
     // the default fallback floor, so the floor is lowered to 1e-6 here.
@@ -129,7 +129,7 @@ fn semi_axes_satisfy_johnsons_curvature_relations() {
 
 #[test]
 fn wheel_on_r300_crown_stiffness() {
-    // Source: reference/parameters.md, "Hertz constant, wheel r = 0.46 m on the R300 crown:
+    // Source: docs/parameters.md, "Hertz constant, wheel r = 0.46 m on the R300 crown:
     // about 9.3e10 N/m^1.5" (steel E = 210 GPa, nu = 0.3, wheel flat laterally, straight rail).
     // Tolerance 5 %.
     let curv = Curvatures::from_radii(0.46, f64::INFINITY, 0.3, f64::INFINITY).unwrap();

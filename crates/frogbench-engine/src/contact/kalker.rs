@@ -6,7 +6,7 @@
 //!
 //! - `0.1 <= g <= 1`: linear in `g` between the two neighbouring rows, then in Poisson's ratio
 //!   a parabola through nu = 0, 0.25, 0.5 on `1/C`;
-//! - `g < 0.1`: Kalker's asymptotes for `g -> 0` (formulas in `reference/kalker_hertz.txt`),
+//! - `g < 0.1`: Kalker's asymptotes for `g -> 0` (formulas in `docs/reference/kalker_hertz.txt`),
 //!   plus a correction `(g / 0.1) (C_table(0.1) - C_asym(0.1))` that makes the coefficient
 //!   continuous at `g = 0.1` and vanishes as `g -> 0`. CONTACT switches at `g = 0.101` without
 //!   that correction, so its coefficients jump there by up to 6 % (C23 for a<b, nu = 0.5:
@@ -180,7 +180,7 @@ mod tests {
 
     #[test]
     fn every_table_node_is_reproduced() {
-        // Source: Kalker 1990 Table E.3 (reference/kalker_hertz.txt section 1); at the nodes the
+        // Source: Kalker 1990 Table E.3 (docs/reference/kalker_hertz.txt section 1); at the nodes the
         // interpolation must return the table value; tolerance 1e-12 relative.
         let t = table().unwrap();
         for (case, rows) in t.iter().enumerate() {
@@ -200,7 +200,7 @@ mod tests {
 
     #[test]
     fn interpolated_values_match_the_reference_lists() {
-        // Source: reference/kalker_hertz.txt section 1, "Values interpolated this way", printed
+        // Source: docs/reference/kalker_hertz.txt section 1, "Values interpolated this way", printed
         // to 4 decimals; tolerance 1e-4 absolute.
         #[rustfmt::skip]
         let cases: [(f64, f64, [f64; 3]); 21] = [
@@ -227,7 +227,7 @@ mod tests {
 
     #[test]
     fn typo_cell_c23_at_0_8() {
-        // reference/kalker_hertz.txt: C23(a/b = 0.8, nu = 0.25) = 1.25, not the 1.15 typo.
+        // docs/reference/kalker_hertz.txt: C23(a/b = 0.8, nu = 0.25) = 1.25, not the 1.15 typo.
         let c = kalker_coefficients(0.8, 0.25).unwrap();
         assert!((c.c23 - 1.25).abs() < 1e-12);
     }
@@ -252,7 +252,7 @@ mod tests {
 
     #[test]
     fn tends_to_the_asymptotes() {
-        // Kalker's g -> 0 asymptotes (reference/kalker_hertz.txt section 1); at g = 1e-6 the
+        // Kalker's g -> 0 asymptotes (docs/reference/kalker_hertz.txt section 1); at g = 1e-6 the
         // continuity correction is 1e-5 of the table-asymptote gap; tolerance 1e-3 relative.
         for nu in [0.0, 0.3] {
             for (case, ratio) in [(0, 1e-6), (1, 1e6)] {

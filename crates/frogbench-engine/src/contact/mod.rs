@@ -13,7 +13,7 @@
 //! dimensional elastic bodies in rolling contact* (1990), Table E.3, as transcribed in
 //! `eve70a/CONTACT` (`m_hertz.f90`, Apache-2.0); J. J. Kalker, *A fast algorithm for the
 //! simplified theory of rolling contact*, Vehicle System Dynamics 11 (1982) (FASTSIM). The test
-//! values are in `reference/kalker_hertz.txt`.
+//! values are in `docs/reference/kalker_hertz.txt`.
 
 pub mod creep;
 pub mod elliptic;

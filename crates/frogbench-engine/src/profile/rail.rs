@@ -284,7 +284,7 @@ mod tests {
     #[test]
     fn head_widths_at_14_mm_match_en_13674() {
         // EN 13674-1: 54E1 head 70 mm, 60E1 72 mm wide; the arc reconstruction gives 69.988 and
-        // 71.962 mm (reference/rail_arcs.txt): within 0.05 mm of nominal, 1e-3 mm of the data.
+        // 71.962 mm (profiles/rails/rail_arcs.txt): within 0.05 mm of nominal, 1e-3 mm of the data.
         for (name, nominal, recon) in [("54E1", 70.0, 69.988), ("60E1", 72.0, 71.962)] {
             let p = head(name).unwrap().upright_profile(DEFAULT_STEP).unwrap();
             let w = p.width_at_height(-GAUGE_POINT_DEPTH).unwrap() * 1e3;

@@ -1,6 +1,6 @@
 //! The analytic S1002 wheel profile (UIC 510-2 / EN 13715), sections A-H, with the
 //! coefficients of the DLR polynomial (H. Netter) as listed in the project's reference data
-//! (`reference/s1002.txt`, copied into `profiles/wheels/NOTICE.md`).
+//! (`docs/reference/s1002.txt`, copied into `profiles/wheels/NOTICE.md`).
 //!
 //! `S` is the lateral coordinate in mm (0 at the tape circle, flange at `S < 0`, flange back at
 //! `S = -70`), `F(S)` the radial height above the tape circle in mm (flange tip `F(-55) = 28`).
@@ -116,7 +116,7 @@ pub fn profile(ds: f64) -> Result<Profile, ProfileError> {
 mod tests {
     use super::*;
 
-    /// Reference values of `reference/s1002.txt` ("REFERENCE VALUES (for unit tests)").
+    /// Reference values of `docs/reference/s1002.txt` ("REFERENCE VALUES (for unit tests)").
     const REF: [(f64, f64); 19] = [
         (-70.0, 9.51926),
         (-60.0, 26.90871),
@@ -162,7 +162,7 @@ mod tests {
 
     #[test]
     fn joints_are_continuous_to_published_accuracy() {
-        // reference/s1002.txt: jumps of at most 1.2e-4 mm at S = -35 and 3.6e-5 mm at S = -26.
+        // docs/reference/s1002.txt: jumps of at most 1.2e-4 mm at S = -35 and 3.6e-5 mm at S = -26.
         for &s in &JOINTS_MM[1..8] {
             let a = f_s1002(s - 1e-9).0;
             let b = f_s1002(s + 1e-9).0;

@@ -351,7 +351,7 @@ mod tests {
         let p = parse_profile(text, "k.txt", None, &opts).unwrap();
         assert_eq!(p.kind(), ProfileKind::Rail);
         assert_eq!(p.breaks(), &[2]);
-        // S, F(S) columns (reference/s1002_samples.txt style): F points down and is negated.
+        // S, F(S) columns (docs/reference/s1002_samples.txt style): F points down and is negated.
         let sf = "# S [mm]   F(S) [mm]   dF/dS\n-60 26.9 0.4\n-55 28 0\n-50 26.9 -0.4\n-30 3.9 -1\n0 0 0\n30 -0.6 0\n";
         let p = parse_profile(sf, "s.txt", None, &wheel()).unwrap();
         assert!((p.points_mm()[1][1] + 28.0).abs() < 1e-9);

@@ -112,7 +112,7 @@ fn every_sample_file_reads() {
 
 #[test]
 fn mbench_s1002_matches_the_analytic_profile() {
-    // reference/s1002.txt and profiles/wheels/NOTICE.md: the MBench point file lies on the DLR
+    // docs/reference/s1002.txt and profiles/wheels/NOTICE.md: the MBench point file lies on the DLR
     // polynomial within 1.6e-6 mm. At the file's points (after normalisation) we find 1.58e-6 mm.
     let p = read("MBench_S1002_v3.prw");
     assert_eq!(p.kind(), ProfileKind::Wheel);
@@ -143,7 +143,7 @@ fn mbench_s1002_matches_the_analytic_profile() {
 
 #[test]
 fn mbench_uic60_matches_60e1_canted_1_in_40() {
-    // reference/rails.txt: un-canted by atan(1/40), the MBench UIC60 points above z = -30 mm lie
+    // docs/reference/rails.txt: un-canted by atan(1/40), the MBench UIC60 points above z = -30 mm lie
     // on the 60E1 arc reconstruction with RMS 0.022 mm, max 0.039 mm (after a crown fit). We
     // place the file by its top and gauge point instead of fitting and compare with the 60E1
     // head canted 1:40 placed the same way: RMS 0.0225, max 0.0405 mm. Tolerance 0.05 mm.
