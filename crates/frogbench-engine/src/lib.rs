@@ -16,6 +16,7 @@ pub mod export;
 pub mod fsutil;
 pub mod geometry;
 pub mod optim;
+pub(crate) mod plot;
 pub mod profile;
 pub mod qs;
 pub mod run;

@@ -8,8 +8,9 @@
 //! label and a 10 mm scale bar.
 
 use super::{one_line, ExportError, Header, Template, Written, VERSION};
-use crate::geometry::plot::{text, Frame, COLOURS};
 use crate::geometry::BodyKind;
+use crate::plot::colour::DATUM;
+use crate::plot::{document_true_scale, legend_entry, text, Axis, Frame, Stroke, COLOURS};
 use crate::profile::io::atomic_write;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -27,6 +28,7 @@ const LABEL_PX: f64 = 24.0;
 /// Space below each panel (tick labels, axis label), px.
 const GAP_PX: f64 = 58.0;
 
+/// The colour of the rail `kind` in the drawing.
 fn colour(kind: BodyKind) -> &'static str {
     match kind {
         BodyKind::NoseRail => COLOURS[0],
@@ -93,30 +95,18 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
         }
         if let Some(r) = h.reference.as_deref() {
             if reference.iter().any(|t| t.kind == kind) {
-                keys.push((format!("{w}: {r} (reference)"), colour(kind), "6 3"));
+                let label = format!("{w}: {r} (reference)");
+                keys.push((label, colour(kind), Stroke::DASHED));
             }
         }
     }
     for (i, (label, c, dash)) in keys.iter().enumerate() {
         let y = 22.0 + 18.0 * (header.len() + i) as f64 - 4.0;
-        let _ = write!(
-            body,
-            r#"<line x1="16" y1="{y:.1}" x2="48" y2="{y:.1}" stroke="{c}" stroke-width="2" stroke-dasharray="{dash}"/>"#
-        );
-        text(&mut body, 54.0, y + 4.0, label, 11.0, "start");
+        legend_entry(&mut body, 16.0, y, label, &Stroke::new(c, 1.8, dash));
     }
     let mut top = 22.0 + 18.0 * (header.len() + keys.len()) as f64 + LABEL_PX;
     for (i, &x) in xs.iter().enumerate() {
-        let f = Frame {
-            left: LEFT,
-            top,
-            width: fw,
-            height: fh,
-            x: yr,
-            y: zr,
-            id: i,
-            legend_at: (0.0, 0.0),
-        };
+        let f = Frame::new(LEFT, top, (fw, fh), yr, zr).clipped(i);
         let own: Vec<&Template> = templates.iter().filter(|t| t.x == x).collect();
         let mut rails: Vec<&str> = own.iter().map(|t| super::kind_words(t.kind)).collect();
         rails.dedup();
@@ -128,13 +118,17 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
             13.0,
             "start",
         );
-        f.axes(&mut body, "y [mm]", "z [mm]", 5.0, 5.0);
+        f.axes(
+            &mut body,
+            Axis::step("y [mm]", 5.0),
+            Axis::step("z [mm]", 5.0),
+        );
         for (pts, dash) in [
-            ([[yr.0, 0.0], [yr.1, 0.0]], "1 3"),
+            ([[yr.0, 0.0], [yr.1, 0.0]], Stroke::DOTTED),
             ([[yr.0, -14.0], [yr.1, -14.0]], "5 3"),
-            ([[0.0, zr.0], [0.0, zr.1]], "1 3"),
+            ([[0.0, zr.0], [0.0, zr.1]], Stroke::DOTTED),
         ] {
-            f.line(&mut body, &pts, "#666", 1.0, dash);
+            f.line(&mut body, &pts, &Stroke::new(DATUM, 1.0, dash));
         }
         for (z, what) in [(0.0, "rail top z = 0"), (-14.0, "gauge line z = -14")] {
             let (px, py) = f.px(yr.1, z);
@@ -143,20 +137,15 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
         let (px, py) = f.px(0.0, zr.1);
         text(&mut body, px + 3.0, py + 12.0, "y = 0", 10.0, "start");
         let refs = reference.iter().filter(|t| t.x == x);
-        for (t, dash) in own.iter().map(|t| (*t, "")).chain(refs.map(|t| (t, "6 3"))) {
-            f.line(&mut body, &t.profile.points_mm(), colour(t.kind), 1.8, dash);
+        let refs = refs.map(|t| (t, Stroke::DASHED));
+        for (t, dash) in own.iter().map(|t| (*t, "")).chain(refs) {
+            let stroke = Stroke::new(colour(t.kind), 1.8, dash);
+            f.line(&mut body, &t.profile.points_mm(), &stroke);
         }
         scale_bar(&mut body, &f);
         top += fh + GAP_PX + LABEL_PX;
     }
-    let height = top - LABEL_PX;
-    format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.3}mm\" height=\"{:.3}mm\" \
-         viewBox=\"0 0 {width:.1} {height:.1}\" font-family=\"sans-serif\">\n\
-         <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n{body}</svg>\n",
-        width / PX_PER_MM,
-        height / PX_PER_MM
-    )
+    document_true_scale(width, top - LABEL_PX, PX_PER_MM, &body)
 }
 
 /// A [`SCALE_BAR_MM`] bar with end ticks and its length, in the bottom-left corner of `f`.

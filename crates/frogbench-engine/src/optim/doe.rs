@@ -3,8 +3,8 @@
 //! and of the effects plot (Paper D eq. 7-8: `Ef_i = av_i+ / av - av_i- / av`), two-factor
 //! interactions, the combined response of eq. 9, and both plots as SVG.
 
-use super::svg::{Chart, COLOURS};
 use super::OptimError;
+use crate::plot::{colour, document, text, Axis, Frame, Marker, Stroke};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -205,35 +205,28 @@ impl DoeAnalysis {
             .map(|f| f.mean_low.max(f.mean_high))
             .fold(self.mean, f64::max);
         let pad = 0.1 * (hi - lo).max(1e-12);
-        let mut c = Chart::new(
-            160.0 + 110.0 * k,
-            380.0,
-            title,
-            "Average response",
-            (0.0, 3.0 * k),
-            (lo - pad, hi + pad),
+        let (w, h) = (160.0 + 110.0 * k, 380.0);
+        let f = Frame::chart(w, h, (0.0, 3.0 * k), (lo - pad, hi + pad));
+        let mut body = String::new();
+        f.axes(
+            &mut body,
+            Axis::bare(""),
+            Axis::nice("Average response", f.y),
         );
-        for (i, f) in self.main.iter().enumerate() {
+        for (i, e) in self.main.iter().enumerate() {
             let x0 = 3.0 * i as f64 + 1.0;
-            c.line(
-                &[(x0, f.mean_low), (x0 + 1.0, f.mean_high)],
-                COLOURS[0],
-                false,
-                true,
-            );
-            c.xlabel(x0, "-", 0);
-            c.xlabel(x0 + 1.0, "+", 0);
-            c.xlabel(x0 + 0.5, &f.name, 1);
+            let pts = [[x0, e.mean_low], [x0 + 1.0, e.mean_high]];
+            f.line(&mut body, &pts, &Stroke::data(colour(0), false));
+            f.markers(&mut body, &pts, &Marker::dot(colour(0)));
+            f.below(&mut body, x0, "-", 0);
+            f.below(&mut body, x0 + 1.0, "+", 0);
+            f.below(&mut body, x0 + 0.5, &e.name, 1);
         }
-        c.line(
-            &[(0.0, self.mean), (3.0 * k, self.mean)],
-            COLOURS[1],
-            true,
-            false,
-        );
-        let (px, py) = c.px(3.0 * k, self.mean);
-        c.text(px - 4.0, py - 5.0, "mean", 11.0, "end");
-        c.finish()
+        let mean = [[0.0, self.mean], [3.0 * k, self.mean]];
+        f.line(&mut body, &mean, &Stroke::data(colour(1), true));
+        let (px, py) = f.px(3.0 * k, self.mean);
+        text(&mut body, px - 4.0, py - 5.0, "mean", 11.0, "end");
+        document(w, h, title, &body)
     }
 
     /// The effects plot (Paper D Figure D-26 right): |normalised effect| of every factor in %.
@@ -251,25 +244,17 @@ impl DoeAnalysis {
             .fold(0.0, f64::max)
             .max(1e-9)
             * 1.1;
-        let mut c = Chart::new(
-            160.0 + 80.0 * k,
-            380.0,
-            title,
-            "Effect [%]",
-            (0.0, k),
-            (0.0, top),
-        );
-        for (i, (f, v)) in self.main.iter().zip(&e).enumerate() {
+        let (w, h) = (160.0 + 80.0 * k, 380.0);
+        let f = Frame::chart(w, h, (0.0, k), (0.0, top));
+        let mut body = String::new();
+        f.axes(&mut body, Axis::bare(""), Axis::nice("Effect [%]", f.y));
+        for (i, (fe, v)) in self.main.iter().zip(&e).enumerate() {
             let x = i as f64 + 0.5;
-            c.bar(
-                x,
-                0.6,
-                if v.is_finite() { *v } else { 0.0 },
-                COLOURS[i % COLOURS.len()],
-            );
-            c.xlabel(x, &f.name, 0);
+            let v = if v.is_finite() { *v } else { 0.0 };
+            f.bar(&mut body, x, 0.6, v, colour(i));
+            f.below(&mut body, x, &fe.name, 0);
         }
-        c.finish()
+        document(w, h, title, &body)
     }
 }
 
@@ -311,6 +296,7 @@ mod tests {
         assert!(
             svg.starts_with("<svg") && svg.contains("x4") && svg.trim_end().ends_with("</svg>")
         );
+        crate::plot::tests::well_formed(&svg).unwrap();
         assert!(a.effects_plot_svg("effects").contains("<rect"));
         assert!(d.analyse(&y[..3]).is_err());
         let c = combined_response(&[y.clone(), y.clone()], &[0.5, 0.5]).unwrap();

@@ -27,7 +27,6 @@ mod rng;
 mod robust;
 mod settings;
 mod subproblem;
-mod svg;
 pub mod testproblems;
 
 pub use approx::{Monomial, VariableMap};

@@ -2,12 +2,12 @@
 //! along the distance from TP, the wing rail solid and the nose rail dashed, panels for the
 //! normal force, the contact pressure S and the energy dissipation T-gamma (500 Hz zero-phase
 //! filtered, as the damage indices use them), the contact position on the wheel (unfiltered)
-//! and the vertical trajectory of the crossing-side wheel. Reuses the SVG writer of
-//! `geometry::plot`. Returns the SVG text; writing it is the caller's business.
+//! and the vertical trajectory of the crossing-side wheel, drawn with the engine's SVG writer
+//! (`crate::plot`). Returns the SVG text; writing it is the caller's business.
 
 use super::reference::Assessment;
 use super::series::Channel;
-use crate::geometry::plot::{document, text, Frame, COLOURS};
+use crate::plot::{colour, document, text, Axis, Frame, Stroke};
 
 /// One panel: y label, y range and step, and how to read a channel (`None`: the wheel
 /// trajectory, drawn once per passage).
@@ -83,29 +83,27 @@ pub fn passage_svg(title: &str, series: &[(&str, &Assessment)], x_range: (f64, f
     let mut body = String::new();
     let channels = [
         (Channel::WingRail, "wing", ""),
-        (Channel::NoseRail, "nose", "6 3"),
-        (Channel::PlainRail, "plain", "1 3"),
+        (Channel::NoseRail, "nose", Stroke::DASHED),
+        (Channel::PlainRail, "plain", Stroke::DOTTED),
     ];
     for (pi, p) in ps.iter().enumerate() {
-        let f = Frame {
-            left: 80.0,
-            top: 40.0 + pi as f64 * (h + gap),
-            width: w - 110.0,
-            height: h,
-            x: x_range,
-            y: p.y,
-            id: 100 + pi,
-            legend_at: (0.78, 0.0),
-        };
+        let top = 40.0 + pi as f64 * (h + gap);
+        let f = Frame::new(80.0, top, (w - 110.0, h), x_range, p.y)
+            .clipped(100 + pi)
+            .with_legend_at(0.78, 0.0);
         let xlabel = if pi + 1 == ps.len() {
             "distance from TP [mm]"
         } else {
             ""
         };
-        f.axes(&mut body, xlabel, p.label, 100.0, p.step);
+        f.axes(
+            &mut body,
+            Axis::step(xlabel, 100.0),
+            Axis::step(p.label, p.step),
+        );
         let mut row = 0;
         for (si, (label, a)) in series.iter().enumerate() {
-            let colour = COLOURS[si % COLOURS.len()];
+            let colour = colour(si);
             let ser = &a.passage.series;
             let inside = |x: f64| x >= x_range.0 - 50.0 && x <= x_range.1 + 50.0;
             let curves: Vec<(Option<usize>, &str, &str)> = if p.per_channel {
@@ -124,16 +122,17 @@ pub fn passage_svg(title: &str, series: &[(&str, &Assessment)], x_range: (f64, f
                     .filter(|&i| inside(ser.x[i] * 1e3))
                     .map(|i| [ser.x[i] * 1e3, (p.read)(a, ci.unwrap_or(0), i)])
                     .collect();
+                let stroke = Stroke::new(colour, 1.4, dash);
                 for r in runs(pts) {
-                    f.line(&mut body, &r, colour, 1.4, dash);
+                    f.line(&mut body, &r, &stroke);
                 }
                 if pi == 0 && series.len() == 1 {
-                    f.legend(&mut body, row, name, colour, dash);
+                    f.legend(&mut body, row, name, &stroke);
                     row += 1;
                 }
             }
             if pi == 0 && series.len() > 1 {
-                f.legend(&mut body, row, label, colour, "");
+                f.legend(&mut body, row, label, &Stroke::new(colour, 1.4, ""));
                 row += 1;
             }
         }

@@ -2,35 +2,28 @@
 //! iteration, the design path), a weight sweep's compromise set (Paper C Figure C-18), and a
 //! grid that puts several plots in one file.
 
-use crate::optim::svg::{Chart, COLOURS};
 use crate::optim::{History, WeightSweep};
-use std::fmt::Write;
+use crate::plot::{
+    colour, document, legend_entry, marker, text, Axis, Frame, Marker, Shape, Stroke,
+};
 
-fn colour(i: usize) -> &'static str {
-    COLOURS[i % COLOURS.len()]
+/// Size of the history's panels and the sweep plot, px.
+const PANEL: (f64, f64) = (760.0, 300.0);
+
+/// A legend entry for a 2 px line of `col`, at pixel `(x, y)`.
+fn legend(out: &mut String, x: f64, y: f64, label: &str, col: &str) {
+    legend_entry(out, x, y, label, &Stroke::data(col, false));
 }
 
-/// A legend entry drawn at pixel `(x, y)` in `c`.
-fn legend(c: &mut Chart, x: f64, y: f64, text: &str, col: &str) {
-    // A white backing so that the entry stays readable over the data lines.
-    let _ = write!(
-        c.out,
-        r#"<rect x="{:.1}" y="{:.1}" width="{:.1}" height="16" fill="white" fill-opacity="0.85"/>"#,
-        x - 3.0,
-        y - 12.0,
-        24.0 + 6.5 * text.chars().count() as f64
-    );
-    let _ = write!(
-        c.out,
-        r#"<rect x="{x:.1}" y="{:.1}" width="14" height="4" fill="{col}"/><text x="{:.1}" y="{y:.1}" font-size="11" fill="{col}">{}</text>"#,
-        y - 5.0,
-        x + 18.0,
-        text.replace('&', "&amp;")
-            .replace('<', "&lt;")
-            .replace('>', "&gt;")
-    );
+/// A 2 px line of `col` through `pts` (data units), dashed or solid, with dots or without.
+fn series(f: &Frame, out: &mut String, pts: &[[f64; 2]], col: &str, dashed: bool, dots: bool) {
+    f.line(out, pts, &Stroke::data(col, dashed));
+    if dots {
+        f.markers(out, pts, &Marker::dot(col));
+    }
 }
 
+/// The range of the finite values of `v`, padded by 8 % ((0, 1) if there are none).
 fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = v
         .filter(|x| x.is_finite())
@@ -44,12 +37,17 @@ fn range(v: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn iteration_ticks(c: &mut Chart, n: usize) {
-    c.xlabel(-1.0, "start", 0);
-    let step = (n / 10).max(1);
-    for i in (0..n).step_by(step) {
-        c.xlabel(i as f64, &i.to_string(), 0);
+/// A history panel with the data ranges `xr` and `yr` and the y label `ylabel`: its frame and
+/// its body with the axes, the iterations `0..n` (at most about ten) and "start" labelled below.
+fn history_panel(xr: (f64, f64), yr: (f64, f64), ylabel: &str, n: usize) -> (Frame, String) {
+    let f = Frame::chart(PANEL.0, PANEL.1, xr, yr);
+    let mut out = String::new();
+    f.axes(&mut out, Axis::bare(""), Axis::nice(ylabel, f.y));
+    f.below(&mut out, -1.0, "start", 0);
+    for i in (0..n).step_by((n / 10).max(1)) {
+        f.below(&mut out, i as f64, &i.to_string(), 0);
     }
+    (f, out)
 }
 
 /// The history of one run in three panels, one above the other: the objective of the start
@@ -71,110 +69,84 @@ pub fn history_svg(h: &History, title: &str) -> String {
         }
     };
     let ks = || -1..h.iterations.len() as i64;
+    let doc =
+        |what: &str, body: &str| document(PANEL.0, PANEL.1, &format!("{title}: {what}"), body);
     // Objective panel.
-    let cand_f: Vec<(f64, f64)> = ks()
+    let cand_f: Vec<[f64; 2]> = ks()
         .filter_map(|k| {
             candidate(k)
                 .and_then(|p| p.objective)
-                .map(|f| (k as f64, f))
+                .map(|f| [k as f64, f])
         })
         .collect();
-    let best_f: Vec<(f64, f64)> = h
+    let best_f: Vec<[f64; 2]> = h
         .iterations
         .iter()
         .enumerate()
         .filter(|(_, r)| r.best_objective.is_finite())
-        .map(|(k, r)| (k as f64, r.best_objective))
+        .map(|(k, r)| [k as f64, r.best_objective])
         .collect();
-    let yr = range(cand_f.iter().chain(&best_f).map(|p| p.1));
-    let mut a = Chart::new(
-        760.0,
-        300.0,
-        &format!("{title}: objective"),
-        "Objective",
-        xr,
-        yr,
-    );
-    a.line(&cand_f, colour(0), false, true);
-    a.line(&best_f, colour(1), true, false);
-    iteration_ticks(&mut a, n);
+    let yr = range(cand_f.iter().chain(&best_f).map(|p| p[1]));
+    let (f, mut a) = history_panel(xr, yr, "Objective", n);
+    series(&f, &mut a, &cand_f, colour(0), false, true);
+    series(&f, &mut a, &best_f, colour(1), true, false);
     legend(&mut a, 90.0, 58.0, "candidate of the iteration", colour(0));
-    legend(
-        &mut a,
-        90.0,
-        74.0,
-        "best so far (feasible first)",
-        colour(1),
-    );
+    let best = "best so far (feasible first)";
+    legend_entry(&mut a, 90.0, 74.0, best, &Stroke::data(colour(1), true));
     // Constraint panel.
     let m = h.constraint_names.len();
-    let series: Vec<Vec<(f64, f64)>> = (0..m)
+    let gs: Vec<Vec<[f64; 2]>> = (0..m)
         .map(|j| {
             ks().filter_map(|k| {
                 candidate(k)
                     .and_then(|p| p.constraints.get(j))
-                    .map(|g| (k as f64, *g))
+                    .map(|g| [k as f64, *g])
             })
             .collect()
         })
         .collect();
-    let yr = range(series.iter().flatten().map(|p| p.1).chain([1.0]));
-    let mut b = Chart::new(
-        760.0,
-        300.0,
-        &format!("{title}: constraints (g <= 1)"),
-        "g",
-        xr,
-        yr,
-    );
-    b.line(&[(xr.0, 1.0), (xr.1, 1.0)], "#333", true, false);
-    for (j, s) in series.iter().enumerate() {
-        b.line(s, colour(j + 2), false, true);
-        legend(
-            &mut b,
-            90.0 + 150.0 * j as f64,
-            58.0,
-            &h.constraint_names[j],
-            colour(j + 2),
-        );
+    let yr = range(gs.iter().flatten().map(|p| p[1]).chain([1.0]));
+    let (f, mut b) = history_panel(xr, yr, "g", n);
+    series(&f, &mut b, &[[xr.0, 1.0], [xr.1, 1.0]], "#333", true, false);
+    for (j, g) in gs.iter().enumerate() {
+        series(&f, &mut b, g, colour(j + 2), false, true);
+        let name = &h.constraint_names[j];
+        legend(&mut b, 90.0 + 150.0 * j as f64, 58.0, name, colour(j + 2));
     }
-    iteration_ticks(&mut b, n);
     // Design path panel.
-    let mut c = Chart::new(
-        760.0,
-        300.0,
-        &format!("{title}: design path (fraction of each range)"),
-        "(x - lower) / (upper - lower)",
-        xr,
-        (-0.05, 1.05),
-    );
+    let ylabel = "(x - lower) / (upper - lower)";
+    let (f, mut c) = history_panel(xr, (-0.05, 1.05), ylabel, n);
     for (i, v) in h.variables.iter().enumerate() {
         let frac = |x: f64| (x - v.lower) / v.range();
-        let centre: Vec<(f64, f64)> = h
+        let centre: Vec<[f64; 2]> = h
             .iterations
             .iter()
             .enumerate()
-            .filter_map(|(k, r)| r.centre.get(i).map(|x| (k as f64, frac(*x))))
+            .filter_map(|(k, r)| r.centre.get(i).map(|x| [k as f64, frac(*x)]))
             .collect();
-        c.line(&centre, colour(i), false, true);
+        series(&f, &mut c, &centre, colour(i), false, true);
         for upper in [false, true] {
-            let band: Vec<(f64, f64)> = h
+            let band: Vec<[f64; 2]> = h
                 .iterations
                 .iter()
                 .enumerate()
                 .filter_map(|(k, r)| {
                     let b = if upper { &r.upper } else { &r.lower };
-                    b.get(i).map(|x| (k as f64, frac(*x)))
+                    b.get(i).map(|x| [k as f64, frac(*x)])
                 })
                 .collect();
-            if band.len() > 1 {
-                c.line(&band, colour(i), true, false);
-            }
+            series(&f, &mut c, &band, colour(i), true, false);
         }
         legend(&mut c, 90.0 + 110.0 * i as f64, 58.0, &v.name, colour(i));
     }
-    iteration_ticks(&mut c, n);
-    grid_svg(&[a.finish(), b.finish(), c.finish()], 1)
+    grid_svg(
+        &[
+            doc("objective", &a),
+            doc("constraints (g <= 1)", &b),
+            doc("design path (fraction of each range)", &c),
+        ],
+        1,
+    )
 }
 
 /// The weight sweep in the plane of the two objectives (Paper C Figure C-18): every optimum
@@ -183,87 +155,49 @@ pub fn history_svg(h: &History, title: &str) -> String {
 pub fn sweep_svg(sweep: &WeightSweep, names: [&str; 2]) -> String {
     let xr = range(sweep.points.iter().map(|p| p.objectives[0]).chain([1.0]));
     let yr = range(sweep.points.iter().map(|p| p.objectives[1]).chain([1.0]));
-    let mut c = Chart::new(
-        640.0,
-        480.0,
-        "Weight sweep: compromise set",
-        names[1],
-        xr,
-        yr,
+    let (w, h) = (640.0, 480.0);
+    let f = Frame::chart(w, h, xr, yr);
+    let mut out = String::new();
+    f.axes(
+        &mut out,
+        Axis::nice(names[0], f.x),
+        Axis::nice(names[1], f.y),
     );
-    let front: Vec<(f64, f64)> = sweep
+    let front: Vec<[f64; 2]> = sweep
         .pareto
         .iter()
-        .map(|&i| (sweep.points[i].objectives[0], sweep.points[i].objectives[1]))
+        .map(|&i| sweep.points[i].objectives)
         .collect();
-    c.line(&front, colour(0), false, false);
+    series(&f, &mut out, &front, colour(0), false, false);
     for p in &sweep.points {
-        let (x, y) = c.px(p.objectives[0], p.objectives[1]);
+        let (x, y) = f.px(p.objectives[0], p.objectives[1]);
         if !(x.is_finite() && y.is_finite()) {
             continue;
         }
         let fill = if p.feasible { colour(0) } else { "white" };
-        let _ = write!(
-            c.out,
-            r#"<circle cx="{x:.1}" cy="{y:.1}" r="4.5" fill="{fill}" stroke="{}"/>"#,
-            colour(0)
-        );
-        c.text(
-            x + 7.0,
-            y - 6.0,
-            &format!("[{:.1}, {:.1}]", p.weights[0], p.weights[1]),
-            10.0,
-            "start",
-        );
+        let m = Marker {
+            shape: Shape::Circle,
+            size: 4.5,
+            fill,
+            stroke: colour(0),
+        };
+        marker(&mut out, x, y, &m);
+        let label = format!("[{:.1}, {:.1}]", p.weights[0], p.weights[1]);
+        text(&mut out, x + 7.0, y - 6.0, &label, 10.0, "start");
     }
-    let (x, y) = c.px(1.0, 1.0);
-    let _ = write!(
-        c.out,
-        r#"<rect x="{:.1}" y="{:.1}" width="9" height="9" fill="{}"/>"#,
-        x - 4.5,
-        y - 4.5,
-        colour(1)
-    );
-    c.text(x + 8.0, y + 14.0, "reference", 11.0, "start");
-    let (lo, _) = c.px(xr.0, yr.0);
-    let (hi, bottom) = c.px(xr.1, yr.0);
-    for k in 0..=4 {
-        let v = xr.0 + (xr.1 - xr.0) * k as f64 / 4.0;
-        c.xlabel(v, &format!("{v:.3}"), 0);
-    }
-    c.text(0.5 * (lo + hi), bottom + 34.0, names[0], 12.0, "middle");
-    c.finish()
-}
-
-fn size_of(svg: &str) -> (f64, f64) {
-    let attr = |name: &str| {
-        svg.find(&format!("{name}=\""))
-            .and_then(|i| {
-                let rest = &svg[i + name.len() + 2..];
-                rest.find('"').and_then(|j| rest[..j].parse::<f64>().ok())
-            })
-            .unwrap_or(400.0)
+    let (x, y) = f.px(1.0, 1.0);
+    let m = Marker {
+        shape: Shape::Square,
+        size: 4.5,
+        fill: colour(1),
+        stroke: "",
     };
-    (attr("width"), attr("height"))
+    marker(&mut out, x, y, &m);
+    text(&mut out, x + 8.0, y + 14.0, "reference", 11.0, "start");
+    document(w, h, "Weight sweep: compromise set", &out)
 }
 
 /// Several SVG documents (as written by these plots) in one, `cols` per row.
 pub fn grid_svg(panels: &[String], cols: usize) -> String {
-    let cols = cols.max(1);
-    let sizes: Vec<(f64, f64)> = panels.iter().map(|p| size_of(p)).collect();
-    let cell_w = sizes.iter().map(|s| s.0).fold(0.0, f64::max);
-    let cell_h = sizes.iter().map(|s| s.1).fold(0.0, f64::max);
-    let rows = panels.len().div_ceil(cols);
-    let (w, h) = (cell_w * cols as f64, cell_h * rows as f64);
-    let mut out = format!(
-        r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}"><rect width="{w}" height="{h}" fill="white"/>"##
-    );
-    for (k, p) in panels.iter().enumerate() {
-        let (x, y) = ((k % cols) as f64 * cell_w, (k / cols) as f64 * cell_h);
-        let body = p.trim_end();
-        let inner = body.strip_prefix("<svg ").unwrap_or(body);
-        let _ = write!(out, r#"<svg x="{x}" y="{y}" {inner}"#);
-    }
-    out.push_str("</svg>\n");
-    out
+    crate::plot::grid(panels, cols)
 }
