@@ -108,17 +108,17 @@ pub(crate) fn marker(out: &mut String, x: f64, y: f64, m: &Marker) {
 /// Appends a legend entry at `(x, y)` px (the left end of its line sample; the text's baseline
 /// is 4 px lower): a white backing, a line sample in `stroke` and `label`, 11 px.
 pub(crate) fn legend_entry(out: &mut String, x: f64, y: f64, label: &str, stroke: &Stroke) {
-    let w = 36.0 + 6.2 * label.chars().count() as f64;
+    let w = 31.0 + 6.2 * label.chars().count() as f64;
     let _ = write!(
         out,
         r#"<g><rect x="{:.1}" y="{:.1}" width="{w:.1}" height="16" fill="white" fill-opacity="0.85"/><line x1="{x:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" stroke="{}" stroke-width="2" stroke-dasharray="{}"/>"#,
         x - 3.0,
         y - 8.0,
-        x + 24.0,
+        x + 20.0,
         stroke.colour,
         stroke.dash
     );
-    text(out, x + 30.0, y + 4.0, label, 11.0, "start");
+    text(out, x + 25.0, y + 4.0, label, 11.0, "start");
     out.push_str("</g>\n");
 }
 

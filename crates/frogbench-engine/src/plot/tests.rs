@@ -93,15 +93,12 @@ fn a_frame_maps_data_to_pixels() {
 
 #[test]
 fn a_document_is_well_formed() {
-    let f = Frame::new(70.0, 40.0, (400.0, 200.0), (0.0, 10.0), (0.0, 5.0))
-        .clipped(3)
-        .with_legend_at(0.5, 0.0);
     let mut body = String::new();
-    f.axes(
-        &mut body,
-        Axis::step("x [mm]", 2.0),
-        Axis::nice("y & z", f.y),
-    );
+    let at = (0.5, 0.0);
+    let f = Frame::new(70.0, 40.0, (400.0, 200.0), (0.0, 10.0), (0.0, 5.0));
+    let f = f.with_legend_at(at.0, at.1).clipped(3);
+    let (x, y) = (Axis::step("x [mm]", 2.0), Axis::nice("y & z", f.y));
+    f.axes(&mut body, x, y);
     let s = Stroke::new(colour(0), 1.5, Stroke::DASHED);
     f.line(&mut body, &[[0.0, 0.0], [5.0, 5.0], [10.0, 1.0]], &s);
     f.markers(&mut body, &[[5.0, 5.0]], &Marker::dot(colour(1)));
