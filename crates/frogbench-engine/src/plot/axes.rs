@@ -5,8 +5,8 @@ use super::colour::{FRAME, GRID};
 use super::document::{escape, text};
 use std::fmt::Write;
 
-/// A "nice" tick step (1, 2 or 5 times a power of ten, data units) giving about five ticks
-/// over `span` (data units).
+/// A "nice" tick step (1, 2 or 5 times a power of ten, data units): the smallest that divides
+/// `span` (data units) into at most five intervals; 1 for an empty or non-finite span.
 pub(crate) fn nice_step(span: f64) -> f64 {
     let raw = span.abs() / 5.0;
     if !(raw.is_finite() && raw > 0.0) {
