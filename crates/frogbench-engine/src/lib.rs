@@ -17,6 +17,7 @@ pub mod fsutil;
 pub mod geometry;
 mod linalg;
 pub mod optim;
+pub(crate) mod plot;
 pub mod profile;
 pub mod run;
 pub mod session;
