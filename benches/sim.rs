@@ -4,7 +4,6 @@
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use frogbench_engine::session::Session;
-use frogbench_engine::sim::Prepared;
 use std::path::Path;
 use std::time::Duration;
 

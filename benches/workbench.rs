@@ -15,9 +15,9 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use frogbench::app::{update, Action, App, Effect};
-use frogbench_engine::qs::QuasiStatic;
 use frogbench_engine::run::dynamic::MovingTrack;
 use frogbench_engine::run::fe::FeRunner;
+use frogbench_engine::run::quasi_static::QuasiStatic;
 use frogbench_engine::run::{Models, RunModel};
 use frogbench_engine::session::Session;
 use std::path::PathBuf;

@@ -4,9 +4,9 @@
 
 use super::*;
 use crate::app::{update, Action, App, Key, KeyCode};
-use frogbench_engine::qs::QuasiStatic;
 use frogbench_engine::run::dynamic::MovingTrack;
 use frogbench_engine::run::fe::FeRunner;
+use frogbench_engine::run::quasi_static::QuasiStatic;
 use frogbench_engine::run::{Models, RunModel, RunRequest};
 use frogbench_engine::session::Session;
 use ratatui::backend::TestBackend;

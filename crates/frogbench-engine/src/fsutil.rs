@@ -63,6 +63,17 @@ pub fn checksum(bytes: &[u8]) -> String {
     format!("fnv1a64:{h:016x}")
 }
 
+/// The file `p` names, relative to the folder `base` unless `p` is absolute (how sessions and
+/// data files name the files they refer to).
+pub fn resolve(base: &Path, p: &str) -> PathBuf {
+    let q = Path::new(p);
+    if q.is_absolute() {
+        q.to_path_buf()
+    } else {
+        base.join(q)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -93,16 +104,5 @@ mod tests {
             .join("frogbench-no-such-dir-xyz")
             .join("f.txt");
         assert!(atomic_write(&p, b"x").is_err());
-    }
-}
-
-/// The file `p` names, relative to the folder `base` unless `p` is absolute (how sessions and
-/// data files name the files they refer to).
-pub fn resolve(base: &Path, p: &str) -> PathBuf {
-    let q = Path::new(p);
-    if q.is_absolute() {
-        q.to_path_buf()
-    } else {
-        base.join(q)
     }
 }
