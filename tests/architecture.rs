@@ -87,7 +87,7 @@ fn graph(src: &Path) -> BTreeMap<String, BTreeSet<String>> {
     g
 }
 
-/// The pairs of modules that reach each other.
+/// The imports `a -> b` that lie on a cycle (`b` reaches `a` again).
 fn cycles(g: &BTreeMap<String, BTreeSet<String>>) -> Vec<(String, String)> {
     let reach = |from: &str| {
         let mut seen = BTreeSet::new();
@@ -104,7 +104,7 @@ fn cycles(g: &BTreeMap<String, BTreeSet<String>>) -> Vec<(String, String)> {
     let mut out = Vec::new();
     for (a, deps) in g {
         for b in deps {
-            if a < b && reach(b).contains(a) {
+            if reach(b).contains(a) {
                 out.push((a.clone(), b.clone()));
             }
         }
@@ -126,6 +126,8 @@ fn the_crate_references_are_read_from_paths_and_groups() {
     g.insert("b".to_string(), BTreeSet::from(["c".to_string()]));
     g.insert("c".to_string(), BTreeSet::from(["a".to_string()]));
     assert_eq!(cycles(&g).len(), 3);
+    g.get_mut("c").unwrap().clear();
+    assert!(cycles(&g).is_empty());
 }
 
 #[test]
