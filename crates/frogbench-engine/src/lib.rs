@@ -20,6 +20,7 @@ pub mod profile;
 pub mod qs;
 pub mod run;
 pub mod session;
+pub mod signal;
 pub mod sim;
 pub mod track;
 pub mod vehicle;

@@ -2,8 +2,8 @@
 //! the leading wheelset's crossing-side wheel (the opposite wheel for the danger zone and the
 //! check rail):
 //!
-//! - the series of every rail body are low-pass filtered first ([`filter`], 500 Hz zero
-//!   phase), as the thesis does; maxima, KS values and the impact location use the filtered
+//! - the series of every rail body are low-pass filtered first ([`crate::signal::filter`],
+//!   second order, 500 Hz, zero phase), as the thesis does; maxima, KS values and the impact location use the filtered
 //!   series inside the crossing zone (`run.numerics.fine_zone_m`, -1 m to +1.5 m);
 //! - S(t): the largest filtered peak pressure over the crossing-side bodies (pressure is an
 //!   intensive quantity: the worst patch counts); W(t): the summed filtered T-gamma of the
@@ -16,14 +16,18 @@
 //!   circle towards the flange back on either wheel (the check rail's flange-back contact
 //!   excepted), unfiltered.
 
-pub mod filter;
 pub mod ks;
 pub mod objective;
 
+use crate::signal::filter::lowpass_zero_phase;
 use crate::sim::series::{Channel, Series};
 use crate::sim::{Derailment, Passage};
 use serde::Serialize;
 
+/// Order of the Butterworth low-pass applied to the series (Paper D 2).
+pub const LOWPASS_ORDER: usize = 2;
+/// Samples of odd reflection at each end of a series before it is filtered.
+pub const LOWPASS_PAD: usize = 64;
 /// A patch carries a contact when its load exceeds this fraction of the static wheel load.
 pub const CONTACT_FRACTION: f64 = 0.01;
 /// Start of the danger zone on the wheel: 45 mm from the tape circle towards the flange back,
@@ -104,7 +108,7 @@ pub fn evaluate(p: &Passage, st: &DamageSettings) -> (Indices, Filtered) {
         s.x.iter()
             .map(|&x| x >= st.zone.0 && x <= st.zone.1)
             .collect();
-    let lp = |v: &[f64]| filter::lowpass_zero_phase(v, fs, st.lowpass_hz);
+    let lp = |v: &[f64]| lowpass_zero_phase(v, fs, st.lowpass_hz, LOWPASS_ORDER, LOWPASS_PAD);
     let channels: Vec<[Vec<f64>; 3]> = s
         .channels
         .iter()

@@ -22,7 +22,6 @@ pub mod case;
 mod contact;
 pub mod edits;
 mod factor;
-mod filter;
 mod massdamping;
 pub mod model;
 mod monitor;

@@ -4,10 +4,10 @@
 //! Sign conventions of the outputs: forces in compression, displacements downward and pad
 //! compression positive; moments and shear forces as absolute values.
 
-use super::filter::lowpass_zero_phase;
 use super::model::TrackModel;
 use super::monitor::{Peak, ZoneMonitor};
 use super::settings::SimSettings;
+use crate::signal::filter::lowpass_zero_phase;
 use serde::{Deserialize, Serialize};
 
 /// Limits of the track responses for the constraints `g = value / limit <= 1` (Paper B
@@ -210,6 +210,12 @@ pub(crate) struct FinishInput<'a> {
     pub(crate) loss_time: f64,
 }
 
+/// The FE outputs' low-pass: 4th-order zero-phase Butterworth at `fc` (Hz) for the rate `fs`
+/// (Hz), the ends padded over three cut-off periods.
+fn lowpass(x: &[f64], fs: f64, fc: f64) -> Vec<f64> {
+    lowpass_zero_phase(x, fs, fc, 4, (3.0 * fs / fc).ceil() as usize)
+}
+
 /// Filters, picks the peaks inside the crossing zone and assembles the result.
 pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
     let s = f.settings;
@@ -222,7 +228,7 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
     let p2_series: Vec<Vec<f64>> = f
         .forces
         .iter()
-        .map(|fw| lowpass_zero_phase(fw, fs, s.p2_cutoff))
+        .map(|fw| lowpass(fw, fs, s.p2_cutoff))
         .collect();
     for (i, fw) in f.forces.iter().enumerate() {
         for (k, &v) in fw.iter().enumerate() {
@@ -236,7 +242,7 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
             }
         }
     }
-    let acc = lowpass_zero_phase(f.accel, fs, s.accel_cutoff);
+    let acc = lowpass(f.accel, fs, s.accel_cutoff);
     let stride = ((fs / s.output_rate).round() as usize).max(1);
     let idx: Vec<usize> = (0..=f.steps).step_by(stride).collect();
     let pick = |v: &[f64], scale: f64| idx.iter().map(|&k| v[k] * scale).collect::<Vec<f64>>();

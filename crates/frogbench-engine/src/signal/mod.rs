@@ -1,0 +1,4 @@
+//! Numeric helpers on sampled series shared by the models: the zero-phase Butterworth
+//! low-pass ([`filter`]).
+
+pub mod filter;
