@@ -16,7 +16,10 @@
 //!   circle towards the flange back on either wheel (the check rail's flange-back contact
 //!   excepted), unfiltered.
 
-pub mod ks;
+/// The KS aggregate under its historical path (`damage::ks::RHO`): [`crate::signal::ks`].
+pub mod ks {
+    pub use crate::signal::ks::{ks, RHO};
+}
 pub mod objective;
 
 use crate::signal::filter::lowpass_zero_phase;
@@ -168,9 +171,9 @@ pub fn evaluate(p: &Passage, st: &DamageSettings) -> (Indices, Filtered) {
         impact: (imp.0 > 0.0).then_some((imp.1, imp.0)),
         transition_start,
         transition_end,
-        ks_pressure: ks::ks(&inside(&sp), st.rho),
-        ks_t_gamma: ks::ks(&inside(&w), st.rho),
-        ks_normal_force: ks::ks(&inside(&f), st.rho),
+        ks_pressure: ks::ks(&inside(&sp), st.rho).unwrap_or(0.0),
+        ks_t_gamma: ks::ks(&inside(&w), st.rho).unwrap_or(0.0),
+        ks_normal_force: ks::ks(&inside(&f), st.rho).unwrap_or(0.0),
         s_wheel_min: s_min,
         danger_zone_contact: s_min <= -DANGER_ZONE,
         max_check_force: check.normal_force.iter().copied().fold(0.0, f64::max),

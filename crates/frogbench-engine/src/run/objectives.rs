@@ -7,8 +7,7 @@ use crate::geometry::{
     check, impact_width, BodyKind, Constraint, CrossingDesign, CrossingGeometry,
 };
 
-/// The Kreisselmeier-Steinhauser parameter rho (the thesis' mu), Paper C eq. 12-13.
-pub const KS_RHO: f64 = 50.0;
+pub use crate::signal::ks::{ks, RHO as KS_RHO};
 
 /// One objective: its value and the reference design's value (SI), with the unit it is shown
 /// in.
@@ -39,25 +38,6 @@ impl Objective {
     pub fn change(&self) -> Option<f64> {
         Some((self.value? - self.reference?) * self.scale)
     }
-}
-
-/// KS aggregate of the samples `f` (non-finite samples skipped): a smooth maximum,
-/// `fmax (1 + ln(sum exp(rho (f_i / fmax - 1))) / rho)`; `None` without a positive sample.
-pub fn ks(f: &[f64], rho: f64) -> Option<f64> {
-    let fmax = f
-        .iter()
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(f64::NAN, f64::max);
-    if fmax.is_nan() || fmax <= 0.0 {
-        return None;
-    }
-    let sum: f64 = f
-        .iter()
-        .filter(|v| v.is_finite())
-        .map(|v| (rho * (v / fmax - 1.0)).exp())
-        .sum();
-    Some(fmax * (1.0 + sum.ln() / rho))
 }
 
 /// The pressure envelope over the bodies at each sample, Pa (`NaN` where nothing touches).
