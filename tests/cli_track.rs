@@ -91,16 +91,16 @@ fn bad_track_inputs() {
     let ps = p.to_str().unwrap();
     bad_input(
         &["track", "simulate", "--pads", ps],
-        &[ps, "line 2", "positive"],
+        &[format!("{ps}:2:").as_str(), "positive"],
     );
     std::fs::write(&p, "x_m,pad_stiffness_mn_per_m\n17.0,65\n").unwrap();
     bad_input(
         &["track", "simulate", "--pads", ps],
-        &[ps, "line 2", "no sleeper"],
+        &[format!("{ps}:2:").as_str(), "no sleeper"],
     );
     std::fs::write(&p, "x,k\n0.3,65\n").unwrap();
     bad_input(
         &["track", "simulate", "--pads", ps],
-        &[ps, "line 1", "header"],
+        &[format!("{ps}:1:").as_str(), "header"],
     );
 }

@@ -3,6 +3,7 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
+use frogbench_engine::csvfile::{self, Row, Separator, Table};
 use frogbench_engine::track::fe::outputs::FeSeries;
 use frogbench_engine::track::fe::{
     self, receptance, simulate, static_response, FeCase, TrackModel,
@@ -188,67 +189,44 @@ fn receptance_cmd(a: &CaseArgs) -> CmdResult {
     Ok(s)
 }
 
+/// The layout of a pads file.
+const PADS: Table = Table {
+    columns: &["x_m", "pad_stiffness_mn_per_m", "usp_modulus_mn_per_m3"],
+    required: 2,
+    header: true,
+    separator: Separator::Comma,
+    min_rows: 1,
+};
+
 /// Applies a pads file to `model`; errors name the file and line.
 pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
-    let bad =
-        |line: usize, why: &str| CliError::Input(format!("{}, line {line}: {why}", path.display()));
-    let mut edited = 0;
-    let mut header = false;
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let cols: Vec<&str> = line.split(',').map(str::trim).collect();
-        if !header {
-            if cols.first() != Some(&"x_m") || cols.get(1) != Some(&"pad_stiffness_mn_per_m") {
-                return Err(bad(
-                    i + 1,
-                    "expected the header `x_m,pad_stiffness_mn_per_m[,usp_modulus_mn_per_m3]`",
-                ));
-            }
-            header = true;
-            continue;
-        }
-        let num = |k: usize| -> Result<Option<f64>, CliError> {
-            match cols.get(k) {
-                None | Some(&"") => Ok(None),
-                Some(t) => t
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|v| v.is_finite())
-                    .map(Some)
-                    .ok_or_else(|| bad(i + 1, &format!("`{t}` is not a number"))),
-            }
-        };
-        let x = num(0)?.ok_or_else(|| bad(i + 1, "x_m is missing"))?;
-        let k = num(1)?.ok_or_else(|| bad(i + 1, "pad_stiffness_mn_per_m is missing"))?;
+    let rows: Vec<Row<(f64, f64, Option<f64>)>> =
+        csvfile::read(path, &PADS).map_err(CliError::input)?;
+    let bad = |line: usize, why: &str| CliError::Input(format!("{}:{line}: {why}", path.display()));
+    for &Row {
+        line,
+        value: (x, k, usp),
+    } in &rows
+    {
         if k <= 0.0 {
-            return Err(bad(i + 1, "pad_stiffness_mn_per_m must be positive"));
+            return Err(bad(line, "pad_stiffness_mn_per_m must be positive"));
         }
-        let usp = num(2)?;
         let j = (0..model.supports.len())
             .min_by(|&a, &b| {
                 let d = |j: usize| (model.supports[j].x - x).abs();
                 d(a).total_cmp(&d(b))
             })
             .filter(|&j| (model.supports[j].x - x).abs() <= 0.05)
-            .ok_or_else(|| bad(i + 1, &format!("no sleeper within 50 mm of x = {x} m")))?;
+            .ok_or_else(|| bad(line, &format!("no sleeper within 50 mm of x = {x} m")))?;
         model.set_pad_stiffness(j, k * 1e6);
         if let Some(u) = usp {
             if u <= 0.0 {
-                return Err(bad(i + 1, "usp_modulus_mn_per_m3 must be positive"));
+                return Err(bad(line, "usp_modulus_mn_per_m3 must be positive"));
             }
             model.set_usp_modulus(j, Some(u * 1e6));
         }
-        edited += 1;
     }
-    if edited == 0 {
-        return Err(bad(text.lines().count().max(1), "no pad rows"));
-    }
-    Ok(edited)
+    Ok(rows.len())
 }
 
 fn simulate_cmd(a: &SimulateArgs) -> CmdResult {

@@ -10,6 +10,7 @@
 //! `docs/architecture.md` for the modules and the data flow.
 
 pub mod contact;
+pub mod csvfile;
 pub mod damage;
 pub mod datafile;
 pub mod export;

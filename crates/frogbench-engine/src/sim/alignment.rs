@@ -17,6 +17,7 @@
 //! (`amplitude (1 - cos(pi u)) / 2` from `start` to `end`, then `amplitude`), `measured` (a
 //! two-column text file `x_m value_mm`, linear, zero outside).
 
+use crate::csvfile::{self, Row, Separator, Table};
 use crate::session::{IrregularitySpec, RailSide};
 use std::f64::consts::PI;
 use std::path::Path;
@@ -219,38 +220,21 @@ fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
     ))
 }
 
-/// Reads `x_m value_mm` lines ('#' comments, blank lines skipped), x strictly increasing.
+/// Reads `x_m value_mm` lines (separated by white space, commas or semicolons; '#' comments
+/// and blank lines skipped), x strictly increasing, at least two points.
 fn read_two_columns(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let (mut xs, mut vs) = (Vec::new(), Vec::new());
-    for (n, line) in text.lines().enumerate() {
-        let l = line.split('#').next().unwrap_or("").trim();
-        if l.is_empty() {
-            continue;
-        }
-        let mut it = l.split(|c: char| c.is_whitespace() || c == ',' || c == ';');
-        let mut next = || it.by_ref().find(|s| !s.is_empty()).map(str::parse::<f64>);
-        match (next(), next()) {
-            (Some(Ok(x)), Some(Ok(v))) if x.is_finite() && v.is_finite() => {
-                if xs.last().is_some_and(|&p| x <= p) {
-                    return Err(format!("{}:{}: x must increase", path.display(), n + 1));
-                }
-                xs.push(x);
-                vs.push(v);
-            }
-            _ => {
-                return Err(format!(
-                    "{}:{}: expected `x_m value_mm`",
-                    path.display(),
-                    n + 1
-                ))
-            }
-        }
+    let table = Table {
+        columns: &["x_m", "value_mm"],
+        required: 2,
+        header: false,
+        separator: Separator::Loose,
+        min_rows: 2,
+    };
+    let rows: Vec<Row<(f64, f64)>> = csvfile::read(path, &table).map_err(|e| e.to_string())?;
+    if let Some(w) = rows.windows(2).find(|w| w[1].value.0 <= w[0].value.0) {
+        return Err(format!("{}:{}: x must increase", path.display(), w[1].line));
     }
-    if xs.len() < 2 {
-        return Err(format!("{}: fewer than two points", path.display()));
-    }
-    Ok((xs, vs))
+    Ok(rows.iter().map(|r| r.value).unzip())
 }
 
 #[cfg(test)]

@@ -1,6 +1,7 @@
 //! Two-column CSV tables of case files (VDBWN, tabulated trajectories).
 
 use super::super::FeError;
+use crate::csvfile::{self, Row, Separator, Table};
 use std::path::Path;
 
 /// Reads a two-column CSV table with the header `names` (e.g. `x_mm,vdbwn_mm`), `#` comments
@@ -19,55 +20,23 @@ pub fn parse_mm_table(
     path: &Path,
     names: [&str; 2],
 ) -> Result<(Vec<f64>, Vec<f64>), FeError> {
-    let csv = |line: usize, message: String| FeError::Csv {
-        path: path.to_path_buf(),
-        line,
-        message,
+    let table = Table {
+        columns: &names,
+        required: 2,
+        header: true,
+        separator: Separator::Comma,
+        min_rows: 2,
     };
-    let mut header = false;
-    let (mut a, mut b) = (Vec::new(), Vec::new());
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let cols: Vec<&str> = line.split(',').map(str::trim).collect();
-        if !header {
-            if cols != names {
-                return Err(csv(
-                    i + 1,
-                    format!("expected the header `{}`", names.join(",")),
-                ));
-            }
-            header = true;
-            continue;
-        }
-        if cols.len() != 2 {
-            return Err(csv(
-                i + 1,
-                format!("expected 2 columns, found {}", cols.len()),
-            ));
-        }
-        let mut v = [0.0; 2];
-        for k in 0..2 {
-            v[k] = cols[k]
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    csv(
-                        i + 1,
-                        format!("`{}` is not a number ({})", cols[k], names[k]),
-                    )
-                })?;
-        }
-        a.push(v[0] * 1e-3);
-        b.push(v[1] * 1e-3);
-    }
-    if a.len() < 2 {
-        return Err(csv(text.lines().count(), "fewer than 2 data rows".into()));
-    }
-    Ok((a, b))
+    let rows: Vec<Row<(f64, f64)>> = csvfile::parse(text, &path.display().to_string(), &table)
+        .map_err(|e| FeError::Csv {
+            path: path.to_path_buf(),
+            line: e.line,
+            message: e.why,
+        })?;
+    Ok(rows
+        .iter()
+        .map(|r| (r.value.0 * 1e-3, r.value.1 * 1e-3))
+        .unzip())
 }
 
 #[cfg(test)]
