@@ -2,6 +2,7 @@
 //! vehicle data in `profiles/vehicles/`): one error type that names the file, the dotted key and
 //! what was expected, and the shared steps (read, deserialise with the key path, range checks).
 
+use crate::check::{self, RangeError};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 use thiserror::Error;
@@ -26,7 +27,7 @@ pub enum DataFileError {
         why: String,
     },
     /// A value out of range.
-    #[error("{path}: {key} = {value}: {why}")]
+    #[error("{path}: {key} = {}: {why}", crate::check::show(*value))]
     Invalid {
         /// The file (or the built-in name).
         path: String,
@@ -35,7 +36,7 @@ pub enum DataFileError {
         /// The value.
         value: f64,
         /// What was expected.
-        why: &'static str,
+        why: String,
     },
 }
 
@@ -57,12 +58,12 @@ pub fn parse<T: DeserializeOwned>(text: &str, origin: &str) -> Result<T, DataFil
 }
 
 /// An [`DataFileError::Invalid`] for `key = value` of `origin`.
-pub fn invalid(origin: &str, key: &str, value: f64, why: &'static str) -> DataFileError {
+pub fn invalid(origin: &str, key: &str, value: f64, why: impl Into<String>) -> DataFileError {
     DataFileError::Invalid {
         path: origin.to_string(),
         key: key.to_string(),
         value,
-        why,
+        why: why.into(),
     }
 }
 
@@ -73,14 +74,13 @@ pub fn check_ranges(
     positive: &[(&str, f64)],
     non_negative: &[(&str, f64)],
 ) -> Result<(), DataFileError> {
-    if let Some(&(k, v)) = positive.iter().find(|(_, v)| !(v.is_finite() && *v > 0.0)) {
-        return Err(invalid(origin, k, v, "expected a positive number"));
+    let range =
+        |e: RangeError| invalid(origin, &e.key, e.value, format!("expected {}", e.expected));
+    for &(k, v) in positive {
+        check::positive(k, v).map_err(range)?;
     }
-    if let Some(&(k, v)) = non_negative
-        .iter()
-        .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
-    {
-        return Err(invalid(origin, k, v, "expected a number >= 0"));
+    for &(k, v) in non_negative {
+        check::non_negative(k, v).map_err(range)?;
     }
     Ok(())
 }
@@ -110,6 +110,8 @@ mod tests {
             e.to_string().contains("x = -1: expected a number >= 0"),
             "{e}"
         );
+        let e = check_ranges("d", &[("y", 1e300)], &[("x", f64::NAN)]).unwrap_err();
+        assert_eq!(e.to_string(), "d: x = NaN: expected a number >= 0");
         let e = read(Path::new("/nonexistent/frogbench.toml")).unwrap_err();
         assert!(matches!(e, DataFileError::Io { .. }));
     }

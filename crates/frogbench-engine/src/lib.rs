@@ -9,6 +9,7 @@
 //! millimetres and kilonewtons only at the edges, where names say so (`x_mm`). See
 //! `docs/architecture.md` for the modules and the data flow.
 
+pub mod check;
 pub mod contact;
 pub mod csvfile;
 pub mod damage;

@@ -6,6 +6,7 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
+use crate::check::{self, RangeError};
 use crate::fsutil::{atomic_write, checksum};
 use crate::geometry::{
     BodyKind, Crossing, CrossingDesign, CrossingGeometry, MeasuredCrossing, MeasuredSource,
@@ -250,15 +251,48 @@ pub enum SessionError {
         why: String,
     },
     /// A value out of its range, or an inconsistent combination.
-    #[error("{path}: {key}: {why}")]
+    #[error("{path}{}: {key}: {why}", line_suffix(*line))]
     Invalid {
         /// The file.
         path: String,
+        /// 1-based line of the key (or of its table when the key is not written; 0 if
+        /// unknown, and then not shown).
+        line: usize,
         /// Dotted key path.
         key: String,
         /// What was expected.
         why: String,
     },
+}
+
+/// `:line` of a message, or nothing for line 0 (unknown).
+fn line_suffix(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
+}
+
+impl SessionError {
+    /// The error with the line of its key in the session's TOML `text` (range errors are found
+    /// after deserialising, where the lines are gone).
+    fn with_line(self, text: &str) -> SessionError {
+        match self {
+            SessionError::Invalid {
+                path,
+                line: 0,
+                key,
+                why,
+            } => SessionError::Invalid {
+                path,
+                line: lines::key_line(text, &key),
+                key,
+                why,
+            },
+            e => e,
+        }
+    }
 }
 
 /// A loaded session with the notes made while loading.
@@ -307,7 +341,7 @@ impl Session {
                 why,
             }
         })?;
-        session.validate(origin)?;
+        session.validate(origin).map_err(|e| e.with_line(text))?;
         Ok(session)
     }
 
@@ -342,6 +376,7 @@ impl Session {
     /// Serialises the session to TOML text.
     pub fn to_toml(&self) -> Result<String, SessionError> {
         toml::to_string_pretty(self).map_err(|e| SessionError::Invalid {
+            line: 0,
             path: self.name.clone(),
             key: "(session)".into(),
             why: e.to_string(),
@@ -387,6 +422,7 @@ impl Session {
     /// Checks ranges and combinations, naming the key of the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
         let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
             path: origin.to_string(),
             key: key.to_string(),
             why,
@@ -434,10 +470,9 @@ impl Session {
             ("run.output_rate_hz", self.run.output_rate_hz),
             ("run.lowpass_hz", self.run.lowpass_hz),
         ];
+        let range = |e: RangeError| bad(&e.key, e.why());
         for (key, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(bad(key, format!("expected a positive number, found {v}")));
-            }
+            check::positive(key, v).map_err(range)?;
         }
         let non_negative = [
             (
@@ -451,9 +486,7 @@ impl Session {
             ("run.friction", self.run.friction),
         ];
         for (key, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(bad(key, format!("expected a number >= 0, found {v}")));
-            }
+            check::non_negative(key, v).map_err(range)?;
         }
         if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(
@@ -527,6 +560,7 @@ impl Session {
         base: &Path,
     ) -> Result<Profile, SessionError> {
         let bad = |why: String| SessionError::Invalid {
+            line: 0,
             path: self.name.clone(),
             key: key.to_string(),
             why,
@@ -560,6 +594,7 @@ impl Session {
     pub fn geometry(&self, base: &Path) -> Result<Box<dyn CrossingGeometry>, SessionError> {
         if self.profiles.measured_crossing.is_empty() {
             let c = Crossing::new(&self.crossing).map_err(|e| SessionError::Invalid {
+                line: 0,
                 path: self.name.clone(),
                 key: "crossing".into(),
                 why: e.to_string(),
@@ -570,6 +605,7 @@ impl Session {
         for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
             let key = format!("profiles.measured_crossing[{i}]");
             let bad = |why: String| SessionError::Invalid {
+                line: 0,
                 path: self.name.clone(),
                 key: key.clone(),
                 why,
@@ -586,6 +622,7 @@ impl Session {
             });
         }
         let m = MeasuredCrossing::new(sources).map_err(|e| SessionError::Invalid {
+            line: 0,
             path: self.name.clone(),
             key: "profiles.measured_crossing".into(),
             why: e.to_string(),
@@ -604,6 +641,7 @@ pub fn resolve(base: &Path, p: &str) -> PathBuf {
     }
 }
 
+mod lines;
 mod simulation;
 pub use simulation::{IrregularitySpec, Numerics, RailSide};
 

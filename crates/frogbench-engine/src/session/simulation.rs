@@ -1,6 +1,7 @@
 //! The simulation settings of a session: user irregularities, numerics, and their checks.
 
 use super::{Session, SessionError};
+use crate::check;
 use serde::{Deserialize, Serialize};
 
 /// Which rails an irregularity moves.
@@ -75,6 +76,7 @@ impl Session {
     /// Checks the vehicle frame, the objective and the numerics, naming the key.
     pub(super) fn validate_simulation(&self, origin: &str) -> Result<(), SessionError> {
         let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
             path: origin.to_string(),
             key: key.to_string(),
             why,
@@ -126,18 +128,10 @@ impl Session {
                 ));
             }
         }
-        if !(n.table_step_mm.is_finite() && n.table_step_mm >= 0.5 && n.table_step_mm <= 50.0) {
-            return Err(bad(
-                "run.numerics.table_step_mm",
-                format!("expected 0.5..=50, found {}", n.table_step_mm),
-            ));
-        }
-        if !(4..=100).contains(&n.fastsim_grid) {
-            return Err(bad(
-                "run.numerics.fastsim_grid",
-                format!("expected 4..=100, found {}", n.fastsim_grid),
-            ));
-        }
+        let range = |e: check::RangeError| bad(&e.key, e.why());
+        check::in_range("run.numerics.table_step_mm", n.table_step_mm, 0.5, 50.0).map_err(range)?;
+        let grid = n.fastsim_grid as f64;
+        check::in_range("run.numerics.fastsim_grid", grid, 4.0, 100.0).map_err(range)?;
         Ok(())
     }
 }

@@ -62,6 +62,31 @@ fn out_of_range_values_name_the_key() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("run.speed_kmh") && e.contains("-5"), "{e}");
+    // Range errors carry the key's line (`file:line: key: why`), values printed short.
+    let line = |key: &str| {
+        1 + DEFAULT_TOML[..DEFAULT_TOML.find(key).unwrap()]
+            .matches('\n')
+            .count()
+    };
+    let e = Session::parse(&with("speed_kmh = 140.0", "speed_kmh = 0.0"), "s.toml")
+        .unwrap_err()
+        .to_string();
+    let want = format!(
+        "s.toml:{}: run.speed_kmh: expected a positive number, found 0",
+        line("speed_kmh =")
+    );
+    assert_eq!(e, want);
+    let e = Session::parse(
+        &with("table_step_mm = 10.0", "table_step_mm = 1e300"),
+        "s.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    let want = format!(
+        "s.toml:{}: run.numerics.table_step_mm: expected 0.5..=50, found 1e300",
+        line("table_step_mm =")
+    );
+    assert_eq!(e, want);
     let e = Session::parse(&with("x_end_m = 30.0", "x_end_m = -20.0"), "s.toml")
         .unwrap_err()
         .to_string();

@@ -104,6 +104,12 @@ pub enum FeError {
     Solver(String),
 }
 
+impl From<crate::check::RangeError> for FeError {
+    fn from(e: crate::check::RangeError) -> FeError {
+        FeError::invalid(e.key.clone(), e.why())
+    }
+}
+
 impl FeError {
     /// An [`FeError::Invalid`] for `field`.
     pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> FeError {

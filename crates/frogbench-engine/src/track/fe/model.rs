@@ -297,39 +297,19 @@ impl TrackModel {
     }
 }
 
-/// `Err` unless `v` is finite.
+/// `Err` unless `v` is finite ([`crate::check::finite`]).
 pub(crate) fn finite(field: &str, v: f64) -> Result<(), FeError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(FeError::invalid(field, "must be a finite number"))
-    }
+    Ok(crate::check::finite(field, v)?)
 }
 
-/// `Err` unless `v` is finite and > 0.
+/// `Err` unless `v` is finite and > 0 ([`crate::check::positive`]).
 pub(crate) fn positive(field: &str, v: f64) -> Result<(), FeError> {
-    finite(field, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(FeError::invalid(
-            field,
-            format!("must be positive, got {v}"),
-        ))
-    }
+    Ok(crate::check::positive(field, v)?)
 }
 
-/// `Err` unless `v` is finite and >= 0.
+/// `Err` unless `v` is finite and >= 0 ([`crate::check::non_negative`]).
 pub(crate) fn non_negative(field: &str, v: f64) -> Result<(), FeError> {
-    finite(field, v)?;
-    if v >= 0.0 {
-        Ok(())
-    } else {
-        Err(FeError::invalid(
-            field,
-            format!("must not be negative, got {v}"),
-        ))
-    }
+    Ok(crate::check::non_negative(field, v)?)
 }
 
 #[cfg(test)]

@@ -1,0 +1,109 @@
+//! Range checks of input values shared by the readers of sessions, data files and FE cases:
+//! each names the key of the value, and the caller's error adds the file (and the line where
+//! it knows one).
+
+use thiserror::Error;
+
+/// A value outside its range.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{key}: {}", self.why())]
+pub struct RangeError {
+    /// Dotted key of the value, e.g. `run.speed_kmh`.
+    pub key: String,
+    /// The value found (in the unit of the key).
+    pub value: f64,
+    /// What was expected, e.g. "a positive number".
+    pub expected: String,
+}
+
+impl RangeError {
+    /// `expected ..., found ...`, the value with [`show`].
+    pub fn why(&self) -> String {
+        format!("expected {}, found {}", self.expected, show(self.value))
+    }
+}
+
+/// `value` printed short: as Rust prints it when that is short, else with 6 significant
+/// digits, in scientific notation outside `1e-3..1e7` (1e300 is `1e300`, not 301 digits).
+pub fn show(value: f64) -> String {
+    let plain = format!("{value}");
+    if plain.len() <= 12 {
+        return plain;
+    }
+    let trim = |m: &str| match m.contains('.') {
+        true => m.trim_end_matches('0').trim_end_matches('.').to_string(),
+        false => m.to_string(),
+    };
+    let a = value.abs();
+    if (1e-3..1e7).contains(&a) {
+        let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+        return trim(&format!("{value:.decimals$}"));
+    }
+    let sci = format!("{value:.5e}");
+    match sci.split_once('e') {
+        Some((m, e)) => format!("{}e{e}", trim(m)),
+        None => sci,
+    }
+}
+
+fn check(key: &str, value: f64, ok: bool, expected: impl Into<String>) -> Result<(), RangeError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(RangeError {
+            key: key.to_string(),
+            value,
+            expected: expected.into(),
+        })
+    }
+}
+
+/// `Err` unless `value` is finite.
+pub fn finite(key: &str, value: f64) -> Result<(), RangeError> {
+    check(key, value, true, "a finite number")
+}
+
+/// `Err` unless `value` is finite and > 0.
+pub fn positive(key: &str, value: f64) -> Result<(), RangeError> {
+    check(key, value, value > 0.0, "a positive number")
+}
+
+/// `Err` unless `value` is finite and >= 0.
+pub fn non_negative(key: &str, value: f64) -> Result<(), RangeError> {
+    check(key, value, value >= 0.0, "a number >= 0")
+}
+
+/// `Err` unless `value` is finite and in `lo..=hi`.
+pub fn in_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), RangeError> {
+    let ok = value >= lo && value <= hi;
+    check(key, value, ok, format!("{}..={}", show(lo), show(hi)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checks_name_the_key_and_print_values_short() {
+        assert!(positive("a", 1.0).is_ok() && non_negative("a", 0.0).is_ok());
+        assert!(in_range("a", 0.5, 0.5, 50.0).is_ok() && finite("a", -3.0).is_ok());
+        let e = positive("run.speed_kmh", 0.0).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "run.speed_kmh: expected a positive number, found 0"
+        );
+        let e = non_negative("x", f64::NAN).unwrap_err();
+        assert_eq!(e.why(), "expected a number >= 0, found NaN");
+        let e = in_range("t", 1e300, 0.5, 50.0).unwrap_err();
+        assert_eq!(e.why(), "expected 0.5..=50, found 1e300");
+        assert_eq!(
+            finite("f", f64::INFINITY).unwrap_err().why(),
+            "expected a finite number, found inf"
+        );
+        assert_eq!(show(-1.2345678e-20), "-1.23457e-20");
+        assert_eq!(show(0.1 + 0.2), "0.3");
+        assert_eq!(show(1234.56789012), "1234.57");
+        assert_eq!(show(1.5e300), "1.5e300");
+        assert_eq!(show(-65.0), "-65");
+    }
+}
