@@ -3,7 +3,7 @@
 //! design (rail tables, model, static equilibrium). Run with `cargo bench --bench sim`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench_engine::session::Session;
+use frogbench_engine::session::{Session, VehicleKind};
 use frogbench_engine::sim::Prepared;
 use std::path::Path;
 use std::time::Duration;
@@ -11,11 +11,11 @@ use std::time::Duration;
 fn passage(c: &mut Criterion) {
     let mut g = c.benchmark_group("standard passage");
     g.sample_size(10).measurement_time(Duration::from_secs(4));
-    for model in ["wheelset", "bogie", "vehicle"] {
+    for model in VehicleKind::ALL {
         let mut s = Session::default_session();
-        s.vehicle.model = model.into();
+        s.vehicle.model = model;
         let p = Prepared::new(&s, Path::new(".")).unwrap();
-        g.bench_function(model, |b| b.iter(|| black_box(p.run().unwrap())));
+        g.bench_function(model.name(), |b| b.iter(|| black_box(p.run().unwrap())));
     }
     g.finish();
 }

@@ -3,6 +3,7 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
+use frogbench_engine::session::VehicleKind;
 use frogbench_engine::sim::{Prepared, SimError};
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -63,7 +64,7 @@ pub fn run(a: BenchArgs) -> CmdResult {
     let mut out = BTreeMap::new();
     for model in &a.models {
         let mut s = session.clone();
-        s.vehicle.model = model.clone();
+        s.vehicle.model = model.parse().map_err(CliError::Input)?;
         let t = Instant::now();
         let p = Prepared::new(&s, &base).map_err(sim_error)?;
         let prepare_ms = t.elapsed().as_secs_f64() * 1e3;
@@ -86,10 +87,10 @@ pub fn run(a: BenchArgs) -> CmdResult {
                 prepare_ms: round(prepare_ms, 3),
                 steps: first.stats.steps,
                 fine_steps: first.stats.fine_steps,
-                wheelsets: match model.as_str() {
-                    "wheelset" => 1,
-                    "bogie" => 2,
-                    _ => 4,
+                wheelsets: match s.vehicle.model {
+                    VehicleKind::Wheelset => 1,
+                    VehicleKind::Bogie => 2,
+                    VehicleKind::Vehicle => 4,
                 },
                 simulated_s: round(first.duration, 6),
                 real_time_factor: round(first.duration / (median * 1e-3), 2),

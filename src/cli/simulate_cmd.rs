@@ -121,7 +121,7 @@ fn sim_error(e: SimError) -> CliError {
 fn overridden(a: &SimulateArgs) -> Result<(Session, PathBuf), CliError> {
     let (mut s, base) = load_session(a.session.as_deref())?;
     if let Some(m) = &a.model {
-        s.vehicle.model = m.clone();
+        s.vehicle.model = m.parse().map_err(CliError::Input)?;
     }
     if let Some(al) = &a.alignment {
         s.run.alignment = al.clone();

@@ -3,7 +3,7 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
-use frogbench_engine::csvfile::{self, Row, Separator, Table};
+use frogbench_engine::csvfile::{self, Row, Table};
 use frogbench_engine::track::fe::outputs::FeSeries;
 use frogbench_engine::track::fe::{
     self, receptance, simulate, static_response, FeCase, TrackModel,
@@ -190,13 +190,11 @@ fn receptance_cmd(a: &CaseArgs) -> CmdResult {
 }
 
 /// The layout of a pads file.
-const PADS: Table = Table {
-    columns: &["x_m", "pad_stiffness_mn_per_m", "usp_modulus_mn_per_m3"],
-    required: 2,
-    header: true,
-    separator: Separator::Comma,
-    min_rows: 1,
-};
+const PADS: Table = Table::with_header(
+    &["x_m", "pad_stiffness_mn_per_m", "usp_modulus_mn_per_m3"],
+    2,
+    1,
+);
 
 /// Applies a pads file to `model`; errors name the file and line.
 pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError> {

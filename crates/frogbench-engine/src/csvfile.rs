@@ -46,6 +46,32 @@ pub struct Table<'a> {
     pub min_rows: usize,
 }
 
+impl<'a> Table<'a> {
+    /// A comma-separated table whose first line names the `columns`, the first `required` of
+    /// them in every row, at least `min_rows` rows.
+    pub const fn with_header(columns: &'a [&'a str], required: usize, min_rows: usize) -> Self {
+        Table {
+            columns,
+            required,
+            header: true,
+            separator: Separator::Comma,
+            min_rows,
+        }
+    }
+
+    /// A table without a header, every column in every row, fields separated by
+    /// [`Separator::Loose`], at least `min_rows` rows.
+    pub const fn loose(columns: &'a [&'a str], min_rows: usize) -> Self {
+        Table {
+            columns,
+            required: columns.len(),
+            header: false,
+            separator: Separator::Loose,
+            min_rows,
+        }
+    }
+}
+
 /// One data row and its 1-based line.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row<T> {

@@ -1,28 +1,10 @@
 use super::*;
 
-const XY: Table = Table {
-    columns: &["x_mm", "v_mm"],
-    required: 2,
-    header: true,
-    separator: Separator::Comma,
-    min_rows: 2,
-};
+const XY: Table = Table::with_header(&["x_mm", "v_mm"], 2, 2);
 
-const PADS: Table = Table {
-    columns: &["x_m", "k", "usp"],
-    required: 2,
-    header: true,
-    separator: Separator::Comma,
-    min_rows: 1,
-};
+const PADS: Table = Table::with_header(&["x_m", "k", "usp"], 2, 1);
 
-const LOOSE: Table = Table {
-    columns: &["x_m", "value_mm"],
-    required: 2,
-    header: false,
-    separator: Separator::Loose,
-    min_rows: 2,
-};
+const LOOSE: Table = Table::loose(&["x_m", "value_mm"], 2);
 
 fn xy(text: &str) -> Result<Vec<Row<(f64, f64)>>, CsvError> {
     parse(text, "t.csv", &XY)

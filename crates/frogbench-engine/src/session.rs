@@ -93,7 +93,7 @@ pub struct ProfileRef {
 #[serde(deny_unknown_fields, default)]
 pub struct VehicleSettings {
     /// Vehicle configuration: "wheelset", "bogie" or "vehicle".
-    pub model: String,
+    pub model: VehicleKind,
     /// Vehicle data file (under `profiles/vehicles/`), empty for the built-in default.
     pub file: String,
     /// Static wheel load, kN (89 kN: the VIRM coach of Papers D and E).
@@ -104,18 +104,18 @@ pub struct VehicleSettings {
     pub flange_back_distance_mm: f64,
     /// Frame of the single-wheelset configuration: "fixed" (moves with the track centre line)
     /// or "sprung" (a mass carried by the primary suspension, free to move vertically).
-    pub frame: String,
+    pub frame: FrameKind,
 }
 
 impl Default for VehicleSettings {
     fn default() -> Self {
         VehicleSettings {
-            model: "wheelset".into(),
+            model: VehicleKind::Wheelset,
             file: String::new(),
             static_wheel_load_kn: 89.0,
             wheel_radius_mm: 460.0,
             flange_back_distance_mm: 1360.0,
-            frame: "fixed".into(),
+            frame: FrameKind::Fixed,
         }
     }
 }
@@ -251,7 +251,7 @@ pub enum SessionError {
         why: String,
     },
     /// A value out of its range, or an inconsistent combination.
-    #[error("{path}{}: {key}: {why}", line_suffix(*line))]
+    #[error("{path}{}: {key}: {why}", lines::line_suffix(*line))]
     Invalid {
         /// The file.
         path: String,
@@ -263,36 +263,6 @@ pub enum SessionError {
         /// What was expected.
         why: String,
     },
-}
-
-/// `:line` of a message, or nothing for line 0 (unknown).
-fn line_suffix(line: usize) -> String {
-    if line == 0 {
-        String::new()
-    } else {
-        format!(":{line}")
-    }
-}
-
-impl SessionError {
-    /// The error with the line of its key in the session's TOML `text` (range errors are found
-    /// after deserialising, where the lines are gone).
-    fn with_line(self, text: &str) -> SessionError {
-        match self {
-            SessionError::Invalid {
-                path,
-                line: 0,
-                key,
-                why,
-            } => SessionError::Invalid {
-                path,
-                line: lines::key_line(text, &key),
-                key,
-                why,
-            },
-            e => e,
-        }
-    }
 }
 
 /// A loaded session with the notes made while loading.
@@ -497,15 +467,6 @@ impl Session {
                 ),
             ));
         }
-        if !["wheelset", "bogie", "vehicle"].contains(&self.vehicle.model.as_str()) {
-            return Err(bad(
-                "vehicle.model",
-                format!(
-                    "expected \"wheelset\", \"bogie\" or \"vehicle\", found {:?}",
-                    self.vehicle.model
-                ),
-            ));
-        }
         if self.run.lowpass_hz >= 0.5 * self.run.output_rate_hz {
             return Err(bad(
                 "run.lowpass_hz",
@@ -643,7 +604,8 @@ pub fn resolve(base: &Path, p: &str) -> PathBuf {
 
 mod lines;
 mod simulation;
-pub use simulation::{IrregularitySpec, Numerics, RailSide};
+pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};
+pub use simulation::{FrameKind, Numerics, VehicleKind};
 
 #[cfg(test)]
 mod tests;

@@ -10,6 +10,7 @@
 //! `M_body = 8 Q / g - 2 M_bogie - 4 M_wheelset`.
 
 use crate::datafile::{self, DataFileError};
+use crate::session::{FrameKind, VehicleKind};
 use serde::Deserialize;
 use std::path::Path;
 use thiserror::Error;
@@ -262,12 +263,13 @@ pub enum VehicleModel {
 
 impl VehicleModel {
     /// From the session's `vehicle.model` and `vehicle.frame`.
-    pub fn parse(model: &str, sprung: bool) -> Result<VehicleModel, VehicleError> {
+    pub fn new(model: VehicleKind, frame: FrameKind) -> VehicleModel {
         match model {
-            "wheelset" => Ok(VehicleModel::Wheelset { sprung }),
-            "bogie" => Ok(VehicleModel::Bogie),
-            "vehicle" => Ok(VehicleModel::Vehicle),
-            other => Err(VehicleError::UnknownModel(other.to_string())),
+            VehicleKind::Wheelset => VehicleModel::Wheelset {
+                sprung: frame == FrameKind::Sprung,
+            },
+            VehicleKind::Bogie => VehicleModel::Bogie,
+            VehicleKind::Vehicle => VehicleModel::Vehicle,
         }
     }
 
@@ -328,6 +330,5 @@ mod tests {
             VehicleData::load("no/such.toml", Path::new(".")),
             Err(VehicleError::Data(DataFileError::Io { .. }))
         ));
-        assert!(VehicleModel::parse("train", false).is_err());
     }
 }

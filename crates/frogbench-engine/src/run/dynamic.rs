@@ -215,7 +215,7 @@ mod tests {
     #[test]
     fn a_bad_vehicle_is_a_setup_error() {
         let mut s = Session::default_session();
-        s.vehicle.model = "tram".into();
+        s.vehicle.file = "no_such_vehicle.toml".into();
         let e = MovingTrack::new(true).run(&request(s)).unwrap_err();
         assert!(matches!(e, RunError::Setup(_)), "{e}");
     }

@@ -1,7 +1,38 @@
 //! The line of a dotted key (`run.numerics.fine_step_us`, `run.irregularities[1].kind`) in a
 //! session's TOML text, for the messages of range errors found after deserialising.
 
+use super::SessionError;
 use toml_edit::{ImDocument, Item, TableLike};
+
+/// `:line` of a message, or nothing for line 0 (unknown).
+pub(super) fn line_suffix(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
+}
+
+impl SessionError {
+    /// The error with the line of its key in the session's TOML `text` (range errors are found
+    /// after deserialising, where the lines are gone).
+    pub(super) fn with_line(self, text: &str) -> SessionError {
+        match self {
+            SessionError::Invalid {
+                path,
+                line: 0,
+                key,
+                why,
+            } => SessionError::Invalid {
+                path,
+                line: key_line(text, &key),
+                key,
+                why,
+            },
+            e => e,
+        }
+    }
+}
 
 /// 1-based line where `key` is written in `text`; for a key left at its default, the line of
 /// the nearest enclosing table that is written; 0 when not even that is found.

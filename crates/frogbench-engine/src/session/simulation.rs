@@ -4,43 +4,60 @@ use super::{Session, SessionError};
 use crate::check;
 use serde::{Deserialize, Serialize};
 
-/// Which rails an irregularity moves.
+/// Vehicle configuration of a session (`vehicle.model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
-pub enum RailSide {
-    /// The crossing-side rail.
-    Crossing,
-    /// The opposite (stock-rail side) rail.
-    Opposite,
-    /// Both rails.
-    Both,
+pub enum VehicleKind {
+    /// One wheelset under its frame.
+    Wheelset,
+    /// One bogie: two wheelsets.
+    Bogie,
+    /// The whole vehicle: two bogies, four wheelsets.
+    Vehicle,
 }
 
-/// A user-defined irregularity of the track alignment (see `sim::alignment`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IrregularitySpec {
-    /// "dip", "sine", "ramp" or "measured".
-    pub kind: String,
-    /// Which rails.
-    pub rail: RailSide,
-    /// "lateral" (positive towards the rail's field side) or "vertical" (positive up).
-    pub direction: String,
-    /// Start, m from TP.
-    #[serde(default)]
-    pub start_m: f64,
-    /// End, m from TP.
-    #[serde(default)]
-    pub end_m: f64,
-    /// Amplitude (dip depth with its sign, sine amplitude, ramp height), mm.
-    #[serde(default)]
-    pub amplitude_mm: f64,
-    /// Wavelength of a sine, m.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub wavelength_m: Option<f64>,
-    /// Measured file (`x_m value_mm` per line), relative to the session folder.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub file: Option<String>,
+impl VehicleKind {
+    /// Every configuration, in the order of the session docs.
+    pub const ALL: [VehicleKind; 3] = [
+        VehicleKind::Wheelset,
+        VehicleKind::Bogie,
+        VehicleKind::Vehicle,
+    ];
+
+    /// Name as in the session ("wheelset", "bogie", "vehicle").
+    pub fn name(self) -> &'static str {
+        match self {
+            VehicleKind::Wheelset => "wheelset",
+            VehicleKind::Bogie => "bogie",
+            VehicleKind::Vehicle => "vehicle",
+        }
+    }
+}
+
+impl std::str::FromStr for VehicleKind {
+    type Err = String;
+
+    /// From its session name; the error lists the names.
+    fn from_str(s: &str) -> Result<VehicleKind, String> {
+        VehicleKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                format!(
+                    "unknown vehicle model {s:?}: expected \"wheelset\", \"bogie\" or \"vehicle\""
+                )
+            })
+    }
+}
+
+/// Frame of the single-wheelset configuration (`vehicle.frame`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrameKind {
+    /// The frame moves with the track centre line.
+    Fixed,
+    /// A mass carried by the primary suspension, free to move vertically.
+    Sprung,
 }
 
 /// Numerical settings of the moving-track simulation (docs/simulation.md).
@@ -73,7 +90,7 @@ impl Default for Numerics {
 }
 
 impl Session {
-    /// Checks the vehicle frame, the objective and the numerics, naming the key.
+    /// Checks the objective and the numerics, naming the key.
     pub(super) fn validate_simulation(&self, origin: &str) -> Result<(), SessionError> {
         let bad = |key: &str, why: String| SessionError::Invalid {
             line: 0,
@@ -81,15 +98,6 @@ impl Session {
             key: key.to_string(),
             why,
         };
-        if !["fixed", "sprung"].contains(&self.vehicle.frame.as_str()) {
-            return Err(bad(
-                "vehicle.frame",
-                format!(
-                    "expected \"fixed\" or \"sprung\", found {:?}",
-                    self.vehicle.frame
-                ),
-            ));
-        }
         let r = &self.run;
         let w = r.objective_weights;
         if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && w[0] + w[1] > 0.0) {

@@ -68,25 +68,28 @@ fn out_of_range_values_name_the_key() {
             .matches('\n')
             .count()
     };
-    let e = Session::parse(&with("speed_kmh = 140.0", "speed_kmh = 0.0"), "s.toml")
-        .unwrap_err()
-        .to_string();
-    let want = format!(
-        "s.toml:{}: run.speed_kmh: expected a positive number, found 0",
-        line("speed_kmh =")
-    );
-    assert_eq!(e, want);
-    let e = Session::parse(
-        &with("table_step_mm = 10.0", "table_step_mm = 1e300"),
-        "s.toml",
-    )
-    .unwrap_err()
-    .to_string();
-    let want = format!(
-        "s.toml:{}: run.numerics.table_step_mm: expected 0.5..=50, found 1e300",
-        line("table_step_mm =")
-    );
-    assert_eq!(e, want);
+    for (key, from, to, why) in [
+        (
+            "run.speed_kmh",
+            "speed_kmh = 140.0",
+            "0.0",
+            "a positive number, found 0",
+        ),
+        (
+            "run.numerics.table_step_mm",
+            "table_step_mm = 10.0",
+            "1e300",
+            "0.5..=50, found 1e300",
+        ),
+    ] {
+        let (name, _) = from.split_once(" = ").unwrap();
+        let e = Session::parse(&with(from, &format!("{name} = {to}")), "s.toml").unwrap_err();
+        let want = format!(
+            "s.toml:{}: {key}: expected {why}",
+            line(&format!("{name} ="))
+        );
+        assert_eq!(e.to_string(), want);
+    }
     let e = Session::parse(&with("x_end_m = 30.0", "x_end_m = -20.0"), "s.toml")
         .unwrap_err()
         .to_string();
@@ -99,6 +102,25 @@ fn out_of_range_values_name_the_key() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("vehicle.model") && e.contains("tram"), "{e}");
+    // The enums' serde errors list the allowed values, with the key and its line.
+    let start = format!("s.toml:{}: vehicle.model: ", line("model = \"wheelset\""));
+    assert!(e.starts_with(&start), "{e}");
+    assert!(
+        e.contains("expected one of `wheelset`, `bogie`, `vehicle`"),
+        "{e}"
+    );
+    let text = with("# direction = \"vertical\"", "direction = \"up\"");
+    let text = text.replacen(
+        "# kind = \"dip\"",
+        "[[run.irregularities]]\nkind = \"dip\"\nrail = \"both\"",
+        1,
+    );
+    let e = Session::parse(&text, "s.toml").unwrap_err().to_string();
+    assert!(
+        e.contains("run.irregularities[0].direction")
+            && e.contains("expected `lateral` or `vertical`"),
+        "{e}"
+    );
 }
 
 #[test]

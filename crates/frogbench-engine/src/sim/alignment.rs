@@ -17,18 +17,72 @@
 //! (`amplitude (1 - cos(pi u)) / 2` from `start` to `end`, then `amplitude`), `measured` (a
 //! two-column text file `x_m value_mm`, linear, zero outside).
 
-use crate::csvfile::{self, Row, Separator, Table};
-use crate::session::{IrregularitySpec, RailSide};
+use crate::csvfile::{self, Row, Table};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::path::Path;
 
-/// Direction of an offset.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Which rails an irregularity moves (session `rail`: "crossing", "opposite", "both").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RailSide {
+    /// The crossing-side rail.
+    Crossing,
+    /// The opposite (stock-rail side) rail.
+    Opposite,
+    /// Both rails.
+    Both,
+}
+
+/// Direction of an offset (session `direction`: "lateral", "vertical").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Direction {
     /// Lateral, positive towards the rail's field side.
     Lateral,
     /// Vertical, positive up.
     Vertical,
+}
+
+/// Shape of a user-defined irregularity (session `kind`; module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IrregularityKind {
+    /// A full cosine dip from `start_m` to `end_m`.
+    Dip,
+    /// A sine of `wavelength_m` between `start_m` and `end_m`.
+    Sine,
+    /// A half-cosine ramp from `start_m` to `end_m`, then constant.
+    Ramp,
+    /// A measured file `x_m value_mm`.
+    Measured,
+}
+
+/// A user-defined irregularity of the track alignment (session `[[run.irregularities]]`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct IrregularitySpec {
+    /// The shape.
+    pub kind: IrregularityKind,
+    /// Which rails.
+    pub rail: RailSide,
+    /// Lateral (positive towards the rail's field side) or vertical (positive up).
+    pub direction: Direction,
+    /// Start, m from TP.
+    #[serde(default)]
+    pub start_m: f64,
+    /// End, m from TP.
+    #[serde(default)]
+    pub end_m: f64,
+    /// Amplitude (dip depth with its sign, sine amplitude, ramp height), mm.
+    #[serde(default)]
+    pub amplitude_mm: f64,
+    /// Wavelength of a sine, m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wavelength_m: Option<f64>,
+    /// Measured file (`x_m value_mm` per line), relative to the session folder.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<String>,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -170,33 +224,19 @@ impl Alignment {
 }
 
 fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
-    let direction = match s.direction.as_str() {
-        "lateral" => Direction::Lateral,
-        "vertical" => Direction::Vertical,
-        d => {
-            return Err(format!(
-                "direction {d:?}: expected \"lateral\" or \"vertical\""
-            ))
-        }
-    };
-    let shape = match s.kind.as_str() {
-        "dip" => Shape::Dip,
-        "ramp" => Shape::Ramp,
-        "sine" => match s.wavelength_m {
+    let shape = match s.kind {
+        IrregularityKind::Dip => Shape::Dip,
+        IrregularityKind::Ramp => Shape::Ramp,
+        IrregularityKind::Sine => match s.wavelength_m {
             Some(w) if w.is_finite() && w > 0.0 => Shape::Sine { wavelength: w },
             _ => return Err("a sine needs wavelength_m > 0".into()),
         },
-        "measured" => {
+        IrregularityKind::Measured => {
             let Some(f) = &s.file else {
                 return Err("a measured irregularity needs `file`".into());
             };
             let (x, v) = read_two_columns(&crate::session::resolve(base, f))?;
             Shape::Measured { x, v }
-        }
-        k => {
-            return Err(format!(
-                "kind {k:?}: expected \"dip\", \"sine\", \"ramp\" or \"measured\""
-            ))
         }
     };
     let measured = matches!(shape, Shape::Measured { .. });
@@ -216,20 +256,19 @@ fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
         s.amplitude_mm * 1e-3
     };
     Ok(comp(
-        s.rail, direction, s.start_m, s.end_m, amplitude, shape,
+        s.rail,
+        s.direction,
+        s.start_m,
+        s.end_m,
+        amplitude,
+        shape,
     ))
 }
 
 /// Reads `x_m value_mm` lines (separated by white space, commas or semicolons; '#' comments
 /// and blank lines skipped), x strictly increasing, at least two points.
 fn read_two_columns(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let table = Table {
-        columns: &["x_m", "value_mm"],
-        required: 2,
-        header: false,
-        separator: Separator::Loose,
-        min_rows: 2,
-    };
+    let table = Table::loose(&["x_m", "value_mm"], 2);
     let rows: Vec<Row<(f64, f64)>> = csvfile::read(path, &table).map_err(|e| e.to_string())?;
     if let Some(w) = rows.windows(2).find(|w| w[1].value.0 <= w[0].value.0) {
         return Err(format!("{}:{}: x must increase", path.display(), w[1].line));
@@ -238,79 +277,5 @@ fn read_two_columns(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn named_cases_have_the_printed_sizes() {
-        // Paper D 6 / Figure D-22: irr_1 8 mm dip over 10 m, irr_2 5 mm lateral amplitude over
-        // 12 m from -16 to -4 m, irr_3 gauge 1433 mm from -5 to 5 m. Tolerance 1e-12 m.
-        let base = Path::new(".");
-        let a = Alignment::new("irr_1", &[], base).unwrap();
-        assert!((a.at(0.0).crossing.1 + 8e-3).abs() < 1e-12);
-        assert_eq!(a.at(5.5), RailOffsets::default());
-        let b = Alignment::new("irr_2", &[], base).unwrap();
-        assert!((b.at(-13.0).opposite.0 - 5e-3).abs() < 1e-12);
-        assert_eq!(b.at(-3.0), RailOffsets::default());
-        let c = Alignment::new("irr_3", &[], base).unwrap();
-        let o = c.at(0.0);
-        assert!((o.crossing.0 + o.opposite.0 + 2e-3).abs() < 1e-12, "{o:?}");
-        assert!(c.at(7.0).crossing.0.abs() < 1e-15);
-        assert!(Alignment::new("irr_9", &[], base).is_err());
-    }
-
-    #[test]
-    fn user_components_add_and_bad_ones_are_named() {
-        let spec = IrregularitySpec {
-            kind: "ramp".into(),
-            rail: RailSide::Crossing,
-            direction: "vertical".into(),
-            start_m: 0.0,
-            end_m: 2.0,
-            amplitude_mm: 3.0,
-            wavelength_m: None,
-            file: None,
-        };
-        let a = Alignment::new("ideal", std::slice::from_ref(&spec), Path::new(".")).unwrap();
-        assert!((a.at(1.0).crossing.1 - 1.5e-3).abs() < 1e-12);
-        assert!((a.at(9.0).crossing.1 - 3e-3).abs() < 1e-12);
-        let bad = IrregularitySpec {
-            kind: "sine".into(),
-            ..spec
-        };
-        let e = Alignment::new("ideal", &[bad], Path::new(".")).unwrap_err();
-        assert!(
-            e.contains("irregularities[0]") && e.contains("wavelength"),
-            "{e}"
-        );
-    }
-
-    #[test]
-    fn measured_file_is_read_and_interpolated() {
-        let dir = std::env::temp_dir().join(format!("frogbench-align-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        std::fs::write(
-            dir.join("dip.txt"),
-            "# x_m value_mm\n-1.0 0\n0.0 -2.0\n1.0 0\n",
-        )
-        .unwrap();
-        std::fs::write(dir.join("bad.txt"), "0 1\n0 2\n").unwrap();
-        let spec = |file: &str| IrregularitySpec {
-            kind: "measured".into(),
-            rail: RailSide::Both,
-            direction: "vertical".into(),
-            start_m: 0.0,
-            end_m: 0.0,
-            amplitude_mm: 0.0,
-            wavelength_m: None,
-            file: Some(file.into()),
-        };
-        let a = Alignment::new("ideal", &[spec("dip.txt")], &dir).unwrap();
-        let o = a.at(-0.5);
-        assert!((o.crossing.1 + 1e-3).abs() < 1e-12 && (o.opposite.1 + 1e-3).abs() < 1e-12);
-        assert_eq!(a.at(2.0), RailOffsets::default());
-        let e = Alignment::new("ideal", &[spec("bad.txt")], &dir).unwrap_err();
-        assert!(e.contains("bad.txt") && e.contains("increase"), "{e}");
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
-}
+#[path = "alignment_tests.rs"]
+mod tests;

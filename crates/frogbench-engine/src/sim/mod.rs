@@ -140,8 +140,7 @@ impl Prepared {
     ) -> Result<Prepared, SimError> {
         let rail = s.rail_profile(base).map_err(input)?;
         let geo: Arc<dyn CrossingGeometry> = Arc::from(s.geometry(base).map_err(input)?);
-        let vehicle =
-            VehicleModel::parse(&s.vehicle.model, s.vehicle.frame == "sprung").map_err(input)?;
+        let vehicle = VehicleModel::new(s.vehicle.model, s.vehicle.frame);
         let track_data = TrackData::load(&s.track.file, base).map_err(input)?;
         let t = &s.track;
         let track = MovingTrack::new(

@@ -6,16 +6,18 @@ use super::*;
 use crate::damage::{evaluate, Indices};
 use crate::geometry::{reference_design, NoseSection};
 use crate::profile::{Profile, ProfileKind};
-use crate::session::{IrregularitySpec, RailSide};
+use crate::session::{
+    Direction, FrameKind, IrregularityKind, IrregularitySpec, RailSide, VehicleKind,
+};
 
 fn base() -> &'static Path {
     Path::new(".")
 }
 
-fn plain(model: &str, frame: &str) -> Session {
+fn plain(model: VehicleKind, frame: FrameKind) -> Session {
     let mut s = Session::default_session();
-    s.vehicle.model = model.into();
-    s.vehicle.frame = frame.into();
+    s.vehicle.model = model;
+    s.vehicle.frame = frame;
     s.run.x_start_m = -45.0;
     s.run.x_end_m = -40.0;
     s
@@ -34,10 +36,10 @@ fn static_equilibrium_wheel_load_equals_the_static_load() {
     // Tolerance 0.01 % of 89 kN (8.9 N; measured 0.09 N): the Newton iteration on the contact
     // height converges far below that.
     for (model, frame) in [
-        ("wheelset", "fixed"),
-        ("wheelset", "sprung"),
-        ("bogie", "fixed"),
-        ("vehicle", "fixed"),
+        (VehicleKind::Wheelset, FrameKind::Fixed),
+        (VehicleKind::Wheelset, FrameKind::Sprung),
+        (VehicleKind::Bogie, FrameKind::Fixed),
+        (VehicleKind::Vehicle, FrameKind::Fixed),
     ] {
         let s = plain(model, frame);
         let p = simulate(&s, base()).unwrap();
@@ -48,7 +50,7 @@ fn static_equilibrium_wheel_load_equals_the_static_load() {
             .enumerate()
         {
             let worst = w.iter().map(|v| (v - q).abs()).fold(0.0, f64::max);
-            assert!(worst < 1e-4 * q, "{model}/{frame} wheel {k}: {worst} N");
+            assert!(worst < 1e-4 * q, "{model:?}/{frame:?} wheel {k}: {worst} N");
         }
     }
 }
@@ -57,7 +59,7 @@ fn static_equilibrium_wheel_load_equals_the_static_load() {
 fn plain_track_ideal_alignment_has_no_impact_and_steady_forces() {
     // Ideal plain track: the normal force, the pressure and the lateral position stay constant
     // (within 0.05 %, 1 MPa, 1 micrometre) and only the running rails carry the wheels.
-    let s = plain("wheelset", "fixed");
+    let s = plain(VehicleKind::Wheelset, FrameKind::Fixed);
     let p = simulate(&s, base()).unwrap();
     let ser = &p.series;
     let c = ser.channel(Channel::ClosureRail);
@@ -100,9 +102,9 @@ fn free_conical_wheelset_runs_with_klingels_wavelength() {
     s.run.x_end_m = -45.0;
     s.run.speed_kmh = 36.0;
     let ramp = |rail: RailSide, amplitude_mm: f64| IrregularitySpec {
-        kind: "ramp".into(),
+        kind: IrregularityKind::Ramp,
         rail,
-        direction: "lateral".into(),
+        direction: Direction::Lateral,
         start_m: -97.0,
         end_m: -96.0,
         amplitude_mm,
@@ -301,11 +303,11 @@ fn lateral_semi_axis_a2_trades_pressure_against_t_gamma() {
 fn derailment_is_a_result_not_an_error() {
     // The crossing-side rail moves 30 mm to its field side over 1 m while the wheelset is held
     // by its suspension: the wheel runs off the rail head. The run stops and says so.
-    let mut s = plain("wheelset", "fixed");
+    let mut s = plain(VehicleKind::Wheelset, FrameKind::Fixed);
     s.run.irregularities = vec![IrregularitySpec {
-        kind: "ramp".into(),
+        kind: IrregularityKind::Ramp,
         rail: RailSide::Crossing,
-        direction: "lateral".into(),
+        direction: Direction::Lateral,
         start_m: -44.0,
         end_m: -43.0,
         amplitude_mm: 30.0,

@@ -1,7 +1,7 @@
 //! Two-column CSV tables of case files (VDBWN, tabulated trajectories).
 
 use super::super::FeError;
-use crate::csvfile::{self, Row, Separator, Table};
+use crate::csvfile::{self, Row, Table};
 use std::path::Path;
 
 /// Reads a two-column CSV table with the header `names` (e.g. `x_mm,vdbwn_mm`), `#` comments
@@ -20,13 +20,7 @@ pub fn parse_mm_table(
     path: &Path,
     names: [&str; 2],
 ) -> Result<(Vec<f64>, Vec<f64>), FeError> {
-    let table = Table {
-        columns: &names,
-        required: 2,
-        header: true,
-        separator: Separator::Comma,
-        min_rows: 2,
-    };
+    let table = Table::with_header(&names, 2, 2);
     let rows: Vec<Row<(f64, f64)>> = csvfile::parse(text, &path.display().to_string(), &table)
         .map_err(|e| FeError::Csv {
             path: path.to_path_buf(),
