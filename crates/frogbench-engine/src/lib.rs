@@ -9,7 +9,9 @@
 //! millimetres and kilonewtons only at the edges, where names say so (`x_mm`). See
 //! `docs/architecture.md` for the modules and the data flow.
 
+pub mod check;
 pub mod contact;
+pub mod csvfile;
 pub mod damage;
 pub mod datafile;
 pub mod export;
@@ -21,6 +23,7 @@ pub(crate) mod plot;
 pub mod profile;
 pub mod run;
 pub mod session;
+pub mod signal;
 pub mod sim;
 pub mod track;
 pub mod vehicle;

@@ -6,6 +6,7 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
+use crate::check::{self, RangeError};
 use crate::fsutil::{atomic_write, checksum, resolve};
 use crate::geometry::{BodyKind, CrossingDesign};
 use serde::{Deserialize, Serialize};
@@ -88,7 +89,7 @@ pub struct ProfileRef {
 #[serde(deny_unknown_fields, default)]
 pub struct VehicleSettings {
     /// Vehicle configuration: "wheelset", "bogie" or "vehicle".
-    pub model: String,
+    pub model: VehicleKind,
     /// Vehicle data file (under `profiles/vehicles/`), empty for the built-in default.
     pub file: String,
     /// Static wheel load, kN (89 kN: the VIRM coach of Papers D and E).
@@ -99,18 +100,18 @@ pub struct VehicleSettings {
     pub flange_back_distance_mm: f64,
     /// Frame of the single-wheelset configuration: "fixed" (moves with the track centre line)
     /// or "sprung" (a mass carried by the primary suspension, free to move vertically).
-    pub frame: String,
+    pub frame: FrameKind,
 }
 
 impl Default for VehicleSettings {
     fn default() -> Self {
         VehicleSettings {
-            model: "wheelset".into(),
+            model: VehicleKind::Wheelset,
             file: String::new(),
             static_wheel_load_kn: 89.0,
             wheel_radius_mm: 460.0,
             flange_back_distance_mm: 1360.0,
-            frame: "fixed".into(),
+            frame: FrameKind::Fixed,
         }
     }
 }
@@ -231,10 +232,13 @@ pub enum SessionError {
         why: String,
     },
     /// A value out of its range, or an inconsistent combination.
-    #[error("{path}: {key}: {why}")]
+    #[error("{path}{}: {key}: {why}", lines::line_suffix(*line))]
     Invalid {
         /// The file.
         path: String,
+        /// 1-based line of the key (or of its table when the key is not written; 0 if
+        /// unknown, and then not shown).
+        line: usize,
         /// Dotted key path.
         key: String,
         /// What was expected.
@@ -288,7 +292,7 @@ impl Session {
                 why,
             }
         })?;
-        session.validate(origin)?;
+        session.validate(origin).map_err(|e| e.with_line(text))?;
         Ok(session)
     }
 
@@ -323,6 +327,7 @@ impl Session {
     /// Serialises the session to TOML text.
     pub fn to_toml(&self) -> Result<String, SessionError> {
         toml::to_string_pretty(self).map_err(|e| SessionError::Invalid {
+            line: 0,
             path: self.name.clone(),
             key: "(session)".into(),
             why: e.to_string(),
@@ -368,6 +373,7 @@ impl Session {
     /// Checks ranges and combinations, naming the key of the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
         let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
             path: origin.to_string(),
             key: key.to_string(),
             why,
@@ -415,10 +421,9 @@ impl Session {
             ("run.output_rate_hz", self.run.output_rate_hz),
             ("run.lowpass_hz", self.run.lowpass_hz),
         ];
+        let range = |e: RangeError| bad(&e.key, e.why());
         for (key, v) in positive {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(bad(key, format!("expected a positive number, found {v}")));
-            }
+            check::positive(key, v).map_err(range)?;
         }
         let non_negative = [
             (
@@ -432,9 +437,7 @@ impl Session {
             ("run.friction", self.run.friction),
         ];
         for (key, v) in non_negative {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(bad(key, format!("expected a number >= 0, found {v}")));
-            }
+            check::non_negative(key, v).map_err(range)?;
         }
         if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(
@@ -442,15 +445,6 @@ impl Session {
                 format!(
                     "must be beyond run.x_start_m ({} m), found {} m",
                     self.run.x_start_m, self.run.x_end_m
-                ),
-            ));
-        }
-        if !["wheelset", "bogie", "vehicle"].contains(&self.vehicle.model.as_str()) {
-            return Err(bad(
-                "vehicle.model",
-                format!(
-                    "expected \"wheelset\", \"bogie\" or \"vehicle\", found {:?}",
-                    self.vehicle.model
                 ),
             ));
         }
@@ -480,10 +474,12 @@ impl Session {
     }
 }
 
+mod lines;
 mod simulation;
+pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};
 pub use crate::sim::Numerics;
 pub use crate::track::fe::SleeperEdit;
-pub use simulation::{IrregularitySpec, RailSide};
+pub use crate::vehicle::{FrameKind, VehicleKind};
 
 #[cfg(test)]
 mod tests;

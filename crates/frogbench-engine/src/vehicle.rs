@@ -11,7 +11,7 @@
 //! `M_body = 8 Q / g - 2 M_bogie - 4 M_wheelset`.
 
 use crate::datafile::{self, DataFileError};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
 
@@ -33,9 +33,6 @@ pub enum VehicleError {
     /// The data file could not be read or has a bad value.
     #[error(transparent)]
     Data(#[from] DataFileError),
-    /// An unknown configuration name.
-    #[error("unknown vehicle model {0:?}: expected \"wheelset\", \"bogie\" or \"vehicle\"")]
-    UnknownModel(String),
 }
 
 /// Wheelset mass data.
@@ -246,6 +243,62 @@ impl VehicleData {
     }
 }
 
+/// Vehicle configuration as a session names it (`vehicle.model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum VehicleKind {
+    /// One wheelset under its frame.
+    Wheelset,
+    /// One bogie: two wheelsets.
+    Bogie,
+    /// The whole vehicle: two bogies, four wheelsets.
+    Vehicle,
+}
+
+impl VehicleKind {
+    /// Every configuration, in the order of the session docs.
+    pub const ALL: [VehicleKind; 3] = [
+        VehicleKind::Wheelset,
+        VehicleKind::Bogie,
+        VehicleKind::Vehicle,
+    ];
+
+    /// Name as in the session ("wheelset", "bogie", "vehicle").
+    pub fn name(self) -> &'static str {
+        match self {
+            VehicleKind::Wheelset => "wheelset",
+            VehicleKind::Bogie => "bogie",
+            VehicleKind::Vehicle => "vehicle",
+        }
+    }
+}
+
+impl std::str::FromStr for VehicleKind {
+    type Err = String;
+
+    /// From its session name; the error lists the names.
+    fn from_str(s: &str) -> Result<VehicleKind, String> {
+        VehicleKind::ALL
+            .into_iter()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| {
+                format!(
+                    "unknown vehicle model {s:?}: expected \"wheelset\", \"bogie\" or \"vehicle\""
+                )
+            })
+    }
+}
+
+/// Frame of the single-wheelset configuration as a session names it (`vehicle.frame`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FrameKind {
+    /// The frame moves with the track centre line.
+    Fixed,
+    /// A mass carried by the primary suspension, free to move vertically.
+    Sprung,
+}
+
 /// The vehicle configuration of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum VehicleModel {
@@ -263,12 +316,13 @@ pub enum VehicleModel {
 
 impl VehicleModel {
     /// From the session's `vehicle.model` and `vehicle.frame`.
-    pub fn parse(model: &str, sprung: bool) -> Result<VehicleModel, VehicleError> {
+    pub fn new(model: VehicleKind, frame: FrameKind) -> VehicleModel {
         match model {
-            "wheelset" => Ok(VehicleModel::Wheelset { sprung }),
-            "bogie" => Ok(VehicleModel::Bogie),
-            "vehicle" => Ok(VehicleModel::Vehicle),
-            other => Err(VehicleError::UnknownModel(other.to_string())),
+            VehicleKind::Wheelset => VehicleModel::Wheelset {
+                sprung: frame == FrameKind::Sprung,
+            },
+            VehicleKind::Bogie => VehicleModel::Bogie,
+            VehicleKind::Vehicle => VehicleModel::Vehicle,
         }
     }
 
@@ -329,6 +383,5 @@ mod tests {
             VehicleData::load("no/such.toml", Path::new(".")),
             Err(VehicleError::Data(DataFileError::Io { .. }))
         ));
-        assert!(VehicleModel::parse("train", false).is_err());
     }
 }

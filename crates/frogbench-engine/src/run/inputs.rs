@@ -24,6 +24,7 @@ use std::sync::Arc;
 
 fn invalid(s: &Session, key: &str, why: impl std::fmt::Display) -> SessionError {
     SessionError::Invalid {
+        line: 0,
         path: s.name.clone(),
         key: key.to_string(),
         why: why.to_string(),
@@ -175,9 +176,8 @@ pub fn contact_inputs(s: &Session, base: &Path) -> Result<ContactInputs, Session
 }
 
 /// The vehicle configuration of `vehicle.model` and `vehicle.frame`.
-pub fn vehicle_model(s: &Session) -> Result<VehicleModel, SimError> {
-    VehicleModel::parse(&s.vehicle.model, s.vehicle.frame == "sprung")
-        .map_err(|e| SimError::Input(e.to_string()))
+pub fn vehicle_model(s: &Session) -> VehicleModel {
+    VehicleModel::new(s.vehicle.model, s.vehicle.frame)
 }
 
 /// The vehicle data of `vehicle.file` (the built-in coach when empty).
@@ -203,7 +203,7 @@ pub fn prepare_with(
     let rail = rail_profile(s, base).map_err(sim_input)?;
     let geometry: Arc<dyn CrossingGeometry> =
         Arc::from(crossing_geometry(s, base).map_err(sim_input)?);
-    let vehicle = vehicle_model(s)?;
+    let vehicle = vehicle_model(s);
     let track_data = TrackData::load(&s.track.file, base).map_err(sim_input)?;
     let t = &s.track;
     let r = &s.run;
@@ -261,7 +261,7 @@ pub fn damage_settings(s: &Session) -> DamageSettings {
     DamageSettings {
         lowpass_hz: s.run.lowpass_hz,
         zone: (s.run.numerics.fine_zone_m[0], s.run.numerics.fine_zone_m[1]),
-        rho: crate::damage::ks::RHO,
+        rho: crate::signal::ks::RHO,
     }
 }
 

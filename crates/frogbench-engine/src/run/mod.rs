@@ -17,7 +17,7 @@ mod objectives;
 pub mod plot;
 pub mod quasi_static;
 
-pub use objectives::{constraints, ks, objectives, Objective, KS_RHO};
+pub use objectives::{constraints, objectives, Objective};
 
 use crate::geometry::{BodyKind, Constraint};
 use crate::session::Session;

@@ -1,4 +1,5 @@
 use super::*;
+use crate::signal::ks::{ks, RHO as KS_RHO};
 
 #[test]
 fn grid_points_include_both_ends() {

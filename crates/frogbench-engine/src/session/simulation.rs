@@ -1,64 +1,18 @@
-//! The simulation settings of a session: user irregularities, numerics, and their checks.
+//! The checks of a session's simulation settings: the objective weights, the impact zone and
+//! the numerics.
 
 use super::{Session, SessionError};
-use serde::{Deserialize, Serialize};
-
-/// Which rails an irregularity moves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum RailSide {
-    /// The crossing-side rail.
-    Crossing,
-    /// The opposite (stock-rail side) rail.
-    Opposite,
-    /// Both rails.
-    Both,
-}
-
-/// A user-defined irregularity of the track alignment (see `sim::alignment`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IrregularitySpec {
-    /// "dip", "sine", "ramp" or "measured".
-    pub kind: String,
-    /// Which rails.
-    pub rail: RailSide,
-    /// "lateral" (positive towards the rail's field side) or "vertical" (positive up).
-    pub direction: String,
-    /// Start, m from TP.
-    #[serde(default)]
-    pub start_m: f64,
-    /// End, m from TP.
-    #[serde(default)]
-    pub end_m: f64,
-    /// Amplitude (dip depth with its sign, sine amplitude, ramp height), mm.
-    #[serde(default)]
-    pub amplitude_mm: f64,
-    /// Wavelength of a sine, m.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub wavelength_m: Option<f64>,
-    /// Measured file (`x_m value_mm` per line), relative to the session folder.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub file: Option<String>,
-}
+use crate::check;
 
 impl Session {
-    /// Checks the vehicle frame, the objective and the numerics, naming the key.
+    /// Checks the objective and the numerics, naming the key.
     pub(super) fn validate_simulation(&self, origin: &str) -> Result<(), SessionError> {
         let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
             path: origin.to_string(),
             key: key.to_string(),
             why,
         };
-        if !["fixed", "sprung"].contains(&self.vehicle.frame.as_str()) {
-            return Err(bad(
-                "vehicle.frame",
-                format!(
-                    "expected \"fixed\" or \"sprung\", found {:?}",
-                    self.vehicle.frame
-                ),
-            ));
-        }
         let r = &self.run;
         let w = r.objective_weights;
         if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && w[0] + w[1] > 0.0) {
@@ -97,18 +51,10 @@ impl Session {
                 ));
             }
         }
-        if !(n.table_step_mm.is_finite() && n.table_step_mm >= 0.5 && n.table_step_mm <= 50.0) {
-            return Err(bad(
-                "run.numerics.table_step_mm",
-                format!("expected 0.5..=50, found {}", n.table_step_mm),
-            ));
-        }
-        if !(4..=100).contains(&n.fastsim_grid) {
-            return Err(bad(
-                "run.numerics.fastsim_grid",
-                format!("expected 4..=100, found {}", n.fastsim_grid),
-            ));
-        }
+        let range = |e: check::RangeError| bad(&e.key, e.why());
+        check::in_range("run.numerics.table_step_mm", n.table_step_mm, 0.5, 50.0).map_err(range)?;
+        let grid = n.fastsim_grid as f64;
+        check::in_range("run.numerics.fastsim_grid", grid, 4.0, 100.0).map_err(range)?;
         Ok(())
     }
 }

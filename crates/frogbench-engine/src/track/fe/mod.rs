@@ -22,7 +22,6 @@ pub mod case;
 mod contact;
 pub mod edits;
 mod factor;
-mod filter;
 mod massdamping;
 pub mod model;
 mod monitor;
@@ -103,6 +102,12 @@ pub enum FeError {
     /// The linear solver failed (a matrix that is not positive definite).
     #[error("solver: {0}")]
     Solver(String),
+}
+
+impl From<crate::check::RangeError> for FeError {
+    fn from(e: crate::check::RangeError) -> FeError {
+        FeError::invalid(e.key.clone(), e.why())
+    }
 }
 
 impl FeError {
