@@ -79,6 +79,18 @@ pub fn in_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), RangeErro
     check(key, value, ok, format!("{}..={}", show(lo), show(hi)))
 }
 
+/// `Err` for the first value of `positive` that is not [`positive`] or of `non_negative` that
+/// is not [`non_negative`] (pairs of key and value).
+pub fn ranges(positive: &[(&str, f64)], non_negative: &[(&str, f64)]) -> Result<(), RangeError> {
+    for &(k, v) in positive {
+        self::positive(k, v)?;
+    }
+    for &(k, v) in non_negative {
+        self::non_negative(k, v)?;
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -105,5 +117,9 @@ mod tests {
         assert_eq!(show(1234.56789012), "1234.57");
         assert_eq!(show(1.5e300), "1.5e300");
         assert_eq!(show(-65.0), "-65");
+        // The first bad value of the lists, positive ones first.
+        assert!(ranges(&[("a", 1.0)], &[("b", 0.0)]).is_ok());
+        assert_eq!(ranges(&[("a", 1.0)], &[("b", -1.0)]).unwrap_err().key, "b");
+        assert_eq!(ranges(&[("a", 0.0)], &[("b", -1.0)]).unwrap_err().key, "a");
     }
 }

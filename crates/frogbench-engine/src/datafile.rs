@@ -74,15 +74,9 @@ pub fn check_ranges(
     positive: &[(&str, f64)],
     non_negative: &[(&str, f64)],
 ) -> Result<(), DataFileError> {
-    let range =
-        |e: RangeError| invalid(origin, &e.key, e.value, format!("expected {}", e.expected));
-    for &(k, v) in positive {
-        check::positive(k, v).map_err(range)?;
-    }
-    for &(k, v) in non_negative {
-        check::non_negative(k, v).map_err(range)?;
-    }
-    Ok(())
+    check::ranges(positive, non_negative).map_err(|e: RangeError| {
+        invalid(origin, &e.key, e.value, format!("expected {}", e.expected))
+    })
 }
 
 #[cfg(test)]

@@ -421,10 +421,6 @@ impl Session {
             ("run.output_rate_hz", self.run.output_rate_hz),
             ("run.lowpass_hz", self.run.lowpass_hz),
         ];
-        let range = |e: RangeError| bad(&e.key, e.why());
-        for (key, v) in positive {
-            check::positive(key, v).map_err(range)?;
-        }
         let non_negative = [
             (
                 "track.rail_pad_damping_kns_per_m",
@@ -436,9 +432,7 @@ impl Session {
             ),
             ("run.friction", self.run.friction),
         ];
-        for (key, v) in non_negative {
-            check::non_negative(key, v).map_err(range)?;
-        }
+        check::ranges(&positive, &non_negative).map_err(|e: RangeError| bad(&e.key, e.why()))?;
         if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(
                 "run.x_end_m",
