@@ -292,8 +292,12 @@ fn reference_case_runs_with_the_locomotive() {
     assert!(r.constraints.ur > 0.0 && r.constraints.shr > 0.0);
     assert_eq!(r.steps, 6100);
     assert!(r.objective.is_none());
-    let json = serde_json::to_string(&r).unwrap();
-    assert!(json.contains("\"p1_kn\"") && json.contains("\"fbl_kn\""));
+    // The result serialises with its unit-named fields (the CLI writes it as JSON).
+    let text = toml::to_string(&r).unwrap();
+    assert!(
+        text.contains("p1_kn = ") && text.contains("fbl_kn = "),
+        "{text}"
+    );
 }
 
 #[test]

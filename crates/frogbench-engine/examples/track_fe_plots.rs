@@ -187,7 +187,7 @@ fn leading(r: &FeRunResult) -> (&[f64], &[f64], &[f64]) {
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let case = load_case(&root.join("profiles/tracks/fe_1in9_paper_b.toml"))?;
     let (v, tr, st) = (
         case.vehicle.ok_or("no vehicle")?,
