@@ -6,7 +6,6 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
-use crate::check::{self, RangeError};
 use crate::fsutil::{atomic_write, checksum, resolve};
 use crate::geometry::{BodyKind, CrossingDesign};
 use serde::{Deserialize, Serialize};
@@ -369,107 +368,10 @@ impl Session {
             .into_iter()
             .chain(self.profiles.measured_crossing.iter_mut())
     }
-
-    /// Checks ranges and combinations, naming the key of the first problem.
-    pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
-        let bad = |key: &str, why: String| SessionError::Invalid {
-            line: 0,
-            path: origin.to_string(),
-            key: key.to_string(),
-            why,
-        };
-        if self.schema != SCHEMA {
-            return Err(bad(
-                "schema",
-                format!(
-                    "this build reads schema {SCHEMA}, the file has {}",
-                    self.schema
-                ),
-            ));
-        }
-        for (key, r) in self.profile_refs() {
-            match (&r.library, &r.path) {
-                (Some(_), None) | (None, Some(_)) => {}
-                _ => {
-                    return Err(bad(
-                        &key,
-                        "give exactly one of `library` or `path`".to_string(),
-                    ))
-                }
-            }
-        }
-        let positive = [
-            (
-                "vehicle.static_wheel_load_kn",
-                self.vehicle.static_wheel_load_kn,
-            ),
-            ("vehicle.wheel_radius_mm", self.vehicle.wheel_radius_mm),
-            (
-                "vehicle.flange_back_distance_mm",
-                self.vehicle.flange_back_distance_mm,
-            ),
-            (
-                "track.rail_pad_stiffness_mn_per_m",
-                self.track.rail_pad_stiffness_mn_per_m,
-            ),
-            (
-                "track.ballast_stiffness_mn_per_m",
-                self.track.ballast_stiffness_mn_per_m,
-            ),
-            ("track.gauge_mm", self.track.gauge_mm),
-            ("run.speed_kmh", self.run.speed_kmh),
-            ("run.output_rate_hz", self.run.output_rate_hz),
-            ("run.lowpass_hz", self.run.lowpass_hz),
-        ];
-        let non_negative = [
-            (
-                "track.rail_pad_damping_kns_per_m",
-                self.track.rail_pad_damping_kns_per_m,
-            ),
-            (
-                "track.ballast_damping_kns_per_m",
-                self.track.ballast_damping_kns_per_m,
-            ),
-            ("run.friction", self.run.friction),
-        ];
-        check::ranges(&positive, &non_negative).map_err(|e: RangeError| bad(&e.key, e.why()))?;
-        if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
-            return Err(bad(
-                "run.x_end_m",
-                format!(
-                    "must be beyond run.x_start_m ({} m), found {} m",
-                    self.run.x_start_m, self.run.x_end_m
-                ),
-            ));
-        }
-        if self.run.lowpass_hz >= 0.5 * self.run.output_rate_hz {
-            return Err(bad(
-                "run.lowpass_hz",
-                format!(
-                    "must be below half the output rate ({} Hz), found {} Hz",
-                    0.5 * self.run.output_rate_hz,
-                    self.run.lowpass_hz
-                ),
-            ));
-        }
-        self.validate_simulation(origin)?;
-        for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
-            if r.path.is_none() || r.body.is_none() {
-                return Err(bad(
-                    &format!("profiles.measured_crossing[{i}]"),
-                    "a measured crossing body needs `path` (a .slcs file) and `body`".into(),
-                ));
-            }
-        }
-        self.crossing
-            .resolve()
-            .map(|_| ())
-            .map_err(|e| bad("crossing", e.to_string()))
-    }
 }
 
 mod lines;
-mod simulation;
+mod validate;
 pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};
 pub use crate::sim::Numerics;
 pub use crate::track::fe::SleeperEdit;

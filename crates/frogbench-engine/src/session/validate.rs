@@ -1,0 +1,157 @@
+//! The checks of a session after parsing: ranges of every value and the combinations (the
+//! reference, the profile references, the crossing design), each naming its key.
+
+use super::{Session, SessionError, SCHEMA};
+use crate::check::{self, RangeError};
+
+impl Session {
+    /// Checks ranges and combinations, naming the key of the first problem.
+    pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
+        let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
+            path: origin.to_string(),
+            key: key.to_string(),
+            why,
+        };
+        if self.schema != SCHEMA {
+            return Err(bad(
+                "schema",
+                format!(
+                    "this build reads schema {SCHEMA}, the file has {}",
+                    self.schema
+                ),
+            ));
+        }
+        for (key, r) in self.profile_refs() {
+            match (&r.library, &r.path) {
+                (Some(_), None) | (None, Some(_)) => {}
+                _ => {
+                    return Err(bad(
+                        &key,
+                        "give exactly one of `library` or `path`".to_string(),
+                    ))
+                }
+            }
+        }
+        let positive = [
+            (
+                "vehicle.static_wheel_load_kn",
+                self.vehicle.static_wheel_load_kn,
+            ),
+            ("vehicle.wheel_radius_mm", self.vehicle.wheel_radius_mm),
+            (
+                "vehicle.flange_back_distance_mm",
+                self.vehicle.flange_back_distance_mm,
+            ),
+            (
+                "track.rail_pad_stiffness_mn_per_m",
+                self.track.rail_pad_stiffness_mn_per_m,
+            ),
+            (
+                "track.ballast_stiffness_mn_per_m",
+                self.track.ballast_stiffness_mn_per_m,
+            ),
+            ("track.gauge_mm", self.track.gauge_mm),
+            ("run.speed_kmh", self.run.speed_kmh),
+            ("run.output_rate_hz", self.run.output_rate_hz),
+            ("run.lowpass_hz", self.run.lowpass_hz),
+        ];
+        let non_negative = [
+            (
+                "track.rail_pad_damping_kns_per_m",
+                self.track.rail_pad_damping_kns_per_m,
+            ),
+            (
+                "track.ballast_damping_kns_per_m",
+                self.track.ballast_damping_kns_per_m,
+            ),
+            ("run.friction", self.run.friction),
+        ];
+        check::ranges(&positive, &non_negative).map_err(|e: RangeError| bad(&e.key, e.why()))?;
+        if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
+            return Err(bad(
+                "run.x_end_m",
+                format!(
+                    "must be beyond run.x_start_m ({} m), found {} m",
+                    self.run.x_start_m, self.run.x_end_m
+                ),
+            ));
+        }
+        if self.run.lowpass_hz >= 0.5 * self.run.output_rate_hz {
+            return Err(bad(
+                "run.lowpass_hz",
+                format!(
+                    "must be below half the output rate ({} Hz), found {} Hz",
+                    0.5 * self.run.output_rate_hz,
+                    self.run.lowpass_hz
+                ),
+            ));
+        }
+        self.validate_simulation(origin)?;
+        for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
+            if r.path.is_none() || r.body.is_none() {
+                return Err(bad(
+                    &format!("profiles.measured_crossing[{i}]"),
+                    "a measured crossing body needs `path` (a .slcs file) and `body`".into(),
+                ));
+            }
+        }
+        self.crossing
+            .resolve()
+            .map(|_| ())
+            .map_err(|e| bad("crossing", e.to_string()))
+    }
+
+    /// Checks the objective and the numerics, naming the key.
+    pub(super) fn validate_simulation(&self, origin: &str) -> Result<(), SessionError> {
+        let bad = |key: &str, why: String| SessionError::Invalid {
+            line: 0,
+            path: origin.to_string(),
+            key: key.to_string(),
+            why,
+        };
+        let r = &self.run;
+        let w = r.objective_weights;
+        if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && w[0] + w[1] > 0.0) {
+            return Err(bad(
+                "run.objective_weights",
+                format!("expected two numbers >= 0, not both 0, found {w:?}"),
+            ));
+        }
+        let z = r.impact_zone_mm;
+        if !(z[0].is_finite() && z[1].is_finite() && z[0] > 0.0 && z[1] > z[0]) {
+            return Err(bad(
+                "run.impact_zone_mm",
+                format!("expected [from, to] with 0 < from < to, found {z:?}"),
+            ));
+        }
+        let n = &r.numerics;
+        let f = n.fine_zone_m;
+        if !(f[0].is_finite() && f[1].is_finite() && f[1] > f[0]) {
+            return Err(bad(
+                "run.numerics.fine_zone_m",
+                format!("expected [from, to] with from < to, found {f:?}"),
+            ));
+        }
+        let period_us = 1e6 / r.output_rate_hz;
+        for (key, h) in [
+            ("run.numerics.fine_step_us", n.fine_step_us),
+            ("run.numerics.far_step_us", n.far_step_us),
+        ] {
+            let k = period_us / h;
+            if !(h.is_finite() && h > 0.0 && (k - k.round()).abs() < 1e-6 && k.round() <= 1e4) {
+                return Err(bad(
+                    key,
+                    format!(
+                        "must divide the output period ({period_us} us) into at most 10000 steps, found {h}"
+                    ),
+                ));
+            }
+        }
+        let range = |e: check::RangeError| bad(&e.key, e.why());
+        check::in_range("run.numerics.table_step_mm", n.table_step_mm, 0.5, 50.0).map_err(range)?;
+        let grid = n.fastsim_grid as f64;
+        check::in_range("run.numerics.fastsim_grid", grid, 4.0, 100.0).map_err(range)?;
+        Ok(())
+    }
+}
