@@ -1,5 +1,5 @@
 //! Kreisselmeier-Steinhauser (KS) aggregate of a time history: a smooth maximum (Paper C
-//! eq. 12-13; PHYSICS.md 6).
+//! eq. 12-13; docs/simulation.md 3).
 
 /// The thesis' rho (its mu): 50 (Paper C 5.3), dimensionless.
 pub const RHO: f64 = 50.0;
