@@ -7,7 +7,7 @@
 //! session's case without its per-sleeper edits, run by the same model (as `frogbench track
 //! simulate` does).
 
-use super::inputs::fe_case as session_case;
+use super::inputs::fe_case;
 use crate::session::Session;
 use crate::track::fe::{FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator};
 use std::path::{Path, PathBuf};
@@ -77,7 +77,7 @@ impl FePanel {
 
     /// The panel of the session's case without its edits; the error names the file and field.
     pub fn of_session(s: &Session, base: &Path) -> Result<FePanel, String> {
-        session_case(&unedited(s), base)
+        fe_case(&unedited(s), base)
             .map(|c| FePanel::of_case(&c))
             .map_err(|e| e.to_string())
     }
@@ -113,7 +113,7 @@ impl FeRunner {
     /// Runs one passage of the case's vehicle over its trajectory with the session's edits
     /// (no objective: the caller normalises by the reference run).
     pub fn run(&mut self, req: &FeRequest) -> Result<FeRunResult, String> {
-        let case = session_case(&req.session, &req.base).map_err(|e| e.to_string())?;
+        let case = fe_case(&req.session, &req.base).map_err(|e| e.to_string())?;
         let missing = |what: &str| format!("the FE case has no [{what}] section");
         let vehicle = case.vehicle.as_ref().ok_or_else(|| missing("vehicle"))?;
         let trajectory = case

@@ -146,24 +146,18 @@ pub struct ContactInputs {
     pub static_wheel_load: f64,
 }
 
-/// The contact model of `wheel` with the session's radius, friction and half gauge.
-pub fn wheel_rail_contact(s: &Session, wheel: &Profile) -> WheelRailContact {
-    let g = wheelset_geometry(s);
-    WheelRailContact::new(
-        SurfaceTable::from_profile(wheel, DEFAULT_GRID),
-        g.r0,
-        s.run.friction,
-        0.5 * s.track.gauge_mm * 1e-3,
-    )
-}
-
 /// The [`ContactInputs`] of the session's design.
 pub fn contact_inputs(s: &Session, base: &Path) -> Result<ContactInputs, SessionError> {
     let wheel = wheel_profile(s, base)?;
     let geometry = crossing_geometry(s, base)?;
     let wheelset = wheelset_geometry(s);
     Ok(ContactInputs {
-        contact: wheel_rail_contact(s, &wheel),
+        contact: WheelRailContact::new(
+            SurfaceTable::from_profile(&wheel, DEFAULT_GRID),
+            wheelset.r0,
+            s.run.friction,
+            0.5 * s.track.gauge_mm * 1e-3,
+        ),
         geometry,
         placement: WheelPlacement {
             y: wheelset.tape_y,
