@@ -19,6 +19,7 @@
 mod constraints;
 mod crossing;
 mod design;
+pub mod grind;
 mod head;
 mod height;
 mod interp;
@@ -36,6 +37,7 @@ pub use design::{
     reference_design, ControlPositionsMm, CrossingDesign, Interpolation, NoseHeightsMm,
     NoseSection, RailName, WingRaiseMm, REFERENCE_DESIGNS,
 };
+pub use grind::{grinding_plan, GrindPlan, GrindSettings};
 pub use interp::Interp1;
 pub use measured::{MeasuredCrossing, MeasuredSource};
 pub use measured_split::{groove, nose_and_wing, MIN_GROOVE_DEPTH};
