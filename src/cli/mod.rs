@@ -7,6 +7,7 @@ mod contact_cmd;
 mod doe_cmd;
 mod export_cmd;
 mod geometry_cmd;
+mod grind_cmd;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
@@ -66,6 +67,9 @@ pub enum Command {
     /// Grinding templates of the nose (CSV, DXF, SVG) at chosen sections, or the whole
     /// crossing as .slcs slice sets.
     Export(export_cmd::ExportArgs),
+    /// The grinding plan of the session's design against a measured crossing (removal and
+    /// missing material per section, volumes, deepest points), and the fit of the design to it.
+    Grind(grind_cmd::GrindArgs),
 }
 
 /// A failed command: bad input (exit 2) or an internal failure (exit 1).
@@ -132,6 +136,7 @@ where
         Command::Pareto(a) => pareto_cmd::run(a),
         Command::Doe(a) => doe_cmd::run(a),
         Command::Export(a) => export_cmd::run(a),
+        Command::Grind(a) => grind_cmd::run(a),
     };
     match result {
         Ok(out) => {

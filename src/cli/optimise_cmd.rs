@@ -346,8 +346,8 @@ fn history_report(h: &History) -> Vec<IterationReport> {
         .collect()
 }
 
-/// Refuses to write over the input session; relative profile paths are made absolute when
-/// the file goes to another folder.
+/// Refuses to write over the input session; relative profile and slice-set paths are made
+/// absolute when the file goes to another folder.
 pub(super) fn save_session(
     mut s: Session,
     input: Option<&Path>,
@@ -371,7 +371,12 @@ pub(super) fn save_session(
         .filter(|d| !d.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
     if folder.canonicalize().ok() != base.canonicalize().ok() {
-        for r in [&mut s.profiles.wheel, &mut s.profiles.rail] {
+        let p = &mut s.profiles;
+        let refs = [&mut p.wheel, &mut p.rail]
+            .into_iter()
+            .chain(p.measured_crossing.iter_mut())
+            .chain(p.grind_from.iter_mut());
+        for r in refs {
             if let Some(p) = &r.path {
                 if Path::new(p).is_relative() {
                     let abs = std::path::absolute(base.join(p)).unwrap_or(base.join(p));

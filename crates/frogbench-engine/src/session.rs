@@ -61,6 +61,11 @@ pub struct ProfileRefs {
     /// Optional measured crossing: `.slcs` files (one per body) replacing the parametric one.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub measured_crossing: Vec<ProfileRef>,
+    /// Optional measured crossing a grinding plan starts from (`frogbench grind`, the
+    /// workbench's removal overlay): slice sets read as `measured_crossing` is, while the
+    /// session's design stays the crossing that is simulated.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub grind_from: Vec<ProfileRef>,
 }
 
 /// A profile: either from the built-in library (`library = "S1002"`) or a file (`path`, with
@@ -377,6 +382,9 @@ impl Session {
         for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
             v.push((format!("profiles.measured_crossing[{i}]"), r));
         }
+        for (i, r) in self.profiles.grind_from.iter().enumerate() {
+            v.push((format!("profiles.grind_from[{i}]"), r));
+        }
         v
     }
 
@@ -384,6 +392,7 @@ impl Session {
         [&mut self.profiles.wheel, &mut self.profiles.rail]
             .into_iter()
             .chain(self.profiles.measured_crossing.iter_mut())
+            .chain(self.profiles.grind_from.iter_mut())
     }
 }
 

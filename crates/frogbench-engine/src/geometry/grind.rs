@@ -4,8 +4,8 @@
 //! ...), the two running surfaces (upper envelopes, [`Profile::envelope_on_grid`]) are sampled
 //! on one lateral grid. The removal depth is the vertical distance `measured - design`: positive
 //! where grinding takes material off, negative where the design lies above the measured surface
-//! (material missing: a weld repair, not grinding). Depths are reported normal to the design
-//! surface (the vertical distance times the cosine of the design's slope), so that a flank a few
+//! (material missing: a weld repair, not grinding). Depths are reported normal to the surfaces
+//! (the vertical distance times the cosine of the steeper surface's slope), so that a flank a few
 //! hundredths of a millimetre off laterally reads as that, not as its vertical magnification;
 //! areas and volumes come from the vertical distances, which give the area between the two
 //! surfaces exactly. The comparison covers the head down to
@@ -81,7 +81,7 @@ pub struct SectionBody {
     pub y0: f64,
     /// Lateral grid spacing, m.
     pub dy: f64,
-    /// Removal depth at each grid point (measured minus design, normal to the design surface;
+    /// Removal depth at each grid point (measured minus design, normal to the surfaces;
     /// negative where material is missing), m.
     pub depth: Vec<f64>,
     /// The measured surface at each grid point (the floor beside the body), m.
@@ -168,6 +168,9 @@ impl GrindPlan {
 /// The largest number of sections or lateral points a plan takes (a budget against settings
 /// that would ask for unbounded work).
 pub const MAX_SAMPLES: usize = 20_000_000;
+
+/// Inset of the lateral grid from the outermost body ends, m.
+const EDGE: f64 = 1e-6;
 
 fn invalid(variable: &str, value: f64, why: &str) -> GeometryError {
     GeometryError::Invalid {
@@ -342,7 +345,9 @@ fn compare(
         ));
     }
     let floor = dtop.min(mtop) - s.window;
-    let (lo, hi) = (dlo.min(mlo), dhi.max(mhi));
+    // The grid starts and ends just inside the outermost ends, so that ends that agree to the
+    // precision of a file (a slice export rounds to 1e-6 mm) are both on the grid.
+    let (lo, hi) = (dlo.min(mlo) + EDGE, dhi.max(mhi) - EDGE);
     let n = ((hi - lo) / s.dy).ceil() + 1.0;
     if n > (MAX_SAMPLES / 100) as f64 {
         return Err(invalid(
@@ -357,7 +362,7 @@ fn compare(
     let vertical = zm.iter().zip(&zd).map(|(m, d)| m - d);
     let depth: Vec<f64> = vertical
         .clone()
-        .zip(normal_cosines(&zd, s.dy))
+        .zip(normal_cosines(&zd, &zm, s.dy))
         .map(|(v, c)| v * c)
         .collect();
     let mut out = SectionBody {
@@ -405,18 +410,20 @@ fn compare(
     Ok(out)
 }
 
-/// The cosine of the design surface's slope at each grid point (central differences, one-sided
-/// at the ends): a vertical distance times it is the distance along the surface normal, to first
-/// order in the depth.
-fn normal_cosines(z: &[f64], h: f64) -> impl Iterator<Item = f64> + '_ {
-    let n = z.len();
+/// The cosine of the steeper of the two surfaces' slopes at each grid point (central
+/// differences, one-sided at the ends; the step down to the floor beside a body counts): a
+/// vertical distance times it is the distance normal to the surfaces, to first order in the
+/// depth, so that a flank offset laterally reads as its lateral offset, not as its vertical
+/// magnification.
+fn normal_cosines<'a>(zd: &'a [f64], zm: &'a [f64], h: f64) -> impl Iterator<Item = f64> + 'a {
+    let n = zd.len();
     (0..n).map(move |i| {
         let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
         if a == b {
             return 1.0;
         }
-        let slope = (z[b] - z[a]) / ((b - a) as f64 * h);
-        1.0 / slope.hypot(1.0)
+        let slope = |z: &[f64]| ((z[b] - z[a]) / ((b - a) as f64 * h)).abs();
+        1.0 / slope(zd).max(slope(zm)).hypot(1.0)
     })
 }
 

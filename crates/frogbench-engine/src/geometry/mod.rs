@@ -20,6 +20,7 @@ mod constraints;
 mod crossing;
 mod design;
 pub mod grind;
+mod grind_plot;
 mod head;
 mod height;
 mod interp;
@@ -38,6 +39,7 @@ pub use design::{
     NoseSection, RailName, WingRaiseMm, REFERENCE_DESIGNS,
 };
 pub use grind::{grinding_plan, GrindPlan, GrindSettings};
+pub use grind_plot::plan_svg;
 pub use interp::Interp1;
 pub use measured::{MeasuredCrossing, MeasuredSource};
 pub use measured_split::{groove, nose_and_wing, MIN_GROOVE_DEPTH};

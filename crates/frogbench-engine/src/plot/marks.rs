@@ -145,6 +145,27 @@ impl Frame {
         out.push_str("\"/>\n");
     }
 
+    /// A filled polygon through `pts` (data units) in `fill` with `opacity` (0-1), no outline,
+    /// clipped to the frame if it has a clip path; nothing for fewer than three points.
+    pub(crate) fn area(&self, out: &mut String, pts: &[[f64; 2]], fill: &str, opacity: f64) {
+        if pts.len() < 3 {
+            return;
+        }
+        out.push_str("<polygon");
+        if let Some(id) = self.clip {
+            let _ = write!(out, r#" clip-path="url(#c{id})""#);
+        }
+        let _ = write!(
+            out,
+            r#" fill="{fill}" fill-opacity="{opacity:.2}" stroke="none" points=""#
+        );
+        for p in pts {
+            let (x, y) = self.px(p[0], p[1]);
+            let _ = write!(out, "{x:.2},{y:.2} ");
+        }
+        out.push_str("\"/>\n");
+    }
+
     /// The marker `m` at every point of `pts` (data units; not clipped).
     pub(crate) fn markers(&self, out: &mut String, pts: &[[f64; 2]], m: &Marker) {
         for p in pts {

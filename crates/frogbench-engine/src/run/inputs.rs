@@ -99,8 +99,7 @@ pub fn crossing_geometry(
     base: &Path,
 ) -> Result<Box<dyn CrossingGeometry>, SessionError> {
     if s.profiles.measured_crossing.is_empty() {
-        let c = Crossing::new(&s.crossing).map_err(|e| invalid(s, "crossing", e))?;
-        return Ok(Box::new(c));
+        return Ok(Box::new(design_crossing(s)?));
     }
     Ok(Box::new(measured_crossing(s, base)?.0))
 }
@@ -118,7 +117,7 @@ pub fn geometric_constraints(s: &Session, base: &Path) -> Result<Vec<Constraint>
 /// What was read for one slice set of a measured crossing (for the CLI and the workbench).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MeasuredSetReport {
-    /// The session key (`profiles.measured_crossing[i]`).
+    /// The session key (`profiles.measured_crossing[i]` or `profiles.grind_from[i]`).
     pub key: String,
     /// The set's path as the session gives it.
     pub path: String,
@@ -136,10 +135,41 @@ pub fn measured_crossing(
     s: &Session,
     base: &Path,
 ) -> Result<(MeasuredCrossing, Vec<MeasuredSetReport>), SessionError> {
+    measured_sets(s, "profiles.measured_crossing", &s.profiles.measured_crossing, base)
+}
+
+/// The measured crossing a grinding plan starts from: `profiles.grind_from` when it names slice
+/// sets, else the session's measured crossing (`profiles.measured_crossing`); an error naming
+/// both keys when the session has neither.
+pub fn grind_from(
+    s: &Session,
+    base: &Path,
+) -> Result<(MeasuredCrossing, Vec<MeasuredSetReport>), SessionError> {
+    if !s.profiles.grind_from.is_empty() {
+        return measured_sets(s, "profiles.grind_from", &s.profiles.grind_from, base);
+    }
+    if s.profiles.measured_crossing.is_empty() {
+        return Err(invalid(
+            s,
+            "profiles.grind_from",
+            "a grinding plan needs a measured crossing: name its slice sets in \
+             profiles.grind_from (or profiles.measured_crossing), or give --measured",
+        ));
+    }
+    measured_crossing(s, base)
+}
+
+/// The crossing of the slice sets `refs` (the session list `list`), with what was detected.
+fn measured_sets(
+    s: &Session,
+    list: &str,
+    refs: &[ProfileRef],
+    base: &Path,
+) -> Result<(MeasuredCrossing, Vec<MeasuredSetReport>), SessionError> {
     let mut sources = Vec::new();
     let mut reports = Vec::new();
-    for (i, r) in s.profiles.measured_crossing.iter().enumerate() {
-        let key = format!("profiles.measured_crossing[{i}]");
+    for (i, r) in refs.iter().enumerate() {
+        let key = format!("{list}[{i}]");
         let Some(p) = &r.path else {
             return Err(invalid(s, &key, "needs `path`"));
         };
@@ -162,9 +192,14 @@ pub fn measured_crossing(
             None => nose_and_wing(set).map_err(|e| invalid(s, &key, e))?,
         });
     }
-    let m =
-        MeasuredCrossing::new(sources).map_err(|e| invalid(s, "profiles.measured_crossing", e))?;
+    let m = MeasuredCrossing::new(sources).map_err(|e| invalid(s, list, e))?;
     Ok((m, reports))
+}
+
+/// The session's parametric crossing (`[crossing]`), whatever measured crossing it names: the
+/// design of a grinding plan.
+pub fn design_crossing(s: &Session) -> Result<Crossing, SessionError> {
+    Crossing::new(&s.crossing).map_err(|e| invalid(s, "crossing", e))
 }
 
 /// The reading options of one measured slice set from its session keys.

@@ -118,12 +118,19 @@ impl Session {
             if let Some((name, _)) = set.iter().find(|(_, s)| *s) {
                 return Err(bad(
                     format!("{key}.{name}"),
-                    "only a measured crossing (profiles.measured_crossing) takes this key".into(),
+                    "only a measured crossing (profiles.measured_crossing or profiles.grind_from) takes this key".into(),
                 ));
             }
         }
-        for (i, r) in self.profiles.measured_crossing.iter().enumerate() {
-            let key = |k: &str| format!("profiles.measured_crossing[{i}]{k}");
+        let lists = [
+            ("profiles.measured_crossing", &self.profiles.measured_crossing),
+            ("profiles.grind_from", &self.profiles.grind_from),
+        ];
+        for (i, list, r) in lists
+            .iter()
+            .flat_map(|(l, v)| v.iter().enumerate().map(move |(i, r)| (i, *l, r)))
+        {
+            let key = |k: &str| format!("{list}[{i}]{k}");
             if r.path.is_none() {
                 return Err(bad(
                     key(""),

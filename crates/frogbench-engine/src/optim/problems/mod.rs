@@ -18,6 +18,7 @@ pub mod bspline;
 pub mod catalogue;
 pub mod doe;
 pub mod elasticity;
+pub mod grind_fit;
 pub mod nose;
 pub mod passage;
 pub mod plots;
