@@ -122,6 +122,14 @@ pub enum Action {
         /// Its crossing panel (without the session's edits) or why it could not be read.
         result: Result<Arc<FePanel>, String>,
     },
+    /// The measured crossing a grinding plan starts from was read (answer to
+    /// [`Effect::ReadGrindFrom`]).
+    GrindFromRead {
+        /// The slice sets that were read.
+        source: Vec<frogbench_engine::session::ProfileRef>,
+        /// The crossing or why it could not be read.
+        result: Result<Arc<frogbench_engine::geometry::MeasuredCrossing>, String>,
+    },
     /// A history file was read (answer to [`Effect::ReadHistory`]).
     HistoryRead {
         /// The file.
@@ -173,6 +181,14 @@ pub enum Effect {
         /// The session (its `track.fe_case`).
         session: Box<Session>,
         /// Folder a relative `track.fe_case` starts from.
+        base: PathBuf,
+    },
+    /// Read the measured crossing this session grinds from (answered by
+    /// [`Action::GrindFromRead`]).
+    ReadGrindFrom {
+        /// The session (its `profiles.grind_from` or `profiles.measured_crossing`).
+        session: Box<Session>,
+        /// Folder relative slice-set paths start from.
         base: PathBuf,
     },
     /// Read this history file (answered by [`Action::HistoryRead`]).

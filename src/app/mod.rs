@@ -11,6 +11,7 @@ pub mod export;
 pub mod fe;
 pub mod fields;
 mod files;
+pub mod grind;
 pub mod keys;
 pub mod optim;
 mod prompt;
@@ -20,6 +21,7 @@ mod views;
 
 pub use fe::{FeState, SleeperCell, SleeperColumn};
 pub use fields::{Field, FieldGroup, FIELDS};
+pub use grind::GrindState;
 pub use keys::{action_for_key, Binding, Key, KeyCode, BINDINGS};
 pub use optim::{HistoryEntry, OptimState, Running};
 pub use select::Target;
@@ -211,6 +213,8 @@ pub struct App {
     pub fe: FeState,
     /// The optimisation histories (optimisation view).
     pub optim: OptimState,
+    /// The grinding plan against the session's measured crossing.
+    pub grind: GrindState,
     /// What the last design run was asked with (the session without the FE-only parts), to
     /// re-run the design only when it changed.
     pub design_inputs: Option<Session>,
@@ -251,6 +255,7 @@ impl App {
         let mut app = App {
             fe,
             optim,
+            grind: GrindState::default(),
             model: ModelKind::QuasiStatic,
             design_inputs: None,
             reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
@@ -332,6 +337,7 @@ impl App {
                 self.design_error = Some(e.to_string());
             }
         }
+        grind::replan(self);
         self.refresh_results();
     }
 
@@ -373,6 +379,8 @@ impl App {
 mod tests;
 #[cfg(test)]
 mod tests_files;
+#[cfg(test)]
+mod tests_grind;
 #[cfg(test)]
 mod tests_run;
 #[cfg(test)]

@@ -109,6 +109,7 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
                             .all(|x| x.is_finite() && (0.0..=5000.0).contains(x)) =>
                 {
                     app.sections_mm.copy_from_slice(&xs);
+                    super::grind::replan(app);
                     vec![]
                 }
                 _ => {

@@ -110,6 +110,10 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::HistoryRead { .. }
         | Action::FeRunFinished { .. }
         | Action::FeCaseRead { .. }) => super::views::handle(app, a),
+        Action::GrindFromRead { source, result } => {
+            super::grind::read(app, &source, result);
+            vec![]
+        }
         Action::Undo => undo_redo(app, true),
         Action::Redo => undo_redo(app, false),
         Action::ResetField => {
@@ -324,6 +328,7 @@ fn changed_with(app: &mut App, force: bool) -> Vec<Effect> {
         fx.extend(run_current(app));
     }
     fx.extend(fe::changed(app, false));
+    fx.extend(super::grind::changed(app, false));
     app.optim.refresh(&app.session.history);
     fx
 }
@@ -357,6 +362,7 @@ pub(super) fn start(app: &mut App, with_reference: bool) -> Vec<Effect> {
     };
     if with_reference {
         fx.extend(fe::changed(app, true));
+        fx.extend(super::grind::changed(app, true));
     }
     fx.push(Effect::Watch(app.watched_files()));
     fx

@@ -157,6 +157,9 @@ impl Loop {
                 let result = FePanel::of_session(&session, &base).map(Arc::new);
                 return Some(Action::FeCaseRead { fe_case, result });
             }
+            Effect::ReadGrindFrom { session, base } => {
+                return Some(crate::app::grind::read_action(&session, &base));
+            }
             Effect::ReadHistory(path) => {
                 let result = std::fs::read_to_string(&path).map_err(|e| e.to_string());
                 return Some(Action::HistoryRead { path, result });

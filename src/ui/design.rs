@@ -3,6 +3,7 @@
 
 use super::{along, sections, Role, Theme};
 use crate::app::{fields, App, Field};
+use frogbench_engine::geometry::BodyKind;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, TableState, Wrap};
@@ -190,6 +191,7 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .chain(weighted)
         .chain(model_good.into_iter().map(row))
         .chain(objectives)
+        .chain(grind_rows(app, theme))
         .chain(geo_good.into_iter().map(row))
         .collect();
     let w = area.width.saturating_sub(25).max(8);
@@ -204,4 +206,50 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     )
     .column_spacing(1);
     frame.render_widget(table, area);
+}
+
+/// The grinding plan's rows: removed and missing nose volume with the deepest point (the
+/// change column), or the plan's state while it is read or when it failed.
+fn grind_rows<'a>(app: &App, theme: &Theme) -> Vec<Row<'a>> {
+    let g = &app.grind;
+    if g.source.is_empty() {
+        return Vec::new();
+    }
+    if let Some(e) = &g.error {
+        return vec![Row::new(vec![format!("grind: {e}")]).style(theme.style(Role::Bad))];
+    }
+    if g.reading {
+        return vec![Row::new(vec!["grind: reading the measured crossing"]).style(theme.style(Role::Dim))];
+    }
+    let Some(plan) = &g.plan else {
+        return Vec::new();
+    };
+    let tol = plan.settings.tolerance;
+    plan.totals
+        .iter()
+        .filter(|t| t.kind == BodyKind::NoseRail || t.kind == BodyKind::WingRail)
+        .flat_map(|t| {
+            let body = if t.kind == BodyKind::NoseRail { "nose" } else { "wing" };
+            let missing = t.max_missing.depth > tol;
+            [
+                Row::new(vec![
+                    format!("grind {body} removed mm3"),
+                    format!("{:.0}", t.removed_volume * 1e9),
+                    "-".into(),
+                    format!("{:.2}mm", t.max_removal.depth * 1e3),
+                ]),
+                Row::new(vec![
+                    format!("grind {body} missing mm3"),
+                    format!("{:.0}", t.missing_volume * 1e9),
+                    "-".into(),
+                    format!("{:.2}mm", t.max_missing.depth * 1e3),
+                ])
+                .style(if missing {
+                    theme.style(Role::Bad)
+                } else {
+                    Default::default()
+                }),
+            ]
+        })
+        .collect()
 }

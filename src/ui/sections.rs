@@ -135,7 +135,19 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
     } else {
         " (parametric; the run uses the measured crossing)"
     };
-    let title = format!("x {x_mm:.0} mm{vdbwn}{keys}{measured}");
+    let grind = app
+        .sections_mm
+        .iter()
+        .position(|&s| s == x_mm)
+        .and_then(|i| app.grind.at_sections.get(i))
+        .and_then(|g| g.as_ref());
+    let plan = grind.map_or(String::new(), |g| {
+        let (r, m) = g.bodies.iter().fold((0.0, 0.0), |a, b| {
+            (a.0 + b.removed_area, a.1 + b.missing_area)
+        });
+        format!(" grind -{:.1}/+{:.1} mm2", r * 1e6, m * 1e6)
+    });
+    let title = format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}{measured}");
     let marker = theme.marker;
     let canvas = Canvas::default()
         .block(Block::bordered().title(title))
@@ -154,6 +166,10 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
                     Role::Nose
                 };
                 polyline(ctx, pts, theme.color(role));
+            }
+            if let Some(g) = grind {
+                ctx.layer();
+                overlay(ctx, g, theme);
             }
             if let Some(cp) = &ctrl {
                 ctx.layer();
@@ -202,4 +218,29 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
             }
         });
     frame.render_widget(canvas, area);
+}
+
+/// The measured surface of a grinding comparison (mm) and its hatching: a vertical stroke every
+/// 0.5 mm from the design to the measured surface where they differ by more than the plan's
+/// tolerance, in the mark colour where grinding removes material and in the bad colour where
+/// material is missing.
+fn overlay(ctx: &mut Context, g: &frogbench_engine::geometry::grind::GrindSection, theme: &Theme) {
+    let tol = frogbench_engine::geometry::GrindSettings::default().tolerance;
+    for b in &g.bodies {
+        let mm = |i: usize, z: &[f64]| [b.y(i) * 1e3, z[i] * 1e3];
+        let on: Vec<[f64; 2]> = (0..b.depth.len())
+            .filter(|&i| b.z_measured[i] > b.floor)
+            .map(|i| mm(i, &b.z_measured))
+            .collect();
+        polyline(ctx, &on, theme.color(Role::Mark));
+        let every = ((0.5e-3 / b.dy).round() as usize).max(1);
+        for i in (0..b.depth.len()).step_by(every) {
+            if b.depth[i].abs() <= tol {
+                continue;
+            }
+            let role = if b.depth[i] > 0.0 { Role::Mark } else { Role::Bad };
+            let (d, m) = (mm(i, &b.z_design), mm(i, &b.z_measured));
+            ctx.draw(&CLine::new(d[0], d[1], m[0], m[1], theme.color(role)));
+        }
+    }
 }
