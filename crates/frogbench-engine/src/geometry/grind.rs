@@ -1,7 +1,7 @@
 //! The grinding plan: a design crossing against a measured one, section by section.
 //!
 //! At each section `x` and for each rail body present in both crossings (nose rail, wing rail,
-//! ...), the two running surfaces (upper envelopes, [`Profile::envelope_on_grid`]) are sampled
+//! ...), the two running surfaces (upper envelopes of the profile polylines) are sampled
 //! on one lateral grid. The removal depth is the vertical distance `measured - design`: positive
 //! where grinding takes material off, negative where the design lies above the measured surface
 //! (material missing: a weld repair, not grinding). Depths are reported normal to the surfaces
@@ -315,13 +315,31 @@ fn extent(bodies: &[Body]) -> (f64, f64, f64) {
 }
 
 /// The upper envelope of a group of bodies on the grid, clipped to the floor (the floor where
-/// no body is).
+/// no body is): the polylines of the profiles, interpolated linearly between their points (in
+/// one pass over the segments, O(points + grid)). Between points 0.5 mm apart on a radius of
+/// 2 mm the chord lies 0.016 mm below the arc; on the 10 mm and larger radii of a running
+/// surface, below 0.003 mm.
 fn envelope(bodies: &[Body], y0: f64, dy: f64, n: usize, floor: f64) -> Vec<f64> {
     let mut z = vec![floor; n];
+    let last = n as f64 - 1.0;
     for b in bodies {
-        for (s, v) in z.iter_mut().zip(b.profile.envelope_on_grid(y0, dy, n)) {
-            if v > *s {
-                *s = v;
+        for w in b.profile.points().windows(2) {
+            let ([ya, za], [yb, zb]) = (w[0], w[1]);
+            if ya == yb {
+                continue;
+            }
+            let (lo, hi) = (ya.min(yb), ya.max(yb));
+            let i0 = ((lo - y0) / dy).ceil().clamp(0.0, last + 1.0) as usize;
+            let i1 = ((hi - y0) / dy).floor().min(last);
+            if i1 < 0.0 {
+                continue;
+            }
+            let slope = (zb - za) / (yb - ya);
+            for (j, s) in z.iter_mut().enumerate().take(i1 as usize + 1).skip(i0) {
+                let v = za + slope * (y0 + j as f64 * dy - ya);
+                if v > *s {
+                    *s = v;
+                }
             }
         }
     }

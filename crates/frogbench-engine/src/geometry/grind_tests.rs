@@ -100,13 +100,14 @@ fn a_measured_crossing_raised_or_worn_by_a_known_depth_returns_that_depth() {
                 .iter()
                 .find(|b| b.kind == BodyKind::NoseRail)
                 .unwrap();
-            let top = b
-                .z_design
-                .iter()
-                .zip(&b.depth)
-                .max_by(|a, b| a.0.total_cmp(b.0))
-                .unwrap();
-            assert!((top.1.abs() - d).abs() < 1e-3 * d, "x = {}: {}", sec.x, top.1);
+            // The middle of the highest run of grid points (a flat top is a run of equal
+            // heights whose ends touch the flanks).
+            let zmax = b.z_design.iter().fold(f64::NEG_INFINITY, |a, z| a.max(*z));
+            let top: Vec<usize> = (0..b.depth.len())
+                .filter(|&i| b.z_design[i] >= zmax - 1e-9)
+                .collect();
+            let mid = b.depth[top[top.len() / 2]];
+            assert!((mid.abs() - d).abs() < 1e-3 * d, "x = {}: {mid}", sec.x);
             let area = if removal {
                 b.removed_area
             } else {
