@@ -8,7 +8,8 @@ use std::path::{Path, PathBuf};
 
 /// The default session with `h_mm` set, written into `dir` as `name`.
 fn session_with_h(dir: &Path, name: &str, h: f64, extra: &str) -> PathBuf {
-    let text = include_str!("../sessions/default.toml").replace("h_mm = 9.0", &format!("h_mm = {h}"));
+    let text =
+        include_str!("../sessions/default.toml").replace("h_mm = 9.0", &format!("h_mm = {h}"));
     let text = text.replacen("[profiles]\n", &format!("[profiles]\n{extra}"), 1);
     let p = dir.join(name);
     std::fs::write(&p, text).unwrap();
@@ -53,7 +54,15 @@ fn a_design_against_its_own_export_is_zero_and_against_a_lower_one_removes_the_d
     let s = session_with_h(&dir, "a.toml", 9.0, "");
     export(&s, &dir, "a");
     let own = session_with_h(&dir, "own.toml", 9.0, &grind_from("a"));
-    let v = json(&["grind", own.to_str().unwrap(), "--to-mm", "600", "--step-mm", "20", "--json"]);
+    let v = json(&[
+        "grind",
+        own.to_str().unwrap(),
+        "--to-mm",
+        "600",
+        "--step-mm",
+        "20",
+        "--json",
+    ]);
     // At the slices (the nose slices of the export are 20 mm apart) only the 0.5 mm chord
     // resampling of the measured crossing differs: below the 0.05 mm of a round trip.
     for t in v["totals"].as_array().unwrap() {
@@ -65,12 +74,23 @@ fn a_design_against_its_own_export_is_zero_and_against_a_lower_one_removes_the_d
     // material is missing, about the 0.5 mm of the height difference (the B-spline between
     // the control sections moves a little more: 0.53 mm at 470 mm).
     let high = session_with_h(&dir, "high.toml", 9.5, &grind_from("a"));
-    let v = json(&["grind", high.to_str().unwrap(), "--to-mm", "600", "--step-mm", "20", "--json"]);
+    let v = json(&[
+        "grind",
+        high.to_str().unwrap(),
+        "--to-mm",
+        "600",
+        "--step-mm",
+        "20",
+        "--json",
+    ]);
     let n = nose_totals(&v);
     let deepest = n["max_missing"]["depth_mm"].as_f64().unwrap();
     assert!(deepest > 0.45 && deepest < 0.6, "{n}");
     // Little removal: the higher B-spline section dips by about 0.1 mm near the tip.
-    assert!(n["max_removal"]["depth_mm"].as_f64().unwrap() < 0.25 * deepest, "{n}");
+    assert!(
+        n["max_removal"]["depth_mm"].as_f64().unwrap() < 0.25 * deepest,
+        "{n}"
+    );
     assert!(n["missing_volume_mm3"].as_f64().unwrap() > 100.0, "{n}");
 }
 
@@ -117,15 +137,34 @@ fn fit_removal_finds_the_measured_design_back() {
         .iter()
         .find(|t| t["body"] == "nose_rail")
         .unwrap();
-    assert!(after["removed_volume_mm3"].as_f64().unwrap() < 0.2 * start, "{after} vs {start}");
-    assert!(after["max_missing"]["depth_mm"].as_f64().unwrap() <= 0.05 + 1e-9, "{after}");
+    assert!(
+        after["removed_volume_mm3"].as_f64().unwrap() < 0.2 * start,
+        "{after} vs {start}"
+    );
+    assert!(
+        after["max_missing"]["depth_mm"].as_f64().unwrap() <= 0.05 + 1e-9,
+        "{after}"
+    );
     // The saved session has the fitted design and still grinds from the measured crossing.
     let text = std::fs::read_to_string(&saved).unwrap();
     assert!(text.contains("grind_from"), "{text}");
-    let v2 = json(&["grind", saved.to_str().unwrap(), "--to-mm", "700", "--step-mm", "20", "--dy-mm", "0.2", "--json"]);
+    let v2 = json(&[
+        "grind",
+        saved.to_str().unwrap(),
+        "--to-mm",
+        "700",
+        "--step-mm",
+        "20",
+        "--dy-mm",
+        "0.2",
+        "--json",
+    ]);
     let again = nose_totals(&v2)["removed_volume_mm3"].as_f64().unwrap();
     let expect = after["removed_volume_mm3"].as_f64().unwrap();
-    assert!((again - expect).abs() <= 1e-3 * expect.max(1.0), "{again} vs {expect}");
+    assert!(
+        (again - expect).abs() <= 1e-3 * expect.max(1.0),
+        "{again} vs {expect}"
+    );
 }
 
 #[test]
@@ -146,7 +185,10 @@ fn files_are_written_and_complete() {
         svg.to_str().unwrap(),
         "--json",
     ]);
-    assert!(v["measured"][0].as_str().unwrap().contains("z down in the files (detected)"));
+    assert!(v["measured"][0]
+        .as_str()
+        .unwrap()
+        .contains("z down in the files (detected)"));
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(
@@ -162,7 +204,11 @@ fn files_are_written_and_complete() {
         .sum();
     assert!(rows > 100 * points, "{rows} rows for {points} bodies");
     let svg = std::fs::read_to_string(&svg).unwrap();
-    assert!(svg.starts_with("<svg") || svg.starts_with("<?xml"), "{}", &svg[..60]);
+    assert!(
+        svg.starts_with("<svg") || svg.starts_with("<?xml"),
+        "{}",
+        &svg[..60]
+    );
     assert!(svg.contains("<polygon") && svg.trim_end().ends_with("</svg>"));
 }
 
@@ -171,22 +217,78 @@ fn bad_input_exits_2_and_writes_nothing() {
     let dir = temp_dir("grind_bad");
     let csv = dir.join("never.csv");
     let c = csv.to_str().unwrap();
-    bad_input(&["grind", "--csv", c], &["profiles.grind_from", "--measured"]);
-    bad_input(&["grind", "--measured", "nope.slcs", "--csv", c], &["nope.slcs"]);
-    let m = "profiles/measured/cross+wing.slcs";
-    bad_input(&["grind", "--measured", m, "--step-mm", "0", "--csv", c], &["--step-mm"]);
-    bad_input(&["grind", "--measured", m, "--dy-mm", "nan", "--csv", c], &["--dy-mm"]);
-    bad_input(&["grind", "--measured", m, "--z-axis", "sideways"], &["--z-axis", "sideways"]);
-    bad_input(&["grind", "--measured", m, "--unit", "furlong"], &["unit", "furlong"]);
     bad_input(
-        &["grind", "--measured", m, "--from-mm", "500", "--to-mm", "100"],
+        &["grind", "--csv", c],
+        &["profiles.grind_from", "--measured"],
+    );
+    bad_input(
+        &["grind", "--measured", "nope.slcs", "--csv", c],
+        &["nope.slcs"],
+    );
+    let m = "profiles/measured/cross+wing.slcs";
+    bad_input(
+        &["grind", "--measured", m, "--step-mm", "0", "--csv", c],
+        &["--step-mm"],
+    );
+    bad_input(
+        &["grind", "--measured", m, "--dy-mm", "nan", "--csv", c],
+        &["--dy-mm"],
+    );
+    bad_input(
+        &["grind", "--measured", m, "--z-axis", "sideways"],
+        &["--z-axis", "sideways"],
+    );
+    bad_input(
+        &["grind", "--measured", m, "--unit", "furlong"],
+        &["unit", "furlong"],
+    );
+    bad_input(
+        &[
+            "grind",
+            "--measured",
+            m,
+            "--from-mm",
+            "500",
+            "--to-mm",
+            "100",
+        ],
         &["no sections"],
     );
     bad_input(&["grind", "--unit", "mm"], &["required"]);
     assert!(!csv.exists());
     let s = session_with_h(&dir, "s.toml", 9.0, "");
     bad_input(
-        &["grind", s.to_str().unwrap(), "--measured", m, "--fit", "removal", "--save", s.to_str().unwrap()],
+        &[
+            "grind",
+            s.to_str().unwrap(),
+            "--measured",
+            m,
+            "--fit",
+            "removal",
+            "--save",
+            s.to_str().unwrap(),
+        ],
         &["input session"],
+    );
+}
+
+#[test]
+fn the_fit_is_also_an_optimisation_problem() {
+    // `optimise --problem grind-fit` (the workbench's `p` choice) builds the same fit from the
+    // session's grind_from.
+    let dir = temp_dir("grind_problem");
+    let m = session_with_h(&dir, "m.toml", 10.0, "");
+    export(&m, &dir, "m");
+    let s = session_with_h(&dir, "s.toml", 9.0, &grind_from("m"));
+    let (code, out, err) = frogbench(&["optimise", s.to_str().unwrap(), "--problem", "grind-fit"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("grind-fit-removal") && out.contains("(feasible)"),
+        "{out}"
+    );
+    // Without a measured crossing the problem cannot be built: bad input.
+    bad_input(
+        &["optimise", "--problem", "grind-fit"],
+        &["profiles.grind_from"],
     );
 }

@@ -84,15 +84,17 @@ fn g_starts_the_chosen_problem_on_the_session_and_g_again_asks_it_to_stop() {
 fn p_cycles_through_the_problems_and_is_refused_while_a_run_is_going() {
     let mut a = app();
     let mut seen = vec![(a.optim.problem, a.optim.variant)];
-    for _ in 0..7 {
+    for _ in 0..8 {
         key(&mut a, Key::ch('p'));
         seen.push((a.optim.problem, a.optim.variant));
     }
-    // Seven choices, back at the start after seven presses.
-    assert_eq!(seen[0], seen[7]);
-    let mut distinct = seen[..7].to_vec();
+    // Eight choices (the thesis' problems, IV's four variants, the grinding fit), back at the
+    // start after eight presses.
+    assert_eq!(seen[0], seen[8]);
+    let mut distinct = seen[..8].to_vec();
     distinct.dedup();
-    assert_eq!(distinct.len(), 7);
+    assert_eq!(distinct.len(), 8);
+    assert!(seen.contains(&(ProblemKind::GrindFit, ElasticityVariant::HomogeneousPads)));
     assert!(seen.contains(&(ProblemKind::Elasticity, ElasticityVariant::ThreeZones)));
     assert!(seen.contains(&(ProblemKind::Robust, ElasticityVariant::HomogeneousPads)));
     // The chosen problem is what g runs.

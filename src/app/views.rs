@@ -7,7 +7,7 @@ use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
 use frogbench_engine::optim::problems::{OptimiseRequest, Optimised, ProblemKind};
 
 /// The problems (and problem IV's variants) the start key can run, in the order `p` cycles.
-const CHOICES: [(ProblemKind, ElasticityVariant); 7] = [
+const CHOICES: [(ProblemKind, ElasticityVariant); 8] = [
     (ProblemKind::SemiEllipse, ElasticityVariant::HomogeneousPads),
     (ProblemKind::Bspline, ElasticityVariant::HomogeneousPads),
     (ProblemKind::Robust, ElasticityVariant::HomogeneousPads),
@@ -15,6 +15,7 @@ const CHOICES: [(ProblemKind, ElasticityVariant); 7] = [
     (ProblemKind::Elasticity, ElasticityVariant::PadsAndUsps),
     (ProblemKind::Elasticity, ElasticityVariant::ThreeZones),
     (ProblemKind::Elasticity, ElasticityVariant::PerSleeper),
+    (ProblemKind::GrindFit, ElasticityVariant::HomogeneousPads),
 ];
 
 /// The chosen problem as the view names it.

@@ -467,7 +467,10 @@ fn text_report(r: &GrindReport, a: &GrindArgs) -> String {
         "Sections {from:.0}..{to:.0} mm every {step} mm, lateral grid {dy} mm, head {window} mm deep, tolerance {tol} mm"
     );
     totals_lines(&mut out, &r.totals);
-    let _ = writeln!(out, "  x [mm]  body        removed [mm2]  missing [mm2]  deepest removal / missing [mm]");
+    let _ = writeln!(
+        out,
+        "  x [mm]  body        removed [mm2]  missing [mm2]  deepest removal / missing [mm]"
+    );
     for s in &r.sections {
         for b in &s.bodies {
             let _ = writeln!(
@@ -487,7 +490,11 @@ fn text_report(r: &GrindReport, a: &GrindArgs) -> String {
             out,
             "Fit ({}): {} after {} evaluations, {} iterations ({})",
             f.goal,
-            if f.feasible { "feasible" } else { "NOT feasible" },
+            if f.feasible {
+                "feasible"
+            } else {
+                "NOT feasible"
+            },
             f.evaluations,
             f.iterations,
             f.termination
@@ -496,7 +503,11 @@ fn text_report(r: &GrindReport, a: &GrindArgs) -> String {
             let _ = writeln!(out, "  {n} = {v}");
         }
         for (n, g) in &f.constraints {
-            let _ = writeln!(out, "  {n} = {g} {}", if *g <= 1.0 { "(met)" } else { "(VIOLATED)" });
+            let _ = writeln!(
+                out,
+                "  {n} = {g} {}",
+                if *g <= 1.0 { "(met)" } else { "(VIOLATED)" }
+            );
         }
         totals_lines(&mut out, &f.totals);
     }

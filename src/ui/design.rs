@@ -219,7 +219,9 @@ fn grind_rows<'a>(app: &App, theme: &Theme) -> Vec<Row<'a>> {
         return vec![Row::new(vec![format!("grind: {e}")]).style(theme.style(Role::Bad))];
     }
     if g.reading {
-        return vec![Row::new(vec!["grind: reading the measured crossing"]).style(theme.style(Role::Dim))];
+        return vec![
+            Row::new(vec!["grind: reading the measured crossing"]).style(theme.style(Role::Dim))
+        ];
     }
     let Some(plan) = &g.plan else {
         return Vec::new();
@@ -229,7 +231,11 @@ fn grind_rows<'a>(app: &App, theme: &Theme) -> Vec<Row<'a>> {
         .iter()
         .filter(|t| t.kind == BodyKind::NoseRail || t.kind == BodyKind::WingRail)
         .flat_map(|t| {
-            let body = if t.kind == BodyKind::NoseRail { "nose" } else { "wing" };
+            let body = if t.kind == BodyKind::NoseRail {
+                "nose"
+            } else {
+                "wing"
+            };
             let missing = t.max_missing.depth > tol;
             [
                 Row::new(vec![

@@ -238,7 +238,11 @@ fn overlay(ctx: &mut Context, g: &frogbench_engine::geometry::grind::GrindSectio
             if b.depth[i].abs() <= tol {
                 continue;
             }
-            let role = if b.depth[i] > 0.0 { Role::Mark } else { Role::Bad };
+            let role = if b.depth[i] > 0.0 {
+                Role::Mark
+            } else {
+                Role::Bad
+            };
             let (d, m) = (mm(i, &b.z_design), mm(i, &b.z_measured));
             ctx.draw(&CLine::new(d[0], d[1], m[0], m[1], theme.color(role)));
         }

@@ -216,7 +216,7 @@ impl GrindSettings {
     ) -> Result<Vec<f64>, GeometryError> {
         let lo = self.from.unwrap_or(design.0.max(measured.0).max(0.0));
         let hi = self.to.unwrap_or(design.1.min(measured.1));
-        if !(hi >= lo) {
+        if hi < lo || hi.is_nan() || lo.is_nan() {
             return Err(GeometryError::Slices {
                 name: "grinding plan".into(),
                 why: format!(
@@ -236,7 +236,10 @@ impl GrindSettings {
             return Err(invalid(
                 "--step-mm",
                 self.step * 1e3,
-                &format!("gives {n:.0} sections over {:.0} mm: too many", (hi - lo) * 1e3),
+                &format!(
+                    "gives {n:.0} sections over {:.0} mm: too many",
+                    (hi - lo) * 1e3
+                ),
             ));
         }
         let n = n as usize;
@@ -289,9 +292,8 @@ pub fn section(
         unmatched: Vec::new(),
     };
     for kind in kinds {
-        let of = |bs: &[Body]| -> Vec<Body> {
-            bs.iter().filter(|b| b.kind == kind).cloned().collect()
-        };
+        let of =
+            |bs: &[Body]| -> Vec<Body> { bs.iter().filter(|b| b.kind == kind).cloned().collect() };
         let (bd, bm) = (of(&d), of(&m));
         match (bd.is_empty(), bm.is_empty()) {
             (false, false) => out.bodies.push(compare(kind, &bd, &bm, x, settings)?),
@@ -355,7 +357,10 @@ fn compare(
 ) -> Result<SectionBody, GeometryError> {
     let (dlo, dhi, dtop) = extent(design);
     let (mlo, mhi, mtop) = extent(measured);
-    if ![dlo, dhi, dtop, mlo, mhi, mtop].iter().all(|v| v.is_finite()) {
+    if ![dlo, dhi, dtop, mlo, mhi, mtop]
+        .iter()
+        .all(|v| v.is_finite())
+    {
         return Err(invalid(
             "grinding plan section (x, mm)",
             x * 1e3,

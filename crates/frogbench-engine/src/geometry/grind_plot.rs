@@ -29,7 +29,10 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
     let xs: Vec<f64> = plan.sections.iter().map(|s| s.x * 1e3).collect();
     let xr = (
         xs.first().copied().unwrap_or(0.0),
-        xs.last().copied().unwrap_or(1.0).max(xs.first().copied().unwrap_or(0.0) + 1.0),
+        xs.last()
+            .copied()
+            .unwrap_or(1.0)
+            .max(xs.first().copied().unwrap_or(0.0) + 1.0),
     );
     let amax = plan
         .sections
@@ -52,11 +55,19 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
                 .iter()
                 .filter_map(|s| {
                     let b = s.bodies.iter().find(|b| b.kind == t.kind)?;
-                    let a = if missing { b.missing_area } else { b.removed_area };
+                    let a = if missing {
+                        b.missing_area
+                    } else {
+                        b.removed_area
+                    };
                     Some([s.x * 1e3, a * 1e6])
                 })
                 .collect();
-            let dash = if t.kind == BodyKind::NoseRail { "" } else { Stroke::DASHED };
+            let dash = if t.kind == BodyKind::NoseRail {
+                ""
+            } else {
+                Stroke::DASHED
+            };
             let stroke = Stroke::new(fill, 1.6, dash);
             f.line(&mut body, &pts, &stroke);
             let what = if missing { "missing" } else { "removed" };
@@ -66,7 +77,11 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
                 &format!(
                     "{} {what}: {:.1} mm3",
                     label(t.kind),
-                    if missing { t.missing_volume } else { t.removed_volume } * 1e9
+                    if missing {
+                        t.missing_volume
+                    } else {
+                        t.removed_volume
+                    } * 1e9
                 ),
                 &stroke,
             );
@@ -110,7 +125,8 @@ fn section_panel(out: &mut String, b: &SectionBody, x: f64, top: f64, fw: f64, c
             continue;
         }
         let mut j = i;
-        while j < n && (b.z_measured[j] > b.z_design[j]) == sign && b.z_measured[j] != b.z_design[j] {
+        while j < n && (b.z_measured[j] > b.z_design[j]) == sign && b.z_measured[j] != b.z_design[j]
+        {
             j += 1;
         }
         let mut poly: Vec<[f64; 2]> = (i..j).map(|k| [y(k), b.z_measured[k] * 1e3]).collect();

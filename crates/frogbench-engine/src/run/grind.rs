@@ -90,7 +90,11 @@ pub fn fit(
         .minimise(&problem, &x0, observer)
         .map_err(|e| GrindError::Optimiser(e.to_string()))?;
     let session = problem.apply(s, &result.best_x)?;
-    let after = grinding_plan(&inputs::design_crossing(&session)?, &inputs.measured, settings)?;
+    let after = grinding_plan(
+        &inputs::design_crossing(&session)?,
+        &inputs.measured,
+        settings,
+    )?;
     Ok(Fitted {
         result,
         session,

@@ -135,7 +135,12 @@ pub fn measured_crossing(
     s: &Session,
     base: &Path,
 ) -> Result<(MeasuredCrossing, Vec<MeasuredSetReport>), SessionError> {
-    measured_sets(s, "profiles.measured_crossing", &s.profiles.measured_crossing, base)
+    measured_sets(
+        s,
+        "profiles.measured_crossing",
+        &s.profiles.measured_crossing,
+        base,
+    )
 }
 
 /// The measured crossing a grinding plan starts from: `profiles.grind_from` when it names slice

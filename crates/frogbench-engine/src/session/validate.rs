@@ -123,7 +123,10 @@ impl Session {
             }
         }
         let lists = [
-            ("profiles.measured_crossing", &self.profiles.measured_crossing),
+            (
+                "profiles.measured_crossing",
+                &self.profiles.measured_crossing,
+            ),
             ("profiles.grind_from", &self.profiles.grind_from),
         ];
         for (i, list, r) in lists

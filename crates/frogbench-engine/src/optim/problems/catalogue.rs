@@ -3,6 +3,7 @@
 //! optimisation view.
 
 use super::elasticity::{ElasticityProblem, ElasticityVariant};
+use super::grind_fit::{FitGoal, GrindFit};
 use super::{
     BsplineProblem, ModelProblem, Observed, ProblemError, RobustBspline, SemiEllipseProblem,
 };
@@ -29,24 +30,29 @@ pub enum ProblemKind {
     /// Problem IV (Paper B): rail-pad and USP elasticity of the crossing panel on the FE track
     /// model (variables by [`ElasticityVariant`]).
     Elasticity,
+    /// The fit of the session's nose design to its measured crossing: least removal, grinding
+    /// only ([`GrindFit`], docs/grind.md).
+    GrindFit,
 }
 
 impl ProblemKind {
-    /// All problems, in the thesis' order.
-    pub const ALL: [ProblemKind; 4] = [
+    /// All problems, in the thesis' order, then the grinding fit.
+    pub const ALL: [ProblemKind; 5] = [
         ProblemKind::SemiEllipse,
         ProblemKind::Bspline,
         ProblemKind::Robust,
         ProblemKind::Elasticity,
+        ProblemKind::GrindFit,
     ];
 
-    /// The CLI name (`semi-ellipse`, `bspline`, `robust`, `elasticity`).
+    /// The CLI name (`semi-ellipse`, `bspline`, `robust`, `elasticity`, `grind-fit`).
     pub fn name(self) -> &'static str {
         match self {
             ProblemKind::SemiEllipse => "semi-ellipse",
             ProblemKind::Bspline => "bspline",
             ProblemKind::Robust => "robust",
             ProblemKind::Elasticity => "elasticity",
+            ProblemKind::GrindFit => "grind-fit",
         }
     }
 
@@ -76,7 +82,7 @@ impl FromStr for ProblemKind {
             .find(|k| k.name() == s)
             .ok_or_else(|| {
                 format!(
-                    "unknown problem `{s}`: expected semi-ellipse, bspline, robust or elasticity"
+                    "unknown problem `{s}`: expected semi-ellipse, bspline, robust, elasticity or grind-fit"
                 )
             })
     }
@@ -104,6 +110,22 @@ pub fn build(
                 ));
             }
             Box::new(ElasticityProblem::from_session(s, base, variant)?)
+        }
+        ProblemKind::GrindFit => {
+            if weights.is_some() {
+                return Err(ProblemError::Input(
+                    "weights: the grinding fit minimises the removed volume; it takes no weights"
+                        .into(),
+                ));
+            }
+            let (measured, _) = crate::run::inputs::grind_from(s, base)
+                .map_err(|e| ProblemError::Input(e.to_string()))?;
+            Box::new(GrindFit::new(
+                s,
+                std::sync::Arc::new(measured),
+                crate::geometry::GrindSettings::default(),
+                FitGoal::Removal,
+            )?)
         }
     })
 }
@@ -341,7 +363,7 @@ mod tests {
         }
         let e = "ellipse".parse::<ProblemKind>().unwrap_err();
         assert!(
-            e.contains("semi-ellipse, bspline, robust or elasticity"),
+            e.contains("semi-ellipse, bspline, robust, elasticity or grind-fit"),
             "{e}"
         );
     }
