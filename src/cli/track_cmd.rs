@@ -5,7 +5,10 @@ use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
 use frogbench_engine::csvfile::{self, Row, Table};
 use frogbench_engine::track::fe::outputs::FeSeries;
-use frogbench_engine::track::fe::{receptance, simulate, static_response, FeCase, TrackModel};
+use frogbench_engine::track::fe::{
+    receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
+    SimSettings, TrackModel, Trajectory,
+};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -204,8 +207,11 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
         value: (x, k, usp),
     } in &rows
     {
-        if k <= 0.0 {
-            return Err(bad(line, "pad_stiffness_mn_per_m must be positive"));
+        if !(k.is_finite() && k > 0.0) {
+            return Err(bad(
+                line,
+                &format!("pad_stiffness_mn_per_m must be a positive number, got {k}"),
+            ));
         }
         let j = (0..model.supports.len())
             .min_by(|&a, &b| {
@@ -216,13 +222,67 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
             .ok_or_else(|| bad(line, &format!("no sleeper within 50 mm of x = {x} m")))?;
         model.set_pad_stiffness(j, k * 1e6);
         if let Some(u) = usp {
-            if u <= 0.0 {
-                return Err(bad(line, "usp_modulus_mn_per_m3 must be positive"));
+            if !(u.is_finite() && u > 0.0) {
+                return Err(bad(
+                    line,
+                    &format!("usp_modulus_mn_per_m3 must be a positive number, got {u}"),
+                ));
             }
             model.set_usp_modulus(j, Some(u * 1e6));
         }
     }
     Ok(rows.len())
+}
+
+/// Environment variable naming the directory of the reference-passage cache (default
+/// `$XDG_CACHE_HOME/frogbench`, else `$HOME/.cache/frogbench`; an empty value disables it).
+pub const CACHE_ENV: &str = "FROGBENCH_CACHE_DIR";
+
+fn cache_dir() -> Option<PathBuf> {
+    let env = |k: &str| std::env::var_os(k).filter(|v| !v.is_empty());
+    match std::env::var_os(CACHE_ENV) {
+        Some(v) if v.is_empty() => None,
+        Some(v) => Some(PathBuf::from(v)),
+        None => env("XDG_CACHE_HOME")
+            .map(|d| PathBuf::from(d).join("frogbench"))
+            .or_else(|| env("HOME").map(|h| PathBuf::from(h).join(".cache/frogbench"))),
+    }
+}
+
+/// The cache file of the reference passage of this exact case: the checksum of the model,
+/// vehicle, trajectory and settings as their `Debug` text (every number to the last bit) and
+/// of this executable's size and modification time (a rebuilt model never reuses an old
+/// result).
+fn cache_file(m: &TrackModel, v: &FeVehicle, t: &Trajectory, s: &SimSettings) -> Option<PathBuf> {
+    let exe = std::env::current_exe().ok()?;
+    let meta = std::fs::metadata(&exe).ok()?;
+    let key = format!(
+        "{m:?}|{v:?}|{t:?}|{s:?}|{}|{:?}",
+        meta.len(),
+        meta.modified().ok()
+    );
+    let sum = frogbench_engine::fsutil::checksum(key.as_bytes()).replace(':', "-");
+    Some(
+        cache_dir()?
+            .join("fe_reference")
+            .join(format!("{sum}.json")),
+    )
+}
+
+/// The reference forces of `case` from the cache, if this case was run before.
+fn cached_reference(file: Option<&Path>) -> Option<ReferenceForces> {
+    serde_json::from_str(&std::fs::read_to_string(file?).ok()?).ok()
+}
+
+/// Stores `r` for the case; a cache that cannot be written is skipped (it only saves time).
+fn store_reference(file: Option<&Path>, r: &ReferenceForces) {
+    if let (Some(f), Ok(text)) = (file, serde_json::to_string(r)) {
+        if f.parent()
+            .is_some_and(|d| std::fs::create_dir_all(d).is_ok())
+        {
+            let _ = frogbench_engine::fsutil::atomic_write(f, text.as_bytes());
+        }
+    }
 }
 
 fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
@@ -234,15 +294,36 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
         .clone()
         .ok_or_else(|| missing("trajectory"))?;
     let mut settings = case.settings.clone().ok_or_else(|| missing("run"))?;
-    // The reference: the case as it is, run by the same model.
-    let reference =
-        simulate(&case.model, &vehicle, &trajectory, &settings).map_err(CliError::input)?;
-    settings.reference = Some(reference.reference_forces());
     let mut model = case.model.clone();
     if let Some(p) = &a.pads {
         apply_pads(&mut model, p)?;
     }
-    let r = simulate(&model, &vehicle, &trajectory, &settings).map_err(CliError::input)?;
+    // The reference: the case as it is, run by the same model; run only when its result is not
+    // known (the unedited case is its own reference; an edited one looks it up in the cache).
+    let file = cache_file(&case.model, &vehicle, &trajectory, &settings);
+    let run = |m: &TrackModel, s: &SimSettings| -> Result<FeRunResult, CliError> {
+        simulate(m, &vehicle, &trajectory, s).map_err(CliError::input)
+    };
+    let r = if model == case.model {
+        let mut r = run(&model, &settings)?;
+        let rf = r.reference_forces();
+        store_reference(file.as_deref(), &rf);
+        r.reference = Some(rf);
+        r.objective = Some(r.objective_against(&rf, &settings.weights));
+        r
+    } else {
+        let rf = match cached_reference(file.as_deref()) {
+            Some(rf) => rf,
+            None => {
+                let rf = run(&case.model, &settings)?.reference_forces();
+                store_reference(file.as_deref(), &rf);
+                rf
+            }
+        };
+        settings.reference = Some(rf);
+        run(&model, &settings)?
+    };
+    let reference = r.reference.unwrap_or_else(|| r.reference_forces());
     if let Some(path) = &a.series {
         let text = series_csv(&r.series);
         frogbench_engine::fsutil::atomic_write(path, text.as_bytes())

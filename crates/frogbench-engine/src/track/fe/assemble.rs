@@ -295,7 +295,8 @@ fn nearest_node(xs: &[f64], x: f64) -> usize {
 }
 
 /// Node positions: the rail ends, every support and every zone boundary, with each interval
-/// split into equal elements no longer than `element_length`.
+/// split into equal elements no longer than `element_length` (`far_element_length` away from
+/// the crossing, [`TrackModel::element_length_for`]).
 fn mesh(model: &TrackModel) -> Vec<f64> {
     let mut keys: Vec<f64> = vec![model.x_start, model.x_end];
     keys.extend(model.supports.iter().map(|s| s.x));
@@ -324,7 +325,8 @@ fn mesh(model: &TrackModel) -> Vec<f64> {
     let mut nodes = vec![merged[0]];
     for w in merged.windows(2) {
         let len = w[1] - w[0];
-        let n = ((len / model.element_length) - 1e-9).ceil().max(1.0) as usize;
+        let el = model.element_length_for(w[0], w[1]);
+        let n = ((len / el) - 1e-9).ceil().max(1.0) as usize;
         for k in 1..=n {
             nodes.push(if k == n {
                 w[1]

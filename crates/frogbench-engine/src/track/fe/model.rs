@@ -154,6 +154,11 @@ pub struct TrackModel {
     /// Largest rail element length, m (elements are shortened to fit between supports and
     /// zone boundaries).
     pub element_length: f64,
+    /// Largest rail element length away from the crossing, m: elements whose interval lies
+    /// more than [`FINE_MARGIN`] outside the crossing zone are at most this long (`None`: the
+    /// whole rail at `element_length`). The crossing outputs are taken in the fine part; the
+    /// coarse part carries the wheels to and from it.
+    pub far_element_length: Option<f64>,
     /// Beam theory of the rail elements.
     pub beam: BeamTheory,
     /// Rail section outside every zone.
@@ -167,7 +172,19 @@ pub struct TrackModel {
     pub crossing_zone: Option<(f64, f64)>,
 }
 
+/// Distance outside the crossing zone within which the rail keeps `element_length`, m (three
+/// sleeper spacings: the impact's near field and the wheels' approach).
+pub const FINE_MARGIN: f64 = 1.8;
+
 impl TrackModel {
+    /// Largest element length for the interval `[a, b]` (m) of the mesh.
+    pub fn element_length_for(&self, a: f64, b: f64) -> f64 {
+        match (self.far_element_length, self.crossing_zone) {
+            (Some(f), Some((za, zb))) if b <= za - FINE_MARGIN || a >= zb + FINE_MARGIN => f,
+            _ => self.element_length,
+        }
+    }
+
     /// A uniform track over `[x_start, x_end]` (m) with `support` repeated at `spacing` (m),
     /// the first support half a spacing from the start; no zones, no crossing zone.
     pub fn uniform(
@@ -189,6 +206,7 @@ impl TrackModel {
             x_start,
             x_end,
             element_length: 0.1,
+            far_element_length: None,
             beam: BeamTheory::Timoshenko,
             rail,
             rail_zones: Vec::new(),
@@ -205,6 +223,18 @@ impl TrackModel {
             return Err(FeError::invalid("x_end", "must be larger than x_start"));
         }
         positive("element_length", self.element_length)?;
+        if let Some(f) = self.far_element_length {
+            positive("far_element_length", f)?;
+            if f < self.element_length || f > 1.0 {
+                return Err(FeError::invalid(
+                    "far_element_length",
+                    format!(
+                        "must lie between element_length ({} m) and 1 m, got {f}",
+                        self.element_length
+                    ),
+                ));
+            }
+        }
         if self.element_length > 1.0 {
             return Err(FeError::invalid("element_length", "must be at most 1 m"));
         }

@@ -51,6 +51,9 @@ pub(crate) struct ZoneMonitor {
     pub mr: Peak,
     pub shr: Peak,
     pub per_support: Vec<[f64; 4]>,
+    /// Per support, the pad force (force on the sleeper) and the ballast force at every step,
+    /// N, for the low-frequency Fsl and Fbl (see `outputs::finish`).
+    pub forces: Vec<[Vec<f64>; 2]>,
 }
 
 impl ZoneMonitor {
@@ -80,6 +83,7 @@ impl ZoneMonitor {
             mr: Peak::new(),
             shr: Peak::new(),
             per_support: vec![[f64::NEG_INFINITY; 4]; n],
+            forces: vec![[Vec::new(), Vec::new()]; n],
         }
     }
 
@@ -100,6 +104,8 @@ impl ZoneMonitor {
             self.fbl.offer(fbl, x, t);
             self.usl.offer(usl, x, t);
             self.dp.offer(dp, x, t);
+            self.forces[k][0].push(fsl);
+            self.forces[k][1].push(fbl);
             let p = &mut self.per_support[k];
             for (slot, val) in p.iter_mut().zip([fsl, fbl, usl, dp]) {
                 *slot = slot.max(val);
@@ -119,15 +125,24 @@ impl ZoneMonitor {
         }
     }
 
-    /// Per-support peaks in output units.
-    pub fn sleeper_peaks(&self, model: &TrackModel) -> Vec<SleeperPeaks> {
+    /// Support positions, m, in the order of `forces`.
+    pub fn support_x(&self, model: &TrackModel) -> Vec<f64> {
+        self.supports.iter().map(|&s| model.supports[s].x).collect()
+    }
+
+    /// Per-support peaks in output units, with the low-frequency pad and ballast force peaks
+    /// `low[k] = [fsl, fbl]` (N).
+    pub fn sleeper_peaks(&self, model: &TrackModel, low: &[[f64; 2]]) -> Vec<SleeperPeaks> {
         self.supports
             .iter()
             .zip(&self.per_support)
-            .map(|(&s, p)| SleeperPeaks {
+            .zip(low)
+            .map(|((&s, p), l)| SleeperPeaks {
                 x_m: model.supports[s].x,
-                fsl_kn: p[0] * 1e-3,
-                fbl_kn: p[1] * 1e-3,
+                fsl_kn: l[0] * 1e-3,
+                fbl_kn: l[1] * 1e-3,
+                fsl_raw_kn: p[0] * 1e-3,
+                fbl_raw_kn: p[1] * 1e-3,
                 usl_mm: p[2] * 1e3,
                 dp_mm: p[3] * 1e3,
             })

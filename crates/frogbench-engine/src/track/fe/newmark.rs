@@ -172,8 +172,29 @@ impl Simulator {
                 ),
             ));
         }
+        // The wheel must not skip elements: at most half the shortest element per step.
+        let shortest = self
+            .asm
+            .elements
+            .iter()
+            .map(|e| e.length)
+            .fold(f64::INFINITY, f64::min);
+        if settings.speed * settings.time_step > 0.5 * shortest {
+            return Err(FeError::invalid(
+                "run.time_step",
+                format!(
+                    "the wheels move {:.4} m per step of {} s, more than half the shortest rail \
+                     element ({shortest:.4} m): the scheme cannot resolve the contact; use a \
+                     step below {:.2e} s",
+                    settings.speed * settings.time_step,
+                    settings.time_step,
+                    0.5 * shortest / settings.speed
+                ),
+            ));
+        }
         let asm = &self.asm;
         let n = asm.pattern.n;
+        let geometry = trajectory.sampled(lo, hi);
         // Static initial state.
         self.factor.factorize(&asm.k)?;
         self.a_factorised = false;
@@ -187,7 +208,7 @@ impl Simulator {
             for i in 0..nw {
                 let (d, w) = asm.point(x0[i]).unwrap_or(([0; 4], [0.0; 4]));
                 let ur: f64 = (0..4).map(|k| w[k] * u[d[k]]).sum();
-                zw[i] = ur + trajectory.height(x0[i]) - (q_static[i] / vm.hertz).powf(2.0 / 3.0);
+                zw[i] = ur + geometry.height(x0[i]) - (q_static[i] / vm.hertz).powf(2.0 / 3.0);
             }
             let q_new = vm
                 .wheel_reactions(&zw)
@@ -281,7 +302,7 @@ impl Simulator {
                 pts[i] = asm.point_in(xi).unwrap_or((0, [0; 4], [0.0; 4]));
                 let (_, d, w) = &pts[i];
                 let ur: f64 = (0..4).map(|k| w[k] * un[d[k]]).sum();
-                dstar[i] = ur + trajectory.height(xi) - qn[vm.wheel_dof[i]];
+                dstar[i] = ur + geometry.height(xi) - qn[vm.wheel_dof[i]];
             }
             for i in 0..nw {
                 for j in 0..nw {

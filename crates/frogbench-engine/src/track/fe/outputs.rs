@@ -82,10 +82,14 @@ pub struct Constraints {
 pub struct SleeperPeaks {
     /// Support position, m.
     pub x_m: f64,
-    /// Largest pad (rail-on-sleeper) force, kN.
+    /// Largest low-frequency pad (rail-on-sleeper) force, kN (low-passed as P2).
     pub fsl_kn: f64,
-    /// Largest ballast force, kN.
+    /// Largest low-frequency ballast force, kN (low-passed as P2).
     pub fbl_kn: f64,
+    /// Largest unfiltered pad force, kN.
+    pub fsl_raw_kn: f64,
+    /// Largest unfiltered ballast force, kN.
+    pub fbl_raw_kn: f64,
     /// Largest sleeper displacement (down), mm.
     pub usl_mm: f64,
     /// Largest pad compression, mm.
@@ -124,14 +128,20 @@ pub struct FeRunResult {
     pub p2_kn: f64,
     /// Wheel position at P2, m.
     pub p2_x_m: f64,
-    /// Largest ballast force under the crossing, kN.
+    /// Fbl: largest low-frequency ballast force under the crossing, kN (the ballast force
+    /// low-passed like P2: Paper B 6.1 counts Fbl and Fsl among the low-frequency forces).
     pub fbl_kn: f64,
     /// Its support position, m.
     pub fbl_x_m: f64,
-    /// Largest force on a sleeper (pad force) under the crossing, kN.
+    /// Fsl: largest low-frequency force on a sleeper (pad force, low-passed like P2) under the
+    /// crossing, kN.
     pub fsl_kn: f64,
     /// Its support position, m.
     pub fsl_x_m: f64,
+    /// Largest unfiltered ballast force under the crossing, kN.
+    pub fbl_raw_kn: f64,
+    /// Largest unfiltered pad force under the crossing, kN.
+    pub fsl_raw_kn: f64,
     /// Largest rail deflection in the crossing zone, mm.
     pub ur_mm: f64,
     /// Where, m.
@@ -247,6 +257,33 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
     let idx: Vec<usize> = (0..=f.steps).step_by(stride).collect();
     let pick = |v: &[f64], scale: f64| idx.iter().map(|&k| v[k] * scale).collect::<Vec<f64>>();
     let m = f.monitor;
+    // Low-frequency pad and ballast forces per support (Fsl, Fbl).
+    let sx = m.support_x(f.model);
+    let (mut fsl, mut fbl) = (Peak::new(), Peak::new());
+    let low: Vec<[f64; 2]> = m
+        .forces
+        .iter()
+        .zip(&sx)
+        .map(|(pair, &x)| {
+            let peak = |v: &[f64]| {
+                lowpass(v, fs, s.p2_cutoff).into_iter().enumerate().fold(
+                    Peak::new(),
+                    |mut p, (k, y)| {
+                        p.offer(y, x, (k + 1) as f64 * dt);
+                        p
+                    },
+                )
+            };
+            let (a, b) = (peak(&pair[0]), peak(&pair[1]));
+            if a.value > fsl.value {
+                fsl = a;
+            }
+            if b.value > fbl.value {
+                fbl = b;
+            }
+            [a.get(), b.get()]
+        })
+        .collect();
     let mut r = FeRunResult {
         p1_kn: p1.get() * 1e-3,
         p1_x_m: p1.x,
@@ -254,10 +291,12 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
         p1_time_s: p1.t,
         p2_kn: p2.get() * 1e-3,
         p2_x_m: p2.x,
-        fbl_kn: m.fbl.get() * 1e-3,
-        fbl_x_m: m.fbl.x,
-        fsl_kn: m.fsl.get() * 1e-3,
-        fsl_x_m: m.fsl.x,
+        fbl_kn: fbl.get() * 1e-3,
+        fbl_x_m: fbl.x,
+        fsl_kn: fsl.get() * 1e-3,
+        fsl_x_m: fsl.x,
+        fbl_raw_kn: m.fbl.get() * 1e-3,
+        fsl_raw_kn: m.fsl.get() * 1e-3,
         ur_mm: m.ur.get() * 1e3,
         ur_x_m: m.ur.x,
         usl_mm: m.usl.get() * 1e3,
@@ -275,7 +314,7 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
         objective: None,
         reference: s.reference,
         constraints: m.constraints(&s.limits),
-        per_sleeper: m.sleeper_peaks(f.model),
+        per_sleeper: m.sleeper_peaks(f.model, &low),
         time_step_s: dt,
         steps: f.steps,
         max_contact_iterations: f.max_it,

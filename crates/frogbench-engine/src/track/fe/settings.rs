@@ -76,6 +76,34 @@ impl SimSettings {
         positive("run.p2_cutoff", self.p2_cutoff)?;
         finite("run.accel_point_x", self.accel_point_x)?;
         positive("run.accel_cutoff", self.accel_cutoff)?;
+        // A step the outputs cannot resolve: the filters need their cut-offs below the
+        // Nyquist frequency of the step, the series at most one sample per step.
+        let nyquist = 0.5 / self.time_step;
+        for (f, v) in [
+            ("run.p2_cutoff", self.p2_cutoff),
+            ("run.accel_cutoff", self.accel_cutoff),
+        ] {
+            if v >= nyquist {
+                return Err(FeError::invalid(
+                    "run.time_step",
+                    format!(
+                        "a step of {} s cannot resolve {f} = {v} Hz (Nyquist {nyquist} Hz); \
+                         use a step below {} s",
+                        self.time_step,
+                        0.5 / v
+                    ),
+                ));
+            }
+        }
+        if self.output_rate * self.time_step > 1.0 + 1e-9 {
+            return Err(FeError::invalid(
+                "run.output_rate",
+                format!(
+                    "{} Hz is more than one sample per step of {} s",
+                    self.output_rate, self.time_step
+                ),
+            ));
+        }
         let l = &self.limits;
         for (f, v) in [
             ("ur", l.ur),

@@ -67,13 +67,20 @@ pub enum Irregularity {
     },
 }
 
-/// The vertical rail geometry: a base and irregularities.
+/// The vertical rail geometry: a base and irregularities, seen by the wheel through its
+/// contact patch.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Trajectory {
     /// Base geometry.
     pub base: TrajectoryBase,
     /// Added irregularities.
     pub irregularities: Vec<Irregularity>,
+    /// Length of the moving average the wheel applies to the geometry, m (0: none): the
+    /// wheel cannot follow a slope change shorter than the length over which it is in contact
+    /// with the rail, so a kink of the geometry becomes a parabolic arc of this length and the
+    /// vertical velocity changes over `smoothing_length / speed` instead of in one instant
+    /// (docs/track_fe.md, "Wheel input").
+    pub smoothing_length: f64,
 }
 
 impl Trajectory {
@@ -82,11 +89,21 @@ impl Trajectory {
         Trajectory {
             base: TrajectoryBase::Flat,
             irregularities: Vec::new(),
+            smoothing_length: 0.0,
         }
     }
 
     /// Checks every value; the error names the field.
     pub fn validate(&self) -> Result<(), FeError> {
+        if !(self.smoothing_length.is_finite() && self.smoothing_length >= 0.0) {
+            return Err(FeError::invalid(
+                "trajectory.smoothing_length",
+                format!(
+                    "must be a length >= 0 (0: no smoothing), got {}",
+                    self.smoothing_length
+                ),
+            ));
+        }
         match &self.base {
             TrajectoryBase::Flat => {}
             TrajectoryBase::Vdbwn(v) => {
@@ -141,14 +158,83 @@ impl Trajectory {
         Ok(())
     }
 
-    /// Height of the rail geometry at `x`, m (up).
+    /// Height of the geometry as the wheel sees it at `x`, m (up): [`Trajectory::raw_height`]
+    /// averaged over `smoothing_length` centred on `x` (trapezoidal rule on 0.5 mm; the
+    /// time loop uses [`Trajectory::sampled`] instead).
     pub fn height(&self, x: f64) -> f64 {
+        let l = self.smoothing_length;
+        if l <= 0.0 {
+            return self.raw_height(x);
+        }
+        let n = ((l / SAMPLE_STEP).ceil() as usize).max(2);
+        let h = l / n as f64;
+        let ends = 0.5 * (self.raw_height(x - 0.5 * l) + self.raw_height(x + 0.5 * l));
+        let inner: f64 = (1..n)
+            .map(|k| self.raw_height(x - 0.5 * l + k as f64 * h))
+            .sum();
+        (ends + inner) * h / l
+    }
+
+    /// The smoothed height sampled every [`SAMPLE_STEP`] over `[lo, hi]` (m), for fast
+    /// look-ups: the moving average by running sums of the trapezoidal rule, equal to
+    /// [`Trajectory::height`] at the samples to round-off.
+    pub(crate) fn sampled(&self, lo: f64, hi: f64) -> SampledTrajectory {
+        let l = self.smoothing_length;
+        let m = (0.5 * l / SAMPLE_STEP).ceil() as usize;
+        let half = if l > 0.0 { m.max(1) } else { 0 };
+        let n = ((hi - lo) / SAMPLE_STEP).ceil() as usize + 1;
+        let x0 = lo - half as f64 * SAMPLE_STEP;
+        let raw: Vec<f64> = (0..n + 2 * half)
+            .map(|i| self.raw_height(x0 + i as f64 * SAMPLE_STEP))
+            .collect();
+        let z = if half == 0 {
+            raw
+        } else {
+            // Window of 2 half + 1 samples (the length rounded to whole steps).
+            let mut cum = vec![0.0; raw.len()];
+            for i in 1..raw.len() {
+                cum[i] = cum[i - 1] + 0.5 * (raw[i - 1] + raw[i]);
+            }
+            (0..n)
+                .map(|i| (cum[i + 2 * half] - cum[i]) / (2 * half) as f64)
+                .collect()
+        };
+        SampledTrajectory {
+            x0: lo,
+            inv_dx: 1.0 / SAMPLE_STEP,
+            z,
+        }
+    }
+
+    /// Height of the rail geometry at `x` before the wheel's averaging, m (up).
+    pub fn raw_height(&self, x: f64) -> f64 {
         let base = match &self.base {
             TrajectoryBase::Flat => 0.0,
             TrajectoryBase::Vdbwn(v) => v.height(x),
             TrajectoryBase::Tabulated { x: xs, z } => interp(xs, z, x),
         };
         base + self.irregularities.iter().map(|i| i.height(x)).sum::<f64>()
+    }
+}
+
+/// Sample step of [`Trajectory::sampled`] and of the averaging in [`Trajectory::height`], m.
+pub const SAMPLE_STEP: f64 = 0.5e-3;
+
+/// The wheel's geometry on a uniform grid (see [`Trajectory::sampled`]).
+#[derive(Debug, Clone)]
+pub(crate) struct SampledTrajectory {
+    x0: f64,
+    inv_dx: f64,
+    z: Vec<f64>,
+}
+
+impl SampledTrajectory {
+    /// Height at `x`, m: linear between samples, end values held.
+    pub fn height(&self, x: f64) -> f64 {
+        let s = ((x - self.x0) * self.inv_dx).max(0.0);
+        let i = (s as usize).min(self.z.len() - 2);
+        let t = (s - i as f64).min(1.0);
+        self.z[i] + t * (self.z[i + 1] - self.z[i])
     }
 }
 
@@ -280,6 +366,7 @@ mod tests {
         let t = Trajectory {
             base: TrajectoryBase::Vdbwn(v.clone()),
             irregularities: vec![],
+            smoothing_length: 0.0,
         };
         t.validate().unwrap();
         assert_eq!(t.height(-1.0), 0.0);
@@ -300,9 +387,59 @@ mod tests {
         let t2 = Trajectory {
             base: TrajectoryBase::Vdbwn(vdbwn(Some((0.2, 0.3)))),
             irregularities: vec![],
+            smoothing_length: 0.0,
         };
         let mid = t2.height(0.25);
         assert!((mid - 0.5 * (t2.height(0.2) + t2.height(0.3))).abs() < 1e-15);
+    }
+
+    #[test]
+    fn contact_length_average_rounds_a_kink() {
+        // A kink z = s max(0, x) averaged over L: exactly s L / 8 at the kink, unchanged beyond
+        // L / 2, a parabola between (closed form (x + L/2)^2 s / (2 L)); the sampled table used
+        // by the time loop agrees with the direct average within the linear interpolation error of the 0.5 mm grid
+        // (kappa h^2 / 8 = 6e-9 m here).
+        let (s, l) = (8e-3, 0.04);
+        let t = Trajectory {
+            base: TrajectoryBase::Tabulated {
+                x: vec![-1.0, 0.0, 1.0],
+                z: vec![0.0, 0.0, s],
+            },
+            irregularities: vec![],
+            smoothing_length: l,
+        };
+        t.validate().unwrap();
+        assert!(
+            (t.height(0.0) - s * l / 8.0).abs() < 1e-12,
+            "{}",
+            t.height(0.0)
+        );
+        assert!((t.height(0.03) - s * 0.03).abs() < 1e-12);
+        assert!(t.height(-0.03).abs() < 1e-15);
+        let x = -0.01;
+        let e = (x + 0.5 * l) * (x + 0.5 * l) * s / (2.0 * l);
+        assert!((t.height(x) - e).abs() < 1e-12, "{} {e}", t.height(x));
+        let table = t.sampled(-0.5, 0.5);
+        for x in [-0.015, -0.004, 0.0, 0.0071, 0.02] {
+            assert!((table.height(x) - t.height(x)).abs() < 1e-8, "{x}");
+        }
+        // Without averaging the table is the raw geometry.
+        let raw = Trajectory {
+            smoothing_length: 0.0,
+            ..t.clone()
+        };
+        assert!((raw.sampled(-0.5, 0.5).height(0.3) - 0.3 * s).abs() < 1e-12);
+        // A negative or non-finite length is refused, naming the field.
+        for bad in [-1e-3, f64::NAN] {
+            let e = Trajectory {
+                smoothing_length: bad,
+                ..t.clone()
+            }
+            .validate()
+            .unwrap_err()
+            .to_string();
+            assert!(e.contains("trajectory.smoothing_length"), "{e}");
+        }
     }
 
     #[test]
@@ -330,6 +467,7 @@ mod tests {
         let t = Trajectory {
             base: TrajectoryBase::Vdbwn(v),
             irregularities: vec![],
+            smoothing_length: 0.0,
         };
         let e = t.validate().unwrap_err().to_string();
         assert!(e.contains("trajectory.vdbwn"), "{e}");

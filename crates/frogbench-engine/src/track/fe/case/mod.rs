@@ -46,31 +46,32 @@ pub fn load_model(path: &Path) -> Result<TrackModel, FeError> {
 
 /// Parses case text; `path` names the file in errors and anchors relative data files.
 pub fn parse_case(text: &str, path: &Path) -> Result<FeCase, FeError> {
-    parse_case_with(text, path, &|p: &Path| {
-        read_mm_table(p, ["x_mm", "vdbwn_mm"])
-    })
+    parse_case_with(text, path, &|p: &Path, h: [&str; 2]| read_mm_table(p, h))
 }
 
-/// The reference case of Paper B (`profiles/tracks/fe_1in9_paper_b.toml` with its VDBWN table),
+/// The reference case of Paper B (`profiles/tracks/fe_1in9_paper_b.toml` with its VDBWN and wheel trajectory tables),
 /// compiled in, so that it loads from any working directory.
 pub fn reference_case() -> Result<FeCase, FeError> {
     const CASE: &str = include_str!("../../../../../../profiles/tracks/fe_1in9_paper_b.toml");
     const VDBWN: &str =
         include_str!("../../../../../../profiles/tracks/vdbwn_1in9_engineering.csv");
+    const WHEEL: &str =
+        include_str!("../../../../../../profiles/tracks/wheel_1in9_bspline_kinematic.csv");
     let path = Path::new("profiles/tracks/fe_1in9_paper_b.toml");
-    parse_case_with(CASE, path, &|p: &Path| {
-        if p.file_name() == Some(std::ffi::OsStr::new("vdbwn_1in9_engineering.csv")) {
-            parse_mm_table(VDBWN, p, ["x_mm", "vdbwn_mm"])
-        } else {
-            read_mm_table(p, ["x_mm", "vdbwn_mm"])
+    parse_case_with(CASE, path, &|p: &Path, h: [&str; 2]| {
+        let name = p.file_name().and_then(|n| n.to_str());
+        match name {
+            Some("vdbwn_1in9_engineering.csv") => parse_mm_table(VDBWN, p, h),
+            Some("wheel_1in9_bspline_kinematic.csv") => parse_mm_table(WHEEL, p, h),
+            _ => read_mm_table(p, h),
         }
     })
 }
 
-/// Reader of the VDBWN table a case names (by path): from disk, or compiled in.
-type VdbwnReader<'a> = &'a dyn Fn(&Path) -> Result<(Vec<f64>, Vec<f64>), FeError>;
+/// Reads an `x_mm,<value>` table named by the case (the header's two names given).
+type TableReader<'a> = &'a dyn Fn(&Path, [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeError>;
 
-fn parse_case_with(text: &str, path: &Path, vdbwn: VdbwnReader) -> Result<FeCase, FeError> {
+fn parse_case_with(text: &str, path: &Path, tables: TableReader) -> Result<FeCase, FeError> {
     let de = toml::Deserializer::new(text);
     let spec: CaseSpec = serde_path_to_error::deserialize(de).map_err(|e| FeError::Parse {
         path: path.to_path_buf(),
@@ -78,16 +79,16 @@ fn parse_case_with(text: &str, path: &Path, vdbwn: VdbwnReader) -> Result<FeCase
         message: e.inner().message().to_string(),
     })?;
     let dir = path.parent().unwrap_or(Path::new("."));
-    build(spec, dir, vdbwn).map_err(|e| e.in_file(path))
+    build(spec, dir, tables).map_err(|e| e.in_file(path))
 }
 
-fn build(spec: CaseSpec, dir: &Path, vdbwn: VdbwnReader) -> Result<FeCase, FeError> {
+fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeError> {
     let model = build_track(&spec.track)?;
     let vehicle = spec.vehicle.as_ref().map(build_vehicle).transpose()?;
     let trajectory = spec
         .trajectory
         .as_ref()
-        .map(|t| build_trajectory(t, dir, vdbwn))
+        .map(|t| build_trajectory(t, dir, tables))
         .transpose()?;
     let settings = match (&spec.run, &spec.limits) {
         (None, _) => None,
@@ -160,7 +161,7 @@ fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
 fn build_trajectory(
     t: &TrajectorySpec,
     dir: &Path,
-    vdbwn_table: VdbwnReader,
+    table: TableReader,
 ) -> Result<Trajectory, FeError> {
     let need = |name: &str, v: Option<f64>| {
         v.ok_or_else(|| FeError::invalid(format!("trajectory.{name}"), "required for this kind"))
@@ -174,7 +175,7 @@ fn build_trajectory(
     let base = match t.kind {
         TrajectoryKind::Flat => TrajectoryBase::Flat,
         TrajectoryKind::Vdbwn => {
-            let (x, vdbwn) = vdbwn_table(&file()?)?;
+            let (x, vdbwn) = table(&file()?, ["x_mm", "vdbwn_mm"])?;
             let transition = match (t.transition_start_x_m, t.transition_end_x_m) {
                 (Some(a), Some(b)) => Some((a, b)),
                 (None, None) => None,
@@ -194,7 +195,7 @@ fn build_trajectory(
             })
         }
         TrajectoryKind::Tabulated => {
-            let (x, z) = read_mm_table(&file()?, ["x_mm", "z_mm"])?;
+            let (x, z) = table(&file()?, ["x_mm", "z_mm"])?;
             TrajectoryBase::Tabulated { x, z }
         }
     };
@@ -227,6 +228,7 @@ fn build_trajectory(
     let tr = Trajectory {
         base,
         irregularities,
+        smoothing_length: t.smoothing_length_mm * 1e-3,
     };
     tr.validate()?;
     Ok(tr)

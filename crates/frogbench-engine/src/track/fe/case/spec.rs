@@ -22,6 +22,9 @@ pub(super) struct TrackSpec {
     pub(super) x_end_m: f64,
     #[serde(default = "default_element")]
     pub(super) element_length_m: f64,
+    /// Largest element length away from the crossing, m (absent: `element_length_m` everywhere).
+    #[serde(default)]
+    pub(super) far_element_length_m: Option<f64>,
     #[serde(default)]
     pub(super) beam_theory: BeamTheory,
     pub(super) rail: RailSpec,
@@ -130,6 +133,9 @@ pub(super) struct TrajectorySpec {
     pub(super) wing_drop_slope: Option<f64>,
     pub(super) transition_start_x_m: Option<f64>,
     pub(super) transition_end_x_m: Option<f64>,
+    /// The wheel's averaging length, mm (0 or absent: none).
+    #[serde(default)]
+    pub(super) smoothing_length_mm: f64,
     #[serde(default)]
     pub(super) irregularities: Vec<IrregularitySpec>,
 }

@@ -185,6 +185,7 @@ pub(super) fn build_track(t: &TrackSpec) -> Result<TrackModel, FeError> {
         x_start: t.x_start_m,
         x_end: t.x_end_m,
         element_length: t.element_length_m,
+        far_element_length: t.far_element_length_m,
         beam: t.beam_theory,
         rail,
         rail_zones: zones,
