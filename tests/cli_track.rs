@@ -104,3 +104,70 @@ fn bad_track_inputs() {
         &[format!("{ps}:1:").as_str(), "header"],
     );
 }
+
+#[test]
+fn simulate_reference_is_cached_by_the_case_checksum() {
+    // With --pads the reference passage of the unedited case is run once and stored under its
+    // checksum; a second run takes it from the cache and gives the same result.
+    let d = temp_dir("fecache");
+    let pads = d.join("pads.csv");
+    std::fs::write(&pads, "x_m,pad_stiffness_mn_per_m\n0.3,100\n").unwrap();
+    let run = || {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
+            .args(["track", "simulate", "--pads", pads.to_str().unwrap(), "--json"])
+            .env("FROGBENCH_CACHE_DIR", &d)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let first = run();
+    let cached: Vec<_> = std::fs::read_dir(d.join("fe_reference")).unwrap().collect();
+    assert_eq!(cached.len(), 1);
+    assert_eq!(run(), first);
+    let v: serde_json::Value = serde_json::from_str(&first).unwrap();
+    assert!(v["reference"]["p1_kn"].as_f64().unwrap() > v["p1_kn"].as_f64().unwrap() * 0.5);
+}
+
+#[test]
+fn bad_pads_values_and_time_step() {
+    let d = temp_dir("badfe");
+    let p = d.join("pads.csv");
+    std::fs::write(&p, "x_m,pad_stiffness_mn_per_m\n0.3,NaN\n").unwrap();
+    let ps = p.to_str().unwrap();
+    bad_input(
+        &["track", "simulate", "--pads", ps],
+        &[format!("{ps}:2:").as_str(), "pad_stiffness_mn_per_m", "NaN"],
+    );
+    std::fs::write(&p, "x_m,pad_stiffness_mn_per_m,usp_modulus_mn_per_m3\n0.3,100,0\n").unwrap();
+    bad_input(
+        &["track", "simulate", "--pads", ps],
+        &[format!("{ps}:2:").as_str(), "usp_modulus_mn_per_m3"],
+    );
+    // A case whose time step cannot resolve the wheel's passage over the rail elements.
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let case = std::fs::read_to_string(root.join("profiles/tracks/fe_1in9_paper_b.toml")).unwrap();
+    let case = case
+        .replace("time_step_s = 2.0e-4", "time_step_s = 4.0e-3")
+        .replace("p2_cutoff_hz = 100.0", "p2_cutoff_hz = 50.0")
+        .replace("accel_cutoff_hz = 500.0", "accel_cutoff_hz = 100.0")
+        .replace("output_rate_hz = 5000.0", "output_rate_hz = 200.0")
+        .replace(
+            "file = \"wheel_1in9_bspline_kinematic.csv\"",
+            &format!(
+                "file = \"{}\"",
+                root.join("profiles/tracks/wheel_1in9_bspline_kinematic.csv").display()
+            ),
+        );
+    std::fs::write(d.join("case.toml"), case).unwrap();
+    let session = std::fs::read_to_string(root.join("sessions/default.toml"))
+        .unwrap()
+        .replace("fe_case = \"\"", "fe_case = \"case.toml\"");
+    let s = d.join("session.toml");
+    std::fs::write(&s, session).unwrap();
+    bad_input(
+        &["track", "simulate", s.to_str().unwrap()],
+        &["run.time_step", "cannot resolve"],
+    );
+}
