@@ -198,7 +198,8 @@ fn paper_b_trends_soft_pads() {
     // act strongly on the high-frequency P1 but weakly on the low-frequency Fbl and Fsl. Test
     // (issue 14): pads of 100 MN/m (damping kept, as problem IV varies them) under the 11
     // crossing sleepers lower P1 by 15-35 % (Paper B's -25 % +- 10 points), and Fbl and Fsl
-    // change by less than P1 does. Measured: P1 316.2 -> 267.1 kN (-16 %), Fbl -9 %, Fsl -8 %.
+    // change by less than P1 does. Measured: P1 318.7 -> 268.3 kN (-15.8 %), Fbl -8.8 %, Fsl
+    // -8.4 %; the wheel no longer leaves the rail (contact loss 19.2 -> 0 ms).
     let (c, base) = reference_passage();
     let rs = run_case(&c, &with_crossing_pads(&c.model, 100e6));
     let d = |a: f64, b: f64| a / b - 1.0;
@@ -235,10 +236,11 @@ fn paper_b_trends_usps() {
     // almost unchanged ("the USPs have almost no effect on the impact force (P1) compared with
     // that of the rail pads"). Test (issue 14): USPs of 100 MN/m3, 48 kNs/m3 (Paper B v03: 99
     // MN/m3) under the crossing sleepers lower Fbl and Fsl by more than 15 % and change P1 by
-    // less than 5 %; from 300 (v04) to 50 MN/m3 P1 moves by less than 5 % too. Measured: Fbl
-    // 71.7 -> 54.1 kN (-25 %), Fsl 62.0 -> 43.4 kN (-30 %), P1 -3.7 %; P1 304.6 kN at 300, 306.9
-    // kN at 50 MN/m3. Paper B's ordering (a stiffer USP a slightly lower P1) is not resolved at
-    // this level: 300 and 100 MN/m3 give the same P1 within 0.1 % (docs/track_fe.md).
+    // less than 5 %; a stiffer USP (300, v04) gives a lower P1 than a soft one (50 MN/m3).
+    // Measured: Fbl 71.7 -> 54.0 kN (-24.7 %), Fsl 62.0 -> 43.4 kN (-30.1 %), P1 -2.4 %; P1 308.4
+    // / 311.1 / 313.9 kN at 300 / 100 / 50 MN/m3. Paper B has USPs raise P1 slightly; here they
+    // lower it by 1.5-3.2 % (docs/track_fe.md). The 300-100 step (0.9 %) changes sign with a
+    // 1e-4 s step, so only the 300-50 ordering (1.8 %) is asserted.
     let (c, base) = reference_passage();
     let ru = run_case(&c, &with_crossing_usps(&c.model, 100e6));
     assert!(
@@ -269,6 +271,7 @@ fn paper_b_trends_usps() {
         hard.p1_kn,
         soft.p1_kn
     );
+    assert!(hard.p1_kn < soft.p1_kn, "{} {}", hard.p1_kn, soft.p1_kn);
     // The softer USP is the better one for the ballast (Paper B v03/v05).
     assert!(soft.fbl_kn < hard.fbl_kn && soft.fsl_kn < hard.fsl_kn);
     assert!(ru.usl_mm > base.usl_mm);
