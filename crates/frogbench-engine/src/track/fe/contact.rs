@@ -16,7 +16,6 @@
 use super::assemble::Assembly;
 use super::factor::{SpdFactor, BLOCK};
 use super::FeError;
-use crate::linalg::solve as solve_dense;
 
 /// Relative size below which column entries are dropped.
 const WINDOW_TOL: f64 = 1e-13;
@@ -100,50 +99,93 @@ fn dof_of(asm: &Assembly, first_node: usize, c: usize) -> usize {
     asm.w_dof[first_node + c / 2] + c % 2
 }
 
+/// Work arrays of [`solve_contact`], kept across the steps of a run (no allocation per step).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ContactScratch {
+    d: Vec<f64>,
+    n: Vec<f64>,
+    r: Vec<f64>,
+    jac: Vec<f64>,
+}
+
+/// Solves the row-major `n x n` system `a x = b` in place (`b` becomes `x`) by Gaussian
+/// elimination with partial pivoting; false if singular.
+fn gauss_in_place(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
+    for k in 0..n {
+        let p = (k..n)
+            .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
+            .unwrap_or(k);
+        if !(a[p * n + k].abs() > 0.0) {
+            return false;
+        }
+        if p != k {
+            for j in 0..n {
+                a.swap(k * n + j, p * n + j);
+            }
+            b.swap(k, p);
+        }
+        for i in k + 1..n {
+            let f = a[i * n + k] / a[k * n + k];
+            for j in k..n {
+                a[i * n + j] -= f * a[k * n + j];
+            }
+            b[i] -= f * b[k];
+        }
+    }
+    for k in (0..n).rev() {
+        let s: f64 = (k + 1..n).map(|j| a[k * n + j] * b[j]).sum();
+        b[k] = (b[k] - s) / a[k * n + k];
+    }
+    true
+}
+
 /// Solves `delta + H phi(delta) = delta_star` for the penetrations (m), `phi(d) = ch d^1.5`
-/// for `d > 0`, else 0; `h` row-major `nw x nw`. Returns the contact forces (N) and the number
-/// of Newton iterations.
+/// for `d > 0`, else 0; `h` row-major `nw x nw`, starting from the forces `guess` (N). Writes
+/// the contact forces (N) to `out` and returns the number of Newton iterations.
 pub(crate) fn solve_contact(
     h: &[f64],
     delta_star: &[f64],
     ch: f64,
     guess: &[f64],
-) -> Result<(Vec<f64>, usize), FeError> {
+    w: &mut ContactScratch,
+    out: &mut [f64],
+) -> Result<usize, FeError> {
     let nw = delta_star.len();
     let phi = |d: f64| if d > 0.0 { ch * d * d.sqrt() } else { 0.0 };
     let dphi = |d: f64| if d > 0.0 { 1.5 * ch * d.sqrt() } else { 0.0 };
     // Start from the previous forces: delta = delta* - H N_prev.
-    let mut d: Vec<f64> = (0..nw)
-        .map(|i| delta_star[i] - (0..nw).map(|j| h[i * nw + j] * guess[j]).sum::<f64>())
-        .collect();
+    w.d.clear();
+    w.d.extend(
+        (0..nw).map(|i| delta_star[i] - (0..nw).map(|j| h[i * nw + j] * guess[j]).sum::<f64>()),
+    );
+    w.n.resize(nw, 0.0);
+    w.r.resize(nw, 0.0);
+    w.jac.resize(nw * nw, 0.0);
     let scale = delta_star.iter().fold(1e-6f64, |m, v| m.max(v.abs()));
-    let mut n = vec![0.0; nw];
-    let mut r = vec![0.0; nw];
-    let mut jac = vec![0.0; nw * nw];
     for it in 1..=60 {
         for i in 0..nw {
-            n[i] = phi(d[i]);
+            w.n[i] = phi(w.d[i]);
         }
         for i in 0..nw {
-            r[i] = d[i] - delta_star[i] + (0..nw).map(|j| h[i * nw + j] * n[j]).sum::<f64>();
+            w.r[i] = w.d[i] - delta_star[i] + (0..nw).map(|j| h[i * nw + j] * w.n[j]).sum::<f64>();
             for j in 0..nw {
-                jac[i * nw + j] = h[i * nw + j] * dphi(d[j]) + if i == j { 1.0 } else { 0.0 };
+                w.jac[i * nw + j] = h[i * nw + j] * dphi(w.d[j]) + if i == j { 1.0 } else { 0.0 };
             }
         }
-        // One wheel: the scalar Newton step.
-        let step = if nw == 1 {
-            vec![r[0] / jac[0]]
-        } else {
-            solve_dense(nw, &jac, &r)
-                .ok_or_else(|| FeError::Solver("singular contact Jacobian".into()))?
-        };
+        // The Newton step overwrites r.
+        if !gauss_in_place(nw, &mut w.jac, &mut w.r) {
+            return Err(FeError::Solver("singular contact Jacobian".into()));
+        }
         let mut big = 0.0f64;
         for i in 0..nw {
-            d[i] -= step[i];
-            big = big.max(step[i].abs());
+            w.d[i] -= w.r[i];
+            big = big.max(w.r[i].abs());
         }
         if big <= 1e-12 * scale {
-            return Ok((d.iter().map(|&x| phi(x)).collect(), it));
+            for (o, &d) in out.iter_mut().zip(&w.d) {
+                *o = phi(d);
+            }
+            return Ok(it);
         }
     }
     Err(FeError::Solver(
@@ -159,11 +201,38 @@ mod tests {
     fn single_wheel_newton_matches_the_scalar_root() {
         // d + h ch d^1.5 = d*: check the residual and loss of contact for negative d*.
         let (h, ch) = (1e-9, 9.3e10);
-        let (n, it) = solve_contact(&[h], &[1e-4], ch, &[0.0]).unwrap();
+        let mut w = ContactScratch::default();
+        let mut n = [0.0];
+        let it = solve_contact(&[h], &[1e-4], ch, &[0.0], &mut w, &mut n).unwrap();
         let d = (n[0] / ch).powf(2.0 / 3.0);
         assert!((d + h * n[0] - 1e-4).abs() < 1e-15, "{d}");
         assert!(it < 30);
-        let (n, _) = solve_contact(&[h], &[-1e-5], ch, &[1e5]).unwrap();
+        solve_contact(&[h], &[-1e-5], ch, &[1e5], &mut w, &mut n).unwrap();
         assert_eq!(n[0], 0.0);
+    }
+
+    #[test]
+    fn coupled_wheels_solve_the_condensed_system() {
+        // Two wheels with cross-compliance: the residual of d + H phi(d) = d* vanishes and the
+        // pivoting elimination agrees with the dense LU of the crate.
+        let (ch, h) = (9.3e10, [2e-9, 3e-10, 3e-10, 1.5e-9]);
+        let ds = [1.2e-4, 0.8e-4];
+        let mut w = ContactScratch::default();
+        let mut n = [0.0; 2];
+        solve_contact(&h, &ds, ch, &[0.0, 0.0], &mut w, &mut n).unwrap();
+        for i in 0..2 {
+            let d = (n[i] / ch).powf(2.0 / 3.0);
+            let r = d - ds[i] + h[2 * i] * n[0] + h[2 * i + 1] * n[1];
+            assert!(r.abs() < 1e-15, "{r}");
+        }
+        let a = [0.0, 2.0, 1.0, 1.0, 1.0, 0.0, 4.0, 1.0, 3.0];
+        let b = [3.0, 2.0, 8.0];
+        let (mut a2, mut b2) = (a, b);
+        assert!(gauss_in_place(3, &mut a2, &mut b2));
+        let e = crate::linalg::solve(3, &a, &b).unwrap();
+        assert!(
+            b2.iter().zip(&e).all(|(x, y)| (x - y).abs() < 1e-12),
+            "{b2:?} {e:?}"
+        );
     }
 }

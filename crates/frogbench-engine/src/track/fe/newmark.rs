@@ -9,7 +9,7 @@
 //! factorisation and refactorises numerically.
 
 use super::assemble::Assembly;
-use super::contact::{solve_contact, Columns};
+use super::contact::{solve_contact, Columns, ContactScratch};
 use super::factor::SpdFactor;
 use super::massdamping::MassDamping;
 use super::model::{positive, TrackModel};
@@ -272,6 +272,8 @@ impl Simulator {
             .ok_or_else(|| FeError::invalid("run.accel_point_x", "outside the rail"))?;
         let mut accel = vec![0.0];
         let mut n_prev = q_static.clone();
+        let mut nf = vec![0.0; nw];
+        let mut scratch = ContactScratch::default();
         let mut max_it = 0;
         let mut loss_steps = 0usize;
         let mut h = vec![0.0; nw * nw];
@@ -317,7 +319,7 @@ impl Simulator {
                     h[i * nw + j] = s;
                 }
             }
-            let (nf, it) = solve_contact(&h, &dstar, vm.hertz, &n_prev)?;
+            let it = solve_contact(&h, &dstar, vm.hertz, &n_prev, &mut scratch, &mut nf)?;
             max_it = max_it.max(it);
             for j in 0..nw {
                 let (ej, _, wj) = &pts[j];
@@ -333,7 +335,7 @@ impl Simulator {
                     loss_steps += 1;
                 }
             }
-            n_prev = nf;
+            std::mem::swap(&mut n_prev, &mut nf);
             c.update(&mut u, &mut v, &mut a, &un, &mut w1, &mut w2);
             c.update(&mut q, &mut qv, &mut qa, &qn, &mut qw1, &mut qw2);
             monitor.update(asm, &self.model, &u, &v, t);
