@@ -114,12 +114,22 @@ fn simulate_reference_is_cached_by_the_case_checksum() {
     std::fs::write(&pads, "x_m,pad_stiffness_mn_per_m\n0.3,100\n").unwrap();
     let run = || {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
-            .args(["track", "simulate", "--pads", pads.to_str().unwrap(), "--json"])
+            .args([
+                "track",
+                "simulate",
+                "--pads",
+                pads.to_str().unwrap(),
+                "--json",
+            ])
             .env("FROGBENCH_CACHE_DIR", &d)
             .current_dir(env!("CARGO_MANIFEST_DIR"))
             .output()
             .unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
         String::from_utf8(out.stdout).unwrap()
     };
     let first = run();
@@ -140,7 +150,11 @@ fn bad_pads_values_and_time_step() {
         &["track", "simulate", "--pads", ps],
         &[format!("{ps}:2:").as_str(), "pad_stiffness_mn_per_m", "NaN"],
     );
-    std::fs::write(&p, "x_m,pad_stiffness_mn_per_m,usp_modulus_mn_per_m3\n0.3,100,0\n").unwrap();
+    std::fs::write(
+        &p,
+        "x_m,pad_stiffness_mn_per_m,usp_modulus_mn_per_m3\n0.3,100,0\n",
+    )
+    .unwrap();
     bad_input(
         &["track", "simulate", "--pads", ps],
         &[format!("{ps}:2:").as_str(), "usp_modulus_mn_per_m3"],
@@ -157,7 +171,8 @@ fn bad_pads_values_and_time_step() {
             "file = \"wheel_1in9_bspline_kinematic.csv\"",
             &format!(
                 "file = \"{}\"",
-                root.join("profiles/tracks/wheel_1in9_bspline_kinematic.csv").display()
+                root.join("profiles/tracks/wheel_1in9_bspline_kinematic.csv")
+                    .display()
             ),
         );
     std::fs::write(d.join("case.toml"), case).unwrap();

@@ -115,7 +115,8 @@ fn gauss_in_place(n: usize, a: &mut [f64], b: &mut [f64]) -> bool {
         let p = (k..n)
             .max_by(|&i, &j| a[i * n + k].abs().total_cmp(&a[j * n + k].abs()))
             .unwrap_or(k);
-        if !(a[p * n + k].abs() > 0.0) {
+        let pivot = a[p * n + k].abs();
+        if pivot == 0.0 || pivot.is_nan() {
             return false;
         }
         if p != k {

@@ -36,6 +36,11 @@ pub(crate) fn settings(dt: f64, start: f64, duration: f64) -> SimSettings {
     }
 }
 
+/// Asserts `|a / b - 1| < tol`, naming `what` and both values.
+fn assert_rel(a: f64, b: f64, tol: f64, what: &str) {
+    assert!((a / b - 1.0).abs() < tol, "{what}: {a} against {b}");
+}
+
 fn short_track() -> TrackModel {
     let mut m = TrackModel::uniform(-10.0, 10.0, 0.6, RailSection::uic54(), plain_support());
     m.crossing_zone = Some((-1.5, 3.0));
@@ -124,18 +129,8 @@ fn time_step_refinement_converges() {
     let (m, tr) = short_crossing();
     let run = |dt: f64| simulate(&m, &one_wheel(), &tr, &settings(dt, -4.0, 0.2)).unwrap();
     let (a, b) = (run(1e-4), run(1.25e-5));
-    assert!(
-        (a.p1_kn / b.p1_kn - 1.0).abs() < 0.005,
-        "{} {}",
-        a.p1_kn,
-        b.p1_kn
-    );
-    assert!(
-        (a.fsl_kn / b.fsl_kn - 1.0).abs() < 0.03,
-        "{} {}",
-        a.fsl_kn,
-        b.fsl_kn
-    );
+    assert_rel(a.p1_kn, b.p1_kn, 0.005, "p1_kn");
+    assert_rel(a.fsl_kn, b.fsl_kn, 0.03, "fsl_kn");
     assert!((a.p2_kn / b.p2_kn - 1.0).abs() < 0.001);
 }
 
@@ -255,22 +250,12 @@ fn paper_b_trends_usps() {
         base.fsl_kn,
         ru.fsl_kn
     );
-    assert!(
-        (ru.p1_kn / base.p1_kn - 1.0).abs() < 0.05,
-        "P1 {} {}",
-        base.p1_kn,
-        ru.p1_kn
-    );
+    assert_rel(ru.p1_kn, base.p1_kn, 0.05, "p1_kn");
     let (hard, soft) = (
         run_case(&c, &with_crossing_usps(&c.model, 300e6)),
         run_case(&c, &with_crossing_usps(&c.model, 50e6)),
     );
-    assert!(
-        (hard.p1_kn / soft.p1_kn - 1.0).abs() < 0.05,
-        "{} {}",
-        hard.p1_kn,
-        soft.p1_kn
-    );
+    assert_rel(hard.p1_kn, soft.p1_kn, 0.05, "p1_kn");
     assert!(hard.p1_kn < soft.p1_kn, "{} {}", hard.p1_kn, soft.p1_kn);
     // The softer USP is the better one for the ballast (Paper B v03/v05).
     assert!(soft.fbl_kn < hard.fbl_kn && soft.fsl_kn < hard.fsl_kn);
