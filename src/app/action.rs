@@ -127,8 +127,14 @@ pub enum Action {
     GrindFromRead {
         /// The slice sets that were read.
         source: Vec<frogbench_engine::session::ProfileRef>,
-        /// The crossing or why it could not be read.
-        result: Result<Arc<frogbench_engine::geometry::MeasuredCrossing>, String>,
+        /// The crossing with what was detected per slice set, or why it could not be read.
+        result: Result<
+            (
+                Arc<frogbench_engine::geometry::MeasuredCrossing>,
+                Vec<String>,
+            ),
+            String,
+        >,
     },
     /// A history file was read (answer to [`Effect::ReadHistory`]).
     HistoryRead {

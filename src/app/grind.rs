@@ -58,20 +58,28 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     }]
 }
 
-/// The answer to [`Effect::ReadGrindFrom`]; an answer for other slice sets is ignored.
+/// The answer to [`Effect::ReadGrindFrom`] (the crossing and, per slice set, what was detected:
+/// unit, z axis, datum, spacing, shown in the status line); an answer for other slice sets is
+/// ignored.
 pub(super) fn read(
     app: &mut App,
     source: &[ProfileRef],
-    result: Result<Arc<MeasuredCrossing>, String>,
+    result: Result<(Arc<MeasuredCrossing>, Vec<String>), String>,
 ) {
     if source != app.grind.source {
         return;
     }
     app.grind.reading = false;
     match result {
-        Ok(m) => {
+        Ok((m, detected)) => {
+            let repairs = m.warnings().len();
             app.grind.measured = Some(m);
             app.grind.error = None;
+            let mut text = format!("measured crossing read: {}", detected.join("; "));
+            if repairs > 0 {
+                text.push_str(&format!("; {repairs} interval(s) repaired"));
+            }
+            app.say(super::Level::Info, text);
         }
         Err(e) => {
             app.grind.measured = None;
@@ -107,7 +115,13 @@ pub(crate) fn replan(app: &mut App) {
 /// The action that answers a read of the slice sets of `session`.
 pub fn read_action(session: &Session, base: &std::path::Path) -> Action {
     let result = frogbench_engine::run::inputs::grind_from(session, base)
-        .map(|(m, _)| Arc::new(m))
+        .map(|(m, reports)| {
+            let detected = reports
+                .iter()
+                .map(|r| format!("{} {} slices, {}", r.path, r.slices, r.read.summary()))
+                .collect();
+            (Arc::new(m), detected)
+        })
         .map_err(|e| e.to_string());
     Action::GrindFromRead {
         source: source(session),

@@ -57,7 +57,7 @@ fn the_plan_follows_design_edits_without_reading_again() {
         &mut a,
         Action::GrindFromRead {
             source: vec![],
-            result: Ok(measured_with_h(10.0)),
+            result: Ok((measured_with_h(10.0), vec![])),
         },
     );
     assert!(a.grind.reading);
@@ -66,10 +66,16 @@ fn the_plan_follows_design_edits_without_reading_again() {
         &mut a,
         Action::GrindFromRead {
             source: source.clone(),
-            result: Ok(measured_with_h(10.0)),
+            result: Ok((
+                measured_with_h(10.0),
+                vec!["worn.slcs 61 slices, unit mm (detected)".into()],
+            )),
         },
     );
     assert!(!a.grind.reading && a.grind.error.is_none());
+    // What was detected is said.
+    let said = a.message.as_ref().map(|m| m.1.clone()).unwrap_or_default();
+    assert!(said.contains("unit mm (detected)"), "{said}");
     // The design (h 9 mm) is 1 mm below the measured nose (h 10 mm) at section III: grinding.
     let before = nose_removed(&a);
     assert!(before > 1e-6, "{before}");
