@@ -10,8 +10,8 @@ use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::geometry::grind::{BodyTotals, Extreme, GrindSection};
 use frogbench_engine::geometry::{plan_svg, BodyKind, GrindPlan, GrindSettings};
-use frogbench_engine::optim::problems::grind_fit::FitGoal;
-use frogbench_engine::run::grind::{fit, Fitted, GrindError, GrindInputs};
+use frogbench_engine::optim::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
+use frogbench_engine::run::grind::{GrindError, GrindInputs};
 use frogbench_engine::session::{DatumKind, ProfileRef, VerticalAxis};
 use serde::de::IntoDeserializer;
 use serde::{Deserialize, Serialize};
@@ -292,8 +292,12 @@ fn settings(a: &GrindArgs) -> GrindSettings {
 }
 
 fn grind_error(e: GrindError) -> CliError {
+    CliError::Input(e.to_string())
+}
+
+fn fit_error(e: FitError) -> CliError {
     match e {
-        GrindError::Optimiser(m) => CliError::Internal(m),
+        FitError::Optimiser(m) => CliError::Internal(m),
         e => CliError::Input(e.to_string()),
     }
 }
@@ -321,7 +325,7 @@ pub fn run(a: GrindArgs) -> CmdResult {
                 FitArg::Missing => FitGoal::Missing,
             };
             let (bar, mut observe) = progress(a.json, 1, 200);
-            let f = fit(&s, &inputs, &settings, goal, &mut observe).map_err(grind_error);
+            let f = fit(&s, &inputs, &settings, goal, &mut observe).map_err(fit_error);
             bar.finish_and_clear();
             Some((goal, f?))
         }

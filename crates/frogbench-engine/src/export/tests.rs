@@ -3,7 +3,8 @@
 
 use super::dxf::{dxf_text, read_dxf};
 use super::*;
-use crate::geometry::{reference_design, MeasuredCrossing, MeasuredSource};
+use crate::geometry::grind::GrindSettings;
+use crate::geometry::{grinding_plan, reference_design, MeasuredCrossing, MeasuredSource};
 use crate::profile::io::{read_profile, read_slcs, Placement, ReadOptions};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -370,4 +371,40 @@ fn measured_crossing_templates_and_errors() {
         "{e}"
     );
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The grinding plan of a design against its own `.slcs` export read as a measured crossing: at the slices the
+/// plan is zero to the resampling of the slices (0.5 mm chords, `measured::RESAMPLE_STEP`): the
+/// chord sag is largest at the narrow tip near TP; the bound is the 0.05 mm of a round trip.
+#[test]
+fn a_design_against_its_own_slice_export_is_zero_at_the_slices() {
+    let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
+    let xs: Vec<f64> = (0..=12).map(|k| k as f64 * 0.05).collect();
+    let mut sources = Vec::new();
+    for kind in [BodyKind::NoseRail, BodyKind::WingRail] {
+        let set = slcs::slice_set(&c, kind, &xs, "set").unwrap().unwrap();
+        sources.push(MeasuredSource {
+            kind,
+            part_kinds: vec![],
+            set,
+        });
+    }
+    let m = MeasuredCrossing::new(sources).unwrap();
+    let s = GrindSettings {
+        to: Some(0.6),
+        step: 0.05,
+        ..GrindSettings::default()
+    };
+    let plan = grinding_plan(&c, &m, &s).unwrap();
+    let mut worst = (0.0f64, 0.0, BodyKind::NoseRail);
+    for sec in &plan.sections {
+        for b in &sec.bodies {
+            let w = b.depth.iter().fold(0.0f64, |a, d| a.max(d.abs()));
+            if w > worst.0 {
+                worst = (w, sec.x, b.kind);
+            }
+        }
+    }
+    assert!(worst.0 < 0.05e-3, "{worst:?}");
+    eprintln!("largest |depth| against the slice export: {worst:?}");
 }

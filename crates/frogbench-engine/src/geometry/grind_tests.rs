@@ -1,9 +1,8 @@
 //! Tests of the grinding plan: a design against itself, against itself worn or raised by a known
-//! depth, against its own slice export, and bad settings.
+//! depth, and bad settings (against its own slice export: `export::tests`).
 
 use super::*;
-use crate::export::slcs::slice_set;
-use crate::geometry::{reference_design, Crossing, MeasuredCrossing, MeasuredSource};
+use crate::geometry::{reference_design, Crossing};
 
 fn reference() -> Crossing {
     Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap()
@@ -160,37 +159,6 @@ fn a_measured_crossing_raised_or_worn_by_a_known_depth_returns_that_depth() {
         let got = nose.removed_volume + nose.missing_volume;
         assert!((got - v).abs() <= 1e-15, "{got:e} {v:e}");
     }
-}
-
-/// The design against its own `.slcs` export read as a measured crossing: at the slices the
-/// plan is zero to the resampling of the slices (0.5 mm chords, `measured::RESAMPLE_STEP`): the
-/// chord sag is largest at the narrow tip near TP; the bound is the 0.05 mm of a round trip.
-#[test]
-fn a_design_against_its_own_slice_export_is_zero_at_the_slices() {
-    let c = reference();
-    let xs: Vec<f64> = (0..=12).map(|k| k as f64 * 0.05).collect();
-    let mut sources = Vec::new();
-    for kind in [BodyKind::NoseRail, BodyKind::WingRail] {
-        let set = slice_set(&c, kind, &xs, "set").unwrap().unwrap();
-        sources.push(MeasuredSource {
-            kind,
-            part_kinds: vec![],
-            set,
-        });
-    }
-    let m = MeasuredCrossing::new(sources).unwrap();
-    let plan = grinding_plan(&c, &m, &settings()).unwrap();
-    let mut worst = (0.0f64, 0.0, BodyKind::NoseRail);
-    for sec in &plan.sections {
-        for b in &sec.bodies {
-            let w = b.depth.iter().fold(0.0f64, |a, d| a.max(d.abs()));
-            if w > worst.0 {
-                worst = (w, sec.x, b.kind);
-            }
-        }
-    }
-    assert!(worst.0 < 0.05e-3, "{worst:?}");
-    eprintln!("largest |depth| against the slice export: {worst:?}");
 }
 
 #[test]

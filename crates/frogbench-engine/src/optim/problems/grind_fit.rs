@@ -17,8 +17,12 @@
 
 use super::nose::{geometric, NoseDesign, NoseFamily};
 use super::{ModelProblem, ProblemError};
-use crate::geometry::{grinding_plan, BodyKind, Crossing, GrindSettings, MeasuredCrossing};
-use crate::optim::{DesignVariable, Evaluation, Problem};
+use crate::geometry::{
+    grinding_plan, BodyKind, Crossing, GrindPlan, GrindSettings, MeasuredCrossing,
+};
+use crate::optim::{DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult};
+use crate::optim::{Optimiser, Problem};
+use crate::run::grind::{GrindError, GrindInputs};
 use crate::session::Session;
 use std::sync::Arc;
 
@@ -188,4 +192,58 @@ impl ModelProblem for GrindFit {
         s.results = toml::Table::new();
         Ok(s)
     }
+}
+
+/// Why a fit could not be made: bad input, except [`FitError::Optimiser`].
+#[derive(Debug, thiserror::Error)]
+pub enum FitError {
+    /// The session, its design, its measured crossing or the plan's settings.
+    #[error(transparent)]
+    Grind(#[from] GrindError),
+    /// The fit problem could not be set up from the session.
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    /// The optimiser failed (not the user's input).
+    #[error("the fit's optimiser failed: {0}")]
+    Optimiser(String),
+}
+
+/// The outcome of a fit: the optimiser's result, the session with the fitted design, and the
+/// plans of the start and the fitted design.
+#[derive(Debug, Clone)]
+pub struct Fitted {
+    /// What the optimiser returned.
+    pub result: OptimResult,
+    /// The session with the fitted design (see [`GrindFit`]'s `apply`).
+    pub session: Session,
+    /// The plan of the session's design.
+    pub before: GrindPlan,
+    /// The plan of the fitted design.
+    pub after: GrindPlan,
+}
+
+/// Fits the session's design to its measured crossing (MAM with its default settings, from the
+/// session's design), reporting every iteration to `observer`.
+pub fn fit(
+    s: &Session,
+    inputs: &GrindInputs,
+    settings: &GrindSettings,
+    goal: FitGoal,
+    observer: &mut dyn Observer,
+) -> Result<Fitted, FitError> {
+    let before = inputs.plan(settings)?;
+    let problem = GrindFit::new(s, Arc::new(inputs.measured.clone()), *settings, goal)?;
+    let x0 = problem.reference_point();
+    let result = Mam::new(MamSettings::default())
+        .minimise(&problem, &x0, observer)
+        .map_err(|e| FitError::Optimiser(e.to_string()))?;
+    let session = problem.apply(s, &result.best_x)?;
+    let design = crate::run::inputs::design_crossing(&session).map_err(GrindError::from)?;
+    let after = grinding_plan(&design, &inputs.measured, settings).map_err(GrindError::from)?;
+    Ok(Fitted {
+        result,
+        session,
+        before,
+        after,
+    })
 }
