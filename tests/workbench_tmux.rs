@@ -357,8 +357,9 @@ fn run_an_optimisation_in_the_view_store_it_apply_it_and_stop_another() {
         .filter_map(|e| e.pad_stiffness_mn_per_m)
         .collect();
     assert!(!pads.is_empty() && pads.iter().all(|&k| (k - entry.best_x[0]).abs() < 1e-9));
-    // Problem II stopped after its first iteration ends as a stored, stopped history.
-    t.keys(&["3", "p", "p", "p", "p", "p"]);
+    // Problem II stopped after its first iteration ends as a stored, stopped history (from IV
+    // pads: pads-usps, zones, sleepers, the grinding fit, I, II).
+    t.keys(&["3", "p", "p", "p", "p", "p", "p"]);
     t.wait("problem II chosen", |s| s.contains("Run: bspline"));
     t.keys(&["g"]);
     t.wait_for("the first iteration", 120, |s| {
