@@ -211,25 +211,20 @@ pub fn fastsim(
         mu * 2.0 * normal_load / (PI * a * b)
     };
     let dy = 2.0 * b / opts.ny as f64;
-    let shape = bound_shape(opts.nx, elliptic);
-    let mut total = StripSums::default();
-    // Strips j and ny-1-j (at -y and +y) share half-length, element size and bound; marching
-    // them together gives two independent dependency chains (the slip branch has a square root
-    // and a division on the critical path). For odd ny the middle strip runs alone.
-    for j in 0..opts.ny.div_ceil(2) {
+    // The bound in terms of a strip's half-length: 1 - x^2/a^2 - y^2/b^2 = (aj^2 - x^2)/a^2.
+    let bound = StripBound {
+        elliptic,
+        amp: if elliptic { gmax / a } else { gmax / (a * a) },
+    };
+    // Strips j and ny-1-j (at -y and +y) share half-length, element size and bound; they are
+    // summed in that order (for odd ny the middle strip once).
+    let strips = (0..opts.ny.div_ceil(2)).flat_map(|j| {
         let y = -b + (j as f64 + 0.5) * dy;
         let aj = a * (1.0 - (y / b) * (y / b)).sqrt();
-        // The bound in terms of the strip's half-length: 1 - x^2/a^2 - y^2/b^2 = (aj^2 - x^2)/a^2.
-        let bound = StripBound {
-            elliptic,
-            amp: if elliptic { gmax / a } else { gmax / (a * a) },
-        };
-        let sums = march([y, -y], [aj; 2], [dy; 2], &shape, creep, inv, bound);
         let lanes = if 2 * j + 1 == opts.ny { 1 } else { 2 };
-        for s in &sums[..lanes] {
-            total.add(s);
-        }
-    }
+        [(y, aj, dy), (-y, aj, dy)].into_iter().take(lanes)
+    });
+    let total = march_all(strips, bound_shape(opts.nx, elliptic), creep, inv, bound);
     let StripSums {
         fx,
         fy,
@@ -291,36 +286,68 @@ pub(crate) struct StripBound {
 }
 
 /// The normalised bound at the `nx` element midpoints of a strip, `t_i = 1 - (2i + 1)/nx`:
-/// `sqrt(1 - t_i^2)` (elliptic) or `1 - t_i^2`, computed once per grid size and shape.
-pub(crate) fn bound_shape(nx: usize, elliptic: bool) -> std::sync::Arc<[f64]> {
-    use std::sync::{Arc, Mutex};
-    /// `(nx, elliptic, shape)` of the grids seen so far.
-    type Shapes = Mutex<Vec<(usize, bool, Arc<[f64]>)>>;
-    static CACHE: Shapes = Mutex::new(Vec::new());
-    let mut c = CACHE.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some((_, _, v)) = c.iter().find(|(n, e, _)| *n == nx && *e == elliptic) {
-        return v.clone();
+/// `sqrt(1 - t_i^2)` (elliptic) or `1 - t_i^2`, computed once per grid size and shape (a
+/// lock-free table: the first call for a size fills it).
+pub(crate) fn bound_shape(nx: usize, elliptic: bool) -> &'static [f64] {
+    use std::sync::OnceLock;
+    static SHAPES: [[OnceLock<Box<[f64]>>; 2]; MAX_GRID + 1] =
+        [const { [const { OnceLock::new() }, const { OnceLock::new() }] }; MAX_GRID + 1];
+    let make = || -> Box<[f64]> {
+        (0..nx)
+            .map(|i| {
+                let t = 1.0 - (2 * i + 1) as f64 / nx as f64;
+                let q = (1.0 - t * t).max(0.0);
+                if elliptic {
+                    q.sqrt()
+                } else {
+                    q
+                }
+            })
+            .collect()
+    };
+    match SHAPES.get(nx) {
+        Some(cells) => cells[elliptic as usize].get_or_init(make),
+        // Beyond the accepted grid (never from checked options): computed, not kept.
+        None => Box::leak(make()),
     }
-    let v: Arc<[f64]> = (0..nx)
-        .map(|i| {
-            let t = 1.0 - (2 * i + 1) as f64 / nx as f64;
-            let q = (1.0 - t * t).max(0.0);
-            if elliptic {
-                q.sqrt()
-            } else {
-                q
-            }
-        })
-        .collect();
-    c.push((nx, elliptic, v.clone()));
-    v
+}
+
+/// Strips marched together by [`march_all`]: independent dependency chains (the slip branch
+/// has a square root and a division on each chain's critical path).
+const LANES: usize = 8;
+
+/// FASTSIM on every strip `(y, h, w)` of `strips` (lateral position from the point where the
+/// creepages hold, half-length, width; m), [`LANES`] at a time; the sums are added in the
+/// order of `strips`. Arguments as [`march`].
+pub(crate) fn march_all(
+    strips: impl IntoIterator<Item = (f64, f64, f64)>,
+    shape: &[f64],
+    creep: &Creepage,
+    inv: [f64; 3],
+    bound: StripBound,
+) -> StripSums {
+    let mut total = StripSums::default();
+    let mut it = strips.into_iter().peekable();
+    while it.peek().is_some() {
+        let (mut ys, mut hs, mut ws) = ([0.0; LANES], [0.0; LANES], [0.0; LANES]);
+        let mut used = 0;
+        for (k, (y, h, w)) in it.by_ref().take(LANES).enumerate() {
+            (ys[k], hs[k], ws[k]) = (y, h, w);
+            used = k + 1;
+        }
+        let sums = march(ys, hs, ws, shape, creep, inv, bound);
+        for s in &sums[..used] {
+            total.add(s);
+        }
+    }
+    total
 }
 
 /// FASTSIM along `L` independent strips (marched together: independent dependency chains)
 /// of half-lengths `hs` and widths `ws` (m) at lateral positions `ys` (m, from the point
 /// where the creepages hold), with `nx = shape.len()` elements each ([`bound_shape`]) and
-/// the bound amplitude of `bound`; `inv` holds `1/L1, 1/L2, 1/L3` (Pa/m). Material enters at `x = +h` with zero traction
-/// (module docs). Returns the sums per strip.
+/// the bound amplitude of `bound`; `inv` holds `1/L1, 1/L2, 1/L3` (Pa/m). Material enters at
+/// `x = +h` with zero traction (module docs). Returns the sums per strip.
 pub(crate) fn march<const L: usize>(
     ys: [f64; L],
     hs: [f64; L],
@@ -335,14 +362,6 @@ pub(crate) fn march<const L: usize>(
     let [inv_l1, inv_l2, inv_l3] = inv;
     let dx = hs.map(|h| 2.0 * h / nx as f64);
     let dpx: [f64; L] = std::array::from_fn(|l| (xi * inv_l1 - phi * ys[l] * inv_l3) * dx[l]);
-    // First midpoint, half an element behind the leading edge.
-    let mut x: [f64; L] = std::array::from_fn(|l| hs[l] - 0.5 * dx[l]);
-    let mut px = dpx.map(|d| -0.5 * d);
-    let mut py: [f64; L] = std::array::from_fn(|l| {
-        -(eta * inv_l2 + phi * (hs[l] - 0.25 * dx[l]) * inv_l3) * (0.5 * dx[l])
-    });
-    let (mut sx, mut sy, mut sxy) = ([0.0; L], [0.0; L], [0.0; L]);
-    let mut n_adh = [0u32; L];
     // The bound at the element midpoints x_i = h (1 - (2i + 1)/nx): `amp h shape_i` with
     // `shape_i = sqrt(1 - t_i^2)` (elliptic) or `amp h^2 (1 - t_i^2)` (parabolic).
     let amp_h = hs.map(|h| {
@@ -352,27 +371,67 @@ pub(crate) fn march<const L: usize>(
             bound.amp * h * h
         }
     });
+    // A traction never exceeds the bound after an element, so the trial traction stays below
+    // the largest bound plus one increment: if that is far from overflow, |p|^2 cannot
+    // overflow and the plain square root serves (else hypot, for absurd creepages).
+    let step = (0..L).fold(0.0f64, |m, l| {
+        let dpy = (eta.abs() * inv_l2 + phi.abs() * hs[l] * inv_l3) * dx[l];
+        m.max(amp_h[l].abs() + dpx[l].abs() + dpy)
+    });
+    if step < 1e150 {
+        march_lanes::<L, false>(ys, hs, ws, shape, creep, inv, dx, dpx, amp_h)
+    } else {
+        march_lanes::<L, true>(ys, hs, ws, shape, creep, inv, dx, dpx, amp_h)
+    }
+}
+
+/// The element loop of [`march`], branch-free in the lanes; `HUGE`: tractions may overflow
+/// when squared (the magnitude by hypot).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn march_lanes<const L: usize, const HUGE: bool>(
+    ys: [f64; L],
+    hs: [f64; L],
+    ws: [f64; L],
+    shape: &[f64],
+    creep: &Creepage,
+    inv: [f64; 3],
+    dx: [f64; L],
+    dpx: [f64; L],
+    amp_h: [f64; L],
+) -> [StripSums; L] {
+    let nx = shape.len();
+    let Creepage { eta, phi, .. } = *creep;
+    let [_, inv_l2, inv_l3] = inv;
+    // First midpoint, half an element behind the leading edge.
+    let mut x: [f64; L] = std::array::from_fn(|l| hs[l] - 0.5 * dx[l]);
+    let mut px = dpx.map(|d| -0.5 * d);
+    let mut py: [f64; L] = std::array::from_fn(|l| {
+        -(eta * inv_l2 + phi * (hs[l] - 0.25 * dx[l]) * inv_l3) * (0.5 * dx[l])
+    });
+    let (mut sx, mut sy, mut sxy) = ([0.0; L], [0.0; L], [0.0; L]);
+    let mut n_adh = [0u32; L];
     for (i, &sh) in shape.iter().enumerate() {
-        for l in 0..L {
-            if i > 0 {
+        if i > 0 {
+            for l in 0..L {
                 px[l] -= dpx[l];
                 py[l] -= (eta * inv_l2 + phi * (x[l] + 0.5 * dx[l]) * inv_l3) * dx[l];
             }
+        }
+        for l in 0..L {
             let g = amp_h[l] * sh;
             let p2 = px[l] * px[l] + py[l] * py[l];
-            if p2 > g * g {
-                // hypot only if the square overflowed (absurd creepages).
-                let m = if p2.is_finite() {
-                    p2.sqrt()
-                } else {
-                    px[l].hypot(py[l])
-                };
-                let s = g / m;
-                px[l] *= s;
-                py[l] *= s;
+            let slip = p2 > g * g;
+            let m = if HUGE && !p2.is_finite() {
+                px[l].hypot(py[l])
             } else {
-                n_adh[l] += 1;
-            }
+                p2.sqrt()
+            };
+            // In adhesion the traction stays (times 1, exactly).
+            let s = if slip { g / m } else { 1.0 };
+            px[l] *= s;
+            py[l] *= s;
+            n_adh[l] += u32::from(!slip);
             sx[l] += px[l];
             sy[l] += py[l];
             sxy[l] += x[l] * py[l];

@@ -71,19 +71,21 @@ impl GapProfile {
         if !(dy > 0.0 && cos > 0.0 && c.y.is_finite()) {
             return None;
         }
-        let gap_at = |i: usize| {
+        // The gap at rail node i and the wheel's height there (its rolling radius r0 - z).
+        let gap_and_wheel = |i: usize| {
             let y = rail.y0 + i as f64 * dy;
             let yw = y - at.y;
-            wheel.z_at(yw) + at.z + at.roll * yw - rail.z[i]
+            let zw = wheel.z_at(yw);
+            (zw + at.z + at.roll * yw - rail.z[i], zw)
         };
-        let radius_at = |i: usize| r0 - wheel.z_at(rail.y0 + i as f64 * dy - at.y);
+        let gap_at = |i: usize| gap_and_wheel(i).0;
         let u = (c.y - rail.y0) / dy;
         if !(u >= 0.0 && u < rail.z.len() as f64) {
             return None;
         }
         // The node nearest the refined minimum.
         let i_c = (u.round() as usize).min(rail.z.len() - 1);
-        let g_c = gap_at(i_c);
+        let (g_c, zw_c) = gap_and_wheel(i_c);
         if !g_c.is_finite() {
             return None;
         }
@@ -99,7 +101,7 @@ impl GapProfile {
         // a measured profile are smaller), m.
         let saddle = (0.05 * approach / cos).max(0.5e-6);
         let side = |step: isize| {
-            let (mut vals, mut trunc) = (Vec::<(usize, f64)>::new(), false);
+            let (mut vals, mut trunc) = (Vec::<(f64, f64)>::new(), false);
             let (mut peak, mut at_peak) = (g_c, 0usize);
             let mut i = i_c as isize;
             loop {
@@ -108,7 +110,7 @@ impl GapProfile {
                     trunc = true;
                     break;
                 }
-                let g = gap_at(i as usize);
+                let (g, zw) = gap_and_wheel(i as usize);
                 if !g.is_finite() {
                     trunc = true;
                     break;
@@ -119,7 +121,7 @@ impl GapProfile {
                     trunc = true;
                     break;
                 }
-                vals.push((i as usize, g));
+                vals.push((g, zw));
                 if g >= peak {
                     (peak, at_peak) = (g, vals.len());
                 }
@@ -132,18 +134,18 @@ impl GapProfile {
         let (left, t_lo) = side(-1);
         let (right, t_hi) = side(1);
         let ds = dy / cos;
-        let first = left.last().map_or(i_c, |&(i, _)| i);
+        let first = i_c - left.len();
         let n = left.len() + 1 + right.len();
         let mut f = Vec::with_capacity(n);
         let mut r = Vec::with_capacity(n);
-        for &(i, g) in left
+        for &(g, zw) in left
             .iter()
             .rev()
-            .chain(std::iter::once(&(i_c, g_c)))
+            .chain(std::iter::once(&(g_c, zw_c)))
             .chain(right.iter())
         {
             f.push(((g - g_min) * cos).max(0.0));
-            r.push(radius_at(i));
+            r.push(r0 - zw);
         }
         let y_first = rail.y0 + first as f64 * dy;
         Some(GapProfile {
@@ -218,7 +220,8 @@ impl GapProfile {
     /// Index of the sample interval containing `s`, clamped, and the local parameter.
     fn locate(&self, s: f64) -> (usize, f64) {
         let u = ((s - self.s0) / self.ds).clamp(0.0, (self.f.len() - 1) as f64);
-        let k = (u.round() as usize).clamp(1, self.f.len().saturating_sub(2).max(1));
+        // Nearest sample: u >= 0, so truncating u + 1/2 rounds (without a libm call).
+        let k = ((u + 0.5) as usize).clamp(1, self.f.len().saturating_sub(2).max(1));
         (k, u - k as f64)
     }
 
@@ -274,28 +277,95 @@ impl GapProfile {
     }
 
     /// Where the interpolated separation crosses `level` between `inside` (below it) and
-    /// `outside` (at or above it): 12 halvings, then the secant of the last bracket (the
-    /// interpolant is a parabola there: error below 1e-7 of a cell), m.
+    /// `outside` (at or above it), m: the first root, from `inside`, of the piecewise
+    /// parabola ([`GapProfile::separation`]; its pieces change at the midpoints between
+    /// samples), solved in closed form piece by piece.
     fn crossing(&self, inside: f64, outside: f64, level: f64) -> f64 {
-        let (mut a, mut b) = (inside, outside);
-        let mut fa = self.separation(a) - level;
-        if fa >= 0.0 {
-            return a;
+        if self.separation(inside) >= level {
+            return inside;
         }
-        let mut fb = self.separation(b) - level;
-        for _ in 0..12 {
-            let m = 0.5 * (a + b);
-            let fm = self.separation(m) - level;
-            if fm < 0.0 {
-                (a, fa) = (m, fm);
+        let n = self.f.len();
+        if n < 3 {
+            return self.bisect(inside, outside, level);
+        }
+        let u_of = |s: f64| ((s - self.s0) / self.ds).clamp(0.0, (n - 1) as f64);
+        let (mut u, u_end) = (u_of(inside), u_of(outside));
+        let dir = if u_end >= u { 1.0 } else { -1.0 };
+        loop {
+            // The piece from u towards u_end: the parabola centred on sample k, up to the
+            // next midpoint between samples (the interpolant may jump there).
+            let kf = if dir > 0.0 {
+                (u + 0.5).floor()
             } else {
-                (b, fb) = (m, fm);
+                (u - 0.5).ceil()
+            };
+            let k = (kf.max(0.0) as usize).clamp(1, n - 2);
+            let last = if (k == 1 && dir < 0.0) || (k + 2 == n && dir > 0.0) {
+                u_end
+            } else if dir > 0.0 {
+                (k as f64 + 0.5).min(u_end)
+            } else {
+                (k as f64 - 0.5).max(u_end)
+            };
+            let (a, b, c) = (self.f[k - 1], self.f[k], self.f[k + 1]);
+            let (qa, qb, qc) = (0.5 * (a - 2.0 * b + c), 0.5 * (c - a), b - level);
+            let q = |t: f64| (qa * t + qb) * t + qc;
+            let (t0, t1) = (u - k as f64, last - k as f64);
+            if q(t0) >= 0.0 {
+                return self.s0 + u * self.ds;
+            }
+            if q(t1) >= 0.0 || last == u_end {
+                return self.s0 + (k as f64 + quadratic_root(qa, qb, qc, t0, t1)) * self.ds;
+            }
+            u = last;
+        }
+    }
+
+    /// Bisection of [`GapProfile::crossing`] for profiles of fewer than three samples (the
+    /// interpolant is linear): 40 halvings, m.
+    fn bisect(&self, inside: f64, outside: f64, level: f64) -> f64 {
+        let (mut a, mut b) = (inside, outside);
+        for _ in 0..40 {
+            let m = 0.5 * (a + b);
+            if self.separation(m) < level {
+                a = m;
+            } else {
+                b = m;
             }
         }
-        if fb > fa {
-            a + (b - a) * (-fa / (fb - fa))
-        } else {
-            0.5 * (a + b)
+        0.5 * (a + b)
+    }
+}
+
+/// The root of `a t^2 + b t + c` between `t0` (negative there) and `t1` (not negative there;
+/// either order), clamped into that interval: the one root a sign change on an interval
+/// brackets, by the cancellation-free form of the quadratic formula.
+fn quadratic_root(a: f64, b: f64, c: f64, t0: f64, t1: f64) -> f64 {
+    let (lo, hi) = (t0.min(t1), t0.max(t1));
+    let q = |t: f64| (a * t + b) * t + c;
+    let disc = (b * b - 4.0 * a * c).max(0.0).sqrt();
+    let w = -0.5 * (b + disc.copysign(b));
+    let mut roots = [f64::NAN; 2];
+    if w != 0.0 {
+        roots = [c / w, if a != 0.0 { w / a } else { f64::NAN }];
+    } else if a != 0.0 {
+        roots = [-b / (2.0 * a), f64::NAN];
+    }
+    // The root inside the interval (with a little slack for rounding), else the secant.
+    let slack = 1e-9 * (hi - lo).max(1e-12);
+    match roots
+        .into_iter()
+        .filter(|r| *r >= lo - slack && *r <= hi + slack)
+        .min_by(|x, y| (x - t0).abs().total_cmp(&(y - t0).abs()))
+    {
+        Some(r) => r.clamp(lo, hi),
+        None => {
+            let (f0, f1) = (q(t0), q(t1));
+            if f1 > f0 {
+                t0 + (t1 - t0) * (-f0 / (f1 - f0))
+            } else {
+                0.5 * (t0 + t1)
+            }
         }
     }
 }

@@ -29,7 +29,7 @@
 //! For a parabolic separation the result is Hertz's (tested to 1 %), whatever the curvature
 //! ratio; for flat tops, shoulders and kinks the outline and pressure follow the geometry.
 
-use super::elliptic::agm_ks;
+use super::elliptic::agm_ks_lanes;
 use super::gap::GapProfile;
 use super::hertz::{Curvatures, HertzShape};
 use super::ContactError;
@@ -126,12 +126,22 @@ fn strip_cosines() -> &'static [f64; 2 * STRIPS + 1] {
 }
 
 /// `int_{-h}^{h} sqrt(h^2 - x^2) / sqrt(x^2 + s^2) dx`, m (module docs); `s != 0`.
+#[cfg(test)]
 fn inner(h: f64, s: f64) -> f64 {
-    let r2 = h * h + s * s;
-    let r = r2.sqrt();
-    let (k, s_rel) = agm_ks(s.abs() / r, h * h / r2);
+    inner_lanes([h], [s])[0]
+}
+
+/// [`inner`] at `L` points `(h, s)` at once (independent dependency chains; the same value
+/// as one at a time, to the bit).
+fn inner_lanes<const L: usize>(h: [f64; L], s: [f64; L]) -> [f64; L] {
+    let r2: [f64; L] = std::array::from_fn(|l| h[l] * h[l] + s[l] * s[l]);
+    let r = r2.map(f64::sqrt);
+    let (k, s_rel) = agm_ks_lanes::<L>(
+        std::array::from_fn(|l| s[l].abs() / r[l]),
+        std::array::from_fn(|l| h[l] * h[l] / r2[l]),
+    );
     // K - E = K S = K s_rel k^2, and 2 r k^2 = 2 h^2 / r.
-    2.0 * h * h / r * k * s_rel
+    std::array::from_fn(|l| 2.0 * h[l] * h[l] / r[l] * k[l] * s_rel[l])
 }
 
 /// Gauss-Legendre nodes and weights on [0, 1], 6 points.
@@ -144,30 +154,96 @@ const GL6: [(f64, f64); 6] = [
     (0.966_234_757_101_576, 0.085_662_246_189_585_17),
 ];
 
-/// `int_0^L inner(h, s) ds` with `s = L t^2` (removes the log singularity at 0), m^2.
-fn from_zero(h: f64, l: f64) -> f64 {
-    if l <= 0.0 {
-        return 0.0;
-    }
-    GL6.iter()
-        .map(|&(t, w)| w * 2.0 * l * t * inner(h, l * t * t))
-        .sum()
+/// How [`strip_integrals`] integrates one strip `[a, b]` of half-length `h`.
+#[derive(Debug, Clone, Copy, Default)]
+enum Rule {
+    /// Empty strip (`h <= 0`).
+    #[default]
+    Empty,
+    /// Away from the singularity at `s = 0`: 2-point Gauss over the strip.
+    Gauss2,
+    /// Across or next to it: `int_0^|b| - int_0^|a|` (with signs), each by 6-point
+    /// Gauss-Legendre in `s = L t^2` (removes the log singularity at 0).
+    FromZero,
 }
 
-/// `int_a^b inner(h, s) ds` for one strip (`a < b`), m^2.
-fn strip_integral(h: f64, a: f64, b: f64) -> f64 {
-    if h <= 0.0 {
-        return 0.0;
+/// Largest number of evaluation points of [`strip_integrals`].
+const MAX_POINTS: usize = 12 * STRIPS;
+/// Points evaluated together.
+const POINT_LANES: usize = 4;
+
+/// `int_{a_j}^{b_j} inner(h_j, s) ds` (m^2) for every strip `(h_j, a_j, b_j)`, `a_j < b_j`:
+/// the evaluation points of all strips first, then [`inner_lanes`] over them.
+fn strip_integrals(strips: &[(f64, f64, f64); STRIPS]) -> [f64; STRIPS] {
+    let mut rules = [Rule::Empty; STRIPS];
+    let (mut ph, mut ps) = ([1.0; MAX_POINTS], [1.0; MAX_POINTS]);
+    let mut n = 0;
+    let mut push = |h: f64, s: f64| {
+        (ph[n], ps[n]) = (h, s);
+        n += 1;
+    };
+    for (rule, &(h, a, b)) in rules.iter_mut().zip(strips) {
+        if h <= 0.0 {
+            continue;
+        }
+        let w = b - a;
+        if a > 0.5 * w || b < -0.5 * w {
+            *rule = Rule::Gauss2;
+            let (m, d) = (0.5 * (a + b), 0.5 * w / 3f64.sqrt());
+            push(h, m - d);
+            push(h, m + d);
+        } else {
+            *rule = Rule::FromZero;
+            for l in [b.abs(), a.abs()] {
+                if l > 0.0 {
+                    for &(t, _) in &GL6 {
+                        push(h, l * t * t);
+                    }
+                }
+            }
+        }
     }
-    let w = b - a;
-    if a > 0.5 * w || b < -0.5 * w {
-        // Away from the singularity: 2-point Gauss.
-        let (m, d) = (0.5 * (a + b), 0.5 * w / 3f64.sqrt());
-        return 0.5 * w * (inner(h, m - d) + inner(h, m + d));
+    let mut v = [0.0; MAX_POINTS];
+    for ((vc, hc), sc) in v
+        .chunks_exact_mut(POINT_LANES)
+        .zip(ph.chunks_exact(POINT_LANES))
+        .zip(ps.chunks_exact(POINT_LANES))
+        .take(n.div_ceil(POINT_LANES))
+    {
+        let h: [f64; POINT_LANES] = hc.try_into().expect("lane-sized chunk");
+        let s: [f64; POINT_LANES] = sc.try_into().expect("lane-sized chunk");
+        vc.copy_from_slice(&inner_lanes(h, s));
     }
-    // inner is even in s.
-    let side = |x: f64| from_zero(h, x.abs()) * x.signum();
-    side(b) - side(a)
+    // Combine in the order the points were pushed.
+    let mut k = 0;
+    // int_0^|x| (times the sign of x) from the next six values.
+    let side = |k: &mut usize, x: f64| -> f64 {
+        let l = x.abs();
+        if l <= 0.0 {
+            return 0.0;
+        }
+        let sum: f64 = GL6
+            .iter()
+            .zip(&v[*k..*k + GL6.len()])
+            .map(|(&(t, w), &vi)| w * 2.0 * l * t * vi)
+            .sum();
+        *k += GL6.len();
+        sum * x.signum()
+    };
+    let mut out = [0.0; STRIPS];
+    for (o, (&(_, a, b), rule)) in out.iter_mut().zip(strips.iter().zip(&rules)) {
+        *o = match rule {
+            Rule::Empty => 0.0,
+            Rule::Gauss2 => {
+                let (v0, v1) = (v[k], v[k + 1]);
+                k += 2;
+                0.5 * (b - a) * (v0 + v1)
+            }
+            // inner is even in s.
+            Rule::FromZero => side(&mut k, b) - side(&mut k, a),
+        };
+    }
+    out
 }
 
 /// Solves the normal problem of the patch described by `gap` (module docs) with the combined
@@ -215,8 +291,9 @@ pub fn solve(
     let cosines = strip_cosines();
     let edge = |j: usize| c - r * cosines[2 * j];
     let mut strips = [Strip::default(); STRIPS];
-    let (mut j_int, mut load, mut area, mut h_max) = (0.0, 0.0, 0.0, 0.0f64);
-    for (j, st) in strips.iter_mut().enumerate() {
+    let mut spans = [(0.0, 0.0, 0.0); STRIPS];
+    let (mut load, mut area, mut h_max) = (0.0, 0.0, 0.0f64);
+    for (j, (st, span)) in strips.iter_mut().zip(&mut spans).enumerate() {
         let (ea, eb) = (edge(j), edge(j + 1));
         let s = c - r * cosines[2 * j + 1];
         let depth = (cut - gap.separation(s)).max(0.0);
@@ -226,11 +303,12 @@ pub fn solve(
             width: eb - ea,
             half_length: h,
         };
-        j_int += strip_integral(h, ea, eb);
+        *span = (h, ea, eb);
         load += 0.5 * PI * h * h * st.width;
         area += 2.0 * h * st.width;
         h_max = h_max.max(h);
     }
+    let j_int: f64 = strip_integrals(&spans).iter().fold(0.0, |acc, v| acc + v);
     if !(j_int.is_finite() && j_int > 0.0 && area > 0.0) {
         return Err(ContactError::BadPatch {
             reason: "the virtual interpenetration region is empty",

@@ -8,7 +8,7 @@
 //! - [`ContactModel::Virail`]: the thesis-like index ([`super::virail`]), Hertz on the ellipse
 //!   of the undeformed penetration, to set results beside the papers'.
 
-use super::fastsim::{bound_shape, march, StripBound, StripSums};
+use super::fastsim::{bound_shape, march_all, StripBound};
 use super::gap::GapProfile;
 use super::kp::{Strip, STRIPS};
 use super::{
@@ -239,24 +239,14 @@ impl NormalPatch {
                     elliptic: true,
                     amp: mu * scale,
                 };
-                let shape = bound_shape(opts.nx, true);
-                let mut t = StripSums::default();
-                // Two strips at a time (two dependency chains); empty strips add nothing.
-                for pair in strips.chunks(2) {
-                    let (a, b) = (pair[0], pair.get(1).copied().unwrap_or_default());
-                    let sums = march(
-                        [a.s, b.s],
-                        [a.half_length, b.half_length],
-                        [a.width, b.width],
-                        &shape,
-                        creep,
-                        inv,
-                        bound,
-                    );
-                    for s in &sums {
-                        t.add(s);
-                    }
-                }
+                // Every strip, low to high s; empty strips add nothing.
+                let t = march_all(
+                    strips.iter().map(|s| (s.s, s.half_length, s.width)),
+                    bound_shape(opts.nx, true),
+                    creep,
+                    inv,
+                    bound,
+                );
                 if !(t.fx.is_finite() && t.fy.is_finite() && t.mz.is_finite()) {
                     return Err(ContactError::NonFiniteCreepage {
                         xi: creep.xi,
