@@ -43,13 +43,14 @@ pub(crate) fn agm_ks(kp: f64, k2: f64) -> (f64, f64) {
     (k, s_rel)
 }
 
-/// [`agm_ks`] of `L` independent arguments at once (independent dependency chains): lane by
-/// lane the same operations, each lane frozen once it has converged, so the results equal
-/// [`agm_ks`]'s exactly.
+/// [`agm_ks`] of `L` independent arguments at once (independent dependency chains), each
+/// lane frozen once it has converged. The sum behind `S / k^2` is kept as `k^2 S / k^2 =
+/// k^2/2 + sum 2^(n-1) c_n^2` and divided by `k^2` once at the end (one division fewer per
+/// step): the results equal [`agm_ks`]'s to round-off.
 pub(crate) fn agm_ks_lanes<const L: usize>(kp: [f64; L], k2: [f64; L]) -> ([f64; L], [f64; L]) {
     let mut a = [1.0_f64; L];
     let mut b = kp;
-    let mut s_rel = [0.5; L];
+    let mut sum = k2.map(|k| 0.5 * k);
     let mut c2 = k2;
     let mut weight = [1.0; L];
     let mut active = k2.map(|k| k > 0.0);
@@ -61,16 +62,17 @@ pub(crate) fn agm_ks_lanes<const L: usize>(kp: [f64; L], k2: [f64; L]) -> ([f64;
             let a1 = 0.5 * (a[l] + b[l]);
             let cn = c2[l] / (4.0 * a1);
             let b1 = (a[l] * b[l]).sqrt();
-            let term = weight[l] * (cn / k2[l]) * cn;
-            let s1 = s_rel[l] + term;
+            let term = weight[l] * (cn * cn);
+            let s1 = sum[l] + term;
             if active[l] {
-                (a[l], b[l], c2[l], s_rel[l]) = (a1, b1, cn * cn, s1);
+                (a[l], b[l], c2[l], sum[l]) = (a1, b1, cn * cn, s1);
                 weight[l] *= 2.0;
                 active[l] = !(term <= 1e-17 * s1);
             }
         }
     }
     let k = std::array::from_fn(|l| std::f64::consts::PI / (a[l] + b[l]));
+    let s_rel = std::array::from_fn(|l| if k2[l] > 0.0 { sum[l] / k2[l] } else { 0.5 });
     (k, s_rel)
 }
 
@@ -112,16 +114,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn lanes_equal_the_scalar_agm_exactly() {
-        // The lane version must give agm_ks's results to the bit, whatever the mix of
-        // convergence speeds in one call (k' from 1e-9 to 1, and k^2 = 0).
+    fn lanes_equal_the_scalar_agm_to_round_off() {
+        // The lane version must give agm_ks's results to a few units of round-off (4e-16
+        // relative measured) whatever the mix of convergence speeds in one call (k' from 1e-9
+        // to 1, and k^2 = 0).
         let kps = [1e-9, 3e-5, 0.01, 0.2, 0.5, 0.77, 0.999, 1.0];
         for shift in 0..kps.len() {
             let kp: [f64; 4] = std::array::from_fn(|l| kps[(l + shift) % kps.len()]);
             let k2 = kp.map(|x| if x == 1.0 { 0.0 } else { (1.0 - x) * (1.0 + x) });
             let (k, s) = agm_ks_lanes(kp, k2);
             for l in 0..4 {
-                assert_eq!((k[l], s[l]), agm_ks(kp[l], k2[l]), "k' {}", kp[l]);
+                let (k0, s0) = agm_ks(kp[l], k2[l]);
+                assert!(
+                    rel(k[l], k0) < 2e-15 && rel(s[l], s0) < 2e-15,
+                    "k' {}",
+                    kp[l]
+                );
             }
         }
     }

@@ -314,7 +314,7 @@ pub(crate) fn bound_shape(nx: usize, elliptic: bool) -> &'static [f64] {
 
 /// Strips marched together by [`march_all`]: independent dependency chains (the slip branch
 /// has a square root and a division on each chain's critical path).
-const LANES: usize = 8;
+const LANES: usize = 4;
 
 /// FASTSIM on every strip `(y, h, w)` of `strips` (lateral position from the point where the
 /// creepages hold, half-length, width; m), [`LANES`] at a time; the sums are added in the
@@ -418,20 +418,29 @@ fn march_lanes<const L: usize, const HUGE: bool>(
                 py[l] -= (eta * inv_l2 + phi * (x[l] + 0.5 * dx[l]) * inv_l3) * dx[l];
             }
         }
+        let mut p2 = [0.0; L];
+        let mut g = [0.0; L];
+        let mut slip = [false; L];
         for l in 0..L {
-            let g = amp_h[l] * sh;
-            let p2 = px[l] * px[l] + py[l] * py[l];
-            let slip = p2 > g * g;
-            let m = if HUGE && !p2.is_finite() {
-                px[l].hypot(py[l])
-            } else {
-                p2.sqrt()
-            };
-            // In adhesion the traction stays (times 1, exactly).
-            let s = if slip { g / m } else { 1.0 };
-            px[l] *= s;
-            py[l] *= s;
-            n_adh[l] += u32::from(!slip);
+            g[l] = amp_h[l] * sh;
+            p2[l] = px[l] * px[l] + py[l] * py[l];
+            slip[l] = p2[l] > g[l] * g[l];
+        }
+        if slip.iter().any(|&s| s) {
+            for l in 0..L {
+                let m = if HUGE && !p2[l].is_finite() {
+                    px[l].hypot(py[l])
+                } else {
+                    p2[l].sqrt()
+                };
+                // In adhesion the traction stays (times 1, exactly).
+                let s = if slip[l] { g[l] / m } else { 1.0 };
+                px[l] *= s;
+                py[l] *= s;
+            }
+        }
+        for l in 0..L {
+            n_adh[l] += u32::from(!slip[l]);
             sx[l] += px[l];
             sy[l] += py[l];
             sxy[l] += x[l] * py[l];

@@ -14,7 +14,7 @@
 //! side is then marked truncated. Between samples the separation is the parabola through the
 //! three nearest samples, so that a patch narrower than one grid cell still has its curvature.
 
-use super::search::{GeometricContact, SurfaceTable, WheelPlacement};
+use super::search::{GeometricContact, NodeReader, SurfaceTable, WheelPlacement};
 use super::ContactError;
 
 /// Largest number of samples on each side of the deepest point (40 mm at the default grid).
@@ -72,10 +72,10 @@ impl GapProfile {
             return None;
         }
         // The gap at rail node i and the wheel's height there (its rolling radius r0 - z).
+        let reader = NodeReader::new(wheel, rail, at.y);
         let gap_and_wheel = |i: usize| {
-            let y = rail.y0 + i as f64 * dy;
-            let yw = y - at.y;
-            let zw = wheel.z_at(yw);
+            let yw = reader.y_wheel(i);
+            let zw = reader.z(i);
             (zw + at.z + at.roll * yw - rail.z[i], zw)
         };
         let gap_at = |i: usize| gap_and_wheel(i).0;

@@ -132,7 +132,7 @@ fn inner(h: f64, s: f64) -> f64 {
 }
 
 /// [`inner`] at `L` points `(h, s)` at once (independent dependency chains; the same value
-/// as one at a time, to the bit).
+/// as one at a time, [`agm_ks_lanes`]).
 fn inner_lanes<const L: usize>(h: [f64; L], s: [f64; L]) -> [f64; L] {
     let r2: [f64; L] = std::array::from_fn(|l| h[l] * h[l] + s[l] * s[l]);
     let r = r2.map(f64::sqrt);

@@ -73,6 +73,65 @@ impl SurfaceTable {
     }
 }
 
+/// A wheel table read at the nodes `i` of a rail grid (`y = rail_y0 + i dy`) for the wheel at
+/// lateral position `at_y`, m: what [`SurfaceTable::z_at`] gives at `y - at_y`, without its
+/// division per node when the two grids share their step (the interpolation weight is then
+/// the same at every node and found once: equal to `z_at`'s to round-off).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeReader<'a> {
+    table: &'a SurfaceTable,
+    rail_y0: f64,
+    dy: f64,
+    at_y: f64,
+    /// Wheel index of rail node 0 and the interpolation weight, for a shared step.
+    shift: Option<(isize, f64)>,
+}
+
+impl<'a> NodeReader<'a> {
+    /// The reader of `wheel` on the grid of `rail` for the wheel at `at_y` (m).
+    pub(crate) fn new(wheel: &'a SurfaceTable, rail: &SurfaceTable, at_y: f64) -> Self {
+        let u0 = (rail.y0 - at_y - wheel.y0) / wheel.dy;
+        let shift = (wheel.dy == rail.dy && u0.is_finite() && u0.abs() < 1e15).then(|| {
+            let j0 = u0.floor();
+            (j0 as isize, u0 - j0)
+        });
+        NodeReader {
+            table: wheel,
+            rail_y0: rail.y0,
+            dy: rail.dy,
+            at_y,
+            shift,
+        }
+    }
+
+    /// Lateral position of rail node `i` in the wheel's frame, m.
+    #[inline]
+    pub(crate) fn y_wheel(&self, i: usize) -> f64 {
+        self.rail_y0 + i as f64 * self.dy - self.at_y
+    }
+
+    /// Wheel height at rail node `i`, m (NaN outside the wheel table or where undefined).
+    #[inline]
+    pub(crate) fn z(&self, i: usize) -> f64 {
+        let Some((j0, f)) = self.shift else {
+            return self.table.z_at(self.y_wheel(i));
+        };
+        let z = &self.table.z;
+        let j = j0 + i as isize;
+        if j < 0 {
+            return f64::NAN;
+        }
+        let j = j as usize;
+        if j + 1 < z.len() {
+            z[j] + f * (z[j + 1] - z[j])
+        } else if j + 1 == z.len() && f == 0.0 {
+            z[j]
+        } else {
+            f64::NAN
+        }
+    }
+}
+
 /// Where the wheel is, in the rail body's frame (m, rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelPlacement {
@@ -181,9 +240,11 @@ fn search_body(
         heap.resize(n, 0.0);
         &mut heap
     };
+    let reader = NodeReader::new(wheel, rail, at.y);
     for (k, v) in buf.iter_mut().enumerate() {
         let i = i0 + k;
-        *v = gap(wheel, &at, rail.y0 + i as f64 * rail.dy, rail.z[i]);
+        let yw = reader.y_wheel(i);
+        *v = reader.z(i) + at.z + at.roll * yw - rail.z[i];
     }
     let g = |k: usize| buf[k];
     // Runs of grid points where the gap is below the threshold; each run holds one patch

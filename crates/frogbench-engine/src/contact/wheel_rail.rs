@@ -411,7 +411,9 @@ impl PatchCache {
             return None;
         }
         let (nl, np, ns) = self.exponents();
-        Some(p.scaled(delta, t.powf(nl), t.powf(np), t.powf(ns)))
+        // t^n as exp(n ln t): one logarithm for the three powers.
+        let lt = t.ln();
+        Some(p.scaled(delta, (nl * lt).exp(), (np * lt).exp(), (ns * lt).exp()))
     }
 }
 

@@ -279,16 +279,19 @@ fn blend(s: &[&Section], w: &[f64], dy: f64, out: &mut SurfaceTable) {
     let k1 = s.iter().map(|q| q.k0 + q.z.len() as i64).max().unwrap_or(0);
     let n = (k1 - k0).max(0) as usize;
     out.z.clear();
-    out.z.resize(n, 0.0);
-    for (q, &wj) in s.iter().zip(w) {
-        let off = (q.k0 - k0) as usize;
-        for (i, o) in out.z.iter_mut().enumerate() {
-            let v = if i >= off && i - off < q.z.len() {
-                q.z[i - off]
-            } else {
-                f64::NAN
-            };
-            *o += wj * v;
+    // NaN outside the common range of the sections; inside it the weighted sum in section
+    // order.
+    out.z.resize(n, f64::NAN);
+    let lo = s.iter().map(|q| q.k0).max().unwrap_or(0);
+    let hi = s.iter().map(|q| q.k0 + q.z.len() as i64).min().unwrap_or(0);
+    if hi > lo {
+        let common = &mut out.z[(lo - k0) as usize..(hi - k0) as usize];
+        common.fill(0.0);
+        for (q, &wj) in s.iter().zip(w) {
+            let from = (lo - q.k0) as usize;
+            for (o, &v) in common.iter_mut().zip(&q.z[from..]) {
+                *o += wj * v;
+            }
         }
     }
     out.y0 = k0 as f64 * dy;
