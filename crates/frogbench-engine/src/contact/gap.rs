@@ -100,53 +100,50 @@ impl GapProfile {
         // A fall of the gap by more than this below its running peak is a saddle (ripples of
         // a measured profile are smaller), m.
         let saddle = (0.05 * approach / cos).max(0.5e-6);
-        let side = |step: isize| {
-            let (mut vals, mut trunc) = (Vec::<(f64, f64)>::new(), false);
-            let (mut peak, mut at_peak) = (g_c, 0usize);
+        // The separation and the rolling radius of a node, into f and r.
+        let sep = |g: f64| ((g - g_min) * cos).max(0.0);
+        let (mut f, mut r) = (
+            Vec::with_capacity(2 * MAX_SIDE + 1),
+            Vec::with_capacity(2 * MAX_SIDE + 1),
+        );
+        // Walks one side, appending its nodes to f and r; whether it stopped early.
+        let side = |step: isize, f: &mut Vec<f64>, r: &mut Vec<f64>| {
+            let start = f.len();
+            let (mut peak, mut at_peak) = (g_c, start);
             let mut i = i_c as isize;
             loop {
                 i += step;
-                if i < 0 || i as usize >= rail.z.len() || vals.len() >= MAX_SIDE {
-                    trunc = true;
-                    break;
+                if i < 0 || i as usize >= rail.z.len() || f.len() - start >= MAX_SIDE {
+                    return true;
                 }
                 let (g, zw) = gap_and_wheel(i as usize);
                 if !g.is_finite() {
-                    trunc = true;
-                    break;
+                    return true;
                 }
                 if g < peak - saddle {
                     // A saddle inside the overlap: the next minimum is another candidate.
-                    vals.truncate(at_peak);
-                    trunc = true;
-                    break;
+                    f.truncate(at_peak);
+                    r.truncate(at_peak);
+                    return true;
                 }
-                vals.push((g, zw));
+                f.push(sep(g));
+                r.push(r0 - zw);
                 if g >= peak {
-                    (peak, at_peak) = (g, vals.len());
+                    (peak, at_peak) = (g, f.len());
                 }
                 if (g - g_min) * cos > reach {
-                    break;
+                    return false;
                 }
             }
-            (vals, trunc)
         };
-        let (left, t_lo) = side(-1);
-        let (right, t_hi) = side(1);
+        let t_lo = side(-1, &mut f, &mut r);
+        let first = i_c - f.len();
+        f.reverse();
+        r.reverse();
+        f.push(sep(g_c));
+        r.push(r0 - zw_c);
+        let t_hi = side(1, &mut f, &mut r);
         let ds = dy / cos;
-        let first = i_c - left.len();
-        let n = left.len() + 1 + right.len();
-        let mut f = Vec::with_capacity(n);
-        let mut r = Vec::with_capacity(n);
-        for &(g, zw) in left
-            .iter()
-            .rev()
-            .chain(std::iter::once(&(g_c, zw_c)))
-            .chain(right.iter())
-        {
-            f.push(((g - g_min) * cos).max(0.0));
-            r.push(r0 - zw);
-        }
         let y_first = rail.y0 + first as f64 * dy;
         Some(GapProfile {
             s0: (y_first - y_min) / cos,

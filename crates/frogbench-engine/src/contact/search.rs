@@ -230,22 +230,36 @@ fn search_body(
     if i1 < i0 + 2 {
         return;
     }
-    // The gap on the grid, once, into a stack buffer (the heap only for very fine grids).
-    let n = i1 - i0 + 1;
-    let mut stack = [0.0f64; 2048];
-    let mut heap = Vec::new();
-    let buf: &mut [f64] = if n <= stack.len() {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0.0);
-        &mut heap
-    };
-    let reader = NodeReader::new(wheel, rail, at.y);
-    for (k, v) in buf.iter_mut().enumerate() {
-        let i = i0 + k;
-        let yw = reader.y_wheel(i);
-        *v = reader.z(i) + at.z + at.roll * yw - rail.z[i];
+    // The gap on the grid, once, into this thread's buffer (kept between calls: neither an
+    // allocation nor a clearing per search).
+    thread_local! {
+        static GAPS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
     }
+    GAPS.with_borrow_mut(|buf| {
+        let reader = NodeReader::new(wheel, rail, at.y);
+        buf.clear();
+        buf.extend((i0..=i1).map(|i| {
+            let yw = reader.y_wheel(i);
+            reader.z(i) + at.z + at.roll * yw - rail.z[i]
+        }));
+        runs(buf, wheel, &at, rail, bi, i0, st, out);
+    });
+}
+
+/// The runs of grid gaps `buf` (from rail node `i0`) below the threshold and their
+/// candidates (see [`search_body`]).
+#[allow(clippy::too_many_arguments)]
+fn runs(
+    buf: &[f64],
+    wheel: &SurfaceTable,
+    at: &WheelPlacement,
+    rail: &SurfaceTable,
+    bi: usize,
+    i0: usize,
+    st: &SearchSettings,
+    out: &mut Vec<GeometricContact>,
+) {
+    let n = buf.len();
     let g = |k: usize| buf[k];
     // Runs of grid points where the gap is below the threshold; each run holds one patch
     // unless it has minima separated by a prominent saddle.
@@ -261,7 +275,7 @@ fn search_body(
             k += 1;
         }
         split_run(&g, a, k, st.max_gap, &mut |m| {
-            if let Some(c) = refine(wheel, &at, rail, bi, i0 + m, st) {
+            if let Some(c) = refine(wheel, at, rail, bi, i0 + m, st) {
                 out.push(c);
             }
         });
