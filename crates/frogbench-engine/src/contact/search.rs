@@ -110,6 +110,47 @@ impl<'a> NodeReader<'a> {
         self.rail_y0 + i as f64 * self.dy - self.at_y
     }
 
+    /// The gaps `z_wheel + z_shift + roll y_wheel - z_rail` (m) at the rail nodes `i0..=i1`
+    /// into `out` (cleared first), for the wheel raised by `z_shift` (m) and rolled by `roll`
+    /// (rad): what [`NodeReader::z`] gives node by node, in one pass over the tables.
+    pub(crate) fn gaps_into(
+        &self,
+        rail: &SurfaceTable,
+        (i0, i1): (usize, usize),
+        z_shift: f64,
+        roll: f64,
+        out: &mut Vec<f64>,
+    ) {
+        let gap = |i: usize, zw: f64| zw + z_shift + roll * self.y_wheel(i) - rail.z[i];
+        out.clear();
+        out.extend((i0..=i1).map(|_| f64::NAN));
+        // The nodes whose wheel interval lies inside the wheel table, by the shared weight.
+        let (lo, hi) = match self.shift {
+            Some((j0, f)) => {
+                let z = &self.table.z;
+                let lo = i0.max((-j0).max(0) as usize);
+                let hi = (i1 + 1).min((z.len() as isize - 1 - j0).max(0) as usize);
+                if lo < hi {
+                    let w = &z[(j0 + lo as isize) as usize..];
+                    for (k, (o, w)) in out[lo - i0..hi - i0]
+                        .iter_mut()
+                        .zip(w.windows(2))
+                        .enumerate()
+                    {
+                        *o = gap(lo + k, w[0] + f * (w[1] - w[0]));
+                    }
+                    (lo, hi)
+                } else {
+                    (i0, i0)
+                }
+            }
+            None => (i0, i0),
+        };
+        for i in (i0..lo).chain(hi.max(lo)..=i1) {
+            out[i - i0] = gap(i, self.z(i));
+        }
+    }
+
     /// Wheel height at rail node `i`, m (NaN outside the wheel table or where undefined).
     #[inline]
     pub(crate) fn z(&self, i: usize) -> f64 {
@@ -236,12 +277,7 @@ fn search_body(
         static GAPS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
     }
     GAPS.with_borrow_mut(|buf| {
-        let reader = NodeReader::new(wheel, rail, at.y);
-        buf.clear();
-        buf.extend((i0..=i1).map(|i| {
-            let yw = reader.y_wheel(i);
-            reader.z(i) + at.z + at.roll * yw - rail.z[i]
-        }));
+        NodeReader::new(wheel, rail, at.y).gaps_into(rail, (i0, i1), at.z, at.roll, buf);
         runs(buf, wheel, &at, rail, bi, i0, st, out);
     });
 }
