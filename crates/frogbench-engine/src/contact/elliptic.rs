@@ -67,7 +67,11 @@ pub(crate) fn agm_ks_lanes<const L: usize>(kp: [f64; L], k2: [f64; L]) -> ([f64;
             if active[l] {
                 (a[l], b[l], c2[l], sum[l]) = (a1, b1, cn * cn, s1);
                 weight[l] *= 2.0;
-                active[l] = !(term <= 1e-17 * s1);
+                // Converged when term <= 1e-17 s1 (a NaN keeps iterating, as agm_ks).
+                active[l] = !matches!(
+                    term.partial_cmp(&(1e-17 * s1)),
+                    Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+                );
             }
         }
     }
