@@ -379,26 +379,22 @@ pub(crate) fn march<const L: usize>(
         m.max(amp_h[l].abs() + dpx[l].abs() + dpy)
     });
     if step < 1e150 {
-        march_lanes::<L, false>(ys, hs, ws, shape, creep, inv, dx, dpx, amp_h)
+        march_lanes::<L, false>([ys, hs, ws], shape, creep, inv, [dx, dpx, amp_h])
     } else {
-        march_lanes::<L, true>(ys, hs, ws, shape, creep, inv, dx, dpx, amp_h)
+        march_lanes::<L, true>([ys, hs, ws], shape, creep, inv, [dx, dpx, amp_h])
     }
 }
 
-/// The element loop of [`march`], branch-free in the lanes; `HUGE`: tractions may overflow
-/// when squared (the magnitude by hypot).
-#[allow(clippy::too_many_arguments)]
+/// The element loop of [`march`] on the strips `[ys, hs, ws]` with the element length, the
+/// longitudinal traction increment and the bound amplitude per strip `[dx, dpx, amp_h]`;
+/// `HUGE`: tractions may overflow when squared (the magnitude by hypot).
 #[inline(always)]
 fn march_lanes<const L: usize, const HUGE: bool>(
-    ys: [f64; L],
-    hs: [f64; L],
-    ws: [f64; L],
+    [ys, hs, ws]: [[f64; L]; 3],
     shape: &[f64],
     creep: &Creepage,
     inv: [f64; 3],
-    dx: [f64; L],
-    dpx: [f64; L],
-    amp_h: [f64; L],
+    [dx, dpx, amp_h]: [[f64; L]; 3],
 ) -> [StripSums; L] {
     let nx = shape.len();
     let Creepage { eta, phi, .. } = *creep;
