@@ -73,6 +73,106 @@ impl SurfaceTable {
     }
 }
 
+/// A wheel table read at the nodes `i` of a rail grid (`y = rail_y0 + i dy`) for the wheel at
+/// lateral position `at_y`, m: what [`SurfaceTable::z_at`] gives at `y - at_y`, without its
+/// division per node when the two grids share their step (the interpolation weight is then
+/// the same at every node and found once: equal to `z_at`'s to round-off).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeReader<'a> {
+    table: &'a SurfaceTable,
+    rail_y0: f64,
+    dy: f64,
+    at_y: f64,
+    /// Wheel index of rail node 0 and the interpolation weight, for a shared step.
+    shift: Option<(isize, f64)>,
+}
+
+impl<'a> NodeReader<'a> {
+    /// The reader of `wheel` on the grid of `rail` for the wheel at `at_y` (m).
+    pub(crate) fn new(wheel: &'a SurfaceTable, rail: &SurfaceTable, at_y: f64) -> Self {
+        let u0 = (rail.y0 - at_y - wheel.y0) / wheel.dy;
+        let shift = (wheel.dy == rail.dy && u0.is_finite() && u0.abs() < 1e15).then(|| {
+            let j0 = u0.floor();
+            (j0 as isize, u0 - j0)
+        });
+        NodeReader {
+            table: wheel,
+            rail_y0: rail.y0,
+            dy: rail.dy,
+            at_y,
+            shift,
+        }
+    }
+
+    /// Lateral position of rail node `i` in the wheel's frame, m.
+    #[inline]
+    pub(crate) fn y_wheel(&self, i: usize) -> f64 {
+        self.rail_y0 + i as f64 * self.dy - self.at_y
+    }
+
+    /// The gaps `z_wheel + z_shift + roll y_wheel - z_rail` (m) at the rail nodes `i0..=i1`
+    /// into `out` (cleared first), for the wheel raised by `z_shift` (m) and rolled by `roll`
+    /// (rad): what [`NodeReader::z`] gives node by node, in one pass over the tables.
+    pub(crate) fn gaps_into(
+        &self,
+        rail: &SurfaceTable,
+        (i0, i1): (usize, usize),
+        z_shift: f64,
+        roll: f64,
+        out: &mut Vec<f64>,
+    ) {
+        let gap = |i: usize, zw: f64| zw + z_shift + roll * self.y_wheel(i) - rail.z[i];
+        out.clear();
+        out.extend((i0..=i1).map(|_| f64::NAN));
+        // The nodes whose wheel interval lies inside the wheel table, by the shared weight.
+        let (lo, hi) = match self.shift {
+            Some((j0, f)) => {
+                let z = &self.table.z;
+                let lo = i0.max((-j0).max(0) as usize);
+                let hi = (i1 + 1).min((z.len() as isize - 1 - j0).max(0) as usize);
+                if lo < hi {
+                    let w = &z[(j0 + lo as isize) as usize..];
+                    for (k, (o, w)) in out[lo - i0..hi - i0]
+                        .iter_mut()
+                        .zip(w.windows(2))
+                        .enumerate()
+                    {
+                        *o = gap(lo + k, w[0] + f * (w[1] - w[0]));
+                    }
+                    (lo, hi)
+                } else {
+                    (i0, i0)
+                }
+            }
+            None => (i0, i0),
+        };
+        for i in (i0..lo).chain(hi.max(lo)..=i1) {
+            out[i - i0] = gap(i, self.z(i));
+        }
+    }
+
+    /// Wheel height at rail node `i`, m (NaN outside the wheel table or where undefined).
+    #[inline]
+    pub(crate) fn z(&self, i: usize) -> f64 {
+        let Some((j0, f)) = self.shift else {
+            return self.table.z_at(self.y_wheel(i));
+        };
+        let z = &self.table.z;
+        let j = j0 + i as isize;
+        if j < 0 {
+            return f64::NAN;
+        }
+        let j = j as usize;
+        if j + 1 < z.len() {
+            z[j] + f * (z[j + 1] - z[j])
+        } else if j + 1 == z.len() && f == 0.0 {
+            z[j]
+        } else {
+            f64::NAN
+        }
+    }
+}
+
 /// Where the wheel is, in the rail body's frame (m, rad).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WheelPlacement {
@@ -171,20 +271,31 @@ fn search_body(
     if i1 < i0 + 2 {
         return;
     }
-    // The gap on the grid, once, into a stack buffer (the heap only for very fine grids).
-    let n = i1 - i0 + 1;
-    let mut stack = [0.0f64; 2048];
-    let mut heap = Vec::new();
-    let buf: &mut [f64] = if n <= stack.len() {
-        &mut stack[..n]
-    } else {
-        heap.resize(n, 0.0);
-        &mut heap
-    };
-    for (k, v) in buf.iter_mut().enumerate() {
-        let i = i0 + k;
-        *v = gap(wheel, &at, rail.y0 + i as f64 * rail.dy, rail.z[i]);
+    // The gap on the grid, once, into this thread's buffer (kept between calls: neither an
+    // allocation nor a clearing per search).
+    thread_local! {
+        static GAPS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
     }
+    GAPS.with_borrow_mut(|buf| {
+        NodeReader::new(wheel, rail, at.y).gaps_into(rail, (i0, i1), at.z, at.roll, buf);
+        runs(buf, wheel, &at, rail, bi, i0, st, out);
+    });
+}
+
+/// The runs of grid gaps `buf` (from rail node `i0`) below the threshold and their
+/// candidates (see [`search_body`]).
+#[allow(clippy::too_many_arguments)]
+fn runs(
+    buf: &[f64],
+    wheel: &SurfaceTable,
+    at: &WheelPlacement,
+    rail: &SurfaceTable,
+    bi: usize,
+    i0: usize,
+    st: &SearchSettings,
+    out: &mut Vec<GeometricContact>,
+) {
+    let n = buf.len();
     let g = |k: usize| buf[k];
     // Runs of grid points where the gap is below the threshold; each run holds one patch
     // unless it has minima separated by a prominent saddle.
@@ -200,7 +311,7 @@ fn search_body(
             k += 1;
         }
         split_run(&g, a, k, st.max_gap, &mut |m| {
-            if let Some(c) = refine(wheel, &at, rail, bi, i0 + m, st) {
+            if let Some(c) = refine(wheel, at, rail, bi, i0 + m, st) {
                 out.push(c);
             }
         });
