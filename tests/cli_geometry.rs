@@ -178,3 +178,80 @@ fn bad_measured_sets_exit_2_naming_the_slice() {
         &["profiles.measured_crossing[0].unit", "unknown unit"],
     );
 }
+
+#[test]
+fn a_measured_crossing_drives_the_fe_track_through_its_vdbwn() {
+    // The measured one-polyline crossing's VDBWN along the sweep, written as the FE case's
+    // table, then the Paper B case with `[trajectory] kind = "vdbwn"` on that file: the FE
+    // track runs on the measured crossing's wheel input.
+    let d = temp_dir("vdbwn_fe");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let s = measured_session(
+        &d,
+        &format!(
+            "{{ path = \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}"
+        ),
+    );
+    let csv = d.join("vdbwn.csv");
+    let v = json(&[
+        "geometry",
+        &s,
+        "--sweep",
+        "-100:400:20",
+        "--vdbwn-csv",
+        csv.to_str().unwrap(),
+        "--json",
+    ]);
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(text.contains("of the measured crossing") && text.contains("x_mm,vdbwn_mm"));
+    let rows: Vec<(f64, f64)> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("x_mm"))
+        .map(|l| {
+            let (a, b) = l.split_once(',').unwrap();
+            (a.parse().unwrap(), b.parse().unwrap())
+        })
+        .collect();
+    // Every written row is the sweep's VDBWN at that x.
+    let samples = v["samples"].as_array().unwrap();
+    for (x, vd) in &rows {
+        let s = samples
+            .iter()
+            .find(|s| s["x_mm"].as_f64() == Some(*x))
+            .unwrap();
+        assert!((s["vdbwn_mm"].as_f64().unwrap() - vd).abs() < 1e-3, "{x}");
+    }
+    assert!(rows.len() >= 10, "{rows:?}");
+    // The Paper B case driven by it.
+    let case =
+        std::fs::read_to_string(format!("{root}/profiles/tracks/fe_1in9_paper_b.toml")).unwrap();
+    let start = case.find("[trajectory]").unwrap();
+    let end = start + case[start..].find("\n[run]").unwrap();
+    let (x0, x1) = (rows[0].0 * 1e-3, rows[rows.len() - 1].0 * 1e-3);
+    let traj = format!(
+        "[trajectory]\nkind = \"vdbwn\"\nfile = \"vdbwn.csv\"\nwing_drop_start_x_m = {x0}\n\
+         wing_drop_slope = 0.0025\ntransition_start_x_m = {}\ntransition_end_x_m = {}\n",
+        x0 + 0.02,
+        x1 - 0.02
+    );
+    let case = format!("{}{}{}", &case[..start], traj, &case[end..]);
+    let case_path = d.join("case.toml");
+    std::fs::write(&case_path, case).unwrap();
+    let session = frogbench_engine::session::DEFAULT_TOML;
+    let with_case = session.replacen(
+        "fe_case = \"\"",
+        &format!("fe_case = \"{}\"", case_path.display()),
+        1,
+    );
+    assert_ne!(
+        with_case, session,
+        "the default session names an empty fe_case"
+    );
+    let sess = d.join("fe.toml");
+    std::fs::write(&sess, with_case).unwrap();
+    let r = json(&["track", "simulate", sess.to_str().unwrap(), "--json"]);
+    let p1 = r["p1_kn"]
+        .as_f64()
+        .or_else(|| r["result"]["p1_kn"].as_f64());
+    assert!(p1.is_some_and(|p| p > 0.0 && p.is_finite()), "{r}");
+}

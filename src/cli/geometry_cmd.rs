@@ -22,6 +22,11 @@ pub struct GeometryArgs {
     /// Sweep along the crossing, mm: FROM:TO:STEP (e.g. -200:1200:25).
     #[arg(long, value_name = "FROM:TO:STEP", allow_hyphen_values = true)]
     pub sweep: Option<String>,
+    /// With --sweep: write the VDBWN along the sweep as a CSV `x_mm,vdbwn_mm` (where both
+    /// nose and wing rail exist), the table an FE case's `[trajectory] kind = "vdbwn"` reads:
+    /// the FE track driven by this crossing's (e.g. a measured crossing's) VDBWN.
+    #[arg(long, value_name = "FILE", requires = "sweep")]
+    pub vdbwn_csv: Option<PathBuf>,
     /// The geometric constraint values g <= 1 of the session's crossing: of its design, or of
     /// the measured crossing when the session has one.
     #[arg(long)]
@@ -224,6 +229,9 @@ pub fn run(a: GeometryArgs) -> CmdResult {
     }
     let xs = parse_sweep(a.sweep.as_deref().unwrap_or_default())?;
     let samples: Vec<Sample> = xs.iter().map(|&x| sample(geo.as_ref(), x)).collect();
+    if let Some(path) = &a.vdbwn_csv {
+        write_vdbwn(path, &session, &samples)?;
+    }
     if a.json {
         return to_json(&serde_json::json!({ "crossing": crossing, "samples": samples }));
     }
@@ -296,4 +304,48 @@ mod tests {
             assert!(parse_sweep(bad).is_err(), "{bad}");
         }
     }
+}
+
+/// Writes the VDBWN of `samples` as the FE case's `x_mm,vdbwn_mm` table, with a header naming
+/// where it comes from; refused when no sample has both rails.
+fn write_vdbwn(
+    path: &std::path::Path,
+    session: &frogbench_engine::session::Session,
+    samples: &[Sample],
+) -> Result<(), CliError> {
+    let rows: Vec<(f64, f64)> = samples
+        .iter()
+        .filter_map(|p| Some((p.x_mm, p.vdbwn_mm?)))
+        .collect();
+    if rows.len() < 2 {
+        return Err(CliError::Input(format!(
+            "--vdbwn-csv {}: the sweep has {} positions with both nose and wing rail; an FE \
+             trajectory needs at least 2",
+            path.display(),
+            rows.len()
+        )));
+    }
+    let source = if session.profiles.measured_crossing.is_empty() {
+        format!("the parametric design {}", session.crossing.name)
+    } else {
+        let paths: Vec<&str> = session
+            .profiles
+            .measured_crossing
+            .iter()
+            .filter_map(|r| r.path.as_deref())
+            .collect();
+        format!("the measured crossing {}", paths.join(", "))
+    };
+    let mut text = format!(
+        "# Vertical distance between the top of the wing rail and the top of the nose (VDBWN), \
+         mm, from TP,\n# of {source}, written by `frogbench geometry --sweep --vdbwn-csv` \
+         (session {}).\n# For an FE case: [trajectory] kind = \"vdbwn\", file = this file \
+         (docs/track_fe.md).\nx_mm,vdbwn_mm\n",
+        session.name
+    );
+    for (x, v) in rows {
+        let _ = writeln!(text, "{x:.3},{v:.4}");
+    }
+    frogbench_engine::fsutil::atomic_write(path, text.as_bytes())
+        .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }
