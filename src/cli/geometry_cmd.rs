@@ -291,21 +291,6 @@ fn at_text(r: &AtReport) -> String {
     s
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sweep_parsing() {
-        let v = parse_sweep("-100:100:50").unwrap();
-        assert_eq!(v.len(), 5);
-        assert!((v[0] + 0.1).abs() < 1e-12 && (v[4] - 0.1).abs() < 1e-12);
-        for bad in ["1:2", "0:10:0", "10:0:1", "a:b:c", "0:1e9:0.001"] {
-            assert!(parse_sweep(bad).is_err(), "{bad}");
-        }
-    }
-}
-
 /// Writes the VDBWN of `samples` as the FE case's `x_mm,vdbwn_mm` table, with a header naming
 /// where it comes from; refused when no sample has both rails.
 fn write_vdbwn(
@@ -348,4 +333,19 @@ fn write_vdbwn(
     }
     frogbench_engine::fsutil::atomic_write(path, text.as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sweep_parsing() {
+        let v = parse_sweep("-100:100:50").unwrap();
+        assert_eq!(v.len(), 5);
+        assert!((v[0] + 0.1).abs() < 1e-12 && (v[4] - 0.1).abs() < 1e-12);
+        for bad in ["1:2", "0:10:0", "10:0:1", "a:b:c", "0:1e9:0.001"] {
+            assert!(parse_sweep(bad).is_err(), "{bad}");
+        }
+    }
 }
