@@ -39,6 +39,34 @@ fn grind_from(stem: &str) -> String {
     )
 }
 
+/// A folder with the default design at h = 10 mm exported as slices (`m_*.slcs`) and a session
+/// `s.toml` with the design at h = 9 mm grinding from them.
+fn design_h9_against_h10(tag: &str) -> (PathBuf, PathBuf) {
+    let dir = temp_dir(tag);
+    let m = session_with_h(&dir, "m.toml", 10.0, "");
+    export(&m, &dir, "m");
+    let s = session_with_h(&dir, "s.toml", 9.0, &grind_from("m"));
+    (dir, s)
+}
+
+/// `grind SESSION` on a coarse plan (to 700 mm, sections every 20 mm, 0.2 mm grid) with
+/// `extra`, as JSON.
+fn coarse<'a>(session: &'a Path, extra: &[&'a str]) -> Vec<&'a str> {
+    let mut v = vec![
+        "grind",
+        session.to_str().unwrap(),
+        "--to-mm",
+        "700",
+        "--step-mm",
+        "20",
+        "--dy-mm",
+        "0.2",
+        "--json",
+    ];
+    v.extend_from_slice(extra);
+    v
+}
+
 fn nose_totals(v: &serde_json::Value) -> &serde_json::Value {
     v["totals"]
         .as_array()
@@ -99,26 +127,12 @@ fn fit_removal_finds_the_measured_design_back() {
     // The measured crossing is the design with h = 10 mm; the session's design has h = 9 mm
     // (1 mm of nose height to remove at section III). The grinding-only fit must end within
     // 0.1 mm of h = 10 mm with less removal and no missing material beyond the tolerance.
-    let dir = temp_dir("grind_fit");
-    let m = session_with_h(&dir, "m.toml", 10.0, "");
-    export(&m, &dir, "m");
-    let s = session_with_h(&dir, "s.toml", 9.0, &grind_from("m"));
+    let (dir, s) = design_h9_against_h10("grind_fit");
     let saved = dir.join("fitted.toml");
-    let v = json(&[
-        "grind",
-        s.to_str().unwrap(),
-        "--to-mm",
-        "700",
-        "--step-mm",
-        "20",
-        "--dy-mm",
-        "0.2",
-        "--fit",
-        "removal",
-        "--save",
-        saved.to_str().unwrap(),
-        "--json",
-    ]);
+    let v = json(&coarse(
+        &s,
+        &["--fit", "removal", "--save", saved.to_str().unwrap()],
+    ));
     let start = nose_totals(&v)["removed_volume_mm3"].as_f64().unwrap();
     let fit = &v["fit"];
     assert_eq!(fit["feasible"], true, "{fit}");
@@ -131,12 +145,7 @@ fn fit_removal_finds_the_measured_design_back() {
         .as_f64()
         .unwrap();
     assert!((h - 10.0).abs() < 0.1, "h = {h}: {fit}");
-    let after = fit["totals"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|t| t["body"] == "nose_rail")
-        .unwrap();
+    let after = nose_totals(fit);
     assert!(
         after["removed_volume_mm3"].as_f64().unwrap() < 0.2 * start,
         "{after} vs {start}"
@@ -148,17 +157,7 @@ fn fit_removal_finds_the_measured_design_back() {
     // The saved session has the fitted design and still grinds from the measured crossing.
     let text = std::fs::read_to_string(&saved).unwrap();
     assert!(text.contains("grind_from"), "{text}");
-    let v2 = json(&[
-        "grind",
-        saved.to_str().unwrap(),
-        "--to-mm",
-        "700",
-        "--step-mm",
-        "20",
-        "--dy-mm",
-        "0.2",
-        "--json",
-    ]);
+    let v2 = json(&coarse(&saved, &[]));
     let again = nose_totals(&v2)["removed_volume_mm3"].as_f64().unwrap();
     let expect = after["removed_volume_mm3"].as_f64().unwrap();
     assert!(
@@ -276,10 +275,7 @@ fn bad_input_exits_2_and_writes_nothing() {
 fn the_fit_is_also_an_optimisation_problem() {
     // `optimise --problem grind-fit` (the workbench's `p` choice) builds the same fit from the
     // session's grind_from.
-    let dir = temp_dir("grind_problem");
-    let m = session_with_h(&dir, "m.toml", 10.0, "");
-    export(&m, &dir, "m");
-    let s = session_with_h(&dir, "s.toml", 9.0, &grind_from("m"));
+    let (_, s) = design_h9_against_h10("grind_problem");
     let (code, out, err) = frogbench(&["optimise", s.to_str().unwrap(), "--problem", "grind-fit"]);
     assert_eq!(code, 0, "{err}");
     assert!(
