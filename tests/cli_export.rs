@@ -264,3 +264,53 @@ fn bad_input_exits_2_with_the_reason() {
     // Nothing was written by the failed runs.
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 0);
 }
+
+#[test]
+fn a_short_measured_crossing_exports_the_default_sections_that_lie_on_it() {
+    // The testbank's cross+wing.slcs runs from 0 to 600 mm: the default 900 mm is left out,
+    // 300 and 600 mm are written; sections asked for outside it are still refused.
+    let d = temp_dir("export-short");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+        "rail = { library = \"54E1\" }",
+        &format!(
+            "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{{ path = \
+             \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}]"
+        ),
+        1,
+    );
+    let session = d.join("m.toml");
+    std::fs::write(&session, text).unwrap();
+    let out = d.join("t.csv");
+    let v = json(&[
+        "export",
+        s(&session),
+        "--format",
+        "csv",
+        "--out",
+        s(&out),
+        "--json",
+    ]);
+    let xs: Vec<f64> = v["sections_mm"]
+        .as_array()
+        .or_else(|| v["sections"].as_array())
+        .unwrap_or_else(|| panic!("{v}"))
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!(xs.iter().all(|&x| x <= 600.0 + 1e-6), "{xs:?}");
+    assert!(xs.contains(&300.0) && !xs.contains(&900.0), "{xs:?}");
+    bad_input(
+        &[
+            "export",
+            s(&session),
+            "--format",
+            "csv",
+            "--out",
+            s(&out),
+            "--sections",
+            "900",
+        ],
+        &["900", "outside the crossing"],
+    );
+}

@@ -37,7 +37,7 @@ pub struct ExportArgs {
     #[arg(long, value_name = "PATH")]
     pub out: PathBuf,
     /// Template sections, mm from TP, comma-separated (default 300,600,900 and the design's
-    /// control sections after TP). Not for slcs.
+    /// control sections after TP, those that lie on the crossing). Not for slcs.
     #[arg(
         long,
         value_name = "MM,MM,...",

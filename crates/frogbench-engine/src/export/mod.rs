@@ -264,7 +264,25 @@ pub fn export_design(
         return slcs::export(design.geometry, &header, opts);
     }
     let sections = if opts.sections.is_empty() {
-        default_sections(&design.control_sections)
+        // The defaults that lie on the crossing (a measured one may be shorter than 900 mm).
+        let (lo, hi) = design.geometry.x_range();
+        let all = default_sections(&design.control_sections);
+        let inside: Vec<f64> = all
+            .iter()
+            .copied()
+            .filter(|&x| x >= lo - X_TOL && x <= hi + X_TOL)
+            .collect();
+        if inside.is_empty() {
+            let mm: Vec<String> = all.iter().map(|x| format!("{:.0}", x * 1e3)).collect();
+            return Err(ExportError::Options(format!(
+                "none of the default sections ({} mm) lies on the crossing, which runs from \
+                 {:.0} to {:.0} mm: give the sections",
+                mm.join(", "),
+                lo * 1e3,
+                hi * 1e3
+            )));
+        }
+        inside
     } else {
         sorted_sections(&opts.sections)?
     };

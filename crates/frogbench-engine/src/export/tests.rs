@@ -351,7 +351,15 @@ fn measured_crossing_templates_and_errors() {
     let d = ExportDesign::measured("cross_nose", &m);
     let dir = scratch("measured");
     let mut opts = ExportOptions::new(ExportFormat::Dxf, dir.join("m.dxf"));
-    // Default sections (300, 600, 900 mm) lie outside its range.
+    // Every default section (300, 600, 900 mm) lies outside its range: refused, naming them
+    // and the range.
+    let e = export_design(&d, None, &opts).unwrap_err().to_string();
+    assert!(
+        e.contains("300, 600, 900 mm") && e.contains("runs from -100 to 100 mm"),
+        "{e}"
+    );
+    // A section asked for outside it is refused by name.
+    opts.sections = vec![0.3];
     let e = export_design(&d, None, &opts).unwrap_err().to_string();
     assert!(
         e.contains("x = 300 mm") && e.contains("outside the crossing"),
