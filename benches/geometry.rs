@@ -111,20 +111,12 @@ fn measured(c: &mut Criterion) {
 /// (sections every 10 mm over 0-1050 mm, lateral grid 0.1 mm), and the same after a design edit
 /// (a new crossing and its plan: what the workbench does on a key press).
 fn grind(c: &mut Criterion) {
-    use frogbench_engine::export::slcs::slice_set;
+    use frogbench_engine::export::slcs::as_measured;
     use frogbench_engine::geometry::{grinding_plan, GrindSettings};
     let d = reference_design("ref_1in15_bspline").unwrap();
     let cr = Crossing::new(&d).unwrap();
     let xs: Vec<f64> = (-31..=60).map(|k| k as f64 * 0.02).collect();
-    let sources = [BodyKind::NoseRail, BodyKind::WingRail]
-        .into_iter()
-        .map(|kind| MeasuredSource {
-            kind,
-            part_kinds: vec![],
-            set: slice_set(&cr, kind, &xs, "m").unwrap().unwrap(),
-        })
-        .collect();
-    let m = MeasuredCrossing::new(sources).unwrap();
+    let m = as_measured(&cr, &xs).unwrap();
     let s = GrindSettings::default();
     c.bench_function("grinding_plan default settings", |b| {
         b.iter(|| grinding_plan(black_box(&cr), &m, &s).unwrap())

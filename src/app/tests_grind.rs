@@ -3,8 +3,8 @@
 
 use super::tests::key;
 use super::*;
-use frogbench_engine::export::slcs::slice_set;
-use frogbench_engine::geometry::{BodyKind, MeasuredCrossing, MeasuredSource, NoseSection};
+use frogbench_engine::export::slcs::as_measured;
+use frogbench_engine::geometry::{BodyKind, MeasuredCrossing, NoseSection};
 use frogbench_engine::session::ProfileRef;
 
 /// The default design with `h_mm = h`, as a measured crossing sliced every 20 mm.
@@ -15,15 +15,7 @@ fn measured_with_h(h: f64) -> Arc<MeasuredCrossing> {
     }
     let c = Crossing::new(&d).unwrap();
     let xs: Vec<f64> = (0..=60).map(|k| k as f64 * 0.02).collect();
-    let sources = [BodyKind::NoseRail, BodyKind::WingRail]
-        .into_iter()
-        .map(|kind| MeasuredSource {
-            kind,
-            part_kinds: vec![],
-            set: slice_set(&c, kind, &xs, "m").unwrap().unwrap(),
-        })
-        .collect();
-    Arc::new(MeasuredCrossing::new(sources).unwrap())
+    Arc::new(as_measured(&c, &xs).unwrap())
 }
 
 fn nose_removed(a: &App) -> f64 {

@@ -10,7 +10,7 @@
 
 use super::{kind_tag, kind_words, sibling, ExportError, ExportOptions, ExportReport, Header};
 use super::{Written, MAX_SLICES, MIN_STEP, X_TOL};
-use crate::geometry::{BodyKind, CrossingGeometry};
+use crate::geometry::{BodyKind, CrossingGeometry, MeasuredCrossing, MeasuredSource};
 use crate::profile::io::write_slcs;
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
 use std::path::{Path, PathBuf};
@@ -94,6 +94,26 @@ pub fn slice_set(
         kinks: Vec::new(),
         accelerations: Vec::new(),
     }))
+}
+
+/// `geometry` as a measured crossing reads it back from its slice export at `xs` (m): the
+/// nose-rail and wing-rail slice sets (those that exist at some `xs`), interpolated between the
+/// slices. What a design is compared with when it is checked against its own export.
+pub fn as_measured(
+    geometry: &dyn CrossingGeometry,
+    xs: &[f64],
+) -> Result<MeasuredCrossing, ExportError> {
+    let mut sources = Vec::new();
+    for kind in [BodyKind::NoseRail, BodyKind::WingRail] {
+        if let Some(set) = slice_set(geometry, kind, xs, kind_tag(kind))? {
+            sources.push(MeasuredSource {
+                kind,
+                part_kinds: Vec::new(),
+                set,
+            });
+        }
+    }
+    MeasuredCrossing::new(sources).map_err(|e| ExportError::Options(e.to_string()))
 }
 
 /// Writes the nose-rail and wing-rail slice sets of `geometry` ([`slcs_path`] beside

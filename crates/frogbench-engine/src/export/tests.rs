@@ -381,23 +381,14 @@ fn measured_crossing_templates_and_errors() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The grinding plan of a design against its own `.slcs` export read as a measured crossing: at the slices the
-/// plan is zero to the resampling of the slices (0.5 mm chords, `measured::RESAMPLE_STEP`): the
+/// The grinding plan of a design against its own `.slcs` export read as a measured crossing: at
+/// the slices the plan is zero to the resampling of the slices (0.5 mm chords, `measured::RESAMPLE_STEP`): the
 /// chord sag is largest at the narrow tip near TP; the bound is the 0.05 mm of a round trip.
 #[test]
 fn a_design_against_its_own_slice_export_is_zero_at_the_slices() {
     let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
     let xs: Vec<f64> = (0..=12).map(|k| k as f64 * 0.05).collect();
-    let mut sources = Vec::new();
-    for kind in [BodyKind::NoseRail, BodyKind::WingRail] {
-        let set = slcs::slice_set(&c, kind, &xs, "set").unwrap().unwrap();
-        sources.push(MeasuredSource {
-            kind,
-            part_kinds: vec![],
-            set,
-        });
-    }
-    let m = MeasuredCrossing::new(sources).unwrap();
+    let m = slcs::as_measured(&c, &xs).unwrap();
     let s = GrindSettings {
         to: Some(0.6),
         step: 0.05,
