@@ -5,7 +5,7 @@
 //! missing material that meets the geometric constraints (MAM on the design's variables).
 
 use super::contact_at_cmd::BodyArg;
-use super::optimise_cmd::{progress, save_session};
+use super::optimise_cmd::{progress, refuse_input_session, save_session};
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::geometry::grind::{BodyTotals, Extreme, GrindSection};
@@ -306,13 +306,8 @@ fn fit_error(e: FitError) -> CliError {
 pub fn run(a: GrindArgs) -> CmdResult {
     let (s, base) = load_session(a.session.as_deref())?;
     let s = with_measured(s, &a)?;
-    if let (Some(save), Some(inp)) = (&a.save, &a.session) {
-        if save.canonicalize().ok() == inp.canonicalize().ok() && save.exists() {
-            return Err(CliError::Input(format!(
-                "--save {}: that is the input session; give another file",
-                save.display()
-            )));
-        }
+    if let Some(save) = &a.save {
+        refuse_input_session(a.session.as_deref(), save)?;
     }
     let settings = settings(&a);
     let inputs = GrindInputs::load(&s, &base).map_err(grind_error)?;

@@ -346,14 +346,9 @@ fn history_report(h: &History) -> Vec<IterationReport> {
         .collect()
 }
 
-/// Refuses to write over the input session; relative profile and slice-set paths are made
-/// absolute when the file goes to another folder.
-pub(super) fn save_session(
-    mut s: Session,
-    input: Option<&Path>,
-    base: &Path,
-    path: &Path,
-) -> Result<(), CliError> {
+/// `--save PATH` refused when it is the input session (checked before a run, and again when
+/// saving).
+pub(super) fn refuse_input_session(input: Option<&Path>, path: &Path) -> Result<(), CliError> {
     if let Some(inp) = input {
         let same = match (inp.canonicalize(), path.canonicalize()) {
             (Ok(a), Ok(b)) => a == b,
@@ -366,6 +361,18 @@ pub(super) fn save_session(
             )));
         }
     }
+    Ok(())
+}
+
+/// Refuses to write over the input session; relative profile and slice-set paths are made
+/// absolute when the file goes to another folder.
+pub(super) fn save_session(
+    mut s: Session,
+    input: Option<&Path>,
+    base: &Path,
+    path: &Path,
+) -> Result<(), CliError> {
+    refuse_input_session(input, path)?;
     let folder = path
         .parent()
         .filter(|d| !d.as_os_str().is_empty())

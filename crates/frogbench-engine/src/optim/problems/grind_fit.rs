@@ -209,15 +209,13 @@ pub enum FitError {
 }
 
 /// The outcome of a fit: the optimiser's result, the session with the fitted design, and the
-/// plans of the start and the fitted design.
+/// fitted design's plan.
 #[derive(Debug, Clone)]
 pub struct Fitted {
     /// What the optimiser returned.
     pub result: OptimResult,
     /// The session with the fitted design (see [`GrindFit`]'s `apply`).
     pub session: Session,
-    /// The plan of the session's design.
-    pub before: GrindPlan,
     /// The plan of the fitted design.
     pub after: GrindPlan,
 }
@@ -231,7 +229,6 @@ pub fn fit(
     goal: FitGoal,
     observer: &mut dyn Observer,
 ) -> Result<Fitted, FitError> {
-    let before = inputs.plan(settings)?;
     let problem = GrindFit::new(s, Arc::new(inputs.measured.clone()), *settings, goal)?;
     let x0 = problem.reference_point();
     let result = Mam::new(MamSettings::default())
@@ -243,7 +240,6 @@ pub fn fit(
     Ok(Fitted {
         result,
         session,
-        before,
         after,
     })
 }
