@@ -165,9 +165,9 @@ impl GrindPlan {
     }
 }
 
-/// The largest number of sections or lateral points a plan takes (a budget against settings
-/// that would ask for unbounded work).
-pub const MAX_SAMPLES: usize = 20_000_000;
+/// The largest number of sections, and of lateral points per section, a plan takes (a budget
+/// against settings that would ask for unbounded work).
+pub const MAX_SAMPLES: usize = 200_000;
 
 /// Inset of the lateral grid from the outermost body ends, m.
 const EDGE: f64 = 1e-6;
@@ -232,7 +232,7 @@ impl GrindSettings {
             });
         }
         let n = ((hi - lo) / self.step).floor() + 1.0;
-        if n > MAX_SAMPLES as f64 / 100.0 {
+        if n > MAX_SAMPLES as f64 {
             return Err(invalid(
                 "--step-mm",
                 self.step * 1e3,
@@ -292,9 +292,7 @@ pub fn section(
         unmatched: Vec::new(),
     };
     for kind in kinds {
-        let of =
-            |bs: &[Body]| -> Vec<Body> { bs.iter().filter(|b| b.kind == kind).cloned().collect() };
-        let (bd, bm) = (of(&d), of(&m));
+        let (bd, bm) = (of_kind(&d, kind), of_kind(&m, kind));
         match (bd.is_empty(), bm.is_empty()) {
             (false, false) => out.bodies.push(compare(kind, &bd, &bm, x, settings)?),
             (true, false) => out.unmatched.push((kind, true)),
@@ -305,8 +303,13 @@ pub fn section(
     Ok(out)
 }
 
+/// The bodies of one kind.
+fn of_kind(bodies: &[Body], kind: BodyKind) -> Vec<&Body> {
+    bodies.iter().filter(|b| b.kind == kind).collect()
+}
+
 /// The lateral extent and top of a group of bodies, m.
-fn extent(bodies: &[Body]) -> (f64, f64, f64) {
+fn extent(bodies: &[&Body]) -> (f64, f64, f64) {
     bodies.iter().fold(
         (f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY),
         |(lo, hi, top), b| {
@@ -321,7 +324,7 @@ fn extent(bodies: &[Body]) -> (f64, f64, f64) {
 /// one pass over the segments, O(points + grid)). Between points 0.5 mm apart on a radius of
 /// 2 mm the chord lies 0.016 mm below the arc; on the 10 mm and larger radii of a running
 /// surface, below 0.003 mm.
-fn envelope(bodies: &[Body], y0: f64, dy: f64, n: usize, floor: f64) -> Vec<f64> {
+fn envelope(bodies: &[&Body], y0: f64, dy: f64, n: usize, floor: f64) -> Vec<f64> {
     let mut z = vec![floor; n];
     let last = n as f64 - 1.0;
     for b in bodies {
@@ -350,8 +353,8 @@ fn envelope(bodies: &[Body], y0: f64, dy: f64, n: usize, floor: f64) -> Vec<f64>
 
 fn compare(
     kind: BodyKind,
-    design: &[Body],
-    measured: &[Body],
+    design: &[&Body],
+    measured: &[&Body],
     x: f64,
     s: &GrindSettings,
 ) -> Result<SectionBody, GeometryError> {
@@ -372,7 +375,7 @@ fn compare(
     // precision of a file (a slice export rounds to 1e-6 mm) are both on the grid.
     let (lo, hi) = (dlo.min(mlo) + EDGE, dhi.max(mhi) - EDGE);
     let n = ((hi - lo) / s.dy).ceil() + 1.0;
-    if n > (MAX_SAMPLES / 100) as f64 {
+    if n > MAX_SAMPLES as f64 {
         return Err(invalid(
             "--dy-mm",
             s.dy * 1e3,
