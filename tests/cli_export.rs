@@ -2,7 +2,7 @@
 //! read back by the project's readers, and bad input rejected with exit 2.
 
 mod common;
-use common::{bad_input, frogbench, json, temp_dir};
+use common::{bad_input, frogbench, json, measured_session, temp_dir};
 use frogbench_engine::export::dxf::read_dxf;
 use frogbench_engine::profile::io::{read_profile, Placement, ReadOptions};
 
@@ -271,16 +271,12 @@ fn a_short_measured_crossing_exports_the_default_sections_that_lie_on_it() {
     // 300 and 600 mm are written; sections asked for outside it are still refused.
     let d = temp_dir("export-short");
     let root = env!("CARGO_MANIFEST_DIR");
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
-        "rail = { library = \"54E1\" }",
+    let session = measured_session(
+        &d,
         &format!(
-            "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{{ path = \
-             \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}]"
+            "{{ path = \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}"
         ),
-        1,
     );
-    let session = d.join("m.toml");
-    std::fs::write(&session, text).unwrap();
     let out = d.join("t.csv");
     let v = json(&[
         "export",
@@ -293,7 +289,6 @@ fn a_short_measured_crossing_exports_the_default_sections_that_lie_on_it() {
     ]);
     let xs: Vec<f64> = v["sections_mm"]
         .as_array()
-        .or_else(|| v["sections"].as_array())
         .unwrap_or_else(|| panic!("{v}"))
         .iter()
         .map(|x| x.as_f64().unwrap())

@@ -1,7 +1,7 @@
 //! CLI tests of `frogbench geometry` and of session files given to the CLI.
 
 mod common;
-use common::{bad_input, json, temp_dir};
+use common::{bad_input, json, measured_session, temp_dir};
 
 #[test]
 fn at_reports_the_contract_fields() {
@@ -94,18 +94,6 @@ fn bad_arguments() {
     bad_input(&["geometry"], &[]);
 }
 
-/// A session file in `d` whose `[profiles]` gets `measured` (a TOML inline table).
-fn measured_session(d: &std::path::Path, measured: &str) -> String {
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
-        "rail = { library = \"54E1\" }",
-        &format!("rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{measured}]"),
-        1,
-    );
-    let s = d.join("m.toml");
-    std::fs::write(&s, text).unwrap();
-    s.to_str().unwrap().to_string()
-}
-
 #[test]
 fn one_polyline_crossing_is_split_and_reported() {
     // The testbank's cross+wing.slcs: nose and wing rail in one polyline per slice, z down
@@ -113,7 +101,7 @@ fn one_polyline_crossing_is_split_and_reported() {
     // wing top 2.534 mm in the file's downward z, i.e. -2.249 and +2.534 mm.
     let d = temp_dir("crosswing");
     let root = env!("CARGO_MANIFEST_DIR");
-    let s = measured_session(
+    let s = measured_session_path(
         &d,
         &format!(
             "{{ path = \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}"
@@ -167,12 +155,12 @@ fn bad_measured_sets_exit_2_naming_the_slice() {
         "0 1\n2\n0 0 0\n1\n0 'a.txt'\n10 '../s.txt'\n",
     )
     .unwrap();
-    let s = measured_session(&d, "{ path = \"set/bad.slcs\", body = \"nose_rail\" }");
+    let s = measured_session_path(&d, "{ path = \"set/bad.slcs\", body = \"nose_rail\" }");
     bad_input(
         &["geometry", &s, "--at", "0"],
         &["bad.slcs, line 6", "outside the set's folder"],
     );
-    let s = measured_session(&d, "{ path = \"set/bad.slcs\", unit = \"furlong\" }");
+    let s = measured_session_path(&d, "{ path = \"set/bad.slcs\", unit = \"furlong\" }");
     bad_input(
         &["geometry", &s, "--at", "0"],
         &["profiles.measured_crossing[0].unit", "unknown unit"],
@@ -186,7 +174,7 @@ fn a_measured_crossing_drives_the_fe_track_through_its_vdbwn() {
     // track runs on the measured crossing's wheel input.
     let d = temp_dir("vdbwn_fe");
     let root = env!("CARGO_MANIFEST_DIR");
-    let s = measured_session(
+    let s = measured_session_path(
         &d,
         &format!(
             "{{ path = \"{root}/profiles/measured/cross+wing.slcs\", datum = \"gauge_point\" }}"
@@ -254,4 +242,9 @@ fn a_measured_crossing_drives_the_fe_track_through_its_vdbwn() {
         .as_f64()
         .or_else(|| r["result"]["p1_kn"].as_f64());
     assert!(p1.is_some_and(|p| p > 0.0 && p.is_finite()), "{r}");
+}
+
+/// [`measured_session`] as a path string.
+fn measured_session_path(d: &std::path::Path, measured: &str) -> String {
+    measured_session(d, measured).to_str().unwrap().to_string()
 }

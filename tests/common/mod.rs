@@ -44,3 +44,16 @@ pub fn temp_dir(tag: &str) -> std::path::PathBuf {
     std::fs::create_dir_all(&d).unwrap();
     d
 }
+
+/// The default session with `[profiles] measured_crossing = [measured]` (`measured`: the TOML
+/// inline tables of the slice sets), written as `m.toml` in `d`.
+pub fn measured_session(d: &std::path::Path, measured: &str) -> std::path::PathBuf {
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+        "rail = { library = \"54E1\" }",
+        &format!("rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{measured}]"),
+        1,
+    );
+    let s = d.join("m.toml");
+    std::fs::write(&s, text).unwrap();
+    s
+}
