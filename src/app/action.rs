@@ -89,6 +89,9 @@ pub enum Action {
     },
     /// Switch the design runs between the quasi-static and the dynamic model.
     ToggleModel,
+    /// Switch the FE track's wheel input between the case's trajectory and the session's
+    /// design (`track.fe_wheel_input`; one undo step).
+    ToggleWheelInput,
     /// Apply the selected iteration's best point to the design (optimisation view).
     ApplyIteration,
     /// Open the prompt for the path of a history file (optimisation view).

@@ -4,7 +4,8 @@
 
 use super::{App, Effect, RunStatus};
 use frogbench_engine::run::fe::{unedited, FePanel, FeRequest};
-use frogbench_engine::session::{Session, SleeperEdit};
+use frogbench_engine::run::wheel_input::design_key;
+use frogbench_engine::session::{FeWheelInput, Session, SleeperEdit};
 use frogbench_engine::track::fe::FeRunResult;
 use std::sync::Arc;
 
@@ -70,8 +71,8 @@ pub struct FeState {
     pub column: SleeperColumn,
     /// Generation of the FE inputs on screen.
     pub generation: u64,
-    /// The FE inputs (`fe_case`, `fe_sleepers`) of the generation on screen.
-    pub inputs: (String, Vec<SleeperEdit>),
+    /// The FE inputs (`fe_case`, `fe_sleepers`, the wheel input) of the generation on screen.
+    pub inputs: FeInputs,
     /// Generation of the reference run asked for last.
     pub reference_generation: u64,
     /// State of the FE run of the inputs on screen.
@@ -82,8 +83,28 @@ pub struct FeState {
     pub reference: Option<Arc<FeRunResult>>,
 }
 
-fn inputs(s: &Session) -> (String, Vec<SleeperEdit>) {
-    (s.track.fe_case.clone(), s.track.fe_sleepers.clone())
+/// The parts of a session an FE run depends on.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FeInputs {
+    /// `track.fe_case`.
+    pub case: String,
+    /// `track.fe_sleepers`.
+    pub sleepers: Vec<SleeperEdit>,
+    /// The wheel input: `track.fe_wheel_input` and, for `"design"`, what the design
+    /// trajectory depends on (`run::wheel_input::design_key`); a change re-runs the reference.
+    pub wheel: String,
+}
+
+fn inputs(s: &Session) -> FeInputs {
+    let wheel = match s.track.fe_wheel_input {
+        FeWheelInput::Case => String::from("case"),
+        FeWheelInput::Design => format!("design|{}", design_key(s)),
+    };
+    FeInputs {
+        case: s.track.fe_case.clone(),
+        sleepers: s.track.fe_sleepers.clone(),
+        wheel,
+    }
 }
 
 impl FeState {
@@ -231,19 +252,24 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
         return Vec::new();
     }
     let mut out = Vec::new();
-    let case_changed = now.0 != app.fe.inputs.0;
+    let case_changed = now.case != app.fe.inputs.case;
+    let wheel_changed = now.wheel != app.fe.inputs.wheel;
     if case_changed {
         app.fe.panel = panel_without_files(&app.session);
         app.fe.reading = false;
     }
-    if (case_changed || force) && !now.0.is_empty() {
+    if (case_changed || force) && !now.case.is_empty() {
         app.fe.reading = true;
         out.push(Effect::ReadFeCase {
             session: Box::new(unedited(&app.session)),
             base: app.base.clone(),
         });
     }
-    if case_changed || force {
+    if case_changed || wheel_changed {
+        // The old reference belongs to another case or wheel: no objective until the new one.
+        app.fe.reference = None;
+    }
+    if case_changed || wheel_changed || force {
         app.fe.reference_generation += 1;
         out.push(Effect::RunFeReference(Box::new(FeRequest {
             generation: app.fe.reference_generation,
@@ -272,7 +298,7 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
 
 /// The case file was read: its panel is shown when it is still the session's case.
 pub(super) fn case_read(app: &mut App, fe_case: &str, result: Result<Arc<FePanel>, String>) {
-    if fe_case != app.fe.inputs.0 {
+    if fe_case != app.fe.inputs.case {
         return;
     }
     app.fe.reading = false;

@@ -225,6 +225,11 @@ pub const BINDINGS: &[Binding] = &[
         help: "model quasi-static/dynamic",
     },
     Binding {
+        keys: &[Key::ch('w')],
+        action: Action::ToggleWheelInput,
+        help: "FE wheel: case / design",
+    },
+    Binding {
         keys: &[Key::ch('a')],
         action: Action::ApplyIteration,
         help: "optim.: best x to design",

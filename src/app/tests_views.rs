@@ -427,3 +427,38 @@ fn a_sleeper_edit_runs_only_the_fe_model_and_a_design_edit_only_the_design() {
     assert_eq!(super::tests::runs(&fx), vec![g + 1]);
     assert!(fe_runs(&fx).is_empty());
 }
+
+#[test]
+fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
+    // `w`: the FE track's wheel from the case's trajectory to the session's design (one undo
+    // step, the reference re-run because its wheel changed, the old reference dropped); with
+    // the design input a design edit re-runs the FE track and its reference, with the case
+    // input it does not (the first test above).
+    use frogbench_engine::session::FeWheelInput;
+    let mut a = app();
+    update(&mut a, Action::Start);
+    a.fe.reference = Some(Arc::new(
+        FeRunner::default()
+            .run(&FeRequest {
+                generation: 1,
+                session: a.session.clone(),
+                base: ".".into(),
+            })
+            .unwrap(),
+    ));
+    let fx = key(&mut a, Key::ch('w'));
+    assert_eq!(a.session.track.fe_wheel_input, FeWheelInput::Design);
+    assert_eq!(fe_runs(&fx), vec![(2, true), (2, false)]);
+    assert!(a.fe.reference.is_none());
+    let shown = a.fe.panel.as_ref().unwrap().wheel_input(&a.session);
+    assert!(shown.starts_with("design 'ref_1in15_bspline'"), "{shown}");
+    let label = a.fe.panel.as_ref().unwrap().wheel_label(&a.session);
+    assert_eq!(label, "design ref_1in15_bspline, 15 mm");
+    let fx = key(&mut a, Key::ch('+'));
+    assert_eq!(fe_runs(&fx), vec![(3, true), (3, false)]);
+    key(&mut a, Key::ch('u'));
+    key(&mut a, Key::ch('u'));
+    assert_eq!(a.session.track.fe_wheel_input, FeWheelInput::Case);
+    let shown = a.fe.panel.as_ref().unwrap().wheel_input(&a.session);
+    assert!(shown.starts_with("the FE case's trajectory"), "{shown}");
+}

@@ -114,6 +114,24 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             super::grind::read(app, &source, result);
             vec![]
         }
+        Action::ToggleWheelInput => {
+            use frogbench_engine::session::FeWheelInput as W;
+            let fx = edit(app, |s| {
+                s.track.fe_wheel_input = match s.track.fe_wheel_input {
+                    W::Case => W::Design,
+                    W::Design => W::Case,
+                }
+            });
+            let what = match app.session.track.fe_wheel_input {
+                W::Case => "the FE case's own trajectory",
+                W::Design => "the session's design via the crossing model",
+            };
+            app.say(
+                Level::Info,
+                format!("FE track wheel input: {what} (w switches)"),
+            );
+            fx
+        }
         Action::Undo => undo_redo(app, true),
         Action::Redo => undo_redo(app, false),
         Action::ResetField => {

@@ -4,12 +4,12 @@
 use super::geometry_cmd::parse_sweep;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::contact::search::{SurfaceTable, DEFAULT_GRID};
+use frogbench_engine::contact::search::SurfaceTable;
 use frogbench_engine::contact::sweep::{
-    contact_at_shift, equivalent_conicity, interpolate, WheelContact, WheelsetGeometry,
+    contact_at_shift, equivalent_conicity, interpolate, WheelContact,
 };
-use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
-use frogbench_engine::run::inputs;
+use frogbench_engine::geometry::BodyKind;
+use frogbench_engine::run::wheel_input::KinematicSetup;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -88,23 +88,9 @@ pub struct XReport {
     pub points: Vec<PointReport>,
 }
 
-struct Setup {
-    g: WheelsetGeometry,
-    wheel: SurfaceTable,
-    plain: SurfaceTable,
-    geo: Box<dyn CrossingGeometry>,
-}
-
-fn setup(a: &SweepArgs) -> Result<Setup, CliError> {
+fn setup(a: &SweepArgs) -> Result<KinematicSetup, CliError> {
     let (s, base) = load_session(a.session.as_deref())?;
-    let wheel = inputs::wheel_profile(&s, &base).map_err(CliError::input)?;
-    let plain = inputs::rail_profile(&s, &base).map_err(CliError::input)?;
-    Ok(Setup {
-        g: inputs::wheelset_geometry(&s),
-        wheel: SurfaceTable::from_profile(&wheel, DEFAULT_GRID),
-        plain: SurfaceTable::from_profile(&plain, DEFAULT_GRID),
-        geo: inputs::crossing_geometry(&s, &base).map_err(CliError::input)?,
-    })
+    KinematicSetup::of_session(&s, &base).map_err(CliError::input)
 }
 
 fn points(w: &WheelContact, kinds: &[BodyKind], wheel: &SurfaceTable, r0: f64) -> Vec<PointReport> {
@@ -134,7 +120,7 @@ pub fn run(a: &SweepArgs) -> CmdResult {
         return x_sweep(a, &st, &parse_sweep(xs)?);
     }
     let (kinds, tables) = match a.at {
-        Some(x_mm) if x_mm.is_finite() => bodies(st.geo.as_ref(), x_mm * 1e-3),
+        Some(x_mm) if x_mm.is_finite() => st.bodies_at(x_mm * 1e-3),
         Some(x_mm) => return Err(CliError::Input(format!("--at: expected mm, found {x_mm}"))),
         None => (vec![BodyKind::PlainRail], vec![st.plain.clone()]),
     };
@@ -142,7 +128,7 @@ pub fn run(a: &SweepArgs) -> CmdResult {
     let mut rows = Vec::new();
     let mut table = Vec::new();
     for s in parse_sweep(&a.shift)? {
-        let Some(p) = contact_at_shift(&st.g, &st.wheel, &refs, &st.plain, s) else {
+        let Some(p) = contact_at_shift(&st.wheelset, &st.wheel, &refs, &st.plain, s) else {
             continue;
         };
         table.push((s, p.delta_r));
@@ -150,8 +136,8 @@ pub fn run(a: &SweepArgs) -> CmdResult {
             shift_mm: round(s * 1e3, 6),
             delta_r_mm: round(p.delta_r * 1e3, 6),
             roll_mrad: round(p.roll * 1e3, 6),
-            crossing_wheel: points(&p.crossing_wheel, &kinds, &st.wheel, st.g.r0),
-            other_wheel: points(&p.other_wheel, &[], &st.wheel, st.g.r0),
+            crossing_wheel: points(&p.crossing_wheel, &kinds, &st.wheel, st.wheelset.r0),
+            other_wheel: points(&p.other_wheel, &[], &st.wheel, st.wheelset.r0),
         });
     }
     let amp = a.amplitude_mm * 1e-3;
@@ -210,38 +196,17 @@ pub fn run(a: &SweepArgs) -> CmdResult {
     Ok(s)
 }
 
-fn bodies(geo: &dyn CrossingGeometry, x: f64) -> (Vec<BodyKind>, Vec<SurfaceTable>) {
-    geo.bodies_at(x)
-        .into_iter()
-        .map(|b| (b.kind, SurfaceTable::from_profile(&b.profile, DEFAULT_GRID)))
-        .unzip()
-}
-
-fn x_sweep(a: &SweepArgs, st: &Setup, xs: &[f64]) -> CmdResult {
+fn x_sweep(a: &SweepArgs, st: &KinematicSetup, xs: &[f64]) -> CmdResult {
     let shift = a.fixed_shift_mm * 1e-3;
-    let mut rows = Vec::new();
-    for &x in xs {
-        let (kinds, tables) = bodies(st.geo.as_ref(), x);
-        let refs: Vec<&SurfaceTable> = tables.iter().collect();
-        let Some(p) = contact_at_shift(&st.g, &st.wheel, &refs, &st.plain, shift) else {
-            continue;
-        };
-        let wheel_z = frogbench_engine::contact::search::touching_height(
-            &st.wheel,
-            frogbench_engine::contact::search::WheelPlacement {
-                y: st.g.tape_y + shift,
-                z: 0.0,
-                roll: p.roll,
-            },
-            &refs,
-        )
-        .unwrap_or(f64::NAN);
-        rows.push(XReport {
-            x_mm: round(x * 1e3, 6),
-            wheel_z_mm: round(wheel_z * 1e3, 5),
-            points: points(&p.crossing_wheel, &kinds, &st.wheel, st.g.r0),
-        });
-    }
+    let rows: Vec<XReport> = xs
+        .iter()
+        .filter_map(|&x| st.sample(x, shift))
+        .map(|p| XReport {
+            x_mm: round(p.x * 1e3, 6),
+            wheel_z_mm: round(p.wheel_z * 1e3, 5),
+            points: points(&p.contact, &p.kinds, &st.wheel, st.wheelset.r0),
+        })
+        .collect();
     if a.json {
         return to_json(&serde_json::json!({ "shift_mm": a.fixed_shift_mm, "samples": rows }));
     }

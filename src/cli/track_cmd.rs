@@ -286,7 +286,10 @@ fn store_reference(file: Option<&Path>, r: &ReferenceForces) {
 }
 
 fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
-    let case = session_case(a.case.session.as_deref())?;
+    let (session, base) = load_session(a.case.session.as_deref())?;
+    let case = frogbench_engine::run::inputs::fe_case(&session, &base).map_err(CliError::input)?;
+    let wheel_input =
+        frogbench_engine::run::wheel_input::describe(&session, case.trajectory.as_ref());
     let missing = |what: &str| CliError::Input(format!("the FE case has no [{what}] section"));
     let vehicle = case.vehicle.ok_or_else(|| missing("vehicle"))?;
     let trajectory = case
@@ -338,6 +341,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
         "FE track passage over the crossing ({} steps of {:.2e} s)",
         r.steps, r.time_step_s
     );
+    let _ = writeln!(s, "  wheel input: {wheel_input}");
     for (name, v, unit, x) in [
         ("P1 ", r.p1_kn, "kN ", r.p1_x_m),
         ("P2 ", r.p2_kn, "kN ", r.p2_x_m),
@@ -351,6 +355,11 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     ] {
         let _ = writeln!(s, "  {name} {v:9.3} {unit} at x = {x:6.2} m");
     }
+    let _ = writeln!(
+        s,
+        "  contact loss {:.1} ms (all wheels)",
+        r.contact_loss_s * 1e3
+    );
     if let Some(o) = r.objective {
         let _ = writeln!(
             s,

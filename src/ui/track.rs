@@ -216,7 +216,11 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ));
     }
     title.push(Span::raw("FE track vs unedited case"));
-    let block = Block::bordered().title(Line::from(title));
+    let mut block = Block::bordered().title(Line::from(title));
+    if let Ok(panel) = &app.fe.panel {
+        // The wheel input on the bottom border: there at every size.
+        block = block.title_bottom(format!("w: {}", panel.wheel_label(&app.session)));
+    }
     let mut inner = block.inner(area);
     frame.render_widget(block, area);
     if let RunStatus::Failed { why } = &app.fe.run {
@@ -255,6 +259,19 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         force("Fbl", r.fbl_kn, reference.map(|x| x.fbl_kn)),
         force("Fsl", r.fsl_kn, reference.map(|x| x.fsl_kn)),
     ];
+    // Contact loss when there is room for it below the constraints (not at 80x24).
+    let loss_row = inner.height >= 13;
+    rows.extend(loss_row.then(|| {
+        Row::new(vec![
+            "loss ms".to_string(),
+            format!("{:.1}", r.contact_loss_s * 1e3),
+            reference.map_or("-".into(), |x| format!("{:.1}", x.contact_loss_s * 1e3)),
+            reference.map_or("-".into(), |x| {
+                format!("{:+.1}", (r.contact_loss_s - x.contact_loss_s) * 1e3)
+            }),
+        ])
+        .style(dim(Style::default()))
+    }));
     let o = app.fe.objective();
     rows.push(
         Row::new(vec![

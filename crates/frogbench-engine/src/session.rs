@@ -160,6 +160,22 @@ pub struct TrackSettings {
     /// applied on top of `fe_case` ([`SleeperEdit`]).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub fe_sleepers: Vec<SleeperEdit>,
+    /// What drives the FE track's wheel (`track.fe_wheel_input`): the case's own
+    /// `[trajectory]` or the session's crossing through the crossing model.
+    pub fe_wheel_input: FeWheelInput,
+}
+
+/// The wheel input of the FE track model (`track.fe_wheel_input`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeWheelInput {
+    /// The FE case's own `[trajectory]` (`"case"`, the default).
+    #[default]
+    Case,
+    /// The vertical trajectory of the session's crossing (parametric design or measured
+    /// crossing) from the crossing model's rigid contact, in place of the case's trajectory
+    /// base (`"design"`; `run::wheel_input`).
+    Design,
 }
 
 impl Default for TrackSettings {
@@ -173,6 +189,7 @@ impl Default for TrackSettings {
             gauge_mm: 1435.0,
             fe_case: String::new(),
             fe_sleepers: Vec::new(),
+            fe_wheel_input: FeWheelInput::Case,
         }
     }
 }

@@ -7,9 +7,13 @@
 //! session's case without its per-sleeper edits, run by the same model (as `frogbench track
 //! simulate` does).
 
-use super::inputs::fe_case;
-use crate::session::Session;
-use crate::track::fe::{FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator};
+use super::inputs::fe_case_data;
+use super::wheel_input;
+use crate::session::{FeWheelInput, Session};
+use crate::track::fe::{
+    FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator, Trajectory,
+    TrajectoryBase,
+};
 use std::path::{Path, PathBuf};
 
 /// One crossing sleeper of the case, before the session's edits (data units at the edge).
@@ -38,6 +42,8 @@ pub struct FePanel {
     pub weights: ObjectiveWeights,
     /// Limits of the constraints `g = response / limit <= 1` (SI).
     pub limits: Option<Limits>,
+    /// The case's own wheel trajectory (`[trajectory]`), before `track.fe_wheel_input`.
+    pub trajectory: Option<Trajectory>,
 }
 
 impl FePanel {
@@ -72,12 +78,25 @@ impl FePanel {
                 .as_ref()
                 .map_or_else(ObjectiveWeights::default, |s| s.weights),
             limits: case.settings.as_ref().map(|s| s.limits),
+            trajectory: case.trajectory.clone(),
         }
     }
 
+    /// What drives the wheel for session `s`, in words (`run::wheel_input::describe`).
+    pub fn wheel_input(&self, s: &Session) -> String {
+        wheel_input::describe(s, self.trajectory.as_ref())
+    }
+
+    /// The same in a few words for a border: `case trajectory, 15 mm`, `design NAME`.
+    pub fn wheel_label(&self, s: &Session) -> String {
+        wheel_input::label(s, self.trajectory.as_ref())
+    }
+
     /// The panel of the session's case without its edits; the error names the file and field.
+    /// The design trajectory of `track.fe_wheel_input = "design"` is not computed here (the
+    /// runs do it).
     pub fn of_session(s: &Session, base: &Path) -> Result<FePanel, String> {
-        fe_case(&unedited(s), base)
+        fe_case_data(&unedited(s), base)
             .map(|c| FePanel::of_case(&c))
             .map_err(|e| e.to_string())
     }
@@ -107,13 +126,15 @@ pub struct FeRequest {
 #[derive(Debug, Default)]
 pub struct FeRunner {
     sim: Option<(f64, Simulator)>,
+    /// The last design trajectory (`track.fe_wheel_input = "design"`) and its design's key.
+    design: Option<(String, TrajectoryBase)>,
 }
 
 impl FeRunner {
     /// Runs one passage of the case's vehicle over its trajectory with the session's edits
     /// (no objective: the caller normalises by the reference run).
     pub fn run(&mut self, req: &FeRequest) -> Result<FeRunResult, String> {
-        let case = fe_case(&req.session, &req.base).map_err(|e| e.to_string())?;
+        let case = self.case(&req.session, &req.base)?;
         let missing = |what: &str| format!("the FE case has no [{what}] section");
         let vehicle = case.vehicle.as_ref().ok_or_else(|| missing("vehicle"))?;
         let trajectory = case
@@ -136,6 +157,27 @@ impl FeRunner {
             .map_err(|e| e.to_string());
         self.sim = Some((dt, sim));
         r
+    }
+}
+
+impl FeRunner {
+    /// The session's case with its wheel input; the design trajectory is computed again only
+    /// when the design changed since the last run.
+    fn case(&mut self, s: &Session, base: &Path) -> Result<FeCase, String> {
+        let mut case = fe_case_data(s, base).map_err(|e| e.to_string())?;
+        let known = if s.track.fe_wheel_input == FeWheelInput::Design {
+            let key = wheel_input::design_key(s);
+            if self.design.as_ref().is_none_or(|(k, _)| *k != key) {
+                let b = wheel_input::design_base(s, base)
+                    .map_err(|e| format!("invalid `track.fe_wheel_input`: {e}"))?;
+                self.design = Some((key, b));
+            }
+            self.design.as_ref().map(|(_, b)| b)
+        } else {
+            None
+        };
+        wheel_input::apply(&mut case, s, base, known).map_err(|e| e.to_string())?;
+        Ok(case)
     }
 }
 

@@ -378,8 +378,18 @@ pub fn simulate(s: &Session, base: &Path) -> Result<Passage, SimError> {
 }
 
 /// The FE case of a session: `track.fe_case` (relative to `base`) or the built-in Paper B
-/// reference case when that is empty, with `track.fe_sleepers` applied.
+/// reference case when that is empty, with `track.fe_sleepers` applied and the wheel input
+/// of `track.fe_wheel_input` (`run::wheel_input`).
 pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
+    let mut case = fe_case_data(s, base)?;
+    super::wheel_input::apply(&mut case, s, base, None)?;
+    Ok(case)
+}
+
+/// The FE case as its file gives it with `track.fe_sleepers` applied, its own trajectory kept
+/// (no `track.fe_wheel_input`): the sleepers and settings without computing a design
+/// trajectory.
+pub fn fe_case_data(s: &Session, base: &Path) -> Result<FeCase, FeError> {
     let mut case = if s.track.fe_case.is_empty() {
         reference_case()?
     } else {

@@ -18,6 +18,7 @@ pub mod inputs;
 mod objectives;
 pub mod plot;
 pub mod quasi_static;
+pub mod wheel_input;
 
 pub use objectives::{constraints, objectives, Objective};
 
@@ -302,3 +303,5 @@ impl RunModel for Models {
 mod passage_tests;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod wheel_input_tests;
