@@ -256,3 +256,60 @@ fn a_stop_request_ends_both_methods_with_the_best_so_far() {
     assert_eq!(r.evaluations, 5);
     assert!(r.best.objective <= p.evaluate(&x0).objective);
 }
+
+#[test]
+fn parallel_starts_report_each_run_whole_and_match_one_thread() {
+    // multi_start runs its starts in parallel: through `Observed` every run's records still
+    // arrive together (a new run where iteration == 0, iterations counting up within it), one
+    // run per start, and the result equals a run on a one-thread pool (the same seed).
+    use crate::optim::problems::Observed;
+    use std::sync::Mutex;
+    let p = Noisy {
+        inner: two_bar_truss(),
+        sigma: 0.005,
+        seed: 3,
+    };
+    let seen: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+    let mam = Mam::default();
+    let observed = Observed::new(&mam, |r: &IterationRecord| {
+        seen.lock().unwrap().push(r.iteration)
+    });
+    let parallel = multi_start(&observed, &p, None, 4, 42).unwrap();
+    drop(observed);
+    let seen = seen.into_inner().unwrap();
+    let mut runs: Vec<Vec<usize>> = Vec::new();
+    for it in seen {
+        if it == 0 {
+            runs.push(Vec::new());
+        }
+        runs.last_mut()
+            .expect("the first record starts a run")
+            .push(it);
+    }
+    assert_eq!(runs.len(), 4);
+    for r in &runs {
+        assert!(r.iter().enumerate().all(|(k, &it)| k == it), "{r:?}");
+    }
+    let mut lengths: Vec<usize> = runs.iter().map(Vec::len).collect();
+    let mut expected: Vec<usize> = parallel
+        .runs
+        .iter()
+        .map(|r| r.history.iterations.len())
+        .collect();
+    lengths.sort_unstable();
+    expected.sort_unstable();
+    assert_eq!(lengths, expected);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(|| multi_start(&Mam::default(), &p, None, 4, 42).unwrap());
+    let objectives = |m: &MultiStartResult| {
+        m.runs
+            .iter()
+            .map(|r| (r.best.objective, r.evaluations))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(objectives(&parallel), objectives(&one));
+    assert_eq!(parallel.best, one.best);
+}

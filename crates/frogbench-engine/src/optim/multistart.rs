@@ -5,6 +5,7 @@ use super::{
     better, validate_variables, DesignVariable, NoObserver, OptimError, OptimResult, Optimiser,
     Problem, SplitMix64,
 };
+use rayon::prelude::*;
 
 /// All runs of a multi-start and the index of the best (feasible first, then objective).
 #[derive(Debug, Clone, PartialEq)]
@@ -38,8 +39,10 @@ pub fn random_point(vars: &[DesignVariable], rng: &mut SplitMix64) -> Vec<f64> {
 }
 
 /// Runs `optimiser` from `starts` start points: `first` (if given) and then points drawn
-/// uniformly in the box from a SplitMix64 seeded with `seed`. The runs go one after the other
-/// (each one evaluates its plans in parallel), so the result depends only on the seed.
+/// uniformly in the box from a SplitMix64 seeded with `seed`. The starts run in parallel on
+/// rayon's pool (each also evaluates its plans in parallel); every start is independent of the
+/// others and the results are kept in start order, so the result depends only on the seed, not
+/// on the number of threads.
 pub fn multi_start(
     optimiser: &dyn Optimiser,
     problem: &dyn Problem,
@@ -62,10 +65,14 @@ pub fn multi_start(
     while points.len() < starts {
         points.push(random_point(&vars, &mut rng));
     }
+    let outcomes: Vec<Result<OptimResult, OptimError>> = points
+        .par_iter()
+        .map(|x0| optimiser.minimise(problem, x0, &mut NoObserver))
+        .collect();
     let mut runs: Vec<OptimResult> = Vec::new();
     let mut errors = Vec::new();
-    for (i, x0) in points.iter().enumerate() {
-        match optimiser.minimise(problem, x0, &mut NoObserver) {
+    for (i, outcome) in outcomes.into_iter().enumerate() {
+        match outcome {
             Ok(r) => runs.push(r),
             Err(e @ OptimError::NoSuccessfulEvaluation(_)) => errors.push((i, e)),
             Err(e) => return Err(e),
