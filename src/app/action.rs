@@ -2,6 +2,7 @@
 //! update ([`Effect`]).
 
 use super::export::ExportRequest;
+use super::recover::{FileStamp, Recovered};
 use frogbench_engine::export::SessionExport;
 use frogbench_engine::optim::problems::{OptimiseRequest, Optimised};
 use frogbench_engine::optim::{History, IterationRecord};
@@ -19,6 +20,10 @@ pub struct Loaded {
     pub path: PathBuf,
     /// The session and its load warnings, or the error text.
     pub result: Result<(Session, Vec<String>), String>,
+    /// The file's stamp when it was read.
+    pub stamp: Option<FileStamp>,
+    /// Another workbench holds the file (who), when it was opened.
+    pub held_by: Option<String>,
 }
 
 /// Everything that can happen to the workbench: keys (through the bindings) and the answers
@@ -74,6 +79,8 @@ pub enum Action {
     PromptCancel,
     /// Move the selection in a list prompt.
     PromptMove(i32),
+    /// A letter chosen in a dialog (restore, read-only, conflicts).
+    PromptChoose(char),
     /// The workbench starts: run the reference and the design, watch the files.
     Start,
     /// A background run finished.
@@ -161,14 +168,22 @@ pub enum Action {
         path: PathBuf,
         /// The saved session (with refreshed checksums) or why saving failed.
         result: Result<Box<Session>, String>,
+        /// The file's stamp after the save.
+        stamp: Option<FileStamp>,
     },
-    /// Unsaved work of an earlier process was found.
-    RecoveryFound {
-        /// The recovered session.
-        session: Box<Session>,
-        /// The session file it belonged to.
-        path: Option<PathBuf>,
+    /// Unsaved work of workbenches that ended without saving, for the session open now.
+    RecoveryFound(Vec<Recovered>),
+    /// The session file is held by another workbench (who).
+    LockedBy(String),
+    /// A save was not done: the file changed on disk since it was read.
+    SaveConflict {
+        /// The file.
+        path: PathBuf,
+        /// What changed.
+        why: String,
     },
+    /// The session file was read again on request (the reload of a conflict).
+    Reloaded(Loaded),
 }
 
 /// What the outside world must do after an update.
@@ -206,16 +221,26 @@ pub enum Effect {
     StartOptimisation(Box<OptimiseRequest>),
     /// Ask the background optimisation to stop after its current iteration.
     StopOptimisation,
-    /// Save the session atomically to the file.
+    /// Save the session atomically to the file (keeping the file's comments and layout).
     Save {
         /// The file.
         path: PathBuf,
         /// What to save.
         session: Box<Session>,
+        /// The stamp the file must still have (else [`Action::SaveConflict`]); `None`: write
+        /// whatever is there.
+        expect: Option<FileStamp>,
     },
+    /// Remove this recovery file of another (ended) workbench: restored or discarded.
+    DeleteRecoveryFile(PathBuf),
+    /// Read the session file again (answered by [`Action::Reloaded`]).
+    Reload(PathBuf),
+    /// Look for recovery files of the session open now (answered by
+    /// [`Action::RecoveryFound`]).
+    FindRecovery,
     /// Write the recovery file (atomically) with this text.
     WriteRecovery(String),
-    /// Remove the recovery file.
+    /// Remove this workbench's recovery file.
     DeleteRecovery,
     /// List the session files of this folder (answered by [`Action::SessionFiles`]).
     ListSessions(PathBuf),

@@ -1,8 +1,8 @@
 //! Session files arriving in the workbench: a session opened from the sessions folder, and the
 //! session file changed on disk (an external edit).
 
-use super::update::{changed, start, Effect, Loaded};
-use super::{App, Level};
+use super::update::{start, Effect, Loaded};
+use super::{App, Level, Prompt};
 
 pub(super) fn opened(app: &mut App, l: Loaded) -> Vec<Effect> {
     match l.result {
@@ -15,6 +15,7 @@ pub(super) fn opened(app: &mut App, l: Loaded) -> Vec<Effect> {
             *app = App::new(session, Some(l.path.clone()), app.sessions_dir.clone());
             app.view = view;
             app.model = model;
+            app.disk = l.stamp;
             let text = match warnings.first() {
                 Some(w) => (
                     Level::Error,
@@ -23,12 +24,23 @@ pub(super) fn opened(app: &mut App, l: Loaded) -> Vec<Effect> {
                 None => (Level::Info, format!("opened {}", l.path.display())),
             };
             app.say(text.0, text.1);
-            start(app, true)
+            let mut fx = start(app, true);
+            match l.held_by {
+                Some(holder) => super::recover::locked(app, holder),
+                None => fx.push(Effect::FindRecovery),
+            }
+            fx
         }
     }
 }
 
+/// The session file changed on disk: without unsaved edits its new version is taken; with
+/// them the user is asked (keep mine / reload), and the recovery file stays either way.
 pub(super) fn external_edit(app: &mut App, l: Loaded) -> Vec<Effect> {
+    let sum = |a: &Option<super::FileStamp>| a.as_ref().map(|s| s.checksum.clone());
+    if l.stamp.is_some() && sum(&l.stamp) == sum(&app.disk) {
+        return vec![]; // our own save, or only the time changed
+    }
     match l.result {
         Err(why) => {
             app.say(
@@ -37,22 +49,33 @@ pub(super) fn external_edit(app: &mut App, l: Loaded) -> Vec<Effect> {
             );
             vec![]
         }
-        Ok((session, _)) if session == app.session => vec![],
-        Ok((session, _)) => {
-            app.pristine = Some(session.clone());
-            let before = std::mem::replace(&mut app.session, session);
-            app.undo.push(before);
-            app.redo.clear();
+        Ok((session, _)) if session == app.session => {
+            let was_dirty = app.dirty;
+            app.pristine = Some(session);
+            app.disk = l.stamp;
+            app.dirty = false;
+            if was_dirty {
+                vec![Effect::DeleteRecovery]
+            } else {
+                vec![]
+            }
+        }
+        Ok((session, _)) if app.dirty => {
+            if app.prompt.is_none() {
+                app.prompt = Some(Prompt::ExternalConflict {
+                    session: Box::new(session),
+                    stamp: l.stamp,
+                });
+            }
             app.say(
-                Level::Info,
+                Level::Error,
                 format!(
-                    "reloaded {} after an external edit (u undoes)",
+                    "{} changed on disk while you have unsaved edits",
                     l.path.display()
                 ),
             );
-            let mut fx = changed(app);
-            fx.push(Effect::Watch(app.watched_files()));
-            fx
+            vec![]
         }
+        Ok((session, _)) => super::recover::reload(app, session, l.stamp, false),
     }
 }

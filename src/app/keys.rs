@@ -290,6 +290,9 @@ pub fn action_for_key(app: &App, key: Key) -> Option<Action> {
 }
 
 fn prompt_key(p: &Prompt, key: Key) -> Option<Action> {
+    if let Some(a) = super::recover::dialog_key(p, key) {
+        return a;
+    }
     if key.ctrl {
         return (key.code == K::Char('c')).then_some(Action::PromptCancel);
     }

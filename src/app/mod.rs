@@ -7,6 +7,7 @@
 
 mod action;
 mod apply;
+pub mod bounds;
 pub mod export;
 pub mod fe;
 pub mod fields;
@@ -15,6 +16,7 @@ pub mod grind;
 pub mod keys;
 pub mod optim;
 mod prompt;
+pub mod recover;
 mod select;
 mod update;
 mod views;
@@ -24,6 +26,7 @@ pub use fields::{Field, FieldGroup, FIELDS};
 pub use grind::GrindState;
 pub use keys::{action_for_key, Binding, Key, KeyCode, BINDINGS};
 pub use optim::{HistoryEntry, OptimState, Running};
+pub use recover::{FileStamp, Recovered};
 pub use select::Target;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
@@ -123,12 +126,33 @@ pub enum Prompt {
         /// The highlighted one.
         selected: usize,
     },
-    /// Unsaved work was found in the recovery file: restore it?
+    /// Unsaved work was found in a recovery file: `y` restore, `n` discard, `Esc` later.
     Restore {
-        /// The recovered session.
+        /// The recovered work.
+        found: Box<Recovered>,
+        /// Further recovery files of this session, offered next.
+        more: Vec<Recovered>,
+    },
+    /// The session file is held by another workbench: `y` read-only, `q` quit.
+    Locked {
+        /// Who holds it ("pid N on HOST").
+        holder: String,
+    },
+    /// The session file changed on disk while there are unsaved edits: `k` keep mine, `r`
+    /// reload the file's version, `Esc` decide when saving.
+    ExternalConflict {
+        /// The file's new version.
         session: Box<Session>,
-        /// The session file it belonged to, if any.
-        path: Option<PathBuf>,
+        /// Its stamp.
+        stamp: Option<FileStamp>,
+    },
+    /// The session file changed on disk since it was loaded: `o` overwrite, `r` reload, `a`
+    /// save as.
+    SaveConflict {
+        /// The file.
+        path: PathBuf,
+        /// What changed.
+        why: String,
     },
     /// Quit with unsaved changes?
     ConfirmQuit,
@@ -205,6 +229,10 @@ pub struct App {
     pub message: Option<(Level, String)>,
     /// Set when the workbench should end.
     pub quit: bool,
+    /// The session file is held by another workbench (who: "pid N on HOST"): no saves to it.
+    pub read_only: Option<String>,
+    /// The session file as this workbench last read or wrote it (what a save expects to find).
+    pub disk: Option<FileStamp>,
     /// Grid of the runs.
     pub grid: XGrid,
     /// The model of the design runs (a workbench setting, not saved in the session).
@@ -287,6 +315,8 @@ impl App {
             help: false,
             message: None,
             quit: false,
+            read_only: None,
+            disk: None,
             grid: XGrid::fast(),
         };
         app.refresh_design();
@@ -381,6 +411,8 @@ mod tests;
 mod tests_files;
 #[cfg(test)]
 mod tests_grind;
+#[cfg(test)]
+mod tests_recover;
 #[cfg(test)]
 mod tests_run;
 #[cfg(test)]

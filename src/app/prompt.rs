@@ -1,7 +1,7 @@
 //! The prompts: typed values, cross-section distances, save-as names, the open list and the
 //! yes/no questions.
 
-use super::update::{edit, start, Action, Effect};
+use super::update::{edit, Action, Effect};
 use super::{fe, fields, App, Level, Prompt, Target};
 use std::path::PathBuf;
 
@@ -48,10 +48,10 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
 
 fn cancel(app: &mut App, p: Prompt) -> Vec<Effect> {
     match p {
-        Prompt::Restore { .. } => {
-            app.say(Level::Info, "recovery file discarded".into());
-            vec![Effect::DeleteRecovery]
-        }
+        p @ (Prompt::Restore { .. }
+        | Prompt::Locked { .. }
+        | Prompt::ExternalConflict { .. }
+        | Prompt::SaveConflict { .. }) => super::recover::later(app, p),
         _ => vec![],
     }
 }
@@ -65,7 +65,10 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
             };
             let done = parsed.and_then(|v| match target {
                 Target::Field(key) => match fields::by_key(key) {
-                    Some(f) => Ok(edit(app, |s| (f.set)(s, v))),
+                    Some(f) => {
+                        let v = super::bounds::typed(f, v)?;
+                        Ok(edit(app, |s| (f.set)(s, v)))
+                    }
                     None => Ok(vec![]),
                 },
                 Target::Sleeper(c) => {
@@ -122,11 +125,10 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
                 }
             }
         }
-        Prompt::SaveAs { text } => match save_as_path(&app.sessions_dir, &text) {
-            Ok(path) => vec![Effect::Save {
-                path,
-                session: Box::new(app.session.clone()),
-            }],
+        Prompt::SaveAs { text } => match save_as_path(&app.sessions_dir, &text)
+            .and_then(|path| super::recover::save_effect(app, path))
+        {
+            Ok(e) => vec![e],
             Err(why) => {
                 app.say(Level::Error, why);
                 app.prompt = Some(Prompt::SaveAs { text });
@@ -147,26 +149,13 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
             Some(p) => vec![Effect::Open(p.clone())],
             None => vec![],
         },
-        Prompt::Restore { session, path } => {
-            let (view, dir, model) = (app.view, app.sessions_dir.clone(), app.model);
-            // The file's version is known only when the recovered work is of the file open now.
-            let pristine = if path == app.path {
-                app.pristine.take()
-            } else {
-                None
-            };
-            *app = App::new(*session, path, dir);
-            app.view = view;
-            app.model = model;
-            app.pristine = pristine;
-            app.say(
-                Level::Info,
-                "restored the unsaved work of the last session".into(),
-            );
-            app.dirty = true;
-            let mut fx = start(app, true);
-            fx.extend(super::update::recovery_text(app).map(Effect::WriteRecovery));
-            fx
+        p @ (Prompt::Restore { .. }
+        | Prompt::Locked { .. }
+        | Prompt::ExternalConflict { .. }
+        | Prompt::SaveConflict { .. }) => {
+            // Answered by letters (PromptChoose), not by Enter.
+            app.prompt = Some(p);
+            vec![]
         }
         Prompt::ConfirmQuit => {
             app.quit = true;

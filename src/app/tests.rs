@@ -167,7 +167,17 @@ fn an_invalid_design_says_why_keeps_the_result_and_does_not_run() {
     }
     key(&mut a, Key::ch('9'));
     key(&mut a, Key::ch('9'));
-    let fx = key(&mut a, Key::plain(KeyCode::Enter));
+    // Typed beyond its bounds: refused at the field, the prompt kept.
+    assert!(key(&mut a, Key::plain(KeyCode::Enter)).is_empty());
+    assert!(a.message.as_ref().unwrap().1.contains("[5, 14]"));
+    assert!(a.design_error.is_none() && matches!(a.prompt, Some(Prompt::Value { .. })));
+    key(&mut a, Key::plain(KeyCode::Esc));
+    // An invalid design arriving otherwise (an applied point of another problem) is shown.
+    let fx = super::update::edit(&mut a, |s| {
+        if let NoseSection::BSpline { h_mm, .. } = &mut s.crossing.nose {
+            *h_mm = 99.0;
+        }
+    });
     assert!(runs(&fx).is_empty());
     let why = a.design_error.clone().unwrap();
     assert!(

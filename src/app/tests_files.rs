@@ -18,7 +18,7 @@ fn save_without_a_file_asks_for_a_name_in_the_sessions_folder() {
         key(&mut a, Key::ch(c));
     }
     let fx = key(&mut a, Key::plain(KeyCode::Enter));
-    let Some(Effect::Save { path, session }) = fx.first() else {
+    let Some(Effect::Save { path, session, .. }) = fx.first() else {
         panic!("{fx:?}")
     };
     assert_eq!(path, &PathBuf::from("/tmp/fb-sessions/mine.toml"));
@@ -28,6 +28,7 @@ fn save_without_a_file_asks_for_a_name_in_the_sessions_folder() {
         Action::Saved {
             path: path.clone(),
             result: Ok(saved),
+            stamp: None,
         },
     );
     assert!(!a.dirty && fx.contains(&Effect::DeleteRecovery));
@@ -39,7 +40,7 @@ fn save_without_a_file_asks_for_a_name_in_the_sessions_folder() {
 }
 
 #[test]
-fn quit_asks_when_dirty_and_recovery_is_offered() {
+fn quit_asks_when_dirty() {
     let mut a = app();
     assert!(key(&mut a, Key::ch('q')).contains(&Effect::Quit));
     let mut a = app();
@@ -50,29 +51,6 @@ fn quit_asks_when_dirty_and_recovery_is_offered() {
     key(&mut a, Key::ch('n'));
     assert!(a.prompt.is_none() && !a.quit);
 
-    let mut b = app();
-    let mut s = Session::default_session();
-    s.crossing.flangeway_mm = 44.0;
-    update(
-        &mut b,
-        Action::RecoveryFound {
-            session: Box::new(s),
-            path: Some("sessions/x.toml".into()),
-        },
-    );
-    let fx = key(&mut b, Key::ch('y'));
-    assert_eq!(b.session.crossing.flangeway_mm, 44.0);
-    assert!(b.dirty && b.path == Some(PathBuf::from("sessions/x.toml")));
-    assert!(!runs(&fx).is_empty());
-    let mut c = app();
-    update(
-        &mut c,
-        Action::RecoveryFound {
-            session: Box::new(Session::default_session()),
-            path: None,
-        },
-    );
-    assert_eq!(key(&mut c, Key::ch('n')), vec![Effect::DeleteRecovery]);
 }
 
 #[test]
@@ -86,6 +64,8 @@ fn external_edits_reload_or_are_rejected() {
         Action::ExternalEdit(Loaded {
             path: "sessions/x.toml".into(),
             result: Ok((s.clone(), vec![])),
+            stamp: None,
+            held_by: None,
         }),
     );
     assert_eq!(a.session.crossing.flangeway_mm, 40.0);
@@ -95,7 +75,9 @@ fn external_edits_reload_or_are_rejected() {
         &mut a,
         Action::ExternalEdit(Loaded {
             path: "x".into(),
-            result: Ok((s, vec![]))
+            result: Ok((s, vec![])),
+            stamp: None,
+            held_by: None,
         })
     )
     .is_empty());
@@ -104,6 +86,8 @@ fn external_edits_reload_or_are_rejected() {
         Action::ExternalEdit(Loaded {
             path: "x".into(),
             result: Err("x.toml:3: bad".into()),
+            stamp: None,
+            held_by: None,
         }),
     );
     assert!(fx.is_empty());
@@ -150,6 +134,8 @@ fn open_lists_the_sessions_folder_and_opens_the_chosen_file() {
         Action::Opened(Loaded {
             path: "s/b.toml".into(),
             result: Ok((s, vec![])),
+            stamp: None,
+            held_by: None,
         }),
     );
     assert_eq!(
@@ -166,6 +152,8 @@ fn open_lists_the_sessions_folder_and_opens_the_chosen_file() {
         Action::Opened(Loaded {
             path: "s/c.toml".into(),
             result: Err("c.toml:1: bad".into()),
+            stamp: None,
+            held_by: None,
         }),
     );
     assert_eq!(a.session.name, "b");
@@ -196,6 +184,7 @@ fn a_failed_save_keeps_the_changes_and_says_why() {
         Action::Saved {
             path: "/nonexistent/x.toml".into(),
             result: Err("permission denied".into()),
+            stamp: None,
         },
     );
     assert!(fx.is_empty() && a.dirty);

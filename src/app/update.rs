@@ -74,7 +74,13 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 };
                 let step = if coarse { f.coarse } else { f.fine };
                 let next = v + if up { step } else { -step };
-                edit(app, |s| (f.set)(s, (next * 1e9).round() / 1e9))
+                match super::bounds::stepped(f, v, (next * 1e9).round() / 1e9) {
+                    Ok(next) => edit(app, |s| (f.set)(s, next)),
+                    Err(why) => {
+                        app.say(Level::Info, why);
+                        vec![]
+                    }
+                }
             }
             Some(t @ Target::Sleeper(c)) => {
                 let next = fe::stepped(app.value_of(t), c.column, up, coarse);
@@ -156,10 +162,13 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::Save => match app.path.clone() {
-            Some(path) => vec![Effect::Save {
-                path,
-                session: Box::new(app.session.clone()),
-            }],
+            Some(path) => match super::recover::save_effect(app, path) {
+                Ok(e) => vec![e],
+                Err(why) => {
+                    app.say(Level::Error, why);
+                    vec![]
+                }
+            },
             None => update(app, Action::StartSaveAs),
         },
         Action::StartSaveAs => {
@@ -214,8 +223,10 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             );
             changed_with(app, true)
         }
-        Action::Saved { path, result } => match result {
+        Action::Saved { path, result, stamp } => match result {
             Ok(saved) => {
+                app.disk = stamp;
+                app.read_only = None;
                 let same = *saved == app.session;
                 // Keep edits made while the save was in flight; take the new checksums.
                 app.session.profiles = saved.profiles.clone();
@@ -237,10 +248,23 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 vec![]
             }
         },
-        Action::RecoveryFound { session, path } => {
-            app.prompt = Some(Prompt::Restore { session, path });
+        Action::RecoveryFound(list) => super::recover::found(app, list),
+        Action::LockedBy(holder) => {
+            super::recover::locked(app, holder);
             vec![]
         }
+        Action::SaveConflict { path, why } => {
+            super::recover::save_conflict(app, path, why);
+            vec![]
+        }
+        Action::PromptChoose(c) => super::recover::choose(app, c),
+        Action::Reloaded(l) => match l.result {
+            Ok((session, _)) => super::recover::reload(app, session, l.stamp, true),
+            Err(why) => {
+                app.say(Level::Error, format!("cannot reload: {why}"));
+                vec![]
+            }
+        },
     }
 }
 

@@ -1,17 +1,15 @@
-//! The file side of the effects: sessions (open, save, list), the recovery file, reading a
-//! changed session file. Everything is reported back as an [`Action`].
+//! The file side of the effects: sessions (open, save, list, stamps), reading a changed
+//! session file. Everything is reported back as an [`Action`].
 
 use crate::app::export::ExportRequest;
-use crate::app::{Action, Loaded, RECOVERY_HEADER};
+use crate::app::{Action, FileStamp, Loaded};
 use frogbench_engine::export::{
     export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
 };
-use frogbench_engine::fsutil::atomic_write;
+use frogbench_engine::fsutil::checksum;
 use frogbench_engine::session::Session;
+use frogbench_engine::session_layout::save_keeping_layout;
 use std::path::{Path, PathBuf};
-
-/// Name of the recovery file in the sessions folder.
-pub const RECOVERY_FILE: &str = ".recovery.toml";
 
 /// The sessions folder: `$FROGBENCH_SESSIONS_DIR`, else `sessions/` in the current folder.
 pub fn sessions_dir() -> PathBuf {
@@ -19,9 +17,37 @@ pub fn sessions_dir() -> PathBuf {
         .map_or_else(|| PathBuf::from("sessions"), PathBuf::from)
 }
 
-/// The recovery file of a sessions folder.
-pub fn recovery_path(dir: &Path) -> PathBuf {
-    dir.join(RECOVERY_FILE)
+/// The stamp of the file `path` now (`None`: it cannot be read).
+pub fn stamp(path: &Path) -> Option<FileStamp> {
+    let bytes = std::fs::read(path).ok()?;
+    let modified_ms = std::fs::metadata(path)
+        .and_then(|m| m.modified())
+        .ok()
+        .and_then(|t| t.duration_since(std::time::UNIX_EPOCH).ok())
+        .map(|d| d.as_millis());
+    Some(FileStamp {
+        modified_ms,
+        checksum: checksum(&bytes),
+    })
+}
+
+/// Why the file at `path` (now `now`) is not the one last seen (`then`), or `None` when its
+/// content is the same.
+pub fn changed_since(then: &FileStamp, now: Option<&FileStamp>) -> Option<String> {
+    let now_ms = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis());
+    match now {
+        None => Some("removed or unreadable since it was loaded".into()),
+        Some(n) if n.checksum == then.checksum => None,
+        Some(n) => Some(match n.modified_ms {
+            Some(ms) if Some(ms) != then.modified_ms => format!(
+                "changed on disk {} s ago, after it was loaded",
+                now_ms.saturating_sub(ms) / 1000
+            ),
+            _ => "its content differs from what was loaded".into(),
+        }),
+    }
 }
 
 /// Reads a session file.
@@ -31,6 +57,8 @@ pub fn load(path: &Path) -> Loaded {
         result: Session::load(path)
             .map(|l| (l.session, l.warnings))
             .map_err(|e| e.to_string()),
+        stamp: stamp(path),
+        held_by: None,
     }
 }
 
@@ -49,46 +77,22 @@ pub fn export(req: ExportRequest) -> Result<Box<SessionExport>, String> {
         .map_err(|e| e.to_string())
 }
 
-/// Saves `session` atomically to `path` (creating the folder).
-pub fn save(path: PathBuf, mut session: Session) -> Action {
+/// Saves `session` atomically to `path` (creating the folder), laid out as `original` (the
+/// text of the file it came from: comments and layout kept), refused when the loader would
+/// refuse it.
+pub fn save(path: PathBuf, mut session: Session, original: Option<&str>) -> Action {
     if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         let _ = std::fs::create_dir_all(d);
     }
-    let result = session
-        .save(&path)
+    let result = save_keeping_layout(&mut session, &path, original)
         .map(|_| Box::new(session))
         .map_err(|e| e.to_string());
-    Action::Saved { path, result }
-}
-
-/// Writes the recovery file atomically.
-pub fn write_recovery(dir: &Path, text: &str) -> std::io::Result<()> {
-    std::fs::create_dir_all(dir)?;
-    atomic_write(&recovery_path(dir), text.as_bytes())
-}
-
-/// Removes the recovery file (a missing file is fine).
-pub fn delete_recovery(dir: &Path) {
-    let _ = std::fs::remove_file(recovery_path(dir));
-}
-
-/// The recovery file's session and the session file it belonged to; `Err` when the file
-/// exists but cannot be used, `Ok(None)` when there is none.
-pub fn read_recovery(dir: &Path) -> Result<Option<Action>, String> {
-    let p = recovery_path(dir);
-    let Ok(text) = std::fs::read_to_string(&p) else {
-        return Ok(None);
-    };
-    let (first, rest) = text.split_once('\n').unwrap_or((&text, ""));
-    let Some(of) = first.strip_prefix(RECOVERY_HEADER) else {
-        return Err(format!("{}: not a frogbench recovery file", p.display()));
-    };
-    let session = Session::parse(rest, &p.display().to_string()).map_err(|e| e.to_string())?;
-    let path = (!of.trim().is_empty()).then(|| PathBuf::from(of.trim()));
-    Ok(Some(Action::RecoveryFound {
-        session: Box::new(session),
+    let stamp = stamp(&path);
+    Action::Saved {
         path,
-    }))
+        result,
+        stamp,
+    }
 }
 
 /// The session files (`*.toml`, not hidden) of `dir`, sorted.

@@ -4,11 +4,15 @@
 
 mod files;
 mod input;
+pub mod lock;
+pub mod recovery;
+mod signals;
 mod terminal;
 mod watcher;
 pub mod worker;
 
-pub use files::{recovery_path, sessions_dir, RECOVERY_FILE};
+pub use files::sessions_dir;
+pub use recovery::RECOVERY_DIR;
 pub use terminal::{restore, TerminalGuard};
 
 use crate::app::{action_for_key, update, Action, App, Effect, Level};
@@ -70,6 +74,8 @@ pub enum Msg {
     FileChanged(PathBuf),
     /// The input thread stopped (terminal gone).
     InputClosed,
+    /// SIGTERM, SIGHUP or SIGINT arrived (its number).
+    Signal(i32),
 }
 
 /// How the workbench is started.
@@ -100,7 +106,17 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
             }
         },
     };
+    // Name the optimisation's pool threads (their panics are caught and shown as failures).
+    let _ = rayon::ThreadPoolBuilder::new()
+        .thread_name(|i| format!("frogbench-pool-{i}"))
+        .build_global();
+    let (lock, held_by) = match path.as_deref().map(lock::SessionLock::acquire) {
+        Some(Ok(l)) => (Some(l), None),
+        Some(Err(holder)) => (None, Some(holder)),
+        None => (None, None),
+    };
     let mut app = App::new(session, path, sessions_dir());
+    app.disk = app.path.as_deref().and_then(files::stamp);
     if let Some(w) = warning {
         app.say(Level::Error, format!("warning: {w}"));
     }
@@ -113,8 +129,9 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
             ),
         }
     }
-    match event_loop(app, opts.mouse, model) {
-        Ok(()) => ExitCode::SUCCESS,
+    match event_loop(app, opts.mouse, model, lock, held_by) {
+        Ok(None) => ExitCode::SUCCESS,
+        Ok(Some(sig)) => ExitCode::from((128 + sig).clamp(0, 255) as u8),
         Err(e) => {
             restore();
             eprintln!("frogbench: terminal error: {e}");
@@ -132,6 +149,12 @@ struct Loop {
     tx: Sender<Msg>,
     /// The stop flag of the running optimisation, if one runs.
     optim_stop: Option<Arc<AtomicBool>>,
+    /// The lock of the session file (none: the embedded default, or read-only).
+    lock: Option<lock::SessionLock>,
+    /// This workbench's recovery file.
+    recovery: recovery::Recovery,
+    /// The signal that ended the workbench.
+    signal: Option<i32>,
 }
 
 impl Loop {
@@ -146,7 +169,6 @@ impl Loop {
     }
 
     fn execute(&mut self, e: Effect) -> Option<Action> {
-        let dir = self.app.sessions_dir.clone();
         match e {
             Effect::Run(req) => self.worker.submit(*req, false),
             Effect::RunReference(req) => self.worker.submit(*req, true),
@@ -164,17 +186,24 @@ impl Loop {
                 let result = std::fs::read_to_string(&path).map_err(|e| e.to_string());
                 return Some(Action::HistoryRead { path, result });
             }
-            Effect::Save { path, session } => return Some(files::save(path, *session)),
+            Effect::Save {
+                path,
+                session,
+                expect,
+            } => return Some(self.save(path, *session, expect)),
+            Effect::Reload(p) => return Some(Action::Reloaded(files::load(&p))),
+            Effect::FindRecovery => return self.find_recovery(),
+            Effect::DeleteRecoveryFile(p) => self.recovery.delete_other(&p),
             Effect::Export(req) => return Some(Action::Exported(files::export(*req))),
             Effect::WriteRecovery(text) => {
-                if let Err(e) = files::write_recovery(&dir, &text) {
+                if let Err(e) = self.recovery.write(self.app.path.as_deref(), &text) {
                     self.app
                         .say(Level::Error, format!("cannot write the recovery file: {e}"));
                 }
             }
-            Effect::DeleteRecovery => files::delete_recovery(&dir),
+            Effect::DeleteRecovery => self.recovery.delete(),
             Effect::ListSessions(d) => return Some(Action::SessionFiles(files::list_sessions(&d))),
-            Effect::Open(p) => return Some(Action::Opened(files::load(&p))),
+            Effect::Open(p) => return Some(self.open(&p)),
             Effect::Watch(paths) => self.watcher.set(&paths),
             Effect::StartOptimisation(req) => self.start_optimisation(*req),
             Effect::StopOptimisation => {
@@ -189,6 +218,78 @@ impl Loop {
             }
         }
         None
+    }
+
+    /// Takes the lock of the session file `p` (keeping it when it is the one held).
+    fn relock(&mut self, p: &std::path::Path) -> Result<(), String> {
+        if self.lock.as_ref().is_some_and(|l| l.is_of(p)) {
+            return Ok(());
+        }
+        let l = lock::SessionLock::acquire(p)?;
+        self.lock = Some(l);
+        Ok(())
+    }
+
+    /// Opens the session file `p`: read it, and take its lock (or say who holds it).
+    fn open(&mut self, p: &std::path::Path) -> Action {
+        let mut l = files::load(p);
+        if l.result.is_ok() {
+            if let Err(holder) = self.relock(p) {
+                self.lock = None;
+                l.held_by = Some(holder);
+            }
+        }
+        Action::Opened(l)
+    }
+
+    /// Saves to `path` when no other workbench holds it and (with `expect`) it is still the
+    /// file last seen; its comments and layout come from the session's own file.
+    fn save(&mut self, path: PathBuf, session: Session, expect: Option<crate::app::FileStamp>) -> Action {
+        let own = self.lock.as_ref().is_some_and(|l| l.is_of(&path));
+        let new_lock = if own {
+            None
+        } else {
+            match lock::SessionLock::acquire(&path) {
+                Ok(l) => Some(l),
+                Err(holder) => {
+                    return Action::Saved {
+                        result: Err(format!(
+                            "it is being edited by another workbench ({holder}); save under \
+                             another name (S)"
+                        )),
+                        path,
+                        stamp: None,
+                    }
+                }
+            }
+        };
+        if let Some(then) = &expect {
+            if let Some(why) = files::changed_since(then, files::stamp(&path).as_ref()) {
+                return Action::SaveConflict { path, why };
+            }
+        }
+        let original = match &self.app.path {
+            Some(p) => std::fs::read_to_string(p).ok(),
+            None => Some(frogbench_engine::session::DEFAULT_TOML.to_string()),
+        };
+        let saved = files::save(path, session, original.as_deref());
+        if matches!(saved, Action::Saved { result: Ok(_), .. }) && new_lock.is_some() {
+            self.lock = new_lock;
+        }
+        saved
+    }
+
+    /// The recovery files of the session open now that no running workbench owns (none
+    /// while the session is read-only: it is not ours).
+    fn find_recovery(&mut self) -> Option<Action> {
+        if self.app.read_only.is_some() {
+            return None;
+        }
+        let (found, skipped) = self.recovery.find(self.app.path.as_deref());
+        if let Some(why) = skipped.first() {
+            self.app.say(Level::Error, why.clone());
+        }
+        (!found.is_empty()).then_some(Action::RecoveryFound(found))
     }
 
     /// Runs the optimisation on its own thread: every iteration and the end come back as
@@ -263,7 +364,7 @@ impl Loop {
 }
 
 fn spawn_input(tx: Sender<Msg>) {
-    std::thread::spawn(move || loop {
+    let _ = std::thread::Builder::new().name("frogbench-input".into()).spawn(move || loop {
         match event::read() {
             Ok(ev) => {
                 if tx.send(Msg::Term(ev)).is_err() {
@@ -278,10 +379,18 @@ fn spawn_input(tx: Sender<Msg>) {
     });
 }
 
-fn event_loop(app: App, mouse: bool, model: Box<dyn RunModel>) -> std::io::Result<()> {
+/// The event loop until quit; `Some(signal)` when a signal ended it.
+fn event_loop(
+    app: App,
+    mouse: bool,
+    model: Box<dyn RunModel>,
+    lock: Option<lock::SessionLock>,
+    held_by: Option<String>,
+) -> std::io::Result<Option<i32>> {
     let theme = Theme::from_env(|k| std::env::var(k).ok());
     let (tx, rx) = channel();
     let (watcher, watch_error) = FileWatcher::new(tx.clone());
+    let app_dir = app.sessions_dir.clone();
     let mut lp = Loop {
         worker: Worker::spawn(model, tx.clone()),
         fe_worker: Worker::spawn_fe(tx.clone()),
@@ -290,19 +399,27 @@ fn event_loop(app: App, mouse: bool, model: Box<dyn RunModel>) -> std::io::Resul
         pending: BTreeMap::new(),
         tx: tx.clone(),
         optim_stop: None,
+        lock,
+        recovery: recovery::Recovery::new(&app_dir),
+        signal: None,
     };
     let mut guard = TerminalGuard::enter(mouse)?;
-    spawn_input(tx);
+    spawn_input(tx.clone());
     lp.dispatch(Action::Start);
     if let Some(w) = watch_error {
         lp.app.say(Level::Error, w);
     }
-    match files::read_recovery(&lp.app.sessions_dir) {
-        Ok(Some(found)) => lp.dispatch(found),
-        Ok(None) => {}
-        Err(why) => lp
-            .app
-            .say(Level::Error, format!("recovery file ignored: {why}")),
+    if let Err(e) = signals::spawn(tx.clone()) {
+        lp.app
+            .say(Level::Error, format!("signals are not handled: {e}"));
+    }
+    match held_by {
+        Some(holder) => lp.dispatch(Action::LockedBy(holder)),
+        None => {
+            if let Some(found) = lp.find_recovery() {
+                lp.dispatch(found);
+            }
+        }
     }
     let mut redraw = true;
     while !lp.app.quit {
@@ -381,8 +498,16 @@ fn event_loop(app: App, mouse: bool, model: Box<dyn RunModel>) -> std::io::Resul
                 lp.pending.insert(p, Instant::now());
             }
             Msg::InputClosed => break,
+            Msg::Signal(sig) => {
+                // The recovery file stays: the work is not saved.
+                lp.signal = Some(sig);
+                break;
+            }
         }
     }
+    if let Some(f) = &lp.optim_stop {
+        f.store(true, Ordering::Relaxed);
+    }
     drop(guard);
-    Ok(())
+    Ok(lp.signal)
 }

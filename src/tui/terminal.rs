@@ -1,5 +1,6 @@
 //! The terminal: raw mode and the alternate screen for the lifetime of a guard, restored on
-//! every exit path (drop, error return, panic through a chained hook).
+//! every exit path of the main thread (drop, error return, signal, its panic through a
+//! chained hook), never by another thread's panic.
 
 use ratatui::backend::CrosstermBackend;
 use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture};
@@ -38,14 +39,17 @@ pub struct TerminalGuard {
 
 impl TerminalGuard {
     /// Enters raw mode and the alternate screen (and mouse capture when `mouse`), and chains
-    /// a panic hook that restores the terminal before the panic message is printed.
+    /// a panic hook that restores the terminal before the main thread's panic message is
+    /// printed (other threads' panics are caught where they run and shown as failures).
     pub fn enter(mouse: bool) -> std::io::Result<TerminalGuard> {
         HOOK.call_once(|| {
             let previous = std::panic::take_hook();
             std::panic::set_hook(Box::new(move |info| {
-                // A panic of the model in the worker is caught there and shown as a failed
-                // run; printing it would scribble over the screen.
-                if std::thread::current().name() == Some(super::worker::WORKER_THREAD) {
+                // Only the main thread's panic ends the workbench: restore the terminal, then
+                // print it. Another thread's (a model's, caught and shown as a failed run)
+                // must neither restore the terminal under the running workbench nor print
+                // over its screen.
+                if std::thread::current().name() != Some("main") {
                     return;
                 }
                 restore();

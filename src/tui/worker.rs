@@ -19,12 +19,7 @@ struct Slots<J> {
 /// Name of the worker threads (their panics are reported as failed runs, not printed).
 pub const WORKER_THREAD: &str = "frogbench-worker";
 
-pub(crate) fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| p.downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "(no message)".into())
-}
+pub(crate) use frogbench_engine::run::panic_message as panic_text;
 
 /// A job of a worker: it knows the generation it belongs to.
 pub trait Job: Send + 'static {

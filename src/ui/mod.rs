@@ -4,6 +4,7 @@
 
 mod along;
 mod design;
+mod dialogs;
 mod optim;
 mod overlay;
 mod sections;
@@ -75,7 +76,11 @@ fn draw_tabs(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let [left, right] =
         Layout::horizontal([Constraint::Min(0), Constraint::Length(22)]).areas(area);
     frame.render_widget(tabs, left);
-    frame.render_widget(Paragraph::new("frogbench   ? help").right_aligned(), right);
+    let right_text = match &app.read_only {
+        Some(_) => "READ-ONLY   ? help",
+        None => "frogbench   ? help",
+    };
+    frame.render_widget(Paragraph::new(right_text).right_aligned(), right);
 }
 
 /// The run state as text: "running", "done in N ms", "FAILED: why", after the model's name
@@ -94,7 +99,12 @@ pub fn run_text(app: &App) -> (String, Role) {
 }
 
 fn draw_status(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let mark = if app.dirty { " [+] unsaved" } else { "" };
+    let mark = match (app.dirty, app.read_only.is_some()) {
+        (true, true) => " [+] unsaved READ-ONLY",
+        (false, true) => " READ-ONLY",
+        (true, false) => " [+] unsaved",
+        (false, false) => "",
+    };
     let (run, role) = run_text(app);
     let mut spans = vec![
         Span::styled(

@@ -100,17 +100,10 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
                 .collect();
             ("Open session (Enter opens, Esc cancels)".into(), lines)
         }
-        Prompt::Restore { path, .. } => (
-            "Unsaved work found".into(),
-            vec![
-                Line::from(format!(
-                    "The last session of {} ended with unsaved changes.",
-                    path.as_ref()
-                        .map_or("the default session".into(), |p| p.display().to_string())
-                )),
-                Line::from("Restore them? y = restore, n = discard"),
-            ],
-        ),
+        p @ (Prompt::Restore { .. }
+        | Prompt::Locked { .. }
+        | Prompt::ExternalConflict { .. }
+        | Prompt::SaveConflict { .. }) => super::dialogs::lines(p, app),
         Prompt::ConfirmQuit => (
             "Quit".into(),
             vec![Line::from(
@@ -118,7 +111,10 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
             )],
         ),
     };
-    let h = lines.len() as u16 + 2;
+    // Rows of the wrapped lines inside the 70-column box.
+    let inner = 70u16.min(area.width).saturating_sub(2).max(1) as usize;
+    let rows: usize = lines.iter().map(|l| l.width().div_ceil(inner).max(1)).sum();
+    let h = rows as u16 + 2;
     let r = centered(area, 70, h.min(area.height.saturating_sub(2)));
     frame.render_widget(Clear, r);
     frame.render_widget(

@@ -120,12 +120,16 @@ fn edited_design_shows_the_change_against_the_reference_120x40() {
 #[test]
 fn invalid_design_is_explained_and_the_result_marked_stale() {
     let mut app = ready();
-    press(&mut app, Key::plain(KeyCode::Enter));
-    for _ in 0..4 {
-        press(&mut app, Key::plain(KeyCode::Backspace));
+    // Typing 2 is refused at the field now; an invalid design arrives otherwise (an applied
+    // optimisation point): set it and re-run as a changed file does.
+    if let frogbench_engine::geometry::NoseSection::BSpline { h_mm, .. } =
+        &mut app.session.crossing.nose
+    {
+        *h_mm = 2.0;
     }
-    press(&mut app, Key::ch('2'));
-    press(&mut app, Key::plain(KeyCode::Enter));
+    let fx = update(&mut app, Action::ProfileChanged("p".into()));
+    settle(&mut app, fx);
+    app.message = None;
     let s = snap(&app, 120, 40);
     assert!(
         s.contains("INVALID: nose.h_mm = 2 is outside its bounds [5, 14]"),

@@ -23,6 +23,7 @@ pub(crate) mod plot;
 pub mod profile;
 pub mod run;
 pub mod session;
+pub mod session_layout;
 pub mod signal;
 pub mod sim;
 pub mod track;

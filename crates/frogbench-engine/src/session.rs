@@ -359,18 +359,24 @@ impl Session {
     /// files it names (paths relative to the folder of `path`).
     pub fn save(&mut self, path: &Path) -> Result<(), SessionError> {
         let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
-        for r in self.profile_refs_mut() {
-            if let Some(p) = &r.path {
-                if let Ok(bytes) = std::fs::read(resolve(&base, p)) {
-                    r.checksum = Some(checksum(&bytes));
-                }
-            }
-        }
+        self.refresh_checksums(&base);
         let text = self.to_toml()?;
         atomic_write(path, text.as_bytes()).map_err(|source| SessionError::Io {
             path: path.display().to_string(),
             source,
         })
+    }
+
+    /// Sets the checksum of every profile file the session names (paths relative to `base`)
+    /// to the file's current content; files that cannot be read keep theirs.
+    pub fn refresh_checksums(&mut self, base: &Path) {
+        for r in self.profile_refs_mut() {
+            if let Some(p) = &r.path {
+                if let Ok(bytes) = std::fs::read(resolve(base, p)) {
+                    r.checksum = Some(checksum(&bytes));
+                }
+            }
+        }
     }
 
     /// The profile references with their key paths.

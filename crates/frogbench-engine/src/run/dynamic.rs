@@ -147,10 +147,14 @@ impl RunModel for MovingTrack {
 
     fn run(&self, req: &RunRequest) -> Result<RunResult, RunError> {
         let s = self.configured(&req.session);
-        let mut cache = self
-            .cache
-            .lock()
-            .map_err(|_| RunError::Setup("the reference cache is poisoned".into()))?;
+        // A run that panicked while holding the cache may have left it half-updated: start
+        // the next one from an empty cache instead of failing every run after it.
+        let mut cache = self.cache.lock().unwrap_or_else(|poisoned| {
+            let mut c = poisoned.into_inner();
+            *c = ReferenceCache::default();
+            c
+        });
+        self.cache.clear_poison();
         let a = cache.assess(&s, &req.base).map_err(run_error)?;
         Ok(result_of(&a, req, self.label()))
     }
@@ -218,5 +222,20 @@ mod tests {
         s.vehicle.file = "no_such_vehicle.toml".into();
         let e = MovingTrack::new(true).run(&request(s)).unwrap_err();
         assert!(matches!(e, RunError::Setup(_)), "{e}");
+    }
+
+    #[test]
+    fn a_run_that_panics_holding_the_cache_does_not_fail_the_next_one() {
+        let m = MovingTrack::new(true);
+        let mut s = Session::default_session();
+        // The reproduction of the workbench issue: a gauge the loader takes but the passage
+        // cannot run panics inside the cached reference run.
+        s.track.gauge_mm = 1e300;
+        let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| m.run(&request(s))));
+        assert!(out.is_err(), "expected the panic of the issue");
+        assert!(m.cache.is_poisoned());
+        let r = m.run(&request(Session::default_session()));
+        assert!(r.is_ok(), "{:?}", r.err());
+        assert!(!m.cache.is_poisoned());
     }
 }

@@ -298,6 +298,15 @@ impl RunModel for Models {
     }
 }
 
+/// The message of a panic payload (`panic!("...")` gives a `&str` or a `String`), or
+/// "(no message)".
+pub fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "(no message)".into())
+}
+
 #[cfg(test)]
 mod passage_tests;
 #[cfg(test)]

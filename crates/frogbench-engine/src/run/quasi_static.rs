@@ -112,6 +112,9 @@ impl QuasiStatic {
     }
 }
 
+/// Name of the threads that evaluate the contact along x.
+pub const EVALUATOR_THREAD: &str = "frogbench-evaluator";
+
 impl RunModel for QuasiStatic {
     fn label(&self) -> &'static str {
         "quasi-static"
@@ -129,20 +132,26 @@ impl RunModel for QuasiStatic {
                 .chunks(chunk)
                 .map(|part| {
                     let st = &st;
-                    scope.spawn(move || {
-                        let mut scratch = Vec::new();
-                        part.iter()
-                            .map(|&x| Self::sample(st, x, &mut scratch))
-                            .collect::<Result<Vec<_>, _>>()
-                    })
+                    std::thread::Builder::new()
+                        .name(EVALUATOR_THREAD.into())
+                        .spawn_scoped(scope, move || {
+                            let mut scratch = Vec::new();
+                            part.iter()
+                                .map(|&x| Self::sample(st, x, &mut scratch))
+                                .collect::<Result<Vec<_>, _>>()
+                        })
                 })
                 .collect();
             handles
                 .into_iter()
-                .map(|h| {
-                    h.join().unwrap_or_else(|_| {
-                        Err(RunError::Setup("evaluator thread panicked".into()))
-                    })
+                .map(|h| match h {
+                    Ok(h) => h.join().unwrap_or_else(|p| {
+                        Err(RunError::Setup(format!(
+                            "evaluator thread panicked: {}",
+                            crate::run::panic_message(p.as_ref())
+                        )))
+                    }),
+                    Err(e) => Err(RunError::Setup(format!("cannot start a thread: {e}"))),
                 })
                 .collect()
         });

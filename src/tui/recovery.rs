@@ -1,0 +1,212 @@
+//! Recovery files: the unsaved work of each workbench, in `<sessions>/.recovery/`, one file per
+//! session file and workbench (`work-<hash of its canonical path>.<pid>-<start>.toml`;
+//! `unnamed-...` for the embedded default), rewritten atomically after every change and
+//! removed when the work is saved or quitting discards it. Each starts with the session file's
+//! canonical path and its owner (pid and host), so that a workbench offers only the recovery
+//! files of the session it opens whose owner no longer runs, and removes only its own (or one
+//! the user restored or discarded).
+
+use super::lock::{alive, host, owner_text};
+use crate::app::{Recovered, RECOVERY_HEADER};
+use frogbench_engine::fsutil::{atomic_write, checksum};
+use frogbench_engine::session::Session;
+use std::path::{Path, PathBuf};
+
+/// The folder of the recovery files, inside the sessions folder.
+pub const RECOVERY_DIR: &str = ".recovery";
+/// Second line of a recovery file; "pid N on HOST" follows.
+const OWNER_HEADER: &str = "# owner: ";
+
+/// This workbench's recovery file and where the others are.
+#[derive(Debug)]
+pub struct Recovery {
+    dir: PathBuf,
+    tag: String,
+    current: Option<PathBuf>,
+}
+
+/// The canonical path of a session file (as written in recovery files), or "" for none.
+fn canonical(path: Option<&Path>) -> String {
+    path.map(|p| {
+        std::fs::canonicalize(p)
+            .or_else(|_| std::path::absolute(p))
+            .unwrap_or_else(|_| p.to_path_buf())
+            .display()
+            .to_string()
+    })
+    .unwrap_or_default()
+}
+
+impl Recovery {
+    /// The recovery files of the sessions folder `sessions_dir`, for this process.
+    pub fn new(sessions_dir: &Path) -> Recovery {
+        let ms = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_millis());
+        Recovery {
+            dir: sessions_dir.join(RECOVERY_DIR),
+            tag: format!("{}-{ms}", std::process::id()),
+            current: None,
+        }
+    }
+
+    /// This workbench's recovery file for the session file `path`.
+    pub fn file_for(&self, path: Option<&Path>) -> PathBuf {
+        let name = match path {
+            None => format!("unnamed.{}.toml", self.tag),
+            Some(p) => {
+                let stem = p
+                    .file_stem()
+                    .map_or_else(|| "session".into(), |s| s.to_string_lossy().into_owned());
+                let sum = checksum(canonical(Some(p)).as_bytes());
+                let hash = sum.rsplit(':').next().unwrap_or("").get(..8).unwrap_or("");
+                format!("{stem}-{hash}.{}.toml", self.tag)
+            }
+        };
+        self.dir.join(name)
+    }
+
+    /// Writes `text` (a recovery text of `crate::app::recovery_text`: its first line is
+    /// replaced by the canonical path and the owner) as the recovery file of `path`,
+    /// atomically; the file of an earlier path of this workbench is removed.
+    pub fn write(&mut self, path: Option<&Path>, text: &str) -> std::io::Result<()> {
+        let body = text.split_once('\n').map_or("", |(_, b)| b);
+        let full = format!(
+            "{RECOVERY_HEADER}{}\n{OWNER_HEADER}{}\n{body}",
+            canonical(path),
+            owner_text(std::process::id(), &host())
+        );
+        std::fs::create_dir_all(&self.dir)?;
+        let file = self.file_for(path);
+        atomic_write(&file, full.as_bytes())?;
+        if let Some(old) = self.current.replace(file.clone()).filter(|o| *o != file) {
+            let _ = std::fs::remove_file(old);
+        }
+        Ok(())
+    }
+
+    /// Removes this workbench's recovery file (a missing one is fine).
+    pub fn delete(&mut self) {
+        if let Some(f) = self.current.take() {
+            let _ = std::fs::remove_file(f);
+        }
+    }
+
+    /// Removes the recovery file `file` of another workbench (only inside the folder).
+    pub fn delete_other(&self, file: &Path) {
+        if file.parent() == Some(self.dir.as_path()) && Some(file) != self.current.as_deref() {
+            let _ = std::fs::remove_file(file);
+        }
+    }
+
+    /// The recovery files of the session file `path` (`None`: the embedded default) whose
+    /// owner no longer runs on this host, newest first; and why others of it were skipped.
+    pub fn find(&self, path: Option<&Path>) -> (Vec<Recovered>, Vec<String>) {
+        let of = canonical(path);
+        let (here, me) = (host(), std::process::id());
+        let mut found: Vec<(std::time::SystemTime, Recovered)> = Vec::new();
+        let mut skipped = Vec::new();
+        let entries = std::fs::read_dir(&self.dir).into_iter().flatten().flatten();
+        for file in entries.map(|e| e.path()) {
+            if file.extension().is_none_or(|e| e != "toml") || Some(&file) == self.current.as_ref()
+            {
+                continue;
+            }
+            let Ok(text) = std::fs::read_to_string(&file) else {
+                continue;
+            };
+            let mut lines = text.splitn(3, '\n');
+            let (Some(first), Some(second)) = (lines.next(), lines.next()) else {
+                continue;
+            };
+            if first.strip_prefix(RECOVERY_HEADER).map(str::trim) != Some(of.as_str()) {
+                continue; // another session's
+            }
+            let owner = second.strip_prefix(OWNER_HEADER).unwrap_or("").trim();
+            let live = match owner.strip_prefix("pid ").and_then(|r| r.split_once(" on ")) {
+                // Our own pid on a file that is not ours: an earlier process with this pid.
+                Some((pid, h)) => match pid.parse::<u32>() {
+                    Ok(pid) => h != here || (pid != me && alive(pid)),
+                    Err(_) => false,
+                },
+                None => false,
+            };
+            if live {
+                continue; // a running workbench's work, not ours to offer
+            }
+            match Session::parse(lines.next().unwrap_or(""), &file.display().to_string()) {
+                Ok(session) => {
+                    let t = std::fs::metadata(&file)
+                        .and_then(|m| m.modified())
+                        .unwrap_or(std::time::UNIX_EPOCH);
+                    found.push((
+                        t,
+                        Recovered {
+                            session: Box::new(session),
+                            path: path.map(Path::to_path_buf),
+                            file,
+                            owner: if owner.is_empty() {
+                                "an unknown workbench".into()
+                            } else {
+                                owner.to_string()
+                            },
+                        },
+                    ));
+                }
+                Err(e) => skipped.push(format!("recovery file ignored: {e}")),
+            }
+        }
+        found.sort_by(|a, b| b.0.cmp(&a.0));
+        (found.into_iter().map(|(_, r)| r).collect(), skipped)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(h: f64) -> String {
+        let body = frogbench_engine::session::DEFAULT_TOML.replace("h_mm = 9.0", &format!("h_mm = {h}"));
+        format!("{RECOVERY_HEADER}whatever\n{body}")
+    }
+
+    #[test]
+    fn each_session_has_its_own_file_and_only_dead_owners_files_are_offered() {
+        let dir = std::env::temp_dir().join(format!("fb-recovery-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("a.toml"), dir.join("b.toml"));
+        for p in [&a, &b] {
+            std::fs::write(p, frogbench_engine::session::DEFAULT_TOML).unwrap();
+        }
+        let mut mine = Recovery::new(&dir);
+        mine.write(Some(&a), &text(10.0)).unwrap();
+        mine.write(None, &text(11.0)).unwrap();
+        // Moving to the default session removed a's file.
+        assert_eq!(std::fs::read_dir(dir.join(RECOVERY_DIR)).unwrap().count(), 1);
+        mine.write(Some(&a), &text(10.0)).unwrap();
+        // A dead workbench's file of b, a live one's (pid 1) of b.
+        let dead = dir.join(RECOVERY_DIR).join("b-x.4000000-1.toml");
+        let body = text(12.0);
+        let body = body.split_once('\n').unwrap().1;
+        let b_canon = std::fs::canonicalize(&b).unwrap().display().to_string();
+        let head = |pid: u32| format!("{RECOVERY_HEADER}{b_canon}\n{OWNER_HEADER}pid {pid} on {}\n", host());
+        std::fs::write(&dead, format!("{}{body}", head(4_000_000))).unwrap();
+        std::fs::write(dir.join(RECOVERY_DIR).join("b-x.1-1.toml"), format!("{}{body}", head(1))).unwrap();
+        let other = Recovery::new(&dir);
+        let (found, skipped) = other.find(Some(&b));
+        assert!(skipped.is_empty(), "{skipped:?}");
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].file, dead);
+        assert_eq!(found[0].owner, format!("pid 4000000 on {}", host()));
+        // A workbench never offers its own file; a file with its pid that is not its own is
+        // an earlier process's (pids are reused), and offered.
+        assert!(mine.find(Some(&a)).0.is_empty());
+        assert_eq!(other.find(Some(&a)).0.len(), 1);
+        other.delete_other(&dead);
+        assert!(!dead.exists());
+        mine.delete();
+        assert!(!mine.file_for(Some(&a)).exists());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
