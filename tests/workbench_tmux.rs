@@ -7,144 +7,10 @@
 
 mod common;
 
+use common::tmux::{done, h_mm, recovery_files, tmux_missing, workspace, Tmux};
 use frogbench_engine::session::Session;
-use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
-
-struct Tmux {
-    socket: String,
-}
-
-fn tmux_missing() -> bool {
-    let ok = Command::new("tmux")
-        .arg("-V")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var_os("CI").is_none(),
-            "tmux is required under CI (.ci/run installs it)"
-        );
-        eprintln!("SKIPPED: tmux is not installed; the end-to-end workbench tests did not run");
-    }
-    !ok
-}
-
-impl Tmux {
-    fn tmux(&self, args: &[&str]) -> String {
-        // CI may run without TERM; tmux itself does not need a terminal for detached use,
-        // but the panes inherit it.
-        let out = Command::new("tmux")
-            .env("TERM", "xterm-256color")
-            .arg("-L")
-            .arg(&self.socket)
-            .args(args)
-            .output()
-            .expect("tmux");
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    }
-
-    /// Starts the workbench on `session` with `dir/sessions` as its sessions folder.
-    fn start(tag: &str, dir: &Path, session: &Path) -> Tmux {
-        let t = Tmux {
-            socket: format!("frogbench-test-{}-{tag}", std::process::id()),
-        };
-        t.launch(dir, session);
-        t
-    }
-
-    fn launch(&self, dir: &Path, session: &Path) {
-        let cmd = format!(
-            "cd '{}' && exec env FROGBENCH_SESSIONS_DIR='{}' TERM=xterm-256color '{}' --session '{}'",
-            dir.display(),
-            dir.join("sessions").display(),
-            env!("CARGO_BIN_EXE_frogbench"),
-            session.display()
-        );
-        self.tmux(&[
-            "new-session",
-            "-d",
-            "-s",
-            "wb",
-            "-x",
-            "100",
-            "-y",
-            "30",
-            &cmd,
-        ]);
-    }
-
-    fn screen(&self) -> String {
-        self.tmux(&["capture-pane", "-p", "-t", "wb"])
-    }
-
-    fn keys(&self, keys: &[&str]) {
-        for k in keys {
-            self.tmux(&["send-keys", "-t", "wb", k]);
-            std::thread::sleep(Duration::from_millis(60));
-        }
-    }
-
-    /// Waits until the screen satisfies `ok`, failing with the last screen after 30 s.
-    fn wait(&self, what: &str, ok: impl Fn(&str) -> bool) -> String {
-        self.wait_for(what, 30, ok)
-    }
-
-    /// [`Tmux::wait`] with a limit of `secs` seconds (for optimisations).
-    fn wait_for(&self, what: &str, secs: u64, ok: impl Fn(&str) -> bool) -> String {
-        let t0 = Instant::now();
-        loop {
-            let s = self.screen();
-            if ok(&s) {
-                return s;
-            }
-            assert!(
-                t0.elapsed() < Duration::from_secs(secs),
-                "waited {secs} s for {what}; screen:\n{s}"
-            );
-            std::thread::sleep(Duration::from_millis(100));
-        }
-    }
-
-    fn pane_pid(&self) -> Option<i32> {
-        self.tmux(&["list-panes", "-t", "wb", "-F", "#{pane_pid}"])
-            .trim()
-            .parse()
-            .ok()
-    }
-
-    fn alive(&self) -> bool {
-        Command::new("tmux")
-            .args(["-L", &self.socket, "has-session", "-t", "wb"])
-            .output()
-            .is_ok_and(|o| o.status.success())
-    }
-}
-
-impl Drop for Tmux {
-    fn drop(&mut self) {
-        let _ = Command::new("tmux")
-            .args(["-L", &self.socket, "kill-server"])
-            .output();
-    }
-}
-
-/// A folder with `sessions/work.toml`, a copy of the default session.
-fn workspace(tag: &str) -> (PathBuf, PathBuf) {
-    let dir = common::temp_dir(tag);
-    std::fs::create_dir_all(dir.join("sessions")).unwrap();
-    let file = dir.join("sessions/work.toml");
-    std::fs::write(&file, frogbench_engine::session::DEFAULT_TOML).unwrap();
-    (dir, file)
-}
-
-fn h_mm(s: &Session) -> f64 {
-    match s.crossing.nose {
-        frogbench_engine::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
-        _ => f64::NAN,
-    }
-}
 
 /// The "change" column of the "S max" objective row.
 fn s_max_change(screen: &str) -> Option<String> {
@@ -153,9 +19,6 @@ fn s_max_change(screen: &str) -> Option<String> {
     tail.split_whitespace().nth(5).map(str::to_string)
 }
 
-fn done(s: &str) -> bool {
-    s.contains("done in") && s.contains("S max MPa")
-}
 
 #[test]
 fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
@@ -172,14 +35,14 @@ fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
         s.contains("[+] unsaved") && done(s) && s_max_change(s).is_some_and(|c| c != "+0.0")
     });
     assert!(s.contains("10.00") && s.contains("ref 9.00"), "{s}");
-    assert!(dir.join("sessions/.recovery.toml").exists());
+    assert_eq!(recovery_files(&dir).len(), 1);
     t.keys(&["s"]);
     t.wait("saved", |s| {
         s.contains("saved") && !s.contains("[+] unsaved")
     });
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(h_mm(&saved), 10.0);
-    assert!(!dir.join("sessions/.recovery.toml").exists());
+    assert!(recovery_files(&dir).is_empty());
     // Export the edited design's templates at the shown sections (the prompt's default path).
     t.keys(&["x"]);
     t.wait("the export prompt", |s| s.contains("> exports/work.dxf_"));
@@ -215,12 +78,11 @@ fn unsaved_work_is_recovered_after_a_killed_process() {
     t.wait("two edits", |s| {
         s.contains("11.00") && s.contains("[+] unsaved")
     });
-    let rec = dir.join("sessions/.recovery.toml");
-    let t0 = Instant::now();
-    while !std::fs::read_to_string(&rec).is_ok_and(|s| s.contains("h_mm = 11.0")) {
-        assert!(t0.elapsed() < Duration::from_secs(10), "no recovery file");
-        std::thread::sleep(Duration::from_millis(100));
-    }
+    common::tmux::wait_until("the recovery file", || {
+        recovery_files(&dir)
+            .iter()
+            .any(|f| std::fs::read_to_string(f).is_ok_and(|s| s.contains("h_mm = 11.0")))
+    });
     let pid = t.pane_pid().expect("pane pid");
     // The workbench process itself (exec'd by the pane's shell), killed without warning.
     let _ = Command::new("kill").args(["-9", &pid.to_string()]).status();

@@ -4,6 +4,8 @@
 
 use std::process::Command;
 
+pub mod tmux;
+
 /// Runs `frogbench` with `args` in the package folder: (exit code, stdout, stderr).
 pub fn frogbench(args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_frogbench"))
