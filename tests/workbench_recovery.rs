@@ -18,9 +18,9 @@ fn h_of(file: &Path) -> f64 {
 
 /// The recovery file whose session has `h_mm = h`.
 fn recovery_with(dir: &Path, h: &str) -> Option<PathBuf> {
-    recovery_files(dir).into_iter().find(|f| {
-        std::fs::read_to_string(f).is_ok_and(|s| s.contains(&format!("h_mm = {h}")))
-    })
+    recovery_files(dir)
+        .into_iter()
+        .find(|f| std::fs::read_to_string(f).is_ok_and(|s| s.contains(&format!("h_mm = {h}"))))
 }
 
 /// The pid in the lock file of `session`.
@@ -50,7 +50,9 @@ fn kill(sig: &str, pid: u32) {
 }
 
 fn comment_lines(text: &str) -> usize {
-    text.lines().filter(|l| l.trim_start().starts_with('#')).count()
+    text.lines()
+        .filter(|l| l.trim_start().starts_with('#'))
+        .count()
 }
 
 #[test]
@@ -100,12 +102,14 @@ fn two_killed_workbenches_on_two_sessions_are_both_recovered() {
     b.wait_gone();
     assert!(rb.exists() && !lock_exists(&other));
     b.launch(&dir, &other);
-    b.wait("b's restore offer again", |s| s.contains("Unsaved work found"));
+    b.wait("b's restore offer again", |s| {
+        s.contains("Unsaved work found")
+    });
     b.keys(&["y"]);
     let s = b.wait("b restored", |s| s.contains("restored") && done(s));
     assert!(s.contains("11.00"), "{s}");
     b.keys(&["s"]);
-    b.wait("b saved", |s| s.contains("saved") && !s.contains("[+] unsaved"));
+    b.wait_saved();
     assert_eq!(h_of(&other), 11.0);
     assert_eq!(h_of(&work), 9.0);
 }
@@ -119,7 +123,9 @@ fn a_second_workbench_on_a_held_session_is_told_who_holds_it_and_is_read_only() 
     let first = Tmux::start("rec-lock-1", &dir, &work);
     first.wait("the first result", done);
     first.keys(&["L"]);
-    wait_until("the first's recovery file", || recovery_with(&dir, "10.0").is_some());
+    wait_until("the first's recovery file", || {
+        recovery_with(&dir, "10.0").is_some()
+    });
     let mine = recovery_with(&dir, "10.0").unwrap();
     let pid = lock_pid(&work);
     let second = Tmux::start("rec-lock-2", &dir, &work);
@@ -139,7 +145,7 @@ fn a_second_workbench_on_a_held_session_is_told_who_holds_it_and_is_read_only() 
     second.wait_gone();
     assert!(mine.exists() && lock_pid(&work) == pid);
     first.keys(&["s"]);
-    first.wait("saved", |s| s.contains("saved") && !s.contains("[+] unsaved"));
+    first.wait_saved();
     assert_eq!(h_of(&work), 10.0);
 }
 
@@ -154,13 +160,26 @@ fn sigterm_sighup_and_sigint_restore_the_terminal_and_keep_the_recovery_file() {
         t.wait("the first result", done);
         assert_eq!(t.pane_var("alternate_on"), "1");
         t.keys(&["L"]);
-        wait_until("the recovery file", || recovery_with(&dir, "10.0").is_some());
+        wait_until("the recovery file", || {
+            recovery_with(&dir, "10.0").is_some()
+        });
         kill(sig, lock_pid(&work));
         let s = t.wait("the end", |s| s.contains("EXITED"));
         assert!(s.contains(&format!("EXITED {code}")), "SIG{sig}: {s}");
-        assert_eq!(t.pane_var("alternate_on"), "0", "SIG{sig}: still on the alternate screen");
-        assert_eq!(t.pane_var("cursor_flag"), "1", "SIG{sig}: the cursor is hidden");
-        assert!(recovery_with(&dir, "10.0").is_some(), "SIG{sig}: recovery file gone");
+        assert_eq!(
+            t.pane_var("alternate_on"),
+            "0",
+            "SIG{sig}: still on the alternate screen"
+        );
+        assert_eq!(
+            t.pane_var("cursor_flag"),
+            "1",
+            "SIG{sig}: the cursor is hidden"
+        );
+        assert!(
+            recovery_with(&dir, "10.0").is_some(),
+            "SIG{sig}: recovery file gone"
+        );
         assert!(!lock_exists(&work), "SIG{sig}: the lock stayed");
         assert_eq!(h_of(&work), 9.0);
     }
@@ -181,41 +200,89 @@ fn external_edits_and_saves_over_a_changed_file_ask_and_keep_the_edits() {
     };
     // An external edit while h is edited: asked; k keeps the edit, s then overwrites.
     t.keys(&["L"]);
-    t.wait("the edit", |s| s.contains("10.00") && s.contains("[+] unsaved"));
+    t.wait("the edit", |s| {
+        s.contains("10.00") && s.contains("[+] unsaved")
+    });
     edit_file("h_mm = 9.0", "h_mm = 12.0");
-    t.wait("the external-edit dialog", |s| s.contains("changed by another program"));
+    t.wait("the external-edit dialog", |s| {
+        s.contains("changed by another program")
+    });
     t.keys(&["k"]);
     let s = t.wait("kept", |s| s.contains("kept your edits"));
     assert!(s.contains("10.00") && !s.contains("12.00"), "{s}");
     assert!(recovery_with(&dir, "10.0").is_some());
     t.keys(&["s"]);
-    t.wait("saved", |s| s.contains("saved") && !s.contains("[+] unsaved"));
+    t.wait_saved();
     assert_eq!(h_of(&work), 10.0);
     // The save kept the file's comments.
     let saved = std::fs::read_to_string(&work).unwrap();
     assert_eq!(comment_lines(&saved), comment_lines(DEFAULT_TOML));
     // Esc in the dialog, then s: the save finds the changed file and asks; o overwrites.
     t.keys(&["L"]);
-    t.wait("the second edit", |s| s.contains("11.00") && s.contains("[+] unsaved"));
+    t.wait("the second edit", |s| {
+        s.contains("11.00") && s.contains("[+] unsaved")
+    });
     edit_file("h_mm = 10.0", "h_mm = 13.0");
-    t.wait("the external-edit dialog", |s| s.contains("changed by another program"));
+    t.wait("the external-edit dialog", |s| {
+        s.contains("changed by another program")
+    });
     t.keys(&["Escape"]);
     t.wait("decided later", |s| s.contains("saving will ask"));
     t.keys(&["s"]);
-    let s = t.wait("the save conflict", |s| s.contains("Not saved: the file changed"));
-    assert!(s.contains("o = overwrite") && s.contains("a = save as"), "{s}");
+    let s = t.wait("the save conflict", |s| {
+        s.contains("Not saved: the file changed")
+    });
+    assert!(
+        s.contains("o = overwrite") && s.contains("a = save as"),
+        "{s}"
+    );
     assert_eq!(h_of(&work), 13.0);
     t.keys(&["o"]);
-    t.wait("overwritten", |s| s.contains("saved") && !s.contains("[+] unsaved"));
+    t.wait_saved();
     assert_eq!(h_of(&work), 11.0);
     // r reloads the file's version; the recovery file of the edit stays.
     t.keys(&["L"]);
-    t.wait("the third edit", |s| s.contains("12.00") && s.contains("[+] unsaved"));
-    wait_until("the recovery file", || recovery_with(&dir, "12.0").is_some());
+    t.wait("the third edit", |s| {
+        s.contains("12.00") && s.contains("[+] unsaved")
+    });
+    wait_until("the recovery file", || {
+        recovery_with(&dir, "12.0").is_some()
+    });
     edit_file("h_mm = 11.0", "h_mm = 6.0");
-    t.wait("the external-edit dialog", |s| s.contains("changed by another program"));
+    t.wait("the external-edit dialog", |s| {
+        s.contains("changed by another program")
+    });
     t.keys(&["r"]);
     let s = t.wait("reloaded", |s| s.contains("reloaded") && s.contains("6.00"));
     assert!(!s.contains("[+] unsaved"), "{s}");
     assert!(recovery_with(&dir, "12.0").is_some());
+}
+
+#[test]
+fn a_panicking_model_is_a_failed_run_on_a_working_screen_and_the_next_run_is_clean() {
+    if tmux_missing() {
+        return;
+    }
+    let (dir, work) = workspace("rec-panic");
+    // The issue's reproduction: a gauge the loader takes but the passage cannot run.
+    let text = DEFAULT_TOML.replace("gauge_mm = 1435.0", "gauge_mm = 1e300");
+    std::fs::write(&work, &text).unwrap();
+    let t = Tmux::start("rec-panic", &dir, &work);
+    t.wait("the first run", |s| {
+        s.contains("quasi-static: done in") || s.contains("FAILED")
+    });
+    t.keys(&["m"]);
+    let s = t.wait_for("the failed dynamic run", 120, |s| {
+        s.contains("dynamic: FAILED: the model panicked")
+    });
+    assert!(!s.contains("poisoned"), "{s}");
+    // The workbench still owns the terminal and answers keys.
+    assert_eq!(t.pane_var("alternate_on"), "1");
+    assert!(t.alive());
+    // A sane gauge (an external edit, reloaded): the next dynamic run starts clean.
+    frogbench_engine::fsutil::atomic_write(&work, DEFAULT_TOML.as_bytes()).unwrap();
+    let s = t.wait_for("the next dynamic run", 120, |s| {
+        s.contains("dynamic: done in")
+    });
+    assert!(!s.contains("poisoned") && !s.contains("FAILED"), "{s}");
 }

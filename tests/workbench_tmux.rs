@@ -19,7 +19,6 @@ fn s_max_change(screen: &str) -> Option<String> {
     tail.split_whitespace().nth(5).map(str::to_string)
 }
 
-
 #[test]
 fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
     if tmux_missing() {
@@ -37,9 +36,7 @@ fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
     assert!(s.contains("10.00") && s.contains("ref 9.00"), "{s}");
     assert_eq!(recovery_files(&dir).len(), 1);
     t.keys(&["s"]);
-    t.wait("saved", |s| {
-        s.contains("saved") && !s.contains("[+] unsaved")
-    });
+    t.wait_saved();
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(h_mm(&saved), 10.0);
     assert!(recovery_files(&dir).is_empty());
@@ -97,9 +94,7 @@ fn unsaved_work_is_recovered_after_a_killed_process() {
     let s = t.wait("the restored design", |s| s.contains("restored") && done(s));
     assert!(s.contains("11.00") && s.contains("[+] unsaved"), "{s}");
     t.keys(&["s"]);
-    t.wait("saved", |s| {
-        s.contains("saved") && !s.contains("[+] unsaved")
-    });
+    t.wait_saved();
     assert_eq!(h_mm(&Session::load(&file).unwrap().session), 11.0);
 }
 
@@ -166,9 +161,7 @@ fn edit_a_sleeper_pad_and_see_p1_change() {
     // Paper B 6.2: a softer pad under the nose lowers the impact force.
     assert!(p1_kn(&s).unwrap() < before, "{s}");
     t.keys(&["s"]);
-    t.wait("saved", |s| {
-        s.contains("saved") && !s.contains("[+] unsaved")
-    });
+    t.wait_saved();
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(saved.track.fe_sleepers.len(), 1);
     assert_eq!(saved.track.fe_sleepers[0].sleeper, 5);
@@ -200,9 +193,7 @@ fn run_an_optimisation_in_the_view_store_it_apply_it_and_stop_another() {
         s.contains("applied the best pads") && s.contains("Sleepers")
     });
     t.keys(&["s"]);
-    t.wait("saved", |s| {
-        s.contains("saved") && !s.contains("[+] unsaved")
-    });
+    t.wait_saved();
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(saved.history.len(), 1);
     let entry =

@@ -69,10 +69,7 @@ pub(super) fn found(app: &mut App, mut list: Vec<Recovered>) -> Vec<Effect> {
 pub(super) fn locked(app: &mut App, holder: String) {
     app.say(
         Level::Error,
-        format!(
-            "read-only: {} is being edited by {holder}",
-            app.file_name()
-        ),
+        format!("read-only: {} is being edited by {holder}", app.file_name()),
     );
     app.read_only = Some(holder.clone());
     app.prompt = Some(Prompt::Locked { holder });
@@ -179,7 +176,10 @@ pub(super) fn choose(app: &mut App, c: char) -> Vec<Effect> {
 pub(super) fn later(app: &mut App, p: Prompt) -> Vec<Effect> {
     match p {
         Prompt::Restore { found, more } => {
-            let name = found.file.file_name().map(|n| n.to_string_lossy().into_owned());
+            let name = found
+                .file
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned());
             app.say(
                 Level::Info,
                 format!(
@@ -189,10 +189,9 @@ pub(super) fn later(app: &mut App, p: Prompt) -> Vec<Effect> {
             );
             offer_next(app, more);
         }
-        Prompt::ExternalConflict { .. } => app.say(
-            Level::Info,
-            "kept your edits; saving will ask".into(),
-        ),
+        Prompt::ExternalConflict { .. } => {
+            app.say(Level::Info, "kept your edits; saving will ask".into())
+        }
         Prompt::SaveConflict { .. } => app.say(Level::Info, "not saved".into()),
         _ => {}
     }
@@ -208,7 +207,12 @@ fn offer_next(app: &mut App, more: Vec<Recovered>) {
 /// Restores recovered work onto the session file open now (whose version on disk stays what
 /// "unsaved" compares with).
 fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
-    let (view, dir, model, path) = (app.view, app.sessions_dir.clone(), app.model, app.path.clone());
+    let (view, dir, model, path) = (
+        app.view,
+        app.sessions_dir.clone(),
+        app.model,
+        app.path.clone(),
+    );
     let (pristine, disk, read_only) = (app.pristine.take(), app.disk.take(), app.read_only.take());
     *app = App::new(*r.session, path, dir);
     app.view = view;

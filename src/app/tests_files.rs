@@ -50,7 +50,6 @@ fn quit_asks_when_dirty() {
     assert!(key(&mut a, Key::ch('x')).is_empty());
     key(&mut a, Key::ch('n'));
     assert!(a.prompt.is_none() && !a.quit);
-
 }
 
 #[test]

@@ -5,6 +5,7 @@ use super::tests::{app, key, runs};
 use super::*;
 use frogbench_engine::geometry::{reference_design, NoseSection};
 use frogbench_engine::session_layout::text_keeping_layout;
+use std::path::Path;
 
 fn recovered(file: &str, flangeway: f64) -> Recovered {
     let mut s = Session::default_session();
@@ -44,14 +45,16 @@ fn restore_y_restores_n_discards_only_that_file_esc_keeps_it_and_enter_does_noth
     assert!(key(&mut a, Key::plain(KeyCode::Esc)).is_empty());
     assert!(a.message.as_ref().unwrap().1.contains("offered again"));
     assert!(
-        matches!(&a.prompt, Some(Prompt::Restore { found, more }) if found.file == PathBuf::from("r/2.toml") && more.is_empty())
+        matches!(&a.prompt, Some(Prompt::Restore { found, more }) if found.file == Path::new("r/2.toml") && more.is_empty())
     );
     let fx = key(&mut a, Key::ch('y'));
     assert_eq!(a.session.crossing.flangeway_mm, 46.0);
     assert!(a.dirty && a.prompt.is_none());
     assert!(!runs(&fx).is_empty());
     // Its own recovery file first, then the restored one goes.
-    let w = fx.iter().position(|e| matches!(e, Effect::WriteRecovery(_)));
+    let w = fx
+        .iter()
+        .position(|e| matches!(e, Effect::WriteRecovery(_)));
     let d = fx
         .iter()
         .position(|e| *e == Effect::DeleteRecoveryFile("r/2.toml".into()));
@@ -59,7 +62,10 @@ fn restore_y_restores_n_discards_only_that_file_esc_keeps_it_and_enter_does_noth
     assert!(!fx.contains(&Effect::DeleteRecovery));
     // n: that file only, not this workbench's.
     let mut b = app();
-    update(&mut b, Action::RecoveryFound(vec![recovered("r/3.toml", 44.0)]));
+    update(
+        &mut b,
+        Action::RecoveryFound(vec![recovered("r/3.toml", 44.0)]),
+    );
     assert_eq!(
         key(&mut b, Key::ch('n')),
         vec![Effect::DeleteRecoveryFile("r/3.toml".into())]
@@ -78,7 +84,10 @@ fn a_held_session_is_read_only_saves_are_refused_and_a_copy_is_allowed() {
     key(&mut a, Key::ch('+'));
     assert!(key(&mut a, Key::ch('s')).is_empty());
     let why = &a.message.as_ref().unwrap().1;
-    assert!(why.contains("read-only") && why.contains("pid 9 on h"), "{why}");
+    assert!(
+        why.contains("read-only") && why.contains("pid 9 on h"),
+        "{why}"
+    );
     // Save as the same name: refused too; another name: a save expecting nothing.
     key(&mut a, Key::ch('S'));
     assert!(key(&mut a, Key::plain(KeyCode::Enter)).is_empty());
@@ -90,7 +99,10 @@ fn a_held_session_is_read_only_saves_are_refused_and_a_copy_is_allowed() {
     let Some(Effect::Save { path, expect, .. }) = fx.first() else {
         panic!("{fx:?}")
     };
-    assert_eq!((path, expect), (&PathBuf::from("/tmp/fb-sessions/y.toml"), &None));
+    assert_eq!(
+        (path, expect),
+        (&PathBuf::from("/tmp/fb-sessions/y.toml"), &None)
+    );
     let saved = Box::new(a.session.clone());
     update(
         &mut a,
@@ -134,7 +146,9 @@ fn an_external_edit_with_unsaved_edits_asks_and_never_drops_the_recovery_file() 
     let fx = key(&mut k, Key::ch('k'));
     assert!(!fx.contains(&Effect::DeleteRecovery));
     assert!(k.dirty && k.session == mine && k.disk == stamp("t"));
-    assert!(matches!(key(&mut k, Key::ch('s')).first(), Some(Effect::Save { expect, .. }) if *expect == stamp("t")));
+    assert!(
+        matches!(key(&mut k, Key::ch('s')).first(), Some(Effect::Save { expect, .. }) if *expect == stamp("t"))
+    );
     // Esc: mine kept, the save will find the change.
     let mut e = a.clone();
     assert!(key(&mut e, Key::plain(KeyCode::Esc)).is_empty());
@@ -165,9 +179,14 @@ fn a_save_over_a_changed_file_asks_overwrite_reload_or_save_as() {
     assert!(a.message.as_ref().unwrap().1.contains("not saved"));
     let mut o = a.clone();
     let fx = key(&mut o, Key::ch('o'));
-    assert!(matches!(fx.first(), Some(Effect::Save { expect: None, path, .. }) if path == &PathBuf::from("sessions/x.toml")));
+    assert!(
+        matches!(fx.first(), Some(Effect::Save { expect: None, path, .. }) if path == &PathBuf::from("sessions/x.toml"))
+    );
     let mut r = a.clone();
-    assert_eq!(key(&mut r, Key::ch('r')), vec![Effect::Reload("sessions/x.toml".into())]);
+    assert_eq!(
+        key(&mut r, Key::ch('r')),
+        vec![Effect::Reload("sessions/x.toml".into())]
+    );
     let mut s = a.clone();
     key(&mut s, Key::ch('a'));
     assert!(matches!(s.prompt, Some(Prompt::SaveAs { .. })));
@@ -194,14 +213,22 @@ fn stepping_stops_at_the_bounds_and_typing_beyond_them_is_refused_naming_them() 
     }
     assert_eq!(h(&a), 14.0);
     assert!(key(&mut a, Key::ch('L')).is_empty());
-    assert!(a.message.as_ref().unwrap().1.contains("at its bound ([5, 14] mm)"));
+    assert!(a
+        .message
+        .as_ref()
+        .unwrap()
+        .1
+        .contains("at its bound ([5, 14] mm)"));
     key(&mut a, Key::plain(KeyCode::Enter));
     key(&mut a, Key::ch('1'));
     key(&mut a, Key::ch('5'));
     assert!(key(&mut a, Key::plain(KeyCode::Enter)).is_empty());
     let why = &a.message.as_ref().unwrap().1;
     assert!(why.contains("15 is outside the bounds [5, 14] mm"), "{why}");
-    assert!(matches!(a.prompt, Some(Prompt::Value { .. })), "the typed text stays");
+    assert!(
+        matches!(a.prompt, Some(Prompt::Value { .. })),
+        "the typed text stays"
+    );
     // A positive field never reaches 0.
     let f = fields::by_key("track.rail_pad_stiffness_mn_per_m").unwrap();
     assert_eq!(bounds::stepped(f, 15.0, 5.0), Ok(5.0));
@@ -224,8 +251,16 @@ fn every_field_at_its_bounds_saves_a_session_the_loader_reads_back() {
             .find(|s| (f.get)(s).is_some())
             .unwrap_or_else(|| panic!("{}: applies to no session", f.key));
         let b = bounds::of_key(f.key);
-        assert!(b.lower > f64::MIN && b.lower.is_finite(), "{}: no bounds", f.key);
-        let lowest = if b.lower_open { f64::MIN_POSITIVE } else { b.lower };
+        assert!(
+            b.lower > f64::MIN && b.lower.is_finite(),
+            "{}: no bounds",
+            f.key
+        );
+        let lowest = if b.lower_open {
+            f64::MIN_POSITIVE
+        } else {
+            b.lower
+        };
         for v in [lowest, b.upper] {
             assert!(bounds::typed(f, v).is_ok(), "{} = {v}", f.key);
             let mut s = base.clone();

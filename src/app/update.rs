@@ -223,7 +223,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             );
             changed_with(app, true)
         }
-        Action::Saved { path, result, stamp } => match result {
+        Action::Saved {
+            path,
+            result,
+            stamp,
+        } => match result {
             Ok(saved) => {
                 app.disk = stamp;
                 app.read_only = None;

@@ -86,7 +86,11 @@ impl SessionLock {
                     return Ok(SessionLock { file });
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {}
-                Err(_) => return Ok(SessionLock { file: PathBuf::new() }),
+                Err(_) => {
+                    return Ok(SessionLock {
+                        file: PathBuf::new(),
+                    })
+                }
             }
             let text = std::fs::read_to_string(&file).unwrap_or_default();
             match parse(&text) {
@@ -96,7 +100,9 @@ impl SessionLock {
                 // took it over at the same moment.
                 _ => {
                     if atomic_write(&file, lock_text().as_bytes()).is_err() {
-                        return Ok(SessionLock { file: PathBuf::new() });
+                        return Ok(SessionLock {
+                            file: PathBuf::new(),
+                        });
                     }
                     let back = std::fs::read_to_string(&file).unwrap_or_default();
                     if parse(&back) == Some((me, here.clone())) {
@@ -106,10 +112,7 @@ impl SessionLock {
             }
         }
         let text = std::fs::read_to_string(&file).unwrap_or_default();
-        Err(parse(&text).map_or_else(
-            || "another workbench".into(),
-            |(p, h)| owner_text(p, &h),
-        ))
+        Err(parse(&text).map_or_else(|| "another workbench".into(), |(p, h)| owner_text(p, &h)))
     }
 
     /// Whether this is the lock of `session`.

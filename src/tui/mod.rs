@@ -244,7 +244,12 @@ impl Loop {
 
     /// Saves to `path` when no other workbench holds it and (with `expect`) it is still the
     /// file last seen; its comments and layout come from the session's own file.
-    fn save(&mut self, path: PathBuf, session: Session, expect: Option<crate::app::FileStamp>) -> Action {
+    fn save(
+        &mut self,
+        path: PathBuf,
+        session: Session,
+        expect: Option<crate::app::FileStamp>,
+    ) -> Action {
         let own = self.lock.as_ref().is_some_and(|l| l.is_of(&path));
         let new_lock = if own {
             None
@@ -364,19 +369,21 @@ impl Loop {
 }
 
 fn spawn_input(tx: Sender<Msg>) {
-    let _ = std::thread::Builder::new().name("frogbench-input".into()).spawn(move || loop {
-        match event::read() {
-            Ok(ev) => {
-                if tx.send(Msg::Term(ev)).is_err() {
+    let _ = std::thread::Builder::new()
+        .name("frogbench-input".into())
+        .spawn(move || loop {
+            match event::read() {
+                Ok(ev) => {
+                    if tx.send(Msg::Term(ev)).is_err() {
+                        return;
+                    }
+                }
+                Err(_) => {
+                    let _ = tx.send(Msg::InputClosed);
                     return;
                 }
             }
-            Err(_) => {
-                let _ = tx.send(Msg::InputClosed);
-                return;
-            }
-        }
-    });
+        });
 }
 
 /// The event loop until quit; `Some(signal)` when a signal ended it.

@@ -123,7 +123,10 @@ impl Recovery {
                 continue; // another session's
             }
             let owner = second.strip_prefix(OWNER_HEADER).unwrap_or("").trim();
-            let live = match owner.strip_prefix("pid ").and_then(|r| r.split_once(" on ")) {
+            let live = match owner
+                .strip_prefix("pid ")
+                .and_then(|r| r.split_once(" on "))
+            {
                 // Our own pid on a file that is not ours: an earlier process with this pid.
                 Some((pid, h)) => match pid.parse::<u32>() {
                     Ok(pid) => h != here || (pid != me && alive(pid)),
@@ -156,7 +159,7 @@ impl Recovery {
                 Err(e) => skipped.push(format!("recovery file ignored: {e}")),
             }
         }
-        found.sort_by(|a, b| b.0.cmp(&a.0));
+        found.sort_by_key(|f| std::cmp::Reverse(f.0));
         (found.into_iter().map(|(_, r)| r).collect(), skipped)
     }
 }
@@ -166,7 +169,8 @@ mod tests {
     use super::*;
 
     fn text(h: f64) -> String {
-        let body = frogbench_engine::session::DEFAULT_TOML.replace("h_mm = 9.0", &format!("h_mm = {h}"));
+        let body =
+            frogbench_engine::session::DEFAULT_TOML.replace("h_mm = 9.0", &format!("h_mm = {h}"));
         format!("{RECOVERY_HEADER}whatever\n{body}")
     }
 
@@ -183,16 +187,28 @@ mod tests {
         mine.write(Some(&a), &text(10.0)).unwrap();
         mine.write(None, &text(11.0)).unwrap();
         // Moving to the default session removed a's file.
-        assert_eq!(std::fs::read_dir(dir.join(RECOVERY_DIR)).unwrap().count(), 1);
+        assert_eq!(
+            std::fs::read_dir(dir.join(RECOVERY_DIR)).unwrap().count(),
+            1
+        );
         mine.write(Some(&a), &text(10.0)).unwrap();
         // A dead workbench's file of b, a live one's (pid 1) of b.
         let dead = dir.join(RECOVERY_DIR).join("b-x.4000000-1.toml");
         let body = text(12.0);
         let body = body.split_once('\n').unwrap().1;
         let b_canon = std::fs::canonicalize(&b).unwrap().display().to_string();
-        let head = |pid: u32| format!("{RECOVERY_HEADER}{b_canon}\n{OWNER_HEADER}pid {pid} on {}\n", host());
+        let head = |pid: u32| {
+            format!(
+                "{RECOVERY_HEADER}{b_canon}\n{OWNER_HEADER}pid {pid} on {}\n",
+                host()
+            )
+        };
         std::fs::write(&dead, format!("{}{body}", head(4_000_000))).unwrap();
-        std::fs::write(dir.join(RECOVERY_DIR).join("b-x.1-1.toml"), format!("{}{body}", head(1))).unwrap();
+        std::fs::write(
+            dir.join(RECOVERY_DIR).join("b-x.1-1.toml"),
+            format!("{}{body}", head(1)),
+        )
+        .unwrap();
         let other = Recovery::new(&dir);
         let (found, skipped) = other.find(Some(&b));
         assert!(skipped.is_empty(), "{skipped:?}");

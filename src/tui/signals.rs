@@ -12,8 +12,8 @@ pub const SIGNAL_THREAD: &str = "frogbench-signals";
 #[cfg(unix)]
 pub fn spawn(tx: Sender<Msg>) -> Result<(), String> {
     use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
-    let mut signals =
-        signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT]).map_err(|e| e.to_string())?;
+    let mut signals = signal_hook::iterator::Signals::new([SIGTERM, SIGHUP, SIGINT])
+        .map_err(|e| e.to_string())?;
     std::thread::Builder::new()
         .name(SIGNAL_THREAD.into())
         .spawn(move || {

@@ -9,15 +9,18 @@ use ratatui::text::Line;
 pub fn lines(p: &Prompt, app: &App) -> (String, Vec<Line<'static>>) {
     match p {
         Prompt::Restore { found, more } => {
-            let of = found.path.as_ref().map_or("The embedded default session".into(), |_| {
-                app.file_name()
-            });
+            let of = found
+                .path
+                .as_ref()
+                .map_or("The embedded default session".into(), |_| app.file_name());
             let file = found
                 .file
                 .file_name()
                 .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
             let mut v = vec![
-                Line::from(format!("{of} has unsaved changes of a workbench that ended")),
+                Line::from(format!(
+                    "{of} has unsaved changes of a workbench that ended"
+                )),
                 Line::from(format!("({}), kept in {file}.", found.owner)),
                 Line::from("y = restore them   n = discard them (deletes the file)"),
                 Line::from("Esc = decide later (keeps the file, offered at the next start)"),
@@ -58,8 +61,10 @@ pub fn lines(p: &Prompt, app: &App) -> (String, Vec<Line<'static>>) {
             vec![
                 Line::from(format!(
                     "{}: {why}",
-                    path.file_name()
-                        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into())
+                    path.file_name().map_or_else(
+                        || path.display().to_string(),
+                        |n| n.to_string_lossy().into()
+                    )
                 )),
                 Line::from("o = overwrite it with my version"),
                 Line::from("r = reload the file's version (u undoes)"),

@@ -62,6 +62,11 @@ impl Tmux {
             env!("CARGO_BIN_EXE_frogbench"),
             session.display()
         );
+        self.new_pane(&cmd);
+    }
+
+    /// Runs `cmd` in the session "wb", 100x30.
+    fn new_pane(&self, cmd: &str) {
         self.tmux(&[
             "new-session",
             "-d",
@@ -71,8 +76,15 @@ impl Tmux {
             "100",
             "-y",
             "30",
-            &cmd,
+            cmd,
         ]);
+    }
+
+    /// Waits for the status line's "saved" without unsaved changes.
+    pub fn wait_saved(&self) -> String {
+        self.wait("saved", |s| {
+            s.contains("saved") && !s.contains("[+] unsaved")
+        })
     }
 
     /// The screen's text.
@@ -173,7 +185,10 @@ pub fn recovery_files(dir: &Path) -> Vec<PathBuf> {
 pub fn wait_until(what: &str, ok: impl Fn() -> bool) {
     let t0 = Instant::now();
     while !ok() {
-        assert!(t0.elapsed() < Duration::from_secs(20), "waited 20 s for {what}");
+        assert!(
+            t0.elapsed() < Duration::from_secs(20),
+            "waited 20 s for {what}"
+        );
         std::thread::sleep(Duration::from_millis(50));
     }
 }
@@ -193,7 +208,7 @@ impl Tmux {
             env!("CARGO_BIN_EXE_frogbench"),
             session.display()
         );
-        t.tmux(&["new-session", "-d", "-s", "wb", "-x", "100", "-y", "30", &cmd]);
+        t.new_pane(&cmd);
         t
     }
 
