@@ -79,3 +79,38 @@ pub(super) fn external_edit(app: &mut App, l: Loaded) -> Vec<Effect> {
         Ok((session, _)) => super::recover::reload(app, session, l.stamp, false),
     }
 }
+
+/// A save finished: the file's new stamp and version (edits made while it was in flight stay
+/// unsaved), or why it failed (the edits kept).
+pub(super) fn saved(
+    app: &mut App,
+    path: std::path::PathBuf,
+    result: Result<Box<frogbench_engine::session::Session>, String>,
+    stamp: Option<super::FileStamp>,
+) -> Vec<Effect> {
+    match result {
+        Ok(saved) => {
+            app.disk = stamp;
+            app.read_only = None;
+            let same = *saved == app.session;
+            // Keep edits made while the save was in flight; take the new checksums.
+            app.session.profiles = saved.profiles.clone();
+            app.pristine = Some(*saved);
+            app.dirty = !same;
+            app.path = Some(path.clone());
+            app.say(Level::Info, format!("saved {}", path.display()));
+            let mut fx = vec![Effect::Watch(app.watched_files())];
+            if same {
+                fx.push(Effect::DeleteRecovery);
+            }
+            fx
+        }
+        Err(why) => {
+            app.say(
+                Level::Error,
+                format!("could not save {}: {why}", path.display()),
+            );
+            vec![]
+        }
+    }
+}

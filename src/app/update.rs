@@ -227,31 +227,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             path,
             result,
             stamp,
-        } => match result {
-            Ok(saved) => {
-                app.disk = stamp;
-                app.read_only = None;
-                let same = *saved == app.session;
-                // Keep edits made while the save was in flight; take the new checksums.
-                app.session.profiles = saved.profiles.clone();
-                app.pristine = Some(*saved);
-                app.dirty = !same;
-                app.path = Some(path.clone());
-                app.say(Level::Info, format!("saved {}", path.display()));
-                let mut fx = vec![Effect::Watch(app.watched_files())];
-                if same {
-                    fx.push(Effect::DeleteRecovery);
-                }
-                fx
-            }
-            Err(why) => {
-                app.say(
-                    Level::Error,
-                    format!("could not save {}: {why}", path.display()),
-                );
-                vec![]
-            }
-        },
+        } => super::files::saved(app, path, result, stamp),
         Action::RecoveryFound(list) => super::recover::found(app, list),
         Action::LockedBy(holder) => {
             super::recover::locked(app, holder);
