@@ -74,7 +74,13 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 };
                 let step = if coarse { f.coarse } else { f.fine };
                 let next = v + if up { step } else { -step };
-                edit(app, |s| (f.set)(s, (next * 1e9).round() / 1e9))
+                match super::bounds::stepped(f, v, (next * 1e9).round() / 1e9) {
+                    Ok(next) => edit(app, |s| (f.set)(s, next)),
+                    Err(why) => {
+                        app.say(Level::Info, why);
+                        vec![]
+                    }
+                }
             }
             Some(t @ Target::Sleeper(c)) => {
                 let next = fe::stepped(app.value_of(t), c.column, up, coarse);
@@ -174,10 +180,13 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::Save => match app.path.clone() {
-            Some(path) => vec![Effect::Save {
-                path,
-                session: Box::new(app.session.clone()),
-            }],
+            Some(path) => match super::recover::save_effect(app, path) {
+                Ok(e) => vec![e],
+                Err(why) => {
+                    app.say(Level::Error, why);
+                    vec![]
+                }
+            },
             None => update(app, Action::StartSaveAs),
         },
         Action::StartSaveAs => {
@@ -232,33 +241,28 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             );
             changed_with(app, true)
         }
-        Action::Saved { path, result } => match result {
-            Ok(saved) => {
-                let same = *saved == app.session;
-                // Keep edits made while the save was in flight; take the new checksums.
-                app.session.profiles = saved.profiles.clone();
-                app.pristine = Some(*saved);
-                app.dirty = !same;
-                app.path = Some(path.clone());
-                app.say(Level::Info, format!("saved {}", path.display()));
-                let mut fx = vec![Effect::Watch(app.watched_files())];
-                if same {
-                    fx.push(Effect::DeleteRecovery);
-                }
-                fx
-            }
+        Action::Saved {
+            path,
+            result,
+            stamp,
+        } => super::files::saved(app, path, result, stamp),
+        Action::RecoveryFound(list) => super::recover::found(app, list),
+        Action::LockedBy(holder) => {
+            super::recover::locked(app, holder);
+            vec![]
+        }
+        Action::SaveConflict { path, why } => {
+            super::recover::save_conflict(app, path, why);
+            vec![]
+        }
+        Action::PromptChoose(c) => super::recover::choose(app, c),
+        Action::Reloaded(l) => match l.result {
+            Ok((session, _)) => super::recover::reload(app, session, l.stamp, true),
             Err(why) => {
-                app.say(
-                    Level::Error,
-                    format!("could not save {}: {why}", path.display()),
-                );
+                app.say(Level::Error, format!("cannot reload: {why}"));
                 vec![]
             }
         },
-        Action::RecoveryFound { session, path } => {
-            app.prompt = Some(Prompt::Restore { session, path });
-            vec![]
-        }
     }
 }
 
