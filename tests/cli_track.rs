@@ -186,3 +186,49 @@ fn bad_pads_values_and_time_step() {
         &["run.time_step", "cannot resolve"],
     );
 }
+
+#[test]
+fn simulate_says_which_wheel_drives_the_track_and_takes_the_sessions_design() {
+    // `track.fe_wheel_input = "design"`: the default 1:15 session's crossing drives the FE
+    // track instead of the built-in case's 1:9 trajectory (docs/track_fe.md: P1 243.5 kN
+    // against 318.7 kN), and the text output names the input; an unknown value is bad input
+    // naming the key.
+    let d = temp_dir("wheel-input");
+    let text = include_str!("../sessions/default.toml");
+    let design = d.join("design.toml");
+    std::fs::write(
+        &design,
+        text.replace("fe_wheel_input = \"case\"", "fe_wheel_input = \"design\""),
+    )
+    .unwrap();
+    let s = design.to_str().unwrap();
+    let (code, out, err) = common::frogbench(&["track", "simulate", s]);
+    assert_eq!(code, 0, "{err}");
+    assert!(
+        out.contains("wheel input: design 'ref_1in15_bspline' via the crossing model"),
+        "{out}"
+    );
+    let case = json(&["track", "simulate", "--json"]);
+    let own = json(&["track", "simulate", s, "--json"]);
+    let (p_case, p_own) = (
+        case["p1_kn"].as_f64().unwrap(),
+        own["p1_kn"].as_f64().unwrap(),
+    );
+    assert!((p_case - 318.7).abs() < 1.0, "{p_case}");
+    assert!((p_own - 243.5).abs() < 1.0, "{p_own}");
+    let (_, out, _) = common::frogbench(&["track", "simulate"]);
+    assert!(
+        out.contains("wheel input: the FE case's trajectory (tabulated)"),
+        "{out}"
+    );
+    let wrong = d.join("wrong.toml");
+    std::fs::write(
+        &wrong,
+        text.replace("fe_wheel_input = \"case\"", "fe_wheel_input = \"wing\""),
+    )
+    .unwrap();
+    bad_input(
+        &["track", "simulate", wrong.to_str().unwrap()],
+        &["fe_wheel_input"],
+    );
+}
