@@ -118,7 +118,8 @@ fn bad_contact_inputs() {
             "--mu",
             "0.3",
         ],
-        &["semi-axis"],
+        // The flag, not the engine's parameter (issue 16).
+        &["--a-mm", "found 0"],
     );
     bad_input(
         &[

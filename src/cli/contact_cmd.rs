@@ -163,7 +163,38 @@ pub fn run(cmd: ContactCommand) -> CmdResult {
     }
 }
 
+/// A radius flag, mm: `inf` (flat or straight) or a finite magnitude in 1 mm..=100 m, with a
+/// sign only where `signed` (concave profiles).
+fn radius(flag: &str, r: f64, signed: bool) -> Result<(), CliError> {
+    if r == f64::INFINITY || (signed && r == f64::NEG_INFINITY) {
+        return Ok(());
+    }
+    let lo = if signed { -1e5 } else { 1.0 };
+    super::flags(&[(flag, r, lo, 1e5)])?;
+    if r.abs() < 1.0 {
+        return Err(CliError::Input(format!(
+            "{flag}: expected a radius of at least 1 mm{} (or inf), found {}",
+            if signed { " in magnitude" } else { "" },
+            frogbench_engine::check::show(r)
+        )));
+    }
+    Ok(())
+}
+
 fn hertz(a: &HertzArgs) -> CmdResult {
+    radius("--wheel-radius-mm", a.wheel_radius_mm, false)?;
+    radius("--wheel-lateral-radius-mm", a.wheel_lateral_radius_mm, true)?;
+    radius("--rail-lateral-radius-mm", a.rail_lateral_radius_mm, true)?;
+    radius(
+        "--rail-longitudinal-radius-mm",
+        a.rail_longitudinal_radius_mm,
+        false,
+    )?;
+    super::flags(&[
+        ("--load-kn", a.load_kn, 1e-3, 1e4),
+        ("--young-gpa", a.young_gpa, 1.0, 1e4),
+        ("--poisson", a.poisson, 0.0, 0.5),
+    ])?;
     let mat = Material::new(a.young_gpa * 1e9, a.poisson).map_err(CliError::input)?;
     let pair = MaterialPair::new(mat, mat).map_err(CliError::input)?;
     let curv = Curvatures::from_radii(
@@ -204,6 +235,23 @@ fn hertz(a: &HertzArgs) -> CmdResult {
 }
 
 fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
+    super::flags(&[
+        ("--a-mm", a.a_mm, 1e-3, 1e3),
+        ("--b-mm", a.b_mm, 1e-3, 1e3),
+        ("--load-kn", a.load_kn, 1e-3, 1e4),
+        ("--xi", a.xi, -1.0, 1.0),
+        ("--eta", a.eta, -1.0, 1.0),
+        ("--phi-per-mm", a.phi_per_mm, -1.0, 1.0),
+        ("--mu", a.mu, 0.0, 2.0),
+        ("--shear-gpa", a.shear_gpa, 1.0, 1e4),
+        ("--poisson", a.poisson, 0.0, 0.5),
+    ])?;
+    if !(1..=200).contains(&a.grid.0) || !(1..=200).contains(&a.grid.1) {
+        return Err(CliError::Input(format!(
+            "--grid: expected NX,NY each 1..=200, found {},{}",
+            a.grid.0, a.grid.1
+        )));
+    }
     let c = kalker_coefficients(a.a_mm / a.b_mm, a.poisson).map_err(CliError::input)?;
     let flex = Flexibilities::from_kalker(a.a_mm * 1e-3, a.b_mm * 1e-3, a.shear_gpa * 1e9, &c)
         .map_err(CliError::input)?;

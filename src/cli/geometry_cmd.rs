@@ -104,11 +104,12 @@ pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
     }
 }
 
-/// Parses FROM:TO:STEP (mm) into the list of x positions (m).
-pub fn parse_sweep(s: &str) -> Result<Vec<f64>, CliError> {
+/// Parses FROM:TO:STEP (mm) given to `flag` into the list of positions (m).
+pub fn parse_sweep(flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
     let bad = || {
         CliError::Input(format!(
-            "--sweep: expected FROM:TO:STEP in mm with STEP > 0 and at most 100000 samples, found '{s}'"
+            "{flag}: expected FROM:TO:STEP in mm with STEP > 0, |FROM|, |TO| <= 1000000 and at most \
+             100000 samples, found '{s}'"
         ))
     };
     let v: Vec<f64> = s
@@ -119,13 +120,12 @@ pub fn parse_sweep(s: &str) -> Result<Vec<f64>, CliError> {
     let [from, to, step] = v[..] else {
         return Err(bad());
     };
-    if !(from.is_finite() && to.is_finite() && step.is_finite() && step > 0.0 && to >= from) {
+    let within = |v: f64| v.abs() <= 1e6;
+    if !(within(from) && within(to) && step.is_finite() && step > 0.0 && to >= from) {
         return Err(bad());
     }
-    let n = ((to - from) / step + 1e-9).floor() as usize + 1;
-    if n > 100_000 {
-        return Err(bad());
-    }
+    let n = frogbench_engine::num::count(((to - from) / step + 1e-9).floor() + 1.0, 100_000)
+        .ok_or_else(bad)?;
     Ok((0..n).map(|i| (from + i as f64 * step) * 1e-3).collect())
 }
 
@@ -227,7 +227,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
         };
         return if a.json { to_json(&r) } else { Ok(at_text(&r)) };
     }
-    let xs = parse_sweep(a.sweep.as_deref().unwrap_or_default())?;
+    let xs = parse_sweep("--sweep", a.sweep.as_deref().unwrap_or_default())?;
     let samples: Vec<Sample> = xs.iter().map(|&x| sample(geo.as_ref(), x)).collect();
     if let Some(path) = &a.vdbwn_csv {
         write_vdbwn(path, &session, &samples)?;
@@ -341,11 +341,18 @@ mod tests {
 
     #[test]
     fn sweep_parsing() {
-        let v = parse_sweep("-100:100:50").unwrap();
+        let v = parse_sweep("--sweep", "-100:100:50").unwrap();
         assert_eq!(v.len(), 5);
         assert!((v[0] + 0.1).abs() < 1e-12 && (v[4] - 0.1).abs() < 1e-12);
-        for bad in ["1:2", "0:10:0", "10:0:1", "a:b:c", "0:1e9:0.001"] {
-            assert!(parse_sweep(bad).is_err(), "{bad}");
+        for bad in [
+            "1:2",
+            "0:10:0",
+            "10:0:1",
+            "a:b:c",
+            "0:1e9:0.001",
+            "1e300:1e300:1",
+        ] {
+            assert!(parse_sweep("--sweep", bad).is_err(), "{bad}");
         }
     }
 }

@@ -131,7 +131,7 @@ pub fn run(a: &SweepArgs) -> CmdResult {
     }
     let st = setup(a)?;
     if let Some(xs) = &a.x_sweep {
-        return x_sweep(a, &st, &parse_sweep(xs)?);
+        return x_sweep(a, &st, &parse_sweep("--x-sweep", xs)?);
     }
     let (kinds, tables) = match a.at {
         Some(x_mm) if x_mm.is_finite() => bodies(st.geo.as_ref(), x_mm * 1e-3),
@@ -141,7 +141,7 @@ pub fn run(a: &SweepArgs) -> CmdResult {
     let refs: Vec<&SurfaceTable> = tables.iter().collect();
     let mut rows = Vec::new();
     let mut table = Vec::new();
-    for s in parse_sweep(&a.shift)? {
+    for s in parse_sweep("--shift", &a.shift)? {
         let Some(p) = contact_at_shift(&st.g, &st.wheel, &refs, &st.plain, s) else {
             continue;
         };

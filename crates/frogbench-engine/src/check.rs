@@ -36,7 +36,7 @@ pub fn show(value: f64) -> String {
     };
     let a = value.abs();
     if (1e-3..1e7).contains(&a) {
-        let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
+        let decimals = crate::num::clamp_index(5.0 - a.log10().floor(), 5);
         return trim(&format!("{value:.decimals$}"));
     }
     let sci = format!("{value:.5e}");
@@ -87,6 +87,14 @@ pub fn ranges(positive: &[(&str, f64)], non_negative: &[(&str, f64)]) -> Result<
     }
     for &(k, v) in non_negative {
         self::non_negative(k, v)?;
+    }
+    Ok(())
+}
+
+/// `Err` for the first of `(key, value, lo, hi)` whose value is not finite in `lo..=hi`.
+pub fn within(limits: &[(&str, f64, f64, f64)]) -> Result<(), RangeError> {
+    for &(k, v, lo, hi) in limits {
+        in_range(k, v, lo, hi)?;
     }
     Ok(())
 }

@@ -118,7 +118,7 @@ pub fn parse<T: DeserializeOwned>(
         .trim(csv::Trim::All)
         .from_reader(joined.as_bytes());
     let line_of = |p: Option<&csv::Position>| {
-        p.and_then(|p| lines.get((p.line() as usize).wrapping_sub(1)))
+        p.and_then(|p| lines.get(usize::try_from(p.line()).unwrap_or(0).wrapping_sub(1)))
             .copied()
             .unwrap_or(0)
     };
@@ -209,7 +209,7 @@ fn row<T: DeserializeOwned>(rec: &csv::StringRecord, t: &Table) -> Result<T, Str
     }
     full.deserialize(None).map_err(|e| match e.kind() {
         csv::ErrorKind::Deserialize { err, .. } => {
-            let k = err.field().unwrap_or(0) as usize;
+            let k = usize::try_from(err.field().unwrap_or(0)).unwrap_or(usize::MAX);
             match err.kind() {
                 csv::DeserializeErrorKind::ParseFloat(_)
                 | csv::DeserializeErrorKind::ParseInt(_) => {

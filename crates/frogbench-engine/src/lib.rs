@@ -9,6 +9,10 @@
 //! millimetres and kilonewtons only at the edges, where names say so (`x_mm`). See
 //! `docs/architecture.md` for the modules and the data flow.
 
+// Float casts saturate (`1e300 as usize` is usize::MAX): conversions of values that can come
+// from input go through `num`'s checked helpers (issue 16).
+#![warn(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+
 pub mod check;
 pub mod contact;
 pub mod csvfile;
@@ -18,6 +22,7 @@ pub mod export;
 pub mod fsutil;
 pub mod geometry;
 mod linalg;
+pub mod num;
 pub mod optim;
 pub(crate) mod plot;
 pub mod profile;

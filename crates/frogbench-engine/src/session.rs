@@ -195,7 +195,9 @@ pub struct RunSettings {
     pub output_rate_hz: f64,
     /// Cut-off of the zero-phase low-pass filter applied before the damage indices, Hz.
     pub lowpass_hz: f64,
-    /// Weights `[w1, w2]` of the objective `w1 S/S* + w2 W/W*` (Paper C eq. 14).
+    /// Weights `[w1, w2]` of the objective `w1 S/S* + w2 W/W*` (Paper C eq. 14): exactly two,
+    /// each >= 0, summing to 1.
+    #[serde(deserialize_with = "exactly_two")]
     pub objective_weights: [f64; 2],
     /// The reference design the objectives are normalised by: a name of
     /// `profiles/crossings/` (e.g. "ref_1in15_bspline"), "auto" (the reference with the same
@@ -227,6 +229,17 @@ impl Default for RunSettings {
             numerics: Numerics::default(),
         }
     }
+}
+
+/// Reads `[a, b]` refusing any other count (serde's fixed-size arrays ignore extra elements).
+fn exactly_two<'de, D: serde::Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error> {
+    let v = Vec::<f64>::deserialize(d)?;
+    <[f64; 2]>::try_from(v.as_slice()).map_err(|_| {
+        serde::de::Error::custom(format!(
+            "expected exactly two weights [w1, w2], found {}",
+            v.len()
+        ))
+    })
 }
 
 /// Why a session could not be loaded or saved.
@@ -406,3 +419,5 @@ pub use crate::vehicle::{FrameKind, VehicleKind};
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_limits;

@@ -16,6 +16,7 @@
 
 use super::search::{GeometricContact, NodeReader, SurfaceTable, WheelPlacement};
 use super::ContactError;
+use crate::num::{clamp_index, round_index};
 
 /// Largest number of samples on each side of the deepest point (40 mm at the default grid).
 pub const MAX_SIDE: usize = 200;
@@ -84,7 +85,7 @@ impl GapProfile {
             return None;
         }
         // The node nearest the refined minimum.
-        let i_c = (u.round() as usize).min(rail.z.len() - 1);
+        let i_c = round_index(u, rail.z.len() - 1);
         let (g_c, zw_c) = gap_and_wheel(i_c);
         if !g_c.is_finite() {
             return None;
@@ -110,13 +111,13 @@ impl GapProfile {
         let side = |step: isize, f: &mut Vec<f64>, r: &mut Vec<f64>| {
             let start = f.len();
             let (mut peak, mut at_peak) = (g_c, start);
-            let mut i = i_c as isize;
+            let mut i = i_c;
             loop {
-                i += step;
-                if i < 0 || i as usize >= rail.z.len() || f.len() - start >= MAX_SIDE {
-                    return true;
-                }
-                let (g, zw) = gap_and_wheel(i as usize);
+                i = match i.checked_add_signed(step) {
+                    Some(j) if j < rail.z.len() && f.len() - start < MAX_SIDE => j,
+                    _ => return true,
+                };
+                let (g, zw) = gap_and_wheel(i);
                 if !g.is_finite() {
                     return true;
                 }
@@ -218,7 +219,7 @@ impl GapProfile {
     fn locate(&self, s: f64) -> (usize, f64) {
         let u = ((s - self.s0) / self.ds).clamp(0.0, (self.f.len() - 1) as f64);
         // Nearest sample: u >= 0, so truncating u + 1/2 rounds (without a libm call).
-        let k = ((u + 0.5) as usize).clamp(1, self.f.len().saturating_sub(2).max(1));
+        let k = clamp_index(u + 0.5, usize::MAX).clamp(1, self.f.len().saturating_sub(2).max(1));
         (k, u - k as f64)
     }
 
@@ -246,11 +247,11 @@ impl GapProfile {
         // The first sample strictly on this side of the deepest point.
         let u0 = -self.s0 / self.ds;
         let mut k = if dir > 0 {
-            (u0.floor() + 1.0).max(0.0) as usize
+            clamp_index(u0.floor() + 1.0, n)
         } else {
             match u0.ceil() - 1.0 {
                 u if u < 0.0 => return self.s0,
-                u => u as usize,
+                u => clamp_index(u, n),
             }
         };
         let mut inside = 0.0;
@@ -296,7 +297,7 @@ impl GapProfile {
             } else {
                 (u - 0.5).ceil()
             };
-            let k = (kf.max(0.0) as usize).clamp(1, n - 2);
+            let k = clamp_index(kf, n).clamp(1, n - 2);
             let last = if (k == 1 && dir < 0.0) || (k + 2 == n && dir > 0.0) {
                 u_end
             } else if dir > 0.0 {

@@ -98,7 +98,8 @@ fn from_table(t: &Table, case: usize, g: f64, nu: f64) -> [f64; 3] {
     let s = 10.0 * g;
     let lower = s.floor().clamp(1.0, 9.0);
     let fac = s - lower;
-    let (r0, r1) = (&t[case][lower as usize - 1], &t[case][lower as usize]);
+    let i = crate::num::clamp_index(lower, 9);
+    let (r0, r1) = (&t[case][i - 1], &t[case][i]);
     let mut out = [0.0; 3];
     for (k, o) in out.iter_mut().enumerate() {
         let c = [0, 1, 2].map(|n| (1.0 - fac) * r0[k][n] + fac * r1[k][n]);

@@ -113,7 +113,7 @@ pub fn eps_of(q: f64) -> (f64, f64) {
             .collect()
     });
     let u = ((q.ln() - LO) / STEP).clamp(0.0, (N - 1) as f64);
-    let i = (u as usize).min(N - 2);
+    let i = crate::num::floor_index(u, N - 2);
     let f = u - i as f64;
     let (a, b) = (t[i], t[i + 1]);
     (a.0 + f * (b.0 - a.0), a.1 + f * (b.1 - a.1))

@@ -9,7 +9,7 @@ fn rel(x: f64, y: f64) -> f64 {
 
 /// A sampled separation `f(s)` over `[-l, l]` at step `ds`, constant radius `r`.
 fn profile(f: impl Fn(f64) -> f64, l: f64, ds: f64, r: f64, delta: f64) -> GapProfile {
-    let n = (l / ds).round() as usize;
+    let n = crate::num::round_index(l / ds, 1 << 20);
     let s0 = -(n as f64) * ds;
     let v = (0..=2 * n).map(|k| f(s0 + k as f64 * ds)).collect();
     GapProfile::from_samples(s0, ds, v, vec![r; 2 * n + 1], delta)

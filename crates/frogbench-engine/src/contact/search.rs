@@ -14,10 +14,14 @@
 //! side) is the curvature of the surfaces as the contact patch "sees" them, and varies
 //! continuously with the contact position (tested in this module).
 
+use crate::num::{ceil_index, clamp_i64, floor_index};
 use crate::profile::{Profile, ProfileKind};
 
 /// Default grid step of surface tables, m.
 pub const DEFAULT_GRID: f64 = 0.2e-3;
+/// The most samples of a surface table (200 m at the default step; a wheel or rail is some
+/// 150 mm wide).
+pub const MAX_TABLE: usize = 1_000_000;
 /// Half-width of the window of the curvature fit, m.
 pub const CURVATURE_WINDOW: f64 = 2.0e-3;
 
@@ -38,7 +42,7 @@ impl SurfaceTable {
     /// a wheel) at step `dy` (m) over its lateral extent.
     pub fn from_profile(p: &Profile, dy: f64) -> SurfaceTable {
         let b = p.bbox();
-        let n = ((b.y_max - b.y_min) / dy).floor() as usize + 1;
+        let n = floor_index((b.y_max - b.y_min) / dy, MAX_TABLE - 1) + 1;
         let z = p.envelope_on_grid(b.y_min, dy, n);
         SurfaceTable { y0: b.y_min, dy, z }
     }
@@ -52,16 +56,16 @@ impl SurfaceTable {
     #[inline]
     pub fn z_at(&self, y: f64) -> f64 {
         let u = (y - self.y0) / self.dy;
-        if u.is_nan() || u < 0.0 {
+        let Some(last) = self.z.len().checked_sub(1) else {
+            return f64::NAN;
+        };
+        // NaN, before the first or beyond the last sample (also u = 1e300: no saturating cast).
+        if !(u >= 0.0 && u <= last as f64) {
             return f64::NAN;
         }
-        let i = u as usize;
-        if i + 1 >= self.z.len() {
-            return if i + 1 == self.z.len() && u == i as f64 {
-                self.z[i]
-            } else {
-                f64::NAN
-            };
+        let i = floor_index(u, last);
+        if i == last {
+            return self.z[i];
         }
         let f = u - i as f64;
         self.z[i] + f * (self.z[i + 1] - self.z[i])
@@ -87,13 +91,18 @@ pub(crate) struct NodeReader<'a> {
     shift: Option<(isize, f64)>,
 }
 
+/// `x` (a whole number below 1e15 in magnitude) as an `isize`.
+fn clamp_isize(x: f64) -> isize {
+    isize::try_from(clamp_i64(x)).unwrap_or(0)
+}
+
 impl<'a> NodeReader<'a> {
     /// The reader of `wheel` on the grid of `rail` for the wheel at `at_y` (m).
     pub(crate) fn new(wheel: &'a SurfaceTable, rail: &SurfaceTable, at_y: f64) -> Self {
         let u0 = (rail.y0 - at_y - wheel.y0) / wheel.dy;
         let shift = (wheel.dy == rail.dy && u0.is_finite() && u0.abs() < 1e15).then(|| {
             let j0 = u0.floor();
-            (j0 as isize, u0 - j0)
+            (clamp_isize(j0), u0 - j0)
         });
         NodeReader {
             table: wheel,
@@ -128,10 +137,11 @@ impl<'a> NodeReader<'a> {
         let (lo, hi) = match self.shift {
             Some((j0, f)) => {
                 let z = &self.table.z;
-                let lo = i0.max((-j0).max(0) as usize);
-                let hi = (i1 + 1).min((z.len() as isize - 1 - j0).max(0) as usize);
+                let lo = i0.max((-j0).max(0).cast_unsigned());
+                let hi = (i1 + 1).min(z.len().saturating_sub(1).saturating_add_signed(-j0));
                 if lo < hi {
-                    let w = &z[(j0 + lo as isize) as usize..];
+                    // j0 + lo >= 0 by the choice of lo.
+                    let w = &z[lo.saturating_add_signed(j0)..];
                     for (k, (o, w)) in out[lo - i0..hi - i0]
                         .iter_mut()
                         .zip(w.windows(2))
@@ -158,11 +168,9 @@ impl<'a> NodeReader<'a> {
             return self.table.z_at(self.y_wheel(i));
         };
         let z = &self.table.z;
-        let j = j0 + i as isize;
-        if j < 0 {
+        let Some(j) = i.checked_add_signed(j0) else {
             return f64::NAN;
-        }
-        let j = j as usize;
+        };
         if j + 1 < z.len() {
             z[j] + f * (z[j + 1] - z[j])
         } else if j + 1 == z.len() && f == 0.0 {
@@ -266,8 +274,8 @@ fn search_body(
     if hi <= lo {
         return;
     }
-    let i0 = ((lo - rail.y0) / rail.dy).ceil() as usize;
-    let i1 = (((hi - rail.y0) / rail.dy).floor() as usize).min(rail.z.len() - 1);
+    let i0 = ceil_index((lo - rail.y0) / rail.dy, rail.z.len() - 1);
+    let i1 = floor_index((hi - rail.y0) / rail.dy, rail.z.len() - 1);
     if i1 < i0 + 2 {
         return;
     }
@@ -402,7 +410,7 @@ fn refine(
         }
     }
     // Least-squares parabola g = c0 + c1 u + c2 u^2 over the window (u = y' - y).
-    let half = (st.curvature_window / dy).round().max(2.0) as i64;
+    let half = clamp_i64((st.curvature_window / dy).round().clamp(2.0, 1e4));
     let (mut s0, mut s1, mut s2, mut s3, mut s4) = (0.0, 0.0, 0.0, 0.0, 0.0);
     let (mut t0, mut t1, mut t2) = (0.0, 0.0, 0.0);
     for k in -half..=half {
@@ -575,7 +583,7 @@ mod tests {
     }
 
     fn table(f: impl Fn(f64) -> f64, y0: f64, y1: f64) -> SurfaceTable {
-        let n = ((y1 - y0) / DEFAULT_GRID).round() as usize + 1;
+        let n = crate::num::round_index((y1 - y0) / DEFAULT_GRID, MAX_TABLE) + 1;
         SurfaceTable {
             y0,
             dy: DEFAULT_GRID,

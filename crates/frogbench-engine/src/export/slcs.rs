@@ -30,16 +30,17 @@ pub fn slice_positions(range: (f64, f64), step: f64) -> Result<Vec<f64>, ExportE
         )));
     }
     let (lo, hi) = range;
-    let n = ((hi - lo) / step).ceil() as usize + 2;
-    if n > MAX_SLICES {
+    let n = ((hi - lo) / step).ceil() + 2.0;
+    if crate::num::count(n, MAX_SLICES).is_none() {
         return Err(ExportError::Options(format!(
-            "a slice step of {} mm gives {n} slices over the crossing; at most {MAX_SLICES}",
-            step * 1e3
+            "a slice step of {} mm gives {} slices over the crossing; at most {MAX_SLICES}",
+            crate::check::show(step * 1e3),
+            crate::check::show(n)
         )));
     }
     // Grid points closer than 1 mm to an end are left out (the end is kept).
-    let k0 = (lo / step).ceil() as i64;
-    let k1 = (hi / step).floor() as i64;
+    let k0 = crate::num::clamp_i64((lo / step).ceil());
+    let k1 = crate::num::clamp_i64((hi / step).floor());
     let mut v = vec![lo];
     v.extend(
         (k0..=k1)

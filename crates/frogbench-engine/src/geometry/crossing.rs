@@ -114,7 +114,8 @@ impl Crossing {
             rail,
             tilt,
         };
-        let n = (c.long.x_end / CHECK_STEP).ceil() as usize;
+        let n =
+            crate::num::ceil_index(c.long.x_end / CHECK_STEP, crate::contact::search::MAX_TABLE);
         for i in 0..=n {
             let x = (i as f64 * CHECK_STEP).min(c.long.x_end);
             c.nose_profile(x)?;

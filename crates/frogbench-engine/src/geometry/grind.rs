@@ -232,17 +232,17 @@ impl GrindSettings {
             });
         }
         let n = ((hi - lo) / self.step).floor() + 1.0;
-        if n > MAX_SAMPLES as f64 {
+        let Some(n) = crate::num::count(n, MAX_SAMPLES) else {
             return Err(invalid(
                 "--step-mm",
                 self.step * 1e3,
                 &format!(
-                    "gives {n:.0} sections over {:.0} mm: too many",
+                    "gives {} sections over {:.0} mm: too many",
+                    crate::check::show(n),
                     (hi - lo) * 1e3
                 ),
             ));
-        }
-        let n = n as usize;
+        };
         let mut xs: Vec<f64> = (0..n).map(|i| lo + i as f64 * self.step).collect();
         if hi - xs[n - 1] > 1e-9 {
             xs.push(hi);
@@ -334,13 +334,18 @@ fn envelope(bodies: &[&Body], y0: f64, dy: f64, n: usize, floor: f64) -> Vec<f64
                 continue;
             }
             let (lo, hi) = (ya.min(yb), ya.max(yb));
-            let i0 = ((lo - y0) / dy).ceil().clamp(0.0, last + 1.0) as usize;
+            let i0 = crate::num::ceil_index((lo - y0) / dy, z.len());
             let i1 = ((hi - y0) / dy).floor().min(last);
             if i1 < 0.0 {
                 continue;
             }
             let slope = (zb - za) / (yb - ya);
-            for (j, s) in z.iter_mut().enumerate().take(i1 as usize + 1).skip(i0) {
+            for (j, s) in z
+                .iter_mut()
+                .enumerate()
+                .take(crate::num::clamp_index(i1, usize::MAX - 1) + 1)
+                .skip(i0)
+            {
                 let v = za + slope * (y0 + j as f64 * dy - ya);
                 if v > *s {
                     *s = v;
@@ -375,14 +380,17 @@ fn compare(
     // precision of a file (a slice export rounds to 1e-6 mm) are both on the grid.
     let (lo, hi) = (dlo.min(mlo) + EDGE, dhi.max(mhi) - EDGE);
     let n = ((hi - lo) / s.dy).ceil() + 1.0;
-    if n > MAX_SAMPLES as f64 {
+    let Some(n) = crate::num::count(n, MAX_SAMPLES) else {
         return Err(invalid(
             "--dy-mm",
             s.dy * 1e3,
-            &format!("gives {n:.0} lateral points over {:.0} mm", (hi - lo) * 1e3),
+            &format!(
+                "gives {} lateral points over {:.0} mm",
+                crate::check::show(n),
+                (hi - lo) * 1e3
+            ),
         ));
-    }
-    let n = n as usize;
+    };
     let zd = envelope(design, lo, s.dy, n, floor);
     let zm = envelope(measured, lo, s.dy, n, floor);
     let vertical = zm.iter().zip(&zd).map(|(m, d)| m - d);

@@ -161,7 +161,11 @@ impl SetModel {
                 .flatten()
                 .map(|(a, b)| b - a)
                 .fold(0.0, f64::max);
-            let n = ((longest / RESAMPLE_STEP).ceil() as usize + 1).max(4);
+            let n = (crate::num::ceil_index(
+                longest / RESAMPLE_STEP,
+                crate::contact::search::MAX_TABLE,
+            ) + 1)
+                .max(4);
             let mut runs = Vec::new();
             let mut s = 0;
             while s < xs.len() {

@@ -297,7 +297,7 @@ fn the_surface_is_continuous_along_the_track() {
     for name in ["ref_1in15_bspline", "ref_1in15_semi_ellipse"] {
         let c = crossing(name);
         let dx = 0.25e-3;
-        let n = (c.x_end() / dx) as usize;
+        let n = crate::num::floor_index(c.x_end() / dx, 1 << 20);
         let mut prev: Option<Vec<[f64; 2]>> = None;
         for i in 0..=n {
             let x = i as f64 * dx;

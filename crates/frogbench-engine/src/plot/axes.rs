@@ -25,15 +25,19 @@ pub(crate) fn ticks(range: (f64, f64), step: f64) -> Vec<f64> {
     if !(step > 0.0 && range.0.is_finite() && range.1.is_finite()) {
         return Vec::new();
     }
-    let first = (range.0 / step - 1e-9).ceil() as i64;
-    let last = (range.1 / step + 1e-9).floor() as i64;
+    let first = crate::num::clamp_i64((range.0 / step - 1e-9).ceil());
+    let last = crate::num::clamp_i64((range.1 / step + 1e-9).floor());
+    // An axis has a handful of ticks; a step far too small for its range gives none.
+    if last.saturating_sub(first) > 10_000 {
+        return Vec::new();
+    }
     (first..=last).map(|k| k as f64 * step).collect()
 }
 
 /// The label of tick `v` on an axis with ticks `step` apart: as many decimals as the step
 /// needs, no "-0".
 pub(crate) fn tick_label(v: f64, step: f64) -> String {
-    let decimals = (-(step.log10() + 1e-9).floor()).max(0.0) as usize;
+    let decimals = crate::num::clamp_index(-(step.log10() + 1e-9).floor(), 17);
     format!("{:.decimals$}", (v / step).round() * step + 0.0)
 }
 

@@ -121,6 +121,11 @@ pub struct Profile {
     pieces: Vec<Piece>,
 }
 
+/// The most points a resampling of one profile piece makes (500 m at 0.5 mm; a profile is
+/// some 150 mm long): a cap, so that a step or a length from a bad file cannot ask for
+/// unbounded memory.
+pub const MAX_RESAMPLE: usize = 1_000_000;
+
 /// Tangent-angle jump above which a break point counts as a kink, rad (0.5 degree).
 pub const KINK_ANGLE: f64 = 0.5 * std::f64::consts::PI / 180.0;
 
@@ -328,12 +333,12 @@ impl Profile {
                     continue;
                 }
                 let (lo, hi) = (ya.min(yb), ya.max(yb));
-                let i0 = ((lo - y0) / dy).ceil().max(0.0) as usize;
+                let i0 = crate::num::ceil_index((lo - y0) / dy, n);
                 let i1 = ((hi - y0) / dy).floor();
                 if i1 < 0.0 {
                     continue;
                 }
-                let i1 = (i1 as usize).min(n - 1);
+                let i1 = crate::num::clamp_index(i1, n - 1);
                 for (j, slot) in out.iter_mut().enumerate().take(i1 + 1).skip(i0) {
                     let y = y0 + j as f64 * dy;
                     let z = self.solve_y(piece, i - piece.first, y).z;
@@ -387,7 +392,7 @@ impl Profile {
         let mut breaks = Vec::new();
         for piece in &self.pieces {
             let (t0, t1) = piece.y.range();
-            let n = (((t1 - t0) / ds).ceil() as usize).max(1);
+            let n = crate::num::ceil_index((t1 - t0) / ds, MAX_RESAMPLE).max(1);
             if !pts.is_empty() {
                 breaks.push(pts.len() - 1);
                 pts.pop();

@@ -156,7 +156,7 @@ impl Element {
         match *self {
             Element::Line { from, to } => {
                 let len = (to[0] - from[0]).hypot(to[1] - from[1]);
-                let n = ((len / ds).ceil() as usize).max(1);
+                let n = crate::num::ceil_index(len / ds, super::MAX_RESAMPLE).max(1);
                 (1..=n)
                     .map(|j| {
                         let t = j as f64 / n as f64;
@@ -183,7 +183,8 @@ impl Element {
                 while a1 - a0 < -pi {
                     a1 += 2.0 * pi;
                 }
-                let n = (((a1 - a0).abs() * r / ds).ceil() as usize).max(1);
+                let n =
+                    crate::num::ceil_index((a1 - a0).abs() * r / ds, super::MAX_RESAMPLE).max(1);
                 (1..=n)
                     .map(|j| {
                         if j == n {

@@ -37,7 +37,27 @@ pub struct XGrid {
     pub step: f64,
 }
 
+/// The most positions of an [`XGrid`] (1 km every mm); [`XGrid::check`] refuses more.
+pub const MAX_POINTS: usize = 1_000_000;
+
 impl XGrid {
+    /// `Err` (naming the figure) when the grid has more than [`MAX_POINTS`] positions or a
+    /// step or end that is not finite; the keys are the CLI's `--from`, `--to`, `--step`.
+    pub fn check(&self) -> Result<(), String> {
+        let n = (self.end - self.start) / self.step;
+        match crate::num::count(n.floor(), MAX_POINTS) {
+            Some(_) if self.step > 0.0 && self.start.is_finite() => Ok(()),
+            _ => Err(format!(
+                "a sweep from {} to {} m every {} m has {} positions: expected a positive \
+                 step and at most {MAX_POINTS}",
+                crate::check::show(self.start),
+                crate::check::show(self.end),
+                crate::check::show(self.step),
+                crate::check::show(n.floor() + 1.0)
+            )),
+        }
+    }
+
     /// The workbench's fast grid: every 5 mm from 300 mm before TP to 1200 mm after it.
     pub fn fast() -> XGrid {
         XGrid {
@@ -52,7 +72,8 @@ impl XGrid {
         if !(self.step > 0.0 && self.end >= self.start) {
             return Vec::new();
         }
-        let n = ((self.end - self.start) / self.step + 1e-9).floor() as usize;
+        // Bounded: a grid [`XGrid::check`] refuses is cut at MAX_POINTS positions.
+        let n = crate::num::floor_index((self.end - self.start) / self.step + 1e-9, MAX_POINTS);
         (0..=n).map(|i| self.start + i as f64 * self.step).collect()
     }
 }

@@ -73,7 +73,7 @@ fn out_of_range_values_name_the_key() {
             "run.speed_kmh",
             "speed_kmh = 140.0",
             "0.0",
-            "a positive number, found 0",
+            "1..=600, found 0",
         ),
         (
             "run.numerics.table_step_mm",

@@ -5,6 +5,10 @@ use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
 
+/// The largest |x| of a passage's start and end and of the crossing zone, m from TP (a turnout
+/// is some 50 m long; the passage budget of [`crate::sim::MAX_OUTPUT_SAMPLES`] bounds the rest).
+pub const X_LIMIT_M: f64 = 1000.0;
+
 impl Session {
     /// Checks ranges and combinations, naming the key of the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
@@ -34,47 +38,15 @@ impl Session {
                 }
             }
         }
-        let positive = [
-            (
-                "vehicle.static_wheel_load_kn",
-                self.vehicle.static_wheel_load_kn,
-            ),
-            ("vehicle.wheel_radius_mm", self.vehicle.wheel_radius_mm),
-            (
-                "vehicle.flange_back_distance_mm",
-                self.vehicle.flange_back_distance_mm,
-            ),
-            (
-                "track.rail_pad_stiffness_mn_per_m",
-                self.track.rail_pad_stiffness_mn_per_m,
-            ),
-            (
-                "track.ballast_stiffness_mn_per_m",
-                self.track.ballast_stiffness_mn_per_m,
-            ),
-            ("track.gauge_mm", self.track.gauge_mm),
-            ("run.speed_kmh", self.run.speed_kmh),
-            ("run.output_rate_hz", self.run.output_rate_hz),
-            ("run.lowpass_hz", self.run.lowpass_hz),
-        ];
-        let non_negative = [
-            (
-                "track.rail_pad_damping_kns_per_m",
-                self.track.rail_pad_damping_kns_per_m,
-            ),
-            (
-                "track.ballast_damping_kns_per_m",
-                self.track.ballast_damping_kns_per_m,
-            ),
-            ("run.friction", self.run.friction),
-        ];
-        check::ranges(&positive, &non_negative).map_err(|e: RangeError| bad(&e.key, e.why()))?;
-        if self.run.x_end_m.partial_cmp(&self.run.x_start_m) != Some(std::cmp::Ordering::Greater) {
+        let r = &self.run;
+        check::within(&self.physical_ranges()).map_err(|e: RangeError| bad(&e.key, e.why()))?;
+        if r.x_end_m.partial_cmp(&r.x_start_m) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(
                 "run.x_end_m",
                 format!(
                     "must be beyond run.x_start_m ({} m), found {} m",
-                    self.run.x_start_m, self.run.x_end_m
+                    check::show(r.x_start_m),
+                    check::show(r.x_end_m)
                 ),
             ));
         }
@@ -83,8 +55,8 @@ impl Session {
                 "run.lowpass_hz",
                 format!(
                     "must be below half the output rate ({} Hz), found {} Hz",
-                    0.5 * self.run.output_rate_hz,
-                    self.run.lowpass_hz
+                    check::show(0.5 * self.run.output_rate_hz),
+                    check::show(self.run.lowpass_hz)
                 ),
             ));
         }
@@ -94,6 +66,60 @@ impl Session {
             .resolve()
             .map(|_| ())
             .map_err(|e| bad("crossing", e.to_string()))
+    }
+
+    /// The physical range of every plain number of the vehicle, track and run settings: key,
+    /// value, lowest and highest accepted (in the key's unit). Far wider than any real railway
+    /// (gauges 600-1676 mm, wheel loads up to ~170 kN, speeds up to ~400 km/h), narrow enough
+    /// that no value asks for unbounded memory or time or overflows a conversion.
+    fn physical_ranges(&self) -> [(&'static str, f64, f64, f64); 14] {
+        let (v, t, r) = (&self.vehicle, &self.track, &self.run);
+        [
+            (
+                "vehicle.static_wheel_load_kn",
+                v.static_wheel_load_kn,
+                1.0,
+                500.0,
+            ),
+            ("vehicle.wheel_radius_mm", v.wheel_radius_mm, 100.0, 1000.0),
+            (
+                "vehicle.flange_back_distance_mm",
+                v.flange_back_distance_mm,
+                400.0,
+                2000.0,
+            ),
+            (
+                "track.rail_pad_stiffness_mn_per_m",
+                t.rail_pad_stiffness_mn_per_m,
+                0.1,
+                1e5,
+            ),
+            (
+                "track.ballast_stiffness_mn_per_m",
+                t.ballast_stiffness_mn_per_m,
+                0.1,
+                1e5,
+            ),
+            (
+                "track.rail_pad_damping_kns_per_m",
+                t.rail_pad_damping_kns_per_m,
+                0.0,
+                1e5,
+            ),
+            (
+                "track.ballast_damping_kns_per_m",
+                t.ballast_damping_kns_per_m,
+                0.0,
+                1e5,
+            ),
+            ("track.gauge_mm", t.gauge_mm, 500.0, 2000.0),
+            ("run.speed_kmh", r.speed_kmh, 1.0, 600.0),
+            ("run.x_start_m", r.x_start_m, -X_LIMIT_M, X_LIMIT_M),
+            ("run.x_end_m", r.x_end_m, -X_LIMIT_M, X_LIMIT_M),
+            ("run.output_rate_hz", r.output_rate_hz, 10.0, 1e6),
+            ("run.lowpass_hz", r.lowpass_hz, 0.1, 5e5),
+            ("run.friction", r.friction, 0.0, 1.0),
+        ]
     }
 
     /// Checks the measured crossing's slice-set options, naming the key.
@@ -180,25 +206,37 @@ impl Session {
         };
         let r = &self.run;
         let w = r.objective_weights;
-        if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && w[0] + w[1] > 0.0) {
+        if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && (w[0] + w[1] - 1.0).abs() <= 1e-6) {
             return Err(bad(
                 "run.objective_weights",
-                format!("expected two numbers >= 0, not both 0, found {w:?}"),
+                format!(
+                    "expected two weights >= 0 that sum to 1 (e.g. [0.5, 0.5]), found [{}, {}]",
+                    check::show(w[0]),
+                    check::show(w[1])
+                ),
             ));
         }
         let z = r.impact_zone_mm;
-        if !(z[0].is_finite() && z[1].is_finite() && z[0] > 0.0 && z[1] > z[0]) {
+        if !(z[0].is_finite() && z[1] <= 1e5 && z[0] > 0.0 && z[1] > z[0]) {
             return Err(bad(
                 "run.impact_zone_mm",
-                format!("expected [from, to] with 0 < from < to, found {z:?}"),
+                format!(
+                    "expected [from, to] with 0 < from < to <= 100000 mm, found [{}, {}]",
+                    check::show(z[0]),
+                    check::show(z[1])
+                ),
             ));
         }
         let n = &r.numerics;
         let f = n.fine_zone_m;
-        if !(f[0].is_finite() && f[1].is_finite() && f[1] > f[0]) {
+        if !(f[0] >= -X_LIMIT_M && f[1] <= X_LIMIT_M && f[1] > f[0]) {
             return Err(bad(
                 "run.numerics.fine_zone_m",
-                format!("expected [from, to] with from < to, found {f:?}"),
+                format!(
+                    "expected [from, to] with -{X_LIMIT_M} m <= from < to <= {X_LIMIT_M} m, found [{}, {}]",
+                    check::show(f[0]),
+                    check::show(f[1])
+                ),
             ));
         }
         let period_us = 1e6 / r.output_rate_hz;
@@ -211,7 +249,9 @@ impl Session {
                 return Err(bad(
                     key,
                     format!(
-                        "must divide the output period ({period_us} us) into at most 10000 steps, found {h}"
+                        "must divide the output period ({} us) into at most 10000 steps, found {}",
+                        check::show(period_us),
+                        check::show(h)
                     ),
                 ));
             }

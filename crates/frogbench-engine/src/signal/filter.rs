@@ -132,7 +132,7 @@ mod tests {
         for order in [2, 4] {
             let expect = |f: f64| {
                 let r = (PI * f / fs).tan() / (PI * fc / fs).tan();
-                1.0 / (1.0 + r.powi(2 * order as i32))
+                1.0 / (1.0 + r.powi(2 * i32::try_from(order).unwrap_or(i32::MAX / 2)))
             };
             for f in [50.0, 250.0, 500.0, 1000.0] {
                 let (g, phase) = response(f, fs, fc, order);

@@ -14,6 +14,7 @@
 
 pub mod alignment;
 pub mod assemble;
+pub mod budget;
 pub mod integrate;
 pub mod model;
 mod numerics;
@@ -22,6 +23,7 @@ pub mod series;
 mod statics;
 pub mod wheel;
 
+pub use budget::{MAX_OUTPUT_SAMPLES, MAX_TIME_STEPS};
 pub use numerics::Numerics;
 
 use crate::contact::search::{SurfaceTable, DEFAULT_GRID};
@@ -174,6 +176,14 @@ impl Prepared {
         let vehicle = p.vehicle;
         let track = MovingTrack::new(p.track_data, p.rail_pad, p.ballast);
         let n = &p.numerics;
+        // The budget first: nothing is tabulated for a passage that cannot run.
+        let stepping = budget::stepping(
+            (p.x_start, p.x_end),
+            p.speed,
+            p.output_rate,
+            (n.fine_step_us, n.far_step_us),
+            (n.fine_zone_m[0], n.fine_zone_m[1]),
+        )?;
         let r0 = p.wheel_radius;
         let gauge = p.gauge;
         let q = p.static_wheel_load;
@@ -247,16 +257,6 @@ impl Prepared {
         };
         m.init_masses();
         let (q0, v0) = statics::equilibrium(&mut m, q)?;
-        let period = 1.0 / p.output_rate;
-        let sub = |us: f64| ((period * 1e6 / us).round() as usize).max(1);
-        let duration = (p.x_end - p.x_start) / speed;
-        let stepping = integrate::Stepping {
-            period,
-            fine_sub: sub(n.fine_step_us),
-            far_sub: sub(n.far_step_us),
-            zone: (n.fine_zone_m[0], n.fine_zone_m[1]),
-            intervals: (duration / period + 1e-9).floor() as usize,
-        };
         Ok(Prepared {
             geometry: geo,
             model: m,

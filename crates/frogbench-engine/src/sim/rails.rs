@@ -88,12 +88,12 @@ impl RailView {
 /// Samples `p` on the grid `k dy` over its lateral extent within [`CROP`].
 fn section(kind: BodyKind, p: &Profile, dy: f64) -> Option<Section> {
     let b = p.bbox();
-    let k0 = (b.y_min.max(CROP.0) / dy).ceil() as i64;
-    let k1 = (b.y_max.min(CROP.1) / dy).floor() as i64;
+    let k0 = crate::num::clamp_i64((b.y_min.max(CROP.0) / dy).ceil());
+    let k1 = crate::num::clamp_i64((b.y_max.min(CROP.1) / dy).floor());
     if k1 < k0 + 2 {
         return None;
     }
-    let n = (k1 - k0 + 1) as usize;
+    let n = crate::num::unsigned(k1 - k0 + 1);
     Some(Section {
         kind,
         k0,
@@ -107,8 +107,8 @@ fn merge(a: Section, b: Section) -> Section {
     let k1 = (a.k0 + a.z.len() as i64).max(b.k0 + b.z.len() as i64);
     let get = |s: &Section, k: i64| {
         let i = k - s.k0;
-        if i >= 0 && (i as usize) < s.z.len() {
-            s.z[i as usize]
+        if let Some(&z) = usize::try_from(i).ok().and_then(|i| s.z.get(i)) {
+            z
         } else {
             f64::NAN
         }
@@ -145,7 +145,7 @@ impl RailTables {
     pub fn new(geo: &dyn CrossingGeometry, dx: f64, dy: f64) -> RailTables {
         let (a, b) = geo.x_range();
         let x0 = a - dx;
-        let stations = ((b - a) / dx).ceil() as usize + 3;
+        let stations = crate::num::ceil_index((b - a) / dx, crate::contact::search::MAX_TABLE) + 3;
         let mut channels: [Vec<Option<Section>>; 2] = [Vec::new(), Vec::new()];
         for j in 0..stations {
             let x = x0 + j as f64 * dx;
@@ -217,7 +217,7 @@ impl RailTables {
             return;
         }
         let u = (x - self.x0) / self.dx;
-        let i = (u.floor() as usize).min(self.stations - 2);
+        let i = crate::num::floor_index(u, self.stations - 2);
         let t = u - i as f64;
         let mut used = 0;
         for c in 0..2 {
@@ -277,7 +277,7 @@ fn catmull_rom(t: f64) -> [f64; 4] {
 fn blend(s: &[&Section], w: &[f64], dy: f64, out: &mut SurfaceTable) {
     let k0 = s.iter().map(|q| q.k0).min().unwrap_or(0);
     let k1 = s.iter().map(|q| q.k0 + q.z.len() as i64).max().unwrap_or(0);
-    let n = (k1 - k0).max(0) as usize;
+    let n = crate::num::unsigned(k1 - k0);
     out.z.clear();
     // NaN outside the common range of the sections; inside it the weighted sum in section
     // order.
@@ -285,10 +285,11 @@ fn blend(s: &[&Section], w: &[f64], dy: f64, out: &mut SurfaceTable) {
     let lo = s.iter().map(|q| q.k0).max().unwrap_or(0);
     let hi = s.iter().map(|q| q.k0 + q.z.len() as i64).min().unwrap_or(0);
     if hi > lo {
-        let common = &mut out.z[(lo - k0) as usize..(hi - k0) as usize];
+        // k0 <= lo < hi <= k1: in range.
+        let common = &mut out.z[crate::num::unsigned(lo - k0)..crate::num::unsigned(hi - k0)];
         common.fill(0.0);
         for (q, &wj) in s.iter().zip(w) {
-            let from = (lo - q.k0) as usize;
+            let from = crate::num::unsigned(lo - q.k0);
             for (o, &v) in common.iter_mut().zip(&q.z[from..]) {
                 *o += wj * v;
             }

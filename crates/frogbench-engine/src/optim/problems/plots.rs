@@ -65,7 +65,7 @@ pub fn history_svg(h: &History, title: &str) -> String {
         if k < 0 {
             start
         } else {
-            h.iterations[k as usize].points.last()
+            h.iterations.get(crate::num::unsigned(k))?.points.last()
         }
     };
     let ks = || -1..h.iterations.len() as i64;

@@ -411,12 +411,33 @@ pub(crate) fn load(
         "ban" | "prr" => Some(ProfileKind::Rail),
         _ => None,
     };
-    let kind = opts.kind.or(parsed.kind).or(ext_kind).ok_or_else(|| {
+    let word = |k: ProfileKind| match k {
+        ProfileKind::Wheel => "wheel",
+        ProfileKind::Rail => "rail",
+    };
+    let file_kind = parsed
+        .kind
+        .map(|k| (k, "its kind line or SIMPACK type"))
+        .or(ext_kind.map(|k| (k, "its extension")));
+    if let (Some(asked), Some((found, by))) = (opts.kind, file_kind) {
+        if asked != found {
+            return Err(IoError::new(
+                path,
+                None,
+                IoReason::Invalid(format!(
+                    "read as a {} (--kind {0}, or the session key naming it), but {by} says {}",
+                    word(asked),
+                    word(found)
+                )),
+            ));
+        }
+    }
+    let kind = opts.kind.or(file_kind.map(|k| k.0)).ok_or_else(|| {
         IoError::new(
             path,
             None,
             IoReason::Invalid(
-                "cannot tell a wheel from a rail: give ReadOptions::kind or a '# kind: wheel' \
+                "cannot tell a wheel from a rail: give --kind wheel|rail or a '# kind: wheel' \
                  / '# kind: rail' line"
                     .into(),
             ),

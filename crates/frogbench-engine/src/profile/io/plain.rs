@@ -195,8 +195,8 @@ fn column_header(
         if t.name.is_some() {
             col += 1;
         }
-        if let (Some(u), 0..=1) = (t.unit, col) {
-            units[col as usize] = Some(u);
+        if let (Some(u), Ok(c @ 0..=1)) = (t.unit, usize::try_from(col)) {
+            units[c] = Some(u);
         }
     }
     *z_down = names[1] == "F";

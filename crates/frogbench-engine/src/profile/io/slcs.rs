@@ -396,7 +396,9 @@ pub(crate) fn load_layout(
 
 /// A non-negative whole number given as a float.
 fn count(x: f64) -> Option<usize> {
-    (x >= 0.0 && x.fract() == 0.0 && x < 1e9).then_some(x as usize)
+    (x.fract() == 0.0)
+        .then(|| crate::num::count(x, 999_999_999))
+        .flatten()
 }
 
 /// `U_SLC 'file'` (or with double quotes): the position (if it reads) and the file name; `None`

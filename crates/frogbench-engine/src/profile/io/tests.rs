@@ -413,7 +413,7 @@ fn empty_binary_and_junk_inputs_give_errors() {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
-            s.push_str(alphabet[(state % alphabet.len() as u64) as usize]);
+            s.push_str(alphabet[usize::try_from(state % alphabet.len() as u64).unwrap_or(0)]);
         }
         for name in ["j.csv", "j.whl", "j.prr", "j.txt"] {
             let _ = parse_profile(&s, name, None, &opts);

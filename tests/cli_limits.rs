@@ -1,0 +1,158 @@
+//! Issue 16: the CLI refuses values that ask for unbounded memory or time, or that make no
+//! physical sense, with exit 2 and a message naming the flag or the session key (and its line).
+
+mod common;
+use common::{bad_input, temp_dir};
+
+/// The default session with `from` replaced by `to`, written to a fresh folder.
+fn session_with(tag: &str, from: &str, to: &str) -> String {
+    let text = frogbench_engine::session::DEFAULT_TOML;
+    assert!(text.contains(from), "test setup: {from}");
+    let p = temp_dir(tag).join("s.toml");
+    std::fs::write(&p, text.replacen(from, to, 1)).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn huge_session_values_are_refused_before_any_run() {
+    // gauge 1e300 panicked in the contact search of every passage command.
+    let s = session_with("gauge", "gauge_mm = 1435.0", "gauge_mm = 1e300");
+    for cmd in [
+        &["simulate", &s][..],
+        &["contact", "sweep", &s],
+        &["bench", &s],
+    ] {
+        bad_input(cmd, &["track.gauge_mm", "1e300", "s.toml:"]);
+    }
+    bad_input(
+        &["optimise", &s, "--problem", "semi-ellipse"],
+        &["track.gauge_mm"],
+    );
+    bad_input(&["pareto", &s], &["track.gauge_mm"]);
+    bad_input(&["doe", &s], &["track.gauge_mm"]);
+    // 1e300 m or an infinite rate took 5.8 GB before aborting.
+    let s = session_with("xend", "x_end_m = 30.0", "x_end_m = 1e300");
+    bad_input(&["simulate", &s], &["run.x_end_m", "1e300"]);
+    let s = session_with("rate", "output_rate_hz = 5000.0", "output_rate_hz = inf");
+    bad_input(&["simulate", &s], &["run.output_rate_hz", "inf"]);
+    // 1e6 km/h gave exit 0 with 0 steps.
+    let s = session_with("speed", "speed_kmh = 140.0", "speed_kmh = 1e6");
+    bad_input(&["simulate", &s], &["run.speed_kmh", "1..=600"]);
+    let s = session_with(
+        "weights",
+        "objective_weights = [0.5, 0.5]",
+        "objective_weights = [0.5, 0.5, 0.5]",
+    );
+    bad_input(&["simulate", &s], &["run.objective_weights", "exactly two"]);
+}
+
+#[test]
+fn a_passage_over_the_budget_is_refused_with_the_figure() {
+    // Within every range, but 1 km at 1 km/h sampled at 1 MHz: 3.6e9 samples.
+    let text = frogbench_engine::session::DEFAULT_TOML
+        .replacen("speed_kmh = 140.0", "speed_kmh = 1.0", 1)
+        .replacen("x_end_m = 30.0", "x_end_m = 1000.0", 1)
+        .replacen("output_rate_hz = 5000.0", "output_rate_hz = 1e6", 1)
+        .replacen("fine_step_us = 50.0", "fine_step_us = 1.0", 1)
+        .replacen("far_step_us = 200.0", "far_step_us = 1.0", 1);
+    let p = temp_dir("budget").join("s.toml");
+    std::fs::write(&p, text).unwrap();
+    bad_input(
+        &["simulate", &p.display().to_string()],
+        &["output samples", "budget of 1000000", "run.output_rate_hz"],
+    );
+}
+
+#[test]
+fn option_ranges_are_checked() {
+    // 15.6 GB and SIGABRT before.
+    bad_input(
+        &["pareto", "--steps", "1000000000"],
+        &["--steps", "2..=101"],
+    );
+    bad_input(
+        &[
+            "optimise",
+            "--problem",
+            "semi-ellipse",
+            "--starts",
+            "100000000",
+        ],
+        &["--starts", "1..=100"],
+    );
+    // a = 100 mm before.
+    bad_input(
+        &[
+            "contact",
+            "hertz",
+            "--wheel-radius-mm",
+            "-460",
+            "--wheel-lateral-radius-mm",
+            "inf",
+            "--rail-lateral-radius-mm",
+            "300",
+            "--load-kn",
+            "100",
+        ],
+        &["--wheel-radius-mm", "found -460"],
+    );
+    // "E = 0 Pa, nu = NaN" before.
+    let fastsim = |extra: &[&str]| {
+        let mut v = vec![
+            "contact",
+            "fastsim",
+            "--a-mm",
+            "6",
+            "--b-mm",
+            "4",
+            "--load-kn",
+            "100",
+            "--xi",
+            "0.001",
+            "--eta",
+            "0",
+            "--phi-per-mm",
+            "0",
+            "--mu",
+            "0.4",
+        ];
+        v.extend_from_slice(extra);
+        v.into_iter().map(String::from).collect::<Vec<_>>()
+    };
+    let a = fastsim(&["--shear-gpa", "0"]);
+    bad_input(
+        &a.iter().map(String::as_str).collect::<Vec<_>>(),
+        &["--shear-gpa", "found 0"],
+    );
+    let a = fastsim(&["--xi", "1e300"]);
+    bad_input(
+        &a.iter().map(String::as_str).collect::<Vec<_>>(),
+        &["--xi", "found 1e300"],
+    );
+    bad_input(
+        &["geometry", "--sweep", "1e300:1e300:1"],
+        &["--sweep", "FROM:TO:STEP"],
+    );
+    bad_input(
+        &["contact", "sweep", "--shift", "0:1e6:1e-6"],
+        &["--shift", "at most 100000"],
+    );
+}
+
+#[test]
+fn a_kind_that_contradicts_the_file_is_refused() {
+    bad_input(
+        &[
+            "profile",
+            "show",
+            "profiles/measured/MBench_UIC60_v3.prr",
+            "--kind",
+            "wheel",
+        ],
+        &[
+            "MBench_UIC60_v3.prr",
+            "read as a wheel",
+            "extension says rail",
+        ],
+    );
+}
