@@ -2,10 +2,11 @@
 //! lambda, nose height, track alignment, wheel profile) on the moving-track model; the mean and
 //! effects plots of Figures D-26 and D-27.
 
+use super::interrupt::Interrupt;
 use super::optimise_cmd::problem_error;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::optim::problems::doe::{paper_d_doe, DoeResponse};
+use frogbench_engine::optim::problems::doe::{paper_d_doe_until, DoeOutcome, DoeResponse};
 use frogbench_engine::optim::problems::plots::grid_svg;
 use frogbench_engine::optim::{DoeAnalysis, DoeFactor};
 use serde::Serialize;
@@ -47,6 +48,53 @@ pub struct DoeReport {
     pub responses: Vec<ResponseReport>,
 }
 
+/// The `doe --json` report of an interrupted DOE (SIGINT/SIGTERM): the runs done so far and
+/// their responses, without the analysis (a full factorial needs every run).
+#[derive(Debug, Serialize)]
+pub struct InterruptedReport {
+    /// "interrupted".
+    pub termination: String,
+    /// The factors.
+    pub factors: Vec<DoeFactor>,
+    /// The runs done: levels -1/+1 per factor.
+    pub runs: Vec<Vec<i8>>,
+    /// Per run done: `[ks_pressure_mpa, ks_t_gamma_n, impact_x_mm]`.
+    pub values: Vec<[f64; 3]>,
+}
+
+fn interrupted(
+    json: bool,
+    design: &frogbench_engine::optim::FullFactorial,
+    runs: Vec<Vec<i8>>,
+    values: &[[f64; 3]],
+) -> CmdResult {
+    let r = InterruptedReport {
+        termination: "interrupted".into(),
+        factors: design.factors.clone(),
+        runs,
+        values: values
+            .iter()
+            .map(|v| [round(v[0] * 1e-6, 6), round(v[1], 6), round(v[2] * 1e3, 6)])
+            .collect(),
+    };
+    if json {
+        return to_json(&r);
+    }
+    let mut s = format!(
+        "Paper D 8 DOE interrupted after {} of {} runs (no analysis):\n",
+        r.runs.len(),
+        design.runs().len()
+    );
+    for (run, v) in r.runs.iter().zip(&r.values) {
+        let _ = writeln!(
+            s,
+            "  {run:?}  pressure {:.4} MPa  T-gamma {:.4} N  impact {:.1} mm",
+            v[0], v[1], v[2]
+        );
+    }
+    Ok(s)
+}
+
 /// The analysis with every response value times `k` (normalised effects unchanged).
 fn scaled(a: &DoeAnalysis, k: f64) -> DoeAnalysis {
     let mut a = a.clone();
@@ -74,7 +122,15 @@ fn edge(r: &DoeResponse) -> (String, f64) {
 /// Runs `doe`.
 pub fn run(a: DoeArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
-    let doe = paper_d_doe(&session, &base).map_err(problem_error)?;
+    let interrupt = Interrupt::install()?;
+    let doe = match paper_d_doe_until(&session, &base, interrupt.flag()).map_err(problem_error)? {
+        DoeOutcome::Complete(d) => d,
+        DoeOutcome::Interrupted {
+            design,
+            runs,
+            values,
+        } => return interrupted(a.json, &design, runs, &values),
+    };
     let responses: Vec<ResponseReport> = doe
         .responses
         .iter()

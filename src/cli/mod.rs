@@ -8,6 +8,7 @@ mod doe_cmd;
 mod export_cmd;
 mod geometry_cmd;
 mod grind_cmd;
+mod interrupt;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
@@ -189,6 +190,12 @@ fn load_session(
             Ok((loaded.session, base))
         }
     }
+}
+
+/// `Err` (bad input naming the flag and the range) for the first `(flag, value, lo, hi)`
+/// whose value is not finite in `lo..=hi`.
+fn flags(limits: &[(&str, f64, f64, f64)]) -> Result<(), CliError> {
+    frogbench_engine::check::within(limits).map_err(CliError::input)
 }
 
 /// Pretty JSON of a serialisable value, newline-terminated.

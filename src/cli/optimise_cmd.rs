@@ -3,6 +3,7 @@
 //! (`optim::problems`), multi-started
 //! with MAM or COBYLA, a progress bar on stderr, the history into the session (`--save`).
 
+use super::interrupt::Interrupt;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
@@ -118,15 +119,26 @@ pub(super) fn parse_weights(text: &str) -> Result<[f64; 2], CliError> {
     }
 }
 
+/// The most start points of a multi-start (`--starts`).
+pub(super) const MAX_STARTS: usize = 100;
+/// The most evaluations of one start (`--max-evaluations`); a passage takes about a second.
+pub(super) const MAX_EVALUATIONS: usize = 100_000;
+
 /// The method with its evaluation cap.
 pub(super) fn optimiser(a: &SearchArgs) -> Result<Box<dyn Optimiser>, CliError> {
-    if a.starts == Some(0) {
-        return Err(CliError::Input("--starts: expected at least 1".into()));
+    if a.starts.is_some_and(|n| !(1..=MAX_STARTS).contains(&n)) {
+        return Err(CliError::Input(format!(
+            "--starts: expected 1..={MAX_STARTS}, found {}",
+            a.starts.unwrap_or(0)
+        )));
     }
-    if a.max_evaluations.is_some_and(|n| n < 2) {
-        return Err(CliError::Input(
-            "--max-evaluations: expected at least 2".into(),
-        ));
+    if a.max_evaluations
+        .is_some_and(|n| !(2..=MAX_EVALUATIONS).contains(&n))
+    {
+        return Err(CliError::Input(format!(
+            "--max-evaluations: expected 2..={MAX_EVALUATIONS}, found {}",
+            a.max_evaluations.unwrap_or(0)
+        )));
     }
     Ok(match a.method {
         Method::Mam => {
@@ -314,6 +326,8 @@ pub struct OptimiseReport {
     pub iterations: usize,
     /// Wall time, s.
     pub seconds: f64,
+    /// "complete", or "interrupted" (SIGINT/SIGTERM: the best point of the evaluations done).
+    pub termination: String,
     /// Every start.
     pub runs: Vec<RunSummary>,
     /// The best run's iterations.
@@ -360,6 +374,29 @@ pub(super) fn refuse_input_session(input: Option<&Path>, path: &Path) -> Result<
                 path.display()
             )));
         }
+    }
+    Ok(())
+}
+
+/// The checks of `--save PATH` made before a run, so that a long run is not lost at its end:
+/// not the input session, not a folder, in a folder that exists.
+pub(super) fn check_save(input: Option<&Path>, save: Option<&Path>) -> Result<(), CliError> {
+    let Some(path) = save else {
+        return Ok(());
+    };
+    refuse_input_session(input, path)?;
+    if path.is_dir() {
+        return Err(CliError::Input(format!(
+            "--save {}: that is a folder; give a session file",
+            path.display()
+        )));
+    }
+    let folder = path.parent().filter(|d| !d.as_os_str().is_empty());
+    if folder.is_some_and(|d| !d.is_dir()) {
+        return Err(CliError::Input(format!(
+            "--save {}: its folder does not exist",
+            path.display()
+        )));
     }
     Ok(())
 }
@@ -413,7 +450,9 @@ fn run_summary(vars: &[DesignVariable], ms: &MultiStartResult) -> Vec<RunSummary
 pub fn run(a: OptimiseArgs) -> CmdResult {
     let weights = a.weights.as_deref().map(parse_weights).transpose()?;
     let method = optimiser(&a.search)?;
+    check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
+    let interrupt = Interrupt::install()?;
     let t0 = Instant::now();
     let problem = build(a.problem, a.variant, &session, &base, weights).map_err(|e| match e {
         ProblemError::Input(m) if m.starts_with("weights") => CliError::Input(format!("--{m}")),
@@ -423,7 +462,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     let x_ref = problem.reference_point();
     let cap = a.search.max_evaluations.unwrap_or(300);
     let (bar, observe) = progress(a.json, starts, cap);
-    let observed = Observed::new(method.as_ref(), observe);
+    let observed = Observed::new(method.as_ref(), observe).with_stop(interrupt.flag());
     let p: &dyn Problem = problem.as_ref();
     let ms = multi_start(&observed, p, Some(&x_ref), starts, a.search.seed).map_err(optim_error)?;
     bar.finish_and_clear();
@@ -456,6 +495,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
         evaluations: ms.evaluations(),
         iterations: ms.runs.iter().map(|r| r.iterations).sum(),
         seconds: round(t0.elapsed().as_secs_f64(), 3),
+        termination: interrupt.termination("complete"),
         runs: run_summary(&vars, &ms),
         history: history_report(&best.history),
     };
@@ -509,6 +549,12 @@ fn human(r: &OptimiseReport) -> String {
         r.iterations,
         r.seconds
     );
+    if r.termination == "interrupted" {
+        let _ = writeln!(
+            s,
+            "  interrupted: the best point of the evaluations done so far"
+        );
+    }
     let _ = writeln!(
         s,
         "  reference  {}: objective {}",

@@ -2,8 +2,10 @@
 //! each weight pair `[w1, 1 - w1]` a multi-start of `w1 S/S* + w2 W/W*`, then the feasible
 //! non-dominated (compromise) set.
 
+use super::interrupt::Interrupt;
 use super::optimise_cmd::{
-    named, optim_error, optimiser, problem_error, progress, save_session, NamedValue, SearchArgs,
+    check_save, named, optim_error, optimiser, problem_error, progress, save_session, NamedValue,
+    SearchArgs,
 };
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
@@ -14,6 +16,9 @@ use frogbench_engine::optim::{weight_sweep, BiObjectiveProblem};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
+
+/// The most weight pairs of a sweep (`--steps`; 0.01 apart).
+const MAX_STEPS: usize = 101;
 
 /// Arguments of `pareto`.
 #[derive(Debug, Args)]
@@ -65,15 +70,23 @@ pub struct ParetoReport {
     pub pareto: Vec<usize>,
     /// Evaluations over the sweep.
     pub evaluations: usize,
+    /// "complete", or "interrupted" (SIGINT/SIGTERM: the pairs done so far, the last one's
+    /// best point of the evaluations done).
+    pub termination: String,
 }
 
 /// Runs `pareto`.
 pub fn run(a: ParetoArgs) -> CmdResult {
-    if a.steps < 2 {
-        return Err(CliError::Input("--steps: expected at least 2".into()));
+    if !(2..=MAX_STEPS).contains(&a.steps) {
+        return Err(CliError::Input(format!(
+            "--steps: expected 2..={MAX_STEPS} weight pairs, found {}",
+            a.steps
+        )));
     }
     let method = optimiser(&a.search)?;
+    check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
+    let interrupt = Interrupt::install()?;
     let problem = SemiEllipseProblem::new(&session, &base, None).map_err(problem_error)?;
     let weights: Vec<[f64; 2]> = (0..a.steps)
         .map(|k| {
@@ -83,7 +96,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         .collect();
     let cap = a.search.max_evaluations.unwrap_or(300);
     let (bar, observe) = progress(a.json, a.steps * a.search.starts.unwrap_or(1), cap);
-    let observed = Observed::new(method.as_ref(), observe);
+    let observed = Observed::new(method.as_ref(), observe).with_stop(interrupt.flag());
     let x_ref = problem.reference_point();
     let sweep = weight_sweep(
         &observed,
@@ -112,6 +125,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
             .collect(),
         pareto: sweep.pareto.clone(),
         evaluations: sweep.points.iter().map(|p| p.evaluations).sum(),
+        termination: interrupt.termination("complete"),
     };
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
@@ -153,6 +167,14 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         report.points.len(),
         report.evaluations
     );
+    if report.termination == "interrupted" {
+        let _ = writeln!(
+            s,
+            "  interrupted after {} of {} pairs: the best points so far",
+            report.points.len(),
+            a.steps
+        );
+    }
     for (i, p) in report.points.iter().enumerate() {
         let x: Vec<String> = p.x.iter().map(|n| format!("{}", n.value)).collect();
         let _ = writeln!(

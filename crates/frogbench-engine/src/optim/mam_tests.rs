@@ -256,3 +256,30 @@ fn a_stop_request_ends_both_methods_with_the_best_so_far() {
     assert_eq!(r.evaluations, 5);
     assert!(r.best.objective <= p.evaluate(&x0).objective);
 }
+
+#[test]
+fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
+    use crate::optim::problems::Observed;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let p = quadratic3();
+    let flag = AtomicBool::new(false);
+    // The flag is raised during the first iteration of the first start (as an interrupt is).
+    let mam = Mam::default();
+    let observed = Observed::new(&mam, |_r: &IterationRecord| {
+        flag.store(true, Ordering::Relaxed)
+    })
+    .with_stop(&flag);
+    let ms = multi_start(&observed, &p, Some(&p.x0), 3, 42).unwrap();
+    assert_eq!(ms.runs.len(), 1, "no start after the stop");
+    assert_eq!(ms.runs[0].termination, Termination::Stopped);
+    assert_eq!(ms.runs[0].iterations, 1);
+    assert!(ms.best_run().best.objective <= p.evaluate(&p.x0).objective);
+    let w: Vec<[f64; 2]> = [0.2, 0.5, 0.8].iter().map(|&a| [a, 1.0 - a]).collect();
+    flag.store(false, Ordering::Relaxed);
+    let observed = Observed::new(&mam, |_r: &IterationRecord| {
+        flag.store(true, Ordering::Relaxed)
+    })
+    .with_stop(&flag);
+    let s = weight_sweep(&observed, &Bi, &w, Some(&[1.0]), 2, 5).unwrap();
+    assert_eq!(s.points.len(), 1, "no pair after the stop");
+}

@@ -3,7 +3,7 @@
 
 use super::{
     better, validate_variables, DesignVariable, NoObserver, OptimError, OptimResult, Optimiser,
-    Problem, SplitMix64,
+    Problem, SplitMix64, Termination,
 };
 
 /// All runs of a multi-start and the index of the best (feasible first, then objective).
@@ -39,7 +39,8 @@ pub fn random_point(vars: &[DesignVariable], rng: &mut SplitMix64) -> Vec<f64> {
 
 /// Runs `optimiser` from `starts` start points: `first` (if given) and then points drawn
 /// uniformly in the box from a SplitMix64 seeded with `seed`. The runs go one after the other
-/// (each one evaluates its plans in parallel), so the result depends only on the seed.
+/// (each one evaluates its plans in parallel), so the result depends only on the seed. A run
+/// that ends [`Termination::Stopped`] (its observer asked) is the last one.
 pub fn multi_start(
     optimiser: &dyn Optimiser,
     problem: &dyn Problem,
@@ -66,6 +67,12 @@ pub fn multi_start(
     let mut errors = Vec::new();
     for (i, x0) in points.iter().enumerate() {
         match optimiser.minimise(problem, x0, &mut NoObserver) {
+            // A run stopped by its observer (a stop key, an interrupt) ends the multi-start:
+            // the remaining starts are not begun, the best so far is kept.
+            Ok(r) if r.termination == Termination::Stopped => {
+                runs.push(r);
+                break;
+            }
             Ok(r) => runs.push(r),
             Err(e @ OptimError::NoSuccessfulEvaluation(_)) => errors.push((i, e)),
             Err(e) => return Err(e),

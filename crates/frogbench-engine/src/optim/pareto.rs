@@ -1,7 +1,7 @@
 //! Two-objective problems, the weighted sum `w1 f1 + w2 f2` as a [`Problem`], weight sweeps and
 //! the compromise (Pareto, non-dominated) set (Paper C 5, Figure C-18).
 
-use super::{multi_start, DesignVariable, Evaluation, OptimError, Optimiser, Problem};
+use super::{multi_start, DesignVariable, Evaluation, OptimError, Optimiser, Problem, Termination};
 use serde::{Deserialize, Serialize};
 
 /// The evaluation of a two-objective problem.
@@ -101,7 +101,8 @@ pub fn pareto_indices(objectives: &[Vec<f64>]) -> Vec<usize> {
 
 /// For every weight pair, a multi-start of `optimiser` on `w1 f1 + w2 f2` (`starts` starts,
 /// `first` then seeded random points; the same seed for every pair), then the Pareto set of the
-/// feasible optima.
+/// feasible optima. A pair whose multi-start was stopped ([`Termination::Stopped`]) is the last
+/// one: the sweep then has fewer points than `weights`.
 pub fn weight_sweep(
     optimiser: &dyn Optimiser,
     problem: &dyn BiObjectiveProblem,
@@ -122,6 +123,10 @@ pub fn weight_sweep(
             weights: w,
         };
         let ms = multi_start(optimiser, &ws, first, starts, seed)?;
+        let stopped = ms
+            .runs
+            .iter()
+            .any(|r| r.termination == Termination::Stopped);
         let best = ms.best_run();
         let e = problem.evaluate2(&best.best_x);
         points.push(SweepPoint {
@@ -132,6 +137,10 @@ pub fn weight_sweep(
             feasible: best.feasible && e.failed.is_none(),
             evaluations: ms.evaluations() + 1,
         });
+        // Stopped (a stop key, an interrupt): the pairs done so far make the sweep.
+        if stopped {
+            break;
+        }
     }
     let feasible: Vec<usize> = (0..points.len()).filter(|&i| points[i].feasible).collect();
     let objs: Vec<Vec<f64>> = feasible

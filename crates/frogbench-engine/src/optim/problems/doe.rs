@@ -20,6 +20,7 @@ use crate::optim::{combined_response, DoeAnalysis, DoeFactor, FullFactorial};
 use crate::session::Session;
 use rayon::prelude::*;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The nose raise of factor x2 at "+", m (Paper D Table D-4: h = 2 mm).
 pub const RAISE: f64 = 2e-3;
@@ -78,6 +79,39 @@ fn run_design(base: &CrossingDesign, levels: &[i8]) -> CrossingDesign {
 /// Runs the Paper D 8 DOE on `session`'s B-spline design (or its B-spline reference): the 16
 /// passages in parallel, then the analysis of every response.
 pub fn paper_d_doe(session: &Session, base: &Path) -> Result<ModelDoe, ProblemError> {
+    match paper_d_doe_until(session, base, &AtomicBool::new(false))? {
+        DoeOutcome::Complete(d) => Ok(d),
+        DoeOutcome::Interrupted { .. } => Err(ProblemError::Reference(
+            "the DOE stopped without a cancel request".into(),
+        )),
+    }
+}
+
+/// A DOE run to its end or stopped by its cancel flag.
+#[derive(Debug, Clone)]
+pub enum DoeOutcome {
+    /// All 16 runs and the analysis.
+    Complete(ModelDoe),
+    /// The cancel flag was set: the runs done so far (levels) and their responses
+    /// `[ks_pressure (Pa), ks_t_gamma (N), impact_x (m)]`, without the analysis (a full
+    /// factorial needs every run).
+    Interrupted {
+        /// The factorial.
+        design: FullFactorial,
+        /// The runs done, in run order.
+        runs: Vec<Vec<i8>>,
+        /// Their responses.
+        values: Vec<[f64; 3]>,
+    },
+}
+
+/// [`paper_d_doe`], polling `cancel` between batches of as many runs as there are worker
+/// threads: once it is set, no new batch starts and the runs done so far are returned.
+pub fn paper_d_doe_until(
+    session: &Session,
+    base: &Path,
+    cancel: &AtomicBool,
+) -> Result<DoeOutcome, ProblemError> {
     let nose = NoseDesign::from_session(session, NoseFamily::BSpline)?;
     let base_design = nose.design(&nose.reference_point())?;
     let design = FullFactorial::new(vec![
@@ -97,23 +131,33 @@ pub fn paper_d_doe(session: &Session, base: &Path) -> Result<ModelDoe, ProblemEr
         &base_design,
     )?;
     let runs = design.runs();
-    let results: Vec<Result<[f64; 3], ProblemError>> = runs
-        .par_iter()
-        .map(|r| {
-            let d = run_design(&base_design, r);
-            let wheel = usize::from(r[3] > 0);
-            let al = &alignments[usize::from(r[2] > 0)];
-            let keep = |c: &Case| c.wheel == wheel && &c.alignment == al;
-            let res = cases.run(&d, &keep).into_iter().flatten().next();
-            let what = || format!("DOE run {r:?}");
-            let res = res
-                .ok_or_else(|| ProblemError::Reference(format!("{}: no passage", what())))?
-                .map_err(|e| ProblemError::Reference(format!("{}: {e}", what())))?;
-            let i = &res.indices;
-            let x = i.impact.map_or(f64::NAN, |p| p.0);
-            Ok([i.ks_pressure, i.ks_t_gamma, x])
-        })
-        .collect();
+    let run = |r: &Vec<i8>| -> Result<[f64; 3], ProblemError> {
+        let d = run_design(&base_design, r);
+        let wheel = usize::from(r[3] > 0);
+        let al = &alignments[usize::from(r[2] > 0)];
+        let keep = |c: &Case| c.wheel == wheel && &c.alignment == al;
+        let res = cases.run(&d, &keep).into_iter().flatten().next();
+        let what = || format!("DOE run {r:?}");
+        let res = res
+            .ok_or_else(|| ProblemError::Reference(format!("{}: no passage", what())))?
+            .map_err(|e| ProblemError::Reference(format!("{}: {e}", what())))?;
+        let i = &res.indices;
+        let x = i.impact.map_or(f64::NAN, |p| p.0);
+        Ok([i.ks_pressure, i.ks_t_gamma, x])
+    };
+    let batch = rayon::current_num_threads().max(1);
+    let mut results: Vec<Result<[f64; 3], ProblemError>> = Vec::with_capacity(runs.len());
+    for chunk in runs.chunks(batch) {
+        if cancel.load(Ordering::Relaxed) {
+            let done = results.into_iter().collect::<Result<Vec<_>, _>>()?;
+            return Ok(DoeOutcome::Interrupted {
+                design,
+                runs: runs[..done.len()].to_vec(),
+                values: done,
+            });
+        }
+        results.extend(chunk.par_iter().map(run).collect::<Vec<_>>());
+    }
     let mut values: Vec<Vec<f64>> = vec![Vec::new(); 3];
     for (r, res) in runs.iter().zip(results) {
         let v = res?;
@@ -147,9 +191,9 @@ pub fn paper_d_doe(session: &Session, base: &Path) -> Result<ModelDoe, ProblemEr
             analysis,
         });
     }
-    Ok(ModelDoe {
+    Ok(DoeOutcome::Complete(ModelDoe {
         design,
         runs,
         responses,
-    })
+    }))
 }

@@ -1,0 +1,133 @@
+//! Issue 16: SIGINT/SIGTERM during `optimise`, `pareto` and `doe` stop after the current
+//! evaluation batch and report (and with `--save` save) the best point so far with termination
+//! `interrupted`; a second signal exits at once (status 130). `--save` conflicts are refused
+//! before the run.
+
+mod common;
+use common::{bad_input, temp_dir};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+fn spawn(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_frogbench"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("run frogbench")
+}
+
+fn signal(child: &Child, sig: &str) {
+    let ok = Command::new("kill")
+        .args([sig, &child.id().to_string()])
+        .status()
+        .expect("kill")
+        .success();
+    assert!(ok, "kill {sig}");
+}
+
+/// Waits for the child (at most `limit`), returning (status code, stdout, stderr).
+fn finish(child: Child, limit: Duration) -> (Option<i32>, String, String) {
+    let t0 = Instant::now();
+    let mut child = child;
+    loop {
+        if child.try_wait().expect("wait").is_some() {
+            break;
+        }
+        if t0.elapsed() > limit {
+            let _ = child.kill();
+            panic!("no exit within {limit:?} of the signal");
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().expect("output");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn an_interrupted_optimise_saves_the_best_point_so_far() {
+    let d = temp_dir("sigint-optimise");
+    let save = d.join("out.toml");
+    let save_s = save.display().to_string();
+    // Three starts of up to 300 evaluations: minutes without the signal.
+    let child = spawn(&[
+        "optimise",
+        "--problem",
+        "semi-ellipse",
+        "--starts",
+        "3",
+        "--json",
+        "--save",
+        &save_s,
+    ]);
+    std::thread::sleep(Duration::from_millis(1500));
+    signal(&child, "-INT");
+    let (code, out, err) = finish(child, Duration::from_secs(600));
+    assert_eq!(code, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["termination"], "interrupted", "{out}");
+    assert_eq!(
+        v["runs"].as_array().unwrap().len(),
+        1,
+        "no start after the signal"
+    );
+    assert!(v["best_objective"].as_f64().unwrap().is_finite());
+    let s = frogbench_engine::session::Session::load(&save)
+        .unwrap()
+        .session;
+    assert_eq!(s.history.len(), 1);
+}
+
+#[test]
+fn a_second_signal_exits_at_once() {
+    let child = spawn(&["pareto", "--steps", "6", "--json"]);
+    std::thread::sleep(Duration::from_millis(1500));
+    signal(&child, "-TERM");
+    std::thread::sleep(Duration::from_millis(200));
+    signal(&child, "-INT");
+    let (code, out, _) = finish(child, Duration::from_secs(20));
+    assert_eq!(code, Some(130));
+    assert!(out.is_empty(), "{out}");
+}
+
+#[test]
+fn an_interrupted_doe_reports_the_runs_done() {
+    let child = spawn(&["doe", "--json"]);
+    std::thread::sleep(Duration::from_millis(1500));
+    signal(&child, "-TERM");
+    let (code, out, err) = finish(child, Duration::from_secs(600));
+    assert_eq!(code, Some(0), "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["termination"], "interrupted", "{out}");
+    assert!(v["runs"].as_array().unwrap().len() < 16, "{out}");
+}
+
+#[test]
+fn save_conflicts_are_refused_before_the_run() {
+    let d = temp_dir("save-conflict");
+    let input = d.join("in.toml");
+    // A session that cannot even be loaded: the --save check comes first, so it is the error
+    // (on main it came after the whole run, so the load error was reported instead).
+    std::fs::write(&input, "schema = 1\nnot_a_key = 3\n").unwrap();
+    let i = input.display().to_string();
+    // The same file, a folder, a file in a folder that does not exist.
+    for (save, why) in [
+        (i.clone(), "input session"),
+        (d.display().to_string(), "folder"),
+        (
+            d.join("nope/x.toml").display().to_string(),
+            "does not exist",
+        ),
+    ] {
+        bad_input(
+            &["optimise", &i, "--problem", "semi-ellipse", "--save", &save],
+            &["--save", why],
+        );
+        bad_input(&["pareto", &i, "--save", &save], &["--save", why]);
+    }
+}
