@@ -313,3 +313,47 @@ fn parallel_starts_report_each_run_whole_and_match_one_thread() {
     assert_eq!(objectives(&parallel), objectives(&one));
     assert_eq!(parallel.best, one.best);
 }
+
+#[test]
+fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
+    use crate::optim::problems::Observed;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    let p = quadratic3();
+    let flag = AtomicBool::new(false);
+    // The flag is raised during the first iteration of the first start (as an interrupt is).
+    let mam = Mam::default();
+    let observed = Observed::new(&mam, |_r: &IterationRecord| {
+        flag.store(true, Ordering::Relaxed)
+    })
+    .with_stop(&flag);
+    // The starts run in parallel: those begun before the stop (at most one per thread) stop
+    // after their current iteration, none begins after it. On one thread exactly one runs.
+    let ms = multi_start(&observed, &p, Some(&p.x0), 3, 42).unwrap();
+    assert!(
+        ms.runs.len() <= rayon::current_num_threads().min(3),
+        "{}",
+        ms.runs.len()
+    );
+    assert!(ms
+        .runs
+        .iter()
+        .all(|r| r.termination == Termination::Stopped));
+    flag.store(false, Ordering::Relaxed);
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    let ms = one.install(|| multi_start(&observed, &p, Some(&p.x0), 3, 42).unwrap());
+    assert_eq!(ms.runs.len(), 1, "no start after the stop");
+    assert_eq!(ms.runs[0].termination, Termination::Stopped);
+    assert_eq!(ms.runs[0].iterations, 1);
+    assert!(ms.best_run().best.objective <= p.evaluate(&p.x0).objective);
+    let w: Vec<[f64; 2]> = [0.2, 0.5, 0.8].iter().map(|&a| [a, 1.0 - a]).collect();
+    flag.store(false, Ordering::Relaxed);
+    let observed = Observed::new(&mam, |_r: &IterationRecord| {
+        flag.store(true, Ordering::Relaxed)
+    })
+    .with_stop(&flag);
+    let s = weight_sweep(&observed, &Bi, &w, Some(&[1.0]), 2, 5).unwrap();
+    assert_eq!(s.points.len(), 1, "no pair after the stop");
+}

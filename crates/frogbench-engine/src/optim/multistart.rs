@@ -3,9 +3,10 @@
 
 use super::{
     better, validate_variables, DesignVariable, NoObserver, OptimError, OptimResult, Optimiser,
-    Problem, SplitMix64,
+    Problem, SplitMix64, Termination,
 };
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// All runs of a multi-start and the index of the best (feasible first, then objective).
 #[derive(Debug, Clone, PartialEq)]
@@ -42,7 +43,9 @@ pub fn random_point(vars: &[DesignVariable], rng: &mut SplitMix64) -> Vec<f64> {
 /// uniformly in the box from a SplitMix64 seeded with `seed`. The starts run in parallel on
 /// rayon's pool (each also evaluates its plans in parallel); every start is independent of the
 /// others and the results are kept in start order, so the result depends only on the seed, not
-/// on the number of threads.
+/// on the number of threads. Once a run ends [`Termination::Stopped`] (its observer asked: a
+/// stop key, an interrupt) no further start is begun; the runs that had begun stop after their
+/// current iteration and are kept.
 pub fn multi_start(
     optimiser: &dyn Optimiser,
     problem: &dyn Problem,
@@ -65,13 +68,24 @@ pub fn multi_start(
     while points.len() < starts {
         points.push(random_point(&vars, &mut rng));
     }
-    let outcomes: Vec<Result<OptimResult, OptimError>> = points
+    let stopped = AtomicBool::new(false);
+    let outcomes: Vec<Option<Result<OptimResult, OptimError>>> = points
         .par_iter()
-        .map(|x0| optimiser.minimise(problem, x0, &mut NoObserver))
+        .map(|x0| {
+            if stopped.load(Ordering::Acquire) {
+                return None;
+            }
+            let r = optimiser.minimise(problem, x0, &mut NoObserver);
+            if matches!(&r, Ok(r) if r.termination == Termination::Stopped) {
+                stopped.store(true, Ordering::Release);
+            }
+            Some(r)
+        })
         .collect();
     let mut runs: Vec<OptimResult> = Vec::new();
     let mut errors = Vec::new();
     for (i, outcome) in outcomes.into_iter().enumerate() {
+        let Some(outcome) = outcome else { continue };
         match outcome {
             Ok(r) => runs.push(r),
             Err(e @ OptimError::NoSuccessfulEvaluation(_)) => errors.push((i, e)),
