@@ -68,6 +68,17 @@ pub enum Action {
     PromptChar(char),
     /// Backspace in a prompt.
     PromptBackspace,
+    /// A cursor movement or deletion in a prompt (readline keys).
+    PromptEdit(super::line::Edit),
+    /// Text pasted into a prompt (bracketed paste).
+    PromptPaste(String),
+    /// The time now, s since the Unix epoch (sent by the `tui` before every other action and
+    /// while idle, so that status messages clear and log entries carry their time).
+    Tick(f64),
+    /// Show or hide the message log.
+    ToggleLog,
+    /// Scroll the message log by this many messages (positive: older).
+    LogScroll(i32),
     /// Accept the prompt.
     PromptAccept,
     /// Cancel the prompt.
@@ -95,6 +106,8 @@ pub enum Action {
     StartOpenHistory,
     /// Start the chosen optimisation in the background, or ask the running one to stop.
     ToggleOptimisation,
+    /// Switch where the optimisation's first start is: the session's design or the reference.
+    ToggleStart,
     /// Choose the next problem (and, for problem IV, variant) the start key runs.
     CycleProblem,
     /// The background optimisation built its problem: a history without iterations naming

@@ -3,7 +3,7 @@
 
 use super::update::Effect;
 use super::{App, Level, Prompt};
-use frogbench_engine::export::{ExportFormat, SessionExport};
+use frogbench_engine::export::{fmt_mm, ExportFormat, SessionExport};
 use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
 
@@ -19,8 +19,21 @@ pub struct ExportRequest {
     pub format: ExportFormat,
     /// The output file (DXF, SVG) or the name the files are made from (CSV, `.slcs`).
     pub out: PathBuf,
-    /// Template sections, mm from TP (not used by `.slcs`, which samples the whole crossing).
+    /// Template sections, mm from TP; empty: the engine's default sections
+    /// (`frogbench_engine::export::default_sections`, as `frogbench export` uses). Not used by
+    /// `.slcs`, which samples the whole crossing.
     pub sections_mm: Vec<f64>,
+    /// The design's name in the file headers: the session file's stem (or the session's name).
+    pub design_name: String,
+}
+
+/// The design's own name: the session file's stem, else the session's name.
+pub fn design_name(app: &App) -> String {
+    app.path
+        .as_ref()
+        .and_then(|p| p.file_stem())
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| app.session.name.clone())
 }
 
 /// The format an output path asks for by its extension.
@@ -43,13 +56,7 @@ pub fn format_of(path: &Path) -> Result<ExportFormat, String> {
 
 /// Opens the export prompt, pre-filled with `exports/<session file or name>.dxf`.
 pub(super) fn start(app: &mut App) {
-    let stem = app
-        .path
-        .as_ref()
-        .and_then(|p| p.file_stem())
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| app.session.name.clone());
-    let stem: String = stem
+    let stem: String = design_name(app)
         .chars()
         .map(|c| {
             if c.is_alphanumeric() || c == '-' {
@@ -73,7 +80,9 @@ pub(super) fn accept(app: &mut App, text: String) -> Vec<Effect> {
             base: app.base.clone(),
             format,
             out,
-            sections_mm: app.sections_mm.to_vec(),
+            // The same default sections as `frogbench export` (not the view's sections).
+            sections_mm: Vec::new(),
+            design_name: design_name(app),
         }))],
         Err(why) => {
             app.say(Level::Error, format!("export: {why}"));
@@ -99,9 +108,18 @@ pub(super) fn finished(app: &mut App, result: Result<Box<SessionExport>, String>
                 String::new()
             };
             let reference = e.reference.as_deref().unwrap_or("none");
+            let at: Vec<String> = e.report.sections.iter().map(|&x| fmt_mm(x)).collect();
+            let at = if e.report.templates.is_empty() {
+                String::new()
+            } else {
+                format!(" at {} mm", at.join(", "))
+            };
             app.say(
                 Level::Info,
-                format!("exported {shown}{more} (reference {reference})"),
+                format!(
+                    "exported {}{shown}{more}{at} (reference {reference})",
+                    e.design.clone() + ": "
+                ),
             );
         }
         Err(why) => app.say(Level::Error, format!("export FAILED: {why}")),

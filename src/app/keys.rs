@@ -1,6 +1,7 @@
 //! Key handling as a pure function: a [`Key`] and the state give an [`Action`]. The key
 //! bindings are data ([`BINDINGS`]); the help overlay is generated from the same table.
 
+use super::line::Edit;
 use super::update::Action;
 use super::{App, Prompt};
 
@@ -31,6 +32,12 @@ pub enum KeyCode {
     PageUp,
     /// Page down.
     PageDown,
+    /// Home.
+    Home,
+    /// End.
+    End,
+    /// Delete (forward).
+    Delete,
 }
 
 /// A key press with the Ctrl modifier (Shift is in the character).
@@ -77,6 +84,9 @@ impl Key {
             KeyCode::Right => "Right".into(),
             KeyCode::PageUp => "PgUp".into(),
             KeyCode::PageDown => "PgDn".into(),
+            KeyCode::Home => "Home".into(),
+            KeyCode::End => "End".into(),
+            KeyCode::Delete => "Del".into(),
         };
         if self.ctrl {
             format!("C-{base}")
@@ -106,6 +116,11 @@ pub const BINDINGS: &[Binding] = &[
         keys: &[Key::ch('?')],
         action: Action::ToggleHelp,
         help: "show / hide this help",
+    },
+    Binding {
+        keys: &[Key::ch('!')],
+        action: Action::ToggleLog,
+        help: "message log (full text)",
     },
     Binding {
         keys: &[Key::ch('q'), Key::ctrl('c')],
@@ -245,6 +260,11 @@ pub const BINDINGS: &[Binding] = &[
         help: "optim.: next problem",
     },
     Binding {
+        keys: &[Key::ch('f')],
+        action: Action::ToggleStart,
+        help: "optim.: start design/ref.",
+    },
+    Binding {
         keys: &[Key::ch('x')],
         action: Action::StartExport,
         help: "export (csv dxf svg slcs)",
@@ -270,6 +290,12 @@ pub const BINDINGS: &[Binding] = &[
 pub const PROMPT_HELP: &[(&str, &str)] = &[
     ("Enter", "prompt: accept"),
     ("Esc", "prompt: cancel"),
+    ("typing", "prompt: replaces pre-fill"),
+    ("C-a C-e", "prompt: start/end, Home End"),
+    ("Left Right", "prompt: move the cursor"),
+    ("Bksp Del", "prompt: delete at cursor"),
+    ("C-u C-w C-k", "prompt: kill start/word/end"),
+    ("Up Down", "log: scroll, PgUp PgDn"),
     ("y / n", "answer restore / quit"),
     ("Up Down", "open: choose a file"),
 ];
@@ -283,6 +309,18 @@ pub fn action_for_key(app: &App, key: Key) -> Option<Action> {
     if let Some(p) = &app.prompt {
         return prompt_key(p, key);
     }
+    if app.log_view.is_some() {
+        return match key.code {
+            K::Esc | K::Char('!') | K::Char('q') | K::Enter => Some(Action::ToggleLog),
+            K::Up | K::Char('k') => Some(Action::LogScroll(1)),
+            K::Down | K::Char('j') => Some(Action::LogScroll(-1)),
+            K::PageUp => Some(Action::LogScroll(10)),
+            K::PageDown => Some(Action::LogScroll(-10)),
+            K::Home => Some(Action::LogScroll(i32::MAX)),
+            K::End => Some(Action::LogScroll(i32::MIN)),
+            _ => None,
+        };
+    }
     BINDINGS
         .iter()
         .find(|b| b.keys.contains(&key))
@@ -290,8 +328,34 @@ pub fn action_for_key(app: &App, key: Key) -> Option<Action> {
 }
 
 fn prompt_key(p: &Prompt, key: Key) -> Option<Action> {
+    let text = !matches!(
+        p,
+        Prompt::Open { .. } | Prompt::Restore { .. } | Prompt::ConfirmQuit
+    );
     if key.ctrl {
-        return (key.code == K::Char('c')).then_some(Action::PromptCancel);
+        let edit = match key.code {
+            K::Char('c') => return Some(Action::PromptCancel),
+            K::Char('a') => Edit::Home,
+            K::Char('e') => Edit::End,
+            K::Char('u') => Edit::KillToStart,
+            K::Char('w') => Edit::KillWord,
+            K::Char('k') => Edit::KillToEnd,
+            _ => return None,
+        };
+        return text.then_some(Action::PromptEdit(edit));
+    }
+    if text {
+        let edit = match key.code {
+            K::Home => Some(Edit::Home),
+            K::End => Some(Edit::End),
+            K::Left => Some(Edit::Left),
+            K::Right => Some(Edit::Right),
+            K::Delete => Some(Edit::Delete),
+            _ => None,
+        };
+        if let Some(e) = edit {
+            return Some(Action::PromptEdit(e));
+        }
     }
     match (p, key.code) {
         (_, K::Esc) => Some(Action::PromptCancel),

@@ -13,16 +13,21 @@ pub mod fields;
 mod files;
 pub mod grind;
 pub mod keys;
+pub mod line;
+pub mod log;
+pub mod num;
 pub mod optim;
 mod prompt;
 mod select;
 mod update;
-mod views;
+pub mod views;
 
 pub use fe::{FeState, SleeperCell, SleeperColumn};
 pub use fields::{Field, FieldGroup, FIELDS};
 pub use grind::GrindState;
 pub use keys::{action_for_key, Binding, Key, KeyCode, BINDINGS};
+pub use line::{Edit, LineEdit};
+pub use log::LogEntry;
 pub use optim::{HistoryEntry, OptimState, Running};
 pub use select::Target;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
@@ -201,8 +206,16 @@ pub struct App {
     pub prompt: Option<Prompt>,
     /// Help overlay shown.
     pub help: bool,
-    /// Last status message.
+    /// Last status message (the status line shows it for `log::STATUS_SECS`).
     pub message: Option<(Level, String)>,
+    /// Every message said, oldest first (the message log, `!`).
+    pub log: Vec<LogEntry>,
+    /// The message log overlay shown, scrolled up by this many messages from the latest.
+    pub log_view: Option<usize>,
+    /// The time as last told by the `tui` ([`Action::Tick`]), s since the Unix epoch.
+    pub now: f64,
+    /// The cursor and selection of the text prompt open.
+    pub line: LineEdit,
     /// Set when the workbench should end.
     pub quit: bool,
     /// Grid of the runs.
@@ -286,6 +299,10 @@ impl App {
             prompt: None,
             help: false,
             message: None,
+            log: Vec::new(),
+            log_view: None,
+            now: 0.0,
+            line: LineEdit::default(),
             quit: false,
             grid: XGrid::fast(),
         };
@@ -381,6 +398,10 @@ mod tests;
 mod tests_files;
 #[cfg(test)]
 mod tests_grind;
+#[cfg(test)]
+mod tests_labels;
+#[cfg(test)]
+mod tests_prompt;
 #[cfg(test)]
 mod tests_run;
 #[cfg(test)]

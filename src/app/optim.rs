@@ -3,7 +3,7 @@
 //! selected history and iteration.
 
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{ProblemKind, SweepRecord};
+use frogbench_engine::optim::problems::{ProblemKind, StartFrom, SweepRecord};
 use frogbench_engine::optim::{History, IterationRecord};
 use std::path::PathBuf;
 
@@ -39,6 +39,9 @@ pub struct OptimState {
     pub variant: ElasticityVariant,
     /// The optimisation running in the background, if any.
     pub running: Option<Running>,
+    /// Where the start key's first start is: the session's design (default) or the
+    /// reference.
+    pub start_from: StartFrom,
 }
 
 /// Live progress of the optimisation running in the background.
@@ -130,6 +133,7 @@ impl Default for OptimState {
             problem: ProblemKind::Bspline,
             variant: ElasticityVariant::HomogeneousPads,
             running: None,
+            start_from: StartFrom::Design,
         }
     }
 }

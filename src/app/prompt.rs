@@ -1,6 +1,7 @@
 //! The prompts: typed values, cross-section distances, save-as names, the open list and the
 //! yes/no questions.
 
+use super::line::Edit;
 use super::update::{edit, start, Action, Effect};
 use super::{fe, fields, App, Level, Prompt, Target};
 use std::path::PathBuf;
@@ -20,29 +21,45 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         (mut p, a) => {
-            if let Prompt::Value { text, fresh, .. } = &mut p {
-                if *fresh && matches!(a, Action::PromptChar(_)) {
-                    text.clear();
-                }
-                *fresh = false;
-            }
-            if let Prompt::Value { text, .. }
-            | Prompt::Sections { text }
-            | Prompt::HistoryFile { text }
-            | Prompt::Export { text }
-            | Prompt::SaveAs { text } = &mut p
-            {
+            let line = &mut app.line;
+            if let Some(text) = text_mut(&mut p) {
                 match a {
-                    Action::PromptChar(c) if text.len() < 200 => text.push(c),
-                    Action::PromptBackspace => {
-                        text.pop();
-                    }
+                    Action::PromptChar(c) => line.insert(text, &c.to_string()),
+                    Action::PromptPaste(s) => line.insert(text, &s),
+                    Action::PromptBackspace => line.edit(text, Edit::Backspace),
+                    Action::PromptEdit(e) => line.edit(text, e),
                     _ => {}
                 }
+            }
+            if let Prompt::Value { fresh, .. } = &mut p {
+                *fresh = line.selected;
             }
             app.prompt = Some(p);
             vec![]
         }
+    }
+}
+
+/// The text of a text prompt (`None` for the list and question prompts).
+pub(super) fn text_of(p: &Prompt) -> Option<&String> {
+    match p {
+        Prompt::Value { text, .. }
+        | Prompt::Sections { text }
+        | Prompt::HistoryFile { text }
+        | Prompt::Export { text }
+        | Prompt::SaveAs { text } => Some(text),
+        _ => None,
+    }
+}
+
+fn text_mut(p: &mut Prompt) -> Option<&mut String> {
+    match p {
+        Prompt::Value { text, .. }
+        | Prompt::Sections { text }
+        | Prompt::HistoryFile { text }
+        | Prompt::Export { text }
+        | Prompt::SaveAs { text } => Some(text),
+        _ => None,
     }
 }
 

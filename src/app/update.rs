@@ -24,9 +24,40 @@ pub fn recovery_text(app: &App) -> Option<String> {
     Some(format!("{RECOVERY_HEADER}{of}\n{body}"))
 }
 
-/// Applies `action` to `app` and returns what the outside world must do.
+/// Applies `action` to `app` and returns what the outside world must do. A text prompt that
+/// opens (or changes kind) starts with its cursor at the end and its text selected.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
+    let before = app.prompt.as_ref().map(std::mem::discriminant);
+    let fx = apply_action(app, action);
+    let after = app.prompt.as_ref().map(std::mem::discriminant);
+    if after != before {
+        if let Some(text) = app.prompt.as_ref().and_then(super::prompt::text_of) {
+            app.line = super::line::LineEdit::fresh(text);
+        }
+    }
+    fx
+}
+
+fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
     match action {
+        Action::Tick(now) => {
+            app.now = now;
+            vec![]
+        }
+        Action::ToggleLog => {
+            app.log_view = match app.log_view {
+                Some(_) => None,
+                None => Some(0),
+            };
+            vec![]
+        }
+        Action::LogScroll(by) => {
+            if let Some(up) = app.log_view {
+                let max = app.log.len().saturating_sub(1) as i64;
+                app.log_view = Some((up as i64 + i64::from(by)).clamp(0, max) as usize);
+            }
+            vec![]
+        }
         Action::ToggleHelp => {
             app.help = !app.help;
             vec![]
@@ -89,7 +120,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                     Target::Field(k) => fields::by_key(k)
                         .map(|f| fields::format_value(f, (f.get)(&app.session).unwrap_or(0.0)))
                         .unwrap_or_default(),
-                    Target::Sleeper(_) => format!("{:.1}", app.value_of(t).unwrap_or(0.0)),
+                    Target::Sleeper(_) => super::num::eng(app.value_of(t).unwrap_or(0.0)),
                 };
                 app.prompt = Some(Prompt::Value {
                     target: t,
@@ -103,6 +134,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::ToggleModel
         | Action::StartOpenHistory
         | Action::ToggleOptimisation
+        | Action::ToggleStart
         | Action::CycleProblem
         | Action::OptimisationStarted(_)
         | Action::OptimisationProgress(_)
@@ -160,7 +192,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 path,
                 session: Box::new(app.session.clone()),
             }],
-            None => update(app, Action::StartSaveAs),
+            None => apply_action(app, Action::StartSaveAs),
         },
         Action::StartSaveAs => {
             let text = app.path.as_ref().and_then(|p| p.file_name()).map_or_else(
@@ -180,6 +212,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::PromptChar(_)
+        | Action::PromptEdit(_)
+        | Action::PromptPaste(_)
         | Action::PromptBackspace
         | Action::PromptAccept
         | Action::PromptCancel
@@ -416,11 +450,6 @@ fn finished(
 }
 
 impl App {
-    /// Sets the status message.
-    pub fn say(&mut self, level: Level, text: String) {
-        self.message = Some((level, text));
-    }
-
     /// The session with the reference design (and the track and vehicle settings as loaded;
     /// the FE case without per-sleeper edits, the FE model's reference).
     pub fn reference_session(&self) -> Session {

@@ -4,7 +4,9 @@ use super::optim::Running;
 use super::update::{Action, Effect};
 use super::{fe, App, Level, Prompt, View};
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{OptimiseRequest, Optimised, ProblemKind};
+use frogbench_engine::optim::problems::{
+    has_session_point, OptimiseRequest, Optimised, ProblemKind, StartFrom,
+};
 
 /// The problems (and problem IV's variants) the start key can run, in the order `p` cycles.
 const CHOICES: [(ProblemKind, ElasticityVariant); 8] = [
@@ -44,6 +46,43 @@ fn cycle_problem(app: &mut App) {
     app.say(Level::Info, format!("problem: {label} (g starts it)"));
 }
 
+/// Where the start key's first start is, in words: "from the session's design (h 8.5 mm,
+/// ...)" or "from the reference <name>" (also when the chosen problem has no point for the
+/// session's design, e.g. problem IV or another nose family).
+pub fn start_label(app: &App) -> String {
+    let o = &app.optim;
+    if o.start_from == StartFrom::Design && has_session_point(o.problem, &app.session) {
+        let vars: Vec<String> = app
+            .session
+            .crossing
+            .nose
+            .design_vector()
+            .into_iter()
+            .filter(|(f, ..)| *f != "nose.gamma_deg")
+            .map(|(f, v, ..)| {
+                let name = f.trim_start_matches("nose.");
+                let v = format!("{v:.3}");
+                let v = v.trim_end_matches('0').trim_end_matches('.');
+                format!("{} {v}", name.strip_suffix("_mm").unwrap_or(name))
+            })
+            .collect();
+        format!("from the session's design: {}", vars.join(" "))
+    } else if o.problem == ProblemKind::Elasticity {
+        "from the unedited FE case (reference)".into()
+    } else {
+        format!("from the reference {}", app.reference.name)
+    }
+}
+
+fn toggle_start(app: &mut App) {
+    app.optim.start_from = match app.optim.start_from {
+        StartFrom::Design => StartFrom::Reference,
+        StartFrom::Reference => StartFrom::Design,
+    };
+    let label = start_label(app);
+    app.say(Level::Info, format!("optimisation starts {label}"));
+}
+
 fn toggle_optimisation(app: &mut App) -> Vec<Effect> {
     if let Some(run) = &mut app.optim.running {
         run.stopping = true;
@@ -54,15 +93,17 @@ fn toggle_optimisation(app: &mut App) -> Vec<Effect> {
         return vec![Effect::StopOptimisation];
     }
     let (kind, variant) = (app.optim.problem, app.optim.variant);
-    let req = OptimiseRequest::new(kind, variant, app.session.clone(), &app.base);
+    let mut req = OptimiseRequest::new(kind, variant, app.session.clone(), &app.base);
+    req.start_from = app.optim.start_from;
     app.optim.run_started(Running::new(kind, req.starts));
     app.view = View::Optimisation;
     app.say(
         Level::Info,
         format!(
-            "optimising {} ({} start(s), MAM); g stops",
+            "optimising {} ({} start(s), MAM {}); g stops",
             choice_label(kind, variant),
-            req.starts
+            req.starts,
+            start_label(app)
         ),
     );
     vec![Effect::StartOptimisation(Box::new(req))]
@@ -151,6 +192,10 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::ToggleOptimisation => toggle_optimisation(app),
+        Action::ToggleStart => {
+            toggle_start(app);
+            vec![]
+        }
         Action::CycleProblem => {
             cycle_problem(app);
             vec![]

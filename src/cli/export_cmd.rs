@@ -135,6 +135,12 @@ pub fn run(a: ExportArgs) -> CmdResult {
         FormatArg::Slcs => ExportFormat::Slcs,
     };
     let mut opts = ExportOptions::new(format, a.out.clone());
+    // The design by the session file's name (the embedded default: the session's name).
+    opts.design_name = a
+        .session
+        .as_deref()
+        .and_then(|p| p.file_stem())
+        .map(|s| s.to_string_lossy().into_owned());
     if let Some(d) = &a.date {
         check_date(d)?;
         opts.date = d.clone();

@@ -41,6 +41,7 @@ pub fn export(req: ExportRequest) -> Result<Box<SessionExport>, String> {
     }
     let mut opts = ExportOptions::new(req.format, req.out);
     opts.wing = true;
+    opts.design_name = Some(req.design_name);
     if req.format != ExportFormat::Slcs {
         opts.sections = req.sections_mm.iter().map(|x| x * 1e-3).collect();
     }
@@ -120,6 +121,7 @@ mod tests {
             format,
             out,
             sections_mm: vec![150.0, 300.0, 600.0, 900.0],
+            design_name: "my design".into(),
         }
     }
 

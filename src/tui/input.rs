@@ -26,6 +26,9 @@ pub fn key(ev: &KeyEvent) -> Option<Key> {
         CKey::Right => KeyCode::Right,
         CKey::PageUp => KeyCode::PageUp,
         CKey::PageDown => KeyCode::PageDown,
+        CKey::Home => KeyCode::Home,
+        CKey::End => KeyCode::End,
+        CKey::Delete => KeyCode::Delete,
         _ => return None,
     };
     let ctrl = ev.modifiers.contains(KeyModifiers::CONTROL);
@@ -34,6 +37,14 @@ pub fn key(ev: &KeyEvent) -> Option<Key> {
         c => c,
     };
     Some(Key { code, ctrl })
+}
+
+/// A bracketed paste as an action: into the prompt when one is open (else nothing).
+pub fn paste(ev: &Event, prompt_open: bool) -> Option<Action> {
+    match ev {
+        Event::Paste(s) if prompt_open => Some(Action::PromptPaste(s.clone())),
+        _ => None,
+    }
 }
 
 /// Mouse events as actions: the wheel moves the selection, a click on the top row's tabs
@@ -96,6 +107,21 @@ mod tests {
         assert!(matches!(mouse(&m(click, 14, 0)), Some(Action::GoView(1))));
         assert!(matches!(mouse(&m(click, 25, 0)), Some(Action::GoView(2))));
         assert!(mouse(&m(click, 14, 3)).is_none());
+    }
+
+    #[test]
+    fn a_paste_goes_to_an_open_prompt_only_and_home_end_delete_are_keys() {
+        let p = Event::Paste("x".repeat(10_000));
+        assert!(matches!(paste(&p, true), Some(Action::PromptPaste(s)) if s.len() == 10_000));
+        assert!(paste(&p, false).is_none());
+        for (c, k) in [
+            (CKey::Home, KeyCode::Home),
+            (CKey::End, KeyCode::End),
+            (CKey::Delete, KeyCode::Delete),
+        ] {
+            let got = key(&ev(c, KeyModifiers::NONE, KeyEventKind::Press));
+            assert_eq!(got, Some(Key::plain(k)));
+        }
     }
 
     #[test]

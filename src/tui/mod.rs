@@ -101,6 +101,7 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
         },
     };
     let mut app = App::new(session, path, sessions_dir());
+    update(&mut app, Action::Tick(unix_now()));
     if let Some(w) = warning {
         app.say(Level::Error, format!("warning: {w}"));
     }
@@ -137,7 +138,8 @@ struct Loop {
 impl Loop {
     /// Applies an action and everything that follows from its effects.
     fn dispatch(&mut self, first: Action) {
-        let mut queue = VecDeque::from([first]);
+        // The time first: messages said on the way carry it (the app reads no clock).
+        let mut queue = VecDeque::from([Action::Tick(unix_now()), first]);
         while let Some(a) = queue.pop_front() {
             for e in update(&mut self.app, a) {
                 queue.extend(self.execute(e));
@@ -254,12 +256,25 @@ impl Loop {
 
     fn next_timeout(&self) -> Duration {
         let now = Instant::now();
+        // Wake up when the status message is due to clear, as well.
+        let clears = self
+            .app
+            .status_clears_in()
+            .map(|s| Duration::from_secs_f64(s + 0.05));
         self.pending
             .values()
             .map(|t| (*t + DEBOUNCE).saturating_duration_since(now))
+            .chain(clears)
             .min()
             .unwrap_or(Duration::from_secs(3600))
     }
+}
+
+/// Seconds since the Unix epoch (0 if the clock is before it).
+fn unix_now() -> f64 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0.0, |d| d.as_secs_f64())
 }
 
 fn spawn_input(tx: Sender<Msg>) {
@@ -314,6 +329,7 @@ fn event_loop(app: App, mouse: bool, model: Box<dyn RunModel>) -> std::io::Resul
             Ok(m) => m,
             Err(RecvTimeoutError::Timeout) => {
                 lp.settle();
+                update(&mut lp.app, Action::Tick(unix_now()));
                 redraw = true;
                 continue;
             }
@@ -331,7 +347,8 @@ fn event_loop(app: App, mouse: bool, model: Box<dyn RunModel>) -> std::io::Resul
                 redraw = true;
             }
             Msg::Term(ev) => {
-                if let Some(a) = input::mouse(&ev) {
+                let paste = input::paste(&ev, lp.app.prompt.is_some());
+                if let Some(a) = paste.or_else(|| input::mouse(&ev)) {
                     lp.dispatch(a);
                     redraw = true;
                 }

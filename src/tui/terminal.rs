@@ -1,8 +1,10 @@
-//! The terminal: raw mode and the alternate screen for the lifetime of a guard, restored on
+//! The terminal: raw mode, bracketed paste and the alternate screen for the lifetime of a guard, restored on
 //! every exit path (drop, error return, panic through a chained hook).
 
 use ratatui::backend::CrosstermBackend;
-use ratatui::crossterm::event::{DisableMouseCapture, EnableMouseCapture};
+use ratatui::crossterm::event::{
+    DisableBracketedPaste, DisableMouseCapture, EnableBracketedPaste, EnableMouseCapture,
+};
 use ratatui::crossterm::terminal::{
     disable_raw_mode, enable_raw_mode, EnterAlternateScreen, LeaveAlternateScreen,
 };
@@ -26,7 +28,12 @@ pub fn restore() {
             let _ = execute!(out, DisableMouseCapture);
         }
         let _ = disable_raw_mode();
-        let _ = execute!(out, LeaveAlternateScreen, cursor::Show);
+        let _ = execute!(
+            out,
+            DisableBracketedPaste,
+            LeaveAlternateScreen,
+            cursor::Show
+        );
     }
 }
 
@@ -55,7 +62,13 @@ impl TerminalGuard {
         enable_raw_mode()?;
         ACTIVE.store(true, Ordering::SeqCst);
         let mut out = stdout();
-        if let Err(e) = execute!(out, EnterAlternateScreen, cursor::Hide) {
+        // Bracketed paste: a paste arrives as one event (not as keys, Enter among them).
+        if let Err(e) = execute!(
+            out,
+            EnterAlternateScreen,
+            cursor::Hide,
+            EnableBracketedPaste
+        ) {
             restore();
             return Err(e);
         }

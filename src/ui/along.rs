@@ -1,6 +1,7 @@
 //! Charts along the crossing: the longitudinal height profile of nose and wing (with VDBWN),
 //! and the contact pressure S (and T-gamma W when the model gives it) per body, with the
-//! transition zone and the impact location marked.
+//! transition zone and the impact location marked. The axes end at the true extremes of
+//! what is drawn and are labelled with them.
 
 use super::{Role, Theme};
 use crate::app::App;
@@ -21,10 +22,16 @@ fn along(xs_mm: &[f64], f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// The x axis over the run's grid, mm from TP: its ends and its middle (ratatui spaces the
+/// labels evenly, so the middle label is the true middle, not TP).
 fn x_axis(app: &App, show_labels: bool) -> Axis<'static> {
     let (a, b) = (app.grid.start * 1e3, app.grid.end * 1e3);
     let labels = if show_labels {
-        vec![format!("{a:.0}"), "TP 0".into(), format!("{b:.0} mm")]
+        vec![
+            format!("{a:.0}"),
+            format!("{:.0}", 0.5 * (a + b)),
+            format!("{b:.0} mm from TP"),
+        ]
     } else {
         vec![]
     };
@@ -81,13 +88,21 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .style(theme.style(Role::Nose))
             .data(&nose),
     ];
+    // The true extremes of what is drawn, mm above the nominal rail top.
+    let (lo, hi) = [&nose, &wing, &reference]
+        .iter()
+        .flat_map(|s| s.iter())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+            (lo.min(p.1), hi.max(p.1))
+        });
+    let (lo, hi) = if lo < hi { (lo, hi) } else { (-30.0, 4.0) };
     let chart = Chart::new(data)
         .block(Block::bordered().title(title))
         .x_axis(x_axis(app, area.height > 8))
         .y_axis(
             Axis::default()
-                .bounds([-30.0, 4.0])
-                .labels(vec!["-30", "0 mm"]),
+                .bounds([lo, hi])
+                .labels(vec![format!("{lo:.1}"), format!("{hi:.1}mm")]),
         )
         .legend_position(Some(ratatui::widgets::LegendPosition::BottomRight));
     frame.render_widget(chart, area);
@@ -116,6 +131,22 @@ fn series(r: &RunResult, kinds: &[BodyKind], scale: f64, tg: bool) -> Vec<Vec<(f
         }
     }
     runs
+}
+
+/// T-gamma summed over the bodies in contact at each x (N), as the objectives' W max and
+/// KS(W) take it.
+fn t_gamma_total(r: &RunResult) -> Vec<(f64, f64)> {
+    (0..r.x.len())
+        .filter_map(|i| {
+            let w: Vec<f64> = r
+                .bodies
+                .iter()
+                .filter_map(|b| b.t_gamma.as_ref().map(|w| w[i]))
+                .filter(|w| w.is_finite())
+                .collect();
+            (!w.is_empty()).then(|| (r.x[i] * 1e3, w.iter().sum()))
+        })
+        .collect()
 }
 
 /// One dataset per run, the first named.
@@ -158,12 +189,21 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
     let nose = series(r, &[BodyKind::NoseRail], scale, tg);
     let wing = series(r, &[BodyKind::WingRail], scale, tg);
     let rail = series(r, &[BodyKind::ClosureRail, BodyKind::PlainRail], scale, tg);
-    let top = [&nose, &wing, &rail]
+    // W max of the table is W summed over the bodies at each x: drawn as its own line.
+    let total: Vec<Vec<(f64, f64)>> = if tg { vec![t_gamma_total(r)] } else { vec![] };
+    let table_max = if tg { r.max_t_gamma } else { None };
+    let top = [&nose, &wing, &rail, &total]
         .iter()
         .flat_map(|s| s.iter().flatten())
         .map(|p| p.1)
-        .fold(1.0, f64::max)
-        * 1.1;
+        .chain(table_max)
+        .fold(f64::NEG_INFINITY, f64::max);
+    // The axis ends at the true maximum, labelled as the objectives table shows it.
+    let top = if top.is_finite() && top > 0.0 {
+        top
+    } else {
+        1.0
+    };
     let mut marks = Vec::new();
     if let Some((a, b)) = r.transition_zone {
         marks.push(vec![(a * 1e3, 0.0), (a * 1e3, top)]);
@@ -198,6 +238,12 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
         format!("{q} nose"),
         theme.marker,
         role(Role::Nose),
+    ));
+    data.extend(datasets(
+        &total,
+        "W sum".into(),
+        Marker::Dot,
+        role(Role::Mark),
     ));
     for m in &marks {
         data.push(
@@ -242,7 +288,7 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
         .y_axis(
             Axis::default()
                 .bounds([0.0, top])
-                .labels(vec!["0".to_string(), format!("{top:.0}")]),
+                .labels(vec!["0".to_string(), format!("{top:.1}")]),
         )
         .style(Style::default())
         .legend_position(Some(ratatui::widgets::LegendPosition::TopLeft));

@@ -82,9 +82,12 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
     )
     .block(Block::bordered().title(title.to_string()))
     .row_highlight_style(theme.highlight())
-    .highlight_symbol(">");
+    .highlight_symbol(">")
+    .highlight_spacing(ratatui::widgets::HighlightSpacing::Always);
+    // Marked only when the selection is one of these fields (in the track view it may be a
+    // sleeper of the other table).
     let mut state =
-        TableState::default().with_selected(Some(app.selected.min(fs.len().saturating_sub(1))));
+        TableState::default().with_selected((app.selected < fs.len()).then_some(app.selected));
     frame.render_stateful_widget(table, area, &mut state);
 }
 

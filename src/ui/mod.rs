@@ -48,6 +48,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
     if let Some(p) = &app.prompt {
         overlay::prompt(frame, area, p, app, theme);
     }
+    if app.log_view.is_some() {
+        overlay::log(frame, area, app, theme);
+    }
     if app.help {
         overlay::help(frame, area, theme);
     }
@@ -116,16 +119,29 @@ fn draw_status(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             theme.style(Role::Mark),
         ));
     }
-    if let Some((level, text)) = &app.message {
+    if let Some((level, text)) = app.status_message() {
         let (prefix, role) = match level {
             Level::Info => ("", Role::Mark),
             Level::Error => ("! ", Role::Bad),
         };
         spans.push(Span::raw(" | "));
-        spans.push(Span::styled(format!("{prefix}{text}"), theme.style(role)));
+        // A message longer than the line ends in "... (! log)": the log has it in full.
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        let room = usize::from(area.width).saturating_sub(used);
+        let full = format!("{prefix}{text}");
+        let shown = if full.chars().count() > room {
+            let tail = "... (! log)";
+            let keep = room.saturating_sub(tail.len());
+            full.chars().take(keep).collect::<String>() + tail
+        } else {
+            full
+        };
+        spans.push(Span::styled(shown, theme.style(role)));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
 }
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_more;

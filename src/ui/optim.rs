@@ -18,7 +18,7 @@ use ratatui::Frame;
 pub fn draw_optimisation(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let [run_line, area] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(area);
-    frame.render_widget(run_status(app, theme), run_line);
+    frame.render_widget(run_status(app, theme, run_line.width), run_line);
     let o = &app.optim;
     if o.entries.is_empty() {
         let text = vec![
@@ -76,7 +76,7 @@ pub fn draw_optimisation(frame: &mut Frame, area: Rect, app: &App, theme: &Theme
 }
 
 /// One line: the running optimisation's progress, or the problem the start key would run.
-fn run_status(app: &App, theme: &Theme) -> Paragraph<'static> {
+fn run_status(app: &App, theme: &Theme, width: u16) -> Paragraph<'static> {
     let o = &app.optim;
     match &o.running {
         Some(r) => {
@@ -97,11 +97,17 @@ fn run_status(app: &App, theme: &Theme) -> Paragraph<'static> {
             ))
             .style(theme.style(Role::Mark))
         }
-        None => Paragraph::new(format!(
-            " Run: {} (MAM from the session's design)   g start, p next problem",
-            crate::app::choice_label(o.problem, o.variant)
-        ))
-        .style(theme.style(Role::Dim)),
+        None => {
+            let text = format!(
+                " Run: {}, MAM {}",
+                crate::app::choice_label(o.problem, o.variant),
+                crate::app::views::start_label(app)
+            );
+            // The keys when they fit (the help lists them anyway).
+            let keys = "   g start, p problem, f start";
+            let fits = text.chars().count() + keys.len() <= usize::from(width);
+            Paragraph::new(if fits { text + keys } else { text }).style(theme.style(Role::Dim))
+        }
     }
 }
 

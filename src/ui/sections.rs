@@ -1,6 +1,7 @@
 //! The nose-rail cross-sections at the chosen distances from TP, with the reference design
 //! overlaid, the wing rail, and the B-spline control points (or the semi-ellipse axes), the
-//! one moved by the selected variable highlighted.
+//! one moved by the selected variable highlighted; tick labels in mm along y (the ends, the
+//! running edge) and z (the nominal rail top, the gauge line).
 
 use super::{Role, Theme};
 use crate::app::App;
@@ -21,10 +22,12 @@ const DEPTH_MM: f64 = 20.0;
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let n = ((area.width / 28) as usize).clamp(1, 4);
     let focus = app.section_focus.min(3);
-    let shown: Vec<f64> = (0..n).map(|k| app.sections_mm[(focus + k) % 4]).collect();
+    let shown: Vec<usize> = (0..n).map(|k| (focus + k) % 4).collect();
     let areas = Layout::horizontal(vec![Constraint::Ratio(1, n as u32); n]).split(area);
-    for (x_mm, a) in shown.iter().zip(areas.iter()) {
-        section(frame, *a, app, theme, *x_mm, n < 4);
+    for (&i, a) in shown.iter().zip(areas.iter()) {
+        // "2/4": which of the four sections this is, when not all are shown.
+        let of = (n < 4).then(|| format!(" {}/4", i + 1));
+        section(frame, *a, app, theme, app.sections_mm[i], of);
     }
 }
 
@@ -89,7 +92,29 @@ fn polyline(ctx: &mut Context, pts: &[[f64; 2]], color: Color) {
     }
 }
 
-fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, hint: bool) {
+/// Tick labels of a cross-section, mm: `(y, z, text)` in data coordinates. Along y (bottom
+/// row): the left end, the running edge `0` and the right end; along z (left edge): the
+/// nominal rail top `0` and the gauge line `-14`. `cell` is the data size of one character
+/// `(along y, along z)`, so that the right-hand label ends inside the frame.
+fn ticks(yb: [f64; 2], zb: [f64; 2], cell: (f64, f64)) -> Vec<(f64, f64, String)> {
+    let right = format!("{:.0}mm", yb[1]);
+    let mut v = vec![
+        (yb[0], zb[0], format!("{:.0}", yb[0])),
+        (yb[1] - cell.0 * right.len() as f64, zb[0], right),
+    ];
+    if yb[0] + 4.0 * cell.0 < 0.0 && 0.0 < yb[1] - 8.0 * cell.0 {
+        v.push((0.0, zb[0], "0".into()));
+    }
+    let gauge = -GAUGE_LINE_DEPTH * 1e3;
+    for (z, t) in [(0.0, "0"), (gauge, "-14")] {
+        if zb[0] + cell.1 < z && z <= zb[1] {
+            v.push((yb[0], z, t.to_string()));
+        }
+    }
+    v
+}
+
+fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, of: Option<String>) {
     let x = x_mm * 1e-3;
     let Some(c) = app
         .crossing
@@ -129,7 +154,7 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
     let vdbwn = c
         .vdbwn(x)
         .map_or(String::new(), |v| format!(" VDBWN {:.1}", v * 1e3));
-    let keys = if hint { " [ ]" } else { "" };
+    let keys = of.unwrap_or_default();
     let measured = if app.session.profiles.measured_crossing.is_empty() {
         ""
     } else {
@@ -149,11 +174,16 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
     });
     let title = format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}{measured}");
     let marker = theme.marker;
+    let (yb, zb) = ([y0 - 2.0, y1 + 2.0], [-DEPTH_MM, z1 + 4.0]);
+    let cols = f64::from(area.width.saturating_sub(2).max(1));
+    let rows = f64::from(area.height.saturating_sub(2).max(1));
+    let cell = ((yb[1] - yb[0]) / cols, (zb[1] - zb[0]) / rows);
+    let tick_labels = ticks(yb, zb, cell);
     let canvas = Canvas::default()
         .block(Block::bordered().title(title))
         .marker(marker)
-        .x_bounds([y0 - 2.0, y1 + 2.0])
-        .y_bounds([-DEPTH_MM, z1 + 4.0])
+        .x_bounds(yb)
+        .y_bounds(zb)
         .paint(|ctx| {
             for (_, pts) in reference.iter().flatten() {
                 polyline(ctx, pts, theme.color(Role::Reference));
@@ -203,7 +233,16 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, h
                     );
                 }
             }
-            let label_y = -DEPTH_MM + 1.0;
+            ctx.layer();
+            for (y, z, t) in &tick_labels {
+                ctx.print(
+                    *y,
+                    *z,
+                    ratatui::text::Span::styled(t.clone(), theme.style(Role::Dim)),
+                );
+            }
+            // On the top row, clear of the tick labels.
+            let label_y = zb[1] - cell.1 * 0.5;
             ctx.print(
                 y0,
                 label_y,

@@ -60,27 +60,27 @@ fn settle(app: &mut App, fx: Vec<crate::app::Effect>) {
     }
 }
 
-fn ready() -> App {
+pub(super) fn ready() -> App {
     let mut app = App::new(Session::default_session(), None, PathBuf::from("sessions"));
     let fx = update(&mut app, Action::Start);
     settle(&mut app, fx);
     app
 }
 
-fn press(app: &mut App, k: Key) {
+pub(super) fn press(app: &mut App, k: Key) {
     if let Some(a) = crate::app::action_for_key(app, k) {
         let fx = update(app, a);
         settle(app, fx);
     }
 }
 
-fn render(app: &App, w: u16, h: u16, theme: &Theme) -> Terminal<TestBackend> {
+pub(super) fn render(app: &App, w: u16, h: u16, theme: &Theme) -> Terminal<TestBackend> {
     let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
     t.draw(|f| draw(f, app, theme)).unwrap();
     t
 }
 
-fn text(t: &Terminal<TestBackend>) -> String {
+pub(super) fn text(t: &Terminal<TestBackend>) -> String {
     let buf = t.backend().buffer();
     let mut s = String::new();
     for y in 0..buf.area.height {
@@ -92,7 +92,7 @@ fn text(t: &Terminal<TestBackend>) -> String {
     s
 }
 
-fn snap(app: &App, w: u16, h: u16) -> String {
+pub(super) fn snap(app: &App, w: u16, h: u16) -> String {
     text(&render(app, w, h, &Theme::test()))
 }
 
@@ -161,7 +161,7 @@ fn prompts_are_drawn_over_the_view() {
     press(&mut app, Key::ch('S'));
     let s = snap(&app, 80, 24);
     assert!(
-        s.contains("Save as (in sessions)") && s.contains("> default.toml_"),
+        s.contains("Save as (in sessions)") && s.contains("> default.toml "),
         "{s}"
     );
 }

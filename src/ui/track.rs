@@ -52,7 +52,7 @@ pub fn draw_track(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 }
 
 fn value_text(v: Option<f64>) -> String {
-    v.map_or("-".into(), |v| format!("{v:.0}"))
+    v.map_or("-".into(), crate::app::num::eng)
 }
 
 fn sleeper_table(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: &Theme) {
@@ -177,7 +177,20 @@ fn bar_charts(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: 
             .bar_gap(1);
         frame.render_widget(chart, r);
     };
-    let max = |c| values(c).into_iter().max().unwrap_or(0);
+    let max = |column| {
+        let top = panel
+            .sleepers
+            .iter()
+            .filter_map(|s| {
+                let c = SleeperCell {
+                    sleeper: s.number,
+                    column,
+                };
+                fe::cell_value(&app.session, panel, c)
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        crate::app::num::eng(top)
+    };
     chart(
         SleeperColumn::Pad,
         Role::Wing,

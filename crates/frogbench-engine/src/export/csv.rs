@@ -37,9 +37,11 @@ pub fn csv_text(t: &Template, h: &Header) -> String {
 }
 
 /// The header lines every template format shares, each started by `prefix`: design, crossing
-/// type, date, datum, reference design, frogbench version.
+/// parameters, crossing type, date, datum, reference design and its parameters, frogbench
+/// version.
 pub(crate) fn header_lines(s: &mut String, h: &Header, prefix: &str) {
     let _ = writeln!(s, "{prefix}design: {}", one_line(&h.design));
+    let _ = writeln!(s, "{prefix}design_parameters: {}", one_line(&h.parameters));
     let _ = writeln!(s, "{prefix}crossing_type: {}", one_line(&h.crossing_type));
     let _ = writeln!(s, "{prefix}date: {}", one_line(&h.date));
     let _ = writeln!(s, "{prefix}datum: {DATUM}");
@@ -48,6 +50,9 @@ pub(crate) fn header_lines(s: &mut String, h: &Header, prefix: &str) {
         "{prefix}reference_design: {}",
         h.reference.as_deref().map_or("none".into(), one_line)
     );
+    if let Some(p) = &h.reference_parameters {
+        let _ = writeln!(s, "{prefix}reference_parameters: {}", one_line(p));
+    }
     let _ = writeln!(s, "{prefix}frogbench_version: {VERSION}");
 }
 

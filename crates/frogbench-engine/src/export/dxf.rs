@@ -4,11 +4,14 @@
 //! - `HEADER`: `$ACADVER AC1009`, `$INSBASE`, `$EXTMIN`/`$EXTMAX` (the extents of the drawing);
 //! - `TABLES`: `LTYPE` (CONTINUOUS), `LAYER` (one layer per section and rail, e.g.
 //!   `NOSE_X300`, `WING_X600`, parts of a split rail `NOSE_2_X300`; `.` in a position becomes
-//!   `_`, a leading `-` becomes `M`; plus `DATUM` and `INFO`), `STYLE` (STANDARD);
+//!   `_`, a leading `-` becomes `M`; the reference design's on `REF_` layers, e.g.
+//!   `REF_NOSE_X300`; plus `DATUM` and `INFO`), `STYLE` (STANDARD);
 //! - `ENTITIES`: per template one open 2-D `POLYLINE` (its `VERTEX`es, `SEQEND`) and a `TEXT`
-//!   label on its own layer; on `DATUM` the lines `z = 0` (nominal rail top), `z = -14 mm`
-//!   (gauge line) and `y = 0` (running edge), each labelled; on `INFO` the header texts (design,
-//!   crossing type, date, datum, units, reference design, frogbench version);
+//!   label on its own layer; the reference design's templates as polylines on their `REF_`
+//!   layers (grey, no labels); on `DATUM` the lines `z = 0` (nominal rail top), `z = -14 mm`
+//!   (gauge line) and `y = 0` (running edge), each labelled; on `INFO` the header texts (design
+//!   and its parameters, crossing type, date, datum, units, reference design and its
+//!   parameters, frogbench version);
 //! - `EOF`.
 //!
 //! [`read_dxf`] is a small reader of what this module writes (and of R12 polylines in
@@ -33,6 +36,11 @@ pub fn layer_name(t: &Template) -> String {
     };
     let x = super::fmt_mm(t.x).replace('-', "M").replace('.', "_");
     format!("{}{part}_X{x}", kind_tag(t.kind).to_ascii_uppercase())
+}
+
+/// The layer of the reference design's template `t`: `REF_` and [`layer_name`].
+pub fn reference_layer_name(t: &Template) -> String {
+    format!("REF_{}", layer_name(t))
 }
 
 /// Appends one group (code, value) in the DXF layout: the code right-aligned in 3 columns.
@@ -68,11 +76,28 @@ fn text(s: &mut String, layer: &str, at: [f64; 2], height: f64, value: &str) {
     group(s, 1, v);
 }
 
-/// The DXF text of `templates` (all in one drawing) with the header texts of `h`.
-pub fn dxf_text(templates: &[Template], h: &Header) -> String {
+/// One open 2-D polyline of `t`'s points (mm) on `layer`.
+fn polyline(s: &mut String, layer: &str, t: &Template) {
+    group(s, 0, "POLYLINE");
+    group(s, 8, layer);
+    group(s, 66, 1);
+    point(s, [0.0, 0.0]);
+    group(s, 70, 0);
+    for p in t.profile.points() {
+        group(s, 0, "VERTEX");
+        group(s, 8, layer);
+        point(s, [p[0] * 1e3, p[1] * 1e3]);
+    }
+    group(s, 0, "SEQEND");
+    group(s, 8, layer);
+}
+
+/// The DXF text of `templates` (all in one drawing) with the reference design's templates
+/// `reference` (may be empty) on their own layers and the header texts of `h`.
+pub fn dxf_text(templates: &[Template], reference: &[Template], h: &Header) -> String {
     let mm = |p: &[f64; 2]| [p[0] * 1e3, p[1] * 1e3];
     let (mut lo, mut hi) = ([0.0f64, -14.0f64], [0.0f64, 0.0f64]);
-    for t in templates {
+    for t in templates.iter().chain(reference) {
         for p in t.profile.points().iter().map(mm) {
             lo = [lo[0].min(p[0]), lo[1].min(p[1])];
             hi = [hi[0].max(p[0]), hi[1].max(p[1])];
@@ -82,11 +107,16 @@ pub fn dxf_text(templates: &[Template], h: &Header) -> String {
     let label_top = hi[1] + 3.0 + 2.5 * templates.len() as f64;
     let info = [
         format!("frogbench grinding templates: {}", h.design),
+        format!("design parameters: {}", h.parameters),
         format!("crossing type: {}", h.crossing_type),
         format!(
             "date: {}   units: mm   frogbench {VERSION}   reference design: {}",
             h.date,
             h.reference.as_deref().unwrap_or("none")
+        ),
+        format!(
+            "reference parameters: {}",
+            h.reference_parameters.as_deref().unwrap_or("none")
         ),
         "datum: X = y lateral from the running edge of the through route (+ field side), \
          Y = z up from the nominal rail top; sections x from TP"
@@ -119,6 +149,7 @@ pub fn dxf_text(templates: &[Template], h: &Header) -> String {
             (layer_name(t), colour)
         })
         .collect();
+    layers.extend(reference.iter().map(|t| (reference_layer_name(t), 8)));
     layers.push(("DATUM".into(), 8));
     layers.push(("INFO".into(), 7));
     group(&mut s, 0, "SECTION");
@@ -165,18 +196,7 @@ pub fn dxf_text(templates: &[Template], h: &Header) -> String {
     group(&mut s, 2, "ENTITIES");
     for (k, t) in templates.iter().enumerate() {
         let layer = layer_name(t);
-        group(&mut s, 0, "POLYLINE");
-        group(&mut s, 8, &layer);
-        group(&mut s, 66, 1);
-        point(&mut s, [0.0, 0.0]);
-        group(&mut s, 70, 0);
-        for p in t.profile.points() {
-            group(&mut s, 0, "VERTEX");
-            group(&mut s, 8, &layer);
-            point(&mut s, mm(p));
-        }
-        group(&mut s, 0, "SEQEND");
-        group(&mut s, 8, &layer);
+        polyline(&mut s, &layer, t);
         // The label above the drawing, stacked by section, with a leader to the rail's top.
         let top = t
             .profile
@@ -190,6 +210,9 @@ pub fn dxf_text(templates: &[Template], h: &Header) -> String {
         let at = [top[0], hi[1] + 3.0 + 2.5 * k as f64];
         line(&mut s, &layer, top, [at[0], at[1] - 0.3]);
         text(&mut s, &layer, at, LABEL_HEIGHT, &t.label());
+    }
+    for t in reference {
+        polyline(&mut s, &reference_layer_name(t), t);
     }
     for (z, what) in [
         (0.0, "nominal rail top z = 0"),
@@ -215,9 +238,15 @@ pub fn dxf_text(templates: &[Template], h: &Header) -> String {
     s
 }
 
-/// Writes all `templates` into one DXF file at `out`, atomically.
-pub fn write(templates: &[Template], header: &Header, out: &Path) -> Result<Written, ExportError> {
-    atomic_write(out, dxf_text(templates, header).as_bytes())?;
+/// Writes all `templates` (and the reference design's, on their own layers) into one DXF file
+/// at `out`, atomically.
+pub fn write(
+    templates: &[Template],
+    reference: &[Template],
+    header: &Header,
+    out: &Path,
+) -> Result<Written, ExportError> {
+    atomic_write(out, dxf_text(templates, reference, header).as_bytes())?;
     Ok(Written {
         path: out.to_path_buf(),
         x: None,

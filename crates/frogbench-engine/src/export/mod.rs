@@ -103,6 +103,8 @@ pub struct ExportDesign<'a> {
     pub name: String,
     /// What kind of crossing it is (free text, e.g. from [`crossing_type`]).
     pub crossing_type: String,
+    /// Its design variables and heights in words ([`design_parameters`]).
+    pub parameters: String,
     /// Its geometry.
     pub geometry: &'a dyn CrossingGeometry,
     /// Its control sections, m from TP, added to the default template sections (empty for a
@@ -116,6 +118,7 @@ impl<'a> ExportDesign<'a> {
         ExportDesign {
             name: c.design().name.clone(),
             crossing_type: crossing_type(c),
+            parameters: design_parameters(c),
             geometry: c,
             control_sections: c.design().x_sections.to_vec(),
         }
@@ -126,6 +129,7 @@ impl<'a> ExportDesign<'a> {
         ExportDesign {
             name: name.to_string(),
             crossing_type: "measured crossing (slice sets interpolated along x)".into(),
+            parameters: "measured: no design variables".into(),
             geometry,
             control_sections: Vec::new(),
         }
@@ -137,6 +141,7 @@ impl std::fmt::Debug for ExportDesign<'_> {
         f.debug_struct("ExportDesign")
             .field("name", &self.name)
             .field("crossing_type", &self.crossing_type)
+            .field("parameters", &self.parameters)
             .field("control_sections", &self.control_sections)
             .finish_non_exhaustive()
     }
@@ -158,6 +163,9 @@ pub struct ExportOptions {
     pub step: f64,
     /// The date written into the headers (e.g. [`today_utc`]).
     pub date: String,
+    /// The design's name in the headers (the session file's stem, as `frogbench export` and
+    /// the workbench give it); `None`: the session's name, else the crossing's.
+    pub design_name: Option<String>,
 }
 
 impl ExportOptions {
@@ -171,6 +179,7 @@ impl ExportOptions {
             wing: false,
             step: DEFAULT_STEP,
             date: today_utc(),
+            design_name: None,
         }
     }
 }
@@ -217,8 +226,12 @@ pub struct Header {
     pub design: String,
     /// What kind of crossing it is.
     pub crossing_type: String,
+    /// The design's variables and heights in words ([`design_parameters`]).
+    pub parameters: String,
     /// The reference design shown for comparison, if any.
     pub reference: Option<String>,
+    /// The reference design's variables and heights in words, if there is one.
+    pub reference_parameters: Option<String>,
     /// Date of the export (YYYY-MM-DD).
     pub date: String,
 }
@@ -241,7 +254,9 @@ pub fn export_design(
     let header = Header {
         design: design.name.clone(),
         crossing_type: design.crossing_type.clone(),
+        parameters: design.parameters.clone(),
         reference: reference.map(|r| r.name.clone()),
+        reference_parameters: reference.map(|r| r.parameters.clone()),
         date: opts.date.clone(),
     };
     if opts.out.is_dir() {
@@ -287,16 +302,14 @@ pub fn export_design(
         sorted_sections(&opts.sections)?
     };
     let t = templates(design.geometry, &sections, opts.wing)?;
+    let r = match reference {
+        Some(r) => reference_templates(r.geometry, &sections, opts.wing),
+        None => Vec::new(),
+    };
     let files = match opts.format {
         ExportFormat::Csv => csv::write(&t, &header, &opts.out)?,
-        ExportFormat::Dxf => vec![dxf::write(&t, &header, &opts.out)?],
-        ExportFormat::Svg => {
-            let r = match reference {
-                Some(r) => reference_templates(r.geometry, &sections, opts.wing),
-                None => Vec::new(),
-            };
-            vec![svg::write(&t, &r, &header, &opts.out)?]
-        }
+        ExportFormat::Dxf => vec![dxf::write(&t, &r, &header, &opts.out)?],
+        ExportFormat::Svg => vec![svg::write(&t, &r, &header, &opts.out)?],
         ExportFormat::Slcs => unreachable!("handled above"),
     };
     Ok(ExportReport {
@@ -337,5 +350,41 @@ pub fn crossing_type(c: &Crossing) -> String {
     )
 }
 
+/// The design variables and the nose heights of a parametric design, in words (mm): e.g.
+/// `B-spline h 9 mm, t 2 mm, lambda 0.3333, gamma 2.29 deg; nose heights above the gauge line
+/// I -14, II 4, III 9, V 11, IV 14 mm`. B-spline: `h` is the height at III, `t` the rise from
+/// III to V (Paper E 4, eq. 4); semi-ellipse: `a1, b1` at II, `a2, b2` at III (Paper C 3).
+pub fn design_parameters(c: &Crossing) -> String {
+    let d = c.design();
+    let mm = |v: f64| fmt_num(v * 1e3, 3);
+    let vars = match d.section {
+        ResolvedSection::SemiEllipse { a1, a2 } => format!(
+            "semi-ellipse a1 {} mm, b1 {} mm, a2 {} mm, b2 {} mm",
+            mm(a1),
+            mm(d.heights[1]),
+            mm(a2),
+            mm(d.heights[2])
+        ),
+        ResolvedSection::BSpline { lambda, tan_gamma } => format!(
+            "B-spline h {} mm, t {} mm, lambda {}, gamma {} deg",
+            mm(d.heights[2]),
+            mm(d.heights[3] - d.heights[2]),
+            fmt_num(lambda, 4),
+            fmt_num(tan_gamma.atan().to_degrees(), 2)
+        ),
+    };
+    let heights: Vec<String> = crate::geometry::SECTION_NAMES
+        .iter()
+        .zip(d.heights)
+        .map(|(n, h)| format!("{n} {}", mm(h)))
+        .collect();
+    format!(
+        "{vars}; nose heights above the gauge line {} mm",
+        heights.join(", ")
+    )
+}
+
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_session;

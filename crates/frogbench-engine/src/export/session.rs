@@ -31,7 +31,8 @@ pub struct SessionExport {
     pub reference: Option<String>,
 }
 
-/// Exports `session`'s design (relative profile paths from `base`) with `opts`. Errors name
+/// Exports `session`'s design (relative profile paths from `base`) with `opts`, named
+/// `opts.design_name`, else the session's name, else the crossing's. Errors name
 /// what is wrong: the crossing, the reference design, a section, a file.
 pub fn export_session(
     session: &Session,
@@ -42,18 +43,22 @@ pub fn export_session(
     let bad = |what: &str, e: &dyn std::fmt::Display| ExportError::Options(format!("{what}: {e}"));
     let parametric;
     let measured;
-    let design = if session.profiles.measured_crossing.is_empty() {
+    let mut design = if session.profiles.measured_crossing.is_empty() {
         parametric = Crossing::new(&session.crossing).map_err(|e| bad("crossing", &e))?;
-        let mut d = ExportDesign::parametric(&parametric);
-        if d.name.is_empty() {
-            d.name = session.name.clone();
-        }
-        d
+        ExportDesign::parametric(&parametric)
     } else {
         measured = crate::run::inputs::crossing_geometry(session, base)
             .map_err(|e| bad("measured crossing", &e))?;
         ExportDesign::measured(&session.name, measured.as_ref())
     };
+    // The design by its own name (the session file's or the session's), not the crossing's:
+    // a design edited from a reference still carries the reference's crossing name.
+    design.name = [opts.design_name.as_deref(), Some(session.name.as_str())]
+        .into_iter()
+        .flatten()
+        .map(str::trim)
+        .find(|n| !n.is_empty())
+        .map_or_else(|| design.name.clone(), str::to_string);
     let reference_design_of = match reference {
         ReferenceChoice::None => None,
         ReferenceChoice::Named(name) => Some(

@@ -1,8 +1,8 @@
 //! Grinding templates as one SVG drawing at true scale: printed at 100 %, 1 mm of the drawing
 //! is 1 mm of rail (the document's width and height are given in mm).
 //!
-//! A header block (design, crossing type, date, datum, units, reference design, frogbench
-//! version), then one panel per section: the design's nose rail (and wing rail) solid, the
+//! A header block (design and its parameters, crossing type, date, datum, units, frogbench version, the reference
+//! design's parameters), then one panel per section: the design's nose rail (and wing rail) solid, the
 //! reference design's dashed, in track coordinates with axes in mm (equal scales), the datum
 //! lines (nominal rail top `z = 0`, gauge line `z = -14 mm`, running edge `y = 0`), the section
 //! label and a 10 mm scale bar.
@@ -67,6 +67,7 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
     let mut body = String::new();
     let header = [
         format!("frogbench grinding templates: {}", h.design),
+        format!("design parameters: {}", h.parameters),
         format!("crossing type: {}", h.crossing_type),
         format!(
             "date {}   units mm   true scale 1:1 when printed at 100 %   frogbench {VERSION}",
@@ -75,7 +76,14 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
         "datum: y from the running edge of the through route (+ field side), z up from the \
          nominal rail top; x from TP"
             .to_string(),
-    ];
+    ]
+    .into_iter()
+    .chain(
+        h.reference_parameters
+            .as_ref()
+            .map(|p| format!("reference parameters: {p}")),
+    )
+    .collect::<Vec<_>>();
     for (i, line) in header.iter().enumerate() {
         let size = if i == 0 { 15.0 } else { 11.0 };
         text(

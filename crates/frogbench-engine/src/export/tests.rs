@@ -31,7 +31,9 @@ fn header() -> Header {
     Header {
         design: "test design".into(),
         crossing_type: "fixed common crossing 1:15".into(),
+        parameters: "B-spline h 8.5 mm".into(),
         reference: Some("ref_1in15_semi_ellipse".into()),
+        reference_parameters: Some("semi-ellipse a1 8 mm".into()),
         date: "2024-02-29".into(),
     }
 }
@@ -159,7 +161,7 @@ fn dxf_parses_back_to_the_same_points_on_one_layer_per_section() {
     // The inclined 60E1 crossing: its profiles are not symmetric about any vertical line.
     let c = crossing("ref_1in12_60e1_bspline");
     let t = templates(&c, &[0.24, 0.6, 0.8125], true).unwrap();
-    let text = dxf_text(&t, &header());
+    let text = dxf_text(&t, &[], &header());
     let d = read_dxf(&text).unwrap();
     assert_eq!(d.version, "AC1009");
     assert_eq!(d.sections, ["HEADER", "TABLES", "ENTITIES"]);
@@ -214,7 +216,7 @@ fn dxf_parses_back_to_the_same_points_on_one_layer_per_section() {
 #[test]
 fn dxf_reader_rejects_broken_files() {
     let c = crossing("ref_1in15_bspline");
-    let good = dxf_text(&templates(&c, &[0.3], false).unwrap(), &header());
+    let good = dxf_text(&templates(&c, &[0.3], false).unwrap(), &[], &header());
     let no_eof = good.trim_end_matches("  0\nEOF\n");
     assert!(read_dxf(no_eof).unwrap_err().contains("EOF"));
     assert!(read_dxf(&good[..good.len() - 1].replace("\nEOF", ""))

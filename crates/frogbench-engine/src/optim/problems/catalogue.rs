@@ -4,6 +4,7 @@
 
 use super::elasticity::{ElasticityProblem, ElasticityVariant};
 use super::grind_fit::{FitGoal, GrindFit};
+use super::start::{has_session_point, StartFrom};
 use super::{
     BsplineProblem, ModelProblem, Observed, ProblemError, RobustBspline, SemiEllipseProblem,
 };
@@ -149,6 +150,8 @@ pub struct OptimiseRequest {
     pub max_evaluations: usize,
     /// Who asks ("workbench", "optimise"), kept in the history entry.
     pub origin: String,
+    /// Where the first start is.
+    pub start_from: StartFrom,
 }
 
 impl OptimiseRequest {
@@ -169,7 +172,13 @@ impl OptimiseRequest {
             seed: 1,
             max_evaluations: MamSettings::default().max_evaluations,
             origin: "workbench".into(),
+            start_from: StartFrom::Reference,
         }
+    }
+
+    /// Whether the first start is the session's own design (else the reference point).
+    pub fn starts_from_design(&self) -> bool {
+        self.start_from == StartFrom::Design && has_session_point(self.kind, &self.session)
     }
 }
 
@@ -192,7 +201,7 @@ pub enum Progress<'a> {
     Iteration(&'a IterationRecord),
 }
 
-/// Runs `req` by MAM, reporting the problem and every iteration to `progress`; once `stop` is set every start
+/// Runs `req` by MAM from [`OptimiseRequest::start_from`], reporting the problem and every iteration to `progress`; once `stop` is set every start
 /// ends after its current iteration (the entry then says `stopped`). Errors are texts naming
 /// what went wrong (a bad session, a reference that cannot be evaluated, no successful
 /// evaluation).
@@ -217,10 +226,14 @@ pub fn optimise(
     let mam = Mam::new(settings);
     let observed =
         Observed::new(&mam, |r: &IterationRecord| progress(Progress::Iteration(r))).with_stop(stop);
-    let x_ref = problem.reference_point();
+    let x0 = match req.start_from {
+        StartFrom::Design => problem.session_point(&req.session),
+        StartFrom::Reference => None,
+    }
+    .unwrap_or_else(|| problem.reference_point());
     let p: &dyn crate::optim::Problem = problem.as_ref();
     let ms =
-        multi_start(&observed, p, Some(&x_ref), req.starts, req.seed).map_err(|e| e.to_string())?;
+        multi_start(&observed, p, Some(&x0), req.starts, req.seed).map_err(|e| e.to_string())?;
     let best = ms.best_run();
     let best_session = problem
         .apply(&req.session, &best.best_x)

@@ -180,6 +180,11 @@ impl ModelProblem for GrindFit {
         self.nose.reference_point()
     }
 
+    /// The grinding fit's reference is the session's own design ("self"): the same point.
+    fn session_point(&self, _session: &Session) -> Option<Vec<f64>> {
+        Some(self.nose.reference_point())
+    }
+
     /// `session` with the fitted design; a measured crossing the plan was taken from
     /// (`profiles.measured_crossing`) moves to `profiles.grind_from`, so that the session
     /// simulates the design and still grinds from the measured crossing.

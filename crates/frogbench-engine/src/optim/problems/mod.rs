@@ -24,6 +24,7 @@ pub mod passage;
 pub mod plots;
 pub mod robust;
 pub mod semi_ellipse;
+mod start;
 #[cfg(test)]
 mod tests;
 
@@ -33,6 +34,7 @@ pub use catalogue::{
 };
 pub use robust::RobustBspline;
 pub use semi_ellipse::SemiEllipseProblem;
+pub use start::{has_session_point, StartFrom};
 
 use super::{IterationRecord, Observer, OptimError, OptimResult, Optimiser, Problem};
 use crate::session::Session;
@@ -45,6 +47,12 @@ use thiserror::Error;
 pub trait ModelProblem: Problem + Send {
     /// The reference design's (or track's) variables: where the thesis starts.
     fn reference_point(&self) -> Vec<f64>;
+    /// The session's own design (or track) as a point of this problem, clamped into the
+    /// bounds; `None` when the session's design is not one of the problem's points (another
+    /// nose family, a measured crossing, or a problem that only starts from its reference).
+    fn session_point(&self, _session: &Session) -> Option<Vec<f64>> {
+        None
+    }
     /// The session with the design variables set to `x` (so the workbench can show any
     /// iteration's design, and the CLI can save the best design).
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError>;

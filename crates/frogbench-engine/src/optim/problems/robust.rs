@@ -106,6 +106,10 @@ impl ModelProblem for RobustBspline {
         self.nose.reference_point()
     }
 
+    fn session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose.session_point(session)
+    }
+
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
         self.nose.apply(session, x)
     }

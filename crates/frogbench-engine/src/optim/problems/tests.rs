@@ -135,3 +135,34 @@ fn problem_iii_mean_and_rsd_equal_a_direct_computation() {
         assert!((e.constraints[3] - d.rsd / 0.05).abs() < 1e-12);
     }
 }
+
+#[test]
+fn the_session_point_is_the_sessions_own_design_not_the_reference() {
+    use crate::geometry::NoseSection;
+    let mut s = fast_session();
+    if let NoseSection::BSpline { h_mm, t_mm, .. } = &mut s.crossing.nose {
+        (*h_mm, *t_mm) = (8.5, 1.5);
+    }
+    let nose = nose::NoseDesign::from_session(&s, nose::NoseFamily::BSpline).unwrap();
+    assert_eq!(nose.reference_point()[..2], [9e-3, 2e-3]);
+    let x = nose.session_point(&s).unwrap();
+    assert!(
+        (x[0] - 8.5e-3).abs() < 1e-15 && (x[1] - 1.5e-3).abs() < 1e-15,
+        "{x:?}"
+    );
+    // Of another family there is no such point; problem IV starts from the unedited case.
+    let other = nose::NoseDesign::from_session(&s, nose::NoseFamily::SemiEllipse).unwrap();
+    assert_eq!(other.session_point(&s), None);
+    assert!(has_session_point(ProblemKind::Bspline, &s));
+    assert!(!has_session_point(ProblemKind::SemiEllipse, &s));
+    assert!(!has_session_point(ProblemKind::Elasticity, &s));
+    let base = Path::new(".");
+    let variant = elasticity::ElasticityVariant::HomogeneousPads;
+    let mut req = OptimiseRequest::new(ProblemKind::Bspline, variant, s.clone(), base);
+    assert!(
+        !req.starts_from_design(),
+        "the default start is the reference"
+    );
+    req.start_from = StartFrom::Design;
+    assert!(req.starts_from_design());
+}

@@ -1,0 +1,82 @@
+//! More views in the test backend: the message log, the prompts' input line (cursor,
+//! selection, horizontal scroll), and the views not covered at both sizes in `tests`.
+
+use super::tests::{press, ready, render, snap, text};
+use super::*;
+use crate::app::{update, Action, Key, KeyCode};
+use ratatui::style::Modifier;
+
+#[test]
+fn the_message_log_shows_every_message_in_full_with_its_time_80x24_and_120x40() {
+    let mut app = ready();
+    update(&mut app, Action::Tick(12.0 * 3600.0 + 34.0 * 60.0 + 56.0));
+    let long = format!(
+        "TOML rejected, keeping the last good version: /tmp/{}/session.toml line 3",
+        "very/long/folder".repeat(8)
+    );
+    app.say(Level::Error, long.clone());
+    update(&mut app, Action::Tick(12.0 * 3600.0 + 35.0 * 60.0));
+    app.say(Level::Info, "saved sessions/mine.toml".into());
+    press(&mut app, Key::ch('!'));
+    let s = snap(&app, 80, 24);
+    assert!(s.contains("Message log: 2 message(s)"), "{s}");
+    assert!(
+        s.contains("12:34:56 ! TOML rejected") && s.contains("12:35:00 saved"),
+        "{s}"
+    );
+    // The whole text is there, wrapped: its end included.
+    let flat: String = s.lines().map(|l| l.trim_matches(['│', ' '])).collect();
+    assert!(flat.contains("session.toml line 3"), "{s}");
+    insta::assert_snapshot!("log_80x24", s);
+    insta::assert_snapshot!("log_120x40", snap(&app, 120, 40));
+    // Closed, the status line shows the latest message for a few seconds only.
+    press(&mut app, Key::plain(KeyCode::Esc));
+    assert!(snap(&app, 120, 40).contains("saved sessions/mine.toml"));
+    // Too long for 80 columns: cut where it says the log has the rest.
+    let s = snap(&app, 80, 24);
+    assert!(s.contains("... (! log)"), "{s}");
+    update(&mut app, Action::Tick(12.0 * 3600.0 + 35.0 * 60.0 + 10.0));
+    assert!(!snap(&app, 120, 40).contains("saved sessions/mine.toml"));
+}
+
+#[test]
+fn a_prompt_shows_the_cursor_the_selection_and_the_end_of_long_input() {
+    let mut app = ready();
+    press(&mut app, Key::ch('S'));
+    let t = render(&app, 80, 24, &Theme::test());
+    let s = text(&t);
+    let row = s
+        .lines()
+        .position(|l| l.contains("> default.toml"))
+        .unwrap();
+    let col = s
+        .lines()
+        .nth(row)
+        .unwrap()
+        .chars()
+        .position(|c| c == '>')
+        .unwrap() as u16;
+    let buf = t.backend().buffer();
+    // The pre-filled text is underlined (selected), the cursor after it reversed.
+    let cursor = &buf[(col + 2 + "default.toml".len() as u16, row as u16)];
+    assert!(cursor.modifier.contains(Modifier::REVERSED), "{cursor:?}");
+    let first = &buf[(col + 2, row as u16)];
+    assert!(first.modifier.contains(Modifier::UNDERLINED), "{first:?}");
+    // Typing replaces it: no longer underlined.
+    press(&mut app, Key::ch('m'));
+    let t = render(&app, 80, 24, &Theme::test());
+    let first = &t.backend().buffer()[(col + 2, row as u16)];
+    assert_eq!(first.symbol(), "m");
+    assert!(!first.modifier.contains(Modifier::UNDERLINED), "{first:?}");
+    press(&mut app, Key::plain(KeyCode::Esc));
+    press(&mut app, Key::ch('S'));
+    insta::assert_snapshot!("prompt_save_as_80x24", snap(&app, 80, 24));
+    insta::assert_snapshot!("prompt_save_as_120x40", snap(&app, 120, 40));
+    // A 10 000-character paste: the end of it shows, the start is marked hidden.
+    press(&mut app, Key::plain(KeyCode::Esc));
+    press(&mut app, Key::ch('x'));
+    let long = format!("exports/{}end.svg", "d".repeat(10_000));
+    update(&mut app, Action::PromptPaste(long));
+    let s = snap(&app, 80, 24);
+    assert!(s.contains("< ddddd") && s.contains("dddend.svg "), "{s}");
+}
