@@ -24,13 +24,16 @@ fn along(xs_mm: &[f64], f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)> {
 
 /// The x axis over the run's grid, mm from TP: its ends and its middle (ratatui spaces the
 /// labels evenly, so the middle label is the true middle, not TP).
-fn x_axis(app: &App, show_labels: bool) -> Axis<'static> {
+fn x_axis(app: &App, show_labels: bool, width: u16) -> Axis<'static> {
     let (a, b) = (app.grid.start * 1e3, app.grid.end * 1e3);
-    let labels = if show_labels {
+    let unit = if width < 60 { "mm" } else { "mm from TP" };
+    let labels = if show_labels && width < 30 {
+        vec![format!("{a:.0}"), format!("{b:.0}")]
+    } else if show_labels {
         vec![
             format!("{a:.0}"),
             format!("{:.0}", 0.5 * (a + b)),
-            format!("{b:.0} mm from TP"),
+            format!("{b:.0} {unit}"),
         ]
     } else {
         vec![]
@@ -67,7 +70,14 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 .map_or("-".into(), |v| format!("{:.1}", v * 1e3))
         })
         .collect();
-    let title = format!("Height profile, VDBWN {} mm", vd.join("/"));
+    let title = super::fit::first_fitting(
+        &[
+            format!("Height profile, VDBWN {} mm", vd.join("/")),
+            format!("Heights, VDBWN {} mm", vd.join("/")),
+            format!("VDBWN {} mm", vd.join("/")),
+        ],
+        area.width.saturating_sub(2),
+    );
     let data = vec![
         Dataset::default()
             .name("ref")
@@ -98,7 +108,7 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let (lo, hi) = if lo < hi { (lo, hi) } else { (-30.0, 4.0) };
     let chart = Chart::new(data)
         .block(Block::bordered().title(title))
-        .x_axis(x_axis(app, area.height > 8))
+        .x_axis(x_axis(app, area.height > 8, area.width))
         .y_axis(
             Axis::default()
                 .bounds([lo, hi])
@@ -274,22 +284,41 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
     } else {
         ""
     };
+    let stale_mark = if stale { "STALE " } else { "" };
+    let room = area.width.saturating_sub(2 + stale_mark.len() as u16);
+    let contact_model = app.session.run.numerics.contact_model.name();
     let title = vec![
-        Span::styled(if stale { "STALE " } else { "" }, theme.style(Role::Bad)),
-        Span::raw(format!(
-            "{q} [{unit}] ({}, {} contact) {tz}{imp}{no_w}",
-            r.model,
-            app.session.run.numerics.contact_model.name()
+        Span::styled(stale_mark, theme.style(Role::Bad)),
+        Span::raw(super::fit::first_fitting(
+            &[
+                format!(
+                    "{q} [{unit}] ({}, {contact_model} contact) {tz}{imp}{no_w}",
+                    r.model
+                ),
+                format!(
+                    "{q} [{unit}] ({}, {contact_model} contact) {tz}{imp}",
+                    r.model
+                ),
+                format!("{q} [{unit}] {tz}{imp}"),
+                format!("{q} [{unit}]{imp}"),
+                format!("{q} [{unit}] along x, mm"),
+                format!("{q} [{unit}]"),
+            ],
+            room,
         )),
     ];
     let chart = Chart::new(data)
         .block(Block::bordered().title(ratatui::text::Line::from(title)))
-        .x_axis(x_axis(app, area.height > 6))
-        .y_axis(
-            Axis::default()
-                .bounds([0.0, top])
-                .labels(vec!["0".to_string(), format!("{top:.1}")]),
-        )
+        .x_axis(x_axis(app, area.height > 6, area.width))
+        .y_axis(Axis::default().bounds([0.0, top]).labels(vec![
+            "0".to_string(),
+            // One decimal as the table; none in a narrow chart.
+            if area.width < 30 {
+                format!("{top:.0}")
+            } else {
+                format!("{top:.1}")
+            },
+        ]))
         .style(Style::default())
         .legend_position(Some(ratatui::widgets::LegendPosition::TopLeft));
     frame.render_widget(chart, area);

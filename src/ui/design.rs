@@ -9,8 +9,16 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, TableState, Wrap};
 use ratatui::Frame;
 
+/// Below this many rows the design view takes its compact layout (80x24): two sections and
+/// the variables on top, the objectives under the variables, the height profile and the
+/// pressure under the sections.
+const COMPACT_BELOW: u16 = 30;
+
 /// Draws the design view into `area`.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    if area.height < COMPACT_BELOW {
+        return draw_compact(frame, area, app, theme);
+    }
     let bottom_h = if area.height >= 34 { 12 } else { 7 };
     let [top, bottom] =
         Layout::vertical([Constraint::Min(0), Constraint::Length(bottom_h)]).areas(area);
@@ -26,21 +34,43 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         Constraint::Min(0),
     ])
     .areas(right);
-    fields_table(
-        frame,
-        vars,
-        app,
-        theme,
-        "Design variables (+/- fine, H/L coarse, Enter type)",
-    );
+    fields_table(frame, vars, app, theme, VARIABLES_TITLE);
     results_table(frame, objs, app, theme);
+    contact_charts(frame, bottom, app, theme);
+}
+
+/// Titles of the variables table, longest first.
+const VARIABLES_TITLE: &str = "Design variables (+/- fine, H/L coarse, Enter type)";
+
+/// The compact layout: every variable and the objectives with the violated constraints in
+/// the right half; two cross-sections, the height profile and the pressure in the left.
+fn draw_compact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let [left, right] =
+        Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(area);
+    let n = (app.fields().len() as u16 + 2).min(right.height / 2);
+    let [vars, objs] = Layout::vertical([Constraint::Length(n), Constraint::Min(0)]).areas(right);
+    fields_table(frame, vars, app, theme, VARIABLES_TITLE);
+    results_table(frame, objs, app, theme);
+    let [secs, heights, bottom] = Layout::vertical([
+        Constraint::Length(n.saturating_sub(2).max(7)),
+        Constraint::Length(6),
+        Constraint::Min(0),
+    ])
+    .areas(left);
+    sections::draw(frame, secs, app, theme);
+    along::heights(frame, heights, app, theme);
+    contact_charts(frame, bottom, app, theme);
+}
+
+/// S along x, and W beside it when the model gives it.
+fn contact_charts(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     if app.result.as_ref().is_some_and(|r| r.max_t_gamma.is_some()) {
         let [s, w] = Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
-            .areas(bottom);
+            .areas(area);
         along::contact(frame, s, app, theme, false);
         along::contact(frame, w, app, theme, true);
     } else {
-        along::contact(frame, bottom, app, theme, false);
+        along::contact(frame, area, app, theme, false);
     }
 }
 
@@ -80,7 +110,14 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
             Constraint::Min(0),
         ],
     )
-    .block(Block::bordered().title(title.to_string()))
+    .block(Block::bordered().title(super::fit::first_fitting(
+        &[
+            title.to_string(),
+            title.replace(" (+/- fine, H/L coarse, Enter type)", " (+/- H/L Enter)"),
+            title.split(" (").next().unwrap_or(title).to_string(),
+        ],
+        area.width.saturating_sub(2),
+    )))
     .row_highlight_style(theme.highlight())
     .highlight_symbol(">")
     .highlight_spacing(ratatui::widgets::HighlightSpacing::Always);
@@ -114,8 +151,15 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             theme.style(Role::Bad),
         ));
     }
-    title.push(Span::raw(format!(
-        "Objectives ({model}) vs reference, constraints"
+    let used: usize = title.iter().map(|s| s.content.chars().count()).sum();
+    let room = area.width.saturating_sub(2 + used as u16);
+    title.push(Span::raw(super::fit::first_fitting(
+        &[
+            format!("Objectives ({model}) vs reference, constraints"),
+            "Objectives vs ref., constraints".into(),
+            "Objectives".into(),
+        ],
+        room,
     )));
     let block = Block::bordered().title(Line::from(title));
     let inner = block.inner(area);
@@ -134,21 +178,44 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         area = rest;
     }
     let dim = |s: ratatui::style::Style| if stale { theme.style(Role::Dim) } else { s };
-    let header = Row::new(vec!["", "value", "ref", "change"]).style(theme.style(Role::Dim));
+    // Narrow (80x24): no reference column (the change is against it), labels wrapped.
+    let narrow = area.width < 50;
+    let label_w = if narrow {
+        area.width.saturating_sub(17).max(8)
+    } else {
+        area.width.saturating_sub(25).max(8)
+    };
+    let fit_row = |cells: Vec<Cell<'static>>, label: String| {
+        let (text, h) = super::fit::wrapped(&label, usize::from(label_w));
+        let mut cells = cells;
+        if narrow {
+            cells.remove(1);
+        }
+        let mut all = vec![Cell::from(text)];
+        all.extend(cells);
+        Row::new(all).height(h)
+    };
+    let header = fit_row(
+        vec![Cell::from("value"), Cell::from("ref"), Cell::from("change")],
+        String::new(),
+    )
+    .style(theme.style(Role::Dim));
     let objectives = app
         .objectives
         .iter()
         .filter(|o| o.value.is_some() || o.reference.is_some())
         .map(|o| {
-            Row::new(vec![
+            fit_row(
+                vec![
+                    Cell::from(fmt(o.value, o.scale, o.unit)),
+                    Cell::from(fmt(o.reference, o.scale, o.unit)),
+                    Cell::from(o.change().map_or("-".into(), |c| {
+                        let d = if o.unit.is_empty() { 3 } else { 1 };
+                        format!("{c:+.d$}")
+                    })),
+                ],
                 format!("{} {}", o.name, o.unit),
-                fmt(o.value, o.scale, o.unit),
-                fmt(o.reference, o.scale, o.unit),
-                o.change().map_or("-".into(), |c| {
-                    let d = if o.unit.is_empty() { 3 } else { 1 };
-                    format!("{c:+.d$}")
-                }),
-            ])
+            )
             .style(dim(Default::default()))
         });
     let refs = &app.reference_constraints;
@@ -166,12 +233,14 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             ("VIOLATED", Role::Bad)
         };
         let name = c.name.strip_prefix("crossing.").unwrap_or(&c.name);
-        Row::new(vec![
-            Cell::from(format!("g {name}")),
-            Cell::from(format!("{:.2}", c.value)),
-            Cell::from(r.map_or("-".into(), |r| format!("{r:.2}"))),
-            Cell::from(status).style(theme.style(role)),
-        ])
+        fit_row(
+            vec![
+                Cell::from(format!("{:.2}", c.value)),
+                Cell::from(r.map_or("-".into(), |r| format!("{r:.2}"))),
+                Cell::from(status).style(theme.style(role)),
+            ],
+            format!("g {name}"),
+        )
     };
     // Violated constraints first (on a small screen they matter most), then the model's
     // weighted objective and its own constraints (the dynamic ones), the other objectives,
@@ -189,31 +258,42 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .first()
         .filter(|o| o.name == "objective" && o.value.is_some())
         .map(|_| objectives.remove(0));
+    // Narrow: the objectives before the model's satisfied constraints (fewer rows fit).
+    let (model_first, model_after) = if narrow {
+        (Vec::new(), model_good)
+    } else {
+        (model_good, Vec::new())
+    };
     let rows: Vec<Row> = std::iter::once(header)
         .chain(bad.into_iter().map(row))
         .chain(weighted)
-        .chain(model_good.into_iter().map(row))
+        .chain(model_first.into_iter().map(row))
         .chain(objectives)
-        .chain(grind_rows(app, theme))
+        .chain(model_after.into_iter().map(row))
+        .chain(grind_rows(app, theme, narrow))
         .chain(geo_good.into_iter().map(row))
         .collect();
-    let w = area.width.saturating_sub(25).max(8);
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Length(w),
+    let widths: &[Constraint] = if narrow {
+        &[
+            Constraint::Length(label_w),
+            Constraint::Length(7),
+            Constraint::Length(8),
+        ]
+    } else {
+        &[
+            Constraint::Length(label_w),
             Constraint::Length(7),
             Constraint::Length(7),
             Constraint::Length(8),
-        ],
-    )
-    .column_spacing(1);
+        ]
+    };
+    let table = Table::new(rows, widths.to_vec()).column_spacing(1);
     frame.render_widget(table, area);
 }
 
 /// The grinding plan's rows: removed and missing nose volume with the deepest point (the
 /// change column), or the plan's state while it is read or when it failed.
-fn grind_rows<'a>(app: &App, theme: &Theme) -> Vec<Row<'a>> {
+fn grind_rows<'a>(app: &App, theme: &Theme, narrow: bool) -> Vec<Row<'a>> {
     let g = &app.grind;
     if g.source.is_empty() {
         return Vec::new();
@@ -240,20 +320,21 @@ fn grind_rows<'a>(app: &App, theme: &Theme) -> Vec<Row<'a>> {
                 "wing"
             };
             let missing = t.max_missing.depth > tol;
+            let row = |what: &str, v: f64, depth: f64| {
+                let mut cells = vec![
+                    format!("grind {body} {what} mm3"),
+                    format!("{:.0}", v * 1e9),
+                    "-".into(),
+                    format!("{:.2}mm", depth * 1e3),
+                ];
+                if narrow {
+                    cells.remove(2);
+                }
+                Row::new(cells)
+            };
             [
-                Row::new(vec![
-                    format!("grind {body} removed mm3"),
-                    format!("{:.0}", t.removed_volume * 1e9),
-                    "-".into(),
-                    format!("{:.2}mm", t.max_removal.depth * 1e3),
-                ]),
-                Row::new(vec![
-                    format!("grind {body} missing mm3"),
-                    format!("{:.0}", t.missing_volume * 1e9),
-                    "-".into(),
-                    format!("{:.2}mm", t.max_missing.depth * 1e3),
-                ])
-                .style(if missing {
+                row("removed", t.removed_volume, t.max_removal.depth),
+                row("missing", t.missing_volume, t.max_missing.depth).style(if missing {
                     theme.style(Role::Bad)
                 } else {
                     Default::default()

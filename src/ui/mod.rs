@@ -4,6 +4,7 @@
 
 mod along;
 mod design;
+mod fit;
 mod optim;
 mod overlay;
 mod sections;

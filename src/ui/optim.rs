@@ -112,34 +112,41 @@ fn run_status(app: &App, theme: &Theme, width: u16) -> Paragraph<'static> {
 }
 
 fn histories(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let header = Row::new(vec![
-        "method",
-        "problem",
-        "iterations",
-        "evaluations",
-        "termination",
-        "from",
-    ])
-    .style(theme.style(Role::Dim));
+    // Narrow (80 columns): short headers, so that the source ("session #1 start 2") fits.
+    let narrow = area.width < 100;
+    let (it, ev) = if narrow {
+        ("iters", "evals")
+    } else {
+        ("iterations", "evaluations")
+    };
+    let header = Row::new(vec!["method", "problem", it, ev, "termination", "from"])
+        .style(theme.style(Role::Dim));
     let rows: Vec<Row> = app
         .optim
         .entries
         .iter()
         .map(|e| match &e.history {
-            Ok(h) => Row::new(vec![
-                h.method.clone(),
-                h.problem.clone(),
-                h.iterations.len().to_string(),
-                evaluations(h).to_string(),
-                if e.source.starts_with(LIVE) {
-                    "running".to_string()
-                } else if e.sweep.is_some() {
-                    "weight sweep".to_string()
-                } else {
-                    termination(h)
-                },
-                e.source.clone(),
-            ]),
+            Ok(h) => {
+                // Wrapped, not cut, when narrow: "semi-ellipse sweep", "session #1 start 1/1".
+                let from_w = usize::from(area.width).saturating_sub(if narrow { 55 } else { 71 });
+                let (problem, a) = super::fit::wrapped(&h.problem, 16);
+                let (from, b) = super::fit::wrapped(&e.source, from_w.max(8));
+                Row::new(vec![
+                    Cell::from(h.method.clone()),
+                    Cell::from(problem),
+                    Cell::from(h.iterations.len().to_string()),
+                    Cell::from(evaluations(h).to_string()),
+                    Cell::from(if e.source.starts_with(LIVE) {
+                        "running".to_string()
+                    } else if e.sweep.is_some() {
+                        "weight sweep".to_string()
+                    } else {
+                        termination(h)
+                    }),
+                    Cell::from(from),
+                ])
+                .height(a.max(b))
+            }
             Err(_) => Row::new(vec![
                 Cell::from("UNREADABLE").style(theme.style(Role::Bad)),
                 Cell::from(""),
@@ -155,8 +162,8 @@ fn histories(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         [
             Constraint::Length(7),
             Constraint::Length(16),
-            Constraint::Length(10),
-            Constraint::Length(11),
+            Constraint::Length(if narrow { 5 } else { 10 }),
+            Constraint::Length(if narrow { 6 } else { 11 }),
             Constraint::Length(14),
             Constraint::Min(8),
         ],
@@ -238,7 +245,12 @@ fn iterations(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &The
         "best obj",
         "feasible",
         "size",
-        "active limits",
+        // "at bound": the variables at a side limit (h+ upper, t- lower).
+        if area.width < 60 {
+            "at bound"
+        } else {
+            "active limits"
+        },
     ])
     .style(theme.style(Role::Dim));
     let rows: Vec<Row> = h

@@ -18,9 +18,11 @@ use ratatui::Frame;
 /// Depth below the nominal top down to which sections are drawn, mm.
 const DEPTH_MM: f64 = 20.0;
 
-/// Draws as many sections side by side as fit (at least 28 columns each).
+/// Draws as many sections side by side as fit (28 columns each; two from 40 columns).
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let n = ((area.width / 28) as usize).clamp(1, 4);
+    let n = ((area.width / 28) as usize)
+        .max(if area.width >= 40 { 2 } else { 1 })
+        .clamp(1, 4);
     let focus = app.section_focus.min(3);
     let shown: Vec<usize> = (0..n).map(|k| (focus + k) % 4).collect();
     let areas = Layout::horizontal(vec![Constraint::Ratio(1, n as u32); n]).split(area);
@@ -172,7 +174,16 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
         });
         format!(" grind -{:.1}/+{:.1} mm2", r * 1e6, m * 1e6)
     });
-    let title = format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}{measured}");
+    let title = super::fit::first_fitting(
+        &[
+            format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}{measured}"),
+            format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}"),
+            format!("x {x_mm:.0}{vdbwn}{keys}"),
+            format!("x {x_mm:.0}{vdbwn}"),
+            format!("x {x_mm:.0} mm"),
+        ],
+        area.width.saturating_sub(2),
+    );
     let marker = theme.marker;
     let (yb, zb) = ([y0 - 2.0, y1 + 2.0], [-DEPTH_MM, z1 + 4.0]);
     let cols = f64::from(area.width.saturating_sub(2).max(1));

@@ -89,13 +89,20 @@ fn plane(frame: &mut Frame, area: Rect, app: &App, rec: &SweepRecord, theme: &Th
 
 fn pairs(frame: &mut Frame, area: Rect, app: &App, rec: &SweepRecord, theme: &Theme) {
     let [xn, yn] = &rec.objectives;
+    // Narrow (80x24): short headers ("f" the weighted objective) and columns.
+    let narrow = area.width < 60;
+    let (f, feasible) = if narrow {
+        ("f", "feas")
+    } else {
+        ("weighted", "feasible")
+    };
     let header = Row::new(vec![
         "w1".to_string(),
         "w2".to_string(),
         xn.clone(),
         yn.clone(),
-        "weighted".to_string(),
-        "feasible".to_string(),
+        f.to_string(),
+        feasible.to_string(),
         "set".to_string(),
     ])
     .style(theme.style(Role::Dim));
@@ -125,10 +132,10 @@ fn pairs(frame: &mut Frame, area: Rect, app: &App, rec: &SweepRecord, theme: &Th
         [
             Constraint::Length(4),
             Constraint::Length(4),
-            Constraint::Length(7),
-            Constraint::Length(7),
-            Constraint::Length(8),
-            Constraint::Length(8),
+            Constraint::Length(if narrow { 6 } else { 7 }),
+            Constraint::Length(if narrow { 6 } else { 7 }),
+            Constraint::Length(if narrow { 6 } else { 8 }),
+            Constraint::Length(if narrow { 4 } else { 8 }),
             Constraint::Min(3),
         ],
     )

@@ -261,6 +261,7 @@ fn design_view_with_the_dynamic_model_120x40() {
         "{s}"
     );
     insta::assert_snapshot!("design_dynamic_120x40", s);
+    insta::assert_snapshot!("design_dynamic_80x24", snap(&app, 80, 24));
 }
 
 #[test]
@@ -317,4 +318,5 @@ fn a_weight_sweep_shows_the_pairs_and_the_compromise_set_120x40() {
     assert!(s.contains("Weight pairs") && s.contains("Pareto"), "{s}");
     assert!(s.contains("compromise set"), "{s}");
     insta::assert_snapshot!("optimisation_sweep_120x40", s);
+    insta::assert_snapshot!("optimisation_sweep_80x24", snap(&app, 80, 24));
 }

@@ -80,3 +80,53 @@ fn a_prompt_shows_the_cursor_the_selection_and_the_end_of_long_input() {
     let s = snap(&app, 80, 24);
     assert!(s.contains("< ddddd") && s.contains("dddend.svg "), "{s}");
 }
+
+#[test]
+fn at_80x24_the_views_show_their_essentials_without_cut_labels() {
+    let mut app = ready();
+    let s = snap(&app, 80, 24);
+    // Two cross-sections, every design variable (the crossing settings after them scroll),
+    // the objectives with their full names.
+    assert!(
+        s.contains("x 150 VDBWN 10.0") && s.contains("x 300 VDBWN 5.0"),
+        "{s}"
+    );
+    let nose = crate::app::FieldGroup::Nose;
+    for f in app.fields().iter().filter(|f| f.group == nose) {
+        assert!(s.contains(f.label), "variable {} missing:\n{s}", f.label);
+    }
+    for o in [
+        "S max on nose MPa",
+        "transition start mm",
+        "transition end mm",
+    ] {
+        assert!(s.contains(o), "{o} missing:\n{s}");
+    }
+    // A violated constraint is listed, in full (wrapped), first.
+    app.constraints
+        .push(frogbench_engine::geometry::Constraint::new(
+            "nose width >= 15 mm at impact",
+            1.5,
+        ));
+    let s = snap(&app, 80, 24);
+    let first = s
+        .lines()
+        .position(|l| l.contains("g nose width >= 15 mm"))
+        .unwrap();
+    assert!(s.lines().nth(first).unwrap().contains("VIOLATED"), "{s}");
+    assert!(
+        s.lines().nth(first + 1).unwrap().contains("at impact"),
+        "{s}"
+    );
+    assert!(first < s.lines().position(|l| l.contains("S max MPa")).unwrap());
+    press(&mut app, Key::ch('2'));
+    let s = snap(&app, 80, 24);
+    for name in [
+        "g Ur rail deflection",
+        "g Dp pad compression",
+        "USP modulus",
+    ] {
+        assert!(s.contains(name), "{name} missing:\n{s}");
+    }
+    assert!(s.contains("displacement") && s.contains("moment"), "{s}");
+}

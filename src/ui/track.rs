@@ -26,8 +26,14 @@ pub fn fe_run_text(app: &App) -> (String, Role) {
 
 /// The track view.
 pub fn draw_track(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    let [left, right] =
-        Layout::horizontal([Constraint::Percentage(45), Constraint::Percentage(55)]).areas(area);
+    // Narrow (80 columns): the sleeper table keeps the 40 columns it needs, the results the
+    // rest.
+    let split = if area.width < 100 {
+        [Constraint::Min(0), Constraint::Length(40)]
+    } else {
+        [Constraint::Percentage(45), Constraint::Percentage(55)]
+    };
+    let [left, right] = Layout::horizontal(split).areas(area);
     let n = app.fields().len() as u16 + 2;
     let [fields, results] =
         Layout::vertical([Constraint::Length(n), Constraint::Min(0)]).areas(left);
@@ -118,7 +124,7 @@ fn sleeper_table(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, them
         rows,
         [
             Constraint::Length(2),
-            Constraint::Length(6),
+            Constraint::Length(5),
             Constraint::Length(7),
             Constraint::Length(7),
             Constraint::Min(8),
@@ -150,7 +156,8 @@ fn bar_charts(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: 
             .collect()
     };
     let any_usp = values(SleeperColumn::Usp).iter().any(|v| *v > 0);
-    let [pad, usp] = if any_usp && area.height >= 10 {
+    // Both charts from 6 rows (80x24 included), the USP one saying when there is none.
+    let [pad, usp] = if area.height >= 6 {
         Layout::vertical([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(area)
     } else {
         [area, Rect::default()]
@@ -194,9 +201,15 @@ fn bar_charts(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: 
     chart(
         SleeperColumn::Pad,
         Role::Wing,
-        format!(
-            "pad stiffness per sleeper (max {} MN/m)",
-            max(SleeperColumn::Pad)
+        super::fit::first_fitting(
+            &[
+                format!(
+                    "pad stiffness per sleeper (max {} MN/m)",
+                    max(SleeperColumn::Pad)
+                ),
+                format!("pad stiffness (max {} MN/m)", max(SleeperColumn::Pad)),
+            ],
+            pad.width.saturating_sub(2),
         ),
         pad,
     );
@@ -204,7 +217,11 @@ fn bar_charts(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: 
         chart(
             SleeperColumn::Usp,
             Role::Nose,
-            format!("USP modulus (max {} MN/m3)", max(SleeperColumn::Usp)),
+            if any_usp {
+                format!("USP modulus (max {} MN/m3)", max(SleeperColumn::Usp))
+            } else {
+                "USP modulus: no USP on these sleepers".into()
+            },
             usp,
         );
     }
@@ -279,35 +296,45 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .style(dim(Style::default())),
     );
     let refs = reference.map(fe_constraints);
-    let w = inner.width.saturating_sub(23).max(8);
+    // Narrow (80x24): no reference column (the change is against it), names wrapped.
+    let narrow = inner.width < 44;
+    let w = if narrow {
+        inner.width.saturating_sub(16).max(8)
+    } else {
+        inner.width.saturating_sub(23).max(8)
+    };
     for (k, (name, g)) in fe_constraints(r).into_iter().enumerate() {
-        // "Ur rail deflection", or only "Ur" when narrow.
-        let name = if w >= 22 {
-            name
-        } else {
-            name.split(' ').next().unwrap_or(name)
-        };
         let (status, role) = if g <= 1.0 {
             ("ok", Role::Good)
         } else {
             ("VIOLATED", Role::Bad)
         };
-        rows.push(Row::new(vec![
-            Cell::from(format!("g {name}")),
-            Cell::from(format!("{g:.2}")),
-            Cell::from(refs.map_or("-".into(), |c| format!("{:.2}", c[k].1))),
-            Cell::from(status).style(theme.style(role)),
-        ]));
+        let (label, h) = super::fit::wrapped(&format!("g {name}"), usize::from(w));
+        rows.push(
+            Row::new(vec![
+                Cell::from(label),
+                Cell::from(format!("{g:.2}")),
+                Cell::from(refs.map_or("-".into(), |c| format!("{:.2}", c[k].1))),
+                Cell::from(status).style(theme.style(role)),
+            ])
+            .height(h),
+        );
     }
-    let table = Table::new(
-        rows,
-        [
+    let widths = if narrow {
+        vec![
+            Constraint::Length(w),
+            Constraint::Length(5),
+            Constraint::Length(0),
+            Constraint::Length(8),
+        ]
+    } else {
+        vec![
             Constraint::Length(w),
             Constraint::Length(6),
             Constraint::Length(6),
             Constraint::Length(8),
-        ],
-    )
-    .column_spacing(1);
+        ]
+    };
+    let table = Table::new(rows, widths).column_spacing(1);
     frame.render_widget(table, inner);
 }
