@@ -77,6 +77,12 @@ pub enum Action {
     Tick(f64),
     /// Show or hide the message log.
     ToggleLog,
+    /// Switch the design view's chart inspector on or off.
+    ToggleInspect,
+    /// Move the inspector's cursor by this many samples.
+    InspectMove(i64),
+    /// Show or hide the inspector's numbers as a table.
+    InspectTable,
     /// Scroll the message log by this many messages (positive: older).
     LogScroll(i32),
     /// Accept the prompt.

@@ -220,6 +220,11 @@ pub const BINDINGS: &[Binding] = &[
         help: "design to reference",
     },
     Binding {
+        keys: &[Key::ch('i')],
+        action: Action::ToggleInspect,
+        help: "inspect the charts along x",
+    },
+    Binding {
         keys: &[Key::ch('c')],
         action: Action::EditSections,
         help: "cross-section distances",
@@ -288,16 +293,16 @@ pub const BINDINGS: &[Binding] = &[
 
 /// Keys of prompts and dialogs, for the help overlay.
 pub const PROMPT_HELP: &[(&str, &str)] = &[
-    ("Enter", "prompt: accept"),
-    ("Esc", "prompt: cancel"),
+    ("Enter Esc", "prompt: accept / cancel"),
     ("typing", "prompt: replaces pre-fill"),
     ("C-a C-e", "prompt: start/end, Home End"),
     ("Left Right", "prompt: move the cursor"),
     ("Bksp Del", "prompt: delete at cursor"),
     ("C-u C-w C-k", "prompt: kill start/word/end"),
-    ("Up Down", "log: scroll, PgUp PgDn"),
+    ("Left Right", "inspect: move, H L by 10"),
+    ("Enter", "inspect: numbers as a table"),
     ("y / n", "answer restore / quit"),
-    ("Up Down", "open: choose a file"),
+    ("Up Down", "open: choose; log: scroll"),
 ];
 
 /// The action for `key` in state `app` (`None`: the key does nothing here).
@@ -308,6 +313,20 @@ pub fn action_for_key(app: &App, key: Key) -> Option<Action> {
     }
     if let Some(p) = &app.prompt {
         return prompt_key(p, key);
+    }
+    if app.inspect.is_some() && app.prompt.is_none() && app.log_view.is_none() {
+        return match key.code {
+            K::Esc | K::Char('i') | K::Char('q') => Some(Action::ToggleInspect),
+            K::Left | K::Char('h') | K::Up | K::Char('k') => Some(Action::InspectMove(-1)),
+            K::Right | K::Char('l') | K::Down | K::Char('j') => Some(Action::InspectMove(1)),
+            K::Char('H') | K::PageUp => Some(Action::InspectMove(-10)),
+            K::Char('L') | K::PageDown => Some(Action::InspectMove(10)),
+            K::Home => Some(Action::InspectMove(i64::MIN / 2)),
+            K::End => Some(Action::InspectMove(i64::MAX / 2)),
+            K::Enter => Some(Action::InspectTable),
+            K::Char('!') => Some(Action::ToggleLog),
+            _ => None,
+        };
     }
     if app.log_view.is_some() {
         return match key.code {

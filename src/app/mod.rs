@@ -12,6 +12,7 @@ pub mod fe;
 pub mod fields;
 mod files;
 pub mod grind;
+pub mod inspect;
 pub mod keys;
 pub mod line;
 pub mod log;
@@ -216,6 +217,8 @@ pub struct App {
     pub now: f64,
     /// The cursor and selection of the text prompt open.
     pub line: LineEdit,
+    /// The chart inspector of the design view, when on (`i`).
+    pub inspect: Option<inspect::Inspector>,
     /// Set when the workbench should end.
     pub quit: bool,
     /// Grid of the runs.
@@ -303,6 +306,7 @@ impl App {
             log_view: None,
             now: 0.0,
             line: LineEdit::default(),
+            inspect: None,
             quit: false,
             grid: XGrid::fast(),
         };
@@ -398,6 +402,8 @@ mod tests;
 mod tests_files;
 #[cfg(test)]
 mod tests_grind;
+#[cfg(test)]
+mod tests_inspect;
 #[cfg(test)]
 mod tests_labels;
 #[cfg(test)]

@@ -51,6 +51,20 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             };
             vec![]
         }
+        Action::ToggleInspect => {
+            super::inspect::toggle(app);
+            vec![]
+        }
+        Action::InspectMove(by) => {
+            super::inspect::step(app, by);
+            vec![]
+        }
+        Action::InspectTable => {
+            if let Some(i) = &mut app.inspect {
+                i.table = !i.table;
+            }
+            vec![]
+        }
         Action::LogScroll(by) => {
             if let Some(up) = app.log_view {
                 let max = app.log.len().saturating_sub(1) as i64;
@@ -76,6 +90,7 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             if let Some(&v) = View::ALL.get(i) {
                 app.view = v;
                 app.selected = 0;
+                app.inspect = None;
             }
             vec![]
         }

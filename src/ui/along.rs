@@ -106,6 +106,17 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             (lo.min(p.1), hi.max(p.1))
         });
     let (lo, hi) = if lo < hi { (lo, hi) } else { (-30.0, 4.0) };
+    let cursor = super::inspect::cursor_x_mm(app)
+        .map(|x| vec![(x, lo), (x, hi)])
+        .unwrap_or_default();
+    let mut data = data;
+    data.push(
+        Dataset::default()
+            .marker(Marker::Dot)
+            .graph_type(GraphType::Line)
+            .style(theme.style(Role::Selected))
+            .data(&cursor),
+    );
     let chart = Chart::new(data)
         .block(Block::bordered().title(title))
         .x_axis(x_axis(app, area.height > 8, area.width))
@@ -264,6 +275,16 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
                 .data(m),
         );
     }
+    let cursor = super::inspect::cursor_x_mm(app)
+        .map(|x| vec![(x, 0.0), (x, top)])
+        .unwrap_or_default();
+    data.push(
+        Dataset::default()
+            .marker(Marker::Dot)
+            .graph_type(GraphType::Line)
+            .style(theme.style(Role::Selected))
+            .data(&cursor),
+    );
     data.push(
         Dataset::default()
             .name("impact")

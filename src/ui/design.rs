@@ -62,8 +62,11 @@ fn draw_compact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     contact_charts(frame, bottom, app, theme);
 }
 
-/// S along x, and W beside it when the model gives it.
+/// S along x, and W beside it when the model gives it; the inspector's values above them.
 fn contact_charts(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
+    let rows = super::inspect::line_rows(app, area.width).min(area.height / 2);
+    let [info, area] = Layout::vertical([Constraint::Length(rows), Constraint::Min(0)]).areas(area);
+    super::inspect::line(frame, info, app, theme);
     if app.result.as_ref().is_some_and(|r| r.max_t_gamma.is_some()) {
         let [s, w] = Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)])
             .areas(area);

@@ -5,6 +5,7 @@
 mod along;
 mod design;
 mod fit;
+mod inspect;
 mod optim;
 mod overlay;
 mod sections;
@@ -49,6 +50,7 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
     if let Some(p) = &app.prompt {
         overlay::prompt(frame, area, p, app, theme);
     }
+    inspect::table(frame, body, app, theme);
     if app.log_view.is_some() {
         overlay::log(frame, area, app, theme);
     }

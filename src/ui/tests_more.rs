@@ -130,3 +130,18 @@ fn at_80x24_the_views_show_their_essentials_without_cut_labels() {
     }
     assert!(s.contains("displacement") && s.contains("moment"), "{s}");
 }
+
+#[test]
+fn the_inspector_marks_its_cursor_and_shows_the_numbers_80x24_and_120x40() {
+    let mut app = ready();
+    press(&mut app, Key::ch('i'));
+    let s = snap(&app, 120, 40);
+    assert!(s.contains("x 350 mm | nose S 11332 MPa F 90.66 kN"), "{s}");
+    insta::assert_snapshot!("inspect_120x40", s);
+    insta::assert_snapshot!("inspect_80x24", snap(&app, 80, 24));
+    press(&mut app, Key::plain(KeyCode::Enter));
+    let s = snap(&app, 80, 24);
+    assert!(s.contains("Numbers along x") && s.contains("S nose"), "{s}");
+    insta::assert_snapshot!("inspect_table_80x24", s);
+    insta::assert_snapshot!("inspect_table_120x40", snap(&app, 120, 40));
+}
