@@ -182,7 +182,7 @@ fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
     assert!(!dir.join("sessions/.recovery.toml").exists());
     // Export the edited design's templates at the shown sections (the prompt's default path).
     t.keys(&["x"]);
-    t.wait("the export prompt", |s| s.contains("> exports/work.dxf_"));
+    t.wait("the export prompt", |s| s.contains("> exports/work.dxf"));
     t.keys(&["Enter"]);
     t.wait("the export", |s| s.contains("exported exports/work.dxf"));
     let dxf = std::fs::read_to_string(dir.join("exports/work.dxf")).unwrap();

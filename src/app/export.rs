@@ -117,8 +117,8 @@ pub(super) fn finished(app: &mut App, result: Result<Box<SessionExport>, String>
             app.say(
                 Level::Info,
                 format!(
-                    "exported {}{shown}{more}{at} (reference {reference})",
-                    e.design.clone() + ": "
+                    "exported {shown}{more}{at} (design {}, reference {reference})",
+                    e.design
                 ),
             );
         }

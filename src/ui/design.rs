@@ -9,10 +9,10 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, TableState, Wrap};
 use ratatui::Frame;
 
-/// Below this many rows the design view takes its compact layout (80x24): two sections and
-/// the variables on top, the objectives under the variables, the height profile and the
-/// pressure under the sections.
-const COMPACT_BELOW: u16 = 30;
+/// Below this many rows (of the view, without the tab and status lines) the design view takes
+/// its compact layout (80x24): two sections and the variables on top, the objectives under the
+/// variables, the height profile and the pressure under the sections.
+const COMPACT_BELOW: u16 = 28;
 
 /// Draws the design view into `area`.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
@@ -182,7 +182,7 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
     let dim = |s: ratatui::style::Style| if stale { theme.style(Role::Dim) } else { s };
     // Narrow (80x24): no reference column (the change is against it), labels wrapped.
-    let narrow = area.width < 50;
+    let narrow = area.width < 44;
     let label_w = if narrow {
         area.width.saturating_sub(17).max(8)
     } else {
