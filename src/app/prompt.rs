@@ -41,18 +41,7 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
 }
 
 /// The text of a text prompt (`None` for the list and question prompts).
-pub(super) fn text_of(p: &Prompt) -> Option<&String> {
-    match p {
-        Prompt::Value { text, .. }
-        | Prompt::Sections { text }
-        | Prompt::HistoryFile { text }
-        | Prompt::Export { text }
-        | Prompt::SaveAs { text } => Some(text),
-        _ => None,
-    }
-}
-
-fn text_mut(p: &mut Prompt) -> Option<&mut String> {
+pub(super) fn text_mut(p: &mut Prompt) -> Option<&mut String> {
     match p {
         Prompt::Value { text, .. }
         | Prompt::Sections { text }

@@ -31,12 +31,17 @@ fn fake_result(generation: u64, s_max: f64) -> Arc<RunResult> {
     let mut nose = BodySeries::empty(BodyKind::NoseRail, 2, false);
     nose.normal_force = vec![5e4, 9e4];
     nose.pressure = vec![1e9, s_max];
+    result_of(generation, vec![0.3, 0.4], vec![nose])
+}
+
+/// A finished result of `generation` at `x` (m) with these bodies.
+pub(super) fn result_of(generation: u64, x: Vec<f64>, bodies: Vec<BodySeries>) -> Arc<RunResult> {
     let mut r = RunResult {
         generation,
         model: "quasi-static",
-        x: vec![0.3, 0.4],
-        wheel_z: vec![0.0; 2],
-        bodies: vec![nose],
+        wheel_z: vec![0.0; x.len()],
+        x,
+        bodies,
         transition_zone: None,
         impact: None,
         max_force: 0.0,

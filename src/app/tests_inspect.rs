@@ -1,10 +1,10 @@
 //! The chart inspector as pure functions: a cursor along the result's x samples, the values
 //! under it, the table of every sample.
 
-use super::tests::{app, key};
+use super::tests::{app, key, result_of};
 use super::*;
 use frogbench_engine::geometry::BodyKind;
-use frogbench_engine::run::{BodySeries, RunResult};
+use frogbench_engine::run::BodySeries;
 
 fn with_result(a: &mut App) {
     let n = 3;
@@ -18,21 +18,11 @@ fn with_result(a: &mut App) {
     wing.pressure = vec![1.5e9, 0.5e9, f64::NAN];
     wing.t_gamma = Some(vec![30.0, 20.0, f64::NAN]);
     wing.contact_y = vec![0.06, 0.05, f64::NAN];
-    let mut r = RunResult {
-        generation: a.generation,
-        model: "dynamic",
-        x: vec![0.2, 0.3, 0.4],
-        wheel_z: vec![0.0; n],
-        bodies: vec![nose, wing],
-        transition_zone: None,
-        impact: None,
-        max_force: 0.0,
-        max_t_gamma: None,
-        objective: None,
-        model_constraints: Vec::new(),
-    };
-    r.finish();
-    a.result = Some(std::sync::Arc::new(r));
+    a.result = Some(result_of(
+        a.generation,
+        vec![0.2, 0.3, 0.4],
+        vec![nose, wing],
+    ));
 }
 
 #[test]

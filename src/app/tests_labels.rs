@@ -12,6 +12,15 @@ fn set_h_t(a: &mut App, h: f64, t: f64) {
     }
 }
 
+fn started(fx: &[Effect]) -> &frogbench_engine::optim::problems::OptimiseRequest {
+    fx.iter()
+        .find_map(|e| match e {
+            Effect::StartOptimisation(r) => Some(r.as_ref()),
+            _ => None,
+        })
+        .expect("a start effect")
+}
+
 #[test]
 fn the_optimisation_starts_from_the_sessions_design_and_f_switches_to_the_reference() {
     let mut a = app();
@@ -34,26 +43,14 @@ fn the_optimisation_starts_from_the_sessions_design_and_f_switches_to_the_refere
         "{said}"
     );
     let fx = key(&mut a, Key::ch('g'));
-    let req = fx
-        .iter()
-        .find_map(|e| match e {
-            Effect::StartOptimisation(r) => Some(r.as_ref()),
-            _ => None,
-        })
-        .expect("a start effect");
+    let req = started(&fx);
     assert_eq!(req.start_from, StartFrom::Reference);
     assert!(!req.starts_from_design());
     key(&mut a, Key::ch('g')); // stop
     update(&mut a, Action::OptimisationFinished(Err("stopped".into())));
     key(&mut a, Key::ch('f'));
     let fx = key(&mut a, Key::ch('g'));
-    let req = fx
-        .iter()
-        .find_map(|e| match e {
-            Effect::StartOptimisation(r) => Some(r.as_ref()),
-            _ => None,
-        })
-        .expect("a start effect");
+    let req = started(&fx);
     assert!(req.starts_from_design(), "{:?}", req.start_from);
     // Problem IV has no point for the nose: it says where it really starts.
     a.optim.running = None;

@@ -31,7 +31,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     let fx = apply_action(app, action);
     let after = app.prompt.as_ref().map(std::mem::discriminant);
     if after != before {
-        if let Some(text) = app.prompt.as_ref().and_then(super::prompt::text_of) {
+        if let Some(text) = app.prompt.as_mut().and_then(super::prompt::text_mut) {
             app.line = super::line::LineEdit::fresh(text);
         }
     }

@@ -110,13 +110,7 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .map(|x| vec![(x, lo), (x, hi)])
         .unwrap_or_default();
     let mut data = data;
-    data.push(
-        Dataset::default()
-            .marker(Marker::Dot)
-            .graph_type(GraphType::Line)
-            .style(theme.style(Role::Selected))
-            .data(&cursor),
-    );
+    data.push(vline(&cursor, theme.style(Role::Selected)));
     let chart = Chart::new(data)
         .block(Block::bordered().title(title))
         .x_axis(x_axis(app, area.height > 8, area.width))
@@ -168,6 +162,15 @@ fn t_gamma_total(r: &RunResult) -> Vec<(f64, f64)> {
             (!w.is_empty()).then(|| (r.x[i] * 1e3, w.iter().sum()))
         })
         .collect()
+}
+
+/// An unnamed dotted line through `pts` (a vertical mark: transition zone, cursor).
+fn vline(pts: &[(f64, f64)], style: Style) -> Dataset<'_> {
+    Dataset::default()
+        .marker(Marker::Dot)
+        .graph_type(GraphType::Line)
+        .style(style)
+        .data(pts)
 }
 
 /// One dataset per run, the first named.
@@ -267,24 +270,12 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
         role(Role::Mark),
     ));
     for m in &marks {
-        data.push(
-            Dataset::default()
-                .marker(Marker::Dot)
-                .graph_type(GraphType::Line)
-                .style(theme.style(Role::Mark))
-                .data(m),
-        );
+        data.push(vline(m, theme.style(Role::Mark)));
     }
     let cursor = super::inspect::cursor_x_mm(app)
         .map(|x| vec![(x, 0.0), (x, top)])
         .unwrap_or_default();
-    data.push(
-        Dataset::default()
-            .marker(Marker::Dot)
-            .graph_type(GraphType::Line)
-            .style(theme.style(Role::Selected))
-            .data(&cursor),
-    );
+    data.push(vline(&cursor, theme.style(Role::Selected)));
     data.push(
         Dataset::default()
             .name("impact")

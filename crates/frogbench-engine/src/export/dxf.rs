@@ -1,5 +1,6 @@
-//! Grinding templates as one DXF R12 (AC1009) ASCII drawing, in mm, in track coordinates (the
-//! drawing's X is `y`, its Y is `z`; see [`super::DATUM`]):
+//! Grinding templates as one DXF R12 (AC1009) ASCII drawing ([`dxf_text`], written by
+//! `export_design`), in mm, in track coordinates (the drawing's X is `y`, its Y is `z`; see
+//! [`super::DATUM`]):
 //!
 //! - `HEADER`: `$ACADVER AC1009`, `$INSBASE`, `$EXTMIN`/`$EXTMAX` (the extents of the drawing);
 //! - `TABLES`: `LTYPE` (CONTINUOUS), `LAYER` (one layer per section and rail, e.g.
@@ -17,10 +18,8 @@
 //! [`read_dxf`] is a small reader of what this module writes (and of R12 polylines in
 //! general), used to check that a drawing parses back to the same points.
 
-use super::{kind_tag, one_line, ExportError, Header, Template, Written, VERSION};
-use crate::profile::io::atomic_write;
+use super::{kind_tag, one_line, Header, Template, VERSION};
 use std::fmt::Write as _;
-use std::path::Path;
 
 /// Text height of the section labels, mm.
 const LABEL_HEIGHT: f64 = 1.5;
@@ -236,23 +235,6 @@ pub fn dxf_text(templates: &[Template], reference: &[Template], h: &Header) -> S
     group(&mut s, 0, "ENDSEC");
     group(&mut s, 0, "EOF");
     s
-}
-
-/// Writes all `templates` (and the reference design's, on their own layers) into one DXF file
-/// at `out`, atomically.
-pub fn write(
-    templates: &[Template],
-    reference: &[Template],
-    header: &Header,
-    out: &Path,
-) -> Result<Written, ExportError> {
-    atomic_write(out, dxf_text(templates, reference, header).as_bytes())?;
-    Ok(Written {
-        path: out.to_path_buf(),
-        x: None,
-        kind: None,
-        points: templates.iter().map(|t| t.profile.points().len()).sum(),
-    })
 }
 
 /// What [`read_dxf`] found in a drawing.

@@ -308,8 +308,17 @@ pub fn export_design(
     };
     let files = match opts.format {
         ExportFormat::Csv => csv::write(&t, &header, &opts.out)?,
-        ExportFormat::Dxf => vec![dxf::write(&t, &r, &header, &opts.out)?],
-        ExportFormat::Svg => vec![svg::write(&t, &r, &header, &opts.out)?],
+        // One drawing each, the reference on its own layers (DXF) or dashed (SVG).
+        ExportFormat::Dxf => vec![write_drawing(
+            &opts.out,
+            &dxf::dxf_text(&t, &r, &header),
+            &t,
+        )?],
+        ExportFormat::Svg => vec![write_drawing(
+            &opts.out,
+            &svg::svg_text(&t, &r, &header),
+            &t,
+        )?],
         ExportFormat::Slcs => unreachable!("handled above"),
     };
     Ok(ExportReport {
@@ -348,6 +357,21 @@ pub fn crossing_type(c: &Crossing) -> String {
         fmt_num(d.alpha, 3),
         d.rail.as_str()
     )
+}
+
+/// Writes one drawing (DXF, SVG) of `templates` with the text `text` to `out`, atomically.
+pub(crate) fn write_drawing(
+    out: &std::path::Path,
+    text: &str,
+    templates: &[Template],
+) -> Result<Written, ExportError> {
+    crate::profile::io::atomic_write(out, text.as_bytes())?;
+    Ok(Written {
+        path: out.to_path_buf(),
+        x: None,
+        kind: None,
+        points: templates.iter().map(|t| t.profile.points().len()).sum(),
+    })
 }
 
 /// The design variables and the nose heights of a parametric design, in words (mm): e.g.

@@ -7,13 +7,11 @@
 //! lines (nominal rail top `z = 0`, gauge line `z = -14 mm`, running edge `y = 0`), the section
 //! label and a 10 mm scale bar.
 
-use super::{one_line, ExportError, Header, Template, Written, VERSION};
+use super::{one_line, Header, Template, VERSION};
 use crate::geometry::BodyKind;
 use crate::plot::colour::DATUM;
 use crate::plot::{document_true_scale, legend_entry, text, Axis, Frame, Stroke, COLOURS};
-use crate::profile::io::atomic_write;
 use std::fmt::Write as _;
-use std::path::Path;
 
 /// Drawing units (px of the view box) per mm of rail.
 pub const PX_PER_MM: f64 = 8.0;
@@ -175,20 +173,4 @@ fn scale_bar(out: &mut String, f: &Frame) {
         10.0,
         "middle",
     );
-}
-
-/// Writes the drawing of `templates` (with `reference` overlaid) to `out`, atomically.
-pub fn write(
-    templates: &[Template],
-    reference: &[Template],
-    header: &Header,
-    out: &Path,
-) -> Result<Written, ExportError> {
-    atomic_write(out, svg_text(templates, reference, header).as_bytes())?;
-    Ok(Written {
-        path: out.to_path_buf(),
-        x: None,
-        kind: None,
-        points: templates.iter().map(|t| t.profile.points().len()).sum(),
-    })
 }
