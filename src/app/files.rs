@@ -12,7 +12,8 @@ pub(super) fn opened(app: &mut App, l: Loaded) -> Vec<Effect> {
         }
         Ok((session, warnings)) => {
             let (view, model) = (app.view, app.model);
-            *app = App::new(session, Some(l.path.clone()), app.sessions_dir.clone());
+            let new = App::new(session, Some(l.path.clone()), app.sessions_dir.clone());
+            super::log::renew(app, new);
             app.view = view;
             app.model = model;
             let text = match warnings.first() {

@@ -139,9 +139,25 @@ impl Sample {
     }
 }
 
+/// The inspector's actions ([`super::Action::ToggleInspect`], [`super::Action::InspectMove`],
+/// [`super::Action::InspectTable`]); other actions do nothing here.
+pub(super) fn handle(app: &mut App, action: super::Action) {
+    use super::Action;
+    match action {
+        Action::ToggleInspect => toggle(app),
+        Action::InspectMove(by) => step(app, by),
+        Action::InspectTable => {
+            if let Some(i) = &mut app.inspect {
+                i.table = !i.table;
+            }
+        }
+        _ => {}
+    }
+}
+
 /// Opens or closes the inspector (design view with a result only; else says why). It opens
 /// at the largest pressure (the impact), or the middle.
-pub(super) fn toggle(app: &mut App) {
+fn toggle(app: &mut App) {
     if app.inspect.is_some() {
         app.inspect = None;
         return;
@@ -175,7 +191,7 @@ pub(super) fn toggle(app: &mut App) {
 }
 
 /// Moves the cursor by `by` samples (clamped to the result).
-pub(super) fn step(app: &mut App, by: i64) {
+fn step(app: &mut App, by: i64) {
     let n = samples(app) as i64;
     if let Some(i) = &mut app.inspect {
         i.index = (i.index as i64 + by).clamp(0, (n - 1).max(0)) as usize;

@@ -58,3 +58,34 @@ impl App {
         Some((at + STATUS_SECS - self.now).max(0.0))
     }
 }
+
+/// Replaces `app` by `new` (a session opened or restored) keeping the time and the message
+/// log, so that the messages said next carry the time and the earlier ones stay readable.
+pub(super) fn renew(app: &mut App, new: App) {
+    let (now, log) = (app.now, std::mem::take(&mut app.log));
+    *app = new;
+    app.now = now;
+    app.log = log;
+}
+
+/// The time, the log overlay and its scrolling ([`super::Action::Tick`],
+/// [`super::Action::ToggleLog`], [`super::Action::LogScroll`]); other actions do nothing here.
+pub(super) fn handle(app: &mut App, action: super::Action) {
+    use super::Action;
+    match action {
+        Action::Tick(now) => app.now = now,
+        Action::ToggleLog => {
+            app.log_view = match app.log_view {
+                Some(_) => None,
+                None => Some(0),
+            }
+        }
+        Action::LogScroll(by) => {
+            if let Some(up) = app.log_view {
+                let max = app.log.len().saturating_sub(1) as i64;
+                app.log_view = Some((up as i64 + i64::from(by)).clamp(0, max) as usize);
+            }
+        }
+        _ => {}
+    }
+}

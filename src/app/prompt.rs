@@ -40,8 +40,18 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
     }
 }
 
+/// When a text prompt opened (or changed kind) since `before` (the prompt's kind then), its
+/// cursor goes to the end and its text is selected.
+pub(super) fn fresh_line_if_opened(app: &mut App, before: Option<std::mem::Discriminant<Prompt>>) {
+    if app.prompt.as_ref().map(std::mem::discriminant) != before {
+        if let Some(text) = app.prompt.as_mut().and_then(text_mut) {
+            app.line = super::line::LineEdit::fresh(text);
+        }
+    }
+}
+
 /// The text of a text prompt (`None` for the list and question prompts).
-pub(super) fn text_mut(p: &mut Prompt) -> Option<&mut String> {
+fn text_mut(p: &mut Prompt) -> Option<&mut String> {
     match p {
         Prompt::Value { text, .. }
         | Prompt::Sections { text }
@@ -161,7 +171,7 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
             } else {
                 None
             };
-            *app = App::new(*session, path, dir);
+            super::log::renew(app, App::new(*session, path, dir));
             app.view = view;
             app.model = model;
             app.pristine = pristine;

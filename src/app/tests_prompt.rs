@@ -103,3 +103,26 @@ fn readline_keys_and_a_long_paste_in_a_prompt() {
         "{fx:?}"
     );
 }
+
+#[test]
+fn opening_or_restoring_a_session_keeps_the_time_and_the_log() {
+    let mut a = app();
+    update(&mut a, Action::Tick(1000.0));
+    a.say(Level::Info, "before".into());
+    let mut s = frogbench_engine::session::Session::default_session();
+    s.name = "restored one".into();
+    update(
+        &mut a,
+        Action::RecoveryFound {
+            session: Box::new(s),
+            path: None,
+        },
+    );
+    key(&mut a, Key::ch('y'));
+    assert_eq!(a.session.name, "restored one");
+    assert_eq!(a.now, 1000.0);
+    update(&mut a, Action::Tick(1002.0));
+    let (_, shown) = a.status_message().expect("the restore message still shows");
+    assert!(shown.contains("restored"), "{shown}");
+    assert_eq!(a.log.first().map(|e| e.text.as_str()), Some("before"));
+}

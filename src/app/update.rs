@@ -29,47 +29,18 @@ pub fn recovery_text(app: &App) -> Option<String> {
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     let before = app.prompt.as_ref().map(std::mem::discriminant);
     let fx = apply_action(app, action);
-    let after = app.prompt.as_ref().map(std::mem::discriminant);
-    if after != before {
-        if let Some(text) = app.prompt.as_mut().and_then(super::prompt::text_mut) {
-            app.line = super::line::LineEdit::fresh(text);
-        }
-    }
+    super::prompt::fresh_line_if_opened(app, before);
     fx
 }
 
 fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
     match action {
-        Action::Tick(now) => {
-            app.now = now;
+        a @ (Action::Tick(_) | Action::ToggleLog | Action::LogScroll(_)) => {
+            super::log::handle(app, a);
             vec![]
         }
-        Action::ToggleLog => {
-            app.log_view = match app.log_view {
-                Some(_) => None,
-                None => Some(0),
-            };
-            vec![]
-        }
-        Action::ToggleInspect => {
-            super::inspect::toggle(app);
-            vec![]
-        }
-        Action::InspectMove(by) => {
-            super::inspect::step(app, by);
-            vec![]
-        }
-        Action::InspectTable => {
-            if let Some(i) = &mut app.inspect {
-                i.table = !i.table;
-            }
-            vec![]
-        }
-        Action::LogScroll(by) => {
-            if let Some(up) = app.log_view {
-                let max = app.log.len().saturating_sub(1) as i64;
-                app.log_view = Some((up as i64 + i64::from(by)).clamp(0, max) as usize);
-            }
+        a @ (Action::ToggleInspect | Action::InspectMove(_) | Action::InspectTable) => {
+            super::inspect::handle(app, a);
             vec![]
         }
         Action::ToggleHelp => {
