@@ -214,7 +214,8 @@ fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
         app.path.clone(),
     );
     let (pristine, disk, read_only) = (app.pristine.take(), app.disk.take(), app.read_only.take());
-    *app = App::new(*r.session, path, dir);
+    // The time and the message log carry over (the restore message shows on the status line).
+    super::log::renew(app, App::new(*r.session, path, dir));
     app.view = view;
     app.model = model;
     app.pristine = pristine;
