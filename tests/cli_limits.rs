@@ -97,34 +97,19 @@ fn option_ranges_are_checked() {
         &["--wheel-radius-mm", "found -460"],
     );
     // "E = 0 Pa, nu = NaN" before.
-    let fastsim = |extra: &[&str]| {
-        let mut v = vec![
-            "contact",
-            "fastsim",
-            "--a-mm",
-            "6",
-            "--b-mm",
-            "4",
-            "--load-kn",
-            "100",
-            "--xi",
-            "0.001",
-            "--eta",
-            "0",
-            "--phi-per-mm",
-            "0",
-            "--mu",
-            "0.4",
-        ];
-        v.extend_from_slice(extra);
-        v.into_iter().map(String::from).collect::<Vec<_>>()
+    let fastsim = |xi: &str, extra: &[&str]| {
+        let base = "contact fastsim --a-mm 6 --b-mm 4 --load-kn 100 --eta 0 --phi-per-mm 0";
+        let mut v: Vec<String> = base.split(' ').map(String::from).collect();
+        v.extend(["--mu", "0.4", "--xi", xi].map(String::from));
+        v.extend(extra.iter().map(|a| a.to_string()));
+        v
     };
-    let a = fastsim(&["--shear-gpa", "0"]);
+    let a = fastsim("0.001", &["--shear-gpa", "0"]);
     bad_input(
         &a.iter().map(String::as_str).collect::<Vec<_>>(),
         &["--shear-gpa", "found 0"],
     );
-    let a = fastsim(&["--xi", "1e300"]);
+    let a = fastsim("1e300", &[]);
     bad_input(
         &a.iter().map(String::as_str).collect::<Vec<_>>(),
         &["--xi", "found 1e300"],
@@ -149,10 +134,54 @@ fn a_kind_that_contradicts_the_file_is_refused() {
             "--kind",
             "wheel",
         ],
+        &["MBench_UIC60_v3.prr", "read as a wheel", "says rail"],
+    );
+}
+
+#[test]
+fn two_sets_of_the_same_body_are_refused() {
+    let d = temp_dir("two-noses");
+    let nose = std::fs::canonicalize("profiles/measured/cross_nose.slcs").unwrap();
+    let n = nose.display();
+    let s = common::measured_session(
+        &d,
+        &format!("{{ path = '{n}', body = 'nose_rail' }}, {{ path = '{n}', body = 'nose_rail' }}"),
+    );
+    bad_input(
+        &["geometry", &s.display().to_string(), "--at", "0"],
         &[
-            "MBench_UIC60_v3.prr",
-            "read as a wheel",
-            "extension says rail",
+            "profiles.measured_crossing[1].body",
+            "profiles.measured_crossing[0] already",
         ],
+    );
+}
+
+#[test]
+fn missing_data_files_name_their_key() {
+    let text = frogbench_engine::session::DEFAULT_TOML;
+    let vehicle = text.replacen(
+        "model = \"wheelset\"\nfile = \"\"",
+        "model = \"wheelset\"\nfile = \"nope.toml\"",
+        1,
+    );
+    assert_ne!(vehicle, text, "test setup");
+    let p = temp_dir("vehicle-file").join("s.toml");
+    std::fs::write(&p, vehicle).unwrap();
+    bad_input(
+        &["simulate", &p.display().to_string()],
+        &["vehicle.file", "nope.toml"],
+    );
+    let track = text
+        .replacen("[track]", "[track]\nfile = \"nope.toml\"", 1)
+        .replacen(
+            "built-in profiles/tracks/ballasted_54e1.toml.\nfile = \"\"",
+            "built-in profiles/tracks/ballasted_54e1.toml.",
+            1,
+        );
+    let p = temp_dir("track-file").join("s.toml");
+    std::fs::write(&p, track).unwrap();
+    bad_input(
+        &["simulate", &p.display().to_string()],
+        &["track.file", "nope.toml"],
     );
 }

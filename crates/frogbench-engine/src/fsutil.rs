@@ -8,8 +8,15 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// Writes `bytes` to `path` atomically: into a new temporary file in the same folder
 /// (`.<name>.<pid>.<n>.tmp`, created exclusively), flushed to disk, then renamed over `path`,
 /// so that `path` always holds either its old content or all of the new one. The temporary
-/// file is removed on failure.
+/// file is removed on failure, and the temporary files of earlier runs that were killed
+/// (their process is gone) are removed on the next write of the same file. A symbolic link is
+/// followed: its target is replaced (the link stays), and an existing file keeps its
+/// permissions. (A hard-linked file is replaced by a new file: the atomic rename cannot
+/// keep the other names.)
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let target = follow_links(path)?;
+    let path = target.as_path();
+    let keep = std::fs::metadata(path).ok().map(|m| m.permissions());
     static COUNTER: AtomicU64 = AtomicU64::new(0);
     let name = path
         .file_name()
@@ -18,6 +25,7 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
         _ => PathBuf::from("."),
     };
+    remove_stale_temps(&dir, &name.to_string_lossy());
     let mut attempt = 0;
     let (tmp, mut file) = loop {
         let n = COUNTER.fetch_add(1, Ordering::Relaxed);
@@ -36,6 +44,10 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     };
     let written = file
         .write_all(bytes)
+        .and_then(|_| match &keep {
+            Some(p) => file.set_permissions(p.clone()),
+            None => Ok(()),
+        })
         .and_then(|_| file.sync_all())
         .and_then(|_| {
             drop(file);
@@ -50,6 +62,63 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         let _ = d.sync_all();
     }
     Ok(())
+}
+
+/// `path` with its symbolic links followed (up to 40, as the kernel does): the file a write
+/// through `path` must replace. A link to a missing file gives that file's path.
+fn follow_links(path: &Path) -> std::io::Result<PathBuf> {
+    let mut p = path.to_path_buf();
+    for _ in 0..40 {
+        match std::fs::symlink_metadata(&p) {
+            Ok(m) if m.file_type().is_symlink() => {
+                let to = std::fs::read_link(&p)?;
+                p = match p.parent() {
+                    Some(d) if to.is_relative() => d.join(to),
+                    _ => to,
+                };
+            }
+            _ => return Ok(p),
+        }
+    }
+    Err(std::io::Error::other(format!(
+        "{}: too many levels of symbolic links",
+        path.display()
+    )))
+}
+
+/// Removes `.<name>.<pid>.<n>.tmp` files in `dir` left by an [`atomic_write`] whose process
+/// is gone (killed midway); best effort, files of live processes are kept.
+fn remove_stale_temps(dir: &Path, name: &str) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let prefix = format!(".{name}.");
+    for e in entries.flatten() {
+        let file = e.file_name();
+        let Some(rest) = file
+            .to_str()
+            .and_then(|f| f.strip_prefix(&prefix))
+            .and_then(|r| r.strip_suffix(".tmp"))
+        else {
+            continue;
+        };
+        let Some(pid) = rest.split('.').next().and_then(|p| p.parse::<u32>().ok()) else {
+            continue;
+        };
+        if pid != std::process::id() && !process_alive(pid) {
+            let _ = std::fs::remove_file(e.path());
+        }
+    }
+}
+
+/// Whether process `pid` runs (Linux: its `/proc` entry; elsewhere assumed alive, so nothing
+/// of another process is removed).
+fn process_alive(pid: u32) -> bool {
+    if cfg!(target_os = "linux") {
+        Path::new("/proc").join(pid.to_string()).exists()
+    } else {
+        true
+    }
 }
 
 /// FNV-1a 64-bit hash of `bytes`, as `fnv1a64:` followed by 16 hex digits: the checksum
@@ -95,6 +164,33 @@ mod tests {
         assert_eq!(std::fs::read(&p).unwrap(), b"two");
         let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
         assert_eq!(left.len(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn atomic_write_follows_symlinks_keeps_permissions_and_cleans_stale_temps() {
+        use std::os::unix::fs::PermissionsExt;
+        let dir = std::env::temp_dir().join(format!("frogbench-aw-link-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("real")).unwrap();
+        let target = dir.join("real/t.txt");
+        std::fs::write(&target, b"old").unwrap();
+        std::fs::set_permissions(&target, std::fs::Permissions::from_mode(0o600)).unwrap();
+        let link = dir.join("link.txt");
+        std::os::unix::fs::symlink("real/t.txt", &link).unwrap();
+        // A temporary file of a killed run (no such process) and one of this process.
+        let stale = dir.join("real/.t.txt.4000000000.0.tmp");
+        std::fs::write(&stale, b"half").unwrap();
+        atomic_write(&link, b"new").unwrap();
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(std::fs::read(&target).unwrap(), b"new");
+        let mode = std::fs::metadata(&target).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o600);
+        assert!(!stale.exists(), "stale temporary file left");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

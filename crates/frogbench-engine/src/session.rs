@@ -103,6 +103,10 @@ pub struct ProfileRef {
     /// For a measured crossing with `datum = "offset"`: the files' y of the gauge point, mm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub datum_offset_mm: Option<f64>,
+    /// For a measured crossing: `true` lets its slice set name slice files outside the set's
+    /// folder (absolute paths, `..`, symbolic links leaving it); omitted: refused.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub outside_files: Option<bool>,
 }
 
 /// Vehicle settings.

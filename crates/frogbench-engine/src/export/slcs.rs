@@ -142,16 +142,10 @@ pub(super) fn export(
             continue;
         };
         let path = slcs_path(&opts.out, kind);
-        write_slcs(&set, &path)?;
-        let stem = path
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default();
-        let dir = path.parent().unwrap_or(Path::new(""));
-        let width = set.slices.len().to_string().len().max(3);
-        for (k, s) in set.slices.iter().enumerate() {
+        let files = write_slcs(&set, &path)?;
+        for (s, file) in set.slices.iter().zip(files) {
             report.files.push(Written {
-                path: dir.join(&stem).join(format!("slice_{:0width$}.txt", k + 1)),
+                path: file,
                 x: Some(s.x),
                 kind: Some(kind),
                 points: s.profile.points().len(),

@@ -175,6 +175,30 @@ fn measured_sets(
     let mut reports = Vec::new();
     for (i, r) in refs.iter().enumerate() {
         let key = format!("{list}[{i}]");
+        // A nose or wing rail described twice: one would silently replace the other.
+        let split = |b: Option<BodyKind>| match b {
+            None => vec![BodyKind::NoseRail, BodyKind::WingRail],
+            Some(k) => vec![k],
+        };
+        if let Some(j) = refs[..i].iter().position(|q| {
+            split(q.body).iter().any(|k| {
+                split(r.body).contains(k) && matches!(k, BodyKind::NoseRail | BodyKind::WingRail)
+            })
+        }) {
+            return Err(invalid(
+                s,
+                &format!("{key}.body"),
+                format!(
+                    "{list}[{j}] already describes this body ({}): give each of nose_rail and \
+                     wing_rail once (a set without body holds both)",
+                    match r.body {
+                        Some(BodyKind::WingRail) => "wing_rail",
+                        Some(BodyKind::NoseRail) => "nose_rail",
+                        _ => "nose and wing rail",
+                    }
+                ),
+            ));
+        }
         let Some(p) = &r.path else {
             return Err(invalid(s, &key, "needs `path`"));
         };
@@ -250,6 +274,7 @@ fn slice_read_options(
         mirror_y: None,
         // One-polyline slices each cover nose, flangeway and wing rail.
         same_extent: r.body.is_none(),
+        outside_files: r.outside_files == Some(true),
     })
 }
 
@@ -316,7 +341,8 @@ pub fn vehicle_model(s: &Session) -> VehicleModel {
 
 /// The vehicle data of `vehicle.file` (the built-in coach when empty).
 pub fn vehicle_data(s: &Session, base: &Path) -> Result<VehicleData, SimError> {
-    VehicleData::load(&s.vehicle.file, base).map_err(|e| SimError::Input(e.to_string()))
+    VehicleData::load(&s.vehicle.file, base)
+        .map_err(|e| SimError::Input(format!("vehicle.file: {e}")))
 }
 
 /// Prepares the session's passage, reading every file it names.
@@ -338,7 +364,8 @@ pub fn prepare_with(
     let geometry: Arc<dyn CrossingGeometry> =
         Arc::from(crossing_geometry(s, base).map_err(sim_input)?);
     let vehicle = vehicle_model(s);
-    let track_data = TrackData::load(&s.track.file, base).map_err(sim_input)?;
+    let track_data = TrackData::load(&s.track.file, base)
+        .map_err(|e| SimError::Input(format!("track.file: {e}")))?;
     let t = &s.track;
     let r = &s.run;
     let alignment = Alignment::new(&r.alignment, &r.irregularities, base)
@@ -383,7 +410,13 @@ pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
     let mut case = if s.track.fe_case.is_empty() {
         reference_case()?
     } else {
-        load_case(&resolve(base, &s.track.fe_case))?
+        load_case(&resolve(base, &s.track.fe_case)).map_err(|e| match e {
+            FeError::Io { path, message } => FeError::Io {
+                path,
+                message: format!("{message} (the file of track.fe_case)"),
+            },
+            e => e,
+        })?
     };
     apply_sleeper_edits(&mut case.model, &s.track.fe_sleepers)?;
     Ok(case)

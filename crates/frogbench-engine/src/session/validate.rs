@@ -140,6 +140,7 @@ impl Session {
                 ("z_axis", r.z_axis.is_some()),
                 ("datum", r.datum.is_some()),
                 ("datum_offset_mm", r.datum_offset_mm.is_some()),
+                ("outside_files", r.outside_files.is_some()),
             ];
             if let Some((name, _)) = set.iter().find(|(_, s)| *s) {
                 return Err(bad(

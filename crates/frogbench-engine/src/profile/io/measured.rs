@@ -20,7 +20,7 @@
 //! whose lateral extent differs from the set's median by more than a factor [`EXTENT_RATIO`] are
 //! refused, naming the slice.
 
-use super::slcs::{check_inside, load_layout, parse_layout, Entry, Layout};
+use super::slcs::{check_entries, load_layout, parse_layout, redact, slice_path, Entry, Layout};
 use super::{parse_points, read_text, IoError, IoReason, LengthUnit, ReadOptions};
 use crate::csvfile;
 use crate::profile::slices::{SliceInterpolation, SliceSet};
@@ -95,6 +95,8 @@ pub struct SliceReadOptions {
     /// (for slices that each cover the whole crossing; a nose rail's own slices grow from a
     /// tip of a few mm).
     pub same_extent: bool,
+    /// Whether the slice files may lie outside the set's folder ([`ReadOptions::outside_files`]).
+    pub outside_files: bool,
 }
 
 /// What was found or applied while reading a slice set (for the CLI and the workbench).
@@ -162,9 +164,10 @@ pub fn read_slice_set(
         (path.to_path_buf(), layout, String::new())
     };
     let dir = file.parent().unwrap_or(Path::new("")).to_path_buf();
+    check_entries(&layout.entries, &dir, opts.outside_files, &file)?;
     let (unit, unit_detected) = match opts.unit {
         Some(u) => (u, false),
-        None => (detect_unit(&file, &dir, &layout)?, true),
+        None => (detect_unit(&file, &dir, &layout, opts.outside_files)?, true),
     };
     let spacing = layout
         .entries
@@ -179,6 +182,7 @@ pub fn read_slice_set(
         unit: Some(unit),
         flip_z: Some(opts.z_down.unwrap_or(false)),
         mirror_y: opts.mirror_y,
+        outside_files: opts.outside_files,
         ..ReadOptions::default()
     };
     let mut set = load_layout(layout, &file, &read_opts)?;
@@ -200,6 +204,7 @@ pub fn read_slice_set(
     if opts.same_extent {
         check_extents(&set, &slice_err)?;
     }
+    check_along_x(&set, &slice_err)?;
     let (z_down, z_detected) = match opts.z_down {
         Some(d) => (d, false),
         None => {
@@ -284,7 +289,6 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
                 ));
             }
         }
-        check_inside(&name).map_err(|why| invalid(Some(r.line), why))?;
         entries.push(Entry {
             line: r.line,
             x,
@@ -303,7 +307,12 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
 }
 
 /// The unit in which the first and last slice files have a plausible rail-slice size.
-fn detect_unit(file: &Path, dir: &Path, layout: &Layout) -> Result<LengthUnit, IoError> {
+fn detect_unit(
+    file: &Path,
+    dir: &Path,
+    layout: &Layout,
+    outside: bool,
+) -> Result<LengthUnit, IoError> {
     let ends: Vec<&Entry> = match (layout.entries.first(), layout.entries.last()) {
         (Some(a), Some(b)) => vec![a, b],
         _ => return Ok(LengthUnit::Millimetre),
@@ -312,15 +321,21 @@ fn detect_unit(file: &Path, dir: &Path, layout: &Layout) -> Result<LengthUnit, I
     let mut numbers = 0.0f64;
     let mut declared: Option<f64> = Some(0.0);
     for e in ends {
-        let slice_file = dir.join(&e.name);
-        let text = read_text(&slice_file)
-            .map_err(|er| IoError::new(file, Some(e.line), IoReason::SliceFile(Box::new(er))))?;
+        let slice_err = |er: IoError| {
+            IoError::new(
+                file,
+                Some(e.line),
+                IoReason::SliceFile(Box::new(redact(er))),
+            )
+        };
+        let slice_file = slice_path(dir, &e.name, outside)
+            .map_err(|why| IoError::new(file, Some(e.line), IoReason::Invalid(why)))?;
+        let text = read_text(&slice_file).map_err(slice_err)?;
         let as_mm = ReadOptions {
             unit: Some(LengthUnit::Millimetre),
             ..ReadOptions::default()
         };
-        let pts = parse_points(&text, &slice_file, &as_mm)
-            .map_err(|er| IoError::new(file, Some(e.line), IoReason::SliceFile(Box::new(er))))?;
+        let pts = parse_points(&text, &slice_file, &as_mm).map_err(slice_err)?;
         numbers = numbers.max(extent(&pts) * 1e3);
         declared = match (
             declared,
@@ -401,6 +416,56 @@ fn check_extents(
                     median * 1e3
                 ),
             ));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a slice whose size breaks the trend of its neighbours along x (a slice of another
+/// rail in the set: a UIC60 head, 72 mm wide 14 mm below its top, between nose slices 21 mm
+/// wide there): its width 14 mm below its top, its overall width or its height differs from
+/// the mean of its two neighbours (the next one at an end) by more than 10 mm and by more than
+/// half of that mean. A nose growing from its tip stays within this.
+fn check_along_x(
+    set: &SliceSet,
+    slice_err: &dyn Fn(usize, String) -> IoError,
+) -> Result<(), IoError> {
+    let sizes: Vec<[f64; 3]> = set
+        .slices
+        .iter()
+        .map(|s| {
+            let b = s.profile.bbox();
+            let top = s
+                .profile
+                .width_at_height(b.z_max - rail::GAUGE_POINT_DEPTH)
+                .unwrap_or(f64::NAN);
+            [top, b.y_max - b.y_min, b.z_max - b.z_min]
+        })
+        .collect();
+    let n = sizes.len();
+    if n < 3 {
+        return Ok(());
+    }
+    for k in 0..n {
+        let trend = |d: usize| match k {
+            0 => sizes[1][d],
+            _ if k == n - 1 => sizes[n - 2][d],
+            _ => 0.5 * (sizes[k - 1][d] + sizes[k + 1][d]),
+        };
+        for (d, what) in [(0, "wide 14 mm below its top"), (1, "wide"), (2, "high")] {
+            let (v, t) = (sizes[k][d], trend(d));
+            // NaN (no width at that depth here or at a neighbour) compares false: not judged.
+            if (v - t).abs() > 10e-3_f64.max(0.5 * t) {
+                return Err(slice_err(
+                    k,
+                    format!(
+                        "{:.1} mm {what}, its neighbours about {:.1} mm: a slice of another rail \
+                         or body in the set?",
+                        v * 1e3,
+                        t * 1e3
+                    ),
+                ));
+            }
         }
     }
     Ok(())

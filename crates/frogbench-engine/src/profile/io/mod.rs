@@ -283,7 +283,18 @@ pub struct ReadOptions {
     /// angle, rad (kink detection for measured data); break points given by the file are kept
     /// either way.
     pub kink_angle: Option<f64>,
+    /// Whether a slice set may name slice files outside its folder (absolute paths, `..`, or
+    /// symbolic links leaving it); default `false`: refused, so that a set cannot make the
+    /// reader open (and quote) arbitrary files. A session allows it with `outside_files =
+    /// true` on the slice set's entry.
+    pub outside_files: bool,
 }
+
+/// The largest profile or slice file read, bytes (64 MiB): a measured profile is some 10 kB,
+/// a slice set's index a few kB; the cap keeps a wrong path (a 1 GB file, `/dev/zero`) from
+/// filling the memory. Files are read through a bounded reader, so the cap holds for
+/// devices and pipes too.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
 /// Reads one profile, choosing the format by content and extension (`.csv/.txt/.dat` plain,
 /// `.ban/.whl` MiniProf, `.prr/.prw` SIMPACK), and normalises it (module documentation). The
@@ -309,7 +320,24 @@ pub fn parse_profile(
 /// Reads a file as text: invalid UTF-8 is replaced (MiniProf headers may be Latin-1), NUL bytes
 /// mark binary data and are an error.
 pub(crate) fn read_text(path: &Path) -> Result<String, IoError> {
-    let bytes = std::fs::read(path).map_err(|e| IoError::new(path, None, IoReason::Io(e)))?;
+    use std::io::Read;
+    let io = |e| IoError::new(path, None, IoReason::Io(e));
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(IoError::new(
+            path,
+            None,
+            IoReason::Invalid(format!(
+                "larger than {} MiB: not a profile or slice file (a measured profile is some \
+                 10 kB)",
+                MAX_FILE_BYTES >> 20
+            )),
+        ));
+    }
     if bytes.contains(&0) {
         return Err(IoError::new(
             path,
@@ -565,6 +593,17 @@ fn finish(
             extent * 1e3
         )));
     }
+    if let Some((a, b)) = repeated_point(&kp) {
+        let (la, lb) = (kl[a], kl[b]);
+        return Err(err(
+            Some(lb).filter(|&l| l > 0),
+            IoReason::Invalid(format!(
+                "the point of line {la} comes again {} points later: the curve folds back on \
+                 itself (a row pasted twice?)",
+                b - a
+            )),
+        ));
+    }
     let mut brk: Vec<usize> = breaks.iter().map(|&b| map[b]).collect();
     let n = kp.len();
     let reversed = kp[0][0] > kp[n - 1][0];
@@ -642,6 +681,28 @@ fn remove_small_folds(pts: &mut Vec<[f64; 2]>, lines: &mut Vec<usize>, breaks: &
         .collect();
 }
 
+/// The first pair `(i, j)`, `j > i + 1`, of points that coincide (within 1 nm) other than the
+/// two ends of a closed curve: a curve running back over itself.
+fn repeated_point(pts: &[[f64; 2]]) -> Option<(usize, usize)> {
+    let mut order: Vec<usize> = (0..pts.len()).collect();
+    order.sort_by(|&a, &b| {
+        pts[a][0]
+            .total_cmp(&pts[b][0])
+            .then(pts[a][1].total_cmp(&pts[b][1]))
+    });
+    let last = pts.len().saturating_sub(1);
+    // Equal points are neighbours in (y, z) order: one pass, O(n log n) for any input.
+    order
+        .windows(2)
+        .filter_map(|w| {
+            let (p, q) = (pts[w[0]], pts[w[1]]);
+            let (a, b) = (w[0].min(w[1]), w[0].max(w[1]));
+            let same = (q[0] - p[0]).abs() <= 1e-9 && (q[1] - p[1]).abs() <= 1e-9;
+            (same && b > a + 1 && !(a == 0 && b == last)).then_some((a, b))
+        })
+        .min()
+}
+
 fn range(it: impl Iterator<Item = f64>) -> (f64, f64) {
     it.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
@@ -706,8 +767,8 @@ fn place_rail(p: Profile) -> Result<Profile, String> {
     if low(before) > top - TOP_DROP || low(after) > top - TOP_DROP {
         return Err(format!(
             "the highest point of the rail is at an end of the curve, not on a running surface \
-             falling away on both sides by {:.1} mm: is the file upside down? \
-             (ReadOptions::flip_z)",
+             falling away on both sides by {:.1} mm: is the file upside down (its z growing \
+             downwards; a measured crossing takes z_axis = \"down\")?",
             TOP_DROP * 1e3
         ));
     }
@@ -772,7 +833,7 @@ fn place_wheel(p: Profile, use_back_face: bool) -> Result<Profile, String> {
     if ty >= 0.0 || tz > -MIN_FLANGE_HEIGHT {
         return Err(format!(
             "no flange below the tread at y < 0 (lowest point {:.2} mm at y = {:.2} mm): is the \
-             file upside down (ReadOptions::flip_z) or mirrored (ReadOptions::mirror_y)?",
+             file upside down (its z growing downwards) or mirrored (profile show --mirror-y)?",
             tz * 1e3,
             ty * 1e3
         ));
@@ -825,5 +886,7 @@ pub(crate) fn leading_numbers(fields: &[String]) -> (Vec<f64>, usize) {
     (out, n)
 }
 
+#[cfg(test)]
+mod slcs_safety_tests;
 #[cfg(test)]
 pub(crate) mod tests;

@@ -210,7 +210,9 @@ pub(crate) fn parse(text: &str, path: &Path, opts: &ReadOptions) -> Result<Parse
             return Err(IoError::new(
                 path,
                 None,
-                IoReason::MissingKey("units.len.f (or give ReadOptions::unit)".into()),
+                IoReason::MissingKey(
+                    "units.len.f (or give the unit: profile show --unit mm|m)".into(),
+                ),
             ))
         }
     };
