@@ -5,6 +5,10 @@
 //! can be derived from input goes through these helpers instead (the engine warns on bare
 //! casts: `clippy::cast_possible_truncation` and `clippy::cast_sign_loss` in `lib.rs`).
 
+/// The most samples of a grid derived from input (surface tables, stations along the
+/// crossing, check grids): 200 m at 0.2 mm; a cap, far above any real profile or crossing.
+pub const MAX_GRID: usize = 1_000_000;
+
 /// `x` as an index in `0..=max`: NaN and values <= 0 give 0, values >= `max` give `max`,
 /// others their integer part (pass `x.floor()`, `x.round()` or `x.ceil()` for the rounding).
 #[inline]

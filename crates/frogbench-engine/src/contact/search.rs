@@ -21,7 +21,7 @@ use crate::profile::{Profile, ProfileKind};
 pub const DEFAULT_GRID: f64 = 0.2e-3;
 /// The most samples of a surface table (200 m at the default step; a wheel or rail is some
 /// 150 mm wide).
-pub const MAX_TABLE: usize = 1_000_000;
+pub const MAX_TABLE: usize = crate::num::MAX_GRID;
 /// Half-width of the window of the curvature fit, m.
 pub const CURVATURE_WINDOW: f64 = 2.0e-3;
 

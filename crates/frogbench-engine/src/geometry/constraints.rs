@@ -183,7 +183,7 @@ pub fn impact_width(crossing: &dyn CrossingGeometry, x_impact: f64) -> Constrain
 
 /// Positions from `a` to `b` every [`GRID_STEP`], both ends included.
 fn grid(a: f64, b: f64) -> Vec<f64> {
-    let n = crate::num::ceil_index((b - a) / GRID_STEP, crate::contact::search::MAX_TABLE).max(1);
+    let n = crate::num::ceil_index((b - a) / GRID_STEP, crate::num::MAX_GRID).max(1);
     (0..=n).map(|i| a + (b - a) * i as f64 / n as f64).collect()
 }
 

@@ -114,8 +114,7 @@ impl Crossing {
             rail,
             tilt,
         };
-        let n =
-            crate::num::ceil_index(c.long.x_end / CHECK_STEP, crate::contact::search::MAX_TABLE);
+        let n = crate::num::ceil_index(c.long.x_end / CHECK_STEP, crate::num::MAX_GRID);
         for i in 0..=n {
             let x = (i as f64 * CHECK_STEP).min(c.long.x_end);
             c.nose_profile(x)?;

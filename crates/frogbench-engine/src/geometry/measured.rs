@@ -161,11 +161,8 @@ impl SetModel {
                 .flatten()
                 .map(|(a, b)| b - a)
                 .fold(0.0, f64::max);
-            let n = (crate::num::ceil_index(
-                longest / RESAMPLE_STEP,
-                crate::contact::search::MAX_TABLE,
-            ) + 1)
-                .max(4);
+            let n =
+                (crate::num::ceil_index(longest / RESAMPLE_STEP, crate::num::MAX_GRID) + 1).max(4);
             let mut runs = Vec::new();
             let mut s = 0;
             while s < xs.len() {

@@ -145,7 +145,7 @@ impl RailTables {
     pub fn new(geo: &dyn CrossingGeometry, dx: f64, dy: f64) -> RailTables {
         let (a, b) = geo.x_range();
         let x0 = a - dx;
-        let stations = crate::num::ceil_index((b - a) / dx, crate::contact::search::MAX_TABLE) + 3;
+        let stations = crate::num::ceil_index((b - a) / dx, crate::num::MAX_GRID) + 3;
         let mut channels: [Vec<Option<Section>>; 2] = [Vec::new(), Vec::new()];
         for j in 0..stations {
             let x = x0 + j as f64 * dx;
