@@ -1,5 +1,6 @@
-//! The bounds of the editable fields: the ranges the session loader accepts (the nose design
-//! vector's side limits, the crossing's ranges, positive stiffnesses and loads). A stepped
+//! The bounds of the editable fields: the ranges the session loader accepts (its physical
+//! ranges, `session::PHYSICAL_RANGES`, taken from the engine; the nose design vector's side
+//! limits, the crossing's ranges, positive stiffnesses and loads). A stepped
 //! value is clamped to them, a typed value outside them is refused naming them, so that the
 //! workbench never holds (or saves) a value the loader refuses.
 
@@ -58,6 +59,10 @@ impl Bounds {
 
 /// The bounds of the field with session key `key` (every key of [`super::FIELDS`]).
 pub fn of_key(key: &str) -> Bounds {
+    if let Some((lo, hi)) = frogbench_engine::session::physical_range(key) {
+        // The loader's own table: the same bounds by construction.
+        return Bounds::closed(lo, hi);
+    }
     let last = key.rsplit('.').next().unwrap_or(key);
     match key {
         "crossing.nose.h_mm" => Bounds::closed(5.0, 14.0),

@@ -113,10 +113,12 @@ fn opening_or_restoring_a_session_keeps_the_time_and_the_log() {
     s.name = "restored one".into();
     update(
         &mut a,
-        Action::RecoveryFound {
+        Action::RecoveryFound(vec![crate::app::Recovered {
             session: Box::new(s),
             path: None,
-        },
+            file: "/tmp/fb-sessions/.recovery/unnamed.1.toml".into(),
+            owner: "pid 1 on here".into(),
+        }]),
     );
     key(&mut a, Key::ch('y'));
     assert_eq!(a.session.name, "restored one");

@@ -229,12 +229,16 @@ fn stepping_stops_at_the_bounds_and_typing_beyond_them_is_refused_naming_them() 
         matches!(a.prompt, Some(Prompt::Value { .. })),
         "the typed text stays"
     );
-    // A positive field never reaches 0.
+    // A field with a physical range (session::PHYSICAL_RANGES, the loader's) stops at it:
+    // pads 0.1..=1e5 MN/m.
     let f = fields::by_key("track.rail_pad_stiffness_mn_per_m").unwrap();
     assert_eq!(bounds::stepped(f, 15.0, 5.0), Ok(5.0));
-    assert_eq!(bounds::stepped(f, 15.0, -35.0), Ok(5.0));
-    assert!(bounds::stepped(f, 5.0, -5.0).is_err());
-    assert!(bounds::typed(f, 0.0).unwrap_err().contains("> 0"));
+    assert_eq!(bounds::stepped(f, 15.0, -35.0), Ok(0.1));
+    assert!(bounds::stepped(f, 0.1, -4.9).is_err());
+    assert!(bounds::typed(f, 0.0).unwrap_err().contains("[0.1, 100000]"));
+    // A positive field without one (a sleeper-independent load) never reaches 0.
+    let b = bounds::of_key("vehicle.unlisted_stiffness_mn_per_m");
+    assert!(b.lower_open && b.lower == 0.0);
 }
 
 /// Every field at its lower and at its upper bound saves into a session the loader reads

@@ -289,8 +289,37 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         force("Fbl", r.fbl_kn, reference.map(|x| x.fbl_kn)),
         force("Fsl", r.fsl_kn, reference.map(|x| x.fsl_kn)),
     ];
-    // Contact loss when there is room for it below the constraints (not at 80x24).
-    let loss_row = inner.height >= 13;
+    let refs = reference.map(fe_constraints);
+    // Narrow (80x24): no reference column (the change is against it), names wrapped.
+    let narrow = inner.width < 44;
+    let w = if narrow {
+        inner.width.saturating_sub(16).max(8)
+    } else {
+        inner.width.saturating_sub(23).max(8)
+    };
+    let mut constraint_rows = Vec::new();
+    let mut constraint_height = 0u16;
+    for (k, (name, g)) in fe_constraints(r).into_iter().enumerate() {
+        let (status, role) = if g <= 1.0 {
+            ("ok", Role::Good)
+        } else {
+            ("VIOLATED", Role::Bad)
+        };
+        let (label, h) = super::fit::wrapped(&format!("g {name}"), usize::from(w));
+        constraint_height += h;
+        constraint_rows.push(
+            Row::new(vec![
+                Cell::from(label),
+                Cell::from(format!("{g:.2}")),
+                Cell::from(refs.map_or("-".into(), |c| format!("{:.2}", c[k].1))),
+                Cell::from(status).style(theme.style(role)),
+            ])
+            .height(h),
+        );
+    }
+    // The contact loss when there is room for it beside every constraint (header, four
+    // forces, the objective and the constraints first).
+    let loss_row = rows.len() as u16 + 2 + constraint_height <= inner.height;
     rows.extend(loss_row.then(|| {
         Row::new(vec![
             "loss ms".to_string(),
@@ -312,31 +341,7 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         ])
         .style(dim(Style::default())),
     );
-    let refs = reference.map(fe_constraints);
-    // Narrow (80x24): no reference column (the change is against it), names wrapped.
-    let narrow = inner.width < 44;
-    let w = if narrow {
-        inner.width.saturating_sub(16).max(8)
-    } else {
-        inner.width.saturating_sub(23).max(8)
-    };
-    for (k, (name, g)) in fe_constraints(r).into_iter().enumerate() {
-        let (status, role) = if g <= 1.0 {
-            ("ok", Role::Good)
-        } else {
-            ("VIOLATED", Role::Bad)
-        };
-        let (label, h) = super::fit::wrapped(&format!("g {name}"), usize::from(w));
-        rows.push(
-            Row::new(vec![
-                Cell::from(label),
-                Cell::from(format!("{g:.2}")),
-                Cell::from(refs.map_or("-".into(), |c| format!("{:.2}", c[k].1))),
-                Cell::from(status).style(theme.style(role)),
-            ])
-            .height(h),
-        );
-    }
+    rows.extend(constraint_rows);
     let widths = if narrow {
         vec![
             Constraint::Length(w),

@@ -9,6 +9,37 @@ use crate::profile::io::LengthUnit;
 /// is some 50 m long; the passage budget of [`crate::sim::MAX_OUTPUT_SAMPLES`] bounds the rest).
 pub const X_LIMIT_M: f64 = 1000.0;
 
+/// The physical range of every plain number of the vehicle, track and run settings: key,
+/// lowest and highest accepted (in the key's unit). Far wider than any real railway (gauges
+/// 600-1676 mm, wheel loads up to ~170 kN, speeds up to ~400 km/h), narrow enough that no value
+/// asks for unbounded memory or time or overflows a conversion. The loader refuses anything
+/// outside; the workbench's fields take their bounds from here.
+pub const PHYSICAL_RANGES: [(&str, f64, f64); 14] = [
+    ("vehicle.static_wheel_load_kn", 1.0, 500.0),
+    ("vehicle.wheel_radius_mm", 100.0, 1000.0),
+    ("vehicle.flange_back_distance_mm", 400.0, 2000.0),
+    ("track.rail_pad_stiffness_mn_per_m", 0.1, 1e5),
+    ("track.ballast_stiffness_mn_per_m", 0.1, 1e5),
+    ("track.rail_pad_damping_kns_per_m", 0.0, 1e5),
+    ("track.ballast_damping_kns_per_m", 0.0, 1e5),
+    ("track.gauge_mm", 500.0, 2000.0),
+    ("run.speed_kmh", 1.0, 600.0),
+    ("run.x_start_m", -X_LIMIT_M, X_LIMIT_M),
+    ("run.x_end_m", -X_LIMIT_M, X_LIMIT_M),
+    ("run.output_rate_hz", 10.0, 1e6),
+    ("run.lowpass_hz", 0.1, 5e5),
+    ("run.friction", 0.0, 1.0),
+];
+
+/// The physical range `(lowest, highest)` of session key `key`, if it has one
+/// ([`PHYSICAL_RANGES`]).
+pub fn physical_range(key: &str) -> Option<(f64, f64)> {
+    PHYSICAL_RANGES
+        .iter()
+        .find(|(k, _, _)| *k == key)
+        .map(|&(_, lo, hi)| (lo, hi))
+}
+
 impl Session {
     /// Checks ranges and combinations, naming the key of the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), SessionError> {
@@ -68,58 +99,33 @@ impl Session {
             .map_err(|e| bad("crossing", e.to_string()))
     }
 
-    /// The physical range of every plain number of the vehicle, track and run settings: key,
-    /// value, lowest and highest accepted (in the key's unit). Far wider than any real railway
-    /// (gauges 600-1676 mm, wheel loads up to ~170 kN, speeds up to ~400 km/h), narrow enough
-    /// that no value asks for unbounded memory or time or overflows a conversion.
-    fn physical_ranges(&self) -> [(&'static str, f64, f64, f64); 14] {
+    /// Every key of [`PHYSICAL_RANGES`] with its value in this session.
+    fn physical_ranges(&self) -> Vec<(&'static str, f64, f64, f64)> {
         let (v, t, r) = (&self.vehicle, &self.track, &self.run);
-        [
-            (
-                "vehicle.static_wheel_load_kn",
-                v.static_wheel_load_kn,
-                1.0,
-                500.0,
-            ),
-            ("vehicle.wheel_radius_mm", v.wheel_radius_mm, 100.0, 1000.0),
-            (
-                "vehicle.flange_back_distance_mm",
-                v.flange_back_distance_mm,
-                400.0,
-                2000.0,
-            ),
-            (
-                "track.rail_pad_stiffness_mn_per_m",
-                t.rail_pad_stiffness_mn_per_m,
-                0.1,
-                1e5,
-            ),
-            (
-                "track.ballast_stiffness_mn_per_m",
-                t.ballast_stiffness_mn_per_m,
-                0.1,
-                1e5,
-            ),
-            (
-                "track.rail_pad_damping_kns_per_m",
-                t.rail_pad_damping_kns_per_m,
-                0.0,
-                1e5,
-            ),
-            (
-                "track.ballast_damping_kns_per_m",
-                t.ballast_damping_kns_per_m,
-                0.0,
-                1e5,
-            ),
-            ("track.gauge_mm", t.gauge_mm, 500.0, 2000.0),
-            ("run.speed_kmh", r.speed_kmh, 1.0, 600.0),
-            ("run.x_start_m", r.x_start_m, -X_LIMIT_M, X_LIMIT_M),
-            ("run.x_end_m", r.x_end_m, -X_LIMIT_M, X_LIMIT_M),
-            ("run.output_rate_hz", r.output_rate_hz, 10.0, 1e6),
-            ("run.lowpass_hz", r.lowpass_hz, 0.1, 5e5),
-            ("run.friction", r.friction, 0.0, 1.0),
-        ]
+        PHYSICAL_RANGES
+            .iter()
+            .map(|&(key, lo, hi)| {
+                let value = match key {
+                    "vehicle.static_wheel_load_kn" => v.static_wheel_load_kn,
+                    "vehicle.wheel_radius_mm" => v.wheel_radius_mm,
+                    "vehicle.flange_back_distance_mm" => v.flange_back_distance_mm,
+                    "track.rail_pad_stiffness_mn_per_m" => t.rail_pad_stiffness_mn_per_m,
+                    "track.ballast_stiffness_mn_per_m" => t.ballast_stiffness_mn_per_m,
+                    "track.rail_pad_damping_kns_per_m" => t.rail_pad_damping_kns_per_m,
+                    "track.ballast_damping_kns_per_m" => t.ballast_damping_kns_per_m,
+                    "track.gauge_mm" => t.gauge_mm,
+                    "run.speed_kmh" => r.speed_kmh,
+                    "run.x_start_m" => r.x_start_m,
+                    "run.x_end_m" => r.x_end_m,
+                    "run.output_rate_hz" => r.output_rate_hz,
+                    "run.lowpass_hz" => r.lowpass_hz,
+                    "run.friction" => r.friction,
+                    // A key added to the table without its value here fails every load.
+                    _ => f64::NAN,
+                };
+                (key, value, lo, hi)
+            })
+            .collect()
     }
 
     /// Checks the measured crossing's slice-set options, naming the key.
