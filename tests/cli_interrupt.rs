@@ -27,6 +27,20 @@ fn signal(child: &Child, sig: &str) {
     assert!(ok, "kill {sig}");
 }
 
+/// A session whose passages are slow enough (the full vehicle over 415 m: a DOE of about 6 s
+/// and pareto evaluations of about 0.4 s on an idle 2-core machine) that a signal 1.5 s after
+/// the start finds the run going however fast the machine is.
+fn slow_session(tag: &str) -> String {
+    let d = temp_dir(tag);
+    let text = include_str!("../sessions/default.toml")
+        .replace("x_end_m = 30.0", "x_end_m = 400.0")
+        .replace("model = \"wheelset\"", "model = \"vehicle\"");
+    assert!(text.contains("x_end_m = 400.0") && text.contains("model = \"vehicle\""));
+    let path = d.join("slow.toml");
+    std::fs::write(&path, text).unwrap();
+    path.display().to_string()
+}
+
 /// Waits for the child (at most `limit`), returning (status code, stdout, stderr).
 fn finish(child: Child, limit: Duration) -> (Option<i32>, String, String) {
     let t0 = Instant::now();
@@ -71,10 +85,13 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
     assert_eq!(code, Some(0), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(v["termination"], "interrupted", "{out}");
-    assert_eq!(
-        v["runs"].as_array().unwrap().len(),
-        1,
-        "no start after the signal"
+    // The starts run in parallel: those begun before the signal (at most one per core) stop
+    // after their current iteration; none begins after it.
+    let runs = v["runs"].as_array().unwrap();
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    assert!(
+        !runs.is_empty() && runs.len() <= cores.min(3),
+        "no start after the signal ({cores} cores): {out}"
     );
     assert!(v["best_objective"].as_f64().unwrap().is_finite());
     let s = frogbench_engine::session::Session::load(&save)
@@ -85,7 +102,8 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
 
 #[test]
 fn a_second_signal_exits_at_once() {
-    let child = spawn(&["pareto", "--steps", "6", "--json"]);
+    let slow = slow_session("sigterm-twice");
+    let child = spawn(&["pareto", &slow, "--steps", "6", "--json"]);
     std::thread::sleep(Duration::from_millis(1500));
     signal(&child, "-TERM");
     std::thread::sleep(Duration::from_millis(200));
@@ -97,7 +115,8 @@ fn a_second_signal_exits_at_once() {
 
 #[test]
 fn an_interrupted_doe_reports_the_runs_done() {
-    let child = spawn(&["doe", "--json"]);
+    let slow = slow_session("sigterm-doe");
+    let child = spawn(&["doe", &slow, "--json"]);
     std::thread::sleep(Duration::from_millis(1500));
     signal(&child, "-TERM");
     let (code, out, err) = finish(child, Duration::from_secs(600));
