@@ -117,14 +117,23 @@ impl KinematicSetup {
     /// error.
     pub fn trajectory(&self) -> Result<(Vec<f64>, Vec<f64>), String> {
         let (a, b) = self.geometry.x_range();
-        let from = (X_FROM_M.min(a - MARGIN_BEFORE_M) / STEP_M).floor() as i64;
-        let to = (X_TO_M.max(b + MARGIN_AFTER_M) / STEP_M).ceil() as i64;
+        let from = crate::num::clamp_i64((X_FROM_M.min(a - MARGIN_BEFORE_M) / STEP_M).floor());
+        let to = crate::num::clamp_i64((X_TO_M.max(b + MARGIN_AFTER_M) / STEP_M).ceil());
+        let samples = to.saturating_sub(from).saturating_add(1);
+        if crate::num::unsigned(samples) > crate::num::MAX_GRID {
+            return Err(format!(
+                "the crossing's range {a:.3}..{b:.3} m needs {samples} samples of {} mm, more \
+                 than {}",
+                STEP_M * 1e3,
+                crate::num::MAX_GRID
+            ));
+        }
         let z0 = self
             .plain_height(0.0)
             .ok_or("the wheel does not touch the plain rail")?;
         let (mut xs, mut zs) = (Vec::new(), Vec::new());
         for k in from..=to {
-            let x = k as f64 * STEP_M;
+            let x = x_of(k);
             if let Some(s) = self.sample(x, 0.0) {
                 xs.push(x);
                 zs.push(s.wheel_z - z0);
@@ -134,13 +143,21 @@ impl KinematicSetup {
             return Err(format!(
                 "the wheel touches the crossing at {} of {} positions from {:.3} to {:.3} m",
                 xs.len(),
-                to - from + 1,
-                from as f64 * STEP_M,
-                to as f64 * STEP_M
+                samples,
+                x_of(from),
+                x_of(to)
             ));
         }
         Ok((xs, zs))
     }
+}
+
+/// Position of sample `k` of the design trajectory, m (`k` is bounded by the crossing's range
+/// and [`crate::num::MAX_GRID`], exact in a float).
+fn x_of(k: i64) -> f64 {
+    #[allow(clippy::cast_precision_loss)]
+    let k = k as f64;
+    k * STEP_M
 }
 
 /// What drives the FE track, in words for the track view and the CLI: the case's own

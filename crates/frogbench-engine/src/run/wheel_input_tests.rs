@@ -37,7 +37,8 @@ fn the_reference_case_file_is_the_design_input_of_its_1in9_design() {
     // The file's zero is the wheel on the closure rail at -2 m, the design input's the wheel
     // on the plain rail's own table: the two differ by the tables' discretisation only
     // (measured 4.1e-8 m), far below anything the FE track resolves.
-    let offset = z[((-2.0 - x[0]) / STEP_M).round() as usize];
+    let index = |xm: f64| crate::num::round_index(((xm - x[0]) / STEP_M).round(), x.len() - 1);
+    let offset = z[index(-2.0)];
     assert!(offset.abs() < 1e-7, "{offset}");
     let mut rows = 0;
     for line in file.lines().filter(|l| !l.starts_with('#')).skip(1) {
@@ -46,7 +47,7 @@ fn the_reference_case_file_is_the_design_input_of_its_1in9_design() {
             xm.parse::<f64>().unwrap() * 1e-3,
             zm.parse::<f64>().unwrap() * 1e-3,
         );
-        let k = ((xf - x[0]) / STEP_M).round() as usize;
+        let k = index(xf);
         assert!((x[k] - xf).abs() < 1e-12, "{} {}", x[k], xf);
         assert!(
             (z[k] - offset - zf).abs() < 1.2e-8,
