@@ -264,10 +264,10 @@ fn a_panicking_model_is_a_failed_run_on_a_working_screen_and_the_next_run_is_cle
         return;
     }
     let (dir, work) = workspace("rec-panic");
-    // The issue's reproduction: a gauge the loader takes but the passage cannot run.
-    let text = DEFAULT_TOML.replace("gauge_mm = 1435.0", "gauge_mm = 1e300");
-    std::fs::write(&work, &text).unwrap();
-    let t = Tmux::start("rec-panic", &dir, &work);
+    // The issue's reproduction (`gauge_mm = 1e300`) is refused by the loader now (issue 16),
+    // so the first dynamic run is made to panic by the fault-injection hook (src/tui/fault.rs).
+    std::fs::write(&work, DEFAULT_TOML).unwrap();
+    let t = Tmux::start_env("rec-panic", &dir, &work, "FROGBENCH_FAULT=panic-dynamic");
     t.wait("the first run", |s| {
         s.contains("quasi-static: done in") || s.contains("FAILED")
     });
@@ -279,8 +279,8 @@ fn a_panicking_model_is_a_failed_run_on_a_working_screen_and_the_next_run_is_cle
     // The workbench still owns the terminal and answers keys.
     assert_eq!(t.pane_var("alternate_on"), "1");
     assert!(t.alive());
-    // A sane gauge (an external edit, reloaded): the next dynamic run starts clean.
-    frogbench_engine::fsutil::atomic_write(&work, DEFAULT_TOML.as_bytes()).unwrap();
+    // The next dynamic run (an edit re-runs it) starts clean.
+    t.keys(&["+"]);
     let s = t.wait_for("the next dynamic run", 120, |s| {
         s.contains("dynamic: done in")
     });

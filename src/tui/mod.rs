@@ -2,6 +2,7 @@
 //! worker and the file watcher. Input -> Action -> `app::update` -> effects (run, save,
 //! watch...) -> actions -> redraw, only when something changed.
 
+mod fault;
 mod files;
 mod input;
 pub mod lock;
@@ -92,7 +93,7 @@ pub struct Options {
 /// `FROGBENCH_MODEL=dynamic` starts with the moving-track passage; `m` switches). Standard
 /// output must be a terminal (`crate::cli::workbench::open` prints a summary otherwise).
 pub fn run(opts: Options) -> ExitCode {
-    run_with(opts, Box::new(Models::new()))
+    run_with(opts, fault::wrap(Box::new(Models::new())))
 }
 
 /// [`run`] with another model behind the live re-runs.

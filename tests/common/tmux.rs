@@ -53,10 +53,25 @@ impl Tmux {
         t
     }
 
+    /// [`Tmux::start`] with extra environment settings (`NAME=value ...`).
+    #[allow(dead_code)] // not every test file uses it
+    pub fn start_env(tag: &str, dir: &Path, session: &Path, extra: &str) -> Tmux {
+        let t = Tmux {
+            socket: format!("frogbench-test-{}-{tag}", std::process::id()),
+        };
+        t.launch_env(dir, session, extra);
+        t
+    }
+
     /// Starts the workbench (exec'd: the pane's pid is the workbench).
     pub fn launch(&self, dir: &Path, session: &Path) {
+        self.launch_env(dir, session, "");
+    }
+
+    /// [`Tmux::launch`] with extra environment settings.
+    fn launch_env(&self, dir: &Path, session: &Path, extra: &str) {
         let cmd = format!(
-            "cd '{}' && exec env FROGBENCH_SESSIONS_DIR='{}' TERM=xterm-256color '{}' --session '{}'",
+            "cd '{}' && exec env {extra} FROGBENCH_SESSIONS_DIR='{}' TERM=xterm-256color '{}' --session '{}'",
             dir.display(),
             dir.join("sessions").display(),
             env!("CARGO_BIN_EXE_frogbench"),

@@ -227,12 +227,16 @@ mod tests {
     #[test]
     fn a_run_that_panics_holding_the_cache_does_not_fail_the_next_one() {
         let m = MovingTrack::new(true);
-        let mut s = Session::default_session();
-        // The reproduction of the workbench issue: a gauge the loader takes but the passage
-        // cannot run panics inside the cached reference run.
-        s.track.gauge_mm = 1e300;
-        let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| m.run(&request(s))));
-        assert!(out.is_err(), "expected the panic of the issue");
+        // A run that panics while it holds the reference cache (the workbench issue's
+        // `gauge_mm = 1e300`, refused by the loader now): poison the cache as it did.
+        let _ = std::thread::scope(|scope| {
+            scope
+                .spawn(|| {
+                    let _held = m.cache.lock();
+                    panic!("a model panicking while it holds the reference cache");
+                })
+                .join()
+        });
         assert!(m.cache.is_poisoned());
         let r = m.run(&request(Session::default_session()));
         assert!(r.is_ok(), "{:?}", r.err());
