@@ -32,8 +32,6 @@ impl Bounds {
         lower_open: true,
     };
 
-    const NON_NEGATIVE: Bounds = Bounds::closed(0.0, f64::MAX);
-
     /// Whether `v` is inside.
     pub fn contains(&self, v: f64) -> bool {
         v.is_finite()
@@ -74,9 +72,6 @@ pub fn of_key(key: &str) -> Bounds {
         "crossing.nose.b1_mm" | "crossing.nose.b2_mm" => Bounds::closed(2.0, 14.0),
         "crossing.nose_height_mm.i" => Bounds::closed(-20.0, 0.0),
         "crossing.flangeway_mm" => Bounds::closed(20.0, 80.0),
-        "track.rail_pad_damping_kns_per_m" | "track.ballast_damping_kns_per_m" => {
-            Bounds::NON_NEGATIVE
-        }
         _ if key.starts_with("crossing.nose_height_mm.") => Bounds::closed(-20.0, 20.0),
         _ if key.starts_with("crossing.wing_raise_mm.") => Bounds::closed(-5.0, 5.0),
         _ if last.contains("stiffness") || last.ends_with("_kn") => Bounds::POSITIVE,

@@ -46,11 +46,7 @@ impl Tmux {
 
     /// Starts the workbench on `session` with `dir/sessions` as its sessions folder.
     pub fn start(tag: &str, dir: &Path, session: &Path) -> Tmux {
-        let t = Tmux {
-            socket: format!("frogbench-test-{}-{tag}", std::process::id()),
-        };
-        t.launch(dir, session);
-        t
+        Tmux::start_env(tag, dir, session, "")
     }
 
     /// [`Tmux::start`] with extra environment settings (`NAME=value ...`).

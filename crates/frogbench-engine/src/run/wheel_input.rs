@@ -200,21 +200,19 @@ pub fn label(s: &Session, t: Option<&Trajectory>) -> String {
         }
         FeWheelInput::Design => "measured crossing".to_string(),
     };
-    match t {
-        Some(t) if t.smoothing_length > 0.0 => {
-            format!("{what}, {:.0} mm", t.smoothing_length * 1e3)
-        }
-        _ => what,
+    match smoothing_mm(t) {
+        Some(mm) => format!("{what}, {mm:.0} mm"),
+        None => what,
     }
 }
 
 fn smoothing(t: Option<&Trajectory>) -> String {
-    match t {
-        Some(t) if t.smoothing_length > 0.0 => {
-            format!(", averaged over {:.0} mm", t.smoothing_length * 1e3)
-        }
-        _ => String::new(),
-    }
+    smoothing_mm(t).map_or_else(String::new, |mm| format!(", averaged over {mm:.0} mm"))
+}
+
+/// The trajectory's smoothing length, mm, when it has one.
+fn smoothing_mm(t: Option<&Trajectory>) -> Option<f64> {
+    t.map(|t| t.smoothing_length * 1e3).filter(|&mm| mm > 0.0)
 }
 
 /// Puts the session's wheel input into `case`: with `track.fe_wheel_input = "design"` the
