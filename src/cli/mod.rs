@@ -5,6 +5,7 @@ mod bench_cmd;
 mod contact_at_cmd;
 mod contact_cmd;
 mod doe_cmd;
+mod evaluate_cmd;
 mod export_cmd;
 mod geometry_cmd;
 mod grind_cmd;
@@ -61,6 +62,9 @@ pub enum Command {
     /// The thesis' optimisation problems: I-III on the moving-track model, IV (track
     /// elasticity) on the FE track model (MAM or COBYLA).
     Optimise(optimise_cmd::OptimiseArgs),
+    /// The session's design scored against one of the thesis' problems without optimising:
+    /// objective, every constraint and the indices behind them, normalised by the reference.
+    Evaluate(evaluate_cmd::EvaluateArgs),
     /// Weight sweep of problem I and its compromise (Pareto) set.
     Pareto(pareto_cmd::ParetoArgs),
     /// Paper D 8 two-level full factorial design of experiments on the moving-track model.
@@ -134,6 +138,7 @@ where
         Command::Simulate(a) => simulate_cmd::run(a),
         Command::Bench(a) => bench_cmd::run(a),
         Command::Optimise(a) => optimise_cmd::run(a),
+        Command::Evaluate(a) => evaluate_cmd::run(a),
         Command::Pareto(a) => pareto_cmd::run(a),
         Command::Doe(a) => doe_cmd::run(a),
         Command::Export(a) => export_cmd::run(a),

@@ -46,8 +46,8 @@ pub use pareto::{
     WeightedSum,
 };
 pub use problem::{
-    better, evaluate_batch, evaluate_checked, validate_point, validate_variables, DesignVariable,
-    Evaluation, Problem,
+    better, check_evaluation, evaluate_batch, evaluate_checked, validate_point, validate_variables,
+    DesignVariable, Evaluation, Problem,
 };
 pub use rng::SplitMix64;
 pub use robust::{

@@ -210,6 +210,12 @@ pub fn evaluate_checked(
             return Evaluation::failure(format!("evaluation panicked: {msg}"));
         }
     };
+    check_evaluation(e, n_constraints)
+}
+
+/// `e` as [`evaluate_checked`] returns it: a failure when it has a non-finite objective or
+/// constraint value or not `n_constraints` constraints.
+pub fn check_evaluation(e: Evaluation, n_constraints: usize) -> Evaluation {
     if e.is_failed() {
         return e;
     }

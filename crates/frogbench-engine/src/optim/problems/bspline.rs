@@ -14,7 +14,8 @@
 //! and/or `alignment = "ideal"|"irr_1"|"irr_2"` (the objective is then taken on that alignment).
 
 use super::nose::{geometric, NoseDesign, NoseFamily};
-use super::passage::{dynamic, CaseSet, WheelCase};
+use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
+use super::report::Detailed;
 use super::{ModelProblem, ProblemError};
 use crate::optim::{DesignVariable, Evaluation, Problem, Scenario, ScenarioProblem};
 use crate::session::Session;
@@ -80,6 +81,19 @@ impl ScenarioProblem for BsplineProblem {
     }
 
     fn evaluate_scenario(&self, x: &[f64], scenario: &Scenario) -> Evaluation {
+        self.judge(x, scenario, &mut |_, _| {})
+    }
+}
+
+impl BsplineProblem {
+    /// Evaluates `x` under `scenario`, handing every passage's result to `each` (the indices
+    /// behind the evaluation, for `frogbench evaluate`).
+    fn judge(
+        &self,
+        x: &[f64],
+        scenario: &Scenario,
+        each: &mut dyn FnMut(usize, &CaseResult),
+    ) -> Evaluation {
         let design = match self.nose.design(x) {
             Ok(d) => d,
             Err(e) => return Evaluation::failure(e.to_string()),
@@ -96,7 +110,7 @@ impl ScenarioProblem for BsplineProblem {
         let (mut f, mut wsum) = (0.0, 0.0);
         let (mut g_iml, mut g_drm) = (f64::NEG_INFINITY, f64::NEG_INFINITY);
         let results = self.cases.run(&design, &keep);
-        for (c, r) in self.cases.cases.iter().zip(results) {
+        for (k, (c, r)) in self.cases.cases.iter().zip(results).enumerate() {
             let r = match r {
                 None => continue,
                 Some(Ok(r)) => r,
@@ -107,6 +121,7 @@ impl ScenarioProblem for BsplineProblem {
                     ))
                 }
             };
+            each(k, &r);
             let o = &r.objectives;
             g_iml = g_iml.max(dynamic(o, "impact in the allowed zone"));
             g_drm = g_drm
@@ -155,7 +170,22 @@ impl ModelProblem for BsplineProblem {
         self.nose.session_point(session)
     }
 
+    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose.exact_session_point(session)
+    }
+
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
         self.nose.apply(session, x)
+    }
+
+    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+        let mut details = Vec::new();
+        let evaluation = self.judge(x, &Scenario::default(), &mut |k, r| {
+            details.push(self.cases.detail(k, r));
+        });
+        Detailed {
+            evaluation,
+            details,
+        }
     }
 }

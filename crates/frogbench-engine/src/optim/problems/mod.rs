@@ -22,6 +22,7 @@ pub mod grind_fit;
 pub mod nose;
 pub mod passage;
 pub mod plots;
+pub mod report;
 pub mod robust;
 pub mod semi_ellipse;
 mod start;
@@ -47,11 +48,46 @@ use thiserror::Error;
 pub trait ModelProblem: Problem + Send {
     /// The reference design's (or track's) variables: where the thesis starts.
     fn reference_point(&self) -> Vec<f64>;
+    /// The session's own design as [`Self::session_point`] without clamping into the bounds
+    /// (for scoring it); by default the clamped point.
+    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.session_point(session)
+    }
     /// The session's own design (or track) as a point of this problem, clamped into the
     /// bounds; `None` when the session's design is not one of the problem's points (another
     /// nose family, a measured crossing, or a problem that only starts from its reference).
     fn session_point(&self, _session: &Session) -> Option<Vec<f64>> {
         None
+    }
+    /// Scores the session's own design (`frogbench evaluate`): its point (None when the
+    /// design is not a point of the problem but can still be evaluated, as problem IV's
+    /// sleeper edits under a coarse variant) and the evaluation with the values behind it.
+    /// The error says why the session's design cannot be scored by this problem. By default
+    /// the evaluation of [`Self::session_point`].
+    fn score(&self, session: &Session) -> Result<(Option<Vec<f64>>, report::Detailed), String> {
+        let x = self.exact_session_point(session).ok_or_else(|| {
+            format!(
+                "the session's design is not a point of problem {}: its crossing is of \
+                 another nose family or measured",
+                self.name()
+            )
+        })?;
+        crate::optim::validate_point(&self.variables(), &x).map_err(|e| {
+            format!(
+                "the session's design is outside problem {}'s side limits: {e}",
+                self.name()
+            )
+        })?;
+        let d = self.evaluate_detailed(&x);
+        Ok((Some(x), d))
+    }
+    /// Evaluates `x` as [`Problem::evaluate`] does, with the values behind the evaluation
+    /// case by case (the passages' indices, the FE forces); by default none.
+    fn evaluate_detailed(&self, x: &[f64]) -> report::Detailed {
+        report::Detailed {
+            evaluation: self.evaluate(x),
+            details: Vec::new(),
+        }
     }
     /// The session with the design variables set to `x` (so the workbench can show any
     /// iteration's design, and the CLI can save the best design).

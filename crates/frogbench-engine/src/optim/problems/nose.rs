@@ -130,14 +130,18 @@ impl NoseDesign {
     /// The session's own design as a point (SI, clamped into the side limits), when the
     /// session's crossing is a parametric nose of this family (not a measured crossing).
     pub fn session_point(&self, s: &Session) -> Option<Vec<f64>> {
+        self.exact_session_point(s).map(|x| {
+            x.iter()
+                .zip(self.variables())
+                .map(|(&v, d)| v.clamp(d.lower, d.upper))
+                .collect()
+        })
+    }
+
+    /// [`Self::session_point`] as the session says it, not clamped (for scoring it).
+    pub fn exact_session_point(&self, s: &Session) -> Option<Vec<f64>> {
         (NoseFamily::of(&s.crossing.nose) == self.family && s.profiles.measured_crossing.is_empty())
-            .then(|| {
-                let x = self.point_of(&s.crossing.nose);
-                x.iter()
-                    .zip(self.variables())
-                    .map(|(&v, d)| v.clamp(d.lower, d.upper))
-                    .collect()
-            })
+            .then(|| self.point_of(&s.crossing.nose))
     }
 
     fn point_of(&self, n: &NoseSection) -> Vec<f64> {

@@ -3,6 +3,7 @@
 //! by the same model (Paper C eq. 14: objectives normalised by the reference, never typed in).
 //! The cases of one design run in parallel (rayon).
 
+use super::report::{Detail, IndexValue};
 use super::ProblemError;
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Indices};
@@ -235,4 +236,60 @@ pub fn dynamic(o: &Objectives, name: &str) -> f64 {
         .iter()
         .find(|c| c.name == name)
         .map_or(f64::INFINITY, |c| c.value)
+}
+
+impl CaseSet {
+    /// The indices behind case `k`'s share of an evaluation (`frogbench evaluate`): the KS
+    /// values the objective is made of beside the reference design's, the peaks, the impact
+    /// and the dynamic constraints, labelled "wheel on alignment".
+    pub fn detail(&self, k: usize, r: &CaseResult) -> Detail {
+        let c = &self.cases[k];
+        let (i, re) = (&r.indices, &self.references[k]);
+        let mut values = vec![
+            IndexValue::new(
+                "KS S",
+                "MPa",
+                i.ks_pressure * 1e-6,
+                Some(re.ks_pressure * 1e-6),
+            ),
+            IndexValue::new("KS W", "N", i.ks_t_gamma, Some(re.ks_t_gamma)),
+            IndexValue::new(
+                "KS F",
+                "kN",
+                i.ks_normal_force * 1e-3,
+                Some(re.ks_normal_force * 1e-3),
+            ),
+            IndexValue::new(
+                "max S",
+                "MPa",
+                i.max_pressure.0 * 1e-6,
+                Some(re.max_pressure.0 * 1e-6),
+            ),
+            IndexValue::new(
+                "max F",
+                "kN",
+                i.max_normal_force.0 * 1e-3,
+                Some(re.max_normal_force.0 * 1e-3),
+            ),
+            IndexValue::new(
+                "impact x",
+                "mm",
+                i.impact.map_or(f64::NAN, |p| p.0 * 1e3),
+                Some(re.impact.map_or(f64::NAN, |p| p.0 * 1e3)),
+            ),
+            IndexValue::new("S/S*", "", r.objectives.pressure_ratio, None),
+            IndexValue::new("W/W*", "", r.objectives.t_gamma_ratio, None),
+            IndexValue::new("objective", "", r.objectives.objective, Some(1.0)),
+        ];
+        values.extend(
+            r.objectives
+                .constraints
+                .iter()
+                .map(|g| IndexValue::new(&format!("g {}", g.name), "", g.value, None)),
+        );
+        Detail {
+            case: format!("{} on {}", self.wheels[c.wheel].label, c.alignment),
+            values,
+        }
+    }
 }

@@ -13,6 +13,7 @@
 
 use super::bspline::BsplineProblem;
 use super::nose::NoseDesign;
+use super::report::{Detail, Detailed, IndexValue};
 use super::{ModelProblem, ProblemError};
 use crate::optim::{
     DesignVariable, Evaluation, Problem, RobustEvaluation, RobustProblem, RobustSettings,
@@ -110,7 +111,76 @@ impl ModelProblem for RobustBspline {
         self.nose.session_point(session)
     }
 
+    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose.exact_session_point(session)
+    }
+
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
         self.nose.apply(session, x)
+    }
+
+    /// Every variance's objective and constraints (each over both wheels and the three
+    /// alignments), then the statistics the robust objective is made of.
+    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+        let r = self.evaluate_detail(x);
+        let vars = self.inner.variables();
+        let names = self.inner.constraint_names();
+        let mut details: Vec<Detail> = self
+            .inner
+            .variances()
+            .iter()
+            .zip(&r.variances)
+            .map(|(v, e)| {
+                let offsets: Vec<String> = vars
+                    .iter()
+                    .zip(&v.offsets)
+                    .filter(|(_, o)| **o != 0.0)
+                    .map(|(d, o)| match d.unit.as_str() {
+                        "m" => format!("{} {:+} mm", d.name, o * 1e3),
+                        u => format!("{} {o:+} {u}", d.name),
+                    })
+                    .collect();
+                let mut values = vec![IndexValue::new("objective", "", e.objective, None)];
+                values.extend(
+                    names
+                        .iter()
+                        .zip(&e.constraints)
+                        .map(|(n, g)| IndexValue::new(&format!("g {n}"), "", *g, None)),
+                );
+                Detail {
+                    case: format!(
+                        "{} ({}){}",
+                        v.label,
+                        if offsets.is_empty() {
+                            "nominal".to_string()
+                        } else {
+                            offsets.join(", ")
+                        },
+                        e.failed
+                            .as_ref()
+                            .map_or(String::new(), |f| format!(": {f}"))
+                    ),
+                    values,
+                }
+            })
+            .collect();
+        details.push(Detail {
+            case: "over the variances".into(),
+            values: vec![
+                IndexValue::new(
+                    "mean objective",
+                    "",
+                    r.mean,
+                    Some(self.inner.reference_mean()),
+                ),
+                IndexValue::new("SD", "", r.std_dev, None),
+                IndexValue::new("RSD", "", r.rsd, None),
+                IndexValue::new("RSD used in g_rsd", "", r.rsd_used, None),
+            ],
+        });
+        Detailed {
+            evaluation: r.evaluation,
+            details,
+        }
     }
 }

@@ -8,7 +8,8 @@
 //! runs "ideal").
 
 use super::nose::{geometric, NoseDesign, NoseFamily};
-use super::passage::{dynamic, CaseSet, WheelCase};
+use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
+use super::report::Detailed;
 use super::{ModelProblem, ProblemError};
 use crate::optim::{BiEvaluation, BiObjectiveProblem, DesignVariable, Evaluation, Problem};
 use crate::session::Session;
@@ -81,6 +82,14 @@ impl BiObjectiveProblem for SemiEllipseProblem {
 
     /// Objectives `[S/S*, W/W*]` and the constraints of [`CONSTRAINTS`].
     fn evaluate2(&self, x: &[f64]) -> BiEvaluation {
+        self.judge(x, &mut |_| {})
+    }
+}
+
+impl SemiEllipseProblem {
+    /// [`BiObjectiveProblem::evaluate2`], handing the passage's result to `each` (the indices
+    /// behind the evaluation, for `frogbench evaluate`).
+    fn judge(&self, x: &[f64], each: &mut dyn FnMut(&CaseResult)) -> BiEvaluation {
         let failed = |why: String| BiEvaluation {
             objectives: [f64::NAN; 2],
             constraints: Vec::new(),
@@ -96,6 +105,7 @@ impl BiObjectiveProblem for SemiEllipseProblem {
             Some(Err(e)) => return failed(e.to_string()),
             None => return failed("no passage ran".into()),
         };
+        each(&r);
         let o = &r.objectives;
         let mut g = pairs;
         g.push(g_geo);
@@ -121,17 +131,23 @@ impl Problem for SemiEllipseProblem {
 
     /// `(w1 S/S* + w2 W/W*) / (w1 + w2)` (1 at the reference) and the constraints.
     fn evaluate(&self, x: &[f64]) -> Evaluation {
-        let e = self.evaluate2(x);
+        self.weighted(self.evaluate2(x))
+    }
+
+    fn name(&self) -> String {
+        "semi-ellipse".into()
+    }
+}
+
+impl SemiEllipseProblem {
+    /// The single objective of a bi-objective evaluation: `(w1 S/S* + w2 W/W*) / (w1 + w2)`.
+    fn weighted(&self, e: BiEvaluation) -> Evaluation {
         if let Some(why) = e.failed {
             return Evaluation::failure(why);
         }
         let w = self.weights;
         let f = (w[0] * e.objectives[0] + w[1] * e.objectives[1]) / (w[0] + w[1]);
         Evaluation::ok(f, e.constraints)
-    }
-
-    fn name(&self) -> String {
-        "semi-ellipse".into()
     }
 }
 
@@ -144,7 +160,20 @@ impl ModelProblem for SemiEllipseProblem {
         self.nose.session_point(session)
     }
 
+    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose.exact_session_point(session)
+    }
+
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
         self.nose.apply(session, x)
+    }
+
+    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+        let mut details = Vec::new();
+        let e = self.judge(x, &mut |r| details.push(self.cases.detail(0, r)));
+        Detailed {
+            evaluation: self.weighted(e),
+            details,
+        }
     }
 }

@@ -166,3 +166,42 @@ fn the_session_point_is_the_sessions_own_design_not_the_reference() {
     req.start_from = StartFrom::Design;
     assert!(req.starts_from_design());
 }
+
+/// `evaluate_session` is the optimiser's own evaluation of the session's point (bitwise), and
+/// the robust problem's details are its variances and statistics (Paper E 6).
+#[test]
+fn scoring_a_session_is_the_optimisers_evaluation_of_its_point() {
+    use super::report::evaluate_session;
+    use super::{build, ProblemKind};
+    let mut s = fast_session();
+    if let crate::geometry::NoseSection::BSpline { h_mm, .. } = &mut s.crossing.nose {
+        *h_mm = 10.0;
+    }
+    let base = std::path::Path::new(".");
+    let variant = super::elasticity::ElasticityVariant::HomogeneousPads;
+    let r = evaluate_session(ProblemKind::Robust, variant, &s, base, None).unwrap();
+    let p = build(ProblemKind::Robust, variant, &s, base, None).unwrap();
+    assert_eq!(r.point, p.session_point(&s));
+    assert_eq!(
+        r.detailed.evaluation,
+        p.evaluate(r.point.as_deref().unwrap())
+    );
+    // Nine variances (h, t at -0.5, 0, +0.5 mm) and the statistics row.
+    assert_eq!(r.detailed.details.len(), 10);
+    let stats = &r.detailed.details[9].values;
+    let objectives: Vec<f64> = r.detailed.details[..9]
+        .iter()
+        .map(|d| d.values[0].value)
+        .collect();
+    let mean = objectives.iter().sum::<f64>() / 9.0;
+    assert!(
+        (stats[0].value - mean).abs() < 1e-12,
+        "{} against {mean}",
+        stats[0].value
+    );
+    assert!(
+        r.detailed.details[4].case.contains("nominal"),
+        "{}",
+        r.detailed.details[4].case
+    );
+}

@@ -12,6 +12,7 @@ pub use variant::{
     USP_MODULUS_MAX_MN_PER_M3, USP_MODULUS_MIN_MN_PER_M3,
 };
 
+use super::report::{Detail, Detailed, IndexValue};
 use super::{ModelProblem, ProblemError};
 use crate::optim::{DesignVariable, Evaluation, Problem};
 use crate::run::inputs::fe_case;
@@ -202,6 +203,30 @@ impl ElasticityProblem {
         fe::simulate(model, &self.vehicle, &self.trajectory, &settings)
     }
 
+    /// The evaluation of `model` and what `keep` takes of its FE run (None when the run
+    /// failed).
+    fn evaluate_model<T>(
+        &self,
+        model: Result<TrackModel, ProblemError>,
+        keep: &mut dyn FnMut(&FeRunResult) -> T,
+    ) -> (Evaluation, Option<T>) {
+        let model = match model {
+            Ok(m) => m,
+            Err(e) => return (Evaluation::failure(e.to_string()), None),
+        };
+        match self.passage(&model) {
+            Ok(r) => {
+                let c = r.constraints;
+                let e = Evaluation::ok(
+                    r.objective_against(&self.reference.reference_forces(), &self.weights),
+                    vec![c.ur, c.usl, c.dp, c.mr, c.shr],
+                );
+                (e, Some(keep(&r)))
+            }
+            Err(e) => (Evaluation::failure(format!("FE passage: {e}")), None),
+        }
+    }
+
     fn check(&self, x: &[f64]) -> Result<(), ProblemError> {
         if x.len() != self.groups.len() {
             return Err(ProblemError::Input(format!(
@@ -257,20 +282,7 @@ impl Problem for ElasticityProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> Evaluation {
-        let model = match self.model_at(x) {
-            Ok(m) => m,
-            Err(e) => return Evaluation::failure(e.to_string()),
-        };
-        match self.passage(&model) {
-            Ok(r) => {
-                let c = r.constraints;
-                Evaluation::ok(
-                    r.objective_against(&self.reference.reference_forces(), &self.weights),
-                    vec![c.ur, c.usl, c.dp, c.mr, c.shr],
-                )
-            }
-            Err(e) => Evaluation::failure(format!("FE passage: {e}")),
-        }
+        self.evaluate_model(self.model_at(x), &mut |_| ()).0
     }
 
     fn name(&self) -> String {
@@ -289,6 +301,81 @@ impl ModelProblem for ElasticityProblem {
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
         self.check(x)?;
         Ok(apply_groups(&self.groups, session, x))
+    }
+
+    /// The FE track of the session the problem was built from, with all its sleeper edits
+    /// (whatever the variant); its point when every group's sleepers share one value (and a
+    /// USP group has USPs), else None.
+    fn score(&self, _session: &Session) -> Result<(Option<Vec<f64>>, Detailed), String> {
+        let point: Option<Vec<f64>> = self
+            .groups
+            .iter()
+            .map(|g| {
+                let mut vals = g.sleepers.iter().map(|&j| {
+                    let i = self.panel[j - 1];
+                    match g.property {
+                        Property::PadStiffness => Some(self.base.supports[i].pad.stiffness),
+                        Property::UspModulus => self.base.usp_modulus(i),
+                    }
+                    .map(|v| v * 1e-6)
+                });
+                let first = vals.next().flatten()?;
+                vals.all(|v| v == Some(first)).then_some(first)
+            })
+            .collect();
+        Ok((point, self.detailed_run(Ok(self.base.clone()))))
+    }
+
+    /// The FE passage's forces beside the unedited case's and its responses.
+    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+        self.detailed_run(self.model_at(x))
+    }
+}
+
+impl ElasticityProblem {
+    /// [`ModelProblem::evaluate_detailed`] of a model (or the reason there is none).
+    fn detailed_run(&self, model: Result<TrackModel, ProblemError>) -> Detailed {
+        let (evaluation, run) = match self.evaluate_model(model, &mut |r| r.clone()) {
+            (e, Some(r)) => (e, r),
+            (e, None) => {
+                return Detailed {
+                    evaluation: e,
+                    details: Vec::new(),
+                }
+            }
+        };
+        let rf = &self.reference;
+        let v = IndexValue::new;
+        let c = run.constraints;
+        let values = vec![
+            v("P1", "kN", run.p1_kn, Some(rf.p1_kn)),
+            v("P2", "kN", run.p2_kn, Some(rf.p2_kn)),
+            v("Fbl", "kN", run.fbl_kn, Some(rf.fbl_kn)),
+            v("Fsl", "kN", run.fsl_kn, Some(rf.fsl_kn)),
+            v("Ur", "mm", run.ur_mm, Some(rf.ur_mm)),
+            v("Usl", "mm", run.usl_mm, Some(rf.usl_mm)),
+            v("Dp", "mm", run.dp_mm, Some(rf.dp_mm)),
+            v("Mr", "kNm", run.mr_knm, Some(rf.mr_knm)),
+            v("Shr", "kN", run.shr_kn, Some(rf.shr_kn)),
+            v(
+                "contact loss",
+                "ms",
+                run.contact_loss_s * 1e3,
+                Some(rf.contact_loss_s * 1e3),
+            ),
+            v("g Ur", "", c.ur, None),
+            v("g Usl", "", c.usl, None),
+            v("g Dp", "", c.dp, None),
+            v("g Mr", "", c.mr, None),
+            v("g Shr", "", c.shr, None),
+        ];
+        Detailed {
+            evaluation,
+            details: vec![Detail {
+                case: "FE passage".into(),
+                values,
+            }],
+        }
     }
 }
 
