@@ -357,3 +357,51 @@ fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
     let s = weight_sweep(&observed, &Bi, &w, Some(&[1.0]), 2, 5).unwrap();
     assert_eq!(s.points.len(), 1, "no pair after the stop");
 }
+
+/// A problem whose batches go "elsewhere" (as the Slurm executor sends them to a job array):
+/// here a recorder that evaluates them itself, in reverse order to catch a lost ordering.
+struct Elsewhere<'a> {
+    inner: &'a Analytic,
+    batches: std::sync::Mutex<Vec<usize>>,
+}
+
+impl Problem for Elsewhere<'_> {
+    fn variables(&self) -> Vec<DesignVariable> {
+        self.inner.variables()
+    }
+    fn constraint_names(&self) -> Vec<String> {
+        self.inner.constraint_names()
+    }
+    fn evaluate(&self, _: &[f64]) -> Evaluation {
+        Evaluation::failure("evaluated here, not elsewhere")
+    }
+    fn evaluate_elsewhere(&self, points: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        self.batches.lock().unwrap().push(points.len());
+        let mut out: Vec<(usize, Evaluation)> = points
+            .iter()
+            .enumerate()
+            .rev()
+            .map(|(i, x)| (i, self.inner.evaluate(x)))
+            .collect();
+        out.sort_by_key(|(i, _)| *i);
+        Some(out.into_iter().map(|(_, e)| e).collect())
+    }
+}
+
+#[test]
+fn batches_sent_elsewhere_give_the_same_run_as_evaluating_here() {
+    let p = two_bar_truss();
+    let here = run(&p, &p.x0);
+    let away = Elsewhere {
+        inner: &p,
+        batches: std::sync::Mutex::new(Vec::new()),
+    };
+    let there = run(&away, &p.x0);
+    assert_eq!(here.best_x, there.best_x);
+    assert_eq!(here.best, there.best);
+    assert_eq!(here.evaluations, there.evaluations);
+    let batches = away.batches.lock().unwrap();
+    assert_eq!(batches.iter().sum::<usize>(), there.evaluations, "{batches:?}");
+    // MAM's first plan is one batch of several points (the design of experiments).
+    assert!(batches[0] > 1, "{batches:?}");
+}

@@ -131,6 +131,14 @@ pub trait Problem: Sync {
     fn name(&self) -> String {
         "problem".to_string()
     }
+
+    /// Evaluates a batch of points somewhere else than on this process's thread pool (a
+    /// Slurm job array), results in the order of `points`; `None` (the default) evaluates
+    /// them here in parallel ([`evaluate_batch`]). The results are checked as
+    /// [`evaluate_checked`]'s.
+    fn evaluate_elsewhere(&self, _points: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        None
+    }
 }
 
 /// A boxed problem is a problem (handy for lists of problems).
@@ -146,6 +154,9 @@ impl<P: Problem + ?Sized> Problem for Box<P> {
     }
     fn name(&self) -> String {
         (**self).name()
+    }
+    fn evaluate_elsewhere(&self, points: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        (**self).evaluate_elsewhere(points)
     }
 }
 
@@ -232,10 +243,18 @@ pub fn check_evaluation(e: Evaluation, n_constraints: usize) -> Evaluation {
     e
 }
 
-/// Evaluates a plan of points in parallel (rayon's global pool); the results are in the order of
-/// `points`. Each result is checked as in [`evaluate_checked`].
+/// Evaluates a plan of points in parallel (rayon's global pool), or where the problem sends
+/// them ([`Problem::evaluate_elsewhere`]); the results are in the order of `points`. Each
+/// result is checked as in [`evaluate_checked`].
 pub fn evaluate_batch(problem: &(impl Problem + ?Sized), points: &[Vec<f64>]) -> Vec<Evaluation> {
     let m = problem.constraint_names().len();
+    if let Some(evals) = problem.evaluate_elsewhere(points) {
+        if evals.len() != points.len() {
+            let why = format!("{} results for {} points", evals.len(), points.len());
+            return vec![Evaluation::failure(why); points.len()];
+        }
+        return evals.into_iter().map(|e| check_evaluation(e, m)).collect();
+    }
     points
         .par_iter()
         .map(|x| evaluate_checked(problem, x, m))
