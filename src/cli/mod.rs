@@ -10,6 +10,7 @@ mod export_cmd;
 mod geometry_cmd;
 mod grind_cmd;
 mod interrupt;
+mod slurm;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
