@@ -14,6 +14,16 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// permissions. (A hard-linked file is replaced by a new file: the atomic rename cannot
 /// keep the other names.)
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    atomic_write_with(path, |w| w.write_all(bytes))
+}
+
+/// As [`atomic_write`], the content written by `fill` into a buffered writer of the temporary
+/// file (for files too large to hold in memory: streamed result tables); an error of `fill`
+/// leaves `path` as it was.
+pub fn atomic_write_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let target = follow_links(path)?;
     let path = target.as_path();
     let keep = std::fs::metadata(path).ok().map(|m| m.permissions());
@@ -42,8 +52,10 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
             Err(e) => return Err(e),
         }
     };
-    let written = file
-        .write_all(bytes)
+    let mut buffered = std::io::BufWriter::new(&mut file);
+    let filled = fill(&mut buffered).and_then(|_| buffered.flush());
+    drop(buffered);
+    let written = filled
         .and_then(|_| match &keep {
             Some(p) => file.set_permissions(p.clone()),
             None => Ok(()),

@@ -13,6 +13,7 @@
 // from input go through `num`'s checked helpers (issue 16).
 #![warn(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
 
+pub mod campaign;
 pub mod check;
 pub mod contact;
 pub mod csvfile;

@@ -437,6 +437,7 @@ impl Session {
 }
 
 mod lines;
+pub(crate) use lines::{key_line, line_suffix};
 mod validate;
 pub use crate::profile::io::measured::{DatumKind, VerticalAxis};
 pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};

@@ -51,8 +51,8 @@ pub use problem::{
 };
 pub use rng::SplitMix64;
 pub use robust::{
-    RobustEvaluation, RobustProblem, RobustSettings, Scenario, ScenarioProblem, Variance,
-    VarianceFactor, VarianceSet,
+    penalised_rsd, RobustEvaluation, RobustProblem, RobustSettings, Scenario, ScenarioProblem,
+    Spread, SpreadDeviations, SpreadSum, Variance, VarianceFactor, VarianceSet,
 };
 pub use settings::{MamSettings, PlanKind};
 

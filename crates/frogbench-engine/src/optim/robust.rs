@@ -128,6 +128,108 @@ impl VarianceSet {
     }
 }
 
+/// Mean, sample standard deviation and relative standard deviation of a set of values.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Spread {
+    /// The mean.
+    pub mean: f64,
+    /// Sample standard deviation (n - 1); 0 for a single value.
+    pub std_dev: f64,
+    /// `std_dev / mean`.
+    pub rsd: f64,
+}
+
+impl Spread {
+    /// The spread of `values` (two passes: the mean, then the squared deviations from it).
+    pub fn of(values: &[f64]) -> Spread {
+        let mut sum = SpreadSum::default();
+        values.iter().for_each(|&v| sum.add(v));
+        let mut dev = SpreadDeviations::new(&sum);
+        values.iter().for_each(|&v| dev.add(v));
+        dev.spread()
+    }
+}
+
+/// The first pass of a [`Spread`] over values that arrive one at a time (streamed): their
+/// count and sum.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SpreadSum {
+    n: usize,
+    sum: f64,
+}
+
+impl SpreadSum {
+    /// Adds a value.
+    pub fn add(&mut self, v: f64) {
+        self.n += 1;
+        self.sum += v;
+    }
+
+    /// Number of values added.
+    pub fn count(&self) -> usize {
+        self.n
+    }
+
+    /// The mean of the values added (NaN for none).
+    pub fn mean(&self) -> f64 {
+        self.sum / self.n as f64
+    }
+}
+
+/// The second pass of a [`Spread`]: the squared deviations from the first pass' mean, the same
+/// values again in the same order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpreadDeviations {
+    n: usize,
+    mean: f64,
+    squares: f64,
+}
+
+impl SpreadDeviations {
+    /// The second pass after the first pass `first`.
+    pub fn new(first: &SpreadSum) -> Self {
+        Self {
+            n: first.n,
+            mean: first.mean(),
+            squares: 0.0,
+        }
+    }
+
+    /// Adds a value (the same as the first pass had).
+    pub fn add(&mut self, v: f64) {
+        self.squares += (v - self.mean).powi(2);
+    }
+
+    /// The spread.
+    pub fn spread(&self) -> Spread {
+        let std_dev = if self.n > 1 {
+            (self.squares / (self.n as f64 - 1.0)).sqrt()
+        } else {
+            0.0
+        };
+        Spread {
+            mean: self.mean,
+            std_dev,
+            rsd: std_dev / self.mean,
+        }
+    }
+}
+
+/// Paper E eq. 20: whether the worst constraint values at the nominal design `g_nominal`
+/// violate a constraint (`g > 1`), and the RSD the robust constraint `g_rsd` uses: `rsd` for a
+/// feasible design, else `rsd_limit + k_p sum_j max(g_j - 1, 0)`.
+pub fn penalised_rsd(rsd: f64, g_nominal: &[f64], settings: &RobustSettings) -> (bool, f64) {
+    let violation: f64 = g_nominal.iter().map(|g| (g - 1.0).max(0.0)).sum();
+    if violation > 0.0 {
+        (
+            true,
+            settings.rsd_limit + settings.penalty_factor * violation,
+        )
+    } else {
+        (false, rsd)
+    }
+}
+
 /// Settings of the robust formulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -301,14 +403,7 @@ impl<P: ScenarioProblem> RobustProblem<P> {
         let variances = all[..self.set.len()].to_vec();
         let nominal: Vec<Evaluation> = nominal_idx.iter().map(|&k| all[k].clone()).collect();
         let f: Vec<f64> = variances.iter().map(|e| e.objective).collect();
-        let n = f.len() as f64;
-        let mean = f.iter().sum::<f64>() / n;
-        let std_dev = if f.len() > 1 {
-            (f.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt()
-        } else {
-            0.0
-        };
-        let rsd = std_dev / mean;
+        let Spread { mean, std_dev, rsd } = Spread::of(&f);
         let worst = |evals: &[Evaluation], j: usize| {
             evals
                 .iter()
@@ -325,13 +420,7 @@ impl<P: ScenarioProblem> RobustProblem<P> {
             Some(why) => (false, f64::NAN, Evaluation::failure(why)),
             None => {
                 let g_nom: Vec<f64> = (0..m).map(|j| worst(&nominal, j)).collect();
-                let violation: f64 = g_nom.iter().map(|g| (g - 1.0).max(0.0)).sum();
-                let infeasible = violation > 0.0;
-                let rsd_used = if infeasible {
-                    self.settings.rsd_limit + self.settings.penalty_factor * violation
-                } else {
-                    rsd
-                };
+                let (infeasible, rsd_used) = penalised_rsd(rsd, &g_nom, &self.settings);
                 let mut g: Vec<f64> = (0..m)
                     .map(|j| {
                         if self.nominal_only[j] {

@@ -5,7 +5,7 @@ use super::SessionError;
 use toml_edit::{ImDocument, Item, TableLike};
 
 /// `:line` of a message, or nothing for line 0 (unknown).
-pub(super) fn line_suffix(line: usize) -> String {
+pub(crate) fn line_suffix(line: usize) -> String {
     if line == 0 {
         String::new()
     } else {
@@ -36,7 +36,7 @@ impl SessionError {
 
 /// 1-based line where `key` is written in `text`; for a key left at its default, the line of
 /// the nearest enclosing table that is written; 0 when not even that is found.
-pub(super) fn key_line(text: &str, key: &str) -> usize {
+pub(crate) fn key_line(text: &str, key: &str) -> usize {
     let Ok(doc) = ImDocument::parse(text) else {
         return 0;
     };

@@ -25,7 +25,8 @@ impl NoseFamily {
         }
     }
 
-    fn name(self) -> &'static str {
+    /// The family's name ("semi-ellipse", "B-spline").
+    pub fn name(self) -> &'static str {
         match self {
             Self::SemiEllipse => "semi-ellipse",
             Self::BSpline => "B-spline",

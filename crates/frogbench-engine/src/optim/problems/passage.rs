@@ -11,7 +11,7 @@ use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
 use crate::run::inputs::{self, damage_settings, impact_zone};
 use crate::session::Session;
-use crate::sim::SimError;
+use crate::sim::{Passage, SimError};
 use crate::vehicle::VehicleData;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -211,22 +211,47 @@ impl CaseSet {
         let mut s = self.session.clone();
         s.crossing = design.clone();
         s.run.alignment = c.alignment.clone();
-        let prepared =
-            inputs::prepare_with(&s, &self.base, &self.wheels[c.wheel].profile, &self.vehicle)?;
-        let passage = prepared.run()?;
-        let (indices, _) = evaluate(&passage, &damage_settings(&s));
-        let objectives = objectives(
-            &indices,
-            reference.unwrap_or(&indices),
+        run_passage(
+            &s,
+            &self.base,
+            &self.wheels[c.wheel].profile,
+            &self.vehicle,
+            reference,
             self.weights,
-            impact_zone(&s),
-            prepared.geometry(),
-        );
-        Ok(CaseResult {
+        )
+        .map(|(r, _)| r)
+    }
+}
+
+/// One moving-track passage of session `s` (files relative to `base`) with the wheel profile
+/// `wheel` and the vehicle data `vehicle` given, its damage indices and its objectives with
+/// weights `[w1, w2]` against `reference` (against itself if `None`); the passage itself is
+/// returned too (its time series). The one passage of a case set and of a campaign run.
+pub fn run_passage(
+    s: &Session,
+    base: &Path,
+    wheel: &Profile,
+    vehicle: &VehicleData,
+    reference: Option<&Indices>,
+    weights: [f64; 2],
+) -> Result<(CaseResult, Passage), SimError> {
+    let prepared = inputs::prepare_with(s, base, wheel, vehicle)?;
+    let passage = prepared.run()?;
+    let (indices, _) = evaluate(&passage, &damage_settings(s));
+    let objectives = objectives(
+        &indices,
+        reference.unwrap_or(&indices),
+        weights,
+        impact_zone(s),
+        prepared.geometry(),
+    );
+    Ok((
+        CaseResult {
             indices,
             objectives,
-        })
-    }
+        },
+        passage,
+    ))
 }
 
 /// The value of the dynamic constraint `name` of `Objectives` (see `damage::objective`).
