@@ -2,6 +2,7 @@
 //! or JSON output. Exit codes: 0 success, 2 bad input (one-line message), 1 internal failure.
 
 mod bench_cmd;
+mod campaign_cmd;
 mod contact_at_cmd;
 mod contact_cmd;
 mod doe_cmd;
@@ -65,6 +66,11 @@ pub enum Command {
     Pareto(pareto_cmd::ParetoArgs),
     /// Paper D 8 two-level full factorial design of experiments on the moving-track model.
     Doe(doe_cmd::DoeArgs),
+    /// Campaigns: passages (or problem evaluations) over designs x wheels x alignments x
+    /// speeds x loads x friction x vehicles, run locally or shard by shard, collected into one
+    /// table and a summary per design (docs/campaigns.md).
+    #[command(subcommand)]
+    Campaign(campaign_cmd::CampaignCommand),
     /// Grinding templates of the nose (CSV, DXF, SVG) at chosen sections, or the whole
     /// crossing as .slcs slice sets.
     Export(export_cmd::ExportArgs),
@@ -136,6 +142,7 @@ where
         Command::Optimise(a) => optimise_cmd::run(a),
         Command::Pareto(a) => pareto_cmd::run(a),
         Command::Doe(a) => doe_cmd::run(a),
+        Command::Campaign(c) => campaign_cmd::run(c),
         Command::Export(a) => export_cmd::run(a),
         Command::Grind(a) => grind_cmd::run(a),
     };

@@ -375,6 +375,10 @@ pub fn run_shard(
     let range = shard_range(shard, of, c.run_count());
     let mut have: Vec<Option<Row>> = vec![None; range.len()];
     for f in scan(c, false)? {
+        let theirs = shard_range(f.header.shard, f.header.of, c.run_count());
+        if theirs.end <= range.start || theirs.start >= range.end {
+            continue;
+        }
         for row in rows(c, &f)? {
             let row = row?;
             if range.contains(&row.index) && row.outcome.is_done() {
