@@ -1,0 +1,193 @@
+//! `frogbench campaign`: a small campaign (2 designs, one of them problem values, x 2 wheels x
+//! 2 alignments on a short passage) run locally and shard by shard in separate processes gives
+//! the same results table bit for bit; a missing shard is reported and only it is run again; a
+//! changed campaign and bad input are refused with exit 2.
+
+mod common;
+
+use common::{bad_input, frogbench, json, temp_dir};
+use std::path::{Path, PathBuf};
+
+const CAMPAIGN: &str = "base_session = \"short.toml\"\n\
+    [axes]\n\
+    designs = [{ problem = \"bspline\", values = [9, 2, 0.5] }]\n\
+    wheels = [\"S1002\", \"w.whl\"]\n\
+    alignments = [\"ideal\", \"irr_1\"]\n";
+
+fn wheel_text() -> String {
+    std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/profiles/measured/Car7813_0001r.whl"
+    ))
+    .unwrap()
+}
+
+/// A folder with the short-passage session, the wheel file and the campaign `c.toml`.
+fn setup(tag: &str) -> PathBuf {
+    let d = temp_dir(tag);
+    let s = frogbench_engine::session::DEFAULT_TOML
+        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
+        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
+    std::fs::write(d.join("short.toml"), s).unwrap();
+    std::fs::write(d.join("w.whl"), wheel_text()).unwrap();
+    std::fs::write(d.join("c.toml"), CAMPAIGN).unwrap();
+    d
+}
+
+fn arg(p: &Path) -> String {
+    p.display().to_string()
+}
+
+#[test]
+fn local_and_sharded_runs_give_the_same_table_and_missing_shards_are_rerun() {
+    let a = setup("campaign-local");
+    let fa = arg(&a.join("c.toml"));
+    let plan = json(&["campaign", "plan", &fa, "--json", "--calibrate", "1"]);
+    assert_eq!(
+        (plan["runs"].as_u64(), plan["cases"].as_u64()),
+        (Some(8), Some(4))
+    );
+    assert!(plan["calibration"]["bytes_per_row"].as_f64().unwrap() > 100.0);
+    let r = json(&["campaign", "run", &fa, "-j", "2", "--json"]);
+    assert_eq!(
+        (r["ran"].as_u64(), r["status"]["ok"].as_u64()),
+        (Some(8), Some(8)),
+        "{r}"
+    );
+    json(&["campaign", "collect", &fa, "--json"]);
+    let local = std::fs::read_to_string(a.join("c.results/results.csv")).unwrap();
+    assert_eq!(local.lines().count(), 9);
+
+    let b = setup("campaign-shards");
+    let fb = arg(&b.join("c.toml"));
+    for i in 0..4 {
+        let r = json(&[
+            "campaign",
+            "run-shard",
+            &fb,
+            "--shard",
+            &i.to_string(),
+            "--of",
+            "4",
+            "--json",
+        ]);
+        assert_eq!(r["ran"].as_u64(), Some(2), "{r}");
+    }
+    json(&["campaign", "collect", &fb, "--json"]);
+    let sharded = std::fs::read_to_string(b.join("c.results/results.csv")).unwrap();
+    assert_eq!(sharded, local, "the same rows bit for bit");
+    let summary = |d: &Path| std::fs::read_to_string(d.join("c.results/summary.csv")).unwrap();
+    assert_eq!(summary(&b), summary(&a));
+
+    // A lost shard: reported missing, and only its runs are run again.
+    std::fs::remove_file(b.join("c.results/shard-2-of-4.jsonl")).unwrap();
+    let s = json(&["campaign", "status", &fb, "--json"]);
+    assert_eq!(
+        (s["ok"].as_u64(), s["missing"].as_u64()),
+        (Some(6), Some(2)),
+        "{s}"
+    );
+    assert_eq!(s["missing_shards"], serde_json::json!([[4, [2]]]));
+    assert_eq!(
+        s["missing_runs"],
+        serde_json::json!(["d0-w0-a1-s0-l0-f0-v0", "d1-w0-a1-s0-l0-f0-v0"])
+    );
+    let r = json(&["campaign", "run", &fb, "--json"]);
+    assert_eq!(
+        (r["ran"].as_u64(), r["skipped"].as_u64()),
+        (Some(2), Some(6)),
+        "{r}"
+    );
+    assert_eq!(r["status"]["missing"].as_u64(), Some(0));
+    json(&["campaign", "collect", &fb, "--json"]);
+    let again = std::fs::read_to_string(b.join("c.results/results.csv")).unwrap();
+    assert_eq!(again, local);
+    let (code, out, _) = frogbench(&["campaign", "status", &fb]);
+    assert_eq!(code, 0);
+    assert!(out.contains("ok 8, failed 0, error 0, missing 0"), "{out}");
+
+    // The wheel file changed after the results were written: refused, naming the file.
+    std::fs::write(b.join("w.whl"), wheel_text() + "\n").unwrap();
+    bad_input(
+        &["campaign", "status", &fb],
+        &["shard-", ".jsonl", "checksum"],
+    );
+    bad_input(&["campaign", "run", &fb], &["checksum", "refused"]);
+    // --overwrite discards them.
+    let r = json(&[
+        "campaign",
+        "run-shard",
+        &fb,
+        "--shard",
+        "0",
+        "--of",
+        "4",
+        "--json",
+        "--overwrite",
+    ]);
+    assert_eq!(
+        (r["ran"].as_u64(), r["status"]["missing"].as_u64()),
+        (Some(2), Some(6)),
+        "{r}"
+    );
+}
+
+#[test]
+fn bad_campaigns_and_flags_exit_2_naming_file_and_key() {
+    let d = setup("campaign-bad");
+    let f = arg(&d.join("c.toml"));
+    bad_input(
+        &["campaign", "run-shard", &f, "--shard", "4", "--of", "4"],
+        &["--shard 4", "0-based"],
+    );
+    bad_input(
+        &["campaign", "run-shard", &f, "--shard", "0", "--of", "0"],
+        &["--of 0"],
+    );
+    std::fs::write(
+        d.join("u.toml"),
+        "[axes]\nwheels = [\"S1002\"]\nspeed = [100]\n",
+    )
+    .unwrap();
+    bad_input(
+        &["campaign", "plan", &arg(&d.join("u.toml"))],
+        &["u.toml:3: axes.speed", "unknown field"],
+    );
+    std::fs::write(d.join("e.toml"), "[axes]\nalignments = []\n").unwrap();
+    bad_input(
+        &["campaign", "run", &arg(&d.join("e.toml"))],
+        &["e.toml:2: axes.alignments", "non-empty"],
+    );
+    std::fs::create_dir_all(d.join("fleet")).unwrap();
+    std::fs::write(d.join("fleet/x.whl"), "garbage\n").unwrap();
+    std::fs::write(d.join("fleet/y.whl"), "1\n").unwrap();
+    std::fs::write(
+        d.join("f.toml"),
+        "[axes]\nwheels = [{ folder = \"fleet\" }]\n",
+    )
+    .unwrap();
+    bad_input(
+        &["campaign", "plan", &arg(&d.join("f.toml"))],
+        &["f.toml:2: axes.wheels[0].folder", "x.whl", "y.whl"],
+    );
+    // Results of another campaign in the folder.
+    std::fs::write(
+        d.join("other.toml"),
+        format!("results = \"c.results\"\n{CAMPAIGN}"),
+    )
+    .unwrap();
+    json(&[
+        "campaign",
+        "run-shard",
+        &f,
+        "--shard",
+        "0",
+        "--of",
+        "8",
+        "--json",
+    ]);
+    bad_input(
+        &["campaign", "status", &arg(&d.join("other.toml"))],
+        &["shard-0-of-8.jsonl", "c.toml"],
+    );
+}
