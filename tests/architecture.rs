@@ -159,8 +159,14 @@ fn the_workbench_and_cli_modules_import_each_other_without_cycles() {
 #[test]
 fn only_the_adapter_and_the_layers_above_it_read_sessions() {
     // run/ turns a session into model inputs; the optimisation problems and the session export
-    // use it. Models (profile, geometry, contact, vehicle, track, sim, damage) never see one.
-    let allowed = ["session", "run/", "optim/problems/", "export/session.rs"];
+    // use it, and so do campaigns (sessions per run, above run/). Models (profile, geometry, contact, vehicle, track, sim, damage) never see one.
+    let allowed = [
+        "session",
+        "run/",
+        "optim/problems/",
+        "campaign/",
+        "export/session.rs",
+    ];
     let src = root().join("crates/frogbench-engine/src");
     let mut offenders = Vec::new();
     for (rel, text) in sources(&src) {

@@ -161,12 +161,12 @@ struct RunReport {
     status: Status,
 }
 
-fn execute(a: &RunArgs, shards: &[(usize, usize)]) -> CmdResult {
-    let (c, n, _) = load_campaign(&a.file.file)?;
+/// Runs `shards` (`(i, k)` pairs) of the campaign `c` of `n` runs, one after the other.
+fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> CmdResult {
     if a.overwrite {
-        scan(&c, true).map_err(campaign_error)?;
+        scan(c, true).map_err(campaign_error)?;
     }
-    let before = status_report(&c)?;
+    let before = status_report(c)?;
     let interrupt = Interrupt::install()?;
     let pool = pool(a.jobs)?;
     let todo = shards
@@ -184,13 +184,13 @@ fn execute(a: &RunArgs, shards: &[(usize, usize)]) -> CmdResult {
     };
     let (mut ran, mut skipped, mut files) = (0, 0, Vec::new());
     pool.install(|| -> Result<(), CliError> {
-        let exec = Executor::new(&c).map_err(campaign_error)?;
+        let exec = Executor::new(c).map_err(campaign_error)?;
         for &(i, k) in shards {
             if interrupt.raised() {
                 break;
             }
             let stop: &AtomicBool = interrupt.flag();
-            let o = run_shard(&c, &exec, i, k, VERSION, stop, &done).map_err(campaign_error)?;
+            let o = run_shard(c, &exec, i, k, VERSION, stop, &done).map_err(campaign_error)?;
             ran += o.ran;
             skipped += o.skipped;
             files.extend(o.written);
@@ -207,7 +207,7 @@ fn execute(a: &RunArgs, shards: &[(usize, usize)]) -> CmdResult {
         failed_now: failed.into_inner(),
         files,
         interrupted: interrupt.raised(),
-        status: status_report(&c)?,
+        status: status_report(c)?,
     };
     if a.file.json {
         return to_json(&report);
@@ -236,10 +236,9 @@ fn execute(a: &RunArgs, shards: &[(usize, usize)]) -> CmdResult {
 
 fn run_local(a: RunArgs) -> CmdResult {
     let (c, n, _) = load_campaign(&a.file.file)?;
-    drop(c);
     let k = local_shards(n, RUNS_PER_SHARD);
     let shards: Vec<(usize, usize)> = (0..k).map(|i| (i, k)).collect();
-    execute(&a, &shards)
+    execute(&a, &c, n, &shards)
 }
 
 fn run_one_shard(a: RunShardArgs) -> CmdResult {
@@ -256,7 +255,8 @@ fn run_one_shard(a: RunShardArgs) -> CmdResult {
             a.of
         )));
     }
-    execute(&a.run, &[(a.shard, a.of)])
+    let (c, n, _) = load_campaign(&a.run.file.file)?;
+    execute(&a.run, &c, n, &[(a.shard, a.of)])
 }
 
 /// The status of `c` from its result files: the part of `campaign status` that reads the

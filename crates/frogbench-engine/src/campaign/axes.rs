@@ -35,7 +35,7 @@ pub(super) fn designs(
             out.push(Design {
                 label: "reference".into(),
                 values: None,
-                kind: DesignKind::Crossing(nose.reference.clone()),
+                kind: DesignKind::Crossing(Box::new(nose.reference.clone())),
             });
         }
         Mode::Problem { .. } => out.push(Design {
@@ -101,7 +101,7 @@ fn design(
             None => Ok(Design {
                 label,
                 values: None,
-                kind: DesignKind::Crossing(ds.crossing),
+                kind: DesignKind::Crossing(Box::new(ds.crossing)),
             }),
             Some(kind) => {
                 let family = nose_family(kind).ok_or_else(|| {
@@ -152,7 +152,7 @@ fn design(
             return Ok(Design {
                 label,
                 values: Some(values),
-                kind: DesignKind::Crossing(crossing),
+                kind: DesignKind::Crossing(Box::new(crossing)),
             });
         }
     } else if matches!(mode, Mode::Passage { .. }) {

@@ -210,7 +210,7 @@ impl<'a> Executor<'a> {
         };
         let [_, w, a, s, l, f, v] = run.pos;
         let mut session = c.session.clone();
-        session.crossing = design.clone();
+        session.crossing = (**design).clone();
         session.run.alignment = c.alignments[a].clone();
         session.run.speed_kmh = c.speeds_kmh[s];
         session.vehicle.static_wheel_load_kn = c.static_loads_kn[l];

@@ -39,7 +39,7 @@ pub enum Mode {
 #[derive(Debug, Clone, PartialEq)]
 pub enum DesignKind {
     /// A crossing design (passage mode).
-    Crossing(CrossingDesign),
+    Crossing(Box<CrossingDesign>),
     /// A point of the problem (problem mode), in the units `frogbench optimise` prints (mm for
     /// lengths); `None`: the problem's reference point.
     Point(Option<Vec<f64>>),
