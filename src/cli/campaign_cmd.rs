@@ -19,7 +19,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
-/// The campaign subcommands (`campaign submit` lives in `campaign_slurm.rs`).
+/// The campaign subcommands (`submit` and the Slurm half of `status`: `campaign_slurm.rs`).
 #[derive(Debug, Subcommand)]
 pub enum CampaignCommand {
     /// Number of runs and cases, estimated core-hours from a short calibration, output size.
@@ -28,7 +28,10 @@ pub enum CampaignCommand {
     Run(RunArgs),
     /// Exactly shard I of K (0-based; a Slurm array task passes $SLURM_ARRAY_TASK_ID).
     RunShard(RunShardArgs),
-    /// Runs done, failed, in error and missing, and the shard files, from the result files.
+    /// A Slurm job array, one task per shard with runs still missing (`--slurm`).
+    Submit(super::campaign_slurm::SubmitArgs),
+    /// Runs done, failed, in error and missing, and the shard files, from the result files;
+    /// the recorded Slurm submissions' tasks from squeue/sacct.
     Status(FileArgs),
     /// The results table, the summary per design and the spread plot, from the shard files.
     Collect(FileArgs),
@@ -95,7 +98,8 @@ pub fn run(c: CampaignCommand) -> CmdResult {
         CampaignCommand::Plan(a) => plan(a),
         CampaignCommand::Run(a) => run_local(a),
         CampaignCommand::RunShard(a) => run_one_shard(a),
-        CampaignCommand::Status(a) => status_cmd(a),
+        CampaignCommand::Submit(a) => super::campaign_slurm::submit(a),
+        CampaignCommand::Status(a) => super::campaign_slurm::status(a),
         CampaignCommand::Collect(a) => collect_cmd(a),
     }
 }
@@ -289,15 +293,6 @@ pub(super) fn status_text(s: &Status) -> String {
         }
     }
     out
-}
-
-fn status_cmd(a: FileArgs) -> CmdResult {
-    let (c, _, _) = load_campaign(&a.file)?;
-    let s = status_report(&c)?;
-    if a.json {
-        return to_json(&s);
-    }
-    Ok(status_text(&s))
 }
 
 fn show(v: Option<f64>) -> String {

@@ -3,6 +3,7 @@
 
 mod bench_cmd;
 mod campaign_cmd;
+mod campaign_slurm;
 mod contact_at_cmd;
 mod contact_cmd;
 mod doe_cmd;

@@ -468,23 +468,11 @@ pub struct Status {
 /// The status of `c` from its result files (streamed, a line at a time).
 pub fn status(c: &Campaign) -> Result<Status, CampaignError> {
     let n = c.run_count();
-    // 0: no row, 1: error, 2: failed, 3: ok (the best row of a run counts).
-    let mut best = vec![0u8; n];
     let files = scan(c, false)?;
+    let (best, counts) = best_outcomes(c, &files)?;
     let mut listed = Vec::new();
     let mut ofs: Vec<(usize, Vec<bool>)> = Vec::new();
-    for f in &files {
-        let mut count = 0;
-        for row in rows(c, f)? {
-            let row = row?;
-            let v = match row.outcome {
-                Outcome::Error => 1,
-                Outcome::Failed => 2,
-                Outcome::Ok => 3,
-            };
-            best[row.index] = best[row.index].max(v);
-            count += 1;
-        }
+    for (f, &count) in files.iter().zip(&counts) {
         let name = f.path.file_name().map(|s| s.to_string_lossy().into_owned());
         listed.push((name.unwrap_or_default(), count));
         let h = &f.header;
@@ -515,4 +503,36 @@ pub fn status(c: &Campaign) -> Result<Status, CampaignError> {
             .map(|(k, seen)| (k, (0..k).filter(|&i| !seen[i]).collect()))
             .collect(),
     })
+}
+
+/// The best outcome of every run over the result files `files` of `c`: 0 no row, 1 `error`,
+/// 2 `failed`, 3 `ok` (streamed, one row at a time), and the number of rows of each file.
+fn best_outcomes(
+    c: &Campaign,
+    files: &[ResultFile],
+) -> Result<(Vec<u8>, Vec<usize>), CampaignError> {
+    let mut best = vec![0u8; c.run_count()];
+    let mut counts = Vec::with_capacity(files.len());
+    for f in files {
+        let mut count = 0;
+        for row in rows(c, f)? {
+            count += 1;
+            let row = row?;
+            let v = match row.outcome {
+                Outcome::Error => 1,
+                Outcome::Failed => 2,
+                Outcome::Ok => 3,
+            };
+            best[row.index] = best[row.index].max(v);
+        }
+        counts.push(count);
+    }
+    Ok((best, counts))
+}
+
+/// Which runs of `c` still need running (no row, or only `error` rows), by run index, from
+/// the result files: what `campaign submit` sends to the queue again.
+pub fn pending(c: &Campaign) -> Result<Vec<bool>, CampaignError> {
+    let files = scan(c, false)?;
+    Ok(best_outcomes(c, &files)?.0.into_iter().map(|b| b < 2).collect())
 }

@@ -1,0 +1,103 @@
+//! `frogbench campaign submit --slurm` on a real Slurm cluster (issue 17 item 6): a small
+//! campaign (2 designs x 2 wheels x 2 alignments) submitted as a job array of 4 tasks, waited
+//! for, collected, and compared with `campaign run` of the same file: the same results table
+//! bit for bit. `.ci/run` starts a single-node cluster (`.ci/slurm/start`) and sets
+//! `FROGBENCH_REQUIRE_SLURM`, so in CI the test fails when Slurm is not there; elsewhere it is
+//! skipped with a message when `sbatch` is absent or no cluster answers.
+
+mod common;
+
+use common::{frogbench, json, temp_dir};
+use std::path::{Path, PathBuf};
+use std::time::{Duration, Instant};
+
+const CAMPAIGN: &str = "base_session = \"short.toml\"\n\
+    [axes]\n\
+    designs = [{ problem = \"bspline\", values = [10, 2.5, 0.5] }]\n\
+    wheels = [\"S1002\", \"w.whl\"]\n\
+    alignments = [\"ideal\", \"irr_2\"]\n";
+
+/// Whether a cluster answers; panics when CI requires one and it does not.
+fn slurm_available() -> bool {
+    let up = std::process::Command::new("sinfo")
+        .args(["-h", "-o", "%T"])
+        .output()
+        .is_ok_and(|o| o.status.success() && !o.stdout.is_empty());
+    if !up && std::env::var_os("FROGBENCH_REQUIRE_SLURM").is_some() {
+        panic!("FROGBENCH_REQUIRE_SLURM is set but no Slurm cluster answers `sinfo`");
+    }
+    if !up {
+        eprintln!("skipped: no Slurm cluster (sbatch/sinfo absent or not answering)");
+    }
+    up
+}
+
+fn setup(tag: &str) -> PathBuf {
+    let d = temp_dir(tag);
+    let s = frogbench_engine::session::DEFAULT_TOML
+        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
+        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
+    std::fs::write(d.join("short.toml"), s).unwrap();
+    let wheel = concat!(env!("CARGO_MANIFEST_DIR"), "/profiles/measured/Car7813_0001r.whl");
+    std::fs::copy(wheel, d.join("w.whl")).unwrap();
+    std::fs::write(d.join("c.toml"), CAMPAIGN).unwrap();
+    d
+}
+
+fn arg(p: &Path) -> String {
+    p.display().to_string()
+}
+
+/// Polls `campaign status` until every run has a row (or the deadline).
+fn wait_for(file: &str, deadline: Duration) -> serde_json::Value {
+    let start = Instant::now();
+    loop {
+        let s = json(&["campaign", "status", file, "--json"]);
+        if s["missing"].as_u64() == Some(0) {
+            return s;
+        }
+        assert!(
+            start.elapsed() < deadline,
+            "the job array did not finish in {deadline:?}: {s}"
+        );
+        std::thread::sleep(Duration::from_millis(500));
+    }
+}
+
+#[test]
+fn a_job_array_gives_the_same_results_as_a_local_run() {
+    if !slurm_available() {
+        return;
+    }
+    let a = setup("slurm-array");
+    let fa = arg(&a.join("c.toml"));
+    let dry = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "4", "--dry-run"]);
+    assert_eq!(dry.0, 0, "{}", dry.2);
+    assert!(dry.1.contains("#SBATCH --array=0-3"), "{}", dry.1);
+    assert!(!a.join("c.results").join("slurm").join("submissions.jsonl").exists());
+
+    let sub = json(&["campaign", "submit", &fa, "--slurm", "--tasks", "4", "--json"]);
+    assert_eq!(sub["shards"].as_array().map(Vec::len), Some(4), "{sub}");
+    let status = wait_for(&fa, Duration::from_secs(600));
+    assert_eq!(status["ok"].as_u64(), Some(8), "{status}");
+    // Every shard's file is there, written by its array task.
+    for i in 0..4 {
+        assert!(a.join(format!("c.results/shard-{i}-of-4.jsonl")).exists());
+    }
+    // Slurm's view of the tasks is in the status (squeue keeps ended tasks for MinJobAge).
+    let tasks = status["slurm"][0]["tasks"].as_array().cloned().unwrap_or_default();
+    assert!(tasks.len() <= 4, "{status}");
+    json(&["campaign", "collect", &fa, "--json"]);
+
+    let b = setup("slurm-local");
+    let fb = arg(&b.join("c.toml"));
+    json(&["campaign", "run", &fb, "-j", "2", "--json"]);
+    json(&["campaign", "collect", &fb, "--json"]);
+    let table = |d: &Path| std::fs::read_to_string(d.join("c.results/results.csv")).unwrap();
+    assert_eq!(table(&a), table(&b), "Slurm and local results bit for bit");
+
+    // Nothing is missing: submitting again has nothing to run.
+    let again = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "4"]);
+    assert_eq!(again.0, 0, "{}", again.2);
+    assert!(again.1.contains("nothing to submit"), "{}", again.1);
+}
