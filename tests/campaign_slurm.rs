@@ -38,7 +38,10 @@ fn setup(tag: &str) -> PathBuf {
         .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
         .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
     std::fs::write(d.join("short.toml"), s).unwrap();
-    let wheel = concat!(env!("CARGO_MANIFEST_DIR"), "/profiles/measured/Car7813_0001r.whl");
+    let wheel = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/profiles/measured/Car7813_0001r.whl"
+    );
     std::fs::copy(wheel, d.join("w.whl")).unwrap();
     std::fs::write(d.join("c.toml"), CAMPAIGN).unwrap();
     d
@@ -71,12 +74,26 @@ fn a_job_array_gives_the_same_results_as_a_local_run() {
     }
     let a = setup("slurm-array");
     let fa = arg(&a.join("c.toml"));
-    let dry = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "4", "--dry-run"]);
+    let dry = frogbench(&[
+        "campaign",
+        "submit",
+        &fa,
+        "--slurm",
+        "--tasks",
+        "4",
+        "--dry-run",
+    ]);
     assert_eq!(dry.0, 0, "{}", dry.2);
     assert!(dry.1.contains("#SBATCH --array=0-3"), "{}", dry.1);
-    assert!(!a.join("c.results").join("slurm").join("submissions.jsonl").exists());
+    assert!(!a
+        .join("c.results")
+        .join("slurm")
+        .join("submissions.jsonl")
+        .exists());
 
-    let sub = json(&["campaign", "submit", &fa, "--slurm", "--tasks", "4", "--json"]);
+    let sub = json(&[
+        "campaign", "submit", &fa, "--slurm", "--tasks", "4", "--json",
+    ]);
     assert_eq!(sub["shards"].as_array().map(Vec::len), Some(4), "{sub}");
     let status = wait_for(&fa, Duration::from_secs(600));
     assert_eq!(status["ok"].as_u64(), Some(8), "{status}");
@@ -85,7 +102,10 @@ fn a_job_array_gives_the_same_results_as_a_local_run() {
         assert!(a.join(format!("c.results/shard-{i}-of-4.jsonl")).exists());
     }
     // Slurm's view of the tasks is in the status (squeue keeps ended tasks for MinJobAge).
-    let tasks = status["slurm"][0]["tasks"].as_array().cloned().unwrap_or_default();
+    let tasks = status["slurm"][0]["tasks"]
+        .as_array()
+        .cloned()
+        .unwrap_or_default();
     assert!(tasks.len() <= 4, "{status}");
     json(&["campaign", "collect", &fa, "--json"]);
 
@@ -100,4 +120,119 @@ fn a_job_array_gives_the_same_results_as_a_local_run() {
     let again = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "4"]);
     assert_eq!(again.0, 0, "{}", again.2);
     assert!(again.1.contains("nothing to submit"), "{}", again.1);
+}
+
+/// Runs frogbench with `PATH` = `path` only (a fake or no `sbatch`).
+fn with_path(path: &Path, args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
+        .args(args)
+        .env("PATH", path)
+        .output()
+        .expect("run frogbench");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn a_missing_or_failing_sbatch_is_named_and_nothing_is_recorded() {
+    let a = setup("slurm-bad");
+    let fa = arg(&a.join("c.toml"));
+    let empty = a.join("empty-bin");
+    std::fs::create_dir_all(&empty).unwrap();
+    let (code, out, err) = with_path(&empty, &["campaign", "submit", &fa, "--slurm"]);
+    assert_eq!((code, out.as_str()), (2, ""), "{err}");
+    assert!(err.contains("sbatch not found"), "{err}");
+
+    // An sbatch that refuses (as a cluster does for an unknown partition): its message shown.
+    let fake = a.join("fake-bin");
+    std::fs::create_dir_all(&fake).unwrap();
+    let sbatch = fake.join("sbatch");
+    std::fs::write(
+        &sbatch,
+        "#!/bin/sh\necho 'sbatch: error: invalid partition specified: nosuch' >&2\nexit 1\n",
+    )
+    .unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&sbatch, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let path = format!("{}:/usr/bin:/bin", fake.display());
+    let (code, _, err) = with_path(
+        Path::new(&path),
+        &[
+            "campaign",
+            "submit",
+            &fa,
+            "--slurm",
+            "--partition",
+            "nosuch",
+        ],
+    );
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("invalid partition specified: nosuch"), "{err}");
+    assert!(!a.join("c.results/slurm/submissions.jsonl").exists());
+
+    // Without --slurm, with --tasks 0: refused before anything.
+    let (code, _, err) = frogbench(&["campaign", "submit", &fa]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--slurm"), "{err}");
+    let (code, _, err) = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "0"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--tasks 0"), "{err}");
+}
+
+#[test]
+fn a_campaign_changed_after_its_shards_ran_is_not_submitted() {
+    let a = setup("slurm-changed");
+    let fa = arg(&a.join("c.toml"));
+    json(&[
+        "campaign",
+        "run-shard",
+        &fa,
+        "--shard",
+        "0",
+        "--of",
+        "4",
+        "--json",
+    ]);
+    // The wheel file changes: the campaign's checksum with it.
+    let mut w = std::fs::read_to_string(a.join("w.whl")).unwrap();
+    w.push('\n');
+    std::fs::write(a.join("w.whl"), w).unwrap();
+    let (code, _, err) = frogbench(&["campaign", "submit", &fa, "--slurm", "--dry-run"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("checksum"), "{err}");
+}
+
+#[test]
+fn the_dry_run_lists_only_shards_with_missing_runs() {
+    let a = setup("slurm-partial");
+    let fa = arg(&a.join("c.toml"));
+    for i in [0, 2] {
+        json(&[
+            "campaign",
+            "run-shard",
+            &fa,
+            "--shard",
+            &i.to_string(),
+            "--of",
+            "4",
+            "--json",
+        ]);
+    }
+    let (code, out, err) = frogbench(&[
+        "campaign",
+        "submit",
+        &fa,
+        "--slurm",
+        "--tasks",
+        "4",
+        "--dry-run",
+        "--time",
+        "00:10:00",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("#SBATCH --array=1,3"), "{out}");
+    assert!(out.contains("#SBATCH --time=00:10:00"), "{out}");
 }

@@ -84,9 +84,8 @@ pub fn submissions(c: &Campaign) -> Result<Vec<Submission>, CliError> {
         .enumerate()
         .filter(|(_, l)| !l.trim().is_empty())
         .map(|(i, l)| {
-            serde_json::from_str(l).map_err(|e| {
-                CliError::Input(format!("{}, line {}: {e}", path.display(), i + 1))
-            })
+            serde_json::from_str(l)
+                .map_err(|e| CliError::Input(format!("{}, line {}: {e}", path.display(), i + 1)))
         })
         .collect()
 }
@@ -159,7 +158,11 @@ pub fn submit(a: SubmitArgs) -> CmdResult {
         dry_run: a.dry_run,
     };
     if shards.is_empty() {
-        return finish(&a, &report, "nothing to submit: every run has a result\n".into());
+        return finish(
+            &a,
+            &report,
+            "nothing to submit: every run has a result\n".into(),
+        );
     }
     let job = ArrayJob {
         name: format!("frogbench-{}", c.name.trim_end_matches(".toml")),
@@ -262,7 +265,13 @@ pub struct FullStatus {
 fn ended(state: &str) -> bool {
     !matches!(
         state,
-        "PENDING" | "RUNNING" | "CONFIGURING" | "COMPLETING" | "REQUEUED" | "RESIZING" | "SUSPENDED"
+        "PENDING"
+            | "RUNNING"
+            | "CONFIGURING"
+            | "COMPLETING"
+            | "REQUEUED"
+            | "RESIZING"
+            | "SUSPENDED"
     )
 }
 

@@ -35,8 +35,7 @@ pub struct ArrayJob {
 /// `s` quoted for a POSIX shell.
 fn quote(s: &str) -> String {
     if !s.is_empty()
-        && s
-            .chars()
+        && s.chars()
             .all(|c| c.is_ascii_alphanumeric() || "/._-+=:,@%".contains(c))
     {
         return s.to_string();
@@ -202,7 +201,10 @@ fn parse_states(text: &str) -> Vec<TaskState> {
 /// The array tasks of job `id` that slurmctld still knows (`squeue -t all`: pending,
 /// running, and ended ones for `MinJobAge`); an empty list once the job is gone.
 pub fn queue(id: &str) -> Result<Vec<TaskState>, SlurmError> {
-    match run("squeue", &["-h", "-r", "-t", "all", "-j", id, "-o", "%K|%T"]) {
+    match run(
+        "squeue",
+        &["-h", "-r", "-t", "all", "-j", id, "-o", "%K|%T"],
+    ) {
         Ok(out) => Ok(parse_states(&out)),
         Err(SlurmError::Failed(m)) if m.contains("Invalid job id") => Ok(Vec::new()),
         Err(e) => Err(e),

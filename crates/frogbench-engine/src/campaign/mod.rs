@@ -28,7 +28,8 @@ pub use collect::{collect, Collected, DesignSummary, Stat};
 pub use execute::{Executor, RunOutput};
 pub use file::{Campaign, Design, DesignKind, Mode, Outputs, VehicleAxis};
 pub use results::{
-    pending, run_shard, scan, status, Outcome, ResultFile, Row, RunInputs, ShardHeader, ShardOutcome, Status,
+    pending, run_shard, scan, status, Outcome, ResultFile, Row, RunInputs, ShardHeader,
+    ShardOutcome, Status,
 };
 pub use runs::{Run, AXES};
 

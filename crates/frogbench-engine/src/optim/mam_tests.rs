@@ -401,7 +401,11 @@ fn batches_sent_elsewhere_give_the_same_run_as_evaluating_here() {
     assert_eq!(here.best, there.best);
     assert_eq!(here.evaluations, there.evaluations);
     let batches = away.batches.lock().unwrap();
-    assert_eq!(batches.iter().sum::<usize>(), there.evaluations, "{batches:?}");
+    assert_eq!(
+        batches.iter().sum::<usize>(),
+        there.evaluations,
+        "{batches:?}"
+    );
     // MAM's first plan is one batch of several points (the design of experiments).
     assert!(batches[0] > 1, "{batches:?}");
 }
