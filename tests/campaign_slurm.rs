@@ -236,3 +236,42 @@ fn the_dry_run_lists_only_shards_with_missing_runs() {
     assert!(out.contains("#SBATCH --array=1,3"), "{out}");
     assert!(out.contains("#SBATCH --time=00:10:00"), "{out}");
 }
+
+#[test]
+fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
+    if !slurm_available() {
+        return;
+    }
+    let d = setup("slurm-optimise");
+    let s = arg(&d.join("short.toml"));
+    let dir = arg(&d.join("batches"));
+    let base = ["optimise", &s, "--problem", "robust", "--max-evaluations", "6", "--json"];
+    let local = json(&base);
+    let mut slurm_args = base.to_vec();
+    slurm_args.extend(["--executor", "slurm", "--tasks", "2", "--executor-dir", &dir]);
+    let remote = json(&slurm_args);
+    for key in ["best_x", "best_objective", "constraints", "evaluations", "history"] {
+        assert_eq!(local[key], remote[key], "{key}");
+    }
+    // Every batch MAM asked for was one campaign (a job array): its designs add up to the
+    // evaluations, and the first (MAM's plan) holds several.
+    let mut designs = Vec::new();
+    for e in std::fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()) {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if name.starts_with("batch-") && name.ends_with(".toml") {
+            let text = std::fs::read_to_string(e.path()).unwrap();
+            designs.push((name, text.matches("{ x = [").count()));
+        }
+    }
+    designs.sort();
+    let total: usize = designs.iter().map(|d| d.1).sum();
+    assert_eq!(Some(total as u64), local["evaluations"].as_u64(), "{designs:?}");
+    assert!(designs[0].1 > 1, "{designs:?}");
+}
+
+#[test]
+fn the_slurm_options_need_the_slurm_executor() {
+    let (code, _, err) = frogbench(&["optimise", "--problem", "robust", "--tasks", "4"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("--tasks: only with --executor slurm"), "{err}");
+}

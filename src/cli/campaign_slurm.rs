@@ -25,6 +25,17 @@ pub struct SubmitArgs {
     /// Submit to Slurm (`sbatch`), the scheduler frogbench supports.
     #[arg(long)]
     pub slurm: bool,
+    #[command(flatten)]
+    pub job: JobOptions,
+    /// Print the job script and submit nothing.
+    #[arg(long)]
+    pub dry_run: bool,
+}
+
+/// How the array tasks are asked for (shared by `campaign submit` and `optimise --executor
+/// slurm`).
+#[derive(Debug, Clone, Args)]
+pub struct JobOptions {
     /// Partition (queue) of the tasks (default: the cluster's default partition).
     #[arg(long, value_name = "P")]
     pub partition: Option<String>,
@@ -43,9 +54,97 @@ pub struct SubmitArgs {
     /// The frogbench binary the compute nodes run (default: this one).
     #[arg(long, value_name = "PATH")]
     pub frogbench: Option<PathBuf>,
-    /// Print the job script and submit nothing.
-    #[arg(long)]
-    pub dry_run: bool,
+}
+
+impl JobOptions {
+    /// Checks the options' ranges (bad input names the flag).
+    pub fn check(&self) -> Result<(), CliError> {
+        if self.tasks == Some(0) || self.tasks.is_some_and(|k| k > MAX_TASKS) {
+            return Err(CliError::Input(format!(
+                "--tasks {}: expected 1..={MAX_TASKS} array tasks",
+                self.tasks.unwrap_or(0)
+            )));
+        }
+        if self.cpus_per_task == 0 || self.cpus_per_task > 1024 {
+            return Err(CliError::Input(format!(
+                "--cpus-per-task {}: expected 1..=1024",
+                self.cpus_per_task
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// What a submission did.
+pub enum Submitted {
+    /// Every run has a result: nothing went to the queue.
+    Nothing,
+    /// The job script only (`--dry-run`) and the shards it would run.
+    Script(String, Vec<usize>),
+    /// Submitted and recorded.
+    Job(Submission),
+}
+
+/// Submits the shards of `c` (K from `opts`) with runs still missing, unless `dry_run`;
+/// refuses result files of another or a changed campaign before anything is submitted.
+pub fn submit_campaign(
+    c: &Campaign,
+    opts: &JobOptions,
+    dry_run: bool,
+) -> Result<(usize, Submitted), CliError> {
+    opts.check()?;
+    let n = c.run_count();
+    status_report(c)?;
+    let k = opts
+        .tasks
+        .unwrap_or_else(|| local_shards(n, RUNS_PER_SHARD).min(MAX_TASKS))
+        .min(n.max(1));
+    let shards = shards_to_run(c, n, k)?;
+    if shards.is_empty() {
+        return Ok((k, Submitted::Nothing));
+    }
+    let abs = |p: &std::path::Path| {
+        std::path::absolute(p).map_err(|e| CliError::Internal(format!("{}: {e}", p.display())))
+    };
+    let dir = abs(&slurm_dir(c))?;
+    let frogbench = match &opts.frogbench {
+        Some(p) => p.clone(),
+        None => std::env::current_exe()
+            .map_err(|e| CliError::Internal(format!("the running binary: {e}")))?,
+    };
+    let job = ArrayJob {
+        name: format!("frogbench-{}", c.name.trim_end_matches(".toml")),
+        tasks: shards,
+        of: k,
+        partition: opts.partition.clone(),
+        time: opts.time.clone(),
+        cpus_per_task: opts.cpus_per_task,
+        mem: opts.mem.clone(),
+        log_dir: dir.clone(),
+        frogbench,
+        campaign: abs(&c.file)?,
+    };
+    let text = slurm::script(&job);
+    if dry_run {
+        return Ok((k, Submitted::Script(text, job.tasks)));
+    }
+    std::fs::create_dir_all(&dir)
+        .map_err(|e| CliError::Internal(format!("{}: {e}", dir.display())))?;
+    let mut previous = submissions(c)?;
+    let script = dir.join(format!("submit-{}.sh", previous.len() + 1));
+    atomic_write(&script, text.as_bytes())
+        .map_err(|e| CliError::Internal(format!("{}: {e}", script.display())))?;
+    let id = slurm::submit(&script).map_err(|e| CliError::Input(e.to_string()))?;
+    let sub = Submission {
+        job: id,
+        checksum: c.checksum.clone(),
+        shards: job.tasks,
+        of: k,
+        script,
+    };
+    previous.push(sub.clone());
+    write_record(c, &previous)?;
+    Ok((k, Submitted::Job(sub)))
 }
 
 /// One submission, as recorded in `<results>/slurm/submissions.jsonl`.
@@ -119,93 +218,40 @@ pub fn submit(a: SubmitArgs) -> CmdResult {
                 .into(),
         ));
     }
-    if a.tasks == Some(0) || a.tasks.is_some_and(|k| k > MAX_TASKS) {
-        return Err(CliError::Input(format!(
-            "--tasks {}: expected 1..={MAX_TASKS} array tasks",
-            a.tasks.unwrap_or(0)
-        )));
-    }
-    if a.cpus_per_task == 0 || a.cpus_per_task > 1024 {
-        return Err(CliError::Input(format!(
-            "--cpus-per-task {}: expected 1..=1024",
-            a.cpus_per_task
-        )));
-    }
-    let (c, n, checksum) = load_campaign(&a.file.file)?;
-    // Refuses result files of another or a changed campaign before anything is submitted.
-    status_report(&c)?;
-    let k = a
-        .tasks
-        .unwrap_or_else(|| local_shards(n, RUNS_PER_SHARD).min(MAX_TASKS))
-        .min(n.max(1));
-    let shards = shards_to_run(&c, n, k)?;
-    let campaign = std::path::absolute(&c.file)
-        .map_err(|e| CliError::Internal(format!("{}: {e}", c.file.display())))?;
-    let frogbench = match &a.frogbench {
-        Some(p) => p.clone(),
-        None => std::env::current_exe()
-            .map_err(|e| CliError::Internal(format!("the running binary: {e}")))?,
-    };
-    let dir = std::path::absolute(slurm_dir(&c))
-        .map_err(|e| CliError::Internal(format!("{}: {e}", slurm_dir(&c).display())))?;
+    a.job.check()?;
+    let (c, n, _) = load_campaign(&a.file.file)?;
+    let (k, done) = submit_campaign(&c, &a.job, a.dry_run)?;
     let mut report = SubmitReport {
         campaign: c.file.display().to_string(),
         runs: n,
         of: k,
-        shards: shards.clone(),
+        shards: Vec::new(),
         job: None,
         script: None,
         dry_run: a.dry_run,
     };
-    if shards.is_empty() {
-        return finish(
-            &a,
-            &report,
-            "nothing to submit: every run has a result\n".into(),
-        );
-    }
-    let job = ArrayJob {
-        name: format!("frogbench-{}", c.name.trim_end_matches(".toml")),
-        tasks: shards,
-        of: k,
-        partition: a.partition.clone(),
-        time: a.time.clone(),
-        cpus_per_task: a.cpus_per_task,
-        mem: a.mem.clone(),
-        log_dir: dir.clone(),
-        frogbench,
-        campaign,
+    let text = match done {
+        Submitted::Nothing => "nothing to submit: every run has a result\n".to_string(),
+        Submitted::Script(text, shards) => {
+            report.shards = shards;
+            text
+        }
+        Submitted::Job(sub) => {
+            let said = format!(
+                "submitted job {}: {} array tasks of {k} shards ({n} runs), script {}\n\
+                 follow it with `frogbench campaign status {}`\n",
+                sub.job,
+                sub.shards.len(),
+                sub.script.display(),
+                a.file.file.display()
+            );
+            report.shards = sub.shards;
+            report.job = Some(sub.job);
+            report.script = Some(sub.script);
+            said
+        }
     };
-    let text = slurm::script(&job);
-    if a.dry_run {
-        return finish(&a, &report, text);
-    }
-    std::fs::create_dir_all(&dir)
-        .map_err(|e| CliError::Internal(format!("{}: {e}", dir.display())))?;
-    let mut previous = submissions(&c)?;
-    let script = dir.join(format!("submit-{}.sh", previous.len() + 1));
-    atomic_write(&script, text.as_bytes())
-        .map_err(|e| CliError::Internal(format!("{}: {e}", script.display())))?;
-    let id = slurm::submit(&script).map_err(|e| CliError::Input(e.to_string()))?;
-    previous.push(Submission {
-        job: id.clone(),
-        checksum,
-        shards: job.tasks.clone(),
-        of: k,
-        script: script.clone(),
-    });
-    write_record(&c, &previous)?;
-    report.job = Some(id.clone());
-    report.script = Some(script.clone());
-    let said = format!(
-        "submitted job {id}: {} array tasks of {k} shards ({} runs), script {}\n\
-         follow it with `frogbench campaign status {}`\n",
-        job.tasks.len(),
-        n,
-        script.display(),
-        a.file.file.display()
-    );
-    finish(&a, &report, said)
+    finish(&a, &report, text)
 }
 
 fn finish(a: &SubmitArgs, report: &SubmitReport, text: String) -> CmdResult {
@@ -262,7 +308,7 @@ pub struct FullStatus {
 }
 
 /// Whether Slurm reports the task as ended.
-fn ended(state: &str) -> bool {
+pub(super) fn ended(state: &str) -> bool {
     !matches!(
         state,
         "PENDING"

@@ -8,6 +8,7 @@ mod contact_at_cmd;
 mod contact_cmd;
 mod doe_cmd;
 mod evaluate_cmd;
+mod executor;
 mod export_cmd;
 mod geometry_cmd;
 mod grind_cmd;
@@ -92,6 +93,14 @@ pub enum CliError {
     Input(String),
     /// Something failed that is not the user's fault.
     Internal(String),
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            CliError::Input(m) | CliError::Internal(m) => f.write_str(m),
+        }
+    }
 }
 
 impl CliError {

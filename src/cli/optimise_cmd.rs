@@ -3,6 +3,8 @@
 //! (`optim::problems`), multi-started
 //! with MAM or COBYLA, a progress bar on stderr, the history into the session (`--save`).
 
+use super::campaign_slurm::JobOptions;
+use super::executor::{BatchSpec, ExecutorKind, SlurmProblem};
 use super::interrupt::Interrupt;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
@@ -77,6 +79,17 @@ pub struct OptimiseArgs {
     /// Plot the best run's history (objective, constraints, design path) to this SVG file.
     #[arg(long, value_name = "FILE.svg")]
     pub plot: Option<PathBuf>,
+    /// Where each batch of design points is evaluated: on this machine's threads (`local`)
+    /// or as a Slurm job array per batch (`slurm`; docs/campaigns.md).
+    #[arg(long, value_enum, default_value = "local")]
+    pub executor: ExecutorKind,
+    /// The folder of the batch campaigns and their results (`--executor slurm`; default
+    /// `<session stem>.optimise-<problem>/` beside the session, or in the working folder for
+    /// the embedded default session).
+    #[arg(long, value_name = "DIR")]
+    pub executor_dir: Option<PathBuf>,
+    #[command(flatten)]
+    pub job: JobOptions,
 }
 
 /// A constraint is reported active when `g >= 1 - ACTIVE_BAND` (at or within 2 % of its limit,
@@ -446,8 +459,71 @@ fn run_summary(vars: &[DesignVariable], ms: &MultiStartResult) -> Vec<RunSummary
         .collect()
 }
 
+/// The batch campaigns of `--executor slurm`: the session file (the embedded default session
+/// written into the folder when none is given) and the folder.
+fn batch_spec(
+    a: &OptimiseArgs,
+    session: &Session,
+    weights: Option<[f64; 2]>,
+) -> Result<BatchSpec, CliError> {
+    let stem = a
+        .session
+        .as_deref()
+        .and_then(|p| p.file_stem())
+        .map_or("default".into(), |s| s.to_string_lossy().into_owned());
+    let dir = a.executor_dir.clone().unwrap_or_else(|| {
+        let name = format!("{stem}.optimise-{}", a.problem);
+        match a.session.as_deref().and_then(|p| p.parent()) {
+            Some(d) if !d.as_os_str().is_empty() => d.join(name),
+            _ => PathBuf::from(name),
+        }
+    });
+    let file = match &a.session {
+        Some(p) => p.clone(),
+        None => {
+            std::fs::create_dir_all(&dir)
+                .map_err(|e| CliError::Internal(format!("{}: {e}", dir.display())))?;
+            let p = dir.join("session.toml");
+            session.clone().save(&p).map_err(CliError::input)?;
+            p
+        }
+    };
+    Ok(BatchSpec {
+        kind: a.problem,
+        variant: a.variant,
+        weights,
+        session: file,
+        dir,
+        job: a.job.clone(),
+    })
+}
+
+/// Refuses the Slurm options without `--executor slurm`.
+fn check_executor(a: &OptimiseArgs) -> Result<(), CliError> {
+    if a.executor == ExecutorKind::Slurm {
+        return a.job.check();
+    }
+    let j = &a.job;
+    let given = [
+        ("--partition", j.partition.is_some()),
+        ("--time", j.time.is_some()),
+        ("--tasks", j.tasks.is_some()),
+        ("--cpus-per-task", j.cpus_per_task != 1),
+        ("--mem", j.mem.is_some()),
+        ("--frogbench", j.frogbench.is_some()),
+        ("--executor-dir", a.executor_dir.is_some()),
+    ];
+    match given.iter().find(|(_, set)| *set) {
+        Some((flag, _)) => Err(CliError::Input(format!(
+            "{flag}: only with --executor slurm"
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// Runs `optimise`.
 pub fn run(a: OptimiseArgs) -> CmdResult {
+    check_executor(&a)?;
     let weights = a.weights.as_deref().map(parse_weights).transpose()?;
     let method = optimiser(&a.search)?;
     check_save(a.session.as_deref(), a.save.as_deref())?;
@@ -463,7 +539,18 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     let cap = a.search.max_evaluations.unwrap_or(300);
     let (bar, observe) = progress(a.json, starts, cap);
     let observed = Observed::new(method.as_ref(), observe).with_stop(interrupt.flag());
-    let p: &dyn Problem = problem.as_ref();
+    let remote = match a.executor {
+        ExecutorKind::Local => None,
+        ExecutorKind::Slurm => Some(SlurmProblem::new(
+            problem.as_ref(),
+            batch_spec(&a, &session, weights)?,
+            interrupt.flag(),
+        )?),
+    };
+    let p: &dyn Problem = match &remote {
+        Some(r) => r,
+        None => problem.as_ref(),
+    };
     let ms = multi_start(&observed, p, Some(&x_ref), starts, a.search.seed).map_err(optim_error)?;
     bar.finish_and_clear();
     let best = ms.best_run();

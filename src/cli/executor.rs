@@ -1,0 +1,229 @@
+//! `optimise --executor slurm`: every batch of design points MAM asks for (its plan, each
+//! iteration's points) evaluated as a problem-mode campaign submitted as a Slurm job array,
+//! polled until every shard has reported; the results come back as the problem's own
+//! evaluations (docs/campaigns.md, "The optimiser on Slurm"). The local executor (the default)
+//! evaluates the batches on this process's threads.
+
+use super::campaign_slurm::{submit_campaign, JobOptions, Submitted};
+use super::slurm;
+use super::CliError;
+use frogbench_engine::campaign::{results, Campaign, Outcome};
+use frogbench_engine::fsutil::atomic_write;
+use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
+use frogbench_engine::optim::problems::{ModelProblem, ProblemKind};
+use frogbench_engine::optim::{DesignVariable, Evaluation, Problem};
+use std::fmt::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// Where `optimise` evaluates its batches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ExecutorKind {
+    /// On this machine's threads.
+    #[default]
+    Local,
+    /// As Slurm job arrays (`sbatch`), one campaign per batch.
+    Slurm,
+}
+
+/// What the batch campaigns are made of.
+#[derive(Debug, Clone)]
+pub struct BatchSpec {
+    /// The problem.
+    pub kind: ProblemKind,
+    /// Problem IV's variables.
+    pub variant: ElasticityVariant,
+    /// The objective weights given to `optimise`, if any.
+    pub weights: Option<[f64; 2]>,
+    /// The session file the problem is built from (each array task builds it again).
+    pub session: PathBuf,
+    /// The folder of the batch campaigns and their results.
+    pub dir: PathBuf,
+    /// How the array tasks are asked for.
+    pub job: JobOptions,
+}
+
+/// A problem whose batches are evaluated as Slurm job arrays.
+pub struct SlurmProblem<'a> {
+    inner: &'a dyn ModelProblem,
+    spec: BatchSpec,
+    poll: Duration,
+    stop: &'a AtomicBool,
+    batches: AtomicUsize,
+    /// The job ids submitted, in order.
+    pub jobs: Mutex<Vec<String>>,
+}
+
+impl<'a> SlurmProblem<'a> {
+    /// `inner` (the problem `spec` describes, built here too) with its batches as campaigns
+    /// in `spec.dir` (created); `stop` (a signal) cancels the job of the batch under way.
+    pub fn new(
+        inner: &'a dyn ModelProblem,
+        mut spec: BatchSpec,
+        stop: &'a AtomicBool,
+    ) -> Result<Self, CliError> {
+        spec.job.check()?;
+        std::fs::create_dir_all(&spec.dir)
+            .map_err(|e| CliError::Internal(format!("{}: {e}", spec.dir.display())))?;
+        let abs = |p: &Path| {
+            std::path::absolute(p).map_err(|e| CliError::Internal(format!("{}: {e}", p.display())))
+        };
+        spec.session = abs(&spec.session)?;
+        spec.dir = abs(&spec.dir)?;
+        Ok(Self {
+            inner,
+            spec,
+            poll: Duration::from_millis(500),
+            stop,
+            batches: AtomicUsize::new(0),
+            jobs: Mutex::new(Vec::new()),
+        })
+    }
+
+    /// The campaign file of batch `n` over `points` (SI, written exactly).
+    fn campaign_text(&self, n: usize, points: &[Vec<f64>]) -> String {
+        let mut s = String::new();
+        let _ = writeln!(
+            s,
+            "# Batch {n} of `frogbench optimise --problem {} --executor slurm`.",
+            self.spec.kind
+        );
+        let _ = writeln!(s, "base_session = {}", toml_string(&self.spec.session));
+        let _ = writeln!(s, "results = \"batch-{n:04}.results\"");
+        let _ = writeln!(s, "[problem]\nname = \"{}\"", self.spec.kind);
+        if self.spec.kind == ProblemKind::Elasticity {
+            let _ = writeln!(s, "variant = \"{}\"", self.spec.variant);
+        }
+        if let Some([a, b]) = self.spec.weights {
+            let _ = writeln!(s, "weights = [{a:?}, {b:?}]");
+        }
+        s.push_str("[axes]\ndesigns = [\n");
+        for x in points {
+            let xs: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+            let _ = writeln!(s, "    {{ x = [{}] }},", xs.join(", "));
+        }
+        s.push_str("]\n");
+        s
+    }
+
+    /// Evaluates `points` as one job array; an error when the batch could not be run.
+    fn batch(&self, points: &[Vec<f64>]) -> Result<Vec<Evaluation>, String> {
+        let n = self.batches.fetch_add(1, Ordering::Relaxed) + 1;
+        let file = self.spec.dir.join(format!("batch-{n:04}.toml"));
+        atomic_write(&file, self.campaign_text(n, points).as_bytes())
+            .map_err(|e| format!("{}: {e}", file.display()))?;
+        let c = Campaign::load(&file).map_err(|e| e.to_string())?;
+        let job = match submit_campaign(&c, &self.spec.job, false).map_err(|e| e.to_string())? {
+            (_, Submitted::Job(sub)) => Some(sub.job),
+            _ => None,
+        };
+        if let Some(id) = &job {
+            self.jobs
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .push(id.clone());
+        }
+        loop {
+            let st = results::status(&c).map_err(|e| e.to_string())?;
+            if st.missing == 0 && st.error == 0 {
+                break;
+            }
+            if self.stop.load(Ordering::Relaxed) {
+                if let Some(id) = &job {
+                    let _ = std::process::Command::new("scancel").arg(id).status();
+                }
+                return Err("interrupted".into());
+            }
+            if let Some(id) = &job {
+                let tasks = slurm::queue(id).map_err(|e| e.to_string())?;
+                let live = tasks.iter().any(|t| !super::campaign_slurm::ended(&t.state));
+                if !live {
+                    // Ended without every result: read the status once more (a file may
+                    // have been renamed into place just now), then give up.
+                    let again = results::status(&c).map_err(|e| e.to_string())?;
+                    if again.missing == 0 && again.error == 0 {
+                        break;
+                    }
+                    return Err(format!(
+                        "job {id} ended with {} runs missing and {} in error (logs in {})",
+                        again.missing,
+                        again.error,
+                        c.results_dir.join("slurm").display()
+                    ));
+                }
+            }
+            std::thread::sleep(self.poll);
+        }
+        self.read(&c, points.len())
+    }
+
+    /// The evaluations of designs 1..=count (design 0 is the campaign's reference).
+    fn read(&self, c: &Campaign, count: usize) -> Result<Vec<Evaluation>, String> {
+        let names = self.inner.constraint_names();
+        let mut out: Vec<Option<Evaluation>> = vec![None; count];
+        for f in results::scan(c, false).map_err(|e| e.to_string())? {
+            for row in results::rows(c, &f).map_err(|e| e.to_string())? {
+                let row = row.map_err(|e| e.to_string())?;
+                let d = c.run(row.index).design();
+                let Some(slot) = d.checked_sub(1).and_then(|i| out.get_mut(i)) else {
+                    continue;
+                };
+                *slot = Some(match row.outcome {
+                    Outcome::Ok => {
+                        let g: Option<Vec<f64>> = names
+                            .iter()
+                            .map(|n| {
+                                row.constraints
+                                    .iter()
+                                    .find(|c| &c.name == n)
+                                    .and_then(|c| c.value)
+                            })
+                            .collect();
+                        match (row.objective, g) {
+                            (Some(f), Some(g)) => Evaluation::ok(f, g),
+                            _ => Evaluation::failure(format!(
+                                "run {}: a non-finite objective or constraint",
+                                row.run
+                            )),
+                        }
+                    }
+                    _ => Evaluation::failure(row.reason.unwrap_or_else(|| "failed".into())),
+                });
+            }
+        }
+        out.into_iter()
+            .enumerate()
+            .map(|(i, e)| e.ok_or_else(|| format!("design {} of the batch has no result", i + 1)))
+            .collect()
+    }
+}
+
+/// `p` as a TOML basic string.
+fn toml_string(p: &Path) -> String {
+    toml::Value::String(p.display().to_string()).to_string()
+}
+
+impl Problem for SlurmProblem<'_> {
+    fn variables(&self) -> Vec<DesignVariable> {
+        self.inner.variables()
+    }
+    fn constraint_names(&self) -> Vec<String> {
+        self.inner.constraint_names()
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        let points = [x.to_vec()];
+        self.evaluate_elsewhere(&points)
+            .and_then(|mut v| v.pop())
+            .unwrap_or_else(|| Evaluation::failure("no result"))
+    }
+    fn name(&self) -> String {
+        self.inner.name()
+    }
+    fn evaluate_elsewhere(&self, points: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
+        Some(self.batch(points).unwrap_or_else(|why| {
+            vec![Evaluation::failure(format!("slurm executor: {why}")); points.len()]
+        }))
+    }
+}
