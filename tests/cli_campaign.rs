@@ -191,3 +191,49 @@ fn bad_campaigns_and_flags_exit_2_naming_file_and_key() {
         &["shard-0-of-8.jsonl", "c.toml"],
     );
 }
+
+#[test]
+fn an_interrupted_run_keeps_whole_shard_files_and_reports_the_rest_missing() {
+    let d = setup("campaign-sigint");
+    // 200 runs (2 designs x 2 wheels x 2 alignments x 25 speeds): some 5 s on 2 idle cores.
+    let speeds: Vec<String> = (0..25).map(|i| (100 + 2 * i).to_string()).collect();
+    let text =
+        CAMPAIGN.replace("w.whl", "HIT") + &format!("speeds_kmh = [{}]\n", speeds.join(", "));
+    std::fs::write(d.join("c.toml"), text).unwrap();
+    let f = arg(&d.join("c.toml"));
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
+        .args(["campaign", "run", &f, "-j", "2", "--json"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let first = d.join("c.results/shard-0-of-4.jsonl");
+    let t0 = std::time::Instant::now();
+    while !first.exists() {
+        assert!(t0.elapsed().as_secs() < 120, "no shard file within 120 s");
+        assert!(child.try_wait().unwrap().is_none(), "ended before a signal");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let out = child.wait_with_output().unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let s = &r["status"];
+    let (ok, missing) = (s["ok"].as_u64().unwrap(), s["missing"].as_u64().unwrap());
+    // 150 runs were left when the first shard file appeared: seconds of work.
+    assert_eq!(r["interrupted"], serde_json::json!(true), "{r}");
+    assert!(missing > 0 && ok >= 50, "{r}");
+    assert_eq!(ok + missing, 200, "{r}");
+    // Every file is whole: the status reads them all again.
+    let again = json(&["campaign", "status", &f, "--json"]);
+    assert_eq!(again["ok"].as_u64(), Some(ok));
+}

@@ -325,16 +325,7 @@ impl Session {
         let session: Session = serde_path_to_error::deserialize(de).map_err(|e| {
             let key = e.path().to_string();
             let inner = e.into_inner();
-            let line = inner
-                .span()
-                .map(|s| {
-                    text.as_bytes()[..s.start.min(text.len())]
-                        .iter()
-                        .filter(|&&c| c == b'\n')
-                        .count()
-                        + 1
-                })
-                .unwrap_or(0);
+            let line = inner.span().map_or(0, |s| lines::line_at(text, s.start));
             let why = inner.message().trim().to_string();
             SessionError::Parse {
                 path: origin.to_string(),
@@ -437,7 +428,7 @@ impl Session {
 }
 
 mod lines;
-pub(crate) use lines::{key_line, line_suffix};
+pub(crate) use lines::{key_line, line_at, line_suffix};
 mod validate;
 pub use crate::profile::io::measured::{DatumKind, VerticalAxis};
 pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};

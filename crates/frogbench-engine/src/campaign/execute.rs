@@ -238,6 +238,22 @@ impl<'a> Executor<'a> {
 }
 
 impl Row {
+    /// The row as the problem's evaluation (problem mode; what an optimiser reads back from a
+    /// shard file): `ok` rows their objective and constraint values in row order (`null` as
+    /// NaN), other rows a failure with their reason.
+    pub fn evaluation(&self) -> Evaluation {
+        if self.outcome != Outcome::Ok {
+            return Evaluation::failure(self.reason.clone().unwrap_or_else(|| "failed".into()));
+        }
+        Evaluation::ok(
+            self.objective.unwrap_or(f64::NAN),
+            self.constraints
+                .iter()
+                .map(|c| c.value.unwrap_or(f64::NAN))
+                .collect(),
+        )
+    }
+
     /// The row of a problem evaluation: objective, every constraint by name, or why it failed
     /// (a panic caught by `evaluate_checked` is an `error`).
     pub fn of_evaluation(run: &Run, inputs: RunInputs, e: &Evaluation, names: &[String]) -> Row {

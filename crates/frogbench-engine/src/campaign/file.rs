@@ -10,7 +10,7 @@ use crate::optim::problems::nose::{NoseDesign, NoseFamily};
 use crate::optim::problems::passage::WheelCase;
 use crate::optim::problems::ProblemKind;
 use crate::optim::DesignVariable;
-use crate::session::{key_line, physical_range, Session};
+use crate::session::{key_line, line_at, physical_range, Session};
 use crate::vehicle::{VehicleData, VehicleKind};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -381,13 +381,7 @@ fn parse_raw(ctx: &Ctx) -> Result<Raw, CampaignError> {
     serde_path_to_error::deserialize(de).map_err(|e| {
         let key = e.path().to_string();
         let inner = e.into_inner();
-        let line = inner.span().map_or(0, |s| {
-            ctx.text.as_bytes()[..s.start.min(ctx.text.len())]
-                .iter()
-                .filter(|&&c| c == b'\n')
-                .count()
-                + 1
-        });
+        let line = inner.span().map_or(0, |s| line_at(ctx.text, s.start));
         CampaignError::Input {
             file: ctx.file.clone(),
             line,

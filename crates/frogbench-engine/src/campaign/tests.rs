@@ -438,6 +438,7 @@ fn problem_mode_rows_are_the_problems_evaluations() {
     let want: Vec<Option<f64>> = e.constraints.iter().map(|&v| Named::finite(v)).collect();
     assert_eq!(g, want);
     assert_eq!(row.constraints[0].name, names[0]);
+    assert_eq!(row.evaluation(), e, "read back as the same evaluation");
     let reference = exec.run_one(&c.run(0)).row;
     assert_eq!(reference.objective, Some(1.0));
 }

@@ -70,13 +70,16 @@ pub(crate) fn key_line(text: &str, key: &str) -> usize {
             item = None;
         }
     }
-    span.map_or(0, |s| {
-        text.as_bytes()[..s.start.min(text.len())]
-            .iter()
-            .filter(|&&c| c == b'\n')
-            .count()
-            + 1
-    })
+    span.map_or(0, |s| line_at(text, s.start))
+}
+
+/// 1-based line of byte offset `at` in `text` (offsets past the end: the last line).
+pub(crate) fn line_at(text: &str, at: usize) -> usize {
+    text.as_bytes()[..at.min(text.len())]
+        .iter()
+        .filter(|&&c| c == b'\n')
+        .count()
+        + 1
 }
 
 #[cfg(test)]
