@@ -12,7 +12,7 @@ use super::file::Campaign;
 use super::results::{json_line, rows, scan, Outcome, ResultFile, Row};
 use super::CampaignError;
 use crate::fsutil::{atomic_write, atomic_write_with};
-use crate::optim::{penalised_rsd, RobustSettings, Spread, SpreadDeviations, SpreadSum};
+use crate::optim::{Spread, SpreadDeviations, SpreadSum};
 use serde::Serialize;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -182,7 +182,7 @@ fn worst_of(name: &str) -> Option<fn(f64, f64) -> f64> {
 }
 
 #[derive(Clone)]
-struct Quantity {
+pub(super) struct Quantity {
     sum: SpreadSum,
     dev: Option<SpreadDeviations>,
     worst: Option<f64>,
@@ -190,7 +190,7 @@ struct Quantity {
 }
 
 impl Quantity {
-    fn new() -> Self {
+    pub(super) fn new() -> Self {
         Self {
             sum: SpreadSum::default(),
             dev: None,
@@ -213,7 +213,7 @@ impl Quantity {
             .add(v);
     }
 
-    fn stat(&self, name: &str) -> Stat {
+    pub(super) fn stat(&self, name: &str) -> Stat {
         let n = self.sum.count();
         Stat {
             name: name.into(),
@@ -229,11 +229,11 @@ impl Quantity {
     }
 }
 
-struct Acc {
-    counts: [usize; 3],
-    objective: Quantity,
-    values: Vec<Option<Quantity>>,
-    constraints: Vec<Option<f64>>,
+pub(super) struct Acc {
+    pub(super) counts: [usize; 3],
+    pub(super) objective: Quantity,
+    pub(super) values: Vec<Option<Quantity>>,
+    pub(super) constraints: Vec<Option<f64>>,
 }
 
 /// Index of `name` in `names`, added when new.
@@ -244,11 +244,11 @@ fn slot(names: &mut Vec<String>, name: &str) -> usize {
     })
 }
 
-fn csv_error(e: csv::Error) -> std::io::Error {
+pub(super) fn csv_error(e: csv::Error) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
 
-fn num(v: Option<f64>) -> String {
+pub(super) fn num(v: Option<f64>) -> String {
     v.map_or(String::new(), |x| x.to_string())
 }
 
@@ -353,13 +353,14 @@ pub fn collect(c: &Campaign) -> Result<Collected, CampaignError> {
         return Err(e);
     }
     written.map_err(|e| io_err(&csv_path, e))?;
-    let designs = summaries(c, &acc, &value_names, &constraint_names);
+    let designs = super::summary::summaries(c, &acc, &value_names, &constraint_names);
     let summary_json = dir.join("summary.json");
     let summary_csv = dir.join("summary.csv");
     let svg = dir.join("spread.svg");
     let json = serde_json::to_string_pretty(&designs).unwrap_or_default() + "\n";
     atomic_write(&summary_json, json.as_bytes()).map_err(|e| io_err(&summary_json, e))?;
-    let text = summary_csv_text(&designs, &value_names).map_err(|e| io_err(&summary_csv, e))?;
+    let text = super::summary::summary_csv_text(&designs, &value_names)
+        .map_err(|e| io_err(&summary_csv, e))?;
     atomic_write(&summary_csv, text.as_bytes()).map_err(|e| io_err(&summary_csv, e))?;
     let plot = super::svg::spread_svg(&c.name, &designs);
     atomic_write(&svg, plot.as_bytes()).map_err(|e| io_err(&svg, e))?;
@@ -407,117 +408,4 @@ fn csv_record(row: &Row, constraints: &[String], values: &[String]) -> Vec<Strin
     r.extend(constraints.iter().map(|n| find(&row.constraints, n)));
     r.extend(values.iter().map(|n| find(&row.values, n)));
     r
-}
-
-fn summaries(
-    c: &Campaign,
-    acc: &[Acc],
-    value_names: &[String],
-    constraint_names: &[String],
-) -> Vec<DesignSummary> {
-    let per_design = c.case_count();
-    let reference_mean = acc
-        .first()
-        .and_then(|a| a.objective.stat("objective").spread)
-        .map(|s| s.mean);
-    let settings = RobustSettings::default();
-    acc.iter()
-        .enumerate()
-        .map(|(d, a)| {
-            let [error, failed, ok] = a.counts;
-            let objective = a.objective.stat("objective");
-            let constraints: Vec<(String, f64)> = constraint_names
-                .iter()
-                .zip(a.constraints.iter().chain(std::iter::repeat(&None)))
-                .filter_map(|(n, g)| g.map(|g| (n.clone(), g)))
-                .collect();
-            let all_ok = ok == per_design && objective.n == per_design;
-            let robust = match (all_ok, objective.spread, reference_mean) {
-                (true, Some(s), Some(m)) if m != 0.0 => {
-                    let g: Vec<f64> = constraints.iter().map(|c| c.1).collect();
-                    let (infeasible, rsd_used) = penalised_rsd(s.rsd, &g, &settings);
-                    Some(Robust {
-                        objective: s.mean / m,
-                        rsd_used,
-                        g_rsd: rsd_used / settings.rsd_limit,
-                        infeasible,
-                    })
-                }
-                _ => None,
-            };
-            DesignSummary {
-                design: d,
-                label: c.designs[d].label.clone(),
-                runs: per_design,
-                ok,
-                failed,
-                error,
-                missing: per_design - ok - failed - error,
-                objective,
-                robust,
-                constraints,
-                values: value_names
-                    .iter()
-                    .enumerate()
-                    .map(|(k, n)| match a.values.get(k) {
-                        Some(Some(q)) => q.stat(n),
-                        _ => Quantity::new().stat(n),
-                    })
-                    .collect(),
-            }
-        })
-        .collect()
-}
-
-fn summary_csv_text(designs: &[DesignSummary], value_names: &[String]) -> std::io::Result<String> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let mut head: Vec<String> = [
-        "design",
-        "label",
-        "runs",
-        "ok",
-        "failed",
-        "error",
-        "missing",
-        "robust_objective",
-        "g_rsd",
-        "robust_infeasible",
-    ]
-    .iter()
-    .map(|s| s.to_string())
-    .collect();
-    for n in std::iter::once("objective").chain(value_names.iter().map(|s| s.as_str())) {
-        for s in ["mean", "sd", "rsd", "worst"] {
-            head.push(format!("{n}_{s}"));
-        }
-    }
-    w.write_record(&head).map_err(csv_error)?;
-    for d in designs {
-        let mut r = vec![
-            d.design.to_string(),
-            d.label.clone(),
-            d.runs.to_string(),
-            d.ok.to_string(),
-            d.failed.to_string(),
-            d.error.to_string(),
-            d.missing.to_string(),
-            num(d.robust.as_ref().map(|r| r.objective)),
-            num(d.robust.as_ref().map(|r| r.g_rsd)),
-            d.robust
-                .as_ref()
-                .map_or(String::new(), |r| r.infeasible.to_string()),
-        ];
-        for s in std::iter::once(&d.objective).chain(&d.values) {
-            let sp = s.spread;
-            r.push(num(sp.map(|s| s.mean)));
-            r.push(num(sp.map(|s| s.std_dev)));
-            r.push(num(sp.map(|s| s.rsd)));
-            r.push(num(s.worst));
-        }
-        w.write_record(&r).map_err(csv_error)?;
-    }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| std::io::Error::other(e.to_string()))?;
-    Ok(String::from_utf8_lossy(&bytes).into_owned())
 }

@@ -9,6 +9,7 @@
 //!   [`Executor`];
 //! - [`results`]: result rows and shard files (`shard-<i>-of-<k>.jsonl`), written atomically;
 //!   status from the result files;
+//! - [`status`]: runs done, failed, in error, missing;
 //! - [`collect`]: the results table and the summary per design, streamed from the shard files;
 //! - [`svg`]: the spread per design.
 //!
@@ -20,6 +21,8 @@ pub mod execute;
 pub mod file;
 pub mod results;
 pub mod runs;
+pub mod status;
+mod summary;
 pub mod svg;
 #[cfg(test)]
 mod tests;
@@ -28,9 +31,10 @@ pub use collect::{collect, Collected, DesignSummary, Stat};
 pub use execute::{Executor, RunOutput};
 pub use file::{Campaign, Design, DesignKind, Mode, Outputs, VehicleAxis};
 pub use results::{
-    run_shard, scan, status, Outcome, ResultFile, Row, RunInputs, ShardHeader, ShardOutcome, Status,
+    run_shard, scan, Outcome, ResultFile, Row, RunInputs, ShardHeader, ShardOutcome,
 };
 pub use runs::{Run, AXES};
+pub use status::{status, Status};
 
 use thiserror::Error;
 

@@ -442,3 +442,35 @@ fn problem_mode_rows_are_the_problems_evaluations() {
     let reference = exec.run_one(&c.run(0)).row;
     assert_eq!(reference.objective, Some(1.0));
 }
+
+#[test]
+fn series_are_written_per_run_and_outputs_select_the_row_fields() {
+    let d = dir("series");
+    short_session(&d);
+    let p = write(
+        &d,
+        "s.toml",
+        "base_session = \"short.toml\"\n[axes]\nalignments = [\"ideal\", \"irr_1\"]\n\
+         [outputs]\nindices = false\nseries = true\n",
+    );
+    let c = Campaign::load(&p).unwrap();
+    assert_eq!(c.run_count(), 2);
+    let exec = Executor::new(&c).unwrap();
+    let o = run_shard(&c, &exec, 0, 1, "t", &AtomicBool::new(false), &|_| {}).unwrap();
+    assert_eq!(o.ran, 2);
+    for i in 0..2 {
+        let id = c.run(i).id();
+        let csv = std::fs::read_to_string(c.results_dir.join(format!("series/{id}.csv"))).unwrap();
+        assert!(csv.lines().count() > 10, "{id}");
+    }
+    let rows: Vec<Row> = std::fs::read_to_string(c.results_dir.join("shard-0-of-1.jsonl"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let names: Vec<&str> = rows[1].values.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["pressure_ratio", "t_gamma_ratio"], "no indices");
+    assert_eq!(rows[1].objective, Some(1.0), "the reference against itself");
+    assert_eq!(rows[1].inputs.alignment, "irr_1");
+}
