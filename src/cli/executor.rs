@@ -7,7 +7,7 @@
 use super::campaign_slurm::{submit_campaign, JobOptions, Submitted};
 use super::slurm;
 use super::CliError;
-use frogbench_engine::campaign::{results, Campaign, Outcome};
+use frogbench_engine::campaign::{results, status, Campaign, Outcome};
 use frogbench_engine::fsutil::atomic_write;
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
 use frogbench_engine::optim::problems::{ModelProblem, ProblemKind};
@@ -126,7 +126,7 @@ impl<'a> SlurmProblem<'a> {
                 .push(id.clone());
         }
         loop {
-            let st = results::status(&c).map_err(|e| e.to_string())?;
+            let st = status(&c).map_err(|e| e.to_string())?;
             if st.missing == 0 && st.error == 0 {
                 break;
             }
@@ -142,7 +142,7 @@ impl<'a> SlurmProblem<'a> {
                 if !live {
                     // Ended without every result: read the status once more (a file may
                     // have been renamed into place just now), then give up.
-                    let again = results::status(&c).map_err(|e| e.to_string())?;
+                    let again = status(&c).map_err(|e| e.to_string())?;
                     if again.missing == 0 && again.error == 0 {
                         break;
                     }
