@@ -245,12 +245,33 @@ fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
     let d = setup("slurm-optimise");
     let s = arg(&d.join("short.toml"));
     let dir = arg(&d.join("batches"));
-    let base = ["optimise", &s, "--problem", "robust", "--max-evaluations", "6", "--json"];
+    let base = [
+        "optimise",
+        &s,
+        "--problem",
+        "robust",
+        "--max-evaluations",
+        "6",
+        "--json",
+    ];
     let local = json(&base);
     let mut slurm_args = base.to_vec();
-    slurm_args.extend(["--executor", "slurm", "--tasks", "2", "--executor-dir", &dir]);
+    slurm_args.extend([
+        "--executor",
+        "slurm",
+        "--tasks",
+        "2",
+        "--executor-dir",
+        &dir,
+    ]);
     let remote = json(&slurm_args);
-    for key in ["best_x", "best_objective", "constraints", "evaluations", "history"] {
+    for key in [
+        "best_x",
+        "best_objective",
+        "constraints",
+        "evaluations",
+        "history",
+    ] {
         assert_eq!(local[key], remote[key], "{key}");
     }
     // Every batch MAM asked for was one campaign (a job array): its designs add up to the
@@ -265,7 +286,11 @@ fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
     }
     designs.sort();
     let total: usize = designs.iter().map(|d| d.1).sum();
-    assert_eq!(Some(total as u64), local["evaluations"].as_u64(), "{designs:?}");
+    assert_eq!(
+        Some(total as u64),
+        local["evaluations"].as_u64(),
+        "{designs:?}"
+    );
     assert!(designs[0].1 > 1, "{designs:?}");
 }
 

@@ -7,7 +7,7 @@
 use super::campaign_slurm::{submit_campaign, JobOptions, Submitted};
 use super::slurm;
 use super::CliError;
-use frogbench_engine::campaign::{results, status, Campaign, Outcome};
+use frogbench_engine::campaign::{results, status, Campaign};
 use frogbench_engine::fsutil::atomic_write;
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
 use frogbench_engine::optim::problems::{ModelProblem, ProblemKind};
@@ -138,7 +138,9 @@ impl<'a> SlurmProblem<'a> {
             }
             if let Some(id) = &job {
                 let tasks = slurm::queue(id).map_err(|e| e.to_string())?;
-                let live = tasks.iter().any(|t| !super::campaign_slurm::ended(&t.state));
+                let live = tasks
+                    .iter()
+                    .any(|t| !super::campaign_slurm::ended(&t.state));
                 if !live {
                     // Ended without every result: read the status once more (a file may
                     // have been renamed into place just now), then give up.
@@ -161,7 +163,6 @@ impl<'a> SlurmProblem<'a> {
 
     /// The evaluations of designs 1..=count (design 0 is the campaign's reference).
     fn read(&self, c: &Campaign, count: usize) -> Result<Vec<Evaluation>, String> {
-        let names = self.inner.constraint_names();
         let mut out: Vec<Option<Evaluation>> = vec![None; count];
         for f in results::scan(c, false).map_err(|e| e.to_string())? {
             for row in results::rows(c, &f).map_err(|e| e.to_string())? {
@@ -170,27 +171,7 @@ impl<'a> SlurmProblem<'a> {
                 let Some(slot) = d.checked_sub(1).and_then(|i| out.get_mut(i)) else {
                     continue;
                 };
-                *slot = Some(match row.outcome {
-                    Outcome::Ok => {
-                        let g: Option<Vec<f64>> = names
-                            .iter()
-                            .map(|n| {
-                                row.constraints
-                                    .iter()
-                                    .find(|c| &c.name == n)
-                                    .and_then(|c| c.value)
-                            })
-                            .collect();
-                        match (row.objective, g) {
-                            (Some(f), Some(g)) => Evaluation::ok(f, g),
-                            _ => Evaluation::failure(format!(
-                                "run {}: a non-finite objective or constraint",
-                                row.run
-                            )),
-                        }
-                    }
-                    _ => Evaluation::failure(row.reason.unwrap_or_else(|| "failed".into())),
-                });
+                *slot = Some(row.evaluation());
             }
         }
         out.into_iter()

@@ -77,12 +77,19 @@ fn design(
         }
         Mode::Passage { .. } => given,
     };
-    match (&d.session, &d.values) {
-        (Some(_), Some(_)) | (None, None) => return Err(ctx.bad(
+    let given_count = [d.session.is_some(), d.values.is_some(), d.x.is_some()]
+        .iter()
+        .filter(|g| **g)
+        .count();
+    if given_count != 1 {
+        return Err(ctx.bad(
             key,
-            "expected either { session = \"file.toml\" } or { problem = \"...\", values = [...] }",
-        )),
-        _ => {}
+            "expected one of { session = \"file.toml\" }, { problem = \"...\", values = [...] } \
+             or, in a [problem] campaign, { x = [...] } (SI values)",
+        ));
+    }
+    if let Some(x) = d.x {
+        return exact_design(ctx, key, x, d.label, s, mode);
     }
     if let Some(rel) = &d.session {
         if given.is_some() {
@@ -111,22 +118,16 @@ fn design(
                     )
                 })?;
                 let nose = nose_design(ctx, s, family, "base_session")?;
-                let x = nose.session_point(&ds).ok_or_else(|| {
+                let x = nose.exact_session_point(&ds).ok_or_else(|| {
                     ctx.bad(
                         &k,
                         format!("the session's crossing is not a {} nose", family.name()),
                     )
                 })?;
-                let vars = nose.variables();
-                let edge: Vec<f64> = vars
-                    .iter()
-                    .zip(&x)
-                    .map(|(v, xi)| xi * super::file::edge_factor(v))
-                    .collect();
                 Ok(Design {
                     label,
-                    values: Some(edge.clone()),
-                    kind: DesignKind::Point(Some(edge)),
+                    values: Some(edge_values(&nose.variables(), &x)),
+                    kind: DesignKind::Exact(x),
                 })
             }
         };
@@ -165,6 +166,47 @@ fn design(
         label,
         values: Some(values.clone()),
         kind: DesignKind::Point(Some(values)),
+    })
+}
+
+/// `x` (SI) in edge units (mm for lengths), for labels and result rows.
+fn edge_values(vars: &[crate::optim::DesignVariable], x: &[f64]) -> Vec<f64> {
+    vars.iter()
+        .zip(x)
+        .map(|(v, xi)| xi * super::file::edge_factor(v))
+        .collect()
+}
+
+/// A design given as the problem's SI values `x` (problem mode only), checked against the
+/// problem's variables where the file alone can tell (the nose problems).
+fn exact_design(
+    ctx: &mut Ctx,
+    key: &str,
+    x: Vec<f64>,
+    label: Option<String>,
+    s: &Session,
+    mode: &Mode,
+) -> Result<Design, CampaignError> {
+    let k = format!("{key}.x");
+    let Mode::Problem { kind, .. } = mode else {
+        return Err(ctx.bad(&k, "SI values x = [...] need a [problem] campaign"));
+    };
+    let values = match nose_family(*kind) {
+        Some(family) => {
+            let vars = nose_design(ctx, s, family, "base_session")?.variables();
+            crate::optim::validate_point(&vars, &x).map_err(|e| ctx.bad(&k, e.to_string()))?;
+            edge_values(&vars, &x)
+        }
+        None => x.clone(),
+    };
+    let label = label.unwrap_or_else(|| {
+        let v: Vec<String> = values.iter().map(|x| crate::check::show(*x)).collect();
+        format!("{kind}[{}]", v.join(", "))
+    });
+    Ok(Design {
+        label,
+        values: Some(values),
+        kind: DesignKind::Exact(x),
     })
 }
 

@@ -87,6 +87,12 @@ impl<'a> Executor<'a> {
                     points.push(match &d.kind {
                         DesignKind::Point(Some(v)) => point_of(&vars, v)
                             .map_err(|e| bad(&format!("axes.designs[{}].values", i - 1), e))?,
+                        DesignKind::Exact(x) => {
+                            crate::optim::validate_point(&vars, x).map_err(|e| {
+                                bad(&format!("axes.designs[{}]", i - 1), e.to_string())
+                            })?;
+                            x.clone()
+                        }
                         _ => problem.reference_point(),
                     });
                 }

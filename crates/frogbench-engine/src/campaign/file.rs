@@ -43,6 +43,9 @@ pub enum DesignKind {
     /// A point of the problem (problem mode), in the units `frogbench optimise` prints (mm for
     /// lengths); `None`: the problem's reference point.
     Point(Option<Vec<f64>>),
+    /// A point of the problem (problem mode) in SI units (m for lengths), used exactly as
+    /// given: `x = [...]` (what `optimise --executor slurm` writes) or a session design.
+    Exact(Vec<f64>),
 }
 
 /// One design of the campaign (index 0: the implicit reference design).
@@ -154,6 +157,7 @@ pub(super) struct RawDesign {
     pub(super) session: Option<String>,
     pub(super) problem: Option<String>,
     pub(super) values: Option<Vec<f64>>,
+    pub(super) x: Option<Vec<f64>>,
     pub(super) label: Option<String>,
 }
 

@@ -96,5 +96,9 @@ fn best_outcomes(
 /// the result files: what `campaign submit` sends to the queue again.
 pub fn pending(c: &Campaign) -> Result<Vec<bool>, CampaignError> {
     let files = scan(c, false)?;
-    Ok(best_outcomes(c, &files)?.0.into_iter().map(|b| b < 2).collect())
+    Ok(best_outcomes(c, &files)?
+        .0
+        .into_iter()
+        .map(|b| b < 2)
+        .collect())
 }
