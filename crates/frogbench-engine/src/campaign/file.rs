@@ -357,6 +357,7 @@ impl Campaign {
             session.run.friction,
         )?;
         let vehicles = super::axes::vehicles(&mut ctx, axes.vehicles, &session, &session_dir)?;
+        hash_session_files(&mut ctx, &session, &session_dir, &alignments);
         Ok(Campaign {
             file: path.to_path_buf(),
             name: path
@@ -487,6 +488,31 @@ pub(super) fn design_session(
     let (path, bytes) = ctx.read(key, rel)?;
     let text = text_of(ctx, key, &path, bytes)?;
     Session::parse(&text, &path.display().to_string()).map_err(|e| ctx.bad(key, e))
+}
+
+/// Hashes the data files the base session names (wheel and rail profiles, vehicle, track and
+/// FE case files) and alignment files, so that a change to any of them changes the checksum;
+/// built-in names (`virm`, a library profile, `ideal`) are not files and hash nothing. Files
+/// that cannot be read here are the passages' errors to report.
+fn hash_session_files(ctx: &mut Ctx, s: &Session, dir: &Path, alignments: &[String]) {
+    let p = &s.profiles;
+    let named = [p.wheel.path.as_deref(), p.rail.path.as_deref()]
+        .into_iter()
+        .flatten()
+        .chain([
+            s.vehicle.file.as_str(),
+            s.track.file.as_str(),
+            s.track.fe_case.as_str(),
+        ])
+        .chain(alignments.iter().map(String::as_str));
+    for rel in named.filter(|r| !r.is_empty()) {
+        let path = resolve(dir, rel);
+        if path.is_file() {
+            if let Ok(bytes) = std::fs::read(&path) {
+                ctx.hash(rel, &bytes);
+            }
+        }
+    }
 }
 
 /// Reads a text file `rel` (relative to the campaign's folder), hashed.

@@ -225,6 +225,28 @@ fn the_checksum_covers_the_campaign_and_every_file_it_names() {
     assert_ne!(Campaign::load(&p).unwrap().checksum, c);
 }
 
+#[test]
+fn the_checksum_covers_the_data_files_the_base_session_names() {
+    let d = dir("sum-data");
+    let track = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../profiles/tracks/ballasted_54e1.toml"
+    ))
+    .unwrap();
+    std::fs::write(d.join("track.toml"), &track).unwrap();
+    let s = crate::session::DEFAULT_TOML
+        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
+        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1)
+        .replacen("[track]\n", "[track]\nfile = \"track.toml\"\n", 1);
+    let s = s.replacen("\nfile = \"\"\n# Moving-track", "\n# Moving-track", 1);
+    std::fs::write(d.join("short.toml"), s).unwrap();
+    let p = write(&d, "c.toml", "base_session = \"short.toml\"\n");
+    let a = Campaign::load(&p).unwrap().checksum;
+    // The track data file changes, the session does not: the checksum must.
+    std::fs::write(d.join("track.toml"), track + "\n# edited\n").unwrap();
+    assert_ne!(Campaign::load(&p).unwrap().checksum, a);
+}
+
 /// A passage campaign of 2 designs x 2 wheels x 2 alignments whose rows are written by hand.
 fn fabricated(d: &Path) -> Campaign {
     short_session(d);
