@@ -7,7 +7,7 @@
 //! the matrix banded: it is factorised without reordering.
 
 use super::beam::BeamElement;
-use super::model::TrackModel;
+use super::model::{TrackModel, MAX_ELEMENTS};
 use super::FeError;
 
 /// Key points closer than this are merged when meshing, m.
@@ -326,7 +326,9 @@ fn mesh(model: &TrackModel) -> Vec<f64> {
     for w in merged.windows(2) {
         let len = w[1] - w[0];
         let el = model.element_length_for(w[0], w[1]);
-        let n = ((len / el) - 1e-9).ceil().max(1.0) as usize;
+        // `validate` bounds the rail to MAX_ELEMENTS elements of the shortest length, and
+        // `el` is at least that length: the clamp never bites on a validated model.
+        let n = crate::num::ceil_index(len / el - 1e-9, MAX_ELEMENTS).max(1);
         for k in 1..=n {
             nodes.push(if k == n {
                 w[1]

@@ -34,6 +34,9 @@ pub use static_::{static_response, StaticResult};
 pub mod trajectory;
 pub mod vehicle;
 
+#[cfg(test)]
+mod limits_tests;
+
 pub use case::{load_case, load_model, parse_case, read_mm_table, reference_case, FeCase};
 pub use edits::{apply_sleeper_edits, SleeperEdit, USP_DAMPING_PER_AREA};
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};

@@ -15,6 +15,7 @@ use super::massdamping::MassDamping;
 use super::model::{positive, TrackModel};
 use super::monitor::ZoneMonitor;
 use super::outputs::{finish, FeRunResult, FinishInput};
+use super::settings::MAX_STEPS;
 pub use super::settings::{Newmark, SimSettings};
 use super::static_::static_solve;
 use super::trajectory::Trajectory;
@@ -152,7 +153,19 @@ impl Simulator {
         }
         let vm = vehicle.matrices();
         let nw = vm.wheel_dof.len();
-        let steps = (settings.duration / settings.time_step).round().max(1.0) as usize;
+        let steps = crate::num::count(
+            (settings.duration / settings.time_step).round().max(1.0),
+            MAX_STEPS,
+        )
+        .ok_or_else(|| {
+            FeError::invalid(
+                "run.time_step_s",
+                format!(
+                    "run.duration_s / run.time_step_s is {} steps, more than {MAX_STEPS}",
+                    crate::check::show(settings.duration / settings.time_step)
+                ),
+            )
+        })?;
         let t_end = steps as f64 * settings.time_step;
         let x0: Vec<f64> = vm
             .wheel_offset
@@ -194,7 +207,7 @@ impl Simulator {
         }
         let asm = &self.asm;
         let n = asm.pattern.n;
-        let geometry = trajectory.sampled(lo, hi);
+        let geometry = trajectory.sampled(lo, hi)?;
         // Static initial state.
         self.factor.factorize(&asm.k)?;
         self.a_factorised = false;

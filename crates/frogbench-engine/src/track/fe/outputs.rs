@@ -223,7 +223,8 @@ pub(crate) struct FinishInput<'a> {
 /// The FE outputs' low-pass: 4th-order zero-phase Butterworth at `fc` (Hz) for the rate `fs`
 /// (Hz), the ends padded over three cut-off periods.
 fn lowpass(x: &[f64], fs: f64, fc: f64) -> Vec<f64> {
-    lowpass_zero_phase(x, fs, fc, 4, (3.0 * fs / fc).ceil() as usize)
+    // The filter pads with at most the series' length anyway.
+    lowpass_zero_phase(x, fs, fc, 4, crate::num::ceil_index(3.0 * fs / fc, x.len()))
 }
 
 /// Filters, picks the peaks inside the crossing zone and assembles the result.
@@ -253,7 +254,8 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
         }
     }
     let acc = lowpass(f.accel, fs, s.accel_cutoff);
-    let stride = ((fs / s.output_rate).round() as usize).max(1);
+    // A stride beyond the run keeps only the first sample, as any larger one would.
+    let stride = crate::num::round_index(fs / s.output_rate, f.steps.max(1)).max(1);
     let idx: Vec<usize> = (0..=f.steps).step_by(stride).collect();
     let pick = |v: &[f64], scale: f64| idx.iter().map(|&k| v[k] * scale).collect::<Vec<f64>>();
     let m = f.monitor;

@@ -5,6 +5,9 @@ use super::model::{finite, positive};
 use super::outputs::{Limits, ObjectiveWeights, ReferenceForces};
 use super::FeError;
 
+/// The most time steps of one FE passage (`run.duration_s / run.time_step_s`).
+pub const MAX_STEPS: usize = 5_000_000;
+
 /// Newmark parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Newmark {
@@ -59,10 +62,11 @@ impl SimSettings {
         positive("run.duration", self.duration)?;
         finite("run.leading_wheel_start_x", self.leading_wheel_start_x)?;
         positive("run.time_step", self.time_step)?;
-        if self.duration / self.time_step > 5.0e6 {
+        #[allow(clippy::cast_precision_loss)] // 5e6 is exact in f64
+        if self.duration / self.time_step > MAX_STEPS as f64 {
             return Err(FeError::invalid(
                 "run.time_step",
-                "more than 5 million steps",
+                format!("more than {MAX_STEPS} steps"),
             ));
         }
         positive("run.newmark.beta", self.newmark.beta)?;

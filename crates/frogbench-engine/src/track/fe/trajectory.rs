@@ -4,6 +4,8 @@
 
 use super::model::{finite, positive};
 use super::FeError;
+use crate::check::show;
+use crate::num::{ceil_index, count, floor_index, MAX_GRID};
 
 /// Paper A Figure A-4: the trajectory from the measured vertical distance between the top of
 /// the wing rail and the top of the nose (VDBWN). Zone a: the wheel follows the wing rail,
@@ -95,12 +97,15 @@ impl Trajectory {
 
     /// Checks every value; the error names the field.
     pub fn validate(&self) -> Result<(), FeError> {
-        if !(self.smoothing_length.is_finite() && self.smoothing_length >= 0.0) {
+        let l = self.smoothing_length;
+        if !(l.is_finite() && (0.0..=MAX_SMOOTHING_LENGTH).contains(&l)) {
             return Err(FeError::invalid(
-                "trajectory.smoothing_length",
+                "trajectory.smoothing_length_mm",
                 format!(
-                    "must be a length >= 0 (0: no smoothing), got {}",
-                    self.smoothing_length
+                    "must be a length in 0..={} mm (0: no smoothing; a wheel's contact is some \
+                     10-20 mm long), got {} mm",
+                    show(MAX_SMOOTHING_LENGTH * 1e3),
+                    show(l * 1e3)
                 ),
             ));
         }
@@ -166,7 +171,8 @@ impl Trajectory {
         if l <= 0.0 {
             return self.raw_height(x);
         }
-        let n = ((l / SAMPLE_STEP).ceil() as usize).max(2);
+        // `validate` bounds the length to MAX_SMOOTHING_LENGTH (2 000 samples).
+        let n = ceil_index(l / SAMPLE_STEP, MAX_GRID).max(2);
         let h = l / n as f64;
         let ends = 0.5 * (self.raw_height(x - 0.5 * l) + self.raw_height(x + 0.5 * l));
         let inner: f64 = (1..n)
@@ -178,11 +184,24 @@ impl Trajectory {
     /// The smoothed height sampled every [`SAMPLE_STEP`] over `[lo, hi]` (m), for fast
     /// look-ups: the moving average by running sums of the trapezoidal rule, equal to
     /// [`Trajectory::height`] at the samples to round-off.
-    pub(crate) fn sampled(&self, lo: f64, hi: f64) -> SampledTrajectory {
+    /// Refused when the span needs more than [`MAX_GRID`] samples (500 m).
+    pub(crate) fn sampled(&self, lo: f64, hi: f64) -> Result<SampledTrajectory, FeError> {
         let l = self.smoothing_length;
-        let m = (0.5 * l / SAMPLE_STEP).ceil() as usize;
+        // `validate` bounds the length to MAX_SMOOTHING_LENGTH (1 000 samples each side).
+        let m = ceil_index(0.5 * l / SAMPLE_STEP, MAX_GRID);
         let half = if l > 0.0 { m.max(1) } else { 0 };
-        let n = ((hi - lo) / SAMPLE_STEP).ceil() as usize + 1;
+        let n = count(((hi - lo) / SAMPLE_STEP).ceil(), MAX_GRID).ok_or_else(|| {
+            FeError::invalid(
+                "run.duration_s",
+                format!(
+                    "the wheels travel {} m, more than the {} m the wheel's geometry is \
+                         tabulated over (every {} mm): shorten run.duration_s",
+                    show(hi - lo),
+                    show(MAX_GRID as f64 * SAMPLE_STEP),
+                    show(SAMPLE_STEP * 1e3)
+                ),
+            )
+        })? + 1;
         let x0 = lo - half as f64 * SAMPLE_STEP;
         let raw: Vec<f64> = (0..n + 2 * half)
             .map(|i| self.raw_height(x0 + i as f64 * SAMPLE_STEP))
@@ -199,11 +218,11 @@ impl Trajectory {
                 .map(|i| (cum[i + 2 * half] - cum[i]) / (2 * half) as f64)
                 .collect()
         };
-        SampledTrajectory {
+        Ok(SampledTrajectory {
             x0: lo,
             inv_dx: 1.0 / SAMPLE_STEP,
             z,
-        }
+        })
     }
 
     /// Height of the rail geometry at `x` before the wheel's averaging, m (up).
@@ -216,6 +235,10 @@ impl Trajectory {
         base + self.irregularities.iter().map(|i| i.height(x)).sum::<f64>()
     }
 }
+
+/// The longest smoothing length of a trajectory, m (1 m: fifty times a wheel's contact length,
+/// which is some 10-20 mm, Wan 2016, Paper B; the bound keeps the averaging grid small).
+pub const MAX_SMOOTHING_LENGTH: f64 = 1.0;
 
 /// Sample step of [`Trajectory::sampled`] and of the averaging in [`Trajectory::height`], m.
 pub const SAMPLE_STEP: f64 = 0.5e-3;
@@ -232,7 +255,7 @@ impl SampledTrajectory {
     /// Height at `x`, m: linear between samples, end values held.
     pub fn height(&self, x: f64) -> f64 {
         let s = ((x - self.x0) * self.inv_dx).max(0.0);
-        let i = (s as usize).min(self.z.len() - 2);
+        let i = floor_index(s, self.z.len() - 2);
         let t = (s - i as f64).min(1.0);
         self.z[i] + t * (self.z[i + 1] - self.z[i])
     }
@@ -419,7 +442,7 @@ mod tests {
         let x = -0.01;
         let e = (x + 0.5 * l) * (x + 0.5 * l) * s / (2.0 * l);
         assert!((t.height(x) - e).abs() < 1e-12, "{} {e}", t.height(x));
-        let table = t.sampled(-0.5, 0.5);
+        let table = t.sampled(-0.5, 0.5).unwrap();
         for x in [-0.015, -0.004, 0.0, 0.0071, 0.02] {
             assert!((table.height(x) - t.height(x)).abs() < 1e-8, "{x}");
         }
@@ -428,7 +451,7 @@ mod tests {
             smoothing_length: 0.0,
             ..t.clone()
         };
-        assert!((raw.sampled(-0.5, 0.5).height(0.3) - 0.3 * s).abs() < 1e-12);
+        assert!((raw.sampled(-0.5, 0.5).unwrap().height(0.3) - 0.3 * s).abs() < 1e-12);
         // A negative or non-finite length is refused, naming the field.
         for bad in [-1e-3, f64::NAN] {
             let e = Trajectory {

@@ -1,0 +1,35 @@
+//! Input limits of the FE model (issue 16): lengths and counts derived from input are checked
+//! before anything is tabulated or allocated, and the errors name the key.
+
+use super::*;
+
+fn smoothed(l: f64) -> Trajectory {
+    Trajectory {
+        smoothing_length: l,
+        ..Trajectory::flat()
+    }
+}
+
+#[test]
+fn a_huge_smoothing_length_is_refused_by_its_key() {
+    // 1e12 mm would average over 2e12 samples of 0.5 mm (a saturating cast before).
+    smoothed(0.02).validate().unwrap();
+    let e = smoothed(1e9).validate().unwrap_err().to_string();
+    assert!(
+        e.contains("trajectory.smoothing_length_mm") && e.contains("1e12 mm"),
+        "{e}"
+    );
+    assert!(smoothed(f64::INFINITY).validate().is_err());
+}
+
+#[test]
+fn a_wheel_travel_beyond_the_tabulated_grid_is_refused_not_allocated() {
+    // 2 km at 0.5 mm would be 4 million samples (32 MB); 2000 km 32 GB.
+    let t = smoothed(0.02);
+    assert!(t.sampled(-1.0, 1.0).is_ok());
+    let e = t.sampled(-1e6, 1e6).unwrap_err().to_string();
+    assert!(
+        e.contains("run.duration_s") && e.contains("2000000 m"),
+        "{e}"
+    );
+}
