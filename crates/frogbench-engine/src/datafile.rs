@@ -6,6 +6,7 @@ use crate::check::{self, RangeError};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 use thiserror::Error;
+use toml_edit::{ImDocument, Item, TableLike};
 
 /// Why a data file could not be used.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -27,10 +28,12 @@ pub enum DataFileError {
         why: String,
     },
     /// A value out of range.
-    #[error("{path}: {key} = {}: {why}", crate::check::show(*value))]
+    #[error("{path}{}: {key} = {}: {why}", line_suffix(*line), crate::check::show(*value))]
     Invalid {
         /// The file (or the built-in name).
         path: String,
+        /// 1-based line of the key in the file (0: not known).
+        line: usize,
         /// Dotted key.
         key: String,
         /// The value.
@@ -61,6 +64,7 @@ pub fn parse<T: DeserializeOwned>(text: &str, origin: &str) -> Result<T, DataFil
 pub fn invalid(origin: &str, key: &str, value: f64, why: impl Into<String>) -> DataFileError {
     DataFileError::Invalid {
         path: origin.to_string(),
+        line: 0,
         key: key.to_string(),
         value,
         why: why.into(),
@@ -76,6 +80,91 @@ pub fn check_ranges(
 ) -> Result<(), DataFileError> {
     check::ranges(positive, non_negative).map_err(|e: RangeError| {
         invalid(origin, &e.key, e.value, format!("expected {}", e.expected))
+    })
+}
+
+/// Checks that every `(key, value, lowest, highest)` of `limits` is finite and in
+/// `lowest..=highest`; the first failure names its key.
+pub fn check_within(origin: &str, limits: &[(&str, f64, f64, f64)]) -> Result<(), DataFileError> {
+    check::within(limits).map_err(|e: RangeError| {
+        invalid(origin, &e.key, e.value, format!("expected {}", e.expected))
+    })
+}
+
+impl DataFileError {
+    /// The error with the line of its key in the file's TOML `text` (range checks run after
+    /// deserialising, where the lines are gone).
+    pub fn with_line(self, text: &str) -> DataFileError {
+        match self {
+            DataFileError::Invalid {
+                path,
+                line: 0,
+                key,
+                value,
+                why,
+            } => DataFileError::Invalid {
+                line: key_line(text, &key),
+                path,
+                key,
+                value,
+                why,
+            },
+            e => e,
+        }
+    }
+}
+
+/// `:line` of a message, or nothing for line 0 (unknown).
+pub fn line_suffix(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
+}
+
+/// 1-based line where `key` is written in `text`; for a key left at its default, the line of
+/// the nearest enclosing table that is written; 0 when not even that is found.
+pub fn key_line(text: &str, key: &str) -> usize {
+    let Ok(doc) = ImDocument::parse(text) else {
+        return 0;
+    };
+    let mut table: Option<&dyn TableLike> = Some(doc.as_table());
+    let mut span = None;
+    for segment in key.split('.') {
+        let mut parts = segment.split('[');
+        let name = parts.next().unwrap_or("");
+        let Some((k, item)) = table.and_then(|t| t.get_key_value(name)) else {
+            break;
+        };
+        span = k.span().or_else(|| item.span()).or(span);
+        table = item.as_table_like();
+        let mut item = Some(item);
+        for index in parts {
+            let i: usize = index.trim_end_matches(']').parse().unwrap_or(usize::MAX);
+            (table, span) = match item {
+                Some(Item::ArrayOfTables(a)) => match a.get(i) {
+                    Some(t) => (Some(t as &dyn TableLike), t.span().or(span)),
+                    None => (None, span),
+                },
+                Some(Item::Value(v)) => match v.as_array().and_then(|a| a.get(i)) {
+                    Some(e) => (
+                        e.as_inline_table().map(|t| t as &dyn TableLike),
+                        e.span().or(span),
+                    ),
+                    None => (None, span),
+                },
+                _ => (None, span),
+            };
+            item = None;
+        }
+    }
+    span.map_or(0, |s| {
+        text.as_bytes()[..s.start.min(text.len())]
+            .iter()
+            .filter(|&&c| c == b'\n')
+            .count()
+            + 1
     })
 }
 

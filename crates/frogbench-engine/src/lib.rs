@@ -36,4 +36,6 @@ pub mod vehicle;
 
 /// The repository's top folder (profiles, sessions, docs), for the engine's tests.
 #[cfg(test)]
+mod datafile_ranges_tests;
+#[cfg(test)]
 pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");

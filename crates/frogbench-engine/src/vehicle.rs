@@ -27,6 +27,31 @@ pub const BUILTIN_VEHICLES: [(&str, &str); 2] = [
     ),
 ];
 
+// Physical ranges of vehicle data files, far wider than any railway vehicle yet narrow enough
+// that no value overflows the model (the files in `profiles/vehicles/` sit well inside):
+// wheelsets weigh 1-2.5 t (the VIRM-like coach 1 813 kg), bogie frames 2-8 t with motors
+// (2 615 kg; the FE case's motor bogie 7.5 t), car bodies 20-100 t loaded (60 t; a 35 t axle
+// load caps four axles at 140 t); inertias follow m r^2 with r of a metre for wheelsets and
+// bogies (1e2-1e4 kg m^2) and of 10 m for car bodies (3.7e6 kg m^2); bogie wheelbases are
+// 1.8-3.5 m, bogie centres 11-19 m apart; suspensions have stiffnesses of 0.1-50 MN/m and
+// dampings of 0-100 kN s/m per element (Iwnicki, Handbook of Railway Vehicle Dynamics, 2006,
+// ch. 4-5; the Manchester benchmark, parameters.md).
+
+/// The accepted range of a wheelset mass, kg.
+const MASS_WHEELSET: (f64, f64) = (100.0, 10_000.0);
+/// The accepted range of a bogie frame mass, kg.
+const MASS_BOGIE: (f64, f64) = (100.0, 50_000.0);
+/// The accepted range of a car body mass, kg.
+const MASS_BODY: (f64, f64) = (1_000.0, 500_000.0);
+/// The largest inertia of a wheelset or bogie frame, kg m^2.
+const INERTIA_SMALL: f64 = 1e6;
+/// The largest inertia of a car body, kg m^2.
+const INERTIA_BODY: f64 = 1e9;
+/// The largest suspension stiffness per element, MN/m.
+const STIFFNESS: f64 = 1e4;
+/// The largest suspension damping per element, kN s/m.
+const DAMPING: f64 = 1e4;
+
 /// Why vehicle data could not be used.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum VehicleError {
@@ -154,68 +179,134 @@ impl VehicleData {
     /// Parses and checks vehicle data; `origin` names the source in errors.
     pub fn parse(text: &str, origin: &str) -> Result<VehicleData, VehicleError> {
         let d: VehicleData = datafile::parse(text, origin)?;
-        d.check(origin)?;
+        d.check(origin).map_err(|e| e.with_line(text))?;
         Ok(d)
     }
 
     fn check(&self, origin: &str) -> Result<(), DataFileError> {
-        let w = &self.wheelset;
-        let b = &self.bogie;
-        let c = &self.car_body;
-        let mut positive = vec![
-            ("wheelset.mass_kg", w.mass_kg),
-            ("wheelset.roll_inertia_kg_m2", w.roll_inertia_kg_m2),
-            ("wheelset.yaw_inertia_kg_m2", w.yaw_inertia_kg_m2),
-            ("wheelset.spin_inertia_kg_m2", w.spin_inertia_kg_m2),
-            ("bogie.mass_kg", b.mass_kg),
-            ("bogie.roll_inertia_kg_m2", b.roll_inertia_kg_m2),
-            ("bogie.pitch_inertia_kg_m2", b.pitch_inertia_kg_m2),
-            ("bogie.yaw_inertia_kg_m2", b.yaw_inertia_kg_m2),
-            ("bogie.semi_wheelbase_m", b.semi_wheelbase_m),
-            ("bogie.cog_height_m", b.cog_height_m),
-            ("car_body.mass_kg", c.mass_kg),
-            ("car_body.roll_inertia_kg_m2", c.roll_inertia_kg_m2),
-            ("car_body.pitch_inertia_kg_m2", c.pitch_inertia_kg_m2),
-            ("car_body.yaw_inertia_kg_m2", c.yaw_inertia_kg_m2),
-            ("car_body.semi_bogie_distance_m", c.semi_bogie_distance_m),
-            ("car_body.cog_height_m", c.cog_height_m),
-            ("primary.semi_spacing_m", self.primary.semi_spacing_m),
-            ("secondary.semi_spacing_m", self.secondary.semi_spacing_m),
+        let (w, b, c) = (&self.wheelset, &self.bogie, &self.car_body);
+        let mut limits = vec![
             (
-                "primary.vertical_stiffness_mn_per_m",
-                self.primary.vertical_stiffness_mn_per_m,
+                "wheelset.mass_kg",
+                w.mass_kg,
+                MASS_WHEELSET.0,
+                MASS_WHEELSET.1,
             ),
             (
-                "secondary.vertical_stiffness_mn_per_m",
-                self.secondary.vertical_stiffness_mn_per_m,
+                "wheelset.roll_inertia_kg_m2",
+                w.roll_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            (
+                "wheelset.yaw_inertia_kg_m2",
+                w.yaw_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            (
+                "wheelset.spin_inertia_kg_m2",
+                w.spin_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            ("bogie.mass_kg", b.mass_kg, MASS_BOGIE.0, MASS_BOGIE.1),
+            (
+                "bogie.roll_inertia_kg_m2",
+                b.roll_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            (
+                "bogie.pitch_inertia_kg_m2",
+                b.pitch_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            (
+                "bogie.yaw_inertia_kg_m2",
+                b.yaw_inertia_kg_m2,
+                1.0,
+                INERTIA_SMALL,
+            ),
+            ("bogie.semi_wheelbase_m", b.semi_wheelbase_m, 0.5, 2.5),
+            ("bogie.cog_height_m", b.cog_height_m, 0.1, 5.0),
+            ("car_body.mass_kg", c.mass_kg, MASS_BODY.0, MASS_BODY.1),
+            (
+                "car_body.roll_inertia_kg_m2",
+                c.roll_inertia_kg_m2,
+                100.0,
+                INERTIA_BODY,
+            ),
+            (
+                "car_body.pitch_inertia_kg_m2",
+                c.pitch_inertia_kg_m2,
+                100.0,
+                INERTIA_BODY,
+            ),
+            (
+                "car_body.yaw_inertia_kg_m2",
+                c.yaw_inertia_kg_m2,
+                100.0,
+                INERTIA_BODY,
+            ),
+            (
+                "car_body.semi_bogie_distance_m",
+                c.semi_bogie_distance_m,
+                1.0,
+                15.0,
+            ),
+            ("car_body.cog_height_m", c.cog_height_m, 0.1, 5.0),
+            (
+                "secondary.height_m",
+                // Required for the secondary stage (NaN: absent, refused by the range).
+                self.secondary.height_m.unwrap_or(f64::NAN),
+                0.1,
+                5.0,
             ),
         ];
-        positive.push((
-            "secondary.height_m",
-            self.secondary.height_m.unwrap_or(f64::NAN),
-        ));
-        datafile::check_ranges(origin, &positive, &[])?;
-        let mut non_negative = Vec::new();
-        for (stage, s) in [("primary", &self.primary), ("secondary", &self.secondary)] {
-            for (name, v) in [
-                (
+        let keys: Vec<[String; 7]> = [("primary", &self.primary), ("secondary", &self.secondary)]
+            .iter()
+            .map(|(stage, _)| {
+                [
+                    "semi_spacing_m",
+                    "vertical_stiffness_mn_per_m",
                     "longitudinal_stiffness_mn_per_m",
-                    s.longitudinal_stiffness_mn_per_m,
-                ),
-                ("lateral_stiffness_mn_per_m", s.lateral_stiffness_mn_per_m),
-                (
+                    "lateral_stiffness_mn_per_m",
                     "longitudinal_damping_kns_per_m",
-                    s.longitudinal_damping_kns_per_m,
+                    "lateral_damping_kns_per_m",
+                    "vertical_damping_kns_per_m",
+                ]
+                .map(|name| format!("{stage}.{name}"))
+            })
+            .collect();
+        for (k, s) in keys.iter().zip([&self.primary, &self.secondary]) {
+            limits.extend([
+                (k[0].as_str(), s.semi_spacing_m, 0.1, 2.0),
+                (
+                    k[1].as_str(),
+                    s.vertical_stiffness_mn_per_m,
+                    0.01,
+                    STIFFNESS,
                 ),
-                ("lateral_damping_kns_per_m", s.lateral_damping_kns_per_m),
-                ("vertical_damping_kns_per_m", s.vertical_damping_kns_per_m),
-            ] {
-                non_negative.push((format!("{stage}.{name}"), v));
-            }
+                (
+                    k[2].as_str(),
+                    s.longitudinal_stiffness_mn_per_m,
+                    0.0,
+                    STIFFNESS,
+                ),
+                (k[3].as_str(), s.lateral_stiffness_mn_per_m, 0.0, STIFFNESS),
+                (
+                    k[4].as_str(),
+                    s.longitudinal_damping_kns_per_m,
+                    0.0,
+                    DAMPING,
+                ),
+                (k[5].as_str(), s.lateral_damping_kns_per_m, 0.0, DAMPING),
+                (k[6].as_str(), s.vertical_damping_kns_per_m, 0.0, DAMPING),
+            ]);
         }
-        let non_negative: Vec<(&str, f64)> =
-            non_negative.iter().map(|(k, v)| (k.as_str(), *v)).collect();
-        datafile::check_ranges(origin, &[], &non_negative)
+        datafile::check_within(origin, &limits)
     }
 
     /// A built-in vehicle by name (see [`BUILTIN_VEHICLES`]).

@@ -25,6 +25,7 @@
 //! equivalent masses. Rail roll is not modelled.
 
 use crate::datafile;
+use crate::session::X_LIMIT_M;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -116,43 +117,68 @@ impl TrackData {
     /// Parses and checks track data; `origin` names the source in errors.
     pub fn parse(text: &str, origin: &str) -> Result<TrackData, TrackError> {
         let d: TrackData = datafile::parse(text, origin)?;
-        let positive = [
-            ("rail.mass_kg_per_m", d.rail.mass_kg_per_m),
-            ("rail.youngs_modulus_gpa", d.rail.youngs_modulus_gpa),
-            ("rail.vertical_inertia_cm4", d.rail.vertical_inertia_cm4),
-            ("rail.lateral_inertia_cm4", d.rail.lateral_inertia_cm4),
-            ("sleeper.spacing_m", d.sleeper.spacing_m),
+        // Physical ranges, far wider than any track (the built-in 54E1 data sit well inside):
+        // rails of 30-80 kg/m with E = 200-210 GPa and I = 500-4 000 cm^4 (EN 13674-1; 60E1
+        // 3 038 cm^4), crossings up to some 1e4 cm^4; sleepers 0.5-0.75 m apart with
+        // 100-200 kg per rail seat, long bearers heavier; lateral pads and ballast of 5-200
+        // MN/m and 0-100 kN s/m; flangeways of 38-45 mm, flares of some 20 mm over 0.3 m;
+        // the check rail's contact constant of Hertz order 10-100 GN/m^1.5 (Esveld, Modern
+        // Railway Track, 2001, ch. 6, 14; docs/parameters.md).
+        let (r, s, l, c) = (&d.rail, &d.sleeper, &d.lateral, &d.check_rail);
+        let limits = [
+            ("rail.mass_kg_per_m", r.mass_kg_per_m, 10.0, 500.0),
+            ("rail.youngs_modulus_gpa", r.youngs_modulus_gpa, 50.0, 400.0),
+            (
+                "rail.vertical_inertia_cm4",
+                r.vertical_inertia_cm4,
+                10.0,
+                1e5,
+            ),
+            ("rail.lateral_inertia_cm4", r.lateral_inertia_cm4, 10.0, 1e5),
+            ("sleeper.spacing_m", s.spacing_m, 0.2, 2.0),
             (
                 "sleeper.mass_per_rail_seat_kg",
-                d.sleeper.mass_per_rail_seat_kg,
+                s.mass_per_rail_seat_kg,
+                10.0,
+                2000.0,
             ),
             (
                 "lateral.pad_stiffness_mn_per_m",
-                d.lateral.pad_stiffness_mn_per_m,
+                l.pad_stiffness_mn_per_m,
+                0.1,
+                1e5,
             ),
             (
                 "lateral.ballast_stiffness_mn_per_m",
-                d.lateral.ballast_stiffness_mn_per_m,
+                l.ballast_stiffness_mn_per_m,
+                0.1,
+                1e5,
             ),
-            ("check_rail.flangeway_mm", d.check_rail.flangeway_mm),
-            (
-                "check_rail.contact_constant_gn_per_m1_5",
-                d.check_rail.contact_constant_gn_per_m1_5,
-            ),
-        ];
-        let non_negative = [
             (
                 "lateral.pad_damping_kns_per_m",
-                d.lateral.pad_damping_kns_per_m,
+                l.pad_damping_kns_per_m,
+                0.0,
+                1e5,
             ),
             (
                 "lateral.ballast_damping_kns_per_m",
-                d.lateral.ballast_damping_kns_per_m,
+                l.ballast_damping_kns_per_m,
+                0.0,
+                1e5,
             ),
-            ("check_rail.flare_length_m", d.check_rail.flare_length_m),
-            ("check_rail.flare_mm", d.check_rail.flare_mm),
+            ("check_rail.start_m", c.start_m, -X_LIMIT_M, X_LIMIT_M),
+            ("check_rail.end_m", c.end_m, -X_LIMIT_M, X_LIMIT_M),
+            ("check_rail.flangeway_mm", c.flangeway_mm, 10.0, 200.0),
+            ("check_rail.flare_length_m", c.flare_length_m, 0.0, 10.0),
+            ("check_rail.flare_mm", c.flare_mm, 0.0, 200.0),
+            (
+                "check_rail.contact_constant_gn_per_m1_5",
+                c.contact_constant_gn_per_m1_5,
+                0.1,
+                1e4,
+            ),
         ];
-        datafile::check_ranges(origin, &positive, &non_negative)?;
+        datafile::check_within(origin, &limits).map_err(|e| e.with_line(text))?;
         let c = &d.check_rail;
         if !(c.start_m.is_finite() && c.end_m.is_finite() && c.end_m > c.start_m) {
             return Err(datafile::invalid(
@@ -160,7 +186,8 @@ impl TrackData {
                 "check_rail.end_m",
                 c.end_m,
                 "must be beyond start_m",
-            ));
+            )
+            .with_line(text));
         }
         Ok(d)
     }

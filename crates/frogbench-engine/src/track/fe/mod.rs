@@ -85,10 +85,12 @@ pub enum FeError {
         message: String,
     },
     /// A value in a data file is out of range.
-    #[error("{}: {source}", path.display())]
+    #[error("{}{}: {source}", path.display(), crate::datafile::line_suffix(*line))]
     InFile {
         /// The file.
         path: PathBuf,
+        /// 1-based line of the field in the file (0: not known).
+        line: usize,
         /// The validation error.
         source: Box<FeError>,
     },
@@ -122,8 +124,9 @@ impl FeError {
         }
     }
 
-    /// The same error attributed to the file `path`.
-    pub fn in_file(self, path: &std::path::Path) -> FeError {
+    /// The same error attributed to the file `path`, at the line of its field in the file's
+    /// TOML `text` (empty: no line).
+    pub fn in_file(self, path: &std::path::Path, text: &str) -> FeError {
         match self {
             e @ (FeError::Io { .. }
             | FeError::Parse { .. }
@@ -131,6 +134,12 @@ impl FeError {
             | FeError::InFile { .. }) => e,
             e => FeError::InFile {
                 path: path.to_path_buf(),
+                line: match &e {
+                    FeError::Invalid { field, .. } if !text.is_empty() => {
+                        crate::datafile::key_line(text, field)
+                    }
+                    _ => 0,
+                },
                 source: Box::new(e),
             },
         }

@@ -79,7 +79,7 @@ fn parse_case_with(text: &str, path: &Path, tables: TableReader) -> Result<FeCas
         message: e.inner().message().to_string(),
     })?;
     let dir = path.parent().unwrap_or(Path::new("."));
-    build(spec, dir, tables).map_err(|e| e.in_file(path))
+    build(spec, dir, tables).map_err(|e| e.in_file(path, text))
 }
 
 fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeError> {
@@ -93,28 +93,32 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
     let settings = match (&spec.run, &spec.limits) {
         (None, _) => None,
         (Some(_), None) => return Err(FeError::invalid("limits", "[run] needs [limits]")),
-        (Some(r), Some(l)) => Some(SimSettings {
-            speed: r.speed_km_per_h / 3.6,
-            duration: r.duration_s,
-            leading_wheel_start_x: r.leading_wheel_start_x_m,
-            time_step: r.time_step_s,
-            newmark: Newmark {
-                beta: r.newmark_beta,
-                gamma: r.newmark_gamma,
-            },
-            output_rate: r.output_rate_hz,
-            p2_cutoff: r.p2_cutoff_hz,
-            accel_point_x: r.accel_point_x_m,
-            accel_cutoff: r.accel_cutoff_hz,
-            limits: Limits {
-                ur: l.ur_mm * 1e-3,
-                usl: l.usl_mm * 1e-3,
-                dp: l.dp_mm * 1e-3,
-                mr: l.mr_knm * 1e3,
-                shr: l.shr_kn * 1e3,
-            },
-            weights: spec.objective.unwrap_or_default(),
-            reference: None,
+        (Some(r), Some(l)) => Some({
+            // Speeds as a session's run.speed_kmh (1-600 km/h).
+            crate::check::in_range("run.speed_km_per_h", r.speed_km_per_h, 1.0, 600.0)?;
+            SimSettings {
+                speed: r.speed_km_per_h / 3.6,
+                duration: r.duration_s,
+                leading_wheel_start_x: r.leading_wheel_start_x_m,
+                time_step: r.time_step_s,
+                newmark: Newmark {
+                    beta: r.newmark_beta,
+                    gamma: r.newmark_gamma,
+                },
+                output_rate: r.output_rate_hz,
+                p2_cutoff: r.p2_cutoff_hz,
+                accel_point_x: r.accel_point_x_m,
+                accel_cutoff: r.accel_cutoff_hz,
+                limits: Limits {
+                    ur: l.ur_mm * 1e-3,
+                    usl: l.usl_mm * 1e-3,
+                    dp: l.dp_mm * 1e-3,
+                    mr: l.mr_knm * 1e3,
+                    shr: l.shr_kn * 1e3,
+                },
+                weights: spec.objective.unwrap_or_default(),
+                reference: None,
+            }
         }),
     };
     if let Some(s) = &settings {
@@ -128,7 +132,110 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
     })
 }
 
+/// The physical range of a Hertz constant, N/m^1.5: 9.3e10 for a 0.46 m wheel on a 0.3 m
+/// crown (parameters.md); wheels of 0.3-0.6 m on crowns of 0.01-1 m stay within a decade.
+const HERTZ: (f64, f64) = (1e9, 1e13);
+
+/// Checks the FE vehicle's values against physical ranges (the reasoning of the vehicle data
+/// files' ranges, `crate::vehicle`: masses of wheelsets 0.1-10 t, bogies up to 50 t, car bodies
+/// up to 500 t; suspensions up to 1e4 MN/m and 1e4 kN s/m; geometry of metres).
+fn check_vehicle(v: &VehicleSpec) -> Result<(), FeError> {
+    let limits: Vec<(&str, f64, f64, f64)> = match v {
+        VehicleSpec::Full(f) => vec![
+            (
+                "vehicle.full.car_body_mass_kg",
+                f.car_body_mass_kg,
+                1e3,
+                5e5,
+            ),
+            (
+                "vehicle.full.car_body_pitch_inertia_kg_m2",
+                f.car_body_pitch_inertia_kg_m2,
+                1e2,
+                1e9,
+            ),
+            ("vehicle.full.bogie_mass_kg", f.bogie_mass_kg, 1e2, 5e4),
+            (
+                "vehicle.full.bogie_pitch_inertia_kg_m2",
+                f.bogie_pitch_inertia_kg_m2,
+                1.0,
+                1e6,
+            ),
+            (
+                "vehicle.full.wheelset_mass_kg",
+                f.wheelset_mass_kg,
+                1e2,
+                1e4,
+            ),
+            (
+                "vehicle.full.bogie_half_distance_m",
+                f.bogie_half_distance_m,
+                1.0,
+                15.0,
+            ),
+            (
+                "vehicle.full.half_wheelbase_m",
+                f.half_wheelbase_m,
+                0.5,
+                2.5,
+            ),
+            (
+                "vehicle.full.primary_stiffness_mn_per_m",
+                f.primary_stiffness_mn_per_m,
+                0.01,
+                1e4,
+            ),
+            (
+                "vehicle.full.primary_damping_kns_per_m",
+                f.primary_damping_kns_per_m,
+                0.0,
+                1e4,
+            ),
+            (
+                "vehicle.full.secondary_stiffness_mn_per_m",
+                f.secondary_stiffness_mn_per_m,
+                0.01,
+                1e4,
+            ),
+            (
+                "vehicle.full.secondary_damping_kns_per_m",
+                f.secondary_damping_kns_per_m,
+                0.0,
+                1e4,
+            ),
+            (
+                "vehicle.full.hertz_constant_n_per_m1p5",
+                f.hertz_constant_n_per_m1p5,
+                HERTZ.0,
+                HERTZ.1,
+            ),
+        ],
+        VehicleSpec::OneWheel(w) => vec![
+            (
+                "vehicle.one_wheel.unsprung_mass_kg",
+                w.unsprung_mass_kg,
+                10.0,
+                1e4,
+            ),
+            (
+                "vehicle.one_wheel.static_load_kn",
+                w.static_load_kn,
+                1.0,
+                500.0,
+            ),
+            (
+                "vehicle.one_wheel.hertz_constant_n_per_m1p5",
+                w.hertz_constant_n_per_m1p5,
+                HERTZ.0,
+                HERTZ.1,
+            ),
+        ],
+    };
+    Ok(crate::check::within(&limits)?)
+}
+
 fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
+    check_vehicle(v)?;
     let veh = match v {
         VehicleSpec::Full(f) => FeVehicle::Full(FullVehicle {
             car_body_mass: f.car_body_mass_kg,

@@ -1,0 +1,130 @@
+//! The physical ranges of the vehicle, track and FE case data files (issue 16): a value outside
+//! is refused naming the file, the line and the key, the number printed short.
+
+use crate::track::fe::parse_case;
+use crate::track::moving::{TrackData, DEFAULT_TRACK_NAME, DEFAULT_TRACK_TOML};
+use crate::vehicle::{VehicleData, BUILTIN_VEHICLES};
+use std::path::Path;
+
+fn vehicle_error(from: &str, to: &str) -> String {
+    let text = BUILTIN_VEHICLES[0].1.replacen(from, to, 1);
+    assert_ne!(text, BUILTIN_VEHICLES[0].1, "{from} not in the file");
+    VehicleData::parse(&text, "v.toml").unwrap_err().to_string()
+}
+
+#[test]
+fn vehicle_files_refuse_masses_inertias_stiffnesses_dampings_and_lengths_out_of_range() {
+    // Mass (a wheelset of 1000 t), with the line of the key.
+    assert_eq!(
+        vehicle_error("mass_kg = 1813.0", "mass_kg = 1.813e6"),
+        "v.toml:13: wheelset.mass_kg = 1813000: expected 100..=10000"
+    );
+    // Inertia, stiffness, damping, length: each class names its key and line.
+    let e = vehicle_error(
+        "pitch_inertia_kg_m2 = 3.6997e6",
+        "pitch_inertia_kg_m2 = 1e300",
+    );
+    assert!(e.contains("car_body.pitch_inertia_kg_m2 = 1e300"), "{e}");
+    assert!(
+        e.starts_with("v.toml:") && !e.starts_with("v.toml: "),
+        "{e}"
+    );
+    let e = vehicle_error(
+        "vertical_stiffness_mn_per_m = 2.106",
+        "vertical_stiffness_mn_per_m = 2106000",
+    );
+    assert!(
+        e.contains("primary.vertical_stiffness_mn_per_m = 2106000"),
+        "{e}"
+    );
+    let e = vehicle_error(
+        "lateral_damping_kns_per_m = 37.6",
+        "lateral_damping_kns_per_m = -1",
+    );
+    assert!(
+        e.contains("secondary.lateral_damping_kns_per_m = -1"),
+        "{e}"
+    );
+    let e = vehicle_error("semi_bogie_distance_m = 9.5", "semi_bogie_distance_m = 950");
+    assert!(
+        e.contains("car_body.semi_bogie_distance_m = 950: expected 1..=15"),
+        "{e}"
+    );
+    // Both built-in vehicles are inside.
+    for (name, text) in BUILTIN_VEHICLES {
+        VehicleData::parse(text, name).unwrap();
+    }
+}
+
+#[test]
+fn track_files_refuse_sleeper_spacing_and_rail_values_out_of_range() {
+    let err = |from: &str, to: &str| {
+        let text = DEFAULT_TRACK_TOML.replacen(from, to, 1);
+        assert_ne!(text, DEFAULT_TRACK_TOML, "{from} not in the file");
+        TrackData::parse(&text, "t.toml").unwrap_err().to_string()
+    };
+    assert_eq!(
+        err("spacing_m = 0.6", "spacing_m = 0.006"),
+        "t.toml:26: sleeper.spacing_m = 0.006: expected 0.2..=2"
+    );
+    let e = err("flangeway_mm = 41.0", "flangeway_mm = 4100");
+    assert!(
+        e.starts_with("t.toml:46: check_rail.flangeway_mm = 4100"),
+        "{e}"
+    );
+    let e = err("mass_kg_per_m = 54.77", "mass_kg_per_m = 5e9");
+    assert!(
+        e.contains("t.toml:17: rail.mass_kg_per_m = 5000000000: expected 10..=500"),
+        "{e}"
+    );
+    TrackData::parse(DEFAULT_TRACK_TOML, DEFAULT_TRACK_NAME).unwrap();
+}
+
+#[test]
+fn fe_case_files_refuse_counts_and_values_out_of_range_with_the_line() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../profiles/tracks/fe_1in9_paper_b.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let err = |from: &str, to: &str| {
+        let t = text.replacen(from, to, 1);
+        assert_ne!(t, text, "{from} not in the file");
+        let e = parse_case(&t, &path).unwrap_err().to_string();
+        let name = path.display().to_string();
+        assert!(e.starts_with(&name), "{e}");
+        e.replacen(&name, "case.toml", 1)
+    };
+    // A count: a billion crossing sleepers refused before any is built.
+    let e = err("sleepers = 11 ", "sleepers = 1000000000 ");
+    assert!(
+        e.starts_with("case.toml:47: ") && e.contains("track.crossing.sleepers"),
+        "{e}"
+    );
+    // A per-sleeper value names the sleeper's index and the line of the array.
+    let e = err(
+        "sleeper_mass_kg = [150, 153,",
+        "sleeper_mass_kg = [150, 1.53e300,",
+    );
+    assert!(
+        e.starts_with("case.toml:60: ")
+            && e.contains("track.crossing.sleeper_mass_kg[1]")
+            && e.contains("expected 10..=5000, found 1.53e300"),
+        "{e}"
+    );
+    // The vehicle and the run.
+    let e = err(
+        "hertz_constant_n_per_m1p5 = 9.3e10",
+        "hertz_constant_n_per_m1p5 = 9.3",
+    );
+    assert!(
+        e.starts_with("case.toml:80: ") && e.contains("vehicle.full.hertz_constant_n_per_m1p5"),
+        "{e}"
+    );
+    let e = err("speed_km_per_h = 140.0", "speed_km_per_h = 1e6");
+    assert!(
+        e.starts_with("case.toml:96: ") && e.contains("found 1000000"),
+        "{e}"
+    );
+    let e = err("x_end_m = 25.0", "x_end_m = 1e300");
+    assert!(e.contains("track.x_end_m") && e.contains("1e300"), "{e}");
+    parse_case(&text, &path).unwrap();
+}
