@@ -22,6 +22,7 @@ pub mod export;
 pub mod fsutil;
 pub mod geometry;
 mod linalg;
+pub mod memory;
 pub mod num;
 pub mod optim;
 pub(crate) mod plot;

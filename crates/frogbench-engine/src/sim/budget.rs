@@ -11,6 +11,10 @@ use crate::num::count;
 
 /// The most output samples of one passage (about 1 GB of series at the most).
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
+/// Values kept per output sample: time, position, six wheel and rail values, six per channel
+/// ([`super::series::Series`]).
+pub const VALUES_PER_SAMPLE: usize = 8 + 6 * super::series::Channel::ALL.len();
+
 /// The most time steps of one passage (hours of computing at the most).
 pub const MAX_TIME_STEPS: usize = 20_000_000;
 
@@ -40,6 +44,14 @@ pub fn stepping(
             show(samples),
         ))
     })?;
+    #[allow(clippy::cast_precision_loss)] // an estimate
+    let bytes = 8.0 * (VALUES_PER_SAMPLE * (intervals + 1)) as f64;
+    crate::memory::within_budget(
+        "the passage's series",
+        bytes,
+        "run.output_rate_hz or shorten run.x_start_m..run.x_end_m",
+    )
+    .map_err(SimError::Input)?;
     if intervals == 0 {
         return Err(SimError::Input(format!(
             "the passage ({} m at {} km/h) lasts {} s, less than one output period ({} s): \
@@ -97,6 +109,18 @@ mod tests {
         )
         .unwrap();
         assert_eq!((s.intervals, s.fine_sub, s.far_sub), (5785, 4, 1));
+    }
+
+    #[test]
+    fn the_sample_cap_keeps_the_series_within_the_memory_budget() {
+        // The cap on samples is the stricter limit: its series (352 MB) fit the memory budget,
+        // so a session is refused by the sample count first (raise one, check the other).
+        #[allow(clippy::cast_precision_loss)]
+        let bytes = 8.0 * (VALUES_PER_SAMPLE * (MAX_OUTPUT_SAMPLES + 1)) as f64;
+        assert!(
+            crate::memory::within_budget("s", bytes, "-").is_ok(),
+            "{bytes}"
+        );
     }
 
     #[test]

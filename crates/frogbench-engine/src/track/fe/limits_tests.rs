@@ -33,3 +33,20 @@ fn a_wheel_travel_beyond_the_tabulated_grid_is_refused_not_allocated() {
         "{e}"
     );
 }
+
+#[test]
+fn a_passage_over_the_memory_budget_is_refused_before_it_runs() {
+    use super::model::tests::plain_support;
+    use super::tests::{one_wheel, settings};
+    // 1.5 km of plain track without a crossing: every one of its 2 500 sleepers is in the
+    // output zone, and 6 s at 0.2 ms keep 30 000 steps of 5 000 series: about 2.2 GiB.
+    let m = TrackModel::uniform(0.0, 1500.0, 0.6, RailSection::uic54(), plain_support());
+    let s = settings(2e-4, 10.0, 6.0);
+    let e = simulate(&m, &one_wheel(), &Trajectory::flat(), &s)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("run.duration_s") && e.contains("would need about 2.2 GiB, the budget is 2 GiB"),
+        "{e}"
+    );
+}

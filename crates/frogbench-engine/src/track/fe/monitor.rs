@@ -57,12 +57,18 @@ pub(crate) struct ZoneMonitor {
 }
 
 impl ZoneMonitor {
+    /// The supports whose forces are kept at every step: those of the output zone.
+    pub fn zone_supports(model: &TrackModel) -> Vec<usize> {
+        let (a, b) = model.output_zone();
+        (0..model.supports.len())
+            .filter(|&s| (a - 1e-9..=b + 1e-9).contains(&model.supports[s].x))
+            .collect()
+    }
+
     pub fn new(asm: &Assembly, model: &TrackModel) -> ZoneMonitor {
         let (a, b) = model.output_zone();
         let inside = |x: f64| x >= a - 1e-9 && x <= b + 1e-9;
-        let supports: Vec<usize> = (0..model.supports.len())
-            .filter(|&s| inside(model.supports[s].x))
-            .collect();
+        let supports = ZoneMonitor::zone_supports(model);
         let nodes: Vec<usize> = (0..asm.nodes_x.len())
             .filter(|&i| inside(asm.nodes_x[i]))
             .collect();

@@ -166,6 +166,19 @@ impl Simulator {
                 ),
             )
         })?;
+        // The memory budget before anything is tabulated or factorised: every step keeps each
+        // wheel's force, the acceleration and two forces per support of the output zone
+        // (twice: the filtered copies of `outputs::finish`).
+        let kept = nw + 1 + 2 * ZoneMonitor::zone_supports(&self.model).len();
+        #[allow(clippy::cast_precision_loss)] // an estimate
+        let bytes = 2.0 * 8.0 * (steps + 1) as f64 * kept as f64;
+        crate::memory::within_budget(
+            &format!("the passage ({steps} steps, {kept} series kept at every step)",),
+            bytes,
+            "run.duration_s, raise run.time_step_s or give the track a [track.crossing] \
+             (without one, every sleeper's forces are kept)",
+        )
+        .map_err(|why| FeError::invalid("run.duration_s", why))?;
         let t_end = steps as f64 * settings.time_step;
         let x0: Vec<f64> = vm
             .wheel_offset

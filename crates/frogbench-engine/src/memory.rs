@@ -1,0 +1,49 @@
+//! The memory budget of one run: an estimate of the largest buffers a run would hold (series
+//! samples times channels, an FE passage's stored time steps), checked before anything is
+//! allocated, so that a run that fits the other limits but would still exhaust the machine is
+//! refused with the figure instead of dying in the allocator.
+
+use crate::check::show;
+
+/// Bytes in a GiB.
+const GIB: f64 = 1024.0 * 1024.0 * 1024.0;
+
+/// The most memory one run may ask for by the estimate, bytes (2 GiB: a tenth of a 16 GB
+/// workstation, and some 30 times the reference FE passage).
+pub const MEMORY_BUDGET_BYTES: f64 = 2.0 * GIB;
+
+/// `Err` with the figure when `bytes` (an estimate for `what`, e.g. "the FE passage's
+/// series") exceeds [`MEMORY_BUDGET_BYTES`]: "`what` would need about 9.3 GiB, the budget is
+/// 2 GiB: lower `lower`". NaN counts as over the budget.
+pub fn within_budget(what: &str, bytes: f64, lower: &str) -> Result<(), String> {
+    if bytes <= MEMORY_BUDGET_BYTES {
+        return Ok(());
+    }
+    let gib = bytes / GIB;
+    let figure = if gib.is_finite() && gib < 1e4 {
+        show((gib * 10.0).round() / 10.0)
+    } else {
+        show(gib)
+    };
+    Err(format!(
+        "{what} would need about {figure} GiB, the budget is {} GiB: lower {lower}",
+        show(MEMORY_BUDGET_BYTES / GIB)
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn estimates_over_the_budget_are_refused_with_the_figure() {
+        assert!(within_budget("x", 1e9, "y").is_ok());
+        assert_eq!(
+            within_budget("the run", 9.3 * GIB, "run.duration_s").unwrap_err(),
+            "the run would need about 9.3 GiB, the budget is 2 GiB: lower run.duration_s"
+        );
+        let e = within_budget("the run", 1e300, "z").unwrap_err();
+        assert!(e.contains("about 9.31323e290 GiB"), "{e}");
+        assert!(within_budget("the run", f64::NAN, "z").is_err());
+    }
+}
