@@ -347,6 +347,29 @@ fn regression_corpus_of_issue_16() {
         e.contains("fold.txt, line 52") && e.contains("folds back"),
         "{e}"
     );
+    // Rows out of order (rows 20 and 21 swapped: the curve goes back 1 mm and forth again;
+    // found as a self-intersection) and a 10 mm spike in z on points 1 mm apart (a local
+    // reversal): refused naming the line.
+    let mut swapped: Vec<String> = (0..60)
+        .map(|k| {
+            let y = -30.0 + f64::from(k);
+            format!("{y} {}", -0.002 * y * y)
+        })
+        .collect();
+    let mut spiked = swapped.clone();
+    spiked[30] = "0 10".to_string();
+    swapped.swap(20, 21);
+    let cases = [
+        (&swapped, "line 23: the curve intersects itself"),
+        (&spiked, "line 32: the curve turns back on itself"),
+    ];
+    for (rows, what) in cases {
+        let text = format!("# kind: rail\n{}\n", rows.join("\n"));
+        let e = parse_profile(&text, "back.txt", None, &ReadOptions::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(&format!("back.txt, {what}")), "{e}");
+    }
     // --kind wheel on a rail .prr.
     let text = sample("profiles/measured/MBench_UIC60_v3.prr");
     let opts = ReadOptions {

@@ -49,6 +49,7 @@
 //! [`Placement::AsInFile`] skips the placement steps (units and axes are still converted); the
 //! `.slcs` reader uses it, since the relative position of the slices is the geometry.
 
+mod consistency;
 pub mod measured;
 pub mod miniprof;
 pub mod plain;
@@ -632,6 +633,18 @@ fn finish(
     }
     let profile = Profile::new(name, kind, kp.clone(), &brk)
         .map_err(|e| map_profile_error(e, &kp, &kl, path))?;
+    // After Profile::new, which names a wheel's fold over the tread itself.
+    if let Some((i, turn)) = consistency::reversal(&kp) {
+        return Err(err(
+            Some(kl[i]).filter(|&l| l > 0),
+            IoReason::Invalid(format!(
+                "the curve turns back on itself at this point (by {} degrees, more than {}): \
+                 rows out of order or a spike in z?",
+                crate::check::show(turn.round()),
+                crate::check::show(consistency::MAX_TURN_DEG)
+            )),
+        ));
+    }
     let profile = match opts.placement {
         Placement::AsInFile => profile,
         Placement::Normalise => match kind {
