@@ -3,7 +3,8 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
-use frogbench_engine::csvfile::{self, Row, Table};
+use frogbench_engine::csvfile::{self, Row};
+use frogbench_engine::track::fe::case::PADS;
 use frogbench_engine::track::fe::outputs::FeSeries;
 use frogbench_engine::track::fe::{
     receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
@@ -189,13 +190,6 @@ fn receptance_cmd(a: &CaseArgs) -> CmdResult {
     }
     Ok(s)
 }
-
-/// The layout of a pads file.
-const PADS: Table = Table::with_header(
-    &["x_m", "pad_stiffness_mn_per_m", "usp_modulus_mn_per_m3"],
-    2,
-    1,
-);
 
 /// Applies a pads file to `model`; errors name the file and line.
 pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError> {

@@ -13,6 +13,8 @@ use frogbench_engine::profile::io::{
 };
 use frogbench_engine::profile::{Profile, ProfileKind};
 use frogbench_engine::session::{Session, DEFAULT_TOML};
+use frogbench_engine::sim::alignment::SERIES_TABLE;
+use frogbench_engine::track::fe::case::PADS;
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -153,6 +155,37 @@ fn check_profile(text: &str, name: &str, format: Option<ProfileFormat>) {
     }
 }
 
+/// A pads file (`track simulate --pads`) and a measured series along the track (alignment
+/// and irregularity files), in the layouts their readers use.
+const TABLE_SAMPLES: [&str; 2] = [
+    "# soft pads under the nose\nx_m,pad_stiffness_mn_per_m,usp_modulus_mn_per_m3\n\
+     -2.1,65,\n-1.5,65,120\n0.3, 3032 # stiff\n",
+    "# x_m value_mm\n-10.0 0\n-5\t0.4\n0;1.2\n5, -0.3\n\n10 0\n",
+];
+
+/// Parses `text` as table `which` of [`TABLE_SAMPLES`]: no panic, and an error names the file
+/// and a line inside the text.
+fn check_table(which: usize, text: &str) -> Result<(), TestCaseError> {
+    let (name, e) = match which {
+        0 => (
+            "pads.csv",
+            csvfile::parse::<(f64, f64, Option<f64>)>(text, "pads.csv", &PADS).err(),
+        ),
+        _ => (
+            "x.txt",
+            csvfile::parse::<(f64, f64)>(text, "x.txt", &SERIES_TABLE).err(),
+        ),
+    };
+    if let Some(e) = e {
+        prop_assert!(
+            e.to_string().starts_with(&format!("{name}:{}: ", e.line)),
+            "{e}"
+        );
+        prop_assert!(e.line >= 1 && e.line <= text.lines().count() + 1, "{e}");
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(config())]
 
@@ -234,6 +267,24 @@ proptest! {
             prop_assert!(e.line <= text.lines().count() + 1, "{:?}", e);
             prop_assert!(e.to_string().contains("t.csv"));
         }
+    }
+
+    #[test]
+    fn pads_and_series_tables_from_arbitrary_bytes(
+        which in 0usize..2,
+        bytes in proptest::collection::vec(any::<u8>(), 0..1500),
+    ) {
+        let text = String::from_utf8_lossy(&bytes).into_owned();
+        check_table(which, &text)?;
+    }
+
+    #[test]
+    fn pads_and_series_tables_from_mutated_samples(
+        which in 0usize..2,
+        ms in proptest::collection::vec(mutation(), 1..5),
+    ) {
+        let text = apply(TABLE_SAMPLES[which], &ms);
+        check_table(which, &text)?;
     }
 
     #[test]
@@ -380,4 +431,14 @@ fn regression_corpus_of_issue_16() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("r.prr") && e.contains("says rail"), "{e}");
+}
+
+#[test]
+fn the_table_samples_load() {
+    // The mutations start from tables that load (three pads rows, five series points).
+    let pads = csvfile::parse::<(f64, f64, Option<f64>)>(TABLE_SAMPLES[0], "p", &PADS).unwrap();
+    assert_eq!(pads.len(), 3);
+    assert_eq!(pads[1].value, (-1.5, 65.0, Some(120.0)));
+    let series = csvfile::parse::<(f64, f64)>(TABLE_SAMPLES[1], "s", &SERIES_TABLE).unwrap();
+    assert_eq!(series.len(), 5);
 }

@@ -98,3 +98,17 @@ fn objectives_compare_with_the_reference() {
     );
     assert_eq!(constraints(&design, None, Some(&better)).len(), c.len() - 1);
 }
+
+#[test]
+fn a_missing_fe_case_names_its_session_key() {
+    // issue 16: "nope.toml: No such file" without the key before.
+    let mut s = crate::session::Session::default_session();
+    s.track.fe_case = "nope.toml".to_string();
+    let e = inputs::fe_case_data(&s, std::path::Path::new("/no/such/dir"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("/no/such/dir/nope.toml: ") && e.ends_with(" (the file of track.fe_case)"),
+        "{e}"
+    );
+}

@@ -265,11 +265,15 @@ fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
     ))
 }
 
+/// The layout of a measured series along the track (an alignment or irregularity file):
+/// `x_m value_mm` lines, at least two.
+pub const SERIES_TABLE: Table<'static> = Table::loose(&["x_m", "value_mm"], 2);
+
 /// Reads `x_m value_mm` lines (separated by white space, commas or semicolons; '#' comments
 /// and blank lines skipped), x strictly increasing, at least two points.
 fn read_two_columns(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let table = Table::loose(&["x_m", "value_mm"], 2);
-    let rows: Vec<Row<(f64, f64)>> = csvfile::read(path, &table).map_err(|e| e.to_string())?;
+    let rows: Vec<Row<(f64, f64)>> =
+        csvfile::read(path, &SERIES_TABLE).map_err(|e| e.to_string())?;
     if let Some(w) = rows.windows(2).find(|w| w[1].value.0 <= w[0].value.0) {
         return Err(format!("{}:{}: x must increase", path.display(), w[1].line));
     }

@@ -4,6 +4,14 @@ use super::super::FeError;
 use crate::csvfile::{self, Row, Table};
 use std::path::Path;
 
+/// The layout of a pads file (`track simulate --pads`): per-sleeper pad stiffness (MN/m) and
+/// optionally the under-sleeper pad modulus (MN/m^3) by sleeper position (m), at least one row.
+pub const PADS: Table<'static> = Table::with_header(
+    &["x_m", "pad_stiffness_mn_per_m", "usp_modulus_mn_per_m3"],
+    2,
+    1,
+);
+
 /// Reads a two-column CSV table with the header `names` (e.g. `x_mm,vdbwn_mm`), `#` comments
 /// and blank lines allowed; values are returned in metres (both columns in mm in the file).
 pub fn read_mm_table(path: &Path, names: [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeError> {

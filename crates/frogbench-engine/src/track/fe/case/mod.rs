@@ -8,7 +8,7 @@ use super::outputs::Limits;
 use super::trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
 use super::vehicle::{FeVehicle, FullVehicle, OneWheel};
 use super::FeError;
-pub use csv::{parse_mm_table, read_mm_table};
+pub use csv::{parse_mm_table, read_mm_table, PADS};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
 use track::build_track;
