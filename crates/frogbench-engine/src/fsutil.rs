@@ -11,12 +11,27 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// file is removed on failure, and the temporary files of earlier runs that were killed
 /// (their process is gone) are removed on the next write of the same file. A symbolic link is
 /// followed: its target is replaced (the link stays), and an existing file keeps its
-/// permissions. (A hard-linked file is replaced by a new file: the atomic rename cannot
-/// keep the other names.)
+/// permissions. A file with other names (hard links) is refused with
+/// [`std::io::ErrorKind::InvalidInput`], nothing written: the rename would give `path` a new
+/// file and leave the other names with the old content, and writing into the shared file in
+/// place could leave it half-written (docs/reliability.md).
 pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let target = follow_links(path)?;
     let path = target.as_path();
-    let keep = std::fs::metadata(path).ok().map(|m| m.permissions());
+    let meta = std::fs::metadata(path).ok();
+    if let Some(others) = meta.as_ref().map(other_names).filter(|&n| n > 0) {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "the file has {others} other name{} (hard links): replacing it would leave \
+                 {} with the old content, and writing into it in place is not atomic; \
+                 refused: write to another path, or remove the other links first",
+                if others == 1 { "" } else { "s" },
+                if others == 1 { "that name" } else { "those names" },
+            ),
+        ));
+    }
+    let keep = meta.map(|m| m.permissions());
     static COUNTER: AtomicU64 = AtomicU64::new(0);
     let name = path
         .file_name()
@@ -62,6 +77,20 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
         let _ = d.sync_all();
     }
     Ok(())
+}
+
+/// How many other names (hard links) the file of `m` has (0 where the platform does not say).
+fn other_names(m: &std::fs::Metadata) -> u64 {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        m.nlink().saturating_sub(1)
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = m;
+        0
+    }
 }
 
 /// `path` with its symbolic links followed (up to 40, as the kernel does): the file a write
@@ -164,6 +193,29 @@ mod tests {
         assert_eq!(std::fs::read(&p).unwrap(), b"two");
         let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
         assert_eq!(left.len(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn atomic_write_refuses_a_hard_linked_file_and_keeps_both_names() {
+        let dir = std::env::temp_dir().join(format!("frogbench-aw-hard-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("a.toml"), dir.join("b.toml"));
+        std::fs::write(&a, b"old").unwrap();
+        std::fs::hard_link(&a, &b).unwrap();
+        let e = atomic_write(&b, b"new").unwrap_err();
+        assert_eq!(e.kind(), std::io::ErrorKind::InvalidInput);
+        assert!(e.to_string().contains("1 other name (hard links)"), "{e}");
+        // Nothing written, no temporary left: both names keep the old content.
+        assert_eq!(std::fs::read(&a).unwrap(), b"old");
+        assert_eq!(std::fs::read(&b).unwrap(), b"old");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+        // With the other name gone, the write goes through.
+        std::fs::remove_file(&a).unwrap();
+        atomic_write(&b, b"new").unwrap();
+        assert_eq!(std::fs::read(&b).unwrap(), b"new");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
