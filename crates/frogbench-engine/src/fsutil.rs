@@ -27,7 +27,11 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
                  {} with the old content, and writing into it in place is not atomic; \
                  refused: write to another path, or remove the other links first",
                 if others == 1 { "" } else { "s" },
-                if others == 1 { "that name" } else { "those names" },
+                if others == 1 {
+                    "that name"
+                } else {
+                    "those names"
+                },
             ),
         ));
     }

@@ -407,6 +407,16 @@ fn regression_corpus_of_issue_16() {
             format!("{y} {}", -0.002 * y * y)
         })
         .collect();
+    // A crown without a gauge face: the message names the flag, not the API
+    // ("(ReadOptions::mirror_y) ... (Placement::AsInFile)" before).
+    let text = format!("# kind: rail\n{}\n", swapped.join("\n"));
+    let e = parse_profile(&text, "crown.txt", None, &ReadOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("no gauge point") && e.contains("profile show --mirror-y") && !e.contains("::"),
+        "{e}"
+    );
     let mut spiked = swapped.clone();
     spiked[30] = "0 10".to_string();
     swapped.swap(20, 21);

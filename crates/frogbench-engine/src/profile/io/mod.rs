@@ -792,8 +792,8 @@ fn place_rail(p: Profile) -> Result<Profile, String> {
         .ok_or_else(|| {
             format!(
                 "no gauge point: the gauge (small-y) side of the rail does not reach {:.0} mm \
-                 below the top; wrong gauge side? (ReadOptions::mirror_y) or keep the file's \
-                 origin (Placement::AsInFile)",
+                 below the top: is the gauge side on the large-y side (mirror the file: \
+                 profile show --mirror-y), or is this not a whole rail head?",
                 rail::GAUGE_POINT_DEPTH * 1e3
             )
         })?;

@@ -50,3 +50,25 @@ fn a_passage_over_the_memory_budget_is_refused_before_it_runs() {
         "{e}"
     );
 }
+
+#[test]
+fn settings_messages_print_numbers_short() {
+    // A step of 1e-300 s printed in full was 300 digits; check::show prints 1e-300.
+    use super::tests::settings;
+    let mut s = settings(2e-4, 0.0, 0.5);
+    s.output_rate = 1e300;
+    let e = s.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("1e300 Hz is more than one sample per step of 0.0002 s"),
+        "{e}"
+    );
+    let mut s = settings(0.01, 0.0, 0.5);
+    s.p2_cutoff = 1.0 / 3.0;
+    s.accel_cutoff = 60.0;
+    let e = s.validate().unwrap_err().to_string();
+    assert!(
+        e.contains("run.accel_cutoff = 60 Hz (Nyquist 50 Hz)"),
+        "{e}"
+    );
+    assert!(e.len() < 200, "{e}");
+}

@@ -229,8 +229,9 @@ impl TrackModel {
                 return Err(FeError::invalid(
                     "far_element_length",
                     format!(
-                        "must lie between element_length ({} m) and 1 m, got {f}",
-                        self.element_length
+                        "must lie between element_length ({} m) and 1 m, got {}",
+                        crate::check::show(self.element_length),
+                        crate::check::show(f)
                     ),
                 ));
             }

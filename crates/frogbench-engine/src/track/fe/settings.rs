@@ -4,6 +4,7 @@
 use super::model::{finite, positive};
 use super::outputs::{Limits, ObjectiveWeights, ReferenceForces};
 use super::FeError;
+use crate::check::show;
 
 /// The most time steps of one FE passage (`run.duration_s / run.time_step_s`).
 pub const MAX_STEPS: usize = 5_000_000;
@@ -91,10 +92,12 @@ impl SimSettings {
                 return Err(FeError::invalid(
                     "run.time_step",
                     format!(
-                        "a step of {} s cannot resolve {f} = {v} Hz (Nyquist {nyquist} Hz); \
-                         use a step below {} s",
-                        self.time_step,
-                        0.5 / v
+                        "a step of {} s cannot resolve {f} = {} Hz (Nyquist {} Hz); use a \
+                         step below {} s",
+                        show(self.time_step),
+                        show(v),
+                        show(nyquist),
+                        show(0.5 / v)
                     ),
                 ));
             }
@@ -104,7 +107,8 @@ impl SimSettings {
                 "run.output_rate",
                 format!(
                     "{} Hz is more than one sample per step of {} s",
-                    self.output_rate, self.time_step
+                    show(self.output_rate),
+                    show(self.time_step)
                 ),
             ));
         }
