@@ -4,6 +4,11 @@
 
 use thiserror::Error;
 
+/// The largest |x| of a passage's start and end, of the crossing zone and of the track data
+/// (an FE rail's ends, a check rail), m from TP (a turnout is some 50 m long; the passage
+/// budget of `sim::MAX_OUTPUT_SAMPLES` bounds the rest).
+pub const X_LIMIT_M: f64 = 1000.0;
+
 /// A value outside its range.
 #[derive(Debug, Clone, PartialEq, Error)]
 #[error("{key}: {}", self.why())]

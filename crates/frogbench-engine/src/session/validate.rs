@@ -5,9 +5,7 @@ use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
 
-/// The largest |x| of a passage's start and end and of the crossing zone, m from TP (a turnout
-/// is some 50 m long; the passage budget of [`crate::sim::MAX_OUTPUT_SAMPLES`] bounds the rest).
-pub const X_LIMIT_M: f64 = 1000.0;
+pub use crate::check::X_LIMIT_M;
 
 /// The physical range of every plain number of the vehicle, track and run settings: key,
 /// lowest and highest accepted (in the key's unit). Far wider than any real railway (gauges

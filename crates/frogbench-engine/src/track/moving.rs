@@ -24,8 +24,8 @@
 //! the lateral pad and ballast values, so the vertical and lateral chains have different
 //! equivalent masses. Rail roll is not modelled.
 
+use crate::check::X_LIMIT_M;
 use crate::datafile;
-use crate::session::X_LIMIT_M;
 use serde::Deserialize;
 use std::path::Path;
 

@@ -106,7 +106,7 @@ pub(super) fn build_track(t: &TrackSpec) -> Result<TrackModel, FeError> {
     };
     let ps = &t.plain_support;
     let a = check("track.plain_support.spacing_m", ps.spacing_m, false)?;
-    let x_limit = crate::session::X_LIMIT_M;
+    let x_limit = crate::check::X_LIMIT_M;
     crate::check::in_range("track.x_start_m", t.x_start_m, -x_limit, x_limit)?;
     crate::check::in_range("track.x_end_m", t.x_end_m, -x_limit, x_limit)?;
     let length = t.x_end_m - t.x_start_m;
