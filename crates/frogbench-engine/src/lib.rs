@@ -23,6 +23,7 @@ pub mod export;
 pub mod fsutil;
 pub mod geometry;
 mod linalg;
+pub mod memory;
 pub mod num;
 pub mod optim;
 pub(crate) mod plot;
@@ -36,5 +37,7 @@ pub mod track;
 pub mod vehicle;
 
 /// The repository's top folder (profiles, sessions, docs), for the engine's tests.
+#[cfg(test)]
+mod datafile_ranges_tests;
 #[cfg(test)]
 pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");

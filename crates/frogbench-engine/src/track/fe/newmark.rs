@@ -15,6 +15,7 @@ use super::massdamping::MassDamping;
 use super::model::{positive, TrackModel};
 use super::monitor::ZoneMonitor;
 use super::outputs::{finish, FeRunResult, FinishInput};
+use super::settings::MAX_STEPS;
 pub use super::settings::{Newmark, SimSettings};
 use super::static_::static_solve;
 use super::trajectory::Trajectory;
@@ -152,7 +153,32 @@ impl Simulator {
         }
         let vm = vehicle.matrices();
         let nw = vm.wheel_dof.len();
-        let steps = (settings.duration / settings.time_step).round().max(1.0) as usize;
+        let steps = crate::num::count(
+            (settings.duration / settings.time_step).round().max(1.0),
+            MAX_STEPS,
+        )
+        .ok_or_else(|| {
+            FeError::invalid(
+                "run.time_step_s",
+                format!(
+                    "run.duration_s / run.time_step_s is {} steps, more than {MAX_STEPS}",
+                    crate::check::show(settings.duration / settings.time_step)
+                ),
+            )
+        })?;
+        // The memory budget before anything is tabulated or factorised: every step keeps each
+        // wheel's force, the acceleration and two forces per support of the output zone
+        // (twice: the filtered copies of `outputs::finish`).
+        let kept = nw + 1 + 2 * ZoneMonitor::zone_supports(&self.model).len();
+        #[allow(clippy::cast_precision_loss)] // an estimate
+        let bytes = 2.0 * 8.0 * (steps + 1) as f64 * kept as f64;
+        crate::memory::within_budget(
+            &format!("the passage ({steps} steps, {kept} series kept at every step)",),
+            bytes,
+            "run.duration_s, raise run.time_step_s or give the track a [track.crossing] \
+             (without one, every sleeper's forces are kept)",
+        )
+        .map_err(|why| FeError::invalid("run.duration_s", why))?;
         let t_end = steps as f64 * settings.time_step;
         let x0: Vec<f64> = vm
             .wheel_offset
@@ -194,7 +220,7 @@ impl Simulator {
         }
         let asm = &self.asm;
         let n = asm.pattern.n;
-        let geometry = trajectory.sampled(lo, hi);
+        let geometry = trajectory.sampled(lo, hi)?;
         // Static initial state.
         self.factor.factorize(&asm.k)?;
         self.a_factorised = false;
