@@ -320,15 +320,19 @@ fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
     use std::sync::atomic::{AtomicBool, Ordering};
     let p = quadratic3();
     let flag = AtomicBool::new(false);
-    // The flag is raised during the first iteration of the first start (as an interrupt is).
+    // The flag is raised by the first evaluation of any start (as an interrupt arrives while
+    // the starts evaluate), so that every start begun sees it within its first iteration,
+    // whatever the threads' timing.
+    let raising = RaiseOnEvaluate {
+        inner: &p,
+        flag: &flag,
+    };
     let mam = Mam::default();
-    let observed = Observed::new(&mam, |_r: &IterationRecord| {
-        flag.store(true, Ordering::Relaxed)
-    })
-    .with_stop(&flag);
-    // The starts run in parallel: those begun before the stop (at most one per thread) stop
-    // after their current iteration, none begins after it. On one thread exactly one runs.
-    let ms = multi_start(&observed, &p, Some(&p.x0), 3, 42).unwrap();
+    let observed = Observed::new(&mam, |_r: &IterationRecord| {}).with_stop(&flag);
+    // The starts run in parallel: those begun before the first one stopped (at most one per
+    // thread) stop after their current iteration, none begins after it. On one thread exactly
+    // one runs.
+    let ms = multi_start(&observed, &raising, Some(&p.x0), 3, 42).unwrap();
     assert!(
         ms.runs.len() <= rayon::current_num_threads().min(3),
         "{}",
@@ -343,7 +347,7 @@ fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
         .num_threads(1)
         .build()
         .unwrap();
-    let ms = one.install(|| multi_start(&observed, &p, Some(&p.x0), 3, 42).unwrap());
+    let ms = one.install(|| multi_start(&observed, &raising, Some(&p.x0), 3, 42).unwrap());
     assert_eq!(ms.runs.len(), 1, "no start after the stop");
     assert_eq!(ms.runs[0].termination, Termination::Stopped);
     assert_eq!(ms.runs[0].iterations, 1);
@@ -356,6 +360,25 @@ fn a_cancel_flag_ends_a_multi_start_and_a_sweep_after_the_current_iteration() {
     .with_stop(&flag);
     let s = weight_sweep(&observed, &Bi, &w, Some(&[1.0]), 2, 5).unwrap();
     assert_eq!(s.points.len(), 1, "no pair after the stop");
+}
+
+/// A problem that raises `flag` whenever it is evaluated (an interrupt during the evaluations).
+struct RaiseOnEvaluate<'a> {
+    inner: &'a Analytic,
+    flag: &'a std::sync::atomic::AtomicBool,
+}
+
+impl Problem for RaiseOnEvaluate<'_> {
+    fn variables(&self) -> Vec<DesignVariable> {
+        self.inner.variables()
+    }
+    fn constraint_names(&self) -> Vec<String> {
+        self.inner.constraint_names()
+    }
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        self.flag.store(true, std::sync::atomic::Ordering::Relaxed);
+        self.inner.evaluate(x)
+    }
 }
 
 /// A problem whose batches go "elsewhere" (as the Slurm executor sends them to a job array):
