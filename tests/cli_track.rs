@@ -183,7 +183,7 @@ fn bad_pads_values_and_time_step() {
     std::fs::write(&s, session).unwrap();
     bad_input(
         &["track", "simulate", s.to_str().unwrap()],
-        &["run.time_step", "cannot resolve"],
+        &["run.time_step_s", "cannot resolve"],
     );
 }
 

@@ -67,7 +67,7 @@ fn settings_messages_print_numbers_short() {
     s.accel_cutoff = 60.0;
     let e = s.validate().unwrap_err().to_string();
     assert!(
-        e.contains("run.accel_cutoff = 60 Hz (Nyquist 50 Hz)"),
+        e.contains("run.accel_cutoff_hz = 60 Hz (Nyquist 50 Hz)"),
         "{e}"
     );
     assert!(e.len() < 200, "{e}");

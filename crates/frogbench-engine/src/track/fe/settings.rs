@@ -57,40 +57,41 @@ pub struct SimSettings {
 }
 
 impl SimSettings {
-    /// Checks every value; the error names the field.
+    /// Checks every value; the error names the FE case file's key (`run.time_step_s`).
     pub fn validate(&self) -> Result<(), FeError> {
-        positive("run.speed", self.speed)?;
-        positive("run.duration", self.duration)?;
-        finite("run.leading_wheel_start_x", self.leading_wheel_start_x)?;
-        positive("run.time_step", self.time_step)?;
+        // Named by the FE case file's keys and units (the API's fields are SI: speed m/s).
+        positive("run.speed_km_per_h", self.speed * 3.6)?;
+        positive("run.duration_s", self.duration)?;
+        finite("run.leading_wheel_start_x_m", self.leading_wheel_start_x)?;
+        positive("run.time_step_s", self.time_step)?;
         #[allow(clippy::cast_precision_loss)] // 5e6 is exact in f64
         if self.duration / self.time_step > MAX_STEPS as f64 {
             return Err(FeError::invalid(
-                "run.time_step",
+                "run.time_step_s",
                 format!("more than {MAX_STEPS} steps"),
             ));
         }
-        positive("run.newmark.beta", self.newmark.beta)?;
+        positive("run.newmark_beta", self.newmark.beta)?;
         if self.newmark.gamma < 0.5 || 2.0 * self.newmark.beta < self.newmark.gamma {
             return Err(FeError::invalid(
-                "run.newmark",
+                "run.newmark_gamma",
                 "unconditional stability needs 2 beta >= gamma >= 1/2",
             ));
         }
-        positive("run.output_rate", self.output_rate)?;
-        positive("run.p2_cutoff", self.p2_cutoff)?;
-        finite("run.accel_point_x", self.accel_point_x)?;
-        positive("run.accel_cutoff", self.accel_cutoff)?;
+        positive("run.output_rate_hz", self.output_rate)?;
+        positive("run.p2_cutoff_hz", self.p2_cutoff)?;
+        finite("run.accel_point_x_m", self.accel_point_x)?;
+        positive("run.accel_cutoff_hz", self.accel_cutoff)?;
         // A step the outputs cannot resolve: the filters need their cut-offs below the
         // Nyquist frequency of the step, the series at most one sample per step.
         let nyquist = 0.5 / self.time_step;
         for (f, v) in [
-            ("run.p2_cutoff", self.p2_cutoff),
-            ("run.accel_cutoff", self.accel_cutoff),
+            ("run.p2_cutoff_hz", self.p2_cutoff),
+            ("run.accel_cutoff_hz", self.accel_cutoff),
         ] {
             if v >= nyquist {
                 return Err(FeError::invalid(
-                    "run.time_step",
+                    "run.time_step_s",
                     format!(
                         "a step of {} s cannot resolve {f} = {} Hz (Nyquist {} Hz); use a \
                          step below {} s",
@@ -104,7 +105,7 @@ impl SimSettings {
         }
         if self.output_rate * self.time_step > 1.0 + 1e-9 {
             return Err(FeError::invalid(
-                "run.output_rate",
+                "run.output_rate_hz",
                 format!(
                     "{} Hz is more than one sample per step of {} s",
                     show(self.output_rate),
