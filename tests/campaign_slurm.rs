@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{frogbench, json, temp_dir};
+use common::{campaign_dir, frogbench, json};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -33,18 +33,7 @@ fn slurm_available() -> bool {
 }
 
 fn setup(tag: &str) -> PathBuf {
-    let d = temp_dir(tag);
-    let s = frogbench_engine::session::DEFAULT_TOML
-        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
-        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
-    std::fs::write(d.join("short.toml"), s).unwrap();
-    let wheel = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/profiles/measured/Car7813_0001r.whl"
-    );
-    std::fs::copy(wheel, d.join("w.whl")).unwrap();
-    std::fs::write(d.join("c.toml"), CAMPAIGN).unwrap();
-    d
+    campaign_dir(tag, CAMPAIGN)
 }
 
 fn arg(p: &Path) -> String {

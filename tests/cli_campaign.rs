@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{bad_input, frogbench, json, temp_dir};
+use common::{bad_input, campaign_dir, frogbench, json};
 use std::path::{Path, PathBuf};
 
 const CAMPAIGN: &str = "base_session = \"short.toml\"\n\
@@ -14,24 +14,9 @@ const CAMPAIGN: &str = "base_session = \"short.toml\"\n\
     wheels = [\"S1002\", \"w.whl\"]\n\
     alignments = [\"ideal\", \"irr_1\"]\n";
 
-fn wheel_text() -> String {
-    std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/profiles/measured/Car7813_0001r.whl"
-    ))
-    .unwrap()
-}
-
 /// A folder with the short-passage session, the wheel file and the campaign `c.toml`.
 fn setup(tag: &str) -> PathBuf {
-    let d = temp_dir(tag);
-    let s = frogbench_engine::session::DEFAULT_TOML
-        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
-        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
-    std::fs::write(d.join("short.toml"), s).unwrap();
-    std::fs::write(d.join("w.whl"), wheel_text()).unwrap();
-    std::fs::write(d.join("c.toml"), CAMPAIGN).unwrap();
-    d
+    campaign_dir(tag, CAMPAIGN)
 }
 
 fn arg(p: &Path) -> String {
@@ -107,7 +92,8 @@ fn local_and_sharded_runs_give_the_same_table_and_missing_shards_are_rerun() {
     assert!(out.contains("ok 8, failed 0, error 0, missing 0"), "{out}");
 
     // The wheel file changed after the results were written: refused, naming the file.
-    std::fs::write(b.join("w.whl"), wheel_text() + "\n").unwrap();
+    let wheel = std::fs::read_to_string(b.join("w.whl")).unwrap();
+    std::fs::write(b.join("w.whl"), wheel + "\n").unwrap();
     bad_input(
         &["campaign", "status", &fb],
         &["shard-", ".jsonl", "checksum"],

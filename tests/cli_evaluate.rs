@@ -3,13 +3,11 @@
 //! objective; bad input. A fast session (passage -3..3 m around TP) keeps each run short.
 
 mod common;
-use common::{bad_input, frogbench, json, temp_dir};
+use common::{bad_input, frogbench, json, short_session_toml, temp_dir};
 use std::path::PathBuf;
 
 fn session(dir: &std::path::Path, name: &str, edits: &[(&str, &str)], tail: &str) -> PathBuf {
-    let mut text = frogbench_engine::session::DEFAULT_TOML
-        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
-        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
+    let mut text = short_session_toml();
     for (a, b) in edits {
         assert!(text.contains(a), "the default session has no `{a}`");
         text = text.replacen(a, b, 1);

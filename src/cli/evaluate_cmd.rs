@@ -4,13 +4,11 @@
 //! as the optimiser does; `optim::problems::report`).
 
 use super::optimise_cmd::{
-    named, parse_weights, problem_error, ConstraintValue, NamedValue, ACTIVE_BAND,
+    named, problem_error, ConstraintValue, NamedValue, ProblemArgs, ACTIVE_BAND,
 };
 use super::{load_session, round, to_json, CmdResult};
 use clap::Args;
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
 use frogbench_engine::optim::problems::report::{evaluate_session, Detail, Report};
-use frogbench_engine::optim::problems::ProblemKind;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -20,16 +18,10 @@ use std::path::PathBuf;
 pub struct EvaluateArgs {
     /// Session file (default: the embedded default session).
     pub session: Option<PathBuf>,
-    /// Which problem: semi-ellipse (I), bspline (II), robust (III), elasticity (IV).
-    #[arg(long)]
-    pub problem: ProblemKind,
-    /// Variables of problem IV (as for `optimise`); the session's sleeper edits must be a
-    /// point of the variant (`sleepers` expresses any edit).
-    #[arg(long, default_value = "pads")]
-    pub variant: ElasticityVariant,
-    /// Objective weights `w1,w2` (as for `optimise`).
-    #[arg(long, value_name = "W1,W2")]
-    pub weights: Option<String>,
+    /// The problem (`--variant`: the session's sleeper edits need not be a point of it; they
+    /// are scored as they are).
+    #[command(flatten)]
+    pub which: ProblemArgs,
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
@@ -86,9 +78,10 @@ impl EvaluateReport {
 /// Runs `evaluate`: exit 0 whether or not the design is feasible (the report says).
 pub fn run(a: EvaluateArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
-    let weights = a.weights.as_deref().map(parse_weights).transpose()?;
+    let weights = a.which.weights()?;
+    let (kind, variant) = (a.which.problem, a.which.variant);
     let report =
-        evaluate_session(a.problem, a.variant, &session, &base, weights).map_err(problem_error)?;
+        evaluate_session(kind, variant, &session, &base, weights).map_err(problem_error)?;
     let out = EvaluateReport::of(&report);
     if a.json {
         return to_json(&out);

@@ -52,11 +52,9 @@ pub struct SearchArgs {
     pub method: Method,
 }
 
-/// Arguments of `optimise`.
+/// The problem of `optimise` and `evaluate`.
 #[derive(Debug, Args)]
-pub struct OptimiseArgs {
-    /// Session file (default: the embedded default session).
-    pub session: Option<PathBuf>,
+pub struct ProblemArgs {
     /// Which problem: semi-ellipse (I), bspline (II), robust (III), elasticity (IV).
     #[arg(long)]
     pub problem: ProblemKind,
@@ -68,6 +66,22 @@ pub struct OptimiseArgs {
     /// I; 1,0 for II and III, as Paper E; not used by problem IV, whose weights are Paper B's).
     #[arg(long, value_name = "W1,W2")]
     pub weights: Option<String>,
+}
+
+impl ProblemArgs {
+    /// The weights given, parsed.
+    pub fn weights(&self) -> Result<Option<[f64; 2]>, CliError> {
+        self.weights.as_deref().map(parse_weights).transpose()
+    }
+}
+
+/// Arguments of `optimise`.
+#[derive(Debug, Args)]
+pub struct OptimiseArgs {
+    /// Session file (default: the embedded default session).
+    pub session: Option<PathBuf>,
+    #[command(flatten)]
+    pub which: ProblemArgs,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Machine-readable output (no progress bar).
@@ -472,7 +486,7 @@ fn batch_spec(
         .and_then(|p| p.file_stem())
         .map_or("default".into(), |s| s.to_string_lossy().into_owned());
     let dir = a.executor_dir.clone().unwrap_or_else(|| {
-        let name = format!("{stem}.optimise-{}", a.problem);
+        let name = format!("{stem}.optimise-{}", a.which.problem);
         match a.session.as_deref().and_then(|p| p.parent()) {
             Some(d) if !d.as_os_str().is_empty() => d.join(name),
             _ => PathBuf::from(name),
@@ -489,8 +503,8 @@ fn batch_spec(
         }
     };
     Ok(BatchSpec {
-        kind: a.problem,
-        variant: a.variant,
+        kind: a.which.problem,
+        variant: a.which.variant,
         weights,
         session: file,
         dir,
@@ -524,17 +538,18 @@ fn check_executor(a: &OptimiseArgs) -> Result<(), CliError> {
 /// Runs `optimise`.
 pub fn run(a: OptimiseArgs) -> CmdResult {
     check_executor(&a)?;
-    let weights = a.weights.as_deref().map(parse_weights).transpose()?;
+    let weights = a.which.weights()?;
     let method = optimiser(&a.search)?;
     check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
     let interrupt = Interrupt::install()?;
     let t0 = Instant::now();
-    let problem = build(a.problem, a.variant, &session, &base, weights).map_err(|e| match e {
+    let (kind, variant) = (a.which.problem, a.which.variant);
+    let problem = build(kind, variant, &session, &base, weights).map_err(|e| match e {
         ProblemError::Input(m) if m.starts_with("weights") => CliError::Input(format!("--{m}")),
         e => problem_error(e),
     })?;
-    let starts = a.search.starts.unwrap_or(a.problem.default_starts());
+    let starts = a.search.starts.unwrap_or(kind.default_starts());
     let x_ref = problem.reference_point();
     let cap = a.search.max_evaluations.unwrap_or(300);
     let (bar, observe) = progress(a.json, starts, cap);

@@ -59,3 +59,24 @@ pub fn measured_session(d: &std::path::Path, measured: &str) -> std::path::PathB
     std::fs::write(&s, text).unwrap();
     s
 }
+
+/// The default session on a short passage (-3..3 m around TP): runs of tenths of a second.
+pub fn short_session_toml() -> String {
+    frogbench_engine::session::DEFAULT_TOML
+        .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
+        .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1)
+}
+
+/// A fresh folder for a campaign test: `short.toml` ([`short_session_toml`]), the measured
+/// wheel `w.whl` (`profiles/measured/Car7813_0001r.whl`) and the campaign `c.toml`.
+pub fn campaign_dir(tag: &str, campaign: &str) -> std::path::PathBuf {
+    let d = temp_dir(tag);
+    std::fs::write(d.join("short.toml"), short_session_toml()).unwrap();
+    let wheel = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/profiles/measured/Car7813_0001r.whl"
+    );
+    std::fs::copy(wheel, d.join("w.whl")).unwrap();
+    std::fs::write(d.join("c.toml"), campaign).unwrap();
+    d
+}
