@@ -254,6 +254,9 @@ fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
         &dir,
     ]);
     let remote = json(&slurm_args);
+    // A second optimisation in the same folder gets a folder of its own and the same path.
+    let again = json(&slurm_args);
+    assert_eq!(again["history"], remote["history"]);
     for key in [
         "best_x",
         "best_objective",
@@ -266,7 +269,10 @@ fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
     // Every batch MAM asked for was one campaign (a job array): its designs add up to the
     // evaluations, and the first (MAM's plan) holds several.
     let mut designs = Vec::new();
-    for e in std::fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()) {
+    for e in std::fs::read_dir(d.join("batches/run-001"))
+        .unwrap()
+        .filter_map(|e| e.ok())
+    {
         let name = e.file_name().to_string_lossy().into_owned();
         if name.starts_with("batch-") && name.ends_with(".toml") {
             let text = std::fs::read_to_string(e.path()).unwrap();

@@ -15,7 +15,6 @@ use frogbench_engine::optim::{DesignVariable, Evaluation, Problem};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
-use std::sync::Mutex;
 use std::time::Duration;
 
 /// Where `optimise` evaluates its batches.
@@ -52,13 +51,12 @@ pub struct SlurmProblem<'a> {
     poll: Duration,
     stop: &'a AtomicBool,
     batches: AtomicUsize,
-    /// The job ids submitted, in order.
-    pub jobs: Mutex<Vec<String>>,
 }
 
 impl<'a> SlurmProblem<'a> {
     /// `inner` (the problem `spec` describes, built here too) with its batches as campaigns
-    /// in `spec.dir` (created); `stop` (a signal) cancels the job of the batch under way.
+    /// in a new folder `run-NNN` of `spec.dir` (created); `stop` (a signal) cancels the job of
+    /// the batch under way.
     pub fn new(
         inner: &'a dyn ModelProblem,
         mut spec: BatchSpec,
@@ -71,14 +69,22 @@ impl<'a> SlurmProblem<'a> {
             std::path::absolute(p).map_err(|e| CliError::Internal(format!("{}: {e}", p.display())))
         };
         spec.session = abs(&spec.session)?;
-        spec.dir = abs(&spec.dir)?;
+        // Each optimisation in a folder of its own (`run-001`, `run-002`, ...): a batch file of
+        // an earlier run must not meet the results of another's.
+        let top = abs(&spec.dir)?;
+        let run = (1..=100_000)
+            .map(|i| top.join(format!("run-{i:03}")))
+            .find(|d| !d.exists())
+            .ok_or_else(|| CliError::Input(format!("{}: 100000 runs already", top.display())))?;
+        std::fs::create_dir(&run)
+            .map_err(|e| CliError::Internal(format!("{}: {e}", run.display())))?;
+        spec.dir = run;
         Ok(Self {
             inner,
             spec,
             poll: Duration::from_millis(500),
             stop,
             batches: AtomicUsize::new(0),
-            jobs: Mutex::new(Vec::new()),
         })
     }
 
@@ -119,12 +125,6 @@ impl<'a> SlurmProblem<'a> {
             (_, Submitted::Job(sub)) => Some(sub.job),
             _ => None,
         };
-        if let Some(id) = &job {
-            self.jobs
-                .lock()
-                .unwrap_or_else(|e| e.into_inner())
-                .push(id.clone());
-        }
         loop {
             let st = status(&c).map_err(|e| e.to_string())?;
             if st.missing == 0 && st.error == 0 {
