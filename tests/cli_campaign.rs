@@ -130,6 +130,11 @@ fn bad_campaigns_and_flags_exit_2_naming_file_and_key() {
         &["campaign", "run-shard", &f, "--shard", "0", "--of", "0"],
         &["--of 0"],
     );
+    // More shards than the campaign's 8 runs: refused before a file no status would accept.
+    bad_input(
+        &["campaign", "run-shard", &f, "--shard", "0", "--of", "9"],
+        &["--of 9", "8 runs"],
+    );
     std::fs::write(
         d.join("u.toml"),
         "[axes]\nwheels = [\"S1002\"]\nspeed = [100]\n",

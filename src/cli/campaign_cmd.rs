@@ -260,6 +260,12 @@ fn run_one_shard(a: RunShardArgs) -> CmdResult {
         )));
     }
     let (c, n, _) = load_campaign(&a.run.file.file)?;
+    if a.of > n.max(1) {
+        return Err(CliError::Input(format!(
+            "--of {}: at most the campaign's {n} runs (one run per shard)",
+            a.of
+        )));
+    }
     execute(&a.run, &c, n, &[(a.shard, a.of)])
 }
 

@@ -267,6 +267,15 @@ fn foreign(c: &Campaign, h: &ShardHeader, name_of: (usize, usize)) -> Option<Str
     if (h.shard, h.of) != name_of {
         return Some(format!("header says shard {} of {}", h.shard, h.of));
     }
+    // No campaign command splits into more shards than runs; a larger count is not ours
+    // (and would size the status' shard table).
+    if h.of > c.run_count().max(1) {
+        return Some(format!(
+            "{} shards for a campaign of {} runs: not a shard file of this campaign",
+            h.of,
+            c.run_count()
+        ));
+    }
     None
 }
 

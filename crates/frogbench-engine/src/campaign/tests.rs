@@ -393,6 +393,17 @@ fn result_files_of_another_checksum_or_campaign_are_refused() {
 }
 
 #[test]
+fn a_shard_count_beyond_the_runs_is_refused_not_allocated() {
+    let d = dir("huge-of");
+    let c = fabricated(&d);
+    // A file named and headed shard 0 of usize::MAX (the status used to size its shard table
+    // by it: an abort).
+    shard_file(&c, 0, usize::MAX, &[], &c.checksum);
+    let text = status(&c).unwrap_err().to_string();
+    assert!(text.contains("shards for a campaign of 8 runs"), "{text}");
+}
+
+#[test]
 fn passages_do_not_depend_on_the_shards_and_skip_what_is_done() {
     let d = dir("shards");
     let c = fabricated(&d);
