@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{campaign_dir, frogbench, json};
+use common::{bad_input, campaign_dir, frogbench, json};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -163,12 +163,11 @@ fn a_missing_or_failing_sbatch_is_named_and_nothing_is_recorded() {
     assert!(!a.join("c.results/slurm/submissions.jsonl").exists());
 
     // Without --slurm, with --tasks 0: refused before anything.
-    let (code, _, err) = frogbench(&["campaign", "submit", &fa]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--slurm"), "{err}");
-    let (code, _, err) = frogbench(&["campaign", "submit", &fa, "--slurm", "--tasks", "0"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--tasks 0"), "{err}");
+    bad_input(&["campaign", "submit", &fa], &["--slurm"]);
+    bad_input(
+        &["campaign", "submit", &fa, "--slurm", "--tasks", "0"],
+        &["--tasks 0"],
+    );
 }
 
 #[test]
@@ -189,9 +188,10 @@ fn a_campaign_changed_after_its_shards_ran_is_not_submitted() {
     let mut w = std::fs::read_to_string(a.join("w.whl")).unwrap();
     w.push('\n');
     std::fs::write(a.join("w.whl"), w).unwrap();
-    let (code, _, err) = frogbench(&["campaign", "submit", &fa, "--slurm", "--dry-run"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("checksum"), "{err}");
+    bad_input(
+        &["campaign", "submit", &fa, "--slurm", "--dry-run"],
+        &["checksum"],
+    );
 }
 
 #[test]
@@ -291,7 +291,8 @@ fn the_robust_optimisation_on_slurm_takes_the_same_path_as_on_this_machine() {
 
 #[test]
 fn the_slurm_options_need_the_slurm_executor() {
-    let (code, _, err) = frogbench(&["optimise", "--problem", "robust", "--tasks", "4"]);
-    assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--tasks: only with --executor slurm"), "{err}");
+    bad_input(
+        &["optimise", "--problem", "robust", "--tasks", "4"],
+        &["--tasks: only with --executor slurm"],
+    );
 }

@@ -94,7 +94,6 @@ pub fn submit_campaign(
 ) -> Result<(usize, Submitted), CliError> {
     opts.check()?;
     let n = c.run_count();
-    status_report(c)?;
     let k = opts
         .tasks
         .unwrap_or_else(|| local_shards(n, RUNS_PER_SHARD).min(MAX_TASKS))
@@ -189,7 +188,8 @@ pub fn submissions(c: &Campaign) -> Result<Vec<Submission>, CliError> {
         .collect()
 }
 
-/// The shards of K with at least one run still to do.
+/// The shards of K with at least one run still to do; reading the result files refuses
+/// those of another or a changed campaign (`pending` scans them as `status` does).
 fn shards_to_run(c: &Campaign, n: usize, k: usize) -> Result<Vec<usize>, CliError> {
     let todo = pending(c).map_err(super::campaign_cmd::campaign_error)?;
     Ok((0..k)
@@ -218,7 +218,6 @@ pub fn submit(a: SubmitArgs) -> CmdResult {
                 .into(),
         ));
     }
-    a.job.check()?;
     let (c, n, _) = load_campaign(&a.file.file)?;
     let (k, done) = submit_campaign(&c, &a.job, a.dry_run)?;
     let mut report = SubmitReport {
@@ -328,11 +327,10 @@ fn submission_state(c: &Campaign, files: &Status, s: &Submission) -> SubmissionS
     };
     let accounting = slurm::accounting(&s.job);
     let has_file = |i: usize| {
-        !files
+        files
             .missing_shards
             .iter()
-            .any(|(of, missing)| *of == s.of && missing.contains(&i))
-            && files.missing_shards.iter().any(|(of, _)| *of == s.of)
+            .any(|(of, missing)| *of == s.of && !missing.contains(&i))
     };
     let known = accounting.as_ref().unwrap_or(&tasks);
     let lost = s

@@ -4,7 +4,7 @@
 //! as the optimiser does; `optim::problems::report`).
 
 use super::optimise_cmd::{
-    named, problem_error, ConstraintValue, NamedValue, ProblemArgs, ACTIVE_BAND,
+    named, named_text, problem_error, ConstraintValue, NamedValue, ProblemArgs, ACTIVE_BAND,
 };
 use super::{load_session, round, to_json, CmdResult};
 use clap::Args;
@@ -92,19 +92,9 @@ pub fn run(a: EvaluateArgs) -> CmdResult {
 fn text(r: &EvaluateReport) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "problem {}", r.problem);
-    let xs = |v: &[NamedValue]| {
-        v.iter()
-            .map(|n| {
-                format!("{} = {} {}", n.name, n.value, n.unit)
-                    .trim_end()
-                    .to_string()
-            })
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     match &r.x {
         Some(x) => {
-            let _ = writeln!(s, "design     {}", xs(x));
+            let _ = writeln!(s, "design     {}", named_text(x));
         }
         None => {
             let _ = writeln!(
@@ -113,7 +103,7 @@ fn text(r: &EvaluateReport) -> String {
             );
         }
     }
-    let _ = writeln!(s, "reference  {}", xs(&r.reference_x));
+    let _ = writeln!(s, "reference  {}", named_text(&r.reference_x));
     match (&r.objective, &r.failed) {
         (_, Some(why)) => {
             let _ = writeln!(s, "evaluation failed: {why}");

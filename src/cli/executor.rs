@@ -54,7 +54,8 @@ pub struct SlurmProblem<'a> {
 }
 
 impl<'a> SlurmProblem<'a> {
-    /// `inner` (the problem `spec` describes, built here too) with its batches as campaigns
+    /// `inner` (the problem `spec` describes, built here too; `spec.job` is checked by every
+    /// submission, and by `optimise` before it builds the problem) with its batches as campaigns
     /// in a new folder `run-NNN` of `spec.dir` (created); `stop` (a signal) cancels the job of
     /// the batch under way.
     pub fn new(
@@ -62,7 +63,6 @@ impl<'a> SlurmProblem<'a> {
         mut spec: BatchSpec,
         stop: &'a AtomicBool,
     ) -> Result<Self, CliError> {
-        spec.job.check()?;
         std::fs::create_dir_all(&spec.dir)
             .map_err(|e| CliError::Internal(format!("{}: {e}", spec.dir.display())))?;
         let abs = |p: &Path| {

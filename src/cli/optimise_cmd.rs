@@ -629,18 +629,20 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     }
 }
 
+/// Named values as text: `h = 9 mm, t = 2 mm, lambda = 0.333333`.
+pub(super) fn named_text(v: &[NamedValue]) -> String {
+    v.iter()
+        .map(|n| {
+            format!("{} = {} {}", n.name, n.value, n.unit)
+                .trim_end()
+                .to_string()
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn human(r: &OptimiseReport) -> String {
     let mut s = String::new();
-    let xs = |v: &[NamedValue]| {
-        v.iter()
-            .map(|n| {
-                format!("{} = {} {}", n.name, n.value, n.unit)
-                    .trim_end()
-                    .to_string()
-            })
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
     let _ = writeln!(
         s,
         "Problem {} by {}: {} starts, {} evaluations, {} iterations, {:.1} s",
@@ -660,14 +662,14 @@ fn human(r: &OptimiseReport) -> String {
     let _ = writeln!(
         s,
         "  reference  {}: objective {}",
-        xs(&r.reference_x),
+        named_text(&r.reference_x),
         r.reference_objective
             .map_or("-".to_string(), |f| format!("{f:.5}"))
     );
     let _ = writeln!(
         s,
         "  best       {}: objective {:.5} ({})",
-        xs(&r.best_x),
+        named_text(&r.best_x),
         r.best_objective,
         if r.feasible { "feasible" } else { "INFEASIBLE" }
     );

@@ -203,13 +203,11 @@ impl ElasticityProblem {
         fe::simulate(model, &self.vehicle, &self.trajectory, &settings)
     }
 
-    /// The evaluation of `model` and what `keep` takes of its FE run (None when the run
-    /// failed).
-    fn evaluate_model<T>(
+    /// The evaluation of `model` and its FE run (None when there is none).
+    fn evaluate_model(
         &self,
         model: Result<TrackModel, ProblemError>,
-        keep: &mut dyn FnMut(&FeRunResult) -> T,
-    ) -> (Evaluation, Option<T>) {
+    ) -> (Evaluation, Option<FeRunResult>) {
         let model = match model {
             Ok(m) => m,
             Err(e) => return (Evaluation::failure(e.to_string()), None),
@@ -221,7 +219,7 @@ impl ElasticityProblem {
                     r.objective_against(&self.reference.reference_forces(), &self.weights),
                     vec![c.ur, c.usl, c.dp, c.mr, c.shr],
                 );
-                (e, Some(keep(&r)))
+                (e, Some(r))
             }
             Err(e) => (Evaluation::failure(format!("FE passage: {e}")), None),
         }
@@ -282,7 +280,7 @@ impl Problem for ElasticityProblem {
     }
 
     fn evaluate(&self, x: &[f64]) -> Evaluation {
-        self.evaluate_model(self.model_at(x), &mut |_| ()).0
+        self.evaluate_model(self.model_at(x)).0
     }
 
     fn name(&self) -> String {
@@ -335,7 +333,7 @@ impl ModelProblem for ElasticityProblem {
 impl ElasticityProblem {
     /// [`ModelProblem::evaluate_detailed`] of a model (or the reason there is none).
     fn detailed_run(&self, model: Result<TrackModel, ProblemError>) -> Detailed {
-        let (evaluation, run) = match self.evaluate_model(model, &mut |r| r.clone()) {
+        let (evaluation, run) = match self.evaluate_model(model) {
             (e, Some(r)) => (e, r),
             (e, None) => {
                 return Detailed {
