@@ -53,6 +53,12 @@ pub struct Sample {
     pub flangeway_mm: Option<f64>,
     /// Position of the through route's running edge (gauge change), mm.
     pub gauge_change_mm: Option<f64>,
+    /// Smallest convex radius of curvature of the nose top in the contact band (the gauge
+    /// side, down to 5 mm below the top), mm; `null` without a nose above the gauge line or
+    /// where the band is flat.
+    pub nose_min_radius_mm: Option<f64>,
+    /// Where that radius is, y in mm (track coordinates).
+    pub nose_min_radius_y_mm: Option<f64>,
 }
 
 /// A rail body in the `--at` report.
@@ -93,6 +99,7 @@ pub struct ConstraintReport {
 /// Samples the derived quantities at `x` (m) of any geometry.
 pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
     let mm = |v: Option<f64>| v.map(|v| round(v * 1e3, 4));
+    let sharp = g.nose_sharpness(x);
     Sample {
         x_mm: round(x * 1e3, 6),
         nose_width_mm: mm(g.nose_width(x)),
@@ -101,6 +108,8 @@ pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
         vdbwn_mm: mm(g.vdbwn(x)),
         flangeway_mm: mm(g.flangeway(x)),
         gauge_change_mm: mm(g.gauge_change(x)),
+        nose_min_radius_mm: mm(sharp.map(|s| s.radius).filter(|r| r.is_finite())),
+        nose_min_radius_y_mm: mm(sharp.filter(|s| s.radius.is_finite()).map(|s| s.y)),
     }
 }
 
@@ -238,20 +247,21 @@ pub fn run(a: GeometryArgs) -> CmdResult {
     let mut s = crossing.join("\n") + "\n";
     let _ = writeln!(
         s,
-        "{:>9} {:>9} {:>9} {:>9} {:>9} {:>10}   (mm)",
-        "x", "nose w", "nose top", "wing top", "VDBWN", "flangeway"
+        "{:>9} {:>9} {:>9} {:>9} {:>9} {:>10} {:>9}   (mm)",
+        "x", "nose w", "nose top", "wing top", "VDBWN", "flangeway", "radius"
     );
     let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.3}"));
     for p in &samples {
         let _ = writeln!(
             s,
-            "{:>9.1} {:>9} {:>9} {:>9} {:>9} {:>10}",
+            "{:>9.1} {:>9} {:>9} {:>9} {:>9} {:>10} {:>9}",
             p.x_mm,
             f(p.nose_width_mm),
             f(p.nose_top_mm),
             f(p.wing_top_mm),
             f(p.vdbwn_mm),
-            f(p.flangeway_mm)
+            f(p.flangeway_mm),
+            f(p.nose_min_radius_mm)
         );
     }
     Ok(s)
@@ -271,6 +281,14 @@ fn at_text(r: &AtReport) -> String {
     let _ = writeln!(s, "  VDBWN          {}", f(p.vdbwn_mm));
     let _ = writeln!(s, "  flangeway      {}", f(p.flangeway_mm));
     let _ = writeln!(s, "  gauge change   {}", f(p.gauge_change_mm));
+    let _ = writeln!(
+        s,
+        "  nose radius    {}{}",
+        f(p.nose_min_radius_mm),
+        p.nose_min_radius_y_mm.map_or(String::new(), |y| format!(
+            " (smallest in the contact band, at y = {y:.2} mm)"
+        ))
+    );
     let _ = writeln!(s, "  bodies:");
     for b in &r.bodies {
         let (lo, hi) = b

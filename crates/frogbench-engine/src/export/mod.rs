@@ -349,8 +349,12 @@ pub fn crossing_type(c: &Crossing) -> String {
         ResolvedSection::BSpline { .. } => "B-spline nose",
     };
     let interp = match d.interpolation {
-        Interpolation::Linear => "linear",
-        Interpolation::Pchip => "PCHIP",
+        Interpolation::Thesis => format!(
+            "linear, profiles every {} mm, cubic spline",
+            fmt_num(d.profile_spacing * 1e3, 3)
+        ),
+        Interpolation::Linear => "linear".into(),
+        Interpolation::Pchip => "PCHIP".into(),
     };
     format!(
         "fixed common crossing 1:{}, {} rail, {incl}, {nose} ({interp} along x)",

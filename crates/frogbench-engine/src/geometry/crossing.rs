@@ -6,6 +6,7 @@ use super::head::HeadShape;
 use super::height::Longitudinal;
 use super::resolve::{ResolvedDesign, ResolvedSection};
 use super::section::{half_section, Shape, N_HALF};
+use super::spline::SplineKnots;
 use super::{Body, BodyKind, CrossingGeometry, GeometryError, GAUGE_LINE_DEPTH};
 use crate::profile::rail;
 use crate::profile::{Profile, ProfileKind};
@@ -63,6 +64,80 @@ pub struct Crossing {
     /// The rail head in track position (gauge point at y = 0, top at z = 0), inclined.
     rail: Profile,
     tilt: Option<Tilt>,
+    /// The thesis' construction: the nose surface through the generated profiles.
+    surface: Option<Surface>,
+}
+
+/// The nose surface of the thesis' construction: the generated profiles (their points in
+/// track coordinates, all of one structure) and, per coordinate, the second derivatives of the
+/// cubic spline along x through them (Paper C 4: "the 3D surface of the crossing rail was
+/// generated ... by using the third-order interpolating spline functions").
+#[derive(Debug, Clone)]
+struct Surface {
+    knots: SplineKnots,
+    /// Coordinates per profile, `[y0, z0, y1, z1, ...]`, m.
+    values: Vec<Vec<f64>>,
+    /// Second derivatives along x of each coordinate, per profile, 1/m.
+    second: Vec<Vec<f64>>,
+    breaks: Vec<usize>,
+}
+
+impl Surface {
+    /// The surface through the profiles of `c` at the knots, or why a profile cannot be used.
+    fn new(c: &Crossing, knots: SplineKnots) -> Result<Surface, GeometryError> {
+        let mut values = Vec::with_capacity(knots.knots().len());
+        let mut breaks = Vec::new();
+        for &x in knots.knots() {
+            let (pts, b) = c.nose_points(x);
+            if values
+                .first()
+                .is_some_and(|v: &Vec<f64>| v.len() != 2 * pts.len())
+            {
+                return Err(GeometryError::Invalid {
+                    variable: "profile_spacing_mm".into(),
+                    value: x * 1e3,
+                    why: "the generated nose profiles change their structure at this x (mm)".into(),
+                });
+            }
+            breaks = b;
+            values.push(pts.iter().flatten().copied().collect());
+        }
+        let width = values.first().map_or(0, Vec::len);
+        let mut second = vec![vec![0.0; width]; values.len()];
+        let mut series = vec![0.0; values.len()];
+        for j in 0..width {
+            for (s, v) in series.iter_mut().zip(&values) {
+                *s = v[j];
+            }
+            for (m, d) in second.iter_mut().zip(knots.second_derivatives(&series)) {
+                m[j] = d;
+            }
+        }
+        Ok(Surface {
+            knots,
+            values,
+            second,
+            breaks,
+        })
+    }
+
+    /// The profile points at `x` (m) and its breaks; `None` outside the profiles.
+    fn at(&self, x: f64) -> Option<(Vec<[f64; 2]>, Vec<usize>)> {
+        let (k, w) = self.knots.weights(x)?;
+        let (v0, v1, m0, m1) = (
+            &self.values[k],
+            &self.values[k + 1],
+            &self.second[k],
+            &self.second[k + 1],
+        );
+        let pts = (0..v0.len() / 2)
+            .map(|i| {
+                let c = |j: usize| w[0] * v0[j] + w[1] * v1[j] + w[2] * m0[j] + w[3] * m1[j];
+                [c(2 * i), c(2 * i + 1)]
+            })
+            .collect();
+        Some((pts, self.breaks.clone()))
+    }
 }
 
 impl Crossing {
@@ -106,14 +181,18 @@ impl Crossing {
             })
         };
         let head_shape = HeadShape::new(head, GAUGE_LINE_DEPTH);
-        let c = Crossing {
+        let mut c = Crossing {
             long: Longitudinal::new(&design, head_shape.half_width),
             head: head_shape,
             design,
             shape,
             rail,
             tilt,
+            surface: None,
         };
+        if let Some(knots) = c.long.surface.clone() {
+            c.surface = Some(Surface::new(&c, knots)?);
+        }
         let n = crate::num::ceil_index(c.long.x_end / CHECK_STEP, crate::num::MAX_GRID);
         for i in 0..=n {
             let x = (i as f64 * CHECK_STEP).min(c.long.x_end);
@@ -173,8 +252,26 @@ impl Crossing {
         matches!(self.zone(x), Zone::Throat | Zone::Nose).then(|| self.long.wing_edge(x))
     }
 
-    /// The nose cross-section at `x` (m, `0 <= x <= x_end`) in track coordinates.
+    /// The nose cross-section at `x` (m, `0 <= x <= x_end`) in track coordinates: in the
+    /// thesis' construction the spline through the generated profiles, else the section built
+    /// at `x`.
     pub fn nose_profile(&self, x: f64) -> Result<Profile, GeometryError> {
+        let (pts, breaks) = match self.surface.as_ref().and_then(|s| s.at(x)) {
+            Some(p) => p,
+            None => self.nose_points(x),
+        };
+        Profile::new("nose", ProfileKind::Rail, pts, &breaks).map_err(|source| {
+            GeometryError::Profile {
+                what: "nose",
+                x_mm: x * 1e3,
+                source,
+            }
+        })
+    }
+
+    /// The points and break indices of the nose cross-section built at `x` (m), in track
+    /// coordinates.
+    fn nose_points(&self, x: f64) -> (Vec<[f64; 2]>, Vec<usize>) {
         let l = &self.long;
         let h = l.nose_height(x);
         let rf = l.foot_half_width(x);
@@ -233,13 +330,7 @@ impl Crossing {
                 *p = t.apply(*p);
             }
         }
-        Profile::new("nose", ProfileKind::Rail, pts, &breaks).map_err(|source| {
-            GeometryError::Profile {
-                what: "nose",
-                x_mm: x * 1e3,
-                source,
-            }
-        })
+        (pts, breaks)
     }
 
     /// The wing-rail cross-section at `x` (m) in track coordinates.

@@ -64,14 +64,23 @@ impl RailName {
     }
 }
 
-/// How values at the control sections are interpolated along the track.
+/// How the crossing is built between the control sections along the track.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Interpolation {
-    /// Piecewise linear (the thesis' interpolation of control sections; C0 along x).
-    Linear,
-    /// Shape-preserving cubic (PCHIP, Fritsch-Carlson); C1 along x, no overshoot.
+    /// The thesis' construction (the default): heights and section parameters linear between
+    /// control sections, the blend towards the rail head linear between V and IV, profiles
+    /// generated every `profile_spacing_mm` (15 mm, Paper D Table D-1) and the surface between
+    /// them a cubic interpolating spline through those profiles (Paper C 4, Paper A's VI-Rail
+    /// model). C2 along x.
     #[default]
+    Thesis,
+    /// Piecewise linear between the control sections, sections built at every x (C0 along x:
+    /// slope breaks at the control sections).
+    Linear,
+    /// Shape-preserving cubic (PCHIP, Fritsch-Carlson) between the control sections, sections
+    /// built at every x; C1 along x, no overshoot. An engineering choice: it lifts the nose
+    /// above the linear chord between control sections (docs/geometry.md section 3).
     Pchip,
 }
 
@@ -196,9 +205,14 @@ pub struct CrossingDesign {
     /// line of the through route. Default `-alpha * flangeway_mm`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub knuckle_mm: Option<f64>,
-    /// Interpolation of heights and section parameters between control sections.
+    /// Construction of the crossing between control sections.
     #[serde(default)]
     pub interpolation: Interpolation,
+    /// Spacing of the generated profiles of the thesis' construction, mm (default 15, Paper D
+    /// Table D-1; 5..100). Each interval between control sections is divided into equal parts
+    /// no longer than this; unused by `linear` and `pchip`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile_spacing_mm: Option<f64>,
     /// Positions of the control sections, mm.
     #[serde(default)]
     pub control_x_mm: ControlPositionsMm,
@@ -267,6 +281,17 @@ impl CrossingDesign {
     /// Parses a design from TOML text (no validation; see [`CrossingDesign::resolve`]).
     pub fn from_toml_str(text: &str) -> Result<CrossingDesign, GeometryError> {
         toml::from_str(text).map_err(|e| GeometryError::Toml(e.to_string()))
+    }
+
+    /// This design built by the construction rules of `other` (its interpolation along the
+    /// track and profile spacing): a reference compared with `other` must be built as it is,
+    /// or the objective measures the construction instead of the design.
+    pub fn built_like(&self, other: &CrossingDesign) -> CrossingDesign {
+        CrossingDesign {
+            interpolation: other.interpolation,
+            profile_spacing_mm: other.profile_spacing_mm,
+            ..self.clone()
+        }
     }
 
     /// The design as TOML text.

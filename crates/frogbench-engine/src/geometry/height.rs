@@ -2,12 +2,16 @@
 //! rail head, wing-rail path and raise, all as smooth functions of `x` (m).
 //!
 //! Every quantity that shapes a cross-section is interpolated along `x` with the design's
-//! interpolation (PCHIP by default: C1 and monotone between monotone data), and the blend
-//! towards the rail head uses a C1 smoothstep, so the surface has no steps or dimples between
-//! control sections and the contact does not chatter.
+//! construction. The thesis' (the default): linear between the control sections and a linear
+//! blend towards the rail head, sampled at the profile spacing and joined by a cubic spline
+//! (the same spline the nose surface is built with, so the derived quantities are those of
+//! the surface). PCHIP: C1 and monotone between monotone data, with a C1 smoothstep blend.
+//! Linear: the control values joined by straight lines, the smoothstep blend.
 
+use super::design::Interpolation;
 use super::interp::{smoothstep, Interp1};
 use super::resolve::{ResolvedDesign, ResolvedSection};
+use super::spline::{sample_positions, SplineKnots};
 
 /// Longitudinal description of a parametric crossing, SI.
 #[derive(Debug, Clone, PartialEq)]
@@ -21,16 +25,44 @@ pub(crate) struct Longitudinal {
     /// End of the nose (section IV), m.
     pub x_end: f64,
     /// Nose top above the gauge line, m, over x.
-    pub height: Interp1,
+    pub height: Along,
     /// Semi-ellipse only: foot half-width `a(x)` on the gauge line, m.
-    pub foot: Option<Interp1>,
+    pub foot: Option<Along>,
     /// Where the blend towards the rail head starts, m (III for the semi-ellipse, V for the
     /// B-spline); it ends at IV.
     pub blend_start: f64,
     /// Wing-rail raise, m, over x (0 at the knuckle).
-    pub raise: Interp1,
+    pub raise: Along,
     /// Half width of the rail head at the gauge line, m: the nose centre line at IV.
     pub head_half_width: f64,
+    /// The thesis' construction: the positions of the generated profiles that carry the nose
+    /// surface's spline, from the first one whose top is above the gauge line to IV (`None`
+    /// for the other constructions).
+    pub surface: Option<SplineKnots>,
+}
+
+/// A quantity along x: its interpolant between the control sections and, in the thesis'
+/// construction, the spline through its values at the profiles (which it follows from the
+/// first profile on).
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Along {
+    control: Interp1,
+    spline: Option<Interp1>,
+}
+
+impl Along {
+    fn new(control: Interp1, knots: Option<&SplineKnots>) -> Along {
+        let spline = knots.map(|k| control.sampled(k));
+        Along { control, spline }
+    }
+
+    /// Value at `x` (m).
+    pub(crate) fn eval(&self, x: f64) -> f64 {
+        match &self.spline {
+            Some(s) if x >= s.knots()[0] => s.eval(x),
+            _ => self.control.eval(x),
+        }
+    }
 }
 
 impl Longitudinal {
@@ -52,16 +84,36 @@ impl Longitudinal {
         let mut rv = vec![0.0];
         rv.extend_from_slice(&d.wing_raise);
         let raise = Interp1::new(&rx, &rv, kind);
+        // The thesis' profiles: those whose nose top is above the gauge line carry the surface
+        // (below it the section is the flanks cut flat, of another point structure, and no
+        // wheel reaches it); the wing raise is sampled at every profile from the knuckle on.
+        let (surface, raise_knots) = if kind == Interpolation::Thesis {
+            let all = sample_positions(&xs, d.profile_spacing);
+            let first = all
+                .iter()
+                .position(|&x| x > 0.0 && height.eval(x) > 0.0)
+                .unwrap_or(all.len() - 1)
+                .min(all.len() - 2);
+            let mut wx = vec![d.knuckle];
+            wx.extend_from_slice(&all);
+            (
+                Some(SplineKnots::new(all[first..].to_vec())),
+                Some(SplineKnots::new(wx)),
+            )
+        } else {
+            (None, None)
+        };
         Longitudinal {
             alpha: d.alpha,
             flangeway: d.flangeway,
             x_knuckle: d.knuckle,
             x_end,
-            height,
-            foot,
+            height: Along::new(height, surface.as_ref()),
+            foot: foot.map(|f| Along::new(f, surface.as_ref())),
             blend_start,
-            raise,
+            raise: Along::new(raise, raise_knots.as_ref()),
             head_half_width,
+            surface,
         }
     }
 
@@ -92,9 +144,15 @@ impl Longitudinal {
         self.height.eval(x)
     }
 
-    /// Blend weight towards the rail head (0 before the blend zone, 1 at IV).
+    /// Blend weight towards the rail head (0 before the blend zone, 1 at IV): linear in the
+    /// thesis' construction (the control section and the rail head interpolated linearly,
+    /// Paper C 4; the spline through the profiles rounds its ends), a C1 smoothstep otherwise.
     pub(crate) fn blend(&self, x: f64) -> f64 {
-        smoothstep(self.blend_start, self.x_end, x)
+        if self.surface.is_some() {
+            ((x - self.blend_start) / (self.x_end - self.blend_start)).clamp(0.0, 1.0)
+        } else {
+            smoothstep(self.blend_start, self.x_end, x)
+        }
     }
 
     /// Running edge (gauge point) of the wing rail, m: 0 before the knuckle, then a straight

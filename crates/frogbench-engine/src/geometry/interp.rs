@@ -1,11 +1,16 @@
-//! One-dimensional interpolation along the track: piecewise linear, or the shape-preserving
+//! One-dimensional interpolation along the track: piecewise linear; the shape-preserving
 //! piecewise cubic Hermite interpolant (PCHIP, Fritsch and Carlson 1980, with the end slopes
-//! and harmonic-mean interior slopes of Fritsch and Butland 1984, as in MATLAB's `pchip`).
+//! and harmonic-mean interior slopes of Fritsch and Butland 1984, as in MATLAB's `pchip`); or
+//! the thesis' construction, linear between the control sections, sampled at the profile
+//! spacing and joined by a cubic interpolating spline (Paper C 4, Paper D Table D-1).
 //!
-//! PCHIP is C1, never overshoots the data and is monotone wherever the data are, which is what
-//! a nose height profile needs (no dimples between control sections, Paper C 5.4).
+//! PCHIP is C1, never overshoots the data and is monotone wherever the data are (no dimples
+//! between control sections, Paper C 5.4). The thesis' spline is C2, follows the linear
+//! interpolation except within a few samples of a control section, and rounds the slope breaks
+//! there with an overshoot of a few micrometres.
 
 use super::design::Interpolation;
+use super::spline::SplineKnots;
 
 /// An interpolant through `(x[k], y[k])` with constant extension outside `[x_0, x_last]`.
 /// Units are those of the data.
@@ -13,21 +18,43 @@ use super::design::Interpolation;
 pub struct Interp1 {
     x: Vec<f64>,
     y: Vec<f64>,
-    /// Slopes dy/dx at the knots (zero for the linear kind, unused).
+    /// PCHIP: slopes dy/dx at the knots; spline: second derivatives; linear: unused zeros.
     d: Vec<f64>,
-    kind: Interpolation,
+    method: Method,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+enum Method {
+    Linear,
+    Pchip,
+    Spline(SplineKnots),
 }
 
 impl Interp1 {
-    /// Builds the interpolant; `x` must be strictly increasing and as long as `y` (>= 1).
+    /// Builds the interpolant; `x` must be strictly increasing and as long as `y` (>= 1). The
+    /// thesis' kind is linear between the knots here; [`Interp1::sampled`] adds its spline.
     pub fn new(x: &[f64], y: &[f64], kind: Interpolation) -> Interp1 {
         let n = x.len().min(y.len());
         let (x, y) = (x[..n].to_vec(), y[..n].to_vec());
-        let d = match kind {
-            Interpolation::Linear => vec![0.0; n],
-            Interpolation::Pchip => pchip_slopes(&x, &y),
+        let (d, method) = match kind {
+            Interpolation::Linear | Interpolation::Thesis => (vec![0.0; n], Method::Linear),
+            Interpolation::Pchip => (pchip_slopes(&x, &y), Method::Pchip),
         };
-        Interp1 { x, y, d, kind }
+        Interp1 { x, y, d, method }
+    }
+
+    /// The cubic interpolating spline through this interpolant's values at the knots of
+    /// `samples` (natural start, zero slope at the last sample; module `spline`).
+    pub(crate) fn sampled(&self, samples: &SplineKnots) -> Interp1 {
+        let x = samples.knots().to_vec();
+        let y: Vec<f64> = x.iter().map(|&v| self.eval(v)).collect();
+        let d = samples.second_derivatives(&y);
+        Interp1 {
+            x,
+            y,
+            d,
+            method: Method::Spline(samples.clone()),
+        }
     }
 
     /// The knots.
@@ -60,12 +87,13 @@ impl Interp1 {
         let k = self.x.partition_point(|&xk| xk <= x).clamp(1, n - 1) - 1;
         let (x0, x1, y0, y1) = (self.x[k], self.x[k + 1], self.y[k], self.y[k + 1]);
         let h = x1 - x0;
-        match self.kind {
-            Interpolation::Linear => {
+        match &self.method {
+            Method::Linear => {
                 let s = (y1 - y0) / h;
                 (y0 + s * (x - x0), s)
             }
-            Interpolation::Pchip => {
+            Method::Spline(knots) => knots.eval_d(&self.y, &self.d, x),
+            Method::Pchip => {
                 let t = (x - x0) / h;
                 let (d0, d1) = (self.d[k] * h, self.d[k + 1] * h);
                 let t2 = t * t;

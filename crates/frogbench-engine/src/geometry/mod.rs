@@ -29,6 +29,8 @@ mod measured_split;
 pub mod plot;
 mod resolve;
 mod section;
+mod smooth;
+mod spline;
 
 pub use constraints::{
     check, check_geometry, impact_width, Constraint, DENT_TOL, MIN_FLANGEWAY, MIN_IMPACT_WIDTH,
@@ -44,7 +46,10 @@ pub use interp::Interp1;
 pub use measured::{MeasuredCrossing, MeasuredSource};
 pub use measured_split::{groove, nose_and_wing, MIN_GROOVE_DEPTH};
 pub use resolve::{ResolvedDesign, ResolvedSection, SECTION_NAMES};
-pub use section::{bspline_control_points, bspline_point, BSPLINE_KNOTS};
+pub use section::{
+    bspline_control_points, bspline_point, control_points_with, Exchange, BSPLINE_KNOTS,
+};
+pub use smooth::{nose_sharpness, SectionSharpness, CONTACT_BAND_DEPTH, MIN_SECTION_RADIUS};
 
 use crate::profile::rail::RailError;
 use crate::profile::{Profile, ProfileError};
@@ -215,6 +220,13 @@ pub trait CrossingGeometry: Send + Sync {
     /// m (thesis 7.3.1, Paper D 5.4); positive while the nose is below the wing.
     fn vdbwn(&self, x: f64) -> Option<f64> {
         Some(self.wing_top(x)? - self.nose_top(x)?)
+    }
+
+    /// The sharpest point of the nose's running surface in the contact band at `x` (m): its
+    /// smallest convex radius of curvature, m, and where it is; `None` without a nose or where
+    /// the nose is below the gauge-point line.
+    fn nose_sharpness(&self, x: f64) -> Option<SectionSharpness> {
+        nose_sharpness(&self.bodies_at(x))
     }
 }
 

@@ -39,8 +39,11 @@ pub struct ResolvedDesign {
     pub flangeway: f64,
     /// Knuckle position, m (negative).
     pub knuckle: f64,
-    /// Interpolation along the track.
+    /// Construction along the track.
     pub interpolation: Interpolation,
+    /// Spacing of the generated profiles of the thesis' construction, m (at most; each
+    /// interval between control sections is divided into equal parts).
+    pub profile_spacing: f64,
     /// Control-section positions I, II, III, V, IV, m from TP.
     pub x_sections: [f64; 5],
     /// Nose top above the gauge line at I, II, III, V, IV, m.
@@ -50,6 +53,10 @@ pub struct ResolvedDesign {
     /// Cross-section parameters.
     pub section: ResolvedSection,
 }
+
+/// Default spacing of the generated profiles of the thesis' construction, mm: Paper D
+/// Table D-1 ("-225 ~ 1050: 15 mm, parameterised nose rail (changing profile) + wing rail").
+pub const DEFAULT_PROFILE_SPACING_MM: f64 = 15.0;
 
 /// Names of the control sections in x order.
 pub const SECTION_NAMES: [&str; 5] = ["I", "II", "III", "V", "IV"];
@@ -217,6 +224,13 @@ impl CrossingDesign {
             flangeway: f * 1e-3,
             knuckle: knuckle * 1e-3,
             interpolation: self.interpolation,
+            profile_spacing: in_bounds(
+                "profile_spacing_mm",
+                self.profile_spacing_mm
+                    .unwrap_or(DEFAULT_PROFILE_SPACING_MM),
+                5.0,
+                100.0,
+            )? * 1e-3,
             x_sections: xs_mm.map(|v| v * 1e-3),
             heights: hm.map(|v| v * 1e-3),
             wing_raise: raise,

@@ -28,10 +28,15 @@ pub(crate) const N_HALF: usize = 40;
 /// - P is the corner where the 1:25 line from P0 meets the 4:1 line from P5.
 /// - P1 is on P0-P with |P0 P1| / |P0 P| = 1/4, lifted to the level of P0 (flat top).
 /// - P4 is on P5-P with |P5 P4| / |P5 P| = 1/5.
-/// - P2 has the lateral position of the point on P0-P at distance |P5 P| from P when
-///   |P0 P| > |P5 P|, else that of P0; its height is `h - tan_gamma * r`. Where that lies
-///   left of P1, P2 moves right onto P1's vertical line at the same height (Paper D swaps
-///   P1 and P2 instead, which makes the section jump where P2 passes P1).
+/// - P2 has the lateral position `r2` of the point on P0-P at distance |P5 P| from P when
+///   |P0 P| > |P5 P|, else that of P0 (`r2 = 0`); its height is `h - tan_gamma * r2`.
+/// - Paper D exchanges P1 and P2 where P2 lies left of P1 (`r2 < r1`). Here the two inner
+///   control points are `Q1 = (min(r1, r2), h)`, on P0's level, and
+///   `Q2 = (max(r2, r1 + r2 / 3), h - tan_gamma * r2)`: Paper D's exchanged pair at `r2 = 0`
+///   (a double point at the top centre P0, then P1), Paper D's P1, P2 wherever
+///   `r2 >= 1.5 r1` (e.g. section V of the reference), and in between continuous, with the two
+///   points at least `r2 / 3` apart, so the section neither jumps nor bends sharply where P2
+///   passes P1 ([`Exchange`], docs/geometry.md section 4).
 /// - M is the midpoint of P0-P5 (choice, see docs/geometry.md); P3 = P + lambda (M - P).
 ///
 /// Degenerate sections keep P inside the quadrant: the top slope is reduced to
@@ -44,6 +49,33 @@ pub fn bspline_control_points(
     lambda: f64,
     tan_gamma: f64,
 ) -> [[f64; 2]; 6] {
+    control_points_with(Exchange::Continuous, height, half_width, lambda, tan_gamma)
+}
+
+/// How the two inner control points are placed where P2 comes near or left of P1.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Exchange {
+    /// Paper D 4 taken literally: P1, P2 where P2 is right of P1, exchanged (P2, P1) where it
+    /// is left of it. The exchanged P2 lies below P0's level, so the top centre falls at
+    /// `tan_gamma` on both sides, and the section jumps where P2 passes P1 (74 micrometres at
+    /// 467 mm on the 1:15 reference); just right of P1, P2 stands almost below it and the curve
+    /// bends with a 2.5 mm radius. Kept to measure what [`Exchange::Continuous`] changes.
+    PaperD,
+    /// `Q1 = (min(r1, r2), h)`, `Q2 = (max(r2, r1 + r2 / 3), h - tan_gamma r2)`: equal to
+    /// Paper D at `r2 = 0` (its exchanged pair, a double point at P0) and for `r2 >= 1.5 r1`
+    /// (its unexchanged pair), continuous in between, a flat top, and the two points apart by
+    /// at least `r2 / 3`: no double point away from P0.
+    Continuous,
+}
+
+/// [`bspline_control_points`] with the exchange rule `exchange`; units as there.
+pub fn control_points_with(
+    exchange: Exchange,
+    height: f64,
+    half_width: f64,
+    lambda: f64,
+    tan_gamma: f64,
+) -> [[f64; 2]; 6] {
     let (h, rf) = (height, half_width);
     let s_top = TOP_SLOPE.min(0.5 * h / rf);
     let s_flank = FLANK_SLOPE.max(2.0 * h / rf);
@@ -51,21 +83,22 @@ pub fn bspline_control_points(
     let p5 = [rf, 0.0];
     let rp = (s_flank * rf - h) / (s_flank - s_top);
     let p = [rp, h - s_top * rp];
-    let p1 = [0.25 * rp, h];
+    let r1 = 0.25 * rp;
     let p4 = [rf + 0.2 * (p[0] - rf), 0.2 * p[1]];
     let l0 = (p[0] - p0[0]).hypot(p[1] - p0[1]);
     let l5 = (p[0] - p5[0]).hypot(p[1] - p5[1]);
     let r2 = if l0 > l5 { rp * (1.0 - l5 / l0) } else { 0.0 };
     // With the reference gamma (1:25) P2 stays on the line P0-P, also where s_top is reduced.
     let tan_g = tan_gamma * (s_top / TOP_SLOPE);
-    // Paper D swaps P1 and P2 when P2 lies left of P1; that makes the section jump where
-    // P2 passes P1 (the two have different heights there). P2 is moved onto P1's vertical
-    // line instead, at its own height: continuous, and P2 = P1 when P2 would be at P0
-    // (docs/geometry.md).
-    let p2 = [r2.max(p1[0]), h - tan_g * r2];
+    let (p1, p2) = ([r1, h], [r2, h - tan_g * r2]);
+    let (q1, q2) = match exchange {
+        Exchange::PaperD if r2 >= r1 => (p1, p2),
+        Exchange::PaperD => (p2, p1),
+        Exchange::Continuous => ([r1.min(r2), h], [r2.max(r1 + r2 / 3.0), p2[1]]),
+    };
     let m = [0.5 * rf, 0.5 * h];
     let p3 = [p[0] + lambda * (m[0] - p[0]), p[1] + lambda * (m[1] - p[1])];
-    [p0, p1, p2, p3, p4, p5]
+    [p0, q1, q2, p3, p4, p5]
 }
 
 /// The point at parameter `t` (0..1) of the cubic B-spline with control points `ctrl` and the
