@@ -264,7 +264,8 @@ pub struct App {
     pub design_inputs: Option<Session>,
 }
 
-/// The reference design of a session: the shipped reference design of the same name
+/// The reference design of a session, built by the session's construction rules
+/// ([`CrossingDesign::built_like`]): the shipped reference design of the same name
 /// (`profiles/crossings/`) when the crossing's name is one; else the session's
 /// `run.reference_design` when it names one (for "auto" the shipped design of the same
 /// family, crossing angle and rail, as the optimisation problems normalise by it, so that an
@@ -276,6 +277,7 @@ pub fn reference_for(session: &Session) -> CrossingDesign {
         .iter()
         .find(|(n, _)| *n == design.name)
         .and_then(|(n, _)| reference_design(n).ok())
+        .map(|d| d.built_like(design))
         .or_else(|| {
             frogbench_engine::run::assess::reference_of(session)
                 .ok()

@@ -88,7 +88,7 @@ fn interrupted(
     for (run, v) in r.runs.iter().zip(&r.values) {
         let _ = writeln!(
             s,
-            "  {run:?}  pressure {:.4} MPa  T-gamma {:.4} N  impact {:.1} mm",
+            "  {run:?}  max elastic contact pressure S {:.4} MPa  T-gamma {:.4} N  impact {:.1} mm",
             v[0], v[1], v[2]
         );
     }

@@ -96,6 +96,50 @@ pub struct ConstraintReport {
     pub feasible: bool,
 }
 
+/// The sharpest nose section where the nose can carry the wheel, in the `--check` report.
+#[derive(Debug, Serialize)]
+pub struct Smoothness {
+    /// Smallest convex radius of curvature of the nose top in the contact band, mm (`null`
+    /// when no section has one).
+    pub min_radius_mm: Option<f64>,
+    /// Where, mm from TP.
+    pub x_mm: Option<f64>,
+    /// The radius below which a section is reported as sharp, mm.
+    pub threshold_mm: f64,
+    /// Whether the sharpest section is below the threshold (a warning, not a constraint).
+    pub sharp: bool,
+}
+
+impl Smoothness {
+    fn text(&self) -> String {
+        match (self.min_radius_mm, self.x_mm) {
+            (Some(r), Some(x)) if self.sharp => format!(
+                "warning: the nose section at {x:.0} mm bends with a radius of {r:.2} mm in the \
+                 contact band, sharper than {:.0} mm: expect a concentrated contact pressure \
+                 there (docs/geometry.md 4)",
+                self.threshold_mm
+            ),
+            (Some(r), Some(x)) => format!(
+                "Smoothness: the sharpest nose section where the wheel can land is at {x:.0} mm, \
+                 radius {r:.2} mm (sharp below {:.0} mm)",
+                self.threshold_mm
+            ),
+            _ => "Smoothness: no nose section where the wheel can land".into(),
+        }
+    }
+}
+
+fn smoothness(g: &dyn CrossingGeometry) -> Smoothness {
+    let s = frogbench_engine::geometry::sharpest_section(g);
+    let threshold = frogbench_engine::geometry::MIN_SECTION_RADIUS;
+    Smoothness {
+        min_radius_mm: s.map(|(_, s)| round(s.radius * 1e3, 4)),
+        x_mm: s.map(|(x, _)| round(x * 1e3, 3)),
+        threshold_mm: threshold * 1e3,
+        sharp: s.is_some_and(|(_, s)| s.radius < threshold),
+    }
+}
+
 /// Samples the derived quantities at `x` (m) of any geometry.
 pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
     let mm = |v: Option<f64>| v.map(|v| round(v * 1e3, 4));
@@ -189,10 +233,16 @@ pub fn run(a: GeometryArgs) -> CmdResult {
             })
             .collect();
         let feasible = c.iter().all(|c| c.feasible);
+        let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+            .map_err(CliError::input)?;
+        let smooth = smoothness(geo.as_ref());
         if a.json {
-            return to_json(
-                &serde_json::json!({ "crossing": crossing, "feasible": feasible, "constraints": c }),
-            );
+            return to_json(&serde_json::json!({
+                "crossing": crossing,
+                "feasible": feasible,
+                "constraints": c,
+                "smoothness": smooth,
+            }));
         }
         let mut s = crossing.join("\n") + "\n";
         let _ = writeln!(s, "Geometric constraints (feasible when g <= 1):");
@@ -209,6 +259,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
                 "INFEASIBLE design"
             }
         );
+        let _ = writeln!(s, "{}", smooth.text());
         return Ok(s);
     }
     let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)

@@ -62,7 +62,8 @@ pub struct SimulateReport {
     pub max_normal_force_kn: f64,
     /// Where, mm from TP.
     pub max_normal_force_x_mm: f64,
-    /// Largest filtered contact pressure S (Hertz p0), MPa.
+    /// Largest filtered S, the maximum elastic contact pressure of a patch (the session's
+    /// normal contact model), MPa.
     pub max_pressure_mpa: f64,
     /// Where, mm from TP.
     pub max_pressure_x_mm: f64,
@@ -225,7 +226,7 @@ fn human(r: &SimulateReport) -> String {
     );
     let _ = writeln!(
         s,
-        "  max pressure S     {:9.0} MPa  at {:7.0} mm",
+        "  max elastic contact pressure S {:9.0} MPa  at {:7.0} mm",
         r.max_pressure_mpa, r.max_pressure_x_mm
     );
     let _ = writeln!(s, "  max T-gamma        {:9.1} N", r.max_t_gamma_n);

@@ -203,7 +203,8 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
     let Some(r) = app.result.as_deref() else {
         let (text, _) = super::run_text(app);
         frame.render_widget(
-            Paragraph::new(text).block(Block::bordered().title("Contact pressure S along x")),
+            Paragraph::new(text)
+                .block(Block::bordered().title("Max. elastic contact pressure S along x")),
             area,
         );
         return;

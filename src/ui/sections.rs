@@ -7,7 +7,7 @@ use super::{Role, Theme};
 use crate::app::App;
 use frogbench_engine::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
-    GAUGE_LINE_DEPTH,
+    GAUGE_LINE_DEPTH, MIN_SECTION_RADIUS,
 };
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -156,6 +156,19 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
     let vdbwn = c
         .vdbwn(x)
         .map_or(String::new(), |v| format!(" VDBWN {:.1}", v * 1e3));
+    // The nose's smallest radius of curvature in the contact band, flagged below the
+    // threshold of docs/geometry.md section 4.
+    let radius = c
+        .nose_sharpness(x)
+        .filter(|s| s.radius.is_finite())
+        .map_or(String::new(), |s| {
+            let sharp = if s.radius < MIN_SECTION_RADIUS {
+                " SHARP"
+            } else {
+                ""
+            };
+            format!(" R {:.1}{sharp}", s.radius * 1e3)
+        });
     let keys = of.unwrap_or_default();
     let measured = if app.session.profiles.measured_crossing.is_empty() {
         ""
@@ -176,9 +189,9 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
     });
     let title = super::fit::first_fitting(
         &[
-            format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}{measured}"),
-            format!("x {x_mm:.0} mm{vdbwn}{plan}{keys}"),
-            format!("x {x_mm:.0}{vdbwn}{keys}"),
+            format!("x {x_mm:.0} mm{vdbwn}{radius}{plan}{keys}{measured}"),
+            format!("x {x_mm:.0} mm{vdbwn}{radius}{plan}{keys}"),
+            format!("x {x_mm:.0}{vdbwn}{radius}{keys}"),
             format!("x {x_mm:.0}{vdbwn}"),
             format!("x {x_mm:.0} mm"),
         ],

@@ -49,7 +49,10 @@ pub use resolve::{ResolvedDesign, ResolvedSection, SECTION_NAMES};
 pub use section::{
     bspline_control_points, bspline_point, control_points_with, Exchange, BSPLINE_KNOTS,
 };
-pub use smooth::{nose_sharpness, SectionSharpness, CONTACT_BAND_DEPTH, MIN_SECTION_RADIUS};
+pub use smooth::{
+    nose_sharpness, sharpest_section, SectionSharpness, CONTACT_BAND_DEPTH, MIN_SECTION_RADIUS,
+    SHARPNESS_STEP,
+};
 
 use crate::profile::rail::RailError;
 use crate::profile::{Profile, ProfileError};

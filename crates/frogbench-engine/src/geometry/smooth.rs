@@ -8,7 +8,7 @@
 //! body's profile as the contact model sees it (the profile's cubic splines through the section
 //! points), so it applies to parametric and measured crossings alike.
 
-use super::{Body, BodyKind, GAUGE_LINE_DEPTH};
+use super::{Body, BodyKind, CrossingGeometry, GAUGE_LINE_DEPTH};
 
 /// Depth of the contact band below the nose top, m: the wheel's tread meets the nose top in
 /// it (on the reference designs its contact points lie within 2 mm of the top).
@@ -88,4 +88,22 @@ pub fn nose_sharpness(bodies: &[Body]) -> Option<SectionSharpness> {
         }
     }
     Some(best)
+}
+
+/// Longitudinal step of [`sharpest_section`], m.
+pub const SHARPNESS_STEP: f64 = 5e-3;
+
+/// The sharpest nose section of `g` where the nose can carry the wheel (its top within
+/// [`CONTACT_BAND_DEPTH`] of the wing top, or no wing rail beside it), every
+/// [`SHARPNESS_STEP`] from TP to the end of the crossing: `(x in m, sharpness)`; `None` when
+/// no such section has a convex band.
+pub fn sharpest_section(g: &dyn CrossingGeometry) -> Option<(f64, SectionSharpness)> {
+    let end = g.x_range().1.max(0.0);
+    let n = crate::num::ceil_index(end / SHARPNESS_STEP, crate::num::MAX_GRID);
+    (0..=n)
+        .map(|i| (i as f64 * SHARPNESS_STEP).min(end))
+        .filter(|&x| g.vdbwn(x).is_none_or(|v| v <= CONTACT_BAND_DEPTH))
+        .filter_map(|x| Some((x, g.nose_sharpness(x)?)))
+        .filter(|(_, s)| s.radius.is_finite())
+        .min_by(|a, b| a.1.radius.total_cmp(&b.1.radius))
 }

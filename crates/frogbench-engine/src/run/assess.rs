@@ -18,9 +18,10 @@ fn same_family(a: &CrossingDesign, b: &CrossingDesign) -> bool {
         && kind(a) == kind(b)
 }
 
-/// The reference design of the session (`run.reference_design`), or `None` when the session's
-/// own design is its reference ("self", no matching reference for "auto", a measured
-/// crossing, or a design equal to its reference).
+/// The reference design of the session (`run.reference_design`), built by the session's
+/// construction rules ([`CrossingDesign::built_like`]), or `None` when the session's own design
+/// is its reference ("self", no matching reference for "auto", a measured crossing, or a
+/// design equal to its reference).
 pub fn reference_of(s: &Session) -> Result<Option<CrossingDesign>, SimError> {
     let name = s.run.reference_design.as_str();
     let d = match name {
@@ -42,6 +43,9 @@ pub fn reference_of(s: &Session) -> Result<Option<CrossingDesign>, SimError> {
         n => reference_design(n)
             .map_err(|e| SimError::Input(format!("run.reference_design: {e}")))?,
     };
+    // The reference is built by the session's construction rules, so that the objective
+    // compares designs and not constructions.
+    let d = d.built_like(&s.crossing);
     let strip = |d: &CrossingDesign| CrossingDesign {
         name: String::new(),
         ..d.clone()

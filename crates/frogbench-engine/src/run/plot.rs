@@ -33,7 +33,7 @@ fn panels() -> [Panel; 5] {
             per_channel: true,
         },
         Panel {
-            label: "contact pressure S [MPa]",
+            label: "max. elastic contact pressure S [MPa]",
             y: (0.0, 20000.0),
             step: 4000.0,
             read: |a, ci, i| filtered(a, ci, i, 1) * 1e-6,

@@ -91,10 +91,13 @@ impl NoseDesign {
                 d
             }
         };
+        // The reference is built by the template's construction rules (interpolation along
+        // the track, profile spacing): like is compared with like.
+        let template = own.unwrap_or_else(|| reference.clone());
         Ok(Self {
             family,
-            template: own.unwrap_or_else(|| reference.clone()),
-            reference,
+            reference: reference.built_like(&template),
+            template,
         })
     }
 
