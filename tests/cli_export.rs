@@ -309,3 +309,42 @@ fn a_short_measured_crossing_exports_the_default_sections_that_lie_on_it() {
         &["900", "outside the crossing"],
     );
 }
+
+#[test]
+fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous_set() {
+    // Written from inside the output folder (`--out frog.slcs`): the folder just written
+    // must not be taken for an earlier version, and a second export replaces the first.
+    let d = temp_dir("export-slcs-bare");
+    let run = || {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
+            .args(["export", "--format", "slcs", "--out", "frog.slcs"])
+            .args(["--step-mm", "50", "--wing"])
+            .current_dir(&d)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    };
+    let folders = || {
+        let mut v: Vec<String> = std::fs::read_dir(&d)
+            .unwrap()
+            .flatten()
+            .filter(|e| e.path().is_dir())
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    };
+    run();
+    assert_eq!(folders(), ["frog_nose.v1", "frog_wing.v1"]);
+    run();
+    assert_eq!(folders(), ["frog_nose.v2", "frog_wing.v2"]);
+    for set in ["frog_nose.slcs", "frog_wing.slcs"] {
+        let p = d.join(set);
+        frogbench_engine::profile::io::read_slcs(&p, &ReadOptions::default())
+            .unwrap_or_else(|e| panic!("{set} does not load: {e}"));
+    }
+}

@@ -123,7 +123,7 @@ pub fn submit_campaign(
         frogbench,
         campaign: abs(&c.file)?,
     };
-    let text = slurm::script(&job);
+    let text = slurm::script(&job).map_err(CliError::Input)?;
     if dry_run {
         return Ok((k, Submitted::Script(text, job.tasks)));
     }

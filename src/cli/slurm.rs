@@ -66,9 +66,39 @@ pub fn array_spec(tasks: &[usize]) -> String {
     out.join(",")
 }
 
+/// Refuses a value with a control character (a newline ends a `#SBATCH` comment line, so the
+/// rest would run as a command on the compute node; quoting does not help inside a comment).
+fn plain(what: &str, v: &str) -> Result<(), String> {
+    match v.chars().find(|c| c.is_control()) {
+        Some(c) => Err(format!(
+            "{what}: {:?} holds the control character {:?}, which a job script cannot carry",
+            v, c
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The `sbatch` script of `job`: array task `i` runs
-/// `frogbench campaign run-shard CAMPAIGN --shard i --of K -j CPUS`.
-pub fn script(job: &ArrayJob) -> String {
+/// `frogbench campaign run-shard CAMPAIGN --shard i --of K -j CPUS`; refused, naming the value,
+/// when a value that reaches the script holds a control character.
+pub fn script(job: &ArrayJob) -> Result<String, String> {
+    plain("the job name (from the campaign file's name)", &job.name)?;
+    for (what, v) in [
+        ("--partition", &job.partition),
+        ("--time", &job.time),
+        ("--mem", &job.mem),
+    ] {
+        if let Some(v) = v {
+            plain(what, v)?;
+        }
+    }
+    for (what, p) in [
+        ("the campaign's results folder", &job.log_dir),
+        ("--frogbench", &job.frogbench),
+        ("the campaign file", &job.campaign),
+    ] {
+        plain(what, &p.to_string_lossy())?;
+    }
     let mut s = String::from("#!/bin/bash\n");
     let _ = writeln!(s, "# frogbench campaign job array (docs/campaigns.md).");
     let _ = writeln!(s, "#SBATCH --job-name={}", quote(&job.name));
@@ -95,7 +125,7 @@ pub fn script(job: &ArrayJob) -> String {
         job.of,
         job.cpus_per_task
     );
-    s
+    Ok(s)
 }
 
 /// Why a Slurm command failed.
@@ -256,7 +286,7 @@ mod tests {
             frogbench: PathBuf::from("/opt/frogbench/bin/frogbench"),
             campaign: PathBuf::from("/data/it's.toml"),
         };
-        let s = script(&job);
+        let s = script(&job).unwrap();
         assert!(s.starts_with("#!/bin/bash\n"), "{s}");
         for line in [
             "#SBATCH --array=0-1,3",
@@ -270,6 +300,59 @@ mod tests {
             assert!(s.lines().any(|l| l == line), "no `{line}` in:\n{s}");
         }
         assert!(!s.contains("--mem"), "{s}");
+    }
+
+    #[test]
+    fn values_with_control_characters_never_reach_the_script() {
+        // A newline would end the #SBATCH comment line and run the rest on the node.
+        let base = ArrayJob {
+            name: "frogbench-study".into(),
+            tasks: vec![0],
+            of: 1,
+            partition: None,
+            time: None,
+            cpus_per_task: 1,
+            mem: None,
+            log_dir: "/data/r/slurm".into(),
+            frogbench: "/opt/frogbench".into(),
+            campaign: "/data/c.toml".into(),
+        };
+        assert!(script(&base).is_ok());
+        let bad = "short\nrm -rf ~";
+        let cases = [
+            ArrayJob {
+                name: bad.into(),
+                ..base.clone()
+            },
+            ArrayJob {
+                partition: Some(bad.into()),
+                ..base.clone()
+            },
+            ArrayJob {
+                time: Some(bad.into()),
+                ..base.clone()
+            },
+            ArrayJob {
+                mem: Some(bad.into()),
+                ..base.clone()
+            },
+            ArrayJob {
+                log_dir: format!("/data/{bad}").into(),
+                ..base.clone()
+            },
+            ArrayJob {
+                frogbench: format!("/opt/{bad}").into(),
+                ..base.clone()
+            },
+            ArrayJob {
+                campaign: format!("/data/{bad}.toml").into(),
+                ..base.clone()
+            },
+        ];
+        for job in cases {
+            let e = script(&job).unwrap_err();
+            assert!(e.contains("control character"), "{e}");
+        }
     }
 
     #[test]

@@ -43,6 +43,15 @@ struct Tilt {
 }
 
 impl Tilt {
+    /// The inverse placement: track coordinates back to the upright design frame.
+    fn invert(&self, p: [f64; 2]) -> [f64; 2] {
+        let (dy, dz) = (p[0] - self.shift[0], p[1] - self.shift[1]);
+        [
+            self.cos * dy + self.sin * dz + self.centre[0],
+            -self.sin * dy + self.cos * dz + self.centre[1],
+        ]
+    }
+
     fn apply(&self, p: [f64; 2]) -> [f64; 2] {
         let (dy, dz) = (p[0] - self.centre[0], p[1] - self.centre[1]);
         [
@@ -69,16 +78,16 @@ pub struct Crossing {
 }
 
 /// The nose surface of the thesis' construction: the generated profiles (their points in
-/// track coordinates, all of one structure) and, per coordinate, the second derivatives of the
-/// cubic spline along x through them (Paper C 4: "the 3D surface of the crossing rail was
-/// generated ... by using the third-order interpolating spline functions").
+/// track coordinates, all of one structure) and, per coordinate, the knot slopes of the cubic
+/// along x through them (Paper C 4: "the 3D surface of the crossing rail was generated ... by
+/// using the third-order interpolating spline functions"; module `spline`).
 #[derive(Debug, Clone)]
 struct Surface {
     knots: SplineKnots,
     /// Coordinates per profile, `[y0, z0, y1, z1, ...]`, m.
     values: Vec<Vec<f64>>,
-    /// Second derivatives along x of each coordinate, per profile, 1/m.
-    second: Vec<Vec<f64>>,
+    /// Slopes along x of each coordinate, per profile (dimensionless).
+    slope: Vec<Vec<f64>>,
     breaks: Vec<usize>,
 }
 
@@ -103,20 +112,20 @@ impl Surface {
             values.push(pts.iter().flatten().copied().collect());
         }
         let width = values.first().map_or(0, Vec::len);
-        let mut second = vec![vec![0.0; width]; values.len()];
+        let mut slope = vec![vec![0.0; width]; values.len()];
         let mut series = vec![0.0; values.len()];
         for j in 0..width {
             for (s, v) in series.iter_mut().zip(&values) {
                 *s = v[j];
             }
-            for (m, d) in second.iter_mut().zip(knots.second_derivatives(&series)) {
+            for (m, d) in slope.iter_mut().zip(knots.slopes(&series)) {
                 m[j] = d;
             }
         }
         Ok(Surface {
             knots,
             values,
-            second,
+            slope,
             breaks,
         })
     }
@@ -127,8 +136,8 @@ impl Surface {
         let (v0, v1, m0, m1) = (
             &self.values[k],
             &self.values[k + 1],
-            &self.second[k],
-            &self.second[k + 1],
+            &self.slope[k],
+            &self.slope[k + 1],
         );
         let pts = (0..v0.len() / 2)
             .map(|i| {
@@ -230,8 +239,9 @@ impl Crossing {
     }
 
     /// The nose half-section at `x` in the untilted design frame: `(r, z)` in m with `r` from
-    /// the nose centre line and `z` above the gauge line, from the top to the foot. `None`
-    /// outside the nose zone or where the nose top is not above the gauge line.
+    /// the nose centre line and `z` above the gauge line, from the top to the foot (in the
+    /// thesis' construction, of the surface through the generated profiles). `None` outside
+    /// the nose zone or where the nose top is not above the gauge line.
     pub fn nose_half_section(&self, x: f64) -> Option<Vec<[f64; 2]>> {
         if self.zone(x) != Zone::Nose {
             return None;
@@ -240,6 +250,21 @@ impl Crossing {
         let rf = self.long.foot_half_width(x);
         if h <= 0.0 || rf <= 0.0 {
             return None;
+        }
+        if let Some((pts, _)) = self.surface.as_ref().and_then(|s| s.at(x)) {
+            // The field-side half of the surface's profile: the top centre is the last point
+            // of the mirrored half, after the gauge-side flank.
+            let centre = self.head.flank.len() + N_HALF - 1;
+            let (yc, zg) = (self.long.centre(x), -GAUGE_LINE_DEPTH);
+            let half = pts.get(centre..=centre + N_HALF)?;
+            return Some(
+                half.iter()
+                    .map(|&p| {
+                        let q = self.tilt.as_ref().map_or(p, |t| t.invert(p));
+                        [q[0] - yc, q[1] - zg]
+                    })
+                    .collect(),
+            );
         }
         let mut out = Vec::with_capacity(N_HALF + 1);
         let beta = self.long.blend(x);

@@ -2,12 +2,13 @@
 //! piecewise cubic Hermite interpolant (PCHIP, Fritsch and Carlson 1980, with the end slopes
 //! and harmonic-mean interior slopes of Fritsch and Butland 1984, as in MATLAB's `pchip`); or
 //! the thesis' construction, linear between the control sections, sampled at the profile
-//! spacing and joined by a cubic interpolating spline (Paper C 4, Paper D Table D-1).
+//! spacing and joined by a shape-preserving cubic through those samples (Paper C 4, Paper D
+//! Table D-1).
 //!
 //! PCHIP is C1, never overshoots the data and is monotone wherever the data are (no dimples
-//! between control sections, Paper C 5.4). The thesis' spline is C2, follows the linear
-//! interpolation except within a few samples of a control section, and rounds the slope breaks
-//! there with an overshoot of a few micrometres.
+//! between control sections, Paper C 5.4). Through the thesis' samples it is the linear
+//! interpolation except within one sample interval of a control section, where it rounds the
+//! slope break.
 
 use super::design::Interpolation;
 use super::spline::SplineKnots;
@@ -18,7 +19,7 @@ use super::spline::SplineKnots;
 pub struct Interp1 {
     x: Vec<f64>,
     y: Vec<f64>,
-    /// PCHIP: slopes dy/dx at the knots; spline: second derivatives; linear: unused zeros.
+    /// Slopes dy/dx at the knots (linear: unused zeros).
     d: Vec<f64>,
     method: Method,
 }
@@ -43,12 +44,12 @@ impl Interp1 {
         Interp1 { x, y, d, method }
     }
 
-    /// The cubic interpolating spline through this interpolant's values at the knots of
-    /// `samples` (natural start, zero slope at the last sample; module `spline`).
+    /// The cubic interpolant through this interpolant's values at the knots of `samples`
+    /// (shape-preserving, zero slope at the last sample; module `spline`).
     pub(crate) fn sampled(&self, samples: &SplineKnots) -> Interp1 {
         let x = samples.knots().to_vec();
         let y: Vec<f64> = x.iter().map(|&v| self.eval(v)).collect();
-        let d = samples.second_derivatives(&y);
+        let d = samples.slopes(&y);
         Interp1 {
             x,
             y,

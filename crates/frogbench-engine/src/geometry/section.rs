@@ -127,6 +127,35 @@ pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
     d[3]
 }
 
+/// The point of the B-spline half-section `ctrl` (m) at lateral position `r` (m, between P0's
+/// and P5's): the control polygon is monotone in `r`, so the curve is a graph over `r`. Solved
+/// for the spline parameter by regula falsi (Illinois), to 1e-13 m.
+fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
+    let (mut a, mut b) = (0.0, 1.0);
+    let (mut fa, mut fb) = (ctrl[0][0] - r, ctrl[5][0] - r);
+    let mut p = bspline_point(ctrl, 0.5);
+    for _ in 0..60 {
+        let t = if fb != fa {
+            (a * fb - b * fa) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        p = bspline_point(ctrl, t);
+        let f = p[0] - r;
+        if f.abs() < 1e-13 {
+            break;
+        }
+        if (f < 0.0) == (fa < 0.0) {
+            (a, fa) = (t, f);
+            fb *= 0.5;
+        } else {
+            (b, fb) = (t, f);
+            fa *= 0.5;
+        }
+    }
+    p
+}
+
 /// The shape family of the nose above the gauge line.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Shape {
@@ -159,12 +188,16 @@ pub(crate) fn half_section(
             }
         }
         Shape::BSpline { lambda, tan_gamma } => {
+            // At equal lateral fractions of the half width: the points keep their lateral
+            // order when the thesis' surface interpolates them along x (the spline parameter
+            // crowds them at the double point P0, where an interpolation along x could carry
+            // one across the centre line).
             let ctrl = bspline_control_points(h, rf, lambda, tan_gamma);
-            for k in 0..=N_HALF {
-                out.push(bspline_point(&ctrl, k as f64 / N_HALF as f64));
+            out.push(ctrl[0]);
+            for k in 1..N_HALF {
+                out.push(bspline_at_r(&ctrl, rf * k as f64 / N_HALF as f64));
             }
-            out[0] = ctrl[0];
-            out[N_HALF] = ctrl[5];
+            out.push(ctrl[5]);
         }
     }
     if beta > 0.0 {
@@ -254,6 +287,97 @@ mod tests {
         half_section(Shape::SemiEllipse, &hs, 14e-3, hs.half_width, 1.0, &mut out);
         for p in &out {
             assert!((p[1] - hs.crown_z(p[0])).abs() < 1e-12);
+        }
+    }
+
+    /// The 1:15 reference along x with the thesis' linear heights: `(h, r_f)` in m at `x` m
+    /// between III (300 mm, 9 mm) and V (600 mm, 11 mm).
+    fn reference_at(x: f64) -> (f64, f64) {
+        (9e-3 + 2e-3 * (x - 0.3) / 0.3, x / 30.0)
+    }
+
+    fn inner_r(h: f64, rf: f64) -> (f64, f64) {
+        // r1 and r2 of Paper D from the literal rule's points.
+        let c = control_points_with(Exchange::PaperD, h, rf, 1.0 / 3.0, 1.0 / 25.0);
+        let (a, b) = (c[1], c[2]);
+        if a[1] == h {
+            (a[0], b[0])
+        } else {
+            (b[0], a[0])
+        }
+    }
+
+    #[test]
+    fn the_continuous_exchange_is_paper_ds_rule_where_that_is_unambiguous() {
+        // Section III (P2 at P0: Paper D's exchanged pair, a double point at the top centre)
+        // and section V (P2 right of P1 by more than half |P0 P1|, e.g. Figure D-5).
+        for (h, rf) in [(9e-3, 10e-3), (11e-3, 20e-3), (14e-3, 35e-3)] {
+            let lit = control_points_with(Exchange::PaperD, h, rf, 1.0 / 3.0, 1.0 / 25.0);
+            let cont = bspline_control_points(h, rf, 1.0 / 3.0, 1.0 / 25.0);
+            let (r1, r2) = inner_r(h, rf);
+            assert!(r2 == 0.0 || r2 >= 1.5 * r1, "{h} {rf}: {r1} {r2}");
+            if r2 == 0.0 {
+                assert_eq!(lit[1], lit[0], "P2 at P0");
+                assert_eq!(cont[1], [0.0, h]);
+                assert_eq!(cont[2], [r1, h]);
+            } else {
+                assert_eq!(lit, cont);
+            }
+        }
+    }
+
+    #[test]
+    fn the_section_is_continuous_where_paper_ds_exchange_jumps() {
+        // Bisect for the x where P2 passes P1 on the reference (Paper D's r2 = r1).
+        let (mut lo, mut hi) = (0.40, 0.55);
+        for _ in 0..60 {
+            let m = 0.5 * (lo + hi);
+            let (h, rf) = reference_at(m);
+            let (r1, r2) = inner_r(h, rf);
+            if r2 < r1 {
+                lo = m;
+            } else {
+                hi = m;
+            }
+        }
+        assert!((lo - 0.4668).abs() < 1e-3, "exchange at {lo}");
+        let dz = |e: Exchange| {
+            let (a, b) = (reference_at(lo - 1e-9), reference_at(hi + 1e-9));
+            let ca = control_points_with(e, a.0, a.1, 1.0 / 3.0, 1.0 / 25.0);
+            let cb = control_points_with(e, b.0, b.1, 1.0 / 3.0, 1.0 / 25.0);
+            (0..=200)
+                .map(|k| {
+                    let t = k as f64 / 200.0;
+                    let (p, q) = (bspline_point(&ca, t), bspline_point(&cb, t));
+                    (p[0] - q[0]).hypot(p[1] - q[1])
+                })
+                .fold(0.0, f64::max)
+        };
+        // Paper D's literal exchange: a step of about 74 micrometres (docs/geometry.md 4);
+        // the continuous one: round-off.
+        let jump = dz(Exchange::PaperD);
+        assert!(jump > 50e-6 && jump < 100e-6, "{jump}");
+        assert!(
+            dz(Exchange::Continuous) < 1e-9,
+            "{}",
+            dz(Exchange::Continuous)
+        );
+    }
+
+    #[test]
+    fn no_two_control_points_meet_away_from_the_top_centre() {
+        for i in 0..=60 {
+            for l in [-0.2, 1.0 / 3.0, 1.0] {
+                let x = 0.15 + 0.75 * i as f64 / 60.0;
+                let (h, rf) = (4e-3 + 10e-3 * (x - 0.15) / 0.9, x / 30.0);
+                let c = bspline_control_points(h, rf, l, 1.0 / 25.0);
+                for w in c.windows(2) {
+                    let d = (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]);
+                    assert!(d > 1e-7 || w[0] == c[0], "x {x}: {c:?}");
+                }
+                // The top stays flat: the first inner point is on P0's level.
+                assert_eq!(c[1][1], h);
+            }
         }
     }
 }

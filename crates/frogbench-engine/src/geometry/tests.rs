@@ -169,6 +169,10 @@ fn vdbwn_of_the_thesis_designs() {
     let c = bspline(7.030, 3.186, 0.155, Interpolation::Pchip);
     let v = c.vdbwn(0.5).unwrap() * 1e3;
     assert!((v - 4.82).abs() < 0.15, "{v}");
+    // The thesis' construction follows the linear heights 100 mm from V within 1 micrometre.
+    let c = bspline(7.030, 3.186, 0.155, Interpolation::Thesis);
+    let v = c.vdbwn(0.5).unwrap() * 1e3;
+    assert!((v - 4.846).abs() < 1e-3, "{v}");
     // Paper C optimum of problem I: b1 "around 9", b2 "around 10" mm, impact at about 205 mm
     // with a VDBWN of 4.63 mm (thesis 5.5.4): 14 - (9 + 55/150) = 4.633 mm.
     let mut d = reference_design("ref_1in15_semi_ellipse").unwrap();
@@ -192,11 +196,15 @@ fn bspline_sections_are_symmetric_convex_and_interpolate_their_ends() {
         let half = c.nose_half_section(x).unwrap();
         let h = c.nose_top(x).unwrap() + GAUGE_LINE_DEPTH;
         assert!(
-            half[0][0] == 0.0 && (half[0][1] - h).abs() < 1e-15,
+            half[0][0].abs() < 1e-15 && (half[0][1] - h).abs() < 1e-15,
             "top at {x_mm}"
         );
         let rf = 0.5 * c.nose_width(x).unwrap();
-        assert_eq!(half[half.len() - 1], [rf, 0.0], "foot at {x_mm}");
+        let foot = half[half.len() - 1];
+        assert!(
+            (foot[0] - rf).abs() < 1e-15 && foot[1].abs() < 1e-15,
+            "foot at {x_mm}"
+        );
         // Convex: no dent deeper than 2 micrometres (the largest beyond II, 1.6 micrometres,
         // is near 477 mm where P2 reaches P1's vertical line; constraint tolerance 10).
         let dent = dent_depth(&half);
@@ -353,4 +361,103 @@ fn every_design_in_bounds_builds() {
             }
         }
     }
+}
+
+#[test]
+fn the_thesis_surface_passes_through_its_profiles_and_joins_the_plain_rail_smoothly() {
+    let c = crossing("ref_1in15_bspline");
+    let mut lin = reference_design("ref_1in15_bspline").unwrap();
+    lin.interpolation = Interpolation::Linear;
+    let lin = Crossing::new(&lin).unwrap();
+    // At the generated profiles (every 15 mm, Paper D Table D-1) the surface is the section
+    // built there: the heights are linear between the control sections.
+    for k in 10..=70 {
+        let x = k as f64 * 0.015;
+        let (a, b) = (c.nose_profile(x).unwrap(), lin.nose_profile(x).unwrap());
+        let y0 = a.bbox().y_min.max(b.bbox().y_min);
+        let dz = max_dz(&a, &b, (0..=200).map(|i| y0 + i as f64 * 0.2e-3));
+        // The linear construction's blend is a smoothstep, the thesis' linear: equal at the
+        // profiles before V only.
+        if x <= 0.6 + 1e-9 {
+            assert!(dz < 1e-9, "{x}: {dz}");
+        }
+        let h = c.nose_top(x).unwrap() - lin.nose_top(x).unwrap();
+        assert!(h.abs() < 1e-12, "height at {x}: {h}");
+    }
+    // Between profiles the surface is the linear construction, except within one profile
+    // interval of a control section, where it rounds the slope break without overshoot: it
+    // stays between the linear heights at the interval's ends.
+    for i in 0..=1000 {
+        let x = 0.12 + 0.93 * i as f64 / 1000.0;
+        let d = (c.nose_top(x).unwrap() - lin.nose_top(x).unwrap()).abs();
+        let near = [0.15, 0.3, 0.6, 1.05]
+            .iter()
+            .any(|&xc| (x - xc).abs() < 0.015 + 1e-9);
+        if near {
+            let (a, b) = (
+                lin.nose_top(x - 0.015).unwrap(),
+                lin.nose_top(x.min(1.035) + 0.015).unwrap(),
+            );
+            let t = c.nose_top(x).unwrap();
+            assert!(t >= a.min(b) - 1e-12 && t <= a.max(b) + 1e-12, "{x}: {t}");
+        } else {
+            assert!(d < 1e-12, "{x}: {d}");
+        }
+    }
+    // At IV the surface meets the plain rail with zero slope; the linear heights break by
+    // 3 mm / 450 mm = 6.7 mrad there.
+    let slope = |g: &Crossing| (g.nose_top(1.05).unwrap() - g.nose_top(1.05 - 1e-6).unwrap()) / 1e-6;
+    assert!(slope(&c).abs() < 2e-6, "{}", slope(&c));
+    assert!((slope(&lin) - 3.0 / 450.0).abs() < 1e-6, "{}", slope(&lin));
+}
+
+#[test]
+fn the_reference_sections_are_smooth_where_the_wheel_lands() {
+    // Paper D 4: "a smooth convex curve". The sharpest section of the 1:15 and 1:9 references
+    // where the wheel can land is 4.5 mm or more (where P2 passes P1), above the 3 mm
+    // threshold; Paper D's literal exchange bends with about 2.5 mm there and a knee of P2
+    // placed on P1 with 0.6-1.8 mm (docs/geometry.md 4).
+    for name in [
+        "ref_1in15_bspline",
+        "ref_1in9_bspline",
+        "ref_1in15_semi_ellipse",
+    ] {
+        let c = crossing(name);
+        let (x, s) = sharpest_section(&c).unwrap();
+        assert!(s.radius > 4.0e-3, "{name}: {} mm at {x}", s.radius * 1e3);
+        assert!(s.radius > MIN_SECTION_RADIUS);
+    }
+}
+
+/// A nose body whose half-section above the gauge line is the B-spline of `ctrl` (m),
+/// standing on the gauge line with its centre at `yc`.
+fn body_of(ctrl: &[[f64; 2]; 6], yc: f64) -> Vec<Body> {
+    let half: Vec<[f64; 2]> = (0..=40)
+        .map(|k| bspline_point(ctrl, k as f64 / 40.0))
+        .collect();
+    let zg = -GAUGE_LINE_DEPTH;
+    let mut pts: Vec<[f64; 2]> = half.iter().rev().map(|p| [yc - p[0], zg + p[1]]).collect();
+    pts.extend(half[1..].iter().map(|p| [yc + p[0], zg + p[1]]));
+    let profile = Profile::new("nose", crate::profile::ProfileKind::Rail, pts, &[]).unwrap();
+    vec![Body {
+        kind: BodyKind::NoseRail,
+        profile,
+    }]
+}
+
+#[test]
+fn a_knee_and_paper_ds_literal_exchange_are_reported_sharp() {
+    // 480 mm on the 1:15 reference (linear heights): h = 10.2 mm, r_f = 16 mm, just after
+    // P2 passes P1.
+    let (h, rf) = (10.2e-3, 16e-3);
+    let lit = control_points_with(Exchange::PaperD, h, rf, 1.0 / 3.0, 1.0 / 25.0);
+    let cont = bspline_control_points(h, rf, 1.0 / 3.0, 1.0 / 25.0);
+    let r = |c: &[[f64; 2]; 6]| nose_sharpness(&body_of(c, rf)).unwrap().radius;
+    assert!(r(&lit) < MIN_SECTION_RADIUS, "{}", r(&lit));
+    assert!(r(&cont) > 4.5e-3, "{}", r(&cont));
+    // The former construction at 300 mm: P2 on P1, a double point off the top centre.
+    let (h, rf) = (9e-3, 10e-3);
+    let mut knee = bspline_control_points(h, rf, 1.0 / 3.0, 1.0 / 25.0);
+    knee[1] = knee[2];
+    assert!(r(&knee) < 1.5e-3, "{}", r(&knee));
 }

@@ -233,13 +233,20 @@ fn bspline(dh: f64) -> Session {
 #[test]
 fn raising_the_nose_moves_the_transition_towards_tp() {
     // Paper D 5.2 (Figure D-13): "by lifting the nose rail, the wheel contacts the nose rail
-    // earlier"; the earlier transition brings a higher contact pressure. h of [h, t, lambda]
-    // from 8 to 10 mm (t fixed, as Paper D eq. 5 shifts both III and V). Strict ordering. The
-    // pressure trend is the thesis' index, so it is tested with the thesis-like contact
-    // (`virail`, measured 3259 / 4196 / 5423 MPa) and with Hertz (4714 / 6818 / 9041 MPa).
-    // Kik-Piotrowski gives 15059 / 12090 / 16831 MPa: at h = 8 mm its peak is not on the
-    // nose but at the end of the S1002 profile (S = 60 mm, the start of the outer chamfer,
-    // a corner) grazing the wing rail as it unloads; see the next test and docs/contact.md.
+    // earlier ... The earlier transition of the contact to the nose rail causes both higher
+    // contact pressure and higher energy dissipation." h of [h, t, lambda] from 8 to 10 mm (t
+    // fixed, as Paper D eq. 5 shifts both III and V). Strict ordering of the transition and of
+    // the energy dissipation KS(W) (measured, virail / Hertz / Kik-Piotrowski: 140 / 191 / 258,
+    // 139 / 179 / 246, 121 / 179 / 253 N), for every contact model.
+    //
+    // The pressure does not follow the thesis here (measured KS(S), same order: 3486 / 3134 /
+    // 3048, 4763 / 5797 / 5683, 16988 / 7078 / 6939 MPa): on Paper D's sections the narrow
+    // nose where the raised nose takes the wheel (transfer at 291 mm for h = 10) is round, its
+    // double point at P0 giving radii of 9-11 mm at 300-400 mm, while the sharpest sections
+    // lie where P2 passes P1 (4.5 mm at 465 mm); the peak S of all three heights stays in
+    // 445-535 mm. The higher impact force of the earlier transfer (208 against 168 kN with
+    // virail) meets the rounder section. docs/thesis.md has the evidence; the Kik-Piotrowski
+    // peak of h = 8 mm is the wheel's chamfer on the wing rail (next test).
     for model in [ContactModel::Virail, ContactModel::Hertz, ContactModel::Kp] {
         let x: Vec<(f64, f64)> = [-1.0, 0.0, 1.0]
             .iter()
@@ -247,22 +254,22 @@ fn raising_the_nose_moves_the_transition_towards_tp() {
                 let mut s = bspline(dh);
                 s.run.numerics.contact_model = model;
                 let (_, i) = indices(&s);
-                (i.transition_start.unwrap(), i.ks_pressure)
+                (i.transition_start.unwrap(), i.ks_t_gamma)
             })
             .collect();
         assert!(x[0].0 > x[1].0 && x[1].0 > x[2].0, "{model:?} {x:?}");
-        if model != ContactModel::Kp {
-            assert!(x[0].1 < x[1].1 && x[1].1 < x[2].1, "{model:?} {x:?}");
-        }
+        assert!(x[0].1 < x[1].1 && x[1].1 < x[2].1, "{model:?} {x:?}");
     }
 }
 
 #[test]
 fn the_kp_peak_of_a_low_nose_is_the_wheel_edge_on_the_wing() {
-    // The evidence for the exception above: h = 8 mm at x = 478 mm (its peak-pressure
-    // position), 90 kN static. The nose carries almost everything at a lower pressure than
-    // the reference nose at its own peak position (377 mm); a 1-2 kN patch at the end of the
-    // wheel profile (S about 60 mm) on the wing rail has the highest pressure.
+    // Why Kik-Piotrowski's KS(S) of h = 8 mm is so high (previous test): at x = 485.6 mm (its
+    // peak-pressure position), 90 kN static, the nose carries almost everything (90.5 kN,
+    // 4740 MPa) at a lower pressure than the reference nose at its own peak position
+    // (462.2 mm, 6162 MPa); a 0.6 kN patch at the end of the wheel profile (S about 60 mm, the
+    // start of the outer chamfer, a corner) on the wing rail has the highest pressure
+    // (16.9 GPa).
     use super::contact_at::{contact_at, ContactQuery, Loading};
     let q = |x: f64| ContactQuery {
         x,
@@ -273,8 +280,8 @@ fn the_kp_peak_of_a_low_nose_is_the_wheel_edge_on_the_wing() {
         mu: None,
         only: None,
     };
-    let low = contact_at(&bspline(-1.0), base(), &q(0.478)).unwrap();
-    let reference = contact_at(&bspline(0.0), base(), &q(0.377)).unwrap();
+    let low = contact_at(&bspline(-1.0), base(), &q(0.4856)).unwrap();
+    let reference = contact_at(&bspline(0.0), base(), &q(0.4622)).unwrap();
     let on = |st: &super::contact_at::ContactState, kind: BodyKind| {
         st.patches.iter().find(|p| p.body == kind).copied().unwrap()
     };

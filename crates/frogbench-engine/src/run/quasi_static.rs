@@ -214,10 +214,12 @@ mod tests {
         let (a, b) = r.transition_zone.expect("transition zone");
         assert!(0.0 < a && a <= b && b < 1.05, "transition {a} .. {b}");
         let imp = r.impact.unwrap();
-        // The static wheel on the nose shoulder (Kik-Piotrowski, the default): CONTACT's exact
-        // solution for 90 kN on this nose is 14.5 GPa at 200 mm and 11.6 GPa at 300 mm
-        // (docs/contact.md); the impact's S must be of that order (8-18 GPa).
-        assert!(imp.pressure > 8e9 && imp.pressure < 18e9, "{imp:?}");
+        // The static wheel on the nose shoulder (Kik-Piotrowski, the default), where the
+        // sections of Paper D's rule bend with radii of 4.5 mm and more: 4-8 GPa (CONTACT's
+        // exact solutions on this nose, docs/contact.md; a knee of 0.6-1.8 mm gave 10-14 GPa).
+        // The impact lies beyond the transfer, on the nose between III and V.
+        assert!(imp.pressure > 4e9 && imp.pressure < 8e9, "{imp:?}");
+        assert!(imp.x > 0.3 && imp.x < 0.6, "{imp:?}");
         // Total vertical force carries the load everywhere (the force is normal, so slightly
         // above 89 kN on inclined patches); no body carries more than about the load.
         assert!(r.max_force > 88e3 && r.max_force < 100e3, "{}", r.max_force);

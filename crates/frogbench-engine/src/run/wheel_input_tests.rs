@@ -58,20 +58,20 @@ fn the_reference_case_file_is_the_design_input_of_its_1in9_design() {
     }
     assert_eq!(rows, 901);
     // Plain track before the crossing is the zero (to the offset above); the lowest point is in the transition
-    // zone (docs/track_fe.md: 2.69 mm at 0.205 m).
+    // zone (docs/track_fe.md: 2.89 mm at 0.230 m).
     assert!(z[0].abs() < 1e-7, "{}", z[0]);
     let (i, zmin) = z.iter().enumerate().fold(
         (0, f64::INFINITY),
         |a, (i, &v)| if v < a.1 { (i, v) } else { a },
     );
-    assert!((zmin + 2.689e-3).abs() < 1e-5, "{zmin}");
-    assert!((x[i] - 0.205).abs() < 1e-9, "{}", x[i]);
+    assert!((zmin + 2.891e-3).abs() < 1e-5, "{zmin}");
+    assert!((x[i] - 0.230).abs() < 1e-9, "{}", x[i]);
 }
 
 #[test]
 fn design_input_of_the_1in9_design_reproduces_the_reference_passage() {
     // The built-in case drives the wheel with the file above; "design" computes the same
-    // trajectory live, so the passage agrees to the file's rounding (P1 318.7 kN).
+    // trajectory live, so the passage agrees to the file's rounding (P1 383.7 kN).
     let base = Path::new(".");
     let run = |s: &Session| {
         let c = fe_case(s, base).unwrap();

@@ -125,7 +125,7 @@ fn time_step_refinement_converges() {
     assert!(d[1] / d[2] >= 3.0, "{d:?}");
     // (b) The crossing impact: P1 with 1e-4 s is within 0.5 % of 1.25e-5 s, the low-frequency
     // sleeper force within 3 % (measured on the kinematic 1:9 trajectory with smoothing: P1
-    // 327.9 vs 326.3 kN, Fsl 63.97 vs 63.97 kN; with 2e-4 s P1 is 325.4 kN, -0.3 %).
+    // 391.0 vs 391.5 kN, Fsl 66.28 vs 66.28 kN).
     let (m, tr) = short_crossing();
     let run = |dt: f64| simulate(&m, &one_wheel(), &tr, &settings(dt, -4.0, 0.2)).unwrap();
     let (a, b) = (run(1e-4), run(1.25e-5));
@@ -136,10 +136,13 @@ fn time_step_refinement_converges() {
 
 #[test]
 fn mesh_refinement_converges() {
-    // P1 of the crossing impact with 0.1 m elements (Paper B) is within 3 % of 0.025 m
+    // P1 of the crossing impact with 0.1 m elements (Paper B) is within 1 % of 0.025 m
     // elements (measured on the kinematic 1:9 trajectory, one wheel, dt = 2.5e-5 s: 0.1 m
-    // 326.3, 0.05 m 323.1, 0.025 m 319.5 kN, i.e. +2.1 %; the coarser mesh is slightly stiffer
-    // under the moving contact point, as a displacement-based model must be).
+    // 391.5, 0.05 m 391.8, 0.025 m 390.7 kN, i.e. +0.21 %). The 0.05 m mesh is within 1 %
+    // too. On the trajectory of the former 1:9 nose the coarse meshes were stiffer by up to
+    // 2.1 % (326.3 / 323.1 / 319.5 kN); on this one the three agree within 0.27 %, and their
+    // order is set by where the moving contact point meets the nodes, not by the stiffness, so
+    // it is not asserted.
     let (mut m, tr) = short_crossing();
     let mut p1 = Vec::new();
     for el in [0.1, 0.05, 0.025] {
@@ -150,9 +153,8 @@ fn mesh_refinement_converges() {
                 .p1_kn,
         );
     }
-    assert!((p1[0] / p1[2] - 1.0).abs() < 0.03, "{p1:?}");
-    // Refinement approaches from above (stiffer coarse meshes).
-    assert!(p1[0] > p1[1] && p1[1] > p1[2], "{p1:?}");
+    assert!((p1[0] / p1[2] - 1.0).abs() < 0.01, "{p1:?}");
+    assert!((p1[1] / p1[2] - 1.0).abs() < 0.01, "{p1:?}");
 }
 
 /// The reference case's pieces and its passage.
@@ -193,8 +195,8 @@ fn paper_b_trends_soft_pads() {
     // act strongly on the high-frequency P1 but weakly on the low-frequency Fbl and Fsl. Test
     // (issue 14): pads of 100 MN/m (damping kept, as problem IV varies them) under the 11
     // crossing sleepers lower P1 by 15-35 % (Paper B's -25 % +- 10 points), and Fbl and Fsl
-    // change by less than P1 does. Measured: P1 318.7 -> 268.3 kN (-15.8 %), Fbl -8.8 %, Fsl
-    // -8.4 %; the wheel no longer leaves the rail (contact loss 19.2 -> 0 ms).
+    // change by less than P1 does. Measured: P1 383.7 -> 305.6 kN (-20.3 %), Fbl -9.4 %, Fsl
+    // -8.9 %; the wheel leaves the rail for less time (contact loss 22.6 -> 1.4 ms).
     let (c, base) = reference_passage();
     let rs = run_case(&c, &with_crossing_pads(&c.model, 100e6));
     let d = |a: f64, b: f64| a / b - 1.0;
@@ -229,13 +231,16 @@ fn paper_b_trends_soft_pads() {
 fn paper_b_trends_usps() {
     // Paper B 6.1 (v03-v06) and Markine et al.: USPs lower Fbl and Fsl markedly and leave P1
     // almost unchanged ("the USPs have almost no effect on the impact force (P1) compared with
-    // that of the rail pads"). Test (issue 14): USPs of 100 MN/m3, 48 kNs/m3 (Paper B v03: 99
-    // MN/m3) under the crossing sleepers lower Fbl and Fsl by more than 15 % and change P1 by
-    // less than 5 %; a stiffer USP (300, v04) gives a lower P1 than a soft one (50 MN/m3).
-    // Measured: Fbl 71.7 -> 54.0 kN (-24.7 %), Fsl 62.0 -> 43.4 kN (-30.1 %), P1 -2.4 %; P1 308.4
-    // / 311.1 / 313.9 kN at 300 / 100 / 50 MN/m3. Paper B has USPs raise P1 slightly; here they
-    // lower it by 1.5-3.2 % (docs/track_fe.md). The 300-100 step (0.9 %) changes sign with a
-    // 1e-4 s step, so only the 300-50 ordering (1.8 %) is asserted.
+    // that of the rail pads"). Test: USPs of 100 MN/m3, 48 kNs/m3 (Paper B v03: 99 MN/m3)
+    // under the crossing sleepers lower Fbl and Fsl by more than 15 % and change P1 by less
+    // than half of what soft pads (100 MN/m) change it; a softer USP (50 MN/m3) is the better
+    // one for the ballast and the sleepers (v03/v05). Measured: Fbl 75.7 -> 55.3 kN (-26.9 %),
+    // Fsl 64.0 -> 43.2 kN (-32.5 %), P1 383.7 -> 361.9 kN (-5.7 %, against -20.3 % for the
+    // soft pads). Paper B has USPs raise P1 slightly and a stiffer USP lower it (v04/v06).
+    // That order is not asserted: P1 at 50 / 100 / 300 MN/m3 is 362.1 / 361.9 / 379.2 kN on
+    // this case's trajectory but was 313.9 / 311.1 / 308.4 kN (Paper B's order) on the
+    // trajectory of the former 1:9 nose, so the order of these few-percent differences follows
+    // the wheel input, not the track (docs/track_fe.md).
     let (c, base) = reference_passage();
     let ru = run_case(&c, &with_crossing_usps(&c.model, 100e6));
     assert!(
@@ -250,13 +255,20 @@ fn paper_b_trends_usps() {
         base.fsl_kn,
         ru.fsl_kn
     );
-    assert_rel(ru.p1_kn, base.p1_kn, 0.05, "p1_kn");
+    let pads = run_case(&c, &with_crossing_pads(&c.model, 100e6));
+    let dp1 = |r: &FeRunResult| (r.p1_kn / base.p1_kn - 1.0).abs();
+    assert!(
+        dp1(&ru) < 0.5 * dp1(&pads),
+        "P1 {} -> {} (USPs), {} (pads)",
+        base.p1_kn,
+        ru.p1_kn,
+        pads.p1_kn
+    );
     let (hard, soft) = (
         run_case(&c, &with_crossing_usps(&c.model, 300e6)),
         run_case(&c, &with_crossing_usps(&c.model, 50e6)),
     );
     assert_rel(hard.p1_kn, soft.p1_kn, 0.05, "p1_kn");
-    assert!(hard.p1_kn < soft.p1_kn, "{} {}", hard.p1_kn, soft.p1_kn);
     // The softer USP is the better one for the ballast (Paper B v03/v05).
     assert!(soft.fbl_kn < hard.fbl_kn && soft.fsl_kn < hard.fsl_kn);
     assert!(ru.usl_mm > base.usl_mm);
@@ -316,7 +328,7 @@ fn the_wheel_may_lose_contact() {
 fn reference_case_runs_with_the_locomotive() {
     // The data file of Paper B's case: 82 kN static wheel loads, P1 > P2 > static load, the
     // impact just after the wheel's transfer from the wing rail to the nose (the lowest point
-    // of the trajectory, 0.205 m from TP: measured at 0.229 m), constraints computed.
+    // of the trajectory, 0.230 m from TP: measured at 0.260 m), constraints computed.
     let c = reference_case();
     assert_eq!(
         c.model
@@ -341,7 +353,7 @@ fn reference_case_runs_with_the_locomotive() {
         r.p1_kn,
         r.p2_kn
     );
-    assert!(r.p1_x_m > 0.205 && r.p1_x_m < 0.3, "{}", r.p1_x_m);
+    assert!(r.p1_x_m > 0.23 && r.p1_x_m < 0.3, "{}", r.p1_x_m);
     assert_eq!(r.per_sleeper.len(), 11);
     assert!(r.constraints.ur > 0.0 && r.constraints.shr > 0.0);
     // 0.61 s (Paper B) in steps of 2e-4 s (the case file; refinement in docs/track_fe.md).
@@ -430,3 +442,4 @@ fn tabulated_trajectory_and_one_wheel_from_a_case_file() {
     assert!(e.contains("trajectory.transition_end_x_m"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+

@@ -148,9 +148,10 @@ fn versions<'a>(dir: &Path, stem: &'a str) -> impl Iterator<Item = (u64, PathBuf
 /// folders of exports killed midway), and the `slice_*.txt` files of the `<stem>/` folder of
 /// exports before the versioned folders (the folder too when that empties it). Best effort.
 fn remove_old_versions(dir: &Path, stem: &str, keep: &str) {
-    let keep = dir.join(keep);
+    // Compared by name: `read_dir(".")` yields `./<name>` where `dir.join(keep)` is `<name>`
+    // for a set written to a bare file name, and the folder just written must stay.
     for (_, p) in versions(dir, stem).collect::<Vec<_>>() {
-        if p != keep {
+        if p.file_name() != Some(std::ffi::OsStr::new(keep)) {
             let _ = std::fs::remove_dir_all(&p);
         }
     }
