@@ -170,7 +170,7 @@ mod tests {
     fn samples_include_every_control_section() {
         let s = sample_positions(&[0.0, 0.12, 0.24, 0.48, 0.864], 0.015);
         for c in [0.0, 0.12, 0.24, 0.48, 0.864] {
-            assert!(s.iter().any(|&v| v == c));
+            assert!(s.contains(&c));
         }
         assert!(s
             .windows(2)
