@@ -5,10 +5,11 @@ writes docs/reference/contact/cases.csv (README.md in this folder says how and w
 Python 3 standard library only. Usage:
 
     make_fixtures.py --contact /path/to/contact_linux64 [--repo REPO] [--frogbench BIN]
-                     [--only NAME,...] [--scan]
+                     [--only NAME,...] [--keep DIR [--reuse]]
 
 --frogbench re-exports frogbench's reference nose (docs/reference/contact/profiles/ref_nose.slcs)
-with that CLI first; without it the committed export is used.
+with that CLI first; without it the committed export is used. --only runs the named cases and
+merges their rows into the committed cases.csv (the other cases keep theirs).
 """
 
 import argparse
@@ -50,23 +51,41 @@ XI_LEVELS = [("xi005", 0.0005), ("xi02", 0.002), ("xi1", 0.01)]
 ETA_LEVEL = ("eta02", 0.002)
 
 
+# frogbench's nose: wheelset positions (x mm, Y_WS mm) where the wheel touches the nose in the
+# full crossing (default session, `frogbench contact at --lateral-mm Y_WS`, 90 kN). At 200 mm
+# the centred wheel rides on the wing; the nose is touched only by the flange on its gauge
+# corner, from Y_WS = +6 mm. At 300 mm nose contact starts at Y_WS = +2 (0.1 kN), shares the
+# load with the wing at +3 and carries it alone from +4. From 450 mm the centred wheel is on
+# the nose. CONTACT sees the nose alone (the export's wing set is deleted): it carries 90 kN.
+FBNOSE = [(200, 6.0), (200, 7.0), (300, 3.0), (300, 4.0), (300, 5.0),
+          (450, -2.0), (450, 0.0), (450, 2.0), (700, -2.0), (700, 0.0), (700, 2.0)]
+# The nose case of the grid check, the creep cases and the committed pressure field.
+FBNOSE_BASE = (450, 0.0)
+
+
+def fbnose_name(x, y):
+    return f"fbnose_x{x}_y0" if y == 0 else f"fbnose_x{x}_y{y:+g}"
+
+
 def cases():
     """(name, rail key, x mm, Y_WS mm, problem, xi target, eta target, grid factor)."""
     c = []
-    for x in (200, 300, 400, 600):
-        c.append((f"fbnose_x{x}_y0", "ref_nose", x, 0.0, "normal", 0, 0, 1))
-    for y in (-2.0, 2.0):
-        c.append((f"fbnose_x300_y{y:+.0f}", "ref_nose", 300, y, "normal", 0, 0, 1))
-    c.append(("fbnose_x300_y0_fine", "ref_nose", 300, 0.0, "normal", 0, 0, 0.5))
+    for x, y in FBNOSE:
+        # The flange contacts at 200 mm (60-70 degrees, 180-245 kN normal, patches up to 80 mm
+        # long) on a 2x coarser grid: on the standard one each takes over 6 minutes.
+        gf = 2 if x == 200 else 1
+        c.append((fbnose_name(x, y), "ref_nose", x, y, "normal", 0, 0, gf))
+    c.append((fbnose_name(*FBNOSE_BASE) + "_fine", "ref_nose", *FBNOSE_BASE, "normal", 0, 0, 0.5))
     for x in (-50, 0, 50):
         c.append((f"tbnose_x{x}_y0", "cross_nose", x, 0.0, "normal", 0, 0, 1))
     c.append(("tbnose_x0_y+3", "cross_nose", 0, 3.0, "normal", 0, 0, 1))
     for x, y in ((0, 16.0), (60, 13.0), (100, 0.0), (300, 0.0)):
         c.append((f"cw_x{x}_y{y:.0f}", "cross+wing", x, y, "normal", 0, 0, 1))
-    for base, rail, x in (("fbnose_x300_y0", "ref_nose", 300), ("tbnose_x0_y0", "cross_nose", 0)):
+    for base, rail, x, y in ((fbnose_name(*FBNOSE_BASE), "ref_nose", *FBNOSE_BASE),
+                             ("tbnose_x0_y0", "cross_nose", 0, 0.0)):
         for tag, xi in XI_LEVELS:
-            c.append((f"{base}_{tag}", rail, x, 0.0, "creep", xi, 0.0, 1))
-        c.append((f"{base}_{ETA_LEVEL[0]}", rail, x, 0.0, "creep", 0.0, ETA_LEVEL[1], 1))
+            c.append((f"{base}_{tag}", rail, x, y, "creep", xi, 0.0, 1))
+        c.append((f"{base}_{ETA_LEVEL[0]}", rail, x, y, "creep", 0.0, ETA_LEVEL[1], 1))
     return c
 
 
@@ -208,7 +227,11 @@ def main():
         os.makedirs(prof, exist_ok=True)
         subprocess.run([a.frogbench, "export", "--format", "slcs", "--out", prof + "/ref",
                         "--step-mm", "10", "--wing", "--date", "2026-12-17"], check=True)
-        shutil.rmtree(prof + "/ref_wing")
+        # The export writes each set's slices into a new numbered folder (<stem>.vN/) and
+        # removes the earlier ones: only the nose set is kept.
+        for d in os.listdir(prof):
+            if d == "ref_wing" or d.startswith("ref_wing.v"):
+                shutil.rmtree(os.path.join(prof, d))
         os.remove(prof + "/ref_wing.slcs")
     # CONTACT runs in a scratch copy of the layout so that the relative paths in the .inp hold.
     root = a.keep or tempfile.mkdtemp(prefix="contact-fixtures-")
@@ -251,9 +274,9 @@ def main():
             els = mat["els"]
             ix = [e[0] for e in els]
             iy = [e[1] for e in els]
-            if name == "fbnose_x300_y0" and k == 0:
+            if name == fbnose_name(*FBNOSE_BASE) and k == 0:
                 with open(os.path.join(OUT_DIR, f"pressure_{name}.csv"), "w") as f:
-                    f.write("# CONTACT pressure field, case fbnose_x300_y0 (see README.md): element centres\n")
+                    f.write(f"# CONTACT pressure field, case {name} (see README.md): element centres\n")
                     f.write("# in CONTACT's contact frame of the patch (x rolling direction, y along the\n")
                     f.write("# inclined tangent, field side positive; origin = contact reference point)\n")
                     f.write("x_mm,y_mm,p_mpa\n")
@@ -295,9 +318,31 @@ def main():
         results = list(ex.map(one, todo))
     rows = [r for rs, _ in results for r in rs]
     version = results[-1][1] if results else ""
+    table = os.path.join(OUT_DIR, "cases.csv")
     if only:
+        # Merge: the rows of the cases run replace theirs; the other cases of cases() keep the
+        # committed rows (as text); rows of cases no longer in cases() are dropped.
+        fmt = [{k: (f"{v + 0.0:.6g}" if isinstance(v, float) else str(v)) for k, v in r.items()}
+               for r in rows]
+        with open(table, newline="") as f:
+            old = list(csv.DictReader(f))
+        by_case = {}
+        for r in old:
+            if r["case"] not in only:
+                by_case.setdefault(r["case"], []).append(r)
+        for r in fmt:
+            by_case.setdefault(r["case"], []).append(r)
+        missing = [c[0] for c in cases() if c[0] not in by_case]
+        if missing:
+            sys.exit(f"cases.csv has no rows for {', '.join(missing)}: run them too")
+        merged = [r for c in cases() for r in by_case[c[0]]]
+        with open(table, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+            w.writeheader()
+            w.writerows(merged)
+        print("CONTACT", version)
         return
-    with open(os.path.join(OUT_DIR, "cases.csv"), "w", newline="") as f:
+    with open(table, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
         w.writeheader()
         for r in rows:
