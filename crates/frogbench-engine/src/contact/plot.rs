@@ -1,6 +1,6 @@
 //! The lateral pressure profile of contact patches as an SVG line chart: the largest pressure
 //! across the rolling direction at each lateral position, one curve per model or solver, for
-//! comparisons such as docs/plots/contact_nose_x300.svg. Returns the SVG text; writing it is
+//! comparisons such as docs/plots/contact_nose_x450.svg. Returns the SVG text; writing it is
 //! the caller's business.
 
 use super::model::NormalPatch;
