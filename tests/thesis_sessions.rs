@@ -1,7 +1,7 @@
 //! The shipped sessions of the thesis' papers (`sessions/thesis/*.toml`, docs/thesis.md): each
 //! loads and runs through the CLI on the fast wheelset model, and Paper C's comparison holds as
 //! docs/thesis.md states it. Runs in a few seconds (two-passage evaluation, one passage per
-//! session, the 16-passage DOE of Paper D, one FE passage of Paper B).
+//! session, the 16-passage DOE of Paper D, one FE passage each of Papers A and B).
 
 mod common;
 use common::json;
@@ -37,7 +37,7 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
         .iter()
         .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
         .collect();
-    for expected in ["paper_b", "paper_c", "paper_d", "paper_e"] {
+    for expected in ["paper_a", "paper_b", "paper_c", "paper_d", "paper_e"] {
         assert!(
             names.iter().any(|n| n == expected),
             "no {expected}: {names:?}"
@@ -129,4 +129,17 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
         .as_f64()
         .unwrap_or_else(|| panic!("no p1_kn: {b}"));
     assert!((p1 - 318.7).abs() < 1.0, "P1 {p1} kN");
+    // Paper A's session: the same track at 20 m/s (Table A-5's middle column; Paper A's 2-D
+    // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 214.2 kN measured
+    // (docs/thesis.md "Paper A").
+    let a = json(&[
+        "track",
+        "simulate",
+        "sessions/thesis/paper_a.toml",
+        "--json",
+    ]);
+    let p1 = a["p1_kn"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no p1_kn: {a}"));
+    assert!((p1 - 214.2).abs() < 1.0, "P1 {p1} kN");
 }
