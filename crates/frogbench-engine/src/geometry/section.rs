@@ -18,7 +18,7 @@ const TOP_SLOPE: f64 = 1.0 / 25.0;
 const FLANK_SLOPE: f64 = 4.0;
 
 /// Points per half-section above the gauge line (plus one).
-pub(crate) const N_HALF: usize = 40;
+pub(crate) const N_HALF: usize = 60;
 
 /// Control points P0..P5 of the B-spline half-section (Paper D 4, Figure D-5), as `(r, z)` in
 /// m: `height` is the nose height above the gauge line, `half_width` the half width of the nose
@@ -188,14 +188,16 @@ pub(crate) fn half_section(
             }
         }
         Shape::BSpline { lambda, tan_gamma } => {
-            // At equal lateral fractions of the half width: the points keep their lateral
-            // order when the thesis' surface interpolates them along x (the spline parameter
-            // crowds them at the double point P0, where an interpolation along x could carry
-            // one across the centre line).
+            // At fixed fractions of the half width, `u = 1 - (1 - k/N)^1.5`: the points keep
+            // their lateral order when the thesis' surface interpolates them along x (uniform in
+            // the spline parameter they crowd at the double point P0, where an interpolation
+            // along x could carry one across the centre line). Steps of `1.5 r_f / N` at the
+            // top, where the wheel lands, finer on the steep flank towards the foot.
             let ctrl = bspline_control_points(h, rf, lambda, tan_gamma);
             out.push(ctrl[0]);
             for k in 1..N_HALF {
-                out.push(bspline_at_r(&ctrl, rf * k as f64 / N_HALF as f64));
+                let u = 1.0 - (1.0 - k as f64 / N_HALF as f64).powf(1.5);
+                out.push(bspline_at_r(&ctrl, rf * u));
             }
             out.push(ctrl[5]);
         }

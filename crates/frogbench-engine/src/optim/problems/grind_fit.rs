@@ -20,7 +20,10 @@ use super::{ModelProblem, ProblemError};
 use crate::geometry::{
     grinding_plan, BodyKind, Crossing, GrindPlan, GrindSettings, MeasuredCrossing,
 };
-use crate::optim::{DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult};
+use crate::optim::{
+    Cobyla, DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult,
+    Termination,
+};
 use crate::optim::{Optimiser, Problem};
 use crate::run::grind::{GrindError, GrindInputs};
 use crate::session::Session;
@@ -236,9 +239,24 @@ pub fn fit(
 ) -> Result<Fitted, FitError> {
     let problem = GrindFit::new(s, Arc::new(inputs.measured.clone()), *settings, goal)?;
     let x0 = problem.reference_point();
-    let result = Mam::new(MamSettings::default())
+    let mam = Mam::new(MamSettings::default())
         .minimise(&problem, &x0, observer)
         .map_err(|e| FitError::Optimiser(e.to_string()))?;
+    // The removal and the deepest missing material switch where on the nose they are taken as
+    // the design moves, so MAM's response surfaces can shrink its sub-region to the minimum
+    // in the valley along which grinding trades height at III against height at V (on the
+    // thesis' linear height profile). COBYLA, started from MAM's best, follows that valley.
+    let result = if mam.termination == Termination::MinimumSize && !observer.stop_requested() {
+        let polish = Cobyla::default()
+            .minimise(&problem, &mam.best_x, observer)
+            .map_err(|e| FitError::Optimiser(e.to_string()))?;
+        let better = crate::optim::better(&polish.best, &mam.best, 1e-6);
+        let mut r = if better { polish } else { mam.clone() };
+        r.evaluations = mam.evaluations + if better { r.evaluations } else { 0 };
+        r
+    } else {
+        mam
+    };
     let session = problem.apply(s, &result.best_x)?;
     let design = crate::run::inputs::design_crossing(&session).map_err(GrindError::from)?;
     let after = grinding_plan(&design, &inputs.measured, settings).map_err(GrindError::from)?;
