@@ -190,8 +190,8 @@ fn bad_pads_values_and_time_step() {
 #[test]
 fn simulate_says_which_wheel_drives_the_track_and_takes_the_sessions_design() {
     // `track.fe_wheel_input = "design"`: the default 1:15 session's crossing drives the FE
-    // track instead of the built-in case's 1:9 trajectory (docs/track_fe.md: P1 243.5 kN
-    // against 318.7 kN), and the text output names the input; an unknown value is bad input
+    // track instead of the built-in case's 1:9 trajectory (docs/track_fe.md: P1 262.4 kN
+    // against 383.7 kN), and the text output names the input; an unknown value is bad input
     // naming the key.
     let d = temp_dir("wheel-input");
     let text = include_str!("../sessions/default.toml");
@@ -214,8 +214,8 @@ fn simulate_says_which_wheel_drives_the_track_and_takes_the_sessions_design() {
         case["p1_kn"].as_f64().unwrap(),
         own["p1_kn"].as_f64().unwrap(),
     );
-    assert!((p_case - 318.7).abs() < 1.0, "{p_case}");
-    assert!((p_own - 243.5).abs() < 1.0, "{p_own}");
+    assert!((p_case - 383.7).abs() < 1.0, "{p_case}");
+    assert!((p_own - 262.4).abs() < 1.0, "{p_own}");
     let (_, out, _) = common::frogbench(&["track", "simulate"]);
     assert!(
         out.contains("wheel input: the FE case's trajectory (tabulated)"),

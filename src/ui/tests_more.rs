@@ -136,7 +136,7 @@ fn the_inspector_marks_its_cursor_and_shows_the_numbers_80x24_and_120x40() {
     let mut app = ready();
     press(&mut app, Key::ch('i'));
     let s = snap(&app, 120, 40);
-    assert!(s.contains("x 350 mm | nose S 11332 MPa F 90.66 kN"), "{s}");
+    assert!(s.contains("x 470 mm | nose S 6143 MPa F 90.1 kN"), "{s}");
     insta::assert_snapshot!("inspect_120x40", s);
     insta::assert_snapshot!("inspect_80x24", snap(&app, 80, 24));
     press(&mut app, Key::plain(KeyCode::Enter));

@@ -406,7 +406,8 @@ fn the_thesis_surface_passes_through_its_profiles_and_joins_the_plain_rail_smoot
     }
     // At IV the surface meets the plain rail with zero slope; the linear heights break by
     // 3 mm / 450 mm = 6.7 mrad there.
-    let slope = |g: &Crossing| (g.nose_top(1.05).unwrap() - g.nose_top(1.05 - 1e-6).unwrap()) / 1e-6;
+    let slope =
+        |g: &Crossing| (g.nose_top(1.05).unwrap() - g.nose_top(1.05 - 1e-6).unwrap()) / 1e-6;
     assert!(slope(&c).abs() < 2e-6, "{}", slope(&c));
     assert!((slope(&lin) - 3.0 / 450.0).abs() < 1e-6, "{}", slope(&lin));
 }

@@ -21,8 +21,7 @@ use crate::geometry::{
     grinding_plan, BodyKind, Crossing, GrindPlan, GrindSettings, MeasuredCrossing,
 };
 use crate::optim::{
-    Cobyla, DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult,
-    Termination,
+    Cobyla, DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult, Termination,
 };
 use crate::optim::{Optimiser, Problem};
 use crate::run::grind::{GrindError, GrindInputs};

@@ -442,4 +442,3 @@ fn tabulated_trajectory_and_one_wheel_from_a_case_file() {
     assert!(e.contains("trajectory.transition_end_x_m"), "{e}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
-
