@@ -112,7 +112,7 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
         .iter()
         .max_by(|a, b| {
             let e = |v: &serde_json::Value| v["normalised_effect"].as_f64().unwrap().abs();
-            e(*a).total_cmp(&e(*b))
+            e(a).total_cmp(&e(b))
         })
         .unwrap();
     assert_eq!(largest["name"], "x2", "{d}");
