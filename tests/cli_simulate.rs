@@ -107,3 +107,34 @@ fn bench_json_contract() {
     assert!(w["steps"].as_u64().unwrap() > 1000);
     assert!(w["real_time_factor"].as_f64().unwrap() > 0.0);
 }
+
+#[test]
+fn the_reference_is_built_by_the_sessions_construction_rules() {
+    // The shipped reference design with PCHIP heights along x: its reference is the shipped
+    // design built by the same rules, i.e. itself (objective 1), not the thesis' construction
+    // of the shipped file (against which PCHIP's higher nose would score about 1.1).
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+        "interpolation = \"thesis\"",
+        "interpolation = \"pchip\"",
+        1,
+    );
+    let path = temp("pchip.toml");
+    std::fs::write(&path, text).unwrap();
+    let v = json(&["simulate", path.to_str().unwrap(), "--json"]);
+    assert_eq!(v["reference_design"].as_str(), Some("self"), "{v}");
+    assert!(
+        (v["objective"].as_f64().unwrap() - 1.0).abs() < 1e-12,
+        "{v}"
+    );
+    // A PCHIP design with h = 10 mm is normalised by the PCHIP reference, and says so.
+    let raised = std::fs::read_to_string(&path)
+        .unwrap()
+        .replacen("h_mm = 9.0", "h_mm = 10.0", 1);
+    let path = temp("pchip_raised.toml");
+    std::fs::write(&path, raised).unwrap();
+    let v = json(&["simulate", path.to_str().unwrap(), "--json"]);
+    assert_eq!(v["reference_design"].as_str(), Some("ref_1in15_bspline"));
+    assert_eq!(v["reference_construction"].as_str(), Some("PCHIP"), "{v}");
+    let (_, out, _) = frogbench(&["simulate", path.to_str().unwrap()]);
+    assert!(out.contains("built like the design: PCHIP"), "{out}");
+}

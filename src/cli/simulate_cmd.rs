@@ -93,6 +93,9 @@ pub struct SimulateReport {
     pub derailment: Option<DerailmentReport>,
     /// The reference design the objective is normalised by ("self" for the design itself).
     pub reference_design: String,
+    /// How the reference is built along the track: by the session's construction rules
+    /// (`null` for a measured crossing, its own reference).
+    pub reference_construction: Option<String>,
     /// KS pressure of the reference, MPa.
     pub reference_ks_pressure_mpa: f64,
     /// KS T-gamma of the reference, N.
@@ -195,6 +198,7 @@ fn report(s: &Session, base: &Path, a: &Assessment) -> Result<SimulateReport, Cl
             },
             reason: d.reason,
         }),
+        reference_construction: reference.as_ref().map(|d| d.construction()),
         reference_design: reference.map_or("self".into(), |d| d.name),
         reference_ks_pressure_mpa: round(a.reference.ks_pressure * 1e-6, 3),
         reference_ks_t_gamma_n: round(a.reference.ks_t_gamma, 3),
@@ -262,8 +266,14 @@ fn human(r: &SimulateReport) -> String {
     }
     let _ = writeln!(
         s,
-        "Objective {:.4} (S/S* {:.4}, W/W* {:.4}; reference {})",
-        r.objective, r.pressure_ratio, r.t_gamma_ratio, r.reference_design
+        "Objective {:.4} (S/S* {:.4}, W/W* {:.4}; reference {}{})",
+        r.objective,
+        r.pressure_ratio,
+        r.t_gamma_ratio,
+        r.reference_design,
+        r.reference_construction
+            .as_ref()
+            .map_or(String::new(), |c| format!(", built like the design: {c}"))
     );
     for c in &r.constraints {
         let flag = if c.feasible { "ok" } else { "VIOLATED" };

@@ -30,7 +30,7 @@ pub(crate) use template::{
     fmt_num, one_line, reference_templates, round_mm, sibling, sorted_sections,
 };
 
-use crate::geometry::{BodyKind, Crossing, CrossingGeometry, Interpolation, ResolvedSection};
+use crate::geometry::{BodyKind, Crossing, CrossingGeometry, ResolvedSection};
 use crate::profile::io::IoError;
 use std::path::PathBuf;
 use thiserror::Error;
@@ -348,14 +348,9 @@ pub fn crossing_type(c: &Crossing) -> String {
         ResolvedSection::SemiEllipse { .. } => "semi-ellipse nose",
         ResolvedSection::BSpline { .. } => "B-spline nose",
     };
-    let interp = match d.interpolation {
-        Interpolation::Thesis => format!(
-            "linear, profiles every {} mm, cubic spline",
-            fmt_num(d.profile_spacing * 1e3, 3)
-        ),
-        Interpolation::Linear => "linear".into(),
-        Interpolation::Pchip => "PCHIP".into(),
-    };
+    let interp = d
+        .interpolation
+        .describe((d.profile_spacing * 1e6).round() / 1e3);
     format!(
         "fixed common crossing 1:{}, {} rail, {incl}, {nose} ({interp} along x)",
         fmt_num(d.alpha, 3),

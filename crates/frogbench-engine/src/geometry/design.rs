@@ -84,6 +84,20 @@ pub enum Interpolation {
     Pchip,
 }
 
+impl Interpolation {
+    /// The construction in words, e.g. `linear, profiles every 15 mm, cubic through them`;
+    /// `spacing_mm` is the thesis' profile spacing (mm), used by [`Interpolation::Thesis`].
+    pub fn describe(self, spacing_mm: f64) -> String {
+        match self {
+            Interpolation::Thesis => {
+                format!("linear, profiles every {spacing_mm} mm, cubic through them")
+            }
+            Interpolation::Linear => "linear".into(),
+            Interpolation::Pchip => "PCHIP".into(),
+        }
+    }
+}
+
 /// Positions of the control sections II, III, V, IV, mm from TP (section I is TP, x = 0).
 /// Defaults: 10, 20, 40 and (head width) times alpha: 150, 300, 600, 1050 mm for 54E1 1:15.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -292,6 +306,14 @@ impl CrossingDesign {
             profile_spacing_mm: other.profile_spacing_mm,
             ..self.clone()
         }
+    }
+
+    /// How this design is built along the track, in words ([`Interpolation::describe`]).
+    pub fn construction(&self) -> String {
+        self.interpolation.describe(
+            self.profile_spacing_mm
+                .unwrap_or(super::resolve::DEFAULT_PROFILE_SPACING_MM),
+        )
     }
 
     /// The design as TOML text.

@@ -91,9 +91,10 @@ impl NoseDesign {
                 d
             }
         };
-        // The reference is built by the template's construction rules (interpolation along
-        // the track, profile spacing): like is compared with like.
-        let template = own.unwrap_or_else(|| reference.clone());
+        // Reference and template are built by the session's construction rules
+        // (interpolation along the track, profile spacing), also where the session's crossing
+        // is of another family: like is compared with like.
+        let template = own.unwrap_or_else(|| reference.built_like(&s.crossing));
         Ok(Self {
             family,
             reference: reference.built_like(&template),

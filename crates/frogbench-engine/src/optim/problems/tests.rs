@@ -208,3 +208,21 @@ fn scoring_a_session_is_the_optimisers_evaluation_of_its_point() {
         r.detailed.details[4].case
     );
 }
+
+#[test]
+fn the_problems_reference_is_built_like_the_sessions_design() {
+    // A session that builds its crossing with PCHIP along x is normalised by the shipped
+    // reference built with PCHIP too, and the design of a point is built so as well: like is
+    // compared with like (for the B-spline of the session and the semi-ellipse of "auto").
+    use crate::geometry::Interpolation;
+    let mut s = fast_session();
+    s.crossing.interpolation = Interpolation::Pchip;
+    s.crossing.profile_spacing_mm = Some(20.0);
+    for family in [nose::NoseFamily::BSpline, nose::NoseFamily::SemiEllipse] {
+        let nose = nose::NoseDesign::from_session(&s, family).unwrap();
+        assert_eq!(nose.reference.interpolation, Interpolation::Pchip);
+        assert_eq!(nose.reference.profile_spacing_mm, Some(20.0));
+        let d = nose.design(&nose.reference_point()).unwrap();
+        assert_eq!(d.interpolation, Interpolation::Pchip);
+    }
+}
