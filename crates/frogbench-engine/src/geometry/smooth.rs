@@ -25,7 +25,7 @@ const CENTRE_GAP: f64 = 0.5e-3;
 
 /// Smallest convex radius of curvature below which a section is reported as sharp, m (3 mm;
 /// docs/geometry.md section 4 gives the evidence: the sections of the continuous exchange are
-/// 4.5 mm or more on the 1:15 reference, with Kik-Piotrowski peaks of 4.2-5.8 GPa where the
+/// 4.3 mm or more on the 1:15 reference, with Kik-Piotrowski peaks of 4.3-5.7 GPa where the
 /// wheel lands; Paper D's literal exchange bends with 2.5 mm where P2 passes P1; the knee of P2
 /// placed on P1 was 0.6-1.8 mm, with 10-14 GPa in CONTACT).
 pub const MIN_SECTION_RADIUS: f64 = 3e-3;

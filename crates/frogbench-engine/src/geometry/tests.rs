@@ -205,8 +205,9 @@ fn bspline_sections_are_symmetric_convex_and_interpolate_their_ends() {
             (foot[0] - rf).abs() < 1e-15 && foot[1].abs() < 1e-15,
             "foot at {x_mm}"
         );
-        // Convex: no dent deeper than 2 micrometres (the largest beyond II, 1.6 micrometres,
-        // is near 477 mm where P2 reaches P1's vertical line; constraint tolerance 10).
+        // Convex: no dent deeper than 2 micrometres (measured: none on Paper D's sections with
+        // the continuous exchange; the former construction's P2 on P1 dented by 1.6
+        // micrometres near 477 mm; constraint tolerance 10).
         let dent = dent_depth(&half);
         assert!(dent < 2e-6, "dent {dent} at {x_mm}");
         // The body is symmetric about the nose centre line.
@@ -415,7 +416,7 @@ fn the_thesis_surface_passes_through_its_profiles_and_joins_the_plain_rail_smoot
 #[test]
 fn the_reference_sections_are_smooth_where_the_wheel_lands() {
     // Paper D 4: "a smooth convex curve". The sharpest section of the 1:15 and 1:9 references
-    // where the wheel can land is 4.5 mm or more (where P2 passes P1), above the 3 mm
+    // where the wheel can land is 4.3 mm or more (where P2 passes P1), above the 3 mm
     // threshold; Paper D's literal exchange bends with about 2.5 mm there and a knee of P2
     // placed on P1 with 0.6-1.8 mm (docs/geometry.md 4).
     for name in [
