@@ -19,6 +19,31 @@ pub fn atomic_write(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     atomic_write_with(path, |w| w.write_all(bytes))
 }
 
+/// What a path that exists and is not a regular file is, in words (`None` for a regular file).
+fn not_a_regular_file(m: &std::fs::Metadata) -> Option<&'static str> {
+    let t = m.file_type();
+    if t.is_file() {
+        return None;
+    }
+    if t.is_dir() {
+        return Some("a directory");
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_char_device() || t.is_block_device() {
+            return Some("a device");
+        }
+        if t.is_fifo() {
+            return Some("a FIFO (named pipe)");
+        }
+        if t.is_socket() {
+            return Some("a socket");
+        }
+    }
+    Some("not a regular file")
+}
+
 /// As [`atomic_write`], the content written by `fill` into a buffered writer of the temporary
 /// file (for files too large to hold in memory: streamed result tables); an error of `fill`
 /// leaves `path` as it was.
@@ -29,6 +54,14 @@ pub fn atomic_write_with(
     let target = follow_links(path)?;
     let path = target.as_path();
     let meta = std::fs::metadata(path).ok();
+    if let Some(kind) = meta.as_ref().and_then(not_a_regular_file) {
+        // A rename would replace the device, FIFO or socket (as root, e.g. /dev/full) with a
+        // regular file, or fail on a directory after the content was written.
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!("it is {kind}, not a regular file: refused, write to a file path"),
+        ));
+    }
     if let Some(others) = meta.as_ref().map(other_names).filter(|&n| n > 0) {
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
@@ -209,6 +242,31 @@ mod tests {
         assert_eq!(std::fs::read(&p).unwrap(), b"two");
         let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
         assert_eq!(left.len(), 1);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn atomic_write_refuses_directories_and_fifos_and_leaves_them_as_they_are() {
+        // A rename would put a regular file where the FIFO (or a device) was.
+        use std::os::unix::fs::FileTypeExt;
+        let dir = std::env::temp_dir().join(format!("frogbench-aw-kind-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("sub")).unwrap();
+        let fifo = dir.join("pipe");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        let e = atomic_write(&dir.join("sub"), b"x").unwrap_err();
+        assert!(e.to_string().contains("a directory, not a regular file"), "{e}");
+        if made.is_ok_and(|s| s.success()) {
+            let e = atomic_write(&fifo, b"x").unwrap_err();
+            assert!(e.to_string().contains("a FIFO"), "{e}");
+            assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+        }
+        // Nothing else was created.
+        assert!(std::fs::read_dir(&dir)
+            .unwrap()
+            .flatten()
+            .all(|e| !e.file_name().to_string_lossy().ends_with(".tmp")));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
