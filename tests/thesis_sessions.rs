@@ -57,7 +57,7 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     // Paper C (sessions/thesis/paper_c.toml; docs/thesis.md "Paper C"): 54.5 kN, 140 km/h,
     // friction 0.35, ideal track, contact "virail". The optimum Paper C 6.3 prints for the
     // weights [0.5, 0.5], X = [5.267, 9.012, 10.232, 9.752], is feasible and ranks better than
-    // the reference x_ref = [4, 4, 9, 9] (measured: objective 0.9445).
+    // the reference x_ref = [4, 4, 9, 9] (measured: objective 0.9427).
     let c = json(&[
         "evaluate",
         "sessions/thesis/paper_c.toml",
@@ -99,7 +99,7 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     // The optimum transfers earlier (Paper C 6.2: "the wheel transferred earlier") and its
     // impact is where the nose is at least 15 mm wide (the constraint above); measured 275.6.
     assert!(opt_impact < ref_impact, "{opt_impact} against {ref_impact}");
-    // The normal-force constraint of eq. 16 holds with a margin (measured KS F ratio 0.807).
+    // The normal-force constraint of eq. 16 holds with a margin (measured KS F ratio 0.800).
     let (ks_f, ks_f_ref) = case_value(&c, "KS F");
     assert!(ks_f < ks_f_ref, "{ks_f} against {ks_f_ref}");
 
@@ -117,8 +117,8 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
         .unwrap();
     assert_eq!(largest["name"], "x2", "{d}");
 
-    // Paper B's session runs the FE passage of its built-in case: P1 318.7 kN
-    // (docs/track_fe.md "Reference case"; Paper B's P1* is 257 kN).
+    // Paper B's session runs the FE passage of its built-in case: P1 383.7 kN on the trajectory
+    // of the final 1:9 design (docs/track_fe.md "Reference case"; Paper B's P1* is 257 kN).
     let b = json(&[
         "track",
         "simulate",
@@ -128,9 +128,9 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     let p1 = b["p1_kn"]
         .as_f64()
         .unwrap_or_else(|| panic!("no p1_kn: {b}"));
-    assert!((p1 - 318.7).abs() < 1.0, "P1 {p1} kN");
+    assert!((p1 - 383.7).abs() < 1.0, "P1 {p1} kN");
     // Paper A's session: the same track at 20 m/s (Table A-5's middle column; Paper A's 2-D
-    // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 214.2 kN measured
+    // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 228.5 kN measured
     // (docs/thesis.md "Paper A").
     let a = json(&[
         "track",
@@ -141,5 +141,5 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     let p1 = a["p1_kn"]
         .as_f64()
         .unwrap_or_else(|| panic!("no p1_kn: {a}"));
-    assert!((p1 - 214.2).abs() < 1.0, "P1 {p1} kN");
+    assert!((p1 - 228.5).abs() < 1.0, "P1 {p1} kN");
 }
