@@ -35,6 +35,11 @@ fn the_reference_design_scores_one_and_an_edited_design_is_normalised_by_it() {
     ]);
     assert_eq!(objective(&v), 1.0, "{v}");
     assert_eq!(v["x"], v["reference_x"]);
+    // The report says how the reference is built: by the session's rules.
+    assert_eq!(
+        v["reference_construction"], "linear, profiles every 15 mm, cubic through them",
+        "{v}"
+    );
     let names: Vec<&str> = v["constraints"]
         .as_array()
         .unwrap()
@@ -120,6 +125,7 @@ fn problem_four_scores_the_sessions_sleeper_edits() {
         "the unedited FE case is the reference: {v}"
     );
     assert_eq!(v["x"], v["reference_x"]);
+    assert!(v["reference_construction"].is_null(), "{v}");
     let one = "\n[[track.fe_sleepers]]\nsleeper = 5\npad_stiffness_mn_per_m = 60.0\n";
     let edited = session(&dir, "soft5.toml", &[], one);
     // One soft pad is not a point of the homogeneous-pad variant: scored as it is, x null.

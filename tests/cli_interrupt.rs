@@ -68,11 +68,14 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
     let d = temp_dir("sigint-optimise");
     let save = d.join("out.toml");
     let save_s = save.display().to_string();
-    // Three starts of up to 300 evaluations: minutes without the signal.
+    // Three starts of problem II (12 passages per evaluation, about 0.5 s on a core; 40 or
+    // more evaluations to converge): minutes without the signal, and no start can finish
+    // before it. (Problem I on the thesis' construction converges in 9 iterations, under
+    // 1.5 s, so a third start could begin before the signal.)
     let child = spawn(&[
         "optimise",
         "--problem",
-        "semi-ellipse",
+        "bspline",
         "--starts",
         "3",
         "--json",

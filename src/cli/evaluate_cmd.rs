@@ -9,6 +9,7 @@ use super::optimise_cmd::{
 use super::{load_session, round, to_json, CmdResult};
 use clap::Args;
 use frogbench_engine::optim::problems::report::{evaluate_session, Detail, Report};
+use frogbench_engine::optim::problems::ProblemKind;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -37,6 +38,9 @@ pub struct EvaluateReport {
     pub x: Option<Vec<NamedValue>>,
     /// The reference design's variables, edge units.
     pub reference_x: Vec<NamedValue>,
+    /// How the reference (and every design of the problem) is built along the track: by the
+    /// session's construction rules; `null` for problem IV (the FE track).
+    pub reference_construction: Option<String>,
     /// The objective (1 for the reference design); absent when the evaluation failed.
     pub objective: Option<f64>,
     /// Whether every constraint holds (`g <= 1`).
@@ -57,6 +61,7 @@ impl EvaluateReport {
             problem: r.problem.clone(),
             x: r.point.as_ref().map(|p| named(&r.variables, p)),
             reference_x: named(&r.variables, &r.reference_point),
+            reference_construction: None,
             objective: (!e.is_failed()).then_some(round(e.objective, 9)),
             feasible: e.is_feasible(0.0),
             constraints: r
@@ -82,7 +87,10 @@ pub fn run(a: EvaluateArgs) -> CmdResult {
     let (kind, variant) = (a.which.problem, a.which.variant);
     let report =
         evaluate_session(kind, variant, &session, &base, weights).map_err(problem_error)?;
-    let out = EvaluateReport::of(&report);
+    let mut out = EvaluateReport::of(&report);
+    if kind != ProblemKind::Elasticity {
+        out.reference_construction = Some(session.crossing.construction());
+    }
     if a.json {
         return to_json(&out);
     }
@@ -104,6 +112,9 @@ fn text(r: &EvaluateReport) -> String {
         }
     }
     let _ = writeln!(s, "reference  {}", named_text(&r.reference_x));
+    if let Some(c) = &r.reference_construction {
+        let _ = writeln!(s, "           built like the design: {c}");
+    }
     match (&r.objective, &r.failed) {
         (_, Some(why)) => {
             let _ = writeln!(s, "evaluation failed: {why}");

@@ -256,11 +256,17 @@ mod tests {
         let fifo = dir.join("pipe");
         let made = std::process::Command::new("mkfifo").arg(&fifo).status();
         let e = atomic_write(&dir.join("sub"), b"x").unwrap_err();
-        assert!(e.to_string().contains("a directory, not a regular file"), "{e}");
+        assert!(
+            e.to_string().contains("a directory, not a regular file"),
+            "{e}"
+        );
         if made.is_ok_and(|s| s.success()) {
             let e = atomic_write(&fifo, b"x").unwrap_err();
             assert!(e.to_string().contains("a FIFO"), "{e}");
-            assert!(std::fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+            assert!(std::fs::symlink_metadata(&fifo)
+                .unwrap()
+                .file_type()
+                .is_fifo());
         }
         // Nothing else was created.
         assert!(std::fs::read_dir(&dir)
