@@ -316,17 +316,10 @@ fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous
     // must not be taken for an earlier version, and a second export replaces the first.
     let d = temp_dir("export-slcs-bare");
     let run = || {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
-            .args(["export", "--format", "slcs", "--out", "frog.slcs"])
-            .args(["--step-mm", "50", "--wing"])
-            .current_dir(&d)
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
+        let args = ["export", "--format", "slcs", "--out", "frog.slcs"];
+        let (code, _, err) =
+            common::frogbench_in(&d, &[&args[..], &["--step-mm", "50", "--wing"]].concat());
+        assert_eq!(code, 0, "{err}");
     };
     let folders = || {
         let mut v: Vec<String> = std::fs::read_dir(&d)

@@ -8,9 +8,14 @@ pub mod tmux;
 
 /// Runs `frogbench` with `args` in the package folder: (exit code, stdout, stderr).
 pub fn frogbench(args: &[&str]) -> (i32, String, String) {
+    frogbench_in(std::path::Path::new(env!("CARGO_MANIFEST_DIR")), args)
+}
+
+/// Runs `frogbench` with `args` in the folder `dir`: (exit code, stdout, stderr).
+pub fn frogbench_in(dir: &std::path::Path, args: &[&str]) -> (i32, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_frogbench"))
         .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .current_dir(dir)
         .output()
         .expect("run frogbench");
     (
