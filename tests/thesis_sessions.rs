@@ -117,8 +117,10 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
         .unwrap();
     assert_eq!(largest["name"], "x2", "{d}");
 
-    // Paper B's session runs the FE passage of its built-in case: P1 383.7 kN on the trajectory
+    // Paper B's session runs the FE passage of its built-in case: P1 383.6 kN on the trajectory
     // of the final 1:9 design (docs/track_fe.md "Reference case"; Paper B's P1* is 257 kN).
+    // Measured 2026-12-24 with `frogbench track simulate sessions/thesis/paper_b.toml --json`
+    // on the final binary: p1_kn 383.626.
     let b = json(&[
         "track",
         "simulate",
@@ -128,10 +130,11 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     let p1 = b["p1_kn"]
         .as_f64()
         .unwrap_or_else(|| panic!("no p1_kn: {b}"));
-    assert!((p1 - 383.7).abs() < 1.0, "P1 {p1} kN");
+    assert!((p1 - 383.6).abs() < 1.0, "P1 {p1} kN");
     // Paper A's session: the same track at 20 m/s (Table A-5's middle column; Paper A's 2-D
-    // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 228.5 kN measured
-    // (docs/thesis.md "Paper A").
+    // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 228.6 kN measured
+    // (docs/thesis.md "Paper A"; 2026-12-24, `frogbench track simulate
+    // sessions/thesis/paper_a.toml --json` on the final binary: p1_kn 228.576).
     let a = json(&[
         "track",
         "simulate",
@@ -141,5 +144,5 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     let p1 = a["p1_kn"]
         .as_f64()
         .unwrap_or_else(|| panic!("no p1_kn: {a}"));
-    assert!((p1 - 228.5).abs() < 1.0, "P1 {p1} kN");
+    assert!((p1 - 228.6).abs() < 1.0, "P1 {p1} kN");
 }

@@ -71,7 +71,8 @@ fn the_reference_case_file_is_the_design_input_of_its_1in9_design() {
 #[test]
 fn design_input_of_the_1in9_design_reproduces_the_reference_passage() {
     // The built-in case drives the wheel with the file above; "design" computes the same
-    // trajectory live, so the passage agrees to the file's rounding (P1 383.7 kN).
+    // trajectory live, so the passage agrees to the file's rounding (P1 383.6 kN;
+    // `frogbench track simulate`, 2026-12-24: 383.627 live against 383.626 kN from the file).
     let base = Path::new(".");
     let run = |s: &Session| {
         let c = fe_case(s, base).unwrap();

@@ -124,8 +124,9 @@ fn time_step_refinement_converges() {
     assert!(d[0] > d[1] && d[1] > d[2], "{d:?}");
     assert!(d[1] / d[2] >= 3.0, "{d:?}");
     // (b) The crossing impact: P1 with 1e-4 s is within 0.5 % of 1.25e-5 s, the low-frequency
-    // sleeper force within 3 % (measured on the kinematic 1:9 trajectory with smoothing: P1
-    // 391.0 vs 391.5 kN, Fsl 66.28 vs 66.28 kN).
+    // sleeper force within 3 % (measured on the kinematic 1:9 trajectory with smoothing
+    // before its last regeneration: P1 391.0 vs 391.5 kN, Fsl 66.28 vs 66.28 kN; to be
+    // re-measured).
     let (m, tr) = short_crossing();
     let run = |dt: f64| simulate(&m, &one_wheel(), &tr, &settings(dt, -4.0, 0.2)).unwrap();
     let (a, b) = (run(1e-4), run(1.25e-5));
@@ -137,8 +138,9 @@ fn time_step_refinement_converges() {
 #[test]
 fn mesh_refinement_converges() {
     // P1 of the crossing impact with 0.1 m elements (Paper B) is within 1 % of 0.025 m
-    // elements (measured on the kinematic 1:9 trajectory, one wheel, dt = 2.5e-5 s: 0.1 m
-    // 391.5, 0.05 m 391.8, 0.025 m 390.7 kN, i.e. +0.21 %). The 0.05 m mesh is within 1 %
+    // elements (measured on the kinematic 1:9 trajectory before its last regeneration, one wheel,
+    // dt = 2.5e-5 s: 0.1 m 391.5, 0.05 m 391.8, 0.025 m 390.7 kN, i.e. +0.21 %; to be
+    // re-measured). The 0.05 m mesh is within 1 %
     // too. On the trajectory of the former 1:9 nose the coarse meshes were stiffer by up to
     // 2.1 % (326.3 / 323.1 / 319.5 kN); on this one the three agree within 0.27 %, and their
     // order is set by where the moving contact point meets the nodes, not by the stiffness, so
@@ -195,7 +197,8 @@ fn paper_b_trends_soft_pads() {
     // act strongly on the high-frequency P1 but weakly on the low-frequency Fbl and Fsl. Test
     // (issue 14): pads of 100 MN/m (damping kept, as problem IV varies them) under the 11
     // crossing sleepers lower P1 by 15-35 % (Paper B's -25 % +- 10 points), and Fbl and Fsl
-    // change by less than P1 does. Measured: P1 383.7 -> 305.6 kN (-20.3 %), Fbl -9.4 %, Fsl
+    // change by less than P1 does. Measured (`frogbench track simulate --pads`,
+    // 2026-12-24): P1 383.6 -> 305.7 kN (-20.3 %), Fbl -9.4 %, Fsl
     // -8.9 %; the wheel leaves the rail for less time (contact loss 22.6 -> 1.4 ms).
     let (c, base) = reference_passage();
     let rs = run_case(&c, &with_crossing_pads(&c.model, 100e6));
@@ -235,9 +238,9 @@ fn paper_b_trends_usps() {
     // under the crossing sleepers lower Fbl and Fsl by more than 15 % and change P1 by less
     // than half of what soft pads (100 MN/m) change it; a softer USP (50 MN/m3) is the better
     // one for the ballast and the sleepers (v03/v05). Measured: Fbl 75.7 -> 55.3 kN (-26.9 %),
-    // Fsl 64.0 -> 43.2 kN (-32.5 %), P1 383.7 -> 361.9 kN (-5.7 %, against -20.3 % for the
+    // Fsl 64.0 -> 43.2 kN (-32.5 %), P1 383.6 -> 361.9 kN (-5.7 %, against -20.3 % for the
     // soft pads). Paper B has USPs raise P1 slightly and a stiffer USP lower it (v04/v06).
-    // That order is not asserted: P1 at 50 / 100 / 300 MN/m3 is 362.1 / 361.9 / 379.2 kN on
+    // That order is not asserted: P1 at 50 / 100 / 300 MN/m3 is 362.0 / 361.9 / 379.2 kN on
     // this case's trajectory but was 313.9 / 311.1 / 308.4 kN (Paper B's order) on the
     // trajectory of the former 1:9 nose, so the order of these few-percent differences follows
     // the wheel input, not the track (docs/track_fe.md).
