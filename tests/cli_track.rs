@@ -191,7 +191,8 @@ fn bad_pads_values_and_time_step() {
 fn simulate_says_which_wheel_drives_the_track_and_takes_the_sessions_design() {
     // `track.fe_wheel_input = "design"`: the default 1:15 session's crossing drives the FE
     // track instead of the built-in case's 1:9 trajectory (docs/track_fe.md: P1 262.4 kN
-    // against 383.6 kN, `frogbench track simulate [--json]` on the final binary, 2026-12-24), and the text output names the input; an unknown value is bad input
+    // against 383.6 kN, `frogbench track simulate [--json]` on the final binary, 2026-12-24),
+    // and the text output names the input; an unknown value is bad input
     // naming the key.
     let d = temp_dir("wheel-input");
     let text = include_str!("../sessions/default.toml");
