@@ -236,17 +236,18 @@ fn raising_the_nose_moves_the_transition_towards_tp() {
     // earlier ... The earlier transition of the contact to the nose rail causes both higher
     // contact pressure and higher energy dissipation." h of [h, t, lambda] from 8 to 10 mm (t
     // fixed, as Paper D eq. 5 shifts both III and V). Strict ordering of the transition and of
-    // the energy dissipation KS(W) (measured, virail / Hertz / Kik-Piotrowski: 140 / 191 / 258,
-    // 139 / 179 / 246, 121 / 179 / 253 N), for every contact model.
+    // the energy dissipation KS(W) (measured, virail / Hertz / Kik-Piotrowski: 140 / 190 / 254,
+    // 139 / 179 / 242, 121 / 179 / 250 N), for every contact model.
     //
-    // The pressure does not follow the thesis here (measured KS(S), same order: 3486 / 3134 /
-    // 3048, 4763 / 5797 / 5683, 16988 / 7078 / 6939 MPa): on Paper D's sections the narrow
+    // The pressure does not follow the thesis here (measured KS(S), same order: 3486 / 3132 /
+    // 3038, 4763 / 5796 / 5712, 16988 / 7037 / 6910 MPa): on Paper D's sections the narrow
     // nose where the raised nose takes the wheel (transfer at 291 mm for h = 10) is round, its
     // double point at P0 giving radii of 9-11 mm at 300-400 mm, while the sharpest sections
-    // lie where P2 passes P1 (4.5 mm at 465 mm); the peak S of all three heights stays in
-    // 445-535 mm. The higher impact force of the earlier transfer (208 against 168 kN with
-    // virail) meets the rounder section. docs/thesis.md has the evidence; the Kik-Piotrowski
-    // peak of h = 8 mm is the wheel's chamfer on the wing rail (next test).
+    // lie where P2 passes P1 (4.3 mm at 465 mm); the virail and Kik-Piotrowski peaks of all
+    // three heights stay in 445-535 mm (Hertz's of h = 10 is at the transfer, 307 mm). The
+    // higher impact force of the earlier transfer (201 against 168 kN with virail) meets the
+    // rounder section. docs/thesis.md has the evidence; the Kik-Piotrowski peak of h = 8 mm is
+    // the wheel's chamfer on the wing rail (next test).
     for model in [ContactModel::Virail, ContactModel::Hertz, ContactModel::Kp] {
         let x: Vec<(f64, f64)> = [-1.0, 0.0, 1.0]
             .iter()
