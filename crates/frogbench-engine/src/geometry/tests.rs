@@ -343,7 +343,21 @@ fn every_design_in_bounds_builds() {
         for t in [0.0, 6.0] {
             for l in [-0.2, 1.0] {
                 bspline(h, t, l, Interpolation::Pchip);
+                bspline(h, t, l, Interpolation::Thesis);
+                bspline(h, t, l, Interpolation::Linear);
             }
+        }
+    }
+    // Raised and lowered noses at section II (Paper D's DOE raises the whole profile by up to
+    // 2 mm): the thesis' surface builds them without a self-intersecting section.
+    for ii in [2.0, 4.5, 5.0, 6.0, 8.0] {
+        for h in [5.0, 9.0, 11.0, 14.0] {
+            let mut d = reference_design("ref_1in15_bspline").unwrap();
+            d.nose_height_mm.ii = Some(ii);
+            if let NoseSection::BSpline { ref mut h_mm, .. } = d.nose {
+                *h_mm = h;
+            }
+            Crossing::new(&d).unwrap_or_else(|e| panic!("II {ii} h {h}: {e}"));
         }
     }
     for a1 in [2.0, 13.0] {
