@@ -248,3 +248,21 @@ fn a_measured_crossing_drives_the_fe_track_through_its_vdbwn() {
 fn measured_session_path(d: &std::path::Path, measured: &str) -> String {
     measured_session(d, measured).to_str().unwrap().to_string()
 }
+
+#[test]
+fn a_vdbwn_table_needs_a_sweep() {
+    // `--at` with `--vdbwn-csv` used to write nothing and say nothing.
+    let d = common::temp_dir("vdbwn-at");
+    let csv = d.join("v.csv");
+    common::bad_input(
+        &[
+            "geometry",
+            "--at",
+            "300",
+            "--vdbwn-csv",
+            csv.to_str().unwrap(),
+        ],
+        &["--vdbwn-csv", "--sweep"],
+    );
+    assert!(!csv.exists());
+}

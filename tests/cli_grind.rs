@@ -225,6 +225,11 @@ fn bad_input_exits_2_and_writes_nothing() {
         &["nope.slcs"],
     );
     let m = "profiles/measured/cross+wing.slcs";
+    // A lateral grid coarser than the rail head's radii gives nonsense volumes: refused.
+    bad_input(
+        &["grind", "--measured", m, "--dy-mm", "1e300", "--csv", c],
+        &["--dy-mm", "at most 2 mm"],
+    );
     bad_input(
         &["grind", "--measured", m, "--step-mm", "0", "--csv", c],
         &["--step-mm"],

@@ -85,6 +85,11 @@ fn simulate_contract_and_soft_pads_lower_p1() {
 #[test]
 fn bad_track_inputs() {
     bad_input(&["track", "static", "--load-kn", "-5"], &["--load-kn"]);
+    // A load beyond any wheel's is refused, printed short.
+    bad_input(
+        &["track", "static", "--load-kn", "1e300"],
+        &["--load-kn", "at most 1000 kN", "1e300"],
+    );
     let d = temp_dir("badpads");
     let p = d.join("pads.csv");
     std::fs::write(&p, "x_m,pad_stiffness_mn_per_m\n0.3,-65\n").unwrap();

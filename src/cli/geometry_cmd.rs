@@ -220,6 +220,11 @@ fn kind_name(k: BodyKind) -> String {
 
 /// Runs `geometry`.
 pub fn run(a: GeometryArgs) -> CmdResult {
+    if a.vdbwn_csv.is_some() && a.sweep.is_none() {
+        return Err(CliError::Input(
+            "--vdbwn-csv: writes the VDBWN along a sweep; give --sweep FROM:TO:STEP".into(),
+        ));
+    }
     let (session, base) = load_session(a.session.as_deref())?;
     let crossing = crossing_lines(&session, &base)?;
     if a.check {

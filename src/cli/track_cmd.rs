@@ -88,10 +88,11 @@ fn middle_support(m: &TrackModel) -> f64 {
 }
 
 fn static_cmd(a: &StaticArgs) -> CmdResult {
-    if !(a.load_kn.is_finite() && a.load_kn > 0.0) {
+    // A wheel load of a railway vehicle: at most 1000 kN (eight times a 25 t axle's wheel).
+    if !(a.load_kn.is_finite() && a.load_kn > 0.0 && a.load_kn <= 1000.0) {
         return Err(CliError::Input(format!(
-            "--load-kn: expected a positive load, found {}",
-            a.load_kn
+            "--load-kn: expected a positive load of at most 1000 kN, found {}",
+            frogbench_engine::check::show(a.load_kn)
         )));
     }
     let case = session_case(a.case.session.as_deref())?;
