@@ -1,4 +1,4 @@
-//! `frogbench campaign submit --slurm` on a real Slurm cluster (issue 17 item 6): a small
+//! `frogbench campaign submit --slurm` on a real Slurm cluster: a small
 //! campaign (2 designs x 2 wheels x 2 alignments) submitted as a job array of 4 tasks, waited
 //! for, collected, and compared with `campaign run` of the same file: the same results table
 //! bit for bit. `.ci/run` starts a single-node cluster (`.ci/slurm/start`) and sets

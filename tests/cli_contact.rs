@@ -118,7 +118,7 @@ fn bad_contact_inputs() {
             "--mu",
             "0.3",
         ],
-        // The flag, not the engine's parameter (issue 16).
+        // The flag, not the engine's parameter.
         &["--a-mm", "found 0"],
     );
     bad_input(

@@ -1,4 +1,4 @@
-//! CLI tests of `frogbench evaluate` (issue 17 item 1): the session's design scored against a
+//! CLI tests of `frogbench evaluate`: the session's design scored against a
 //! problem without optimising, normalised by the reference design, with the indices behind the
 //! objective; bad input. A fast session (passage -3..3 m around TP) keeps each run short.
 

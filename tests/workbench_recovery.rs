@@ -264,7 +264,8 @@ fn a_panicking_model_is_a_failed_run_on_a_working_screen_and_the_next_run_is_cle
         return;
     }
     let (dir, work) = workspace("rec-panic");
-    // The issue's reproduction (`gauge_mm = 1e300`) is refused by the loader now (issue 16),
+    // A session value that made the dynamic run panic (`gauge_mm = 1e300`) is refused by the
+    // loader now,
     // so the first dynamic run is made to panic by the fault-injection hook (src/tui/fault.rs).
     std::fs::write(&work, DEFAULT_TOML).unwrap();
     let t = Tmux::start_env("rec-panic", &dir, &work, "FROGBENCH_FAULT=panic-dynamic");

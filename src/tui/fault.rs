@@ -2,7 +2,7 @@
 //! `FROGBENCH_FAULT=panic-dynamic` the first two dynamic (moving-track) runs (the switch to
 //! the dynamic model runs the reference design and the session's design) panic inside their
 //! worker, as a model defect would; later runs are the model's. No input can make the models panic any more (the loader's
-//! ranges, issue 16), so the tests need this to see a panicking model reported as a failed
+//! ranges), so the tests need this to see a panicking model reported as a failed
 //! run while the workbench keeps its screen. Without the variable nothing changes.
 
 use frogbench_engine::run::{ModelKind, RunError, RunModel, RunRequest, RunResult};

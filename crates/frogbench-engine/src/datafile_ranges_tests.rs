@@ -1,4 +1,4 @@
-//! The physical ranges of the vehicle, track and FE case data files (issue 16): a value outside
+//! The physical ranges of the vehicle, track and FE case data files: a value outside
 //! is refused naming the file, the line and the key, the number printed short.
 
 use crate::track::fe::parse_case;

@@ -10,7 +10,7 @@
 //! `docs/architecture.md` for the modules and the data flow.
 
 // Float casts saturate (`1e300 as usize` is usize::MAX): conversions of values that can come
-// from input go through `num`'s checked helpers (issue 16).
+// from input go through `num`'s checked helpers.
 #![warn(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
 
 pub mod campaign;

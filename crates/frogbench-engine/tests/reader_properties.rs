@@ -1,4 +1,4 @@
-//! Property tests of every reader (issue 16, item 7): arbitrary bytes and structured mutations
+//! Property tests of every reader (the hardening of the readers): arbitrary bytes and structured mutations
 //! of the sample files never panic, and either load or give an error naming the file (and a
 //! line inside it); writing then reading is the identity within the format's precision.
 //!
@@ -343,7 +343,7 @@ proptest! {
     }
 }
 
-/// The failing inputs of issue 16 kept as a regression corpus: each is refused with a message
+/// The failing inputs of the bad-input table (docs/reliability.md) kept as a regression corpus: each is refused with a message
 /// naming its key (sessions) or file and line (profiles); none panics.
 #[test]
 fn regression_corpus_of_issue_16() {

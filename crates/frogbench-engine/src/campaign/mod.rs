@@ -1,4 +1,4 @@
-//! Campaigns (issue 17, `docs/campaigns.md`): a TOML file naming a base session and axes
+//! Campaigns (`docs/campaigns.md`): a TOML file naming a base session and axes
 //! (designs, wheel profiles, alignments, speeds, static loads, friction, vehicles) whose
 //! product is a list of runs, each one moving-track passage (passage mode) or one evaluation of
 //! a thesis problem (problem mode), each with a stable id.

@@ -101,7 +101,7 @@ fn objectives_compare_with_the_reference() {
 
 #[test]
 fn a_missing_fe_case_names_its_session_key() {
-    // issue 16: "nope.toml: No such file" without the key before.
+    // Named since the hardening: "nope.toml: No such file" without the key before.
     let mut s = crate::session::Session::default_session();
     s.track.fe_case = "nope.toml".to_string();
     let e = inputs::fe_case_data(&s, std::path::Path::new("/no/such/dir"))

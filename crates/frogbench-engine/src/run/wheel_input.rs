@@ -1,4 +1,4 @@
-//! The wheel input of the 2-D FE track model from the crossing model (issue 14 item 3): the
+//! The wheel input of the 2-D FE track model from the crossing model: the
 //! vertical trajectory of the centred wheelset's crossing-side wheel resting on the rigid rail
 //! bodies of the session's crossing (parametric design or measured crossing), so that the
 //! design view and the track view talk about the same wheel.

@@ -1,4 +1,4 @@
-//! The physical ranges of a session (issue 16): every value that could ask for unbounded
+//! The physical ranges of a session: every value that could ask for unbounded
 //! memory or time, or overflow a conversion, is refused naming its key and its line.
 
 use super::*;

@@ -1,4 +1,4 @@
-//! Self-consistency of a profile's points along the curve (issue 16): a curve that turns back
+//! Self-consistency of a profile's points along the curve: a curve that turns back
 //! on itself (a row out of order, a spike in z) is not a measured profile, whatever the
 //! reader. The repeated-point fold-back is found in `mod.rs`; this is the local reversal.
 

@@ -1,4 +1,4 @@
-//! Input limits of the FE model (issue 16): lengths and counts derived from input are checked
+//! Input limits of the FE model: lengths and counts derived from input are checked
 //! before anything is tabulated or allocated, and the errors name the key.
 
 use super::*;

@@ -194,8 +194,8 @@ fn with_crossing_usps(m: &TrackModel, modulus_n_per_m3: f64) -> TrackModel {
 #[test]
 fn paper_b_trends_soft_pads() {
     // Paper B 6.1 (v01/v02): soft crossing pads give the lowest P1, 257 -> 194 kN (-25 %), and
-    // act strongly on the high-frequency P1 but weakly on the low-frequency Fbl and Fsl. Test
-    // (issue 14): pads of 100 MN/m (damping kept, as problem IV varies them) under the 11
+    // act strongly on the high-frequency P1 but weakly on the low-frequency Fbl and Fsl. Test:
+    // pads of 100 MN/m (damping kept, as problem IV varies them) under the 11
     // crossing sleepers lower P1 by 15-35 % (Paper B's -25 % +- 10 points), and Fbl and Fsl
     // change by less than P1 does. Measured (`frogbench track simulate --pads`,
     // 2026-12-24): P1 383.6 -> 305.7 kN (-20.3 %), Fbl -9.4 %, Fsl

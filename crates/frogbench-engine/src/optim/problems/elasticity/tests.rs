@@ -17,7 +17,7 @@ fn short_problem(v: ElasticityVariant) -> ElasticityProblem {
 }
 
 /// The faster setting against the case's full 0.61 s passage, at the reference, at the soft-pad
-/// optimum and with soft pads on USPs (measured on the revised model, issue 14: objective within
+/// optimum and with soft pads on USPs (measured on the revised model: objective within
 /// 1e-15, every constraint within 1e-4 except Shr with 60 MN/m pads on 50 MN/m3 USPs, where
 /// the trailing bogie's rail shear is 0.7 % higher: g 0.3618 against 0.3593; tolerance 1e-2).
 #[test]

@@ -1,5 +1,5 @@
 //! Writing `.slcs` slice sets: one new numbered folder of slice files per export, switched in
-//! by the atomic write of the index (issue 16: never an index beside another run's slices).
+//! by the atomic write of the index (never an index beside another run's slices).
 
 use super::super::{atomic_write, write::plain_text, IoError, IoReason};
 use super::MIN_SLICE_STEP;
