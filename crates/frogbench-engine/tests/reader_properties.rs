@@ -1,4 +1,4 @@
-//! Property tests of every reader (the hardening of the readers): arbitrary bytes and structured mutations
+//! Property tests of every reader: arbitrary bytes and structured mutations
 //! of the sample files never panic, and either load or give an error naming the file (and a
 //! line inside it); writing then reading is the identity within the format's precision.
 //!
@@ -343,8 +343,9 @@ proptest! {
     }
 }
 
-/// The failing inputs of the bad-input table (docs/reliability.md) kept as a regression corpus: each is refused with a message
-/// naming its key (sessions) or file and line (profiles); none panics.
+/// The failing inputs of the bad-input table (docs/reliability.md) kept as a regression
+/// corpus: each is refused with a message naming its key (sessions) or file and line
+/// (profiles); none panics.
 #[test]
 fn regression_corpus_of_issue_16() {
     let sessions = [

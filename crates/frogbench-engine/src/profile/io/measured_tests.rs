@@ -106,7 +106,7 @@ fn metres_z_down_rail_centre_folder_round_trip() {
     assert!((rep.y_shift - 0.036).abs() < 1e-15);
     // Slices 20 mm apart up to 200 mm, then 40 mm.
     assert!((rep.spacing.0 - 0.02).abs() < 1e-9 && (rep.spacing.1 - 0.04).abs() < 1e-9);
-    // Written with 1 nm resolution: the same points (the measured-crossing reader asks for 0.05 mm).
+    // Written with 1 nm resolution: the same points (0.05 mm would do for measured data).
     let d = largest_difference(&set, &back, 0.0);
     assert!(d < 1e-8, "{d}");
     assert!(back.slices.iter().all(|s| s.features.is_empty()));
