@@ -121,28 +121,20 @@ fn thesis_sessions_load_run_and_paper_c_holds() {
     // of the final 1:9 design (docs/track_fe.md "Reference case"; Paper B's P1* is 257 kN).
     // Measured 2026-12-24 with `frogbench track simulate sessions/thesis/paper_b.toml --json`
     // on the final binary: p1_kn 383.626.
-    let b = json(&[
-        "track",
-        "simulate",
-        "sessions/thesis/paper_b.toml",
-        "--json",
-    ]);
-    let p1 = b["p1_kn"]
-        .as_f64()
-        .unwrap_or_else(|| panic!("no p1_kn: {b}"));
+    let p1 = fe_p1_kn("sessions/thesis/paper_b.toml");
     assert!((p1 - 383.6).abs() < 1.0, "P1 {p1} kN");
     // Paper A's session: the same track at 20 m/s (Table A-5's middle column; Paper A's 2-D
     // model: 132 kN with its speed-dependent trajectory, ours keeps one): P1 228.6 kN measured
     // (docs/thesis.md "Paper A"; 2026-12-24, `frogbench track simulate
     // sessions/thesis/paper_a.toml --json` on the final binary: p1_kn 228.576).
-    let a = json(&[
-        "track",
-        "simulate",
-        "sessions/thesis/paper_a.toml",
-        "--json",
-    ]);
-    let p1 = a["p1_kn"]
-        .as_f64()
-        .unwrap_or_else(|| panic!("no p1_kn: {a}"));
+    let p1 = fe_p1_kn("sessions/thesis/paper_a.toml");
     assert!((p1 - 228.6).abs() < 1.0, "P1 {p1} kN");
+}
+
+/// P1 (kN) of the FE passage of `session` (`track simulate --json`).
+fn fe_p1_kn(session: &str) -> f64 {
+    let v = json(&["track", "simulate", session, "--json"]);
+    v["p1_kn"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no p1_kn: {v}"))
 }
