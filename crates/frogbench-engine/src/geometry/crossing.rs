@@ -103,9 +103,11 @@ impl Surface {
                 .is_some_and(|v: &Vec<f64>| v.len() != 2 * pts.len())
             {
                 return Err(GeometryError::Invalid {
-                    variable: "profile_spacing_mm".into(),
+                    variable: "x_mm".into(),
                     value: x * 1e3,
-                    why: "the generated nose profiles change their structure at this x (mm)".into(),
+                    why: "the generated nose profile here has another point structure than \
+                          the first one; choose another profile_spacing_mm"
+                        .into(),
                 });
             }
             breaks = b;
@@ -130,8 +132,9 @@ impl Surface {
         })
     }
 
-    /// The profile points at `x` (m) and its breaks; `None` outside the profiles.
-    fn at(&self, x: f64) -> Option<(Vec<[f64; 2]>, Vec<usize>)> {
+    /// The profile points at `x` (m) (their breaks are `breaks`); `None` outside the
+    /// profiles.
+    fn at(&self, x: f64) -> Option<Vec<[f64; 2]>> {
         let (k, w) = self.knots.weights(x)?;
         let (v0, v1, m0, m1) = (
             &self.values[k],
@@ -145,7 +148,7 @@ impl Surface {
                 [c(2 * i), c(2 * i + 1)]
             })
             .collect();
-        Some((pts, self.breaks.clone()))
+        Some(pts)
     }
 }
 
@@ -251,7 +254,7 @@ impl Crossing {
         if h <= 0.0 || rf <= 0.0 {
             return None;
         }
-        if let Some((pts, _)) = self.surface.as_ref().and_then(|s| s.at(x)) {
+        if let Some(pts) = self.surface.as_ref().and_then(|s| s.at(x)) {
             // The field-side half of the surface's profile: the top centre is the last point
             // of the mirrored half, after the gauge-side flank.
             let centre = self.head.flank.len() + N_HALF - 1;
@@ -281,11 +284,16 @@ impl Crossing {
     /// thesis' construction the spline through the generated profiles, else the section built
     /// at `x`.
     pub fn nose_profile(&self, x: f64) -> Result<Profile, GeometryError> {
-        let (pts, breaks) = match self.surface.as_ref().and_then(|s| s.at(x)) {
-            Some(p) => p,
-            None => self.nose_points(x),
+        // The surface's profiles share one point structure, so their breaks are kept once.
+        let built;
+        let (pts, breaks) = match self.surface.as_ref().and_then(|s| Some((s.at(x)?, s))) {
+            Some((pts, s)) => (pts, s.breaks.as_slice()),
+            None => {
+                built = self.nose_points(x);
+                (built.0, built.1.as_slice())
+            }
         };
-        Profile::new("nose", ProfileKind::Rail, pts, &breaks).map_err(|source| {
+        Profile::new("nose", ProfileKind::Rail, pts, breaks).map_err(|source| {
             GeometryError::Profile {
                 what: "nose",
                 x_mm: x * 1e3,

@@ -3,9 +3,9 @@
 //!
 //! Every quantity that shapes a cross-section is interpolated along `x` with the design's
 //! construction. The thesis' (the default): linear between the control sections and a linear
-//! blend towards the rail head, sampled at the profile spacing and joined by a cubic spline
-//! (the same spline the nose surface is built with, so the derived quantities are those of
-//! the surface). PCHIP: C1 and monotone between monotone data, with a C1 smoothstep blend.
+//! blend towards the rail head, sampled at the profile spacing and joined by the
+//! shape-preserving cubic the nose surface is built with (module `spline`), so the derived
+//! quantities are those of the surface. PCHIP: C1 and monotone between monotone data, with a C1 smoothstep blend.
 //! Linear: the control values joined by straight lines, the smoothstep blend.
 
 use super::design::Interpolation;
