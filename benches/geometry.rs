@@ -62,6 +62,7 @@ fn measured_folder() -> PathBuf {
     let whole = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set,
     }])
     .unwrap();
@@ -91,12 +92,12 @@ fn measured(c: &mut Criterion) {
     let dir = measured_folder();
     let opts = SliceReadOptions {
         datum: LateralDatum::RailCentre { half_width: 0.036 },
-        same_extent: true,
+        whole_crossing: true,
         ..SliceReadOptions::default()
     };
     let load = || {
         let (set, _) = read_slice_set(&dir, &opts).unwrap();
-        MeasuredCrossing::new(vec![nose_and_wing(set).unwrap()]).unwrap()
+        MeasuredCrossing::new(vec![nose_and_wing(set).unwrap().0]).unwrap()
     };
     c.bench_function("measured 150 slices: read, split, build", |b| b.iter(load));
     let m = load();

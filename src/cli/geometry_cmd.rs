@@ -195,27 +195,18 @@ pub fn crossing_lines(s: &Session, base: &Path) -> Result<Vec<String>, CliError>
     let (m, sets) = measured_crossing(s, base).map_err(CliError::input)?;
     let mut out = vec!["Crossing: measured (the session's parametric design is not used)".into()];
     for r in &sets {
-        let body = match r.body {
-            None => "split at the groove into nose rail and wing rail".to_string(),
-            Some(k) => format!("all {}", kind_name(k)),
-        };
         out.push(format!(
-            "  {} = {}: {} slices, {body}; {}",
+            "  {} = {}: {} slices, {}; {}",
             r.key,
             r.path,
             r.slices,
+            r.bodies(),
             r.read.summary()
         ));
+        out.extend(r.warnings().iter().map(|w| format!("  warning: {w}")));
     }
     out.extend(m.warnings().iter().map(|w| format!("  warning: {w}")));
     Ok(out)
-}
-
-fn kind_name(k: BodyKind) -> String {
-    serde_json::to_value(k)
-        .ok()
-        .and_then(|v| v.as_str().map(str::to_string))
-        .unwrap_or_default()
 }
 
 /// Runs `geometry`.
@@ -353,7 +344,7 @@ fn at_text(r: &AtReport) -> String {
             .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), q| {
                 (l.min(q[0]), h.max(q[0]))
             });
-        let name = kind_name(b.name);
+        let name = b.name.key().to_string();
         let _ = writeln!(
             s,
             "    {name:<13} y {lo:8.2} .. {hi:8.2} mm, top {:7.3} mm, {} points",

@@ -218,6 +218,7 @@ impl FixtureCase {
         let crossing = MeasuredCrossing::new(vec![MeasuredSource {
             kind: BodyKind::NoseRail,
             part_kinds: vec![],
+            anchored: false,
             set,
         }])
         .expect("measured crossing");

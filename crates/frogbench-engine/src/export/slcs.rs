@@ -110,6 +110,7 @@ pub fn as_measured(
             sources.push(MeasuredSource {
                 kind,
                 part_kinds: Vec::new(),
+                anchored: false,
                 set,
             });
         }

@@ -310,11 +310,13 @@ fn slcs_export_reads_back_and_serves_as_a_measured_crossing() {
         MeasuredSource {
             kind: BodyKind::NoseRail,
             part_kinds: vec![],
+            anchored: false,
             set: nose,
         },
         MeasuredSource {
             kind: BodyKind::WingRail,
             part_kinds: vec![],
+            anchored: false,
             set: wing,
         },
     ])
@@ -347,6 +349,7 @@ fn measured_crossing_templates_and_errors() {
     let m = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set,
     }])
     .unwrap();

@@ -21,7 +21,7 @@
 use super::interp::pchip_slopes;
 use super::{Body, BodyKind, CrossingGeometry, GeometryError};
 use crate::profile::slices::SliceSet;
-use crate::profile::{Profile, ProfileKind};
+use crate::profile::{rail, Profile, ProfileKind};
 
 /// Largest spacing of the resampled points along a part, m.
 const RESAMPLE_STEP: f64 = 0.5e-3;
@@ -35,6 +35,13 @@ pub struct MeasuredSource {
     /// its first part, and a part of kind `None` (e.g. the flangeway bottom) is left out.
     /// Empty: every body is `kind`.
     pub part_kinds: Vec<Option<BodyKind>>,
+    /// How points of a part correspond from slice to slice: `false` at equal fractions of the
+    /// part's chord length (parts bounded by the file's features, or a whole profile);
+    /// `true` at equal chord lengths from the part's gauge point (the smallest-y point
+    /// 14 mm below its top), so that a body whose far side grows or shrinks between slices
+    /// (a raised field-side part appearing, the nose's second leg ending) keeps its running
+    /// top and gauge corner in step (bodies split from field slices).
+    pub anchored: bool,
     /// The slices.
     pub set: SliceSet,
 }
@@ -174,12 +181,22 @@ impl SetModel {
                 while s < xs.len() && present[s].is_some() {
                     s += 1;
                 }
-                let pts: Vec<Vec<[f64; 2]>> = (start..s)
-                    .map(|i| {
-                        let (a, b) = present[i].unwrap_or((0.0, 0.0));
-                        resample(set.slices[i].profile.points(), &cum[i], a, b, n)
-                    })
-                    .collect();
+                let pts: Vec<Vec<[f64; 2]>> = if src.anchored {
+                    let run: Vec<(&[[f64; 2]], &[f64], (f64, f64))> = (start..s)
+                        .map(|i| {
+                            let ab = present[i].unwrap_or((0.0, 0.0));
+                            (set.slices[i].profile.points(), cum[i].as_slice(), ab)
+                        })
+                        .collect();
+                    resample_anchored(&run)
+                } else {
+                    (start..s)
+                        .map(|i| {
+                            let (a, b) = present[i].unwrap_or((0.0, 0.0));
+                            resample(set.slices[i].profile.points(), &cum[i], a, b, n)
+                        })
+                        .collect()
+                };
                 let rx = xs[start..s].to_vec();
                 let d = pchip_point_slopes(&rx, &pts);
                 runs.push(Run { xs: rx, pts, d });
@@ -362,15 +379,74 @@ pub(super) fn chord_lengths(pts: &[[f64; 2]]) -> Vec<f64> {
 /// `n` points at equal chord-length steps from `a` to `b` along the polyline `pts`.
 fn resample(pts: &[[f64; 2]], cum: &[f64], a: f64, b: f64, n: usize) -> Vec<[f64; 2]> {
     (0..n)
-        .map(|j| {
-            let s = a + (b - a) * j as f64 / (n - 1) as f64;
-            let k = cum.partition_point(|&c| c <= s).clamp(1, cum.len() - 1);
-            let (c0, c1) = (cum[k - 1], cum[k]);
-            let t = if c1 > c0 { (s - c0) / (c1 - c0) } else { 0.0 };
-            let (p, q) = (pts[k - 1], pts[k]);
-            [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
+        .map(|j| point_at(pts, cum, a + (b - a) * j as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// Points of one part over a run of slices (each slice's polyline, its summed chord lengths and
+/// the part's chord range), corresponding at equal chord lengths from the part's gauge point
+/// (the first point, from the part's start, [`rail::GAUGE_POINT_DEPTH`] below its top; the
+/// start when it does not reach that deep), at most [`RESAMPLE_STEP`] apart over the union of
+/// the slices' ranges; where a slice's part is shorter, its end point stands for the rest.
+fn resample_anchored(run: &[(&[[f64; 2]], &[f64], (f64, f64))]) -> Vec<Vec<[f64; 2]>> {
+    let anchors: Vec<f64> = run
+        .iter()
+        .map(|&(pts, cum, (a, b))| gauge_chord(pts, cum, a, b))
+        .collect();
+    let (lo, hi) = run
+        .iter()
+        .zip(&anchors)
+        .fold((0.0f64, 0.0f64), |(lo, hi), (&(_, _, (a, b)), &s0)| {
+            (lo.min(a - s0), hi.max(b - s0))
+        });
+    let n = (crate::num::ceil_index((hi - lo) / RESAMPLE_STEP, crate::num::MAX_GRID) + 1).max(4);
+    run.iter()
+        .zip(&anchors)
+        .map(|(&(pts, cum, (a, b)), &s0)| {
+            (0..n)
+                .map(|j| {
+                    let t = lo + (hi - lo) * j as f64 / (n - 1) as f64;
+                    point_at(pts, cum, (s0 + t).clamp(a, b))
+                })
+                .collect()
         })
         .collect()
+}
+
+/// Chord length of the part `[a, b]`'s gauge point: where the polyline, from `a`, first reaches
+/// [`rail::GAUGE_POINT_DEPTH`] below the part's highest point (`a` when it never does).
+fn gauge_chord(pts: &[[f64; 2]], cum: &[f64], a: f64, b: f64) -> f64 {
+    let inside = |k: usize| cum[k] >= a && cum[k] <= b;
+    let top = (0..pts.len())
+        .filter(|&k| inside(k))
+        .map(|k| pts[k][1])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let level = top - rail::GAUGE_POINT_DEPTH;
+    let first = (0..pts.len()).find(|&k| inside(k));
+    let Some(first) = first else { return a };
+    if pts[first][1] >= level {
+        return a;
+    }
+    for k in first + 1..pts.len() {
+        if !inside(k) {
+            break;
+        }
+        let (z0, z1) = (pts[k - 1][1], pts[k][1]);
+        if z1 >= level {
+            let t = if z1 > z0 { (level - z0) / (z1 - z0) } else { 0.0 };
+            return (cum[k - 1] + t * (cum[k] - cum[k - 1])).clamp(a, b);
+        }
+    }
+    a
+}
+
+/// The point at summed chord length `s` along the polyline `pts`.
+fn point_at(pts: &[[f64; 2]], cum: &[f64], s: f64) -> [f64; 2] {
+    let k = cum.partition_point(|&c| c <= s).clamp(1, cum.len() - 1);
+    let (c0, c1) = (cum[k - 1], cum[k]);
+    let t = if c1 > c0 { (s - c0) / (c1 - c0) } else { 0.0 };
+    let (p, q) = (pts[k - 1], pts[k]);
+    [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
 }
 
 /// PCHIP slopes along x of every point coordinate (`pts[slice][point]`), m/m.

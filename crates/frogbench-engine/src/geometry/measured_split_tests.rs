@@ -24,7 +24,7 @@ fn top_between(pts: &[[f64; 2]], a: f64, b: f64) -> f64 {
 #[test]
 fn features_mark_nose_flangeway_and_wing() {
     let set = cross_wing();
-    let src = nose_and_wing(set.clone()).unwrap();
+    let src = nose_and_wing(set.clone()).unwrap().0;
     use BodyKind::{NoseRail as N, WingRail as W};
     // The file's parts: nose gauge flank, corner, top, corner, field flank (1-5), the groove
     // bottom (6), wing flank, corner, top (7-9).
@@ -63,10 +63,10 @@ fn without_features_the_groove_gives_the_same_bodies() {
     let set = cross_wing();
     let mut bare = set.clone();
     bare.slices.iter_mut().for_each(|s| s.features.clear());
-    let src = nose_and_wing(bare).unwrap();
+    let src = nose_and_wing(bare).unwrap().0;
     use BodyKind::{NoseRail as N, WingRail as W};
     assert_eq!(src.part_kinds, [Some(N), None, Some(W)]);
-    let a = MeasuredCrossing::new(vec![nose_and_wing(set.clone()).unwrap()]).unwrap();
+    let a = MeasuredCrossing::new(vec![nose_and_wing(set.clone()).unwrap().0]).unwrap();
     let b = MeasuredCrossing::new(vec![src]).unwrap();
     // The two splits cut the groove at different places, far below the gauge line: tops,
     // widths and the flangeway at z = -14 mm agree (1 micrometre: resampling of the tops).
@@ -205,7 +205,7 @@ fn parametric_crossing_round_trips_through_awkward_forms() {
             ..SliceReadOptions::default()
         };
         let (back, _) = read_slice_set(&path, &opts).unwrap_or_else(|e| panic!("{e}"));
-        let m = MeasuredCrossing::new(vec![nose_and_wing(back).unwrap()]).unwrap();
+        let m = MeasuredCrossing::new(vec![nose_and_wing(back).unwrap().0]).unwrap();
         // Issue 13: the same geometry within 0.05 mm at the slices.
         for &x in &xs {
             for (what, p, q) in [

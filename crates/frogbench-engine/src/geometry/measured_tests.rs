@@ -48,6 +48,7 @@ fn interpolates_between_slices_and_keeps_the_slices() {
     let m = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set: set("nose", slices),
     }])
     .unwrap();
@@ -108,6 +109,7 @@ fn absent_features_remove_parts_and_split_bodies() {
             Some(WingRail),
             Some(WingRail),
         ],
+        anchored: false,
         set: set("cross+wing", sl),
     }])
     .unwrap();
@@ -155,11 +157,13 @@ fn nose_and_wing_sets_give_vdbwn_and_flangeway() {
         MeasuredSource {
             kind: BodyKind::NoseRail,
             part_kinds: vec![],
+            anchored: false,
             set: set("nose", nose),
         },
         MeasuredSource {
             kind: BodyKind::WingRail,
             part_kinds: vec![],
+            anchored: false,
             set: set("wing", wing),
         },
     ])
@@ -184,6 +188,7 @@ fn bad_slice_sets_are_errors() {
     let e = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set: set("n", vec![s(0.1), s(0.1)]),
     }])
     .unwrap_err();
@@ -219,6 +224,7 @@ fn interpolation_stays_within_the_slices_around_it() {
     let m = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set: set("uneven", slices),
     }])
     .unwrap();
@@ -265,6 +271,7 @@ fn an_interval_that_cannot_be_interpolated_is_repaired_and_named() {
     let m = MeasuredCrossing::new(vec![MeasuredSource {
         kind: BodyKind::NoseRail,
         part_kinds: vec![],
+        anchored: false,
         set: set("hooks", vec![mk(0.0, &a), mk(1.0, &b)]),
     }])
     .unwrap();

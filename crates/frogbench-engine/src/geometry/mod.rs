@@ -44,7 +44,7 @@ pub use grind::{grinding_plan, GrindPlan, GrindSettings};
 pub use grind_plot::plan_svg;
 pub use interp::Interp1;
 pub use measured::{MeasuredCrossing, MeasuredSource};
-pub use measured_split::{groove, nose_and_wing, MIN_GROOVE_DEPTH};
+pub use measured_split::{groove, nose_and_wing, SliceBodies, Split, MIN_GROOVE_DEPTH};
 pub use resolve::{ResolvedDesign, ResolvedSection, SECTION_NAMES};
 pub use section::{
     bspline_control_points, bspline_point, control_points_with, Exchange, BSPLINE_KNOTS,
@@ -74,6 +74,18 @@ pub enum BodyKind {
     NoseRail,
     /// The plain rail after the nose, `x > x_end`.
     PlainRail,
+}
+
+impl BodyKind {
+    /// The name sessions and JSON use (`"nose_rail"`, ...).
+    pub fn key(self) -> &'static str {
+        match self {
+            BodyKind::ClosureRail => "closure_rail",
+            BodyKind::WingRail => "wing_rail",
+            BodyKind::NoseRail => "nose_rail",
+            BodyKind::PlainRail => "plain_rail",
+        }
+    }
 }
 
 /// One rail body under the crossing-side wheel: what it is and its cross-section (m, track

@@ -11,7 +11,7 @@ use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
 use crate::fsutil::resolve;
 use crate::geometry::{
-    check, check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
+    check, check_geometry, nose_and_wing, BodyKind, Split, Constraint, Crossing, CrossingGeometry,
     MeasuredCrossing, MeasuredSource,
 };
 use crate::profile::io::measured::{
@@ -127,6 +127,30 @@ pub struct MeasuredSetReport {
     pub slices: usize,
     /// `None`: split at the groove into nose and wing rail; else the one body it describes.
     pub body: Option<BodyKind>,
+    /// For a set without `body`: which slices hold which bodies.
+    pub split: Option<Split>,
+}
+
+impl MeasuredSetReport {
+    /// What the set's slices are, for the engineer: the one body it describes, or which slices
+    /// hold which bodies after the split at the groove.
+    pub fn bodies(&self) -> String {
+        match (&self.split, self.body) {
+            (_, Some(k)) => format!("all {}", k.key()),
+            (Some(sp), None) => format!("split at the groove: {}", sp.summary()),
+            (None, None) => "split at the groove into nose rail and wing rail".into(),
+        }
+    }
+
+    /// The warnings of reading the set: a datum that disagrees with the slices, a body absent
+    /// between slices that hold it.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut w: Vec<String> = self.read.warning.iter().cloned().collect();
+        if let Some(sp) = &self.split {
+            w.extend(sp.warnings.iter().cloned());
+        }
+        w
+    }
 }
 
 /// The session's measured crossing (`profiles.measured_crossing`), what was detected per slice
@@ -205,21 +229,31 @@ fn measured_sets(
         let opts = slice_read_options(s, r, &key, base)?;
         let (set, read) =
             read_slice_set(resolve(base, p), &opts).map_err(|e| invalid(s, &key, e))?;
+        let slices = set.slices.len();
+        let (source, split) = match r.body {
+            Some(kind) => (
+                MeasuredSource {
+                    kind,
+                    part_kinds: Vec::new(),
+                    anchored: false,
+                    set,
+                },
+                None,
+            ),
+            None => {
+                let (src, split) = nose_and_wing(set).map_err(|e| invalid(s, &key, e))?;
+                (src, Some(split))
+            }
+        };
         reports.push(MeasuredSetReport {
             key: key.clone(),
             path: p.clone(),
             read,
-            slices: set.slices.len(),
+            slices,
             body: r.body,
+            split,
         });
-        sources.push(match r.body {
-            Some(kind) => MeasuredSource {
-                kind,
-                part_kinds: Vec::new(),
-                set,
-            },
-            None => nose_and_wing(set).map_err(|e| invalid(s, &key, e))?,
-        });
+        sources.push(source);
     }
     let m = MeasuredCrossing::new(sources).map_err(|e| invalid(s, list, e))?;
     Ok((m, reports))
@@ -245,13 +279,16 @@ fn slice_read_options(
                 .ok_or_else(|| invalid(s, &format!("{key}.unit"), format!("unknown unit {u:?}")))?,
         ),
     };
-    let datum = match r.datum.unwrap_or(DatumKind::File) {
-        DatumKind::File => LateralDatum::AsInFile,
-        DatumKind::GaugePoint => LateralDatum::GaugePoint,
-        DatumKind::Offset => LateralDatum::Offset {
+    let datum = match r.datum {
+        // A set of one body says nothing of where the through route's gauge point is.
+        None if r.body.is_some() => LateralDatum::AsInFile,
+        None => LateralDatum::Detect,
+        Some(DatumKind::File) => LateralDatum::AsInFile,
+        Some(DatumKind::GaugePoint) => LateralDatum::GaugePoint,
+        Some(DatumKind::Offset) => LateralDatum::Offset {
             y: r.datum_offset_mm.unwrap_or(0.0) * 1e-3,
         },
-        DatumKind::RailCentre => {
+        Some(DatumKind::RailCentre) => {
             let rail = rail_profile(s, base)?;
             let w = rail
                 .width_at_height(-rail::GAUGE_POINT_DEPTH)
@@ -272,8 +309,8 @@ fn slice_read_options(
         z_down: r.z_axis.map(|a| a == VerticalAxis::Down),
         datum,
         mirror_y: None,
-        // One-polyline slices each cover nose, flangeway and wing rail.
-        same_extent: r.body.is_none(),
+        // One-polyline slices cover the crossing: nose, flangeway and wing rail.
+        whole_crossing: r.body.is_none(),
         outside_files: r.outside_files == Some(true),
     })
 }

@@ -16,9 +16,8 @@
 //!   centre (the file's y = 0 is the centre line of a rail head whose gauge point lies half a
 //!   head width to the gauge side), or a given offset (the file's y of the gauge point).
 //!
-//! Slice files must lie inside the set's folder; with [`SliceReadOptions::same_extent`], slices
-//! whose lateral extent differs from the set's median by more than a factor [`EXTENT_RATIO`] are
-//! refused, naming the slice.
+//! Slice files must lie inside the set's folder. A slice whose size breaks the trend of its
+//! neighbours is refused, naming the slice.
 
 use super::slcs::{check_entries, load_layout, parse_layout, redact, slice_path, Entry, Layout};
 use super::{parse_points, read_text, IoError, IoReason, LengthUnit, ReadOptions};
@@ -30,8 +29,6 @@ use std::path::Path;
 /// Extent (largest of width and height) that a rail slice may have, m: from a 20 mm nose tip
 /// section to a 1 m slice across several rails.
 pub const PLAUSIBLE_EXTENT: (f64, f64) = (0.020, 1.0);
-/// A slice whose lateral extent is more than this factor off the set's median is refused.
-pub const EXTENT_RATIO: f64 = 2.0;
 /// Name of the positions table in a folder of slice files.
 pub const POSITIONS_FILE: &str = "positions.csv";
 
@@ -78,7 +75,31 @@ pub enum LateralDatum {
         /// The gauge point's lateral coordinate in the file, m.
         y: f64,
     },
+    /// Detected from an end slice that is a plain rail head (a gauge point, the crown about
+    /// half a head width on its field side, nothing wider: [`PLAIN_HEAD_WIDTH`]): its gauge
+    /// point goes to y = 0, reported as the file's frame, the rail centre or an offset by where
+    /// the file had it; as in the file when neither end slice is a plain rail head. For sets
+    /// that cover the whole crossing (their end slices are the through route's rail).
+    Detect,
 }
+
+/// Largest lateral extent of a plain rail head slice from its gauge point to its field side, m
+/// (EN 13674-1 heads are 67-72 mm wide at the gauge-point depth, their foot 140-150 mm wide
+/// but centred).
+pub const PLAIN_HEAD_WIDTH: f64 = 0.085;
+
+/// Where the crown (highest point) of a plain rail head lies from its gauge point, m: about
+/// half the head width, moved by wear and by the rail's inclination.
+pub const PLAIN_CROWN_OFFSET: (f64, f64) = (0.015, 0.055);
+
+/// Half the head width of the rail a detected rail-centre datum names, m (54E1 to 60E1:
+/// 35-36 mm at the gauge-point depth).
+const NOMINAL_HALF_HEAD: f64 = 0.0355;
+
+/// How far a plain end slice's gauge point (or head centre) may lie from y = 0 for the file's
+/// frame (or the rail centre) to be recognised, and how far two datums may disagree before a
+/// warning, m.
+pub const DATUM_TOLERANCE: f64 = 0.003;
 
 /// How to read a measured slice set; `None` fields are detected.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -91,16 +112,16 @@ pub struct SliceReadOptions {
     pub datum: LateralDatum,
     /// Negate the files' lateral coordinate; `None`: the format's rule.
     pub mirror_y: Option<bool>,
-    /// Refuse a slice whose lateral extent is more than [`EXTENT_RATIO`] off the set's median
-    /// (for slices that each cover the whole crossing; a nose rail's own slices grow from a
-    /// tip of a few mm).
-    pub same_extent: bool,
+    /// The set covers the whole crossing (one polyline per slice, no `body`): its end slices,
+    /// when plain rail heads, are the through route's rail, against which a given datum is
+    /// checked.
+    pub whole_crossing: bool,
     /// Whether the slice files may lie outside the set's folder ([`ReadOptions::outside_files`]).
     pub outside_files: bool,
 }
 
 /// What was found or applied while reading a slice set (for the CLI and the workbench).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct SliceReadReport {
     /// The length unit used.
     pub unit: LengthUnit,
@@ -110,8 +131,13 @@ pub struct SliceReadReport {
     pub z_down: bool,
     /// Whether the vertical axis was detected (else given).
     pub z_detected: bool,
-    /// The datum applied.
+    /// The datum applied (never [`LateralDatum::Detect`]).
     pub datum: LateralDatum,
+    /// Whether the datum was detected (else given).
+    pub datum_detected: bool,
+    /// A datum given that disagrees with a plain rail end slice, or two end slices that
+    /// disagree.
+    pub warning: Option<String>,
     /// Lateral shift applied to every slice (frogbench y = file y + shift), m.
     pub y_shift: f64,
     /// Smallest and largest slice spacing, m (0 for a single slice).
@@ -128,14 +154,16 @@ impl SliceReadReport {
             LateralDatum::GaugePoint => "gauge point of the last slice".to_string(),
             LateralDatum::RailCentre { .. } => "rail centre".to_string(),
             LateralDatum::Offset { y } => format!("offset {:.3} mm", y * 1e3),
+            LateralDatum::Detect => "detected".to_string(),
         };
         format!(
-            "unit {} ({}), z {} in the files ({}), lateral datum {datum} (y {:+.3} mm), \
+            "unit {} ({}), z {} in the files ({}), lateral datum {datum} ({}, y {:+.3} mm), \
              slices {:.3}-{:.3} mm apart",
             self.unit.symbol(),
             how(self.unit_detected),
             if self.z_down { "down" } else { "up" },
             how(self.z_detected),
+            how(self.datum_detected),
             self.y_shift * 1e3,
             self.spacing.0 * 1e3,
             self.spacing.1 * 1e3
@@ -201,9 +229,6 @@ pub fn read_slice_set(
             )),
         )
     };
-    if opts.same_extent {
-        check_extents(&set, &slice_err)?;
-    }
     check_along_x(&set, &slice_err)?;
     let (z_down, z_detected) = match opts.z_down {
         Some(d) => (d, false),
@@ -220,8 +245,13 @@ pub fn read_slice_set(
             (upside_down, true)
         }
     };
-    let y_shift = match opts.datum {
-        LateralDatum::AsInFile => 0.0,
+    let plain = plain_end(&set);
+    let (datum, datum_detected) = match opts.datum {
+        LateralDatum::Detect => (detected_datum(plain.first().map(|p| p.1)), true),
+        d => (d, false),
+    };
+    let y_shift = match datum {
+        LateralDatum::AsInFile | LateralDatum::Detect => 0.0,
         LateralDatum::RailCentre { half_width } => half_width,
         LateralDatum::Offset { y } => -y,
         LateralDatum::GaugePoint => {
@@ -238,17 +268,18 @@ pub fn read_slice_set(
             })?
         }
     };
-    if y_shift != 0.0 {
-        for s in &mut set.slices {
-            s.profile = s.profile.translated(y_shift, 0.0);
-        }
-    }
+    let warning = opts
+        .whole_crossing
+        .then(|| datum_warning(&plain, y_shift, datum_detected, &entries))
+        .flatten();
     let report = SliceReadReport {
         unit,
         unit_detected,
         z_down,
         z_detected,
-        datum: opts.datum,
+        datum,
+        datum_detected,
+        warning,
         y_shift,
         spacing,
     };
@@ -389,38 +420,6 @@ fn extent(pts: &[[f64; 2]]) -> f64 {
     (hi[0] - lo[0]).max(hi[1] - lo[1])
 }
 
-/// Refuses a slice whose lateral extent is more than [`EXTENT_RATIO`] off the set's median.
-fn check_extents(
-    set: &SliceSet,
-    slice_err: &dyn Fn(usize, String) -> IoError,
-) -> Result<(), IoError> {
-    let widths: Vec<f64> = set
-        .slices
-        .iter()
-        .map(|s| {
-            let b = s.profile.bbox();
-            b.y_max - b.y_min
-        })
-        .collect();
-    let mut sorted = widths.clone();
-    sorted.sort_by(f64::total_cmp);
-    let median = sorted[sorted.len() / 2];
-    for (k, &w) in widths.iter().enumerate() {
-        if w > EXTENT_RATIO * median || w * EXTENT_RATIO < median {
-            return Err(slice_err(
-                k,
-                format!(
-                    "{:.1} mm wide, the set's slices about {:.1} mm: a different lateral extent \
-                     (another rail or a cut-off measurement?)",
-                    w * 1e3,
-                    median * 1e3
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// Refuses a slice whose size breaks the trend of its neighbours along x (a slice of another
 /// rail in the set: a UIC60 head, 72 mm wide 14 mm below its top, between nose slices 21 mm
 /// wide there): its width 14 mm below its top, its overall width or its height differs from
@@ -525,6 +524,86 @@ fn negate_z(set: &mut SliceSet) -> Result<(), (usize, String)> {
             .map_err(|e| (k, e.to_string()))?;
     }
     Ok(())
+}
+
+/// The end slices (index, gauge point y, crown y; m) that are a plain rail head: a gauge point
+/// ([`rail::GAUGE_POINT_DEPTH`] below the top, from the gauge side), the highest point
+/// [`PLAIN_CROWN_OFFSET`] on its field side and nothing farther than [`PLAIN_HEAD_WIDTH`] from
+/// it (measured slices often stop short of the field side's gauge-point depth). The first,
+/// then the last.
+fn plain_end(set: &SliceSet) -> Vec<(usize, (f64, f64))> {
+    let n = set.slices.len();
+    let ends = if n > 1 { vec![0, n - 1] } else { vec![0] };
+    ends.into_iter()
+        .filter_map(|k| {
+            let p = &set.slices[k].profile;
+            let b = p.bbox();
+            let g = gauge_point(p)?;
+            let crown = p.points().iter().max_by(|a, b| a[1].total_cmp(&b[1]))?[0];
+            let off = crown - g;
+            ((PLAIN_CROWN_OFFSET.0..=PLAIN_CROWN_OFFSET.1).contains(&off)
+                && b.y_max - g <= PLAIN_HEAD_WIDTH)
+                .then_some((k, (g, crown)))
+        })
+        .collect()
+}
+
+/// The datum a plain end slice (gauge point and crown y, m) tells: the file's frame when its
+/// gauge point is at y = 0, the rail centre when its crown is there or its gauge point half a
+/// nominal head width to the gauge side, else the offset of its gauge point; the file's frame
+/// without such a slice. The gauge point goes to y = 0 in every case but the file's frame.
+fn detected_datum(plain: Option<(f64, f64)>) -> LateralDatum {
+    match plain {
+        None => LateralDatum::AsInFile,
+        Some((g, _)) if g.abs() <= DATUM_TOLERANCE => LateralDatum::AsInFile,
+        Some((g, c))
+            if c.abs() <= DATUM_TOLERANCE || (g + NOMINAL_HALF_HEAD).abs() <= DATUM_TOLERANCE =>
+        {
+            LateralDatum::RailCentre { half_width: -g }
+        }
+        Some((g, _)) => LateralDatum::Offset { y: g },
+    }
+}
+
+/// A warning when the plain end slices put the gauge point elsewhere than the datum applied
+/// (shift `y_shift`, m), or disagree with each other.
+fn datum_warning(
+    plain: &[(usize, (f64, f64))],
+    y_shift: f64,
+    detected: bool,
+    entries: &[Entry],
+) -> Option<String> {
+    let name = |k: usize| {
+        format!(
+            "slice {} (x = {:.3} mm, '{}')",
+            k + 1,
+            entries[k].x * 1e3,
+            entries[k].name
+        )
+    };
+    if let [(a, (ga, _)), (b, (gb, _))] = plain {
+        if (ga - gb).abs() > DATUM_TOLERANCE {
+            return Some(format!(
+                "the plain rail end slices disagree: the gauge point of {} is at y = {:.1} mm, \
+                 that of {} at {:.1} mm (in the file); the set is not straight, or one end is \
+                 another rail",
+                name(*a),
+                ga * 1e3,
+                name(*b),
+                gb * 1e3
+            ));
+        }
+    }
+    let &(k, (g, _)) = plain.first()?;
+    let at = g + y_shift;
+    (!detected && at.abs() > DATUM_TOLERANCE).then(|| {
+        format!(
+            "with the datum given, the gauge point of {} (a plain rail head) lies at y = {:.1} \
+             mm instead of 0 (omit `datum` to detect it)",
+            name(k),
+            at * 1e3
+        )
+    })
 }
 
 /// The smallest-y crossing of the curve 14 mm below its highest point, m.

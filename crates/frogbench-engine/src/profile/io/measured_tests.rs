@@ -176,7 +176,7 @@ fn bad_sets_name_the_slice() {
     let set = cross_wing();
     let dir = temp_dir("slices-bad");
     let opts = SliceReadOptions {
-        same_extent: true,
+        whole_crossing: true,
         ..SliceReadOptions::default()
     };
     let folder = write_form(
@@ -232,3 +232,4 @@ fn bad_sets_name_the_slice() {
     assert!(e.contains("positions table"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
