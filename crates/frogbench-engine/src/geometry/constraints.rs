@@ -17,7 +17,9 @@ const G_TOL: f64 = 1e-9;
 /// Minimum flangeway: the wheel flange width (Paper C 5.1), m.
 pub const MIN_FLANGEWAY: f64 = 0.034;
 /// The geometric constraints that a crossing geometry without design variables (a measured
-/// crossing) can be held to, on a 15 mm grid over its x range where it has a nose:
+/// crossing) can be held to, on a 15 mm grid over its x range where it has a nose and a wing
+/// rail beside it (the zone of the transfer: a measured nose continues into plain rail, whose
+/// end ramp and second leg are not the nose's height profile and sections):
 /// "height profile monotone" (`1 + largest drop of the nose top between grid points / 1 mm`),
 /// "convex sections" (the deepest dent of the nose body above the gauge line below its upper
 /// convex hull / [`DENT_TOL`]) and "flangeway >= 34 mm". With no nose in its range, one
@@ -26,7 +28,7 @@ pub fn check_geometry(g: &dyn CrossingGeometry) -> Vec<Constraint> {
     let (lo, hi) = g.x_range();
     let xs: Vec<f64> = grid(lo, hi)
         .into_iter()
-        .filter(|&x| g.nose_top(x).is_some())
+        .filter(|&x| g.nose_top(x).is_some() && g.wing_top(x).is_some())
         .collect();
     if xs.is_empty() {
         return vec![Constraint {

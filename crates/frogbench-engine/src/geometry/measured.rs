@@ -90,8 +90,9 @@ impl MeasuredCrossing {
         for src in sources {
             let m = SetModel::new(&src)?;
             m.check(&mut warnings)?;
-            range.0 = range.0.min(m.xs[0]);
-            range.1 = range.1.max(m.xs[m.xs.len() - 1]);
+            let (a, b) = varying(&src.set);
+            range.0 = range.0.min(a);
+            range.1 = range.1.max(b);
             sets.push(m);
         }
         Ok(MeasuredCrossing {
@@ -359,6 +360,22 @@ impl CrossingGeometry for MeasuredCrossing {
     }
 }
 
+/// The range of a set's slices where its geometry changes, m: from the last of the slices equal
+/// to the first to the first of those equal to the last (a field set starts and ends with
+/// copies of one plain-rail slice, tens of metres apart, which the end slices continue anyway).
+fn varying(set: &SliceSet) -> (f64, f64) {
+    let s = &set.slices;
+    let n = s.len();
+    let same = |i: usize, j: usize| s[i].profile == s[j].profile && s[i].features == s[j].features;
+    let a = (1..n).take_while(|&i| same(i, 0)).last().unwrap_or(0);
+    let b = (0..n - 1)
+        .rev()
+        .take_while(|&i| same(i, n - 1))
+        .last()
+        .unwrap_or(n - 1);
+    (s[a].x, s[b.max(a)].x)
+}
+
 /// Summed chord length at each point of the profile, m.
 fn cumulative(p: &Profile) -> Vec<f64> {
     chord_lengths(p.points())
@@ -387,7 +404,8 @@ fn resample(pts: &[[f64; 2]], cum: &[f64], a: f64, b: f64, n: usize) -> Vec<[f64
 /// the part's chord range), corresponding at equal chord lengths from the part's gauge point
 /// (the first point, from the part's start, [`rail::GAUGE_POINT_DEPTH`] below its top; the
 /// start when it does not reach that deep), at most [`RESAMPLE_STEP`] apart over the union of
-/// the slices' ranges; where a slice's part is shorter, its end point stands for the rest.
+/// the slices' ranges; where a slice's part is shorter, it is continued straight down from its
+/// end point (below the running surface, so that no point is repeated and no surface made up).
 fn resample_anchored(run: &[(&[[f64; 2]], &[f64], (f64, f64))]) -> Vec<Vec<[f64; 2]>> {
     let anchors: Vec<f64> = run
         .iter()
@@ -406,7 +424,11 @@ fn resample_anchored(run: &[(&[[f64; 2]], &[f64], (f64, f64))]) -> Vec<Vec<[f64;
             (0..n)
                 .map(|j| {
                     let t = lo + (hi - lo) * j as f64 / (n - 1) as f64;
-                    point_at(pts, cum, (s0 + t).clamp(a, b))
+                    // Beyond the part's ends: straight down from the end point, inside the
+                    // rail, never a running surface.
+                    let s = s0 + t;
+                    let p = point_at(pts, cum, s.clamp(a, b));
+                    [p[0], p[1] - (a - s).max(s - b).max(0.0)]
                 })
                 .collect()
         })
@@ -433,7 +455,11 @@ fn gauge_chord(pts: &[[f64; 2]], cum: &[f64], a: f64, b: f64) -> f64 {
         }
         let (z0, z1) = (pts[k - 1][1], pts[k][1]);
         if z1 >= level {
-            let t = if z1 > z0 { (level - z0) / (z1 - z0) } else { 0.0 };
+            let t = if z1 > z0 {
+                (level - z0) / (z1 - z0)
+            } else {
+                0.0
+            };
             return (cum[k - 1] + t * (cum[k] - cum[k - 1])).clamp(a, b);
         }
     }

@@ -179,7 +179,13 @@ fn with_features(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryE
         .collect();
     let n = set.slices.len();
     let split = Split {
-        runs: vec![(0, n - 1, set.slices[0].x, set.slices[n - 1].x, SliceBodies::Both)],
+        runs: vec![(
+            0,
+            n - 1,
+            set.slices[0].x,
+            set.slices[n - 1].x,
+            SliceBodies::Both,
+        )],
         warnings: Vec::new(),
     };
     let src = MeasuredSource {

@@ -68,17 +68,16 @@ pub fn nose_sharpness(bodies: &[Body]) -> Option<SectionSharpness> {
         .first()
         .copied()
         .unwrap_or(bb.y_min);
-    let n = crate::num::ceil_index((y_top - y_lo) / STEP, crate::num::MAX_GRID);
+    let n = crate::num::ceil_index((y_top - CENTRE_GAP - y_lo) / STEP, crate::num::MAX_GRID);
     let mut best = SectionSharpness {
         radius: f64::INFINITY,
         y: y_top,
     };
-    for i in 0..=n {
+    for (i, s) in p.surface_on_grid(y_lo, STEP, n + 1).into_iter().enumerate() {
         let y = y_lo + i as f64 * STEP;
-        if y > y_top - CENTRE_GAP {
-            break;
-        }
-        let Some(s) = p.surface_at(y) else { continue };
+        let Some(s) = s.filter(|_| y <= y_top - CENTRE_GAP) else {
+            continue;
+        };
         // Rail crowns have negative curvature seen from above: convex.
         if s.curvature < 0.0 && -1.0 / s.curvature < best.radius {
             best = SectionSharpness {

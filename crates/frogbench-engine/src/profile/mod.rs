@@ -320,7 +320,17 @@ impl Profile {
     /// profile has no surface), in one pass over the curve: O(points + n), the same values as
     /// [`Profile::z_at`] at each grid position.
     pub fn envelope_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<f64> {
-        let mut out = vec![f64::NAN; n];
+        self.surface_on_grid(y0, dy, n)
+            .into_iter()
+            .map(|s| s.map_or(f64::NAN, |s| s.z))
+            .collect()
+    }
+
+    /// The running surface at `y0 + i * dy` (m) for `i in 0..n` (`None` where the profile has
+    /// no surface), in one pass over the curve: O(points + n), the same points as
+    /// [`Profile::surface_at`] at each grid position.
+    pub fn surface_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<Option<SurfacePoint>> {
+        let mut out: Vec<Option<SurfacePoint>> = vec![None; n];
         if dy.is_nan() || dy <= 0.0 || n == 0 {
             return out;
         }
@@ -341,10 +351,14 @@ impl Profile {
                 let i1 = crate::num::clamp_index(i1, n - 1);
                 for (j, slot) in out.iter_mut().enumerate().take(i1 + 1).skip(i0) {
                     let y = y0 + j as f64 * dy;
-                    let z = self.solve_y(piece, i - piece.first, y).z;
-                    let better = slot.is_nan() || if rail { z > *slot } else { z < *slot };
+                    let sp = self.solve_y(piece, i - piece.first, y);
+                    let better = match slot {
+                        None => true,
+                        Some(b) if rail => sp.z > b.z,
+                        Some(b) => sp.z < b.z,
+                    };
                     if better {
-                        *slot = z;
+                        *slot = Some(sp);
                     }
                 }
             }
@@ -599,35 +613,60 @@ fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
 
 fn check_self_intersection(pts: &[[f64; 2]]) -> Result<(), ProfileError> {
     let n = pts.len();
-    // Sweep over the segments sorted by their smallest y: each segment is compared only with
-    // the segments whose y-range overlaps its own (O(n log n) for profile-like curves).
-    let ymin = |i: usize| pts[i][0].min(pts[i + 1][0]);
-    let mut order: Vec<usize> = (0..n - 1).collect();
-    order.sort_by(|&a, &b| ymin(a).total_cmp(&ymin(b)));
-    for (k, &i) in order.iter().enumerate() {
+    if n < 4 {
+        return Ok(());
+    }
+    // Segments bucketed on a square grid of about twice their mean length: each is compared
+    // only with those sharing a cell (O(n) for curves of steps of one size, whatever their
+    // direction: vertical faces and flat tops alike). The first crossing in point order is
+    // reported.
+    let total: f64 = pts
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum();
+    let (lo, hi) = pts.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        },
+    );
+    // At most 256 cells across the curve's extent: a few long segments among many short ones
+    // cover a bounded number of cells.
+    let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let h = (2.0 * total / (n - 1) as f64).max(extent / 256.0).max(1e-9);
+    let (y0, z0) = (lo[0], lo[1]);
+    let cell = |v: f64, o: f64| crate::num::clamp_i64(((v - o) / h).floor());
+    let mut cells: std::collections::HashMap<(i64, i64), Vec<usize>> =
+        std::collections::HashMap::new();
+    for i in 0..n - 1 {
         let (a, b) = (pts[i], pts[i + 1]);
-        let ay1 = a[0].max(b[0]);
-        let (az0, az1) = (a[1].min(b[1]), a[1].max(b[1]));
-        for &j in &order[k + 1..] {
-            if ymin(j) > ay1 {
-                break;
-            }
-            if j + 1 == i || i + 1 == j {
-                continue;
-            }
-            let (c, d) = (pts[j], pts[j + 1]);
-            if c[1].max(d[1]) < az0 || c[1].min(d[1]) > az1 {
-                continue;
-            }
-            if segments_cross(a, b, c, d) {
-                return Err(ProfileError::SelfIntersection {
-                    first: i.min(j),
-                    second: i.max(j),
-                });
+        for cy in cell(a[0].min(b[0]), y0)..=cell(a[0].max(b[0]), y0) {
+            for cz in cell(a[1].min(b[1]), z0)..=cell(a[1].max(b[1]), z0) {
+                cells.entry((cy, cz)).or_default().push(i);
             }
         }
     }
-    Ok(())
+    let mut first: Option<(usize, usize)> = None;
+    for list in cells.values() {
+        for (k, &i) in list.iter().enumerate() {
+            for &j in &list[k + 1..] {
+                let (i, j) = (i.min(j), i.max(j));
+                if j == i + 1 || first.is_some_and(|f| f <= (i, j)) {
+                    continue;
+                }
+                if segments_cross(pts[i], pts[i + 1], pts[j], pts[j + 1]) {
+                    first = Some((i, j));
+                }
+            }
+        }
+    }
+    match first {
+        Some((first, second)) => Err(ProfileError::SelfIntersection { first, second }),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]

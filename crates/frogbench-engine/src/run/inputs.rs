@@ -11,8 +11,8 @@ use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
 use crate::fsutil::resolve;
 use crate::geometry::{
-    check, check_geometry, nose_and_wing, BodyKind, Split, Constraint, Crossing, CrossingGeometry,
-    MeasuredCrossing, MeasuredSource,
+    check, check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
+    MeasuredCrossing, MeasuredSource, Split,
 };
 use crate::profile::io::measured::{
     read_slice_set, DatumKind, LateralDatum, SliceReadOptions, SliceReadReport, VerticalAxis,

@@ -272,6 +272,11 @@ pub fn read_slice_set(
         .whole_crossing
         .then(|| datum_warning(&plain, y_shift, datum_detected, &entries))
         .flatten();
+    if y_shift != 0.0 {
+        for s in &mut set.slices {
+            s.profile = s.profile.translated(y_shift, 0.0);
+        }
+    }
     let report = SliceReadReport {
         unit,
         unit_detected,

@@ -232,4 +232,3 @@ fn bad_sets_name_the_slice() {
     assert!(e.contains("positions table"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
-
