@@ -366,7 +366,12 @@ impl CrossingGeometry for MeasuredCrossing {
 fn varying(set: &SliceSet) -> (f64, f64) {
     let s = &set.slices;
     let n = s.len();
-    let same = |i: usize, j: usize| s[i].profile == s[j].profile && s[i].features == s[j].features;
+    let same = |i: usize, j: usize| {
+        let (a, b) = (&s[i], &s[j]);
+        a.profile.points() == b.profile.points()
+            && a.profile.breaks() == b.profile.breaks()
+            && a.features == b.features
+    };
     let a = (1..n).take_while(|&i| same(i, 0)).last().unwrap_or(0);
     let b = (0..n - 1)
         .rev()

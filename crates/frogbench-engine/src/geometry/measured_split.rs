@@ -19,7 +19,7 @@
 //! none is refused, naming the slice; a body absent between slices that hold it is reported.
 use super::measured::{chord_lengths as chord, MeasuredSource};
 use super::{BodyKind, GeometryError};
-use crate::profile::slices::SliceSet;
+use crate::profile::slices::{Slice, SliceSet};
 
 /// Smallest depth of the groove below both tops, m (a flangeway is about 40 mm deep; a nose
 /// rail's own crown has no valley at all).
@@ -117,10 +117,20 @@ impl Split {
     }
 }
 
-fn slice_err(name: &str, k: usize, x: f64, why: String) -> GeometryError {
+/// Slice `k` for a message: its number from 1, position (mm) and file (the profile's name).
+fn named(k: usize, s: &Slice) -> String {
+    format!(
+        "slice {} (x = {:.3} mm, '{}')",
+        k + 1,
+        s.x * 1e3,
+        s.profile.name()
+    )
+}
+
+fn slice_err(name: &str, k: usize, s: &Slice, why: String) -> GeometryError {
     GeometryError::Slices {
         name: name.to_string(),
-        why: format!("slice {} (x = {:.3} mm): {why}", k + 1, x * 1e3),
+        why: format!("{}: {why}", named(k, s)),
     }
 }
 
@@ -134,7 +144,7 @@ fn with_features(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryE
         let cum = chord(pts);
         let (g, depth) = groove(pts).unwrap_or((0, 0.0));
         if depth < MIN_GROOVE_DEPTH {
-            return Err(slice_err(&name, k, s.x, no_groove(depth)));
+            return Err(slice_err(&name, k, s, no_groove(depth)));
         }
         let f = &s.features;
         let part = (0..f.len() - 1)
@@ -143,7 +153,7 @@ fn with_features(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryE
             return Err(slice_err(
                 &name,
                 k,
-                s.x,
+                s,
                 format!(
                     "the groove bottom (chord {:.3} mm) lies in no part bounded by the slice's \
                      features",
@@ -156,7 +166,7 @@ fn with_features(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryE
                 return Err(slice_err(
                     &name,
                     k,
-                    s.x,
+                    s,
                     format!(
                         "the groove lies in part {} here but in part {} of slice 1: the features \
                          do not mark the same parts in every slice",
@@ -271,7 +281,7 @@ fn field(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryError> {
     let mut found = Vec::with_capacity(set.slices.len());
     for (k, s) in set.slices.iter().enumerate() {
         let h = heads(s.profile.points())
-            .ok_or_else(|| slice_err(&name, k, s.x, "the groove has no two sides".into()))?;
+            .ok_or_else(|| slice_err(&name, k, s, "the groove has no two sides".into()))?;
         found.push(h);
     }
     let Some(first) = found.iter().position(|h| matches!(h, Heads::Two { .. })) else {
@@ -316,15 +326,13 @@ fn field(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryError> {
             return Err(slice_err(
                 &name,
                 k,
-                set.slices[k].x,
+                &set.slices[k],
                 format!(
                     "its rail head (y = {:.1} to {:.1} mm) lies beside every body of its \
-                     neighbour, slice {} (x = {:.3} mm): a slice of another rail, or a \
-                     misplaced slice?",
+                     neighbour, {}: a slice of another rail, or a misplaced slice?",
                     y.0 * 1e3,
                     y.1 * 1e3,
-                    from + 1,
-                    set.slices[from].x * 1e3
+                    named(from, &set.slices[from])
                 ),
             ));
         }
@@ -390,13 +398,11 @@ fn runs_of(set: &SliceSet, what: &[SliceBodies]) -> Split {
                 k += 1;
             }
             split.warnings.push(format!(
-                "slice set '{}': the {body} is absent from slice {} (x = {:.3} mm) to slice {} \
-                 (x = {:.3} mm) between slices that hold it; it is left out there",
+                "slice set '{}': the {body} is absent from {} to {} between slices that hold \
+                 it; it is left out there",
                 set.name,
-                gap + 1,
-                xs[gap] * 1e3,
-                k,
-                xs[k - 1] * 1e3
+                named(gap, &set.slices[gap]),
+                named(k - 1, &set.slices[k - 1])
             ));
         }
     }
@@ -417,3 +423,7 @@ fn cut(pts: &[[f64; 2]], cum: &[f64], i: usize, z: f64) -> f64 {
 #[cfg(test)]
 #[path = "measured_split_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "measured_field_tests.rs"]
+mod field_tests;

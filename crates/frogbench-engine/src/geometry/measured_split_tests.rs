@@ -84,7 +84,7 @@ fn without_features_the_groove_gives_the_same_bodies() {
 }
 
 #[test]
-fn a_slice_without_groove_or_with_other_parts_is_refused() {
+fn a_one_head_slice_between_two_rail_slices_is_the_body_it_continues() {
     let mut set = cross_wing();
     // Slice 4 cut to the nose alone (up to the groove part).
     let s = &mut set.slices[3];
@@ -101,21 +101,30 @@ fn a_slice_without_groove_or_with_other_parts_is_refused() {
     let mut bare = set.clone();
     bare.slices.iter_mut().for_each(|s| s.features.clear());
     bare.slices[3].profile =
-        crate::profile::Profile::new("n", crate::profile::ProfileKind::Rail, nose, &[]).unwrap();
-    let e = nose_and_wing(bare).unwrap_err().to_string();
-    assert!(
-        e.contains("cross+wing")
-            && e.contains("slice 4 (x = 60.000 mm)")
-            && e.contains("no groove"),
-        "{e}"
+        crate::profile::Profile::new("s004", crate::profile::ProfileKind::Rail, nose, &[]).unwrap();
+    let (src, split) = nose_and_wing(bare).unwrap();
+    assert_eq!(
+        split.runs.iter().map(|r| r.4).collect::<Vec<_>>(),
+        [SliceBodies::Both, SliceBodies::Nose, SliceBodies::Both]
     );
+    assert_eq!(split.warnings.len(), 1, "{:?}", split.warnings);
+    let w = &split.warnings[0];
+    assert!(
+        w.contains("wing rail is absent from slice 4 (x = 60.000 mm, 's004')"),
+        "{w}"
+    );
+    // There the crossing has its nose alone; the wing rail resumes at the next slice.
+    let m = MeasuredCrossing::new(vec![src]).unwrap();
+    let kinds = |x: f64| m.bodies_at(x).iter().map(|b| b.kind).collect::<Vec<_>>();
+    assert_eq!(kinds(0.060), [BodyKind::NoseRail]);
+    assert_eq!(kinds(0.080), [BodyKind::NoseRail, BodyKind::WingRail]);
     // Features that put the groove bottom in another part in slice 7.
     let s = &mut set.slices[6];
     s.features[5] = s.features[6] - 1e-3;
     s.features[6] -= 0.5e-3;
     let e = nose_and_wing(set).unwrap_err().to_string();
     assert!(
-        e.contains("slice 7 (x = 120.000 mm)") && e.contains("part 5 here but in part 6"),
+        e.contains("slice 7 (x = 120.000 mm,") && e.contains("part 5 here but in part 6"),
         "{e}"
     );
 }

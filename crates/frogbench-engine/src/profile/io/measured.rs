@@ -14,7 +14,10 @@
 //!   y = 0, the field side at +y), the gauge point found on the last slice (the smallest-y point
 //!   14 mm below its highest point: the nose's gauge face where the nose is full size), the rail
 //!   centre (the file's y = 0 is the centre line of a rail head whose gauge point lies half a
-//!   head width to the gauge side), or a given offset (the file's y of the gauge point).
+//!   head width to the gauge side), a given offset (the file's y of the gauge point), or
+//!   detected ([`LateralDatum::Detect`], for sets that cover the crossing: the gauge point of a
+//!   plain rail end slice goes to y = 0); a given datum that disagrees with a plain end slice
+//!   is warned about ([`SliceReadReport::warning`]).
 //!
 //! Slice files must lie inside the set's folder. A slice whose size breaks the trend of its
 //! neighbours is refused, naming the slice.
@@ -450,6 +453,9 @@ fn check_along_x(
     if n < 3 {
         return Ok(());
     }
+    // The slice that breaks the trend the most is the one named (its neighbours, compared
+    // with a mean that includes it, break it less).
+    let mut worst: Option<(f64, usize, &str, f64, f64)> = None;
     for k in 0..n {
         let trend = |d: usize| match k {
             0 => sizes[1][d],
@@ -458,19 +464,23 @@ fn check_along_x(
         };
         for (d, what) in [(0, "wide 14 mm below its top"), (1, "wide"), (2, "high")] {
             let (v, t) = (sizes[k][d], trend(d));
+            let excess = (v - t).abs() / 10e-3_f64.max(0.5 * t);
             // NaN (no width at that depth here or at a neighbour) compares false: not judged.
-            if (v - t).abs() > 10e-3_f64.max(0.5 * t) {
-                return Err(slice_err(
-                    k,
-                    format!(
-                        "{:.1} mm {what}, its neighbours about {:.1} mm: a slice of another rail \
-                         or body in the set?",
-                        v * 1e3,
-                        t * 1e3
-                    ),
-                ));
+            if excess > 1.0 && worst.is_none_or(|w| excess > w.0) {
+                worst = Some((excess, k, what, v, t));
             }
         }
+    }
+    if let Some((_, k, what, v, t)) = worst {
+        return Err(slice_err(
+            k,
+            format!(
+                "{:.1} mm {what}, its neighbours about {:.1} mm: a slice of another rail or body \
+                 in the set?",
+                v * 1e3,
+                t * 1e3
+            ),
+        ));
     }
     Ok(())
 }

@@ -204,7 +204,7 @@ fn bad_sets_name_the_slice() {
         e.contains("line 3") && e.contains("outside the set's folder"),
         "{e}"
     );
-    // One slice cut to the nose alone: another lateral extent.
+    // One slice cut to the nose alone: its width breaks the trend of its neighbours.
     std::fs::write(&table, &good).unwrap();
     let s4 = folder.join("s004.txt");
     let text = std::fs::read_to_string(&s4).unwrap();
@@ -223,7 +223,7 @@ fn bad_sets_name_the_slice() {
     assert!(
         e.contains("positions.csv, line 6")
             && e.contains("slice 5 (x = 80.000 mm, 's004.txt')")
-            && e.contains("different lateral extent"),
+            && e.contains("a slice of another rail or body"),
         "{e}"
     );
     // No positions table.
