@@ -3,7 +3,6 @@
 
 use super::export::ExportRequest;
 use super::recover::{FileStamp, Recovered};
-use frogbench_engine::export::SessionExport;
 use frogbench_engine::optim::problems::{OptimiseRequest, Optimised};
 use frogbench_engine::optim::{History, IterationRecord};
 use frogbench_engine::run::fe::{FePanel, FeRequest};
@@ -183,7 +182,7 @@ pub enum Action {
     /// Open the export prompt.
     StartExport,
     /// An export finished: what was written, or why not.
-    Exported(Result<Box<SessionExport>, String>),
+    Exported(Result<Box<super::export::ExportDone>, String>),
     /// A save finished.
     Saved {
         /// The file.

@@ -1,14 +1,49 @@
 //! The export key: a prompt for the output path (its extension chooses the format), the
-//! request for the `tui` to write, and the report of what was written.
+//! request for the `tui` to write (the templates at the design view's sections and, when there
+//! is one, the grinding plan beside them), and the report of what was written.
 
 use super::update::Effect;
 use super::{App, Level, Prompt};
 use frogbench_engine::export::{fmt_mm, ExportFormat, SessionExport};
+use frogbench_engine::geometry::GrindPlan;
 use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The grinding plan written beside the templates: its CSV and SVG exactly as
+/// `frogbench grind --csv/--svg` writes them (`frogbench_engine::run::grind::plan_csv`,
+/// `plan_svg_text`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct GrindExport {
+    /// The plan of the design on screen against the measured crossing.
+    pub plan: Arc<GrindPlan>,
+    /// The design's name in the SVG's title: the crossing's name, as `frogbench grind` gives it.
+    pub design: String,
+}
+
+/// Where the grinding plan of an export to `out` goes: `<stem>_grind.csv` and
+/// `<stem>_grind.svg` in the same folder.
+pub fn grind_paths(out: &Path) -> (PathBuf, PathBuf) {
+    let stem = out
+        .file_stem()
+        .map_or_else(|| "export".into(), |s| s.to_string_lossy().into_owned());
+    (
+        out.with_file_name(format!("{stem}_grind.csv")),
+        out.with_file_name(format!("{stem}_grind.svg")),
+    )
+}
+
+/// What an export wrote: the templates and the grinding plan's files (none without a plan).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExportDone {
+    /// The templates (or slices) written.
+    pub templates: SessionExport,
+    /// The grinding plan's CSV and SVG, when a plan was exported.
+    pub plan_files: Vec<PathBuf>,
+}
 
 /// An export for the `tui` to write: the session's design at the design view's sections,
-/// nose and wing rail, against the session's reference design.
+/// nose and wing rail, against the session's reference design; and the grinding plan.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportRequest {
     /// The session whose design is exported.
@@ -19,12 +54,14 @@ pub struct ExportRequest {
     pub format: ExportFormat,
     /// The output file (DXF, SVG) or the name the files are made from (CSV, `.slcs`).
     pub out: PathBuf,
-    /// Template sections, mm from TP; empty: the engine's default sections
-    /// (`frogbench_engine::export::default_sections`, as `frogbench export` uses). Not used by
-    /// `.slcs`, which samples the whole crossing.
+    /// Template sections, mm from TP: the design view's sections (chosen with `c`); empty:
+    /// the engine's default sections (`frogbench_engine::export::default_sections`). Not used
+    /// by `.slcs`, which samples the whole crossing.
     pub sections_mm: Vec<f64>,
     /// The design's name in the file headers: the session file's stem (or the session's name).
     pub design_name: String,
+    /// The grinding plan to write beside the templates ([`grind_paths`]), when there is one.
+    pub grind: Option<GrindExport>,
 }
 
 /// The design's own name: the session file's stem, else the session's name.
@@ -80,9 +117,12 @@ pub(super) fn accept(app: &mut App, text: String) -> Vec<Effect> {
             base: app.base.clone(),
             format,
             out,
-            // The same default sections as `frogbench export` (not the view's sections).
-            sections_mm: Vec::new(),
+            sections_mm: app.sections_mm.to_vec(),
             design_name: design_name(app),
+            grind: app.grind.plan.clone().map(|plan| GrindExport {
+                plan,
+                design: app.session.crossing.name.clone(),
+            }),
         }))],
         Err(why) => {
             app.say(Level::Error, format!("export: {why}"));
@@ -92,10 +132,12 @@ pub(super) fn accept(app: &mut App, text: String) -> Vec<Effect> {
     }
 }
 
-/// Reports a finished export on the status line.
-pub(super) fn finished(app: &mut App, result: Result<Box<SessionExport>, String>) {
+/// Reports a finished export on the status line and in the message log: the templates' files
+/// and sections, and the grinding plan's files.
+pub(super) fn finished(app: &mut App, result: Result<Box<ExportDone>, String>) {
     match result {
-        Ok(e) => {
+        Ok(done) => {
+            let e = &done.templates;
             let files = &e.report.files;
             let shown = files
                 .iter()
@@ -114,10 +156,20 @@ pub(super) fn finished(app: &mut App, result: Result<Box<SessionExport>, String>
             } else {
                 format!(" at {} mm", at.join(", "))
             };
+            let plan = if done.plan_files.is_empty() {
+                String::new()
+            } else {
+                let names: Vec<String> = done
+                    .plan_files
+                    .iter()
+                    .map(|p| p.display().to_string())
+                    .collect();
+                format!("; grinding plan {}", names.join(", "))
+            };
             app.say(
                 Level::Info,
                 format!(
-                    "exported {shown}{more}{at} (design {}, reference {reference})",
+                    "exported {shown}{more}{at} (design {}, reference {reference}){plan}",
                     e.design
                 ),
             );

@@ -240,8 +240,8 @@ fn export_asks_for_a_path_whose_extension_is_the_format() {
     let (level, why) = a.message.clone().unwrap();
     assert_eq!(level, Level::Error);
     assert!(why.contains(".csv, .dxf, .svg or .slcs"), "{why}");
-    // .svg: the request carries the session, the design's own name and no sections (the
-    // engine's defaults, those `frogbench export` uses; not the design view's sections).
+    // .svg: the request carries the session, the design's own name and the design view's
+    // sections (those chosen with `c`); no grinding plan without a measured crossing.
     for _ in 0.."txt".len() {
         key(&mut a, Key::plain(KeyCode::Backspace));
     }
@@ -255,7 +255,8 @@ fn export_asks_for_a_path_whose_extension_is_the_format() {
         [Effect::Export(r)] => {
             assert_eq!(r.format, frogbench_engine::export::ExportFormat::Svg);
             assert_eq!(r.out, PathBuf::from("exports/default.SVG"));
-            assert!(r.sections_mm.is_empty(), "{:?}", r.sections_mm);
+            assert_eq!(r.sections_mm, vec![200.0, 300.0, 600.0, 900.0]);
+            assert!(r.grind.is_none());
             assert_eq!(r.design_name, "default");
             assert_eq!(r.session, a.session);
         }

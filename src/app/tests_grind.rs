@@ -1,5 +1,7 @@
 //! The grinding plan in the workbench: the measured crossing is read once as an effect, the
-//! plan follows every design edit without reading again, and a stale answer is ignored.
+//! plan follows every design edit without reading again, and a stale answer is ignored; `x`
+//! exports the templates at the sections chosen with `c` and the plan beside them, exactly as
+//! `frogbench grind --csv --svg` writes it.
 
 use super::tests::key;
 use super::*;
@@ -95,4 +97,150 @@ fn a_session_without_a_measured_crossing_has_no_plan() {
     let fx = update(&mut a, Action::Start);
     assert_eq!(reads(&fx), 0);
     assert!(a.grind.plan.is_none() && a.grind.source.is_empty());
+}
+
+/// Replaces the text of the open prompt with `text` and accepts it.
+fn answer(a: &mut App, text: &str) -> Vec<Effect> {
+    for _ in 0..200 {
+        key(a, Key::plain(KeyCode::Backspace));
+    }
+    for c in text.chars() {
+        key(a, Key::ch(c));
+    }
+    key(a, Key::plain(KeyCode::Enter))
+}
+
+/// A workbench on the default design (h 9 mm) grinding from `measured`, read.
+fn grinding(s: Session, path: Option<PathBuf>, measured: Arc<MeasuredCrossing>) -> App {
+    let mut a = App::new(s, path, PathBuf::from("/tmp/fb-sessions"));
+    update(&mut a, Action::Start);
+    let source = a.grind.source.clone();
+    update(
+        &mut a,
+        Action::GrindFromRead {
+            source,
+            result: Ok((measured, vec![])),
+        },
+    );
+    a
+}
+
+#[test]
+fn export_carries_the_chosen_sections_and_the_plan() {
+    let mut s = Session::default_session();
+    s.profiles.grind_from = vec![ProfileRef {
+        path: Some("worn.slcs".into()),
+        ..ProfileRef::default()
+    }];
+    let mut a = grinding(s, None, measured_with_h(10.0));
+    key(&mut a, Key::ch('c'));
+    answer(&mut a, "200 300 500 590");
+    assert_eq!(a.sections_mm, [200.0, 300.0, 500.0, 590.0]);
+    key(&mut a, Key::ch('x'));
+    let fx = answer(&mut a, "exports/job.dxf");
+    match fx.as_slice() {
+        [Effect::Export(r)] => {
+            assert_eq!(r.sections_mm, vec![200.0, 300.0, 500.0, 590.0]);
+            let g = r.grind.as_ref().expect("the plan goes with the templates");
+            assert!(Arc::ptr_eq(&g.plan, a.grind.plan.as_ref().unwrap()));
+            assert_eq!(g.design, a.session.crossing.name);
+        }
+        fx => panic!("one export effect expected, found {fx:?}"),
+    }
+    assert_eq!(
+        export::grind_paths(std::path::Path::new("exports/job.dxf")),
+        (
+            PathBuf::from("exports/job_grind.csv"),
+            PathBuf::from("exports/job_grind.svg")
+        )
+    );
+}
+
+/// A fresh folder holding `m_nose.slcs`, `m_wing.slcs` (the default design with h = 10 mm as
+/// slices every 10 mm) and `s.toml`, the default design grinding from them.
+fn h9_against_h10_on_disk(tag: &str) -> (PathBuf, PathBuf) {
+    use frogbench_engine::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
+    let dir = std::env::temp_dir().join(format!("fb-grind-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut m = Session::default_session();
+    if let NoseSection::BSpline { h_mm, .. } = &mut m.crossing.nose {
+        *h_mm = 10.0;
+    }
+    let mut opts = ExportOptions::new(ExportFormat::Slcs, dir.join("m"));
+    opts.wing = true;
+    export_session(&m, &dir, &ReferenceChoice::Session, &opts).unwrap();
+    let mut s = Session::default_session();
+    s.profiles.grind_from = [("nose", BodyKind::NoseRail), ("wing", BodyKind::WingRail)]
+        .map(|(tag, body)| ProfileRef {
+            path: Some(format!("m_{tag}.slcs")),
+            body: Some(body),
+            ..ProfileRef::default()
+        })
+        .to_vec();
+    let path = dir.join("s.toml");
+    s.save(&path).unwrap();
+    (dir, path)
+}
+
+#[test]
+fn x_writes_the_templates_at_the_chosen_sections_and_the_plan_as_grind_does() {
+    let (dir, path) = h9_against_h10_on_disk("export");
+    let s = Session::load(&path).unwrap().session;
+    let Action::GrindFromRead { result, .. } = grind::read_action(&s, &dir) else {
+        panic!("a read answer expected");
+    };
+    let measured = result.unwrap().0;
+    let mut a = grinding(s, Some(path.clone()), measured);
+    key(&mut a, Key::ch('c'));
+    answer(&mut a, "200 300 500 590");
+    key(&mut a, Key::ch('x'));
+    let out = dir.join("out/job.csv");
+    let Some(Effect::Export(req)) = answer(&mut a, out.to_str().unwrap()).pop() else {
+        panic!("an export effect expected");
+    };
+    let done = crate::tui::files::export(*req).unwrap();
+    // The templates at the chosen sections, nose and wing rail.
+    let at: Vec<f64> = done
+        .templates
+        .report
+        .sections
+        .iter()
+        .map(|x| x * 1e3)
+        .collect();
+    assert_eq!(at.len(), 4);
+    for (x, want) in at.iter().zip([200.0, 300.0, 500.0, 590.0]) {
+        assert!((x - want).abs() < 1e-9, "{at:?}");
+    }
+    assert_eq!(done.templates.report.templates.len(), 8);
+    let (csv, svg) = export::grind_paths(&out);
+    assert_eq!(done.plan_files, vec![csv.clone(), svg.clone()]);
+    // The plan's files are those of `frogbench grind --csv --svg`, byte for byte.
+    let (cli_csv, cli_svg) = (dir.join("cli.csv"), dir.join("cli.svg"));
+    let args = [
+        "frogbench",
+        "grind",
+        path.to_str().unwrap(),
+        "--csv",
+        cli_csv.to_str().unwrap(),
+        "--svg",
+        cli_svg.to_str().unwrap(),
+    ];
+    let code = crate::cli::run(args, |_| std::process::ExitCode::FAILURE);
+    assert_eq!(code, std::process::ExitCode::SUCCESS);
+    let read = |p: &std::path::Path| std::fs::read(p).unwrap();
+    assert_eq!(read(&csv), read(&cli_csv));
+    assert_eq!(read(&svg), read(&cli_svg));
+    assert!(
+        read(&csv).len() > 100_000,
+        "every grid point of every section"
+    );
+    // The message log names what was written.
+    update(&mut a, Action::Exported(Ok(done)));
+    let said = &a.log.last().unwrap().text;
+    assert!(said.contains("at 200, 300, 500, 590 mm"), "{said}");
+    for p in [&csv, &svg] {
+        assert!(said.contains(&p.display().to_string()), "{said}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

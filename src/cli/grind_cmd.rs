@@ -9,9 +9,9 @@ use super::optimise_cmd::{progress, refuse_input_session, save_session};
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::geometry::grind::{BodyTotals, Extreme, GrindSection};
-use frogbench_engine::geometry::{plan_svg, BodyKind, GrindPlan, GrindSettings};
+use frogbench_engine::geometry::{BodyKind, GrindSettings};
 use frogbench_engine::optim::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
-use frogbench_engine::run::grind::{GrindError, GrindInputs};
+use frogbench_engine::run::grind::{plan_csv, plan_svg_text, GrindError, GrindInputs};
 use frogbench_engine::session::{DatumKind, ProfileRef, VerticalAxis};
 use serde::de::IntoDeserializer;
 use serde::{Deserialize, Serialize};
@@ -327,11 +327,11 @@ pub fn run(a: GrindArgs) -> CmdResult {
     };
     // Everything is computed before anything is written.
     let shown = fitted.as_ref().map_or(&plan, |(_, f)| &f.after);
-    let csv = a.csv.as_ref().map(|_| csv_text(shown));
-    let svg = a.svg.as_ref().map(|_| {
-        let title = format!("Grinding plan: {}", design_name(&s, fitted.as_ref()));
-        plan_svg(shown, &title, &[0.2, 0.3, 0.5])
-    });
+    let csv = a.csv.as_ref().map(|_| plan_csv(shown));
+    let svg = a
+        .svg
+        .as_ref()
+        .map(|_| plan_svg_text(shown, &design_name(&s, fitted.as_ref())));
     for (path, text) in [(&a.csv, &csv), (&a.svg, &svg)] {
         if let (Some(p), Some(t)) = (path, text) {
             frogbench_engine::fsutil::atomic_write(p, t.as_bytes())
@@ -405,30 +405,6 @@ fn fit_report(goal: FitGoal, f: &Fitted) -> FitMm {
         termination: format!("{:?}", r.termination).to_lowercase(),
         totals: f.after.totals.iter().map(totals).collect(),
     }
-}
-
-fn csv_text(plan: &GrindPlan) -> String {
-    let mut out = String::from("x_mm,body,y_mm,z_design_mm,z_measured_mm,depth_mm\n");
-    for s in &plan.sections {
-        for b in &s.bodies {
-            let tag = serde_json::to_value(b.kind)
-                .ok()
-                .and_then(|v| v.as_str().map(str::to_string))
-                .unwrap_or_default();
-            for i in 0..b.depth.len() {
-                let _ = writeln!(
-                    out,
-                    "{:.3},{tag},{:.3},{:.4},{:.4},{:.4}",
-                    s.x * 1e3,
-                    b.y(i) * 1e3,
-                    b.z_design[i] * 1e3,
-                    b.z_measured[i] * 1e3,
-                    b.depth[i] * 1e3
-                );
-            }
-        }
-    }
-    out
 }
 
 fn totals_lines(out: &mut String, ts: &[TotalsMm]) {

@@ -1,12 +1,11 @@
 //! The file side of the effects: sessions (open, save, list, stamps), reading a changed
 //! session file. Everything is reported back as an [`Action`].
 
-use crate::app::export::ExportRequest;
+use crate::app::export::{grind_paths, ExportDone, ExportRequest};
 use crate::app::{Action, FileStamp, Loaded};
-use frogbench_engine::export::{
-    export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
-};
-use frogbench_engine::fsutil::checksum;
+use frogbench_engine::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
+use frogbench_engine::fsutil::{atomic_write, checksum};
+use frogbench_engine::run::grind::{plan_csv, plan_svg_text};
 use frogbench_engine::session::Session;
 use frogbench_engine::session_layout::save_keeping_layout;
 use std::path::{Path, PathBuf};
@@ -62,20 +61,37 @@ pub fn load(path: &Path) -> Loaded {
     }
 }
 
-/// Writes the export `req` (creating the output folder); every file is written atomically.
-pub fn export(req: ExportRequest) -> Result<Box<SessionExport>, String> {
+/// Writes the export `req` (creating the output folder): the templates, then the grinding
+/// plan's CSV and SVG beside them (computed before anything is written); every file is written
+/// atomically.
+pub fn export(req: ExportRequest) -> Result<Box<ExportDone>, String> {
     if let Some(d) = req.out.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(d).map_err(|e| format!("cannot create {}: {e}", d.display()))?;
     }
+    let plan: Vec<(PathBuf, String)> = req.grind.as_ref().map_or_else(Vec::new, |g| {
+        let (csv, svg) = grind_paths(&req.out);
+        vec![
+            (csv, plan_csv(&g.plan)),
+            (svg, plan_svg_text(&g.plan, &g.design)),
+        ]
+    });
     let mut opts = ExportOptions::new(req.format, req.out);
     opts.wing = true;
     opts.design_name = Some(req.design_name);
     if req.format != ExportFormat::Slcs {
         opts.sections = req.sections_mm.iter().map(|x| x * 1e-3).collect();
     }
-    export_session(&req.session, &req.base, &ReferenceChoice::Session, &opts)
-        .map(Box::new)
-        .map_err(|e| e.to_string())
+    let templates = export_session(&req.session, &req.base, &ReferenceChoice::Session, &opts)
+        .map_err(|e| e.to_string())?;
+    let mut plan_files = Vec::new();
+    for (path, text) in plan {
+        atomic_write(&path, text.as_bytes()).map_err(|e| format!("{}: {e}", path.display()))?;
+        plan_files.push(path);
+    }
+    Ok(Box::new(ExportDone {
+        templates,
+        plan_files,
+    }))
 }
 
 /// Saves `session` atomically to `path` (creating the folder), laid out as `original` (the
@@ -126,6 +142,7 @@ mod tests {
             out,
             sections_mm: vec![150.0, 300.0, 600.0, 900.0],
             design_name: "my design".into(),
+            grind: None,
         }
     }
 
@@ -134,7 +151,9 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("fb-tui-export-{}", std::process::id()));
         let _ = std::fs::remove_dir_all(&dir);
         let out = dir.join("new/templates.dxf");
-        let e = export(request(ExportFormat::Dxf, out.clone())).expect("exported");
+        let done = export(request(ExportFormat::Dxf, out.clone())).expect("exported");
+        assert!(done.plan_files.is_empty());
+        let e = &done.templates;
         assert_eq!(e.report.files.len(), 1);
         assert_eq!(e.report.files[0].path, out);
         // Nose and wing rail at each of the four sections.

@@ -3,7 +3,7 @@
 //! watch...) -> actions -> redraw, only when something changed.
 
 mod fault;
-mod files;
+pub(crate) mod files;
 mod input;
 pub mod lock;
 mod loop_files;

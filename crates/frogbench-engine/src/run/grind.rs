@@ -1,11 +1,14 @@
 //! The grinding plan of a session: its parametric design ([`inputs::design_crossing`]) against
-//! the measured crossing it starts from ([`inputs::grind_from`]). The fit of the design to that
-//! crossing is an optimisation problem: `optim::problems::grind_fit`.
+//! the measured crossing it starts from ([`inputs::grind_from`]), and the plan's files (the CSV
+//! of every grid point, the SVG), the same for `frogbench grind` and the workbench's export.
+//! The fit of the design to that crossing is an optimisation problem:
+//! `optim::problems::grind_fit`.
 
 use super::inputs::{self, MeasuredSetReport};
 use crate::geometry::MeasuredCrossing;
-use crate::geometry::{grinding_plan, Crossing, GeometryError, GrindPlan, GrindSettings};
+use crate::geometry::{grinding_plan, plan_svg, Crossing, GeometryError, GrindPlan, GrindSettings};
 use crate::session::{Session, SessionError};
+use std::fmt::Write;
 use std::path::Path;
 use thiserror::Error;
 
@@ -47,4 +50,39 @@ impl GrindInputs {
     pub fn plan(&self, settings: &GrindSettings) -> Result<GrindPlan, GrindError> {
         Ok(grinding_plan(&self.design, &self.measured, settings)?)
     }
+}
+
+/// The sections the plan's SVG draws across, m from TP.
+pub const SVG_SECTIONS: [f64; 3] = [0.2, 0.3, 0.5];
+
+/// The plan's CSV: one row per grid point, `x_mm,body,y_mm,z_design_mm,z_measured_mm,depth_mm`
+/// (lengths in mm; the depth positive where grinding removes material).
+pub fn plan_csv(plan: &GrindPlan) -> String {
+    let mut out = String::from("x_mm,body,y_mm,z_design_mm,z_measured_mm,depth_mm\n");
+    for s in &plan.sections {
+        for b in &s.bodies {
+            let tag = serde_json::to_value(b.kind)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string))
+                .unwrap_or_default();
+            for i in 0..b.depth.len() {
+                let _ = writeln!(
+                    out,
+                    "{:.3},{tag},{:.3},{:.4},{:.4},{:.4}",
+                    s.x * 1e3,
+                    b.y(i) * 1e3,
+                    b.z_design[i] * 1e3,
+                    b.z_measured[i] * 1e3,
+                    b.depth[i] * 1e3
+                );
+            }
+        }
+    }
+    out
+}
+
+/// The plan's SVG for the design named `design`: the areas along x, then the sections at
+/// [`SVG_SECTIONS`].
+pub fn plan_svg_text(plan: &GrindPlan, design: &str) -> String {
+    plan_svg(plan, &format!("Grinding plan: {design}"), &SVG_SECTIONS)
 }
