@@ -1,9 +1,9 @@
-//! The design view: cross-sections and height profile on the left, the variables and the
-//! objectives and constraints on the right, contact pressure along x at the bottom.
+//! The design view: cross-sections and height profile on the left, the variables, the
+//! grinding plan's totals (when the session has a measured crossing) and the objectives and
+//! constraints on the right, contact pressure along x at the bottom.
 
-use super::{along, sections, Role, Theme};
+use super::{along, grind, sections, Role, Theme};
 use crate::app::{fields, App, Field};
-use frogbench_engine::geometry::BodyKind;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Cell, Paragraph, Row, Table, TableState, Wrap};
@@ -29,12 +29,14 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     sections::draw(frame, secs, app, theme);
     along::heights(frame, heights, app, theme);
     let n = app.fields().len() as u16 + 2;
-    let [vars, objs] = Layout::vertical([
+    let [vars, plan, objs] = Layout::vertical([
         Constraint::Max(n.min(right.height * 2 / 5).max(4)),
+        Constraint::Length(grind::totals_height(app, right.width)),
         Constraint::Min(0),
     ])
     .areas(right);
     fields_table(frame, vars, app, theme, VARIABLES_TITLE);
+    grind::totals(frame, plan, app, theme);
     results_table(frame, objs, app, theme);
     contact_charts(frame, bottom, app, theme);
 }
@@ -48,11 +50,19 @@ fn draw_compact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let [left, right] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(area);
     let n = (app.fields().len() as u16 + 2).min(right.height / 2);
-    let [vars, objs] = Layout::vertical([Constraint::Length(n), Constraint::Min(0)]).areas(right);
+    let [vars, plan, objs] = Layout::vertical([
+        Constraint::Length(n),
+        Constraint::Length(grind::totals_height(app, right.width)),
+        Constraint::Min(0),
+    ])
+    .areas(right);
     fields_table(frame, vars, app, theme, VARIABLES_TITLE);
+    grind::totals(frame, plan, app, theme);
     results_table(frame, objs, app, theme);
+    // The grinding legend's row comes from the pressure chart.
+    let legend = u16::from(app.grind.at_sections.iter().any(Option::is_some));
     let [secs, heights, bottom] = Layout::vertical([
-        Constraint::Length(n.saturating_sub(2).max(7)),
+        Constraint::Length(n.saturating_sub(2).max(7) + legend),
         Constraint::Length(6),
         Constraint::Min(0),
     ])
@@ -273,7 +283,6 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .chain(model_first.into_iter().map(row))
         .chain(objectives)
         .chain(model_after.into_iter().map(row))
-        .chain(grind_rows(app, theme, narrow))
         .chain(geo_good.into_iter().map(row))
         .collect();
     let widths: &[Constraint] = if narrow {
@@ -292,57 +301,4 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     };
     let table = Table::new(rows, widths.to_vec()).column_spacing(1);
     frame.render_widget(table, area);
-}
-
-/// The grinding plan's rows: removed and missing nose volume with the deepest point (the
-/// change column), or the plan's state while it is read or when it failed.
-fn grind_rows<'a>(app: &App, theme: &Theme, narrow: bool) -> Vec<Row<'a>> {
-    let g = &app.grind;
-    if g.source.is_empty() {
-        return Vec::new();
-    }
-    if let Some(e) = &g.error {
-        return vec![Row::new(vec![format!("grind: {e}")]).style(theme.style(Role::Bad))];
-    }
-    if g.reading {
-        return vec![
-            Row::new(vec!["grind: reading the measured crossing"]).style(theme.style(Role::Dim))
-        ];
-    }
-    let Some(plan) = &g.plan else {
-        return Vec::new();
-    };
-    let tol = plan.settings.tolerance;
-    plan.totals
-        .iter()
-        .filter(|t| t.kind == BodyKind::NoseRail || t.kind == BodyKind::WingRail)
-        .flat_map(|t| {
-            let body = if t.kind == BodyKind::NoseRail {
-                "nose"
-            } else {
-                "wing"
-            };
-            let missing = t.max_missing.depth > tol;
-            let row = |what: &str, v: f64, depth: f64| {
-                let mut cells = vec![
-                    format!("grind {body} {what} mm3"),
-                    format!("{:.0}", v * 1e9),
-                    "-".into(),
-                    format!("{:.2}mm", depth * 1e3),
-                ];
-                if narrow {
-                    cells.remove(2);
-                }
-                Row::new(cells)
-            };
-            [
-                row("removed", t.removed_volume, t.max_removal.depth),
-                row("missing", t.missing_volume, t.max_missing.depth).style(if missing {
-                    theme.style(Role::Bad)
-                } else {
-                    Default::default()
-                }),
-            ]
-        })
-        .collect()
 }

@@ -6,6 +6,7 @@ mod along;
 mod design;
 mod dialogs;
 mod fit;
+mod grind;
 mod inspect;
 mod optim;
 mod overlay;
@@ -156,5 +157,7 @@ fn draw_status(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_grind;
 #[cfg(test)]
 mod tests_more;

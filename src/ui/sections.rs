@@ -1,10 +1,14 @@
 //! The nose-rail cross-sections at the chosen distances from TP, with the reference design
 //! overlaid, the wing rail, and the B-spline control points (or the semi-ellipse axes), the
 //! one moved by the selected variable highlighted; tick labels in mm along y (the ends, the
-//! running edge) and z (the nominal rail top, the gauge line).
+//! running edge) and z (the nominal rail top, the gauge line). With a grinding plan, the
+//! measured surface takes the reference design's place, under the design, with a legend over
+//! the sections, a depth strip under each and its removed and missing areas in its foot
+//! (`ui/grind.rs`).
 
-use super::{Role, Theme};
+use super::{grind, Role, Theme};
 use crate::app::App;
+use frogbench_engine::geometry::grind::GrindSection;
 use frogbench_engine::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
     GAUGE_LINE_DEPTH, MIN_SECTION_RADIUS,
@@ -18,18 +22,33 @@ use ratatui::Frame;
 /// Depth below the nominal top down to which sections are drawn, mm.
 const DEPTH_MM: f64 = 20.0;
 
-/// Draws as many sections side by side as fit (28 columns each; two from 40 columns).
+/// Draws as many sections side by side as fit (28 columns each; two from 40 columns), under
+/// the grinding legend when there is a plan.
 pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let n = ((area.width / 28) as usize)
         .max(if area.width >= 40 { 2 } else { 1 })
         .clamp(1, 4);
     let focus = app.section_focus.min(3);
     let shown: Vec<usize> = (0..n).map(|k| (focus + k) % 4).collect();
+    let comparisons: Vec<_> = shown
+        .iter()
+        .filter_map(|&i| app.grind.at_sections.get(i).and_then(|g| g.as_ref()))
+        .collect();
+    let scale = (!comparisons.is_empty()).then(|| grind::strip_scale(comparisons.into_iter()));
+    let mut area = area;
+    if let Some(s) = &scale {
+        let [legend, rest] =
+            Layout::vertical([Constraint::Length(1), Constraint::Min(0)]).areas(area);
+        grind::legend(frame, legend, s, theme);
+        area = rest;
+    }
     let areas = Layout::horizontal(vec![Constraint::Ratio(1, n as u32); n]).split(area);
     for (&i, a) in shown.iter().zip(areas.iter()) {
         // "2/4": which of the four sections this is, when not all are shown.
         let of = (n < 4).then(|| format!(" {}/4", i + 1));
-        section(frame, *a, app, theme, app.sections_mm[i], of);
+        let g = app.grind.at_sections.get(i).and_then(|g| g.as_ref());
+        let grinding = g.zip(scale.as_ref());
+        section(frame, *a, app, theme, (app.sections_mm[i], of), grinding);
     }
 }
 
@@ -116,7 +135,17 @@ fn ticks(yb: [f64; 2], zb: [f64; 2], cell: (f64, f64)) -> Vec<(f64, f64, String)
     v
 }
 
-fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, of: Option<String>) {
+/// The section at `at` (mm from TP, and which of the four it is), with its grinding comparison
+/// and the strip's scale when there is a plan.
+fn section(
+    frame: &mut Frame,
+    area: Rect,
+    app: &App,
+    theme: &Theme,
+    at: (f64, Option<String>),
+    grind: Option<(&GrindSection, &grind::StripScale)>,
+) {
+    let (x_mm, of) = at;
     let x = x_mm * 1e-3;
     let Some(c) = app
         .crossing
@@ -127,7 +156,12 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
         return;
     };
     let current = outlines(c, x);
-    let reference = app.reference_crossing.as_deref().map(|r| outlines(r, x));
+    // With a grinding comparison the measured surface takes the reference design's place.
+    let reference = app
+        .reference_crossing
+        .as_deref()
+        .filter(|_| grind.is_none())
+        .map(|r| outlines(r, x));
     let ctrl = app.crossing.as_deref().and_then(|c| control_points(c, x));
     let sel = app.selected_field().and_then(|f| highlighted(f.key));
     let all = current
@@ -175,22 +209,10 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
     } else {
         " (parametric; the run uses the measured crossing)"
     };
-    let grind = app
-        .sections_mm
-        .iter()
-        .position(|&s| s == x_mm)
-        .and_then(|i| app.grind.at_sections.get(i))
-        .and_then(|g| g.as_ref());
-    let plan = grind.map_or(String::new(), |g| {
-        let (r, m) = g.bodies.iter().fold((0.0, 0.0), |a, b| {
-            (a.0 + b.removed_area, a.1 + b.missing_area)
-        });
-        format!(" grind -{:.1}/+{:.1} mm2", r * 1e6, m * 1e6)
-    });
     let title = super::fit::first_fitting(
         &[
-            format!("x {x_mm:.0} mm{vdbwn}{radius}{plan}{keys}{measured}"),
-            format!("x {x_mm:.0} mm{vdbwn}{radius}{plan}{keys}"),
+            format!("x {x_mm:.0} mm{vdbwn}{radius}{keys}{measured}"),
+            format!("x {x_mm:.0} mm{vdbwn}{radius}{keys}"),
             format!("x {x_mm:.0}{vdbwn}{radius}{keys}"),
             format!("x {x_mm:.0}{vdbwn}"),
             format!("x {x_mm:.0} mm"),
@@ -199,18 +221,33 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
     );
     let marker = theme.marker;
     let (yb, zb) = ([y0 - 2.0, y1 + 2.0], [-DEPTH_MM, z1 + 4.0]);
-    let cols = f64::from(area.width.saturating_sub(2).max(1));
-    let rows = f64::from(area.height.saturating_sub(2).max(1));
+    let mut block = Block::bordered().title(title);
+    let inner = block.inner(area);
+    let strip_rows = grind.map_or(0, |_| grind::strip_rows(inner.height));
+    if let Some((g, _)) = grind {
+        block = block.title_bottom(grind::areas_title(g, inner.width));
+    }
+    let [plot, strip] =
+        Layout::vertical([Constraint::Min(0), Constraint::Length(strip_rows)]).areas(inner);
+    frame.render_widget(block, area);
+    if let Some((g, s)) = grind.filter(|_| strip_rows > 0) {
+        grind::strip(frame, strip, g, yb, s, theme);
+    }
+    let cols = f64::from(plot.width.max(1));
+    let rows = f64::from(plot.height.max(1));
     let cell = ((yb[1] - yb[0]) / cols, (zb[1] - zb[0]) / rows);
     let tick_labels = ticks(yb, zb, cell);
     let canvas = Canvas::default()
-        .block(Block::bordered().title(title))
         .marker(marker)
         .x_bounds(yb)
         .y_bounds(zb)
         .paint(|ctx| {
             for (_, pts) in reference.iter().flatten() {
                 polyline(ctx, pts, theme.color(Role::Reference));
+            }
+            // The measured surface under the design, so that the design's line stays whole.
+            if let Some((g, _)) = grind {
+                grind::overlay(ctx, g, theme);
             }
             ctx.layer();
             for (kind, pts) in &current {
@@ -220,10 +257,6 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
                     Role::Nose
                 };
                 polyline(ctx, pts, theme.color(role));
-            }
-            if let Some(g) = grind {
-                ctx.layer();
-                overlay(ctx, g, theme);
             }
             if let Some(cp) = &ctrl {
                 ctx.layer();
@@ -280,34 +313,5 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
                 );
             }
         });
-    frame.render_widget(canvas, area);
-}
-
-/// The measured surface of a grinding comparison (mm) and its hatching: a vertical stroke every
-/// 0.5 mm from the design to the measured surface where they differ by more than the plan's
-/// tolerance, in the mark colour where grinding removes material and in the bad colour where
-/// material is missing.
-fn overlay(ctx: &mut Context, g: &frogbench_engine::geometry::grind::GrindSection, theme: &Theme) {
-    let tol = frogbench_engine::geometry::GrindSettings::default().tolerance;
-    for b in &g.bodies {
-        let mm = |i: usize, z: &[f64]| [b.y(i) * 1e3, z[i] * 1e3];
-        let on: Vec<[f64; 2]> = (0..b.depth.len())
-            .filter(|&i| b.z_measured[i] > b.floor)
-            .map(|i| mm(i, &b.z_measured))
-            .collect();
-        polyline(ctx, &on, theme.color(Role::Mark));
-        let every = ((0.5e-3 / b.dy).round() as usize).max(1);
-        for i in (0..b.depth.len()).step_by(every) {
-            if b.depth[i].abs() <= tol {
-                continue;
-            }
-            let role = if b.depth[i] > 0.0 {
-                Role::Mark
-            } else {
-                Role::Bad
-            };
-            let (d, m) = (mm(i, &b.z_design), mm(i, &b.z_measured));
-            ctx.draw(&CLine::new(d[0], d[1], m[0], m[1], theme.color(role)));
-        }
-    }
+    frame.render_widget(canvas, plot);
 }

@@ -17,7 +17,7 @@ use std::sync::Arc;
 
 /// Runs every request among `fx` (design runs with the model each names, FE runs with the FE
 /// runner) and feeds the results back.
-fn settle(app: &mut App, fx: Vec<crate::app::Effect>) {
+pub(super) fn settle(app: &mut App, fx: Vec<crate::app::Effect>) {
     use crate::app::Effect;
     let models = Models {
         quasi_static: QuasiStatic { threads: 1 },

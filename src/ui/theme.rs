@@ -43,8 +43,12 @@ pub enum Role {
     Bad,
     /// Stale or secondary text.
     Dim,
-    /// Markers along x (transition zone, impact).
+    /// Markers along x (transition zone, impact); the measured surface of a grinding plan.
     Mark,
+    /// Material that grinding removes (the measured surface above the design).
+    Removal,
+    /// Material missing (the design above the measured surface: a weld repair).
+    Missing,
 }
 
 impl Theme {
@@ -91,6 +95,8 @@ impl Theme {
             Role::Bad => (Color::Indexed(160), Color::Red),
             Role::Dim => (Color::Indexed(242), Color::DarkGray),
             Role::Mark => (Color::Indexed(250), Color::White),
+            Role::Removal => (Color::Indexed(203), Color::LightRed),
+            Role::Missing => (Color::Indexed(39), Color::LightBlue),
         };
         match self.colors {
             ColorMode::Ansi256 => c256,
