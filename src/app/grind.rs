@@ -22,10 +22,19 @@ pub struct GrindState {
     pub reading: bool,
     /// Why the measured crossing or the plan could not be made.
     pub error: Option<String>,
-    /// The plan of the design on screen (default settings: sections every 10 mm from TP).
+    /// The plan of the design on screen (with [`settings`]).
     pub plan: Option<Arc<GrindPlan>>,
     /// The comparison at each of the design view's sections (`None` where no body is shared).
     pub at_sections: Vec<Option<GrindSection>>,
+}
+
+/// The plan's settings in the workbench: those of `frogbench grind` without options (sections
+/// every 10 mm from TP, a 0.1 mm lateral grid, a 14 mm deep head, a 0.05 mm tolerance).
+pub fn settings() -> GrindSettings {
+    GrindSettings {
+        tolerance: 0.05e-3,
+        ..GrindSettings::default()
+    }
 }
 
 /// The slice sets a session grinds from.
@@ -97,7 +106,7 @@ pub(crate) fn replan(app: &mut App) {
     let (Some(design), Some(measured)) = (app.crossing.as_deref(), g.measured.as_deref()) else {
         return;
     };
-    let settings = GrindSettings::default();
+    let settings = settings();
     match grinding_plan(design, measured, &settings) {
         Ok(p) => {
             g.plan = Some(Arc::new(p));

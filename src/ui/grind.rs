@@ -7,7 +7,7 @@
 use super::{Role, Theme};
 use crate::app::App;
 use frogbench_engine::geometry::grind::GrindSection;
-use frogbench_engine::geometry::{BodyKind, GrindSettings};
+use frogbench_engine::geometry::BodyKind;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};
@@ -34,9 +34,9 @@ pub struct StripScale {
     pub tolerance: f64,
 }
 
-/// Depths below this (m) count as zero in the drawing.
+/// Depths below this (m) count as zero in the drawing: the workbench plan's tolerance.
 fn tolerance() -> f64 {
-    GrindSettings::default().tolerance
+    crate::app::grind::settings().tolerance
 }
 
 /// The scale of the strip for the comparisons `shown`: the smallest of [`SCALES_MM`] that holds
