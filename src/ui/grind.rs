@@ -252,6 +252,7 @@ pub fn totals_height(app: &App, width: u16) -> u16 {
     }
 }
 
+/// The totals of the rails the block lists: the nose and the wing rail.
 fn rails(
     p: &frogbench_engine::geometry::GrindPlan,
 ) -> impl Iterator<Item = &frogbench_engine::geometry::grind::BodyTotals> {

@@ -93,7 +93,11 @@ fn check(s: &str) {
 fn design_view_grinding_80x24() {
     let s = snap(&grinding_from_h(10.0), 80, 24);
     check(&s);
+    // Every grinding row whole: the volumes and the deepest points of both rails.
     assert!(s.contains("rem removed, mis missing"), "{s}");
+    assert!(s.contains("rem mm3 deep mm mis mm3 deep mm"), "{s}");
+    assert!(s.contains("│nose   15352    1.00       8    0.01"), "{s}");
+    assert!(s.contains("│wing       0    0.00      91    0.00"), "{s}");
     insta::assert_snapshot!("grind_80x24", s);
 }
 
