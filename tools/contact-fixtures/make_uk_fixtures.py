@@ -21,6 +21,7 @@ import csv
 import math
 import os
 import re
+import subprocess
 import sys
 import tempfile
 import time
@@ -41,24 +42,33 @@ RAILY0 = 750.0
 LOAD_N = 90000.0
 DX, DS = 0.20, 0.05  # element sizes, mm (README: grid)
 
-# Cases: (x mm along the slice set, lateral shift Y of the wheelset mm). x = 0 is the
-# benchmark's reference position of the slice set (the nose appears at 118.9 mm).
-POSITIONS = [-300, 0, 200, 300, 350, 400, 450, 500, 600, 800, 1300]
-SHIFTS = {0: (-3.0, 3.0), 400: (-3.0, 3.0), 800: (-3.0, 3.0)}
+# Cases: (x mm along the slice set, lateral shift Y of the wheelset mm, positive to the field
+# side). The wing rail alone at -300 mm; the transfer around 250 mm (with Y = 0 the gaps of
+# wing and nose are equal there; the nose's gauge corner, rising, takes the flange root); the
+# nose alone from 300 mm. 0, 125, 1000 and 1100 mm are kept where CONTACT's surface departs
+# from the slices (README.md), to document it.
+POSITIONS = [-300, 250, 300, 400, 600, 800, 1300, 225, 275, 0, 125, 1000, 1100]
+SHIFTS = {-300: (3.0,), 250: (-3.0, 3.0), 400: (-3.0, 3.0), 800: (-3.0, 3.0)}
 
-TOL_GAP = 0.10  # mm: CONTACT's surface "matches the slices" when its gap is within this
+TOL_GAP = 0.05  # mm: CONTACT's surface "matches the slices" when its gap is within this
+WINDOW = 3.0  # mm either side of a patch's lateral extent where the slices' gap is sought
 
 
 def case_name(x, y):
     return f"uk_x{x}_y0" if y == 0 else f"uk_x{x}_y{y:+g}"
 
 
+# Cases on a coarser grid (factor on DX and DS); none at present (README: timing).
+GRID_FACTOR = {}
+
+
 def cases():
+    """(name, x mm, Y mm, grid factor)."""
     c = []
-    for x in POSITIONS:
-        c.append((case_name(x, 0.0), x, 0.0))
-        for y in SHIFTS.get(x, ()):
-            c.append((case_name(x, y), x, y))
+    for x in sorted(POSITIONS):
+        for y in (0.0,) + tuple(SHIFTS.get(x, ())):
+            n = case_name(x, y)
+            c.append((n, x, y, GRID_FACTOR.get(n, 1.0)))
     return c
 
 
@@ -193,9 +203,24 @@ class SliceGap:
             self.cache[key] = {b: top_on_grid(p, y0, n, True) for b, p in bodies.items()}
         return self.cache[key]
 
+    def rail_z(self, x, y, body):
+        """Height (z down, mm) of the body's top at (x, y): the linear blend of the two slices
+        around x at fixed y (the one slice that has the body there if only one has)."""
+        k0, k1 = self.bracket(x)
+        u0, u1 = self.slices[k0][0], self.slices[k1][0]
+        t = 0.0 if u1 == u0 else (x - u0) / (u1 - u0)
+        zs = []
+        for k in (k0, k1):
+            pts = split_bodies(*self.slices[k])[0].get(body)
+            zs.append(top_on_grid(pts, y, 1, True)[0] if pts else None)
+        if zs[0] is None or zs[1] is None:
+            return zs[0] if zs[1] is None else zs[1]
+        return zs[0] + t * (zs[1] - zs[0])
+
     def gaps(self, x, yws, model):
         """{body: (gap mm, dx mm, y mm, z_rail mm)}: the smallest vertical distance between the
-        wheel at Z_WS = 0 and the rail body, and where (rail frame; dx from the axle).
+        wheel at Z_WS = 0 and the rail body, and where (rail frame; dx from the axle). The
+        smallest gap over dx at every lateral grid point is kept in self.last_profile.
         model: 'blend' (linear between the slices around x + dx), 'before' or 'after' (the
         slice just before or after x alone, as a prismatic rail)."""
         ylo = min(p[0] for p in self.wheel) + yws
@@ -204,7 +229,7 @@ class SliceGap:
         n = int((yhi - y0) / YSTEP) + 1
         wz = top_on_grid([(p[0] + yws, p[1]) for p in self.wheel], y0, n, False)
         r0 = mf.R_NOM
-        best = {}
+        best, prof = {}, {}
         kb, ka = self.bracket(x)
         for dx in DXS:
             xx = x + dx
@@ -236,9 +261,43 @@ class SliceGap:
                     r = r0 + w
                     zw = -r0 + math.sqrt(r * r - dx * dx)
                     gap = zr - zw
-                    if b not in best or gap < best[b][0]:
-                        best[b] = (gap, dx, y0 + i * YSTEP, zr)
+                    col = prof.setdefault(b, [None] * n)
+                    if col[i] is None or gap < col[i][0]:
+                        col[i] = (gap, dx, y0 + i * YSTEP, zr)
+        self.last_profile = prof
+        for b, col in prof.items():
+            best[b] = min(c for c in col if c is not None)
         return best
+
+    @staticmethod
+    def window_min(prof, body, ylo, yhi):
+        """The smallest gap of a body over the lateral window [ylo, yhi] of a gap profile."""
+        c = [g for g in prof.get(body, []) if g is not None and ylo <= g[2] <= yhi]
+        return min(c) if c else None
+
+
+TIMEOUT_S = int(os.environ.get("UK_TIMEOUT_S", "240"))  # a case CONTACT has not solved by then is recorded as unsolved
+
+
+def run_contact(binary, work, name, text):
+    """make_fixtures.run_contact with a time limit: None when CONTACT did not finish (the false
+    contacts of its surface near the shape changes can make a case take many minutes)."""
+    inp, out = os.path.join(work, name + ".inp"), os.path.join(work, name + ".out")
+    if mf.REUSE and os.path.exists(out) and os.path.exists(inp) and open(inp).read() == text:
+        return mf.parse_out(out)
+    with open(inp, "w") as f:
+        f.write(text)
+    for old in os.listdir(work):
+        if old.startswith(name + ".") and (old.endswith(".mat") or old.endswith(".out")):
+            os.remove(os.path.join(work, old))
+    try:
+        p = subprocess.run([binary, "2", name], cwd=work, capture_output=True, text=True,
+                           timeout=TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return None
+    if p.returncode != 0 or not os.path.exists(out) or "ended succesfully" not in p.stdout:
+        sys.exit(f"CONTACT failed on {name}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
+    return mf.parse_out(out)
 
 
 def first_touch(path):
@@ -249,6 +308,18 @@ def first_touch(path):
         if m:
             return float(m.group(1))
     return float("nan")
+
+
+COLUMNS = [
+    "case", "wheel_file", "rail_file", "x_mm", "lateral_shift_mm", "wheel_y_mm", "load_kn",
+    "patch", "body", "normal_force_kn", "vertical_force_sum_kn", "approach_mm",
+    "max_pressure_mpa", "width_mm", "length_mm", "area_mm2", "x_contact_mm", "y_rail_mm",
+    "z_rail_mm", "s_wheel_mm", "contact_angle_deg", "z_ws_mm", "z_ws_first_touch_mm",
+    "gap_contact_mm", "gap_slices_mm", "gap_before_mm", "gap_after_mm", "gap_diff_mm",
+    "z_rail_slices_mm", "z_rail_diff_mm",
+    "x_gap_slices_mm", "y_gap_slices_mm", "z_gap_slices_mm", "gap_slices_nose_mm",
+    "gap_slices_wing_mm", "surface_matches", "mismatch", "dx_mm", "dy_mm",
+]
 
 
 def fmt(v):
@@ -279,21 +350,43 @@ def main():
     only = set(a.only.split(",")) if a.only else None
     geo = SliceGap(repo)
     rows, version, t_all = [], "", time.time()
-    for name, x, yws in cases():
+    for name, x, yws, gf in cases():
         if only and name not in only:
             continue
         t0 = time.time()
-        head, patches, version = mf.run_contact(binary, work, name, inp_text(name, x, yws))
+        text = inp_text(name, x, yws, DX * gf, DS * gf)
+        res = run_contact(binary, work, name, text)
         dt = time.time() - t0
         with open(os.path.join(OUT_DIR, name + ".inp"), "w") as f:
-            f.write(inp_text(name, x, yws))
+            f.write(text)
+        sg, prof = {}, {}
+        for m in ("blend", "before", "after"):
+            sg[m] = geo.gaps(x, yws, m)
+            prof[m] = geo.last_profile
+        if res is None:
+            # Unsolved within the time limit: one row without CONTACT's results.
+            print(f"{name:14s} CONTACT did not finish in {TIMEOUT_S} s", flush=True)
+            r = {k: float("nan") for k in COLUMNS}
+            gb = min(sg["blend"].items(), key=lambda kv: kv[1][0])
+            r.update(case=name, wheel_file=WHEEL, rail_file=RAIL, x_mm=x, lateral_shift_mm=yws,
+                     wheel_y_mm=yws, load_kn=LOAD_N / 1000.0, patch=0, body=gb[0],
+                     gap_slices_mm=gb[1][0], x_gap_slices_mm=x + gb[1][1],
+                     y_gap_slices_mm=gb[1][2], z_gap_slices_mm=-gb[1][3],
+                     gap_before_mm=sg["before"].get(gb[0], (float("nan"),))[0],
+                     gap_after_mm=sg["after"].get(gb[0], (float("nan"),))[0],
+                     gap_slices_nose_mm=sg["blend"].get("nose", (float("nan"),))[0],
+                     gap_slices_wing_mm=sg["blend"].get("wing", (float("nan"),))[0],
+                     surface_matches="no",
+                     mismatch=f"CONTACT unsolved after {TIMEOUT_S} s")
+            rows.append(r)
+            continue
+        head, patches, version = res
         mf.trim_out(os.path.join(work, name + ".out"), os.path.join(OUT_DIR, name + ".out"))
         zws = head["Z_WS"]
         z_first = first_touch(os.path.join(work, name + ".out"))
-        sg = {m: geo.gaps(x, yws, m) for m in ("blend", "before", "after")}
         ysplit = geo.split_y(x)
         fz_sum = sum(p["FN"] * math.cos(p["DELTCP(TR)"]) for p in patches) / 1000.0
-        case_rows, bodies_hit, ok, why = [], set(), True, []
+        case_rows, bodies_hit, ok, why, windows = [], set(), True, [], []
         for k, p in enumerate(patches):
             mat = mf.parse_mat(os.path.join(work, f"{name}.0001{chr(ord('a') + k)}.mat"))
             els = mat["els"]
@@ -306,12 +399,25 @@ def main():
             bodies_hit.add(body)
             delta = p["DELTCP(TR)"]
             g_c = zws - p["APPROACH"] / math.cos(delta)
-            gb = sg["blend"].get(body)
+            # The slices' smallest gap on the patch's body within a window around the patch
+            # (its lateral extent on the rail and WINDOW mm either side): two patches may lie
+            # on one body.
+            half = 0.5 * (max(iy) - min(iy) + 1) * mat["dy"] * math.cos(delta) + WINDOW
+            win = (y_r - half, y_r + half)
+            gb = geo.window_min(prof["blend"], body, *win)
             g_s = gb[0] if gb else float("nan")
+            windows.append((body, win))
             diff = g_c - g_s
             if not abs(diff) <= TOL_GAP:
                 ok = False
                 why.append(f"{body} gap {diff:+.3f} mm")
+            # The rail height CONTACT reports at its contact reference point against the
+            # slices' there (positive: CONTACT's surface higher).
+            zs = geo.rail_z(x + p["XCP(TR)"], y_r, body)
+            dz = float("nan") if zs is None else zs - p["ZCP(R)"]
+            if not abs(dz) <= TOL_GAP:
+                ok = False
+                why.append(f"{body} rail height at CONTACT's point {dz:+.3f} mm")
             case_rows.append(dict(
                 case=name, wheel_file=WHEEL, rail_file=RAIL, x_mm=x, lateral_shift_mm=yws,
                 wheel_y_mm=yws, load_kn=LOAD_N / 1000.0, patch=k + 1, body=body,
@@ -324,20 +430,24 @@ def main():
                 s_wheel_mm=p["YCP(W)"], contact_angle_deg=-math.degrees(delta),
                 z_ws_mm=zws, z_ws_first_touch_mm=z_first,
                 gap_contact_mm=g_c, gap_slices_mm=g_s,
-                gap_before_mm=sg["before"].get(body, (float("nan"),))[0],
-                gap_after_mm=sg["after"].get(body, (float("nan"),))[0],
-                gap_diff_mm=diff,
+                gap_before_mm=(geo.window_min(prof["before"], body, *win) or (float("nan"),))[0],
+                gap_after_mm=(geo.window_min(prof["after"], body, *win) or (float("nan"),))[0],
+                gap_diff_mm=diff, z_rail_slices_mm=float("nan") if zs is None else -zs,
+                z_rail_diff_mm=dz,
                 x_gap_slices_mm=(x + gb[1]) if gb else float("nan"),
                 y_gap_slices_mm=gb[2] if gb else float("nan"),
                 z_gap_slices_mm=-gb[3] if gb else float("nan"),
-                dx_mm=mat["dx"], dy_mm=mat["dy"], run_s=round(dt, 1),
+                dx_mm=mat["dx"], dy_mm=mat["dy"],
             ))
         # A body the slices put into contact at CONTACT's final height (overlap beyond the
         # tolerance) but CONTACT does not touch.
-        for b, (g, _, yb, _) in sg["blend"].items():
-            if b not in bodies_hit and zws - g > TOL_GAP:
+        for b, col in prof["blend"].items():
+            out = [c for c in col if c is not None and zws - c[0] > TOL_GAP
+                   and not any(wb == b and lo <= c[2] <= hi for wb, (lo, hi) in windows)]
+            if out:
+                g, _, yb, _ = min(out)
                 ok = False
-                why.append(f"{b} missing: slices overlap {zws - g:.3f} mm at y {yb:.1f}")
+                why.append(f"{b} patch missing: slices overlap {zws - g:.3f} mm at y {yb:.1f}")
         for r in case_rows:
             r["gap_slices_nose_mm"] = sg["blend"].get("nose", (float("nan"),))[0]
             r["gap_slices_wing_mm"] = sg["blend"].get("wing", (float("nan"),))[0]
@@ -365,7 +475,7 @@ def main():
     else:
         out = [{k: fmt(v) for k, v in r.items()} for r in rows]
     with open(TABLE, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()), lineterminator="\n")
+        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         w.writeheader()
         w.writerows(out)
 
