@@ -43,11 +43,11 @@ LOAD_N = 90000.0
 DX, DS = 0.20, 0.05  # element sizes, mm (README: grid)
 
 # Cases: (x mm along the slice set, lateral shift Y of the wheelset mm, positive to the field
-# side). The wing rail alone at -300 mm; the transfer around 250 mm (with Y = 0 the gaps of
-# wing and nose are equal there; the nose's gauge corner, rising, takes the flange root); the
-# nose alone from 300 mm. 0, 125, 1000 and 1100 mm are kept where CONTACT's surface departs
-# from the slices (README.md), to document it.
-POSITIONS = [-300, 250, 300, 400, 600, 800, 1300, 225, 275, 0, 125, 1000, 1100]
+# side). The wing rail alone at -300 and -150 mm; the transfer around 250 mm (with Y = 0 the
+# gaps of wing and nose are equal there; the nose's gauge corner, rising, takes the flange
+# root); the nose alone from 275 mm. 0, 125, 950, 1000 and 1100 mm are kept where CONTACT's
+# surface departs from the slices (README.md), to document it.
+POSITIONS = [-300, -150, 250, 300, 400, 600, 800, 900, 1300, 225, 275, 0, 125, 950, 1000, 1100]
 SHIFTS = {-300: (3.0,), 250: (-3.0, 3.0), 400: (-3.0, 3.0), 800: (-3.0, 3.0)}
 
 TOL_GAP = 0.05  # mm: CONTACT's surface "matches the slices" when its gap is within this
@@ -231,7 +231,8 @@ class SliceGap:
         r0 = mf.R_NOM
         best, prof = {}, {}
         kb, ka = self.bracket(x)
-        for dx in DXS:
+        # A prismatic rail is nearest the wheel under the axle (dx = 0).
+        for dx in DXS if model == "blend" else [0.0]:
             xx = x + dx
             if model == "blend":
                 k0, k1 = self.bracket(xx)
@@ -283,8 +284,14 @@ def run_contact(binary, work, name, text):
     """make_fixtures.run_contact with a time limit: None when CONTACT did not finish (the false
     contacts of its surface near the shape changes can make a case take many minutes)."""
     inp, out = os.path.join(work, name + ".inp"), os.path.join(work, name + ".out")
-    if mf.REUSE and os.path.exists(out) and os.path.exists(inp) and open(inp).read() == text:
-        return mf.parse_out(out)
+    stop = os.path.join(work, name + ".timeout")
+    if mf.REUSE and os.path.exists(inp) and open(inp).read() == text:
+        if os.path.exists(stop):
+            return None
+        if os.path.exists(out) and "TOTAL FORCES" in open(out).read():
+            return mf.parse_out(out)
+    if os.path.exists(stop):
+        os.remove(stop)
     with open(inp, "w") as f:
         f.write(text)
     for old in os.listdir(work):
@@ -294,6 +301,7 @@ def run_contact(binary, work, name, text):
         p = subprocess.run([binary, "2", name], cwd=work, capture_output=True, text=True,
                            timeout=TIMEOUT_S)
     except subprocess.TimeoutExpired:
+        open(stop, "w").write(f"not solved within {TIMEOUT_S} s\n")
         return None
     if p.returncode != 0 or not os.path.exists(out) or "ended succesfully" not in p.stdout:
         sys.exit(f"CONTACT failed on {name}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}")
@@ -313,7 +321,8 @@ def first_touch(path):
 COLUMNS = [
     "case", "wheel_file", "rail_file", "x_mm", "lateral_shift_mm", "wheel_y_mm", "load_kn",
     "patch", "body", "normal_force_kn", "vertical_force_sum_kn", "approach_mm",
-    "max_pressure_mpa", "width_mm", "length_mm", "area_mm2", "x_contact_mm", "y_rail_mm",
+    "max_pressure_mpa", "width_mm", "length_mm", "area_mm2", "area_ratio", "smooth",
+    "x_contact_mm", "y_rail_mm",
     "z_rail_mm", "s_wheel_mm", "contact_angle_deg", "z_ws_mm", "z_ws_first_touch_mm",
     "gap_contact_mm", "gap_slices_mm", "gap_before_mm", "gap_after_mm", "gap_diff_mm",
     "z_rail_slices_mm", "z_rail_diff_mm",
@@ -391,6 +400,19 @@ def main():
             mat = mf.parse_mat(os.path.join(work, f"{name}.0001{chr(ord('a') + k)}.mat"))
             els = mat["els"]
             ix, iy = [e[0] for e in els], [e[1] for e in els]
+            # The patch's shape: one region without holes along either axis, an area near the
+            # ellipse's over its width and length, the pressure peak in its middle half
+            # laterally: "smooth" (a Hertz-like patch on smoothly curved profiles); otherwise a
+            # conformal or edge-loaded patch whose width is not a robust measure.
+            cells = set((e[0], e[1]) for e in els)
+            holes = any(max(v) - min(v) + 1 != len(v) for v in (
+                [[a for a, b in cells if b == j] for j in set(iy)]
+                + [[b for a, b in cells if a == i] for i in set(ix)]))
+            w_p, l_p = (max(iy) - min(iy) + 1) * mat["dy"], (max(ix) - min(ix) + 1) * mat["dx"]
+            ratio = len(els) * mat["dx"] * mat["dy"] / (0.25 * math.pi * w_p * l_p)
+            peak = max(els, key=lambda e: e[4])
+            frac = (peak[1] - min(iy) + 0.5) / (max(iy) - min(iy) + 1)
+            smooth = not holes and ratio >= 0.85 and 0.3 <= frac <= 0.7
             y_r = p["YCP(R)"]
             if ysplit is None:
                 body = next(iter(sg["blend"]))
@@ -437,8 +459,12 @@ def main():
                 x_gap_slices_mm=(x + gb[1]) if gb else float("nan"),
                 y_gap_slices_mm=gb[2] if gb else float("nan"),
                 z_gap_slices_mm=-gb[3] if gb else float("nan"),
+                area_ratio=ratio, smooth="yes" if smooth else "no",
                 dx_mm=mat["dx"], dy_mm=mat["dy"],
             ))
+        if abs(fz_sum - LOAD_N / 1000.0) > 0.1:
+            ok = False
+            why.append(f"CONTACT's iteration on the wheelset height ended at {fz_sum:.1f} kN")
         # A body the slices put into contact at CONTACT's final height (overlap beyond the
         # tolerance) but CONTACT does not touch.
         for b, col in prof["blend"].items():
