@@ -48,7 +48,7 @@ DX, DS = 0.20, 0.05  # element sizes, mm (README: grid)
 # root); the nose alone from 275 mm. 0, 125, 950, 1000 and 1100 mm are kept where CONTACT's
 # surface departs from the slices (README.md), to document it.
 POSITIONS = [-300, -150, 250, 300, 400, 600, 800, 900, 1300, 225, 275, 0, 125, 950, 1000, 1100]
-SHIFTS = {-300: (3.0,), 250: (-3.0, 3.0), 400: (-3.0, 3.0), 800: (-3.0, 3.0)}
+SHIFTS = {-300: (-3.0, 3.0), 250: (-3.0, 3.0), 400: (-3.0, 3.0), 800: (-3.0, 3.0)}
 
 TOL_GAP = 0.05  # mm: CONTACT's surface "matches the slices" when its gap is within this
 WINDOW = 3.0  # mm either side of a patch's lateral extent where the slices' gap is sought
@@ -58,8 +58,10 @@ def case_name(x, y):
     return f"uk_x{x}_y0" if y == 0 else f"uk_x{x}_y{y:+g}"
 
 
-# Cases on a coarser grid (factor on DX and DS); none at present (README: timing).
-GRID_FACTOR = {}
+# Cases on a coarser grid (factor on DX and DS): the wide patch of the wheel's tread on the
+# wing's top at Y = -3 mm did not finish in 150 s on the standard grid nor on a 1.5x coarser
+# one at the machine's load (README: timing).
+GRID_FACTOR = {"uk_x-300_y-3": 2.0}
 
 
 def cases():

@@ -25,6 +25,7 @@ const TOL_GAP_MM: f64 = 0.05;
 /// The cases whose CONTACT surface matches the slices (README: the trusted positions).
 const TRUSTED: &[&str] = &[
     "uk_x-300_y0",
+    "uk_x-300_y-3",
     "uk_x-300_y+3",
     "uk_x-150_y0",
     "uk_x225_y0",
