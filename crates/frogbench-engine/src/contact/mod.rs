@@ -33,6 +33,8 @@ mod oracle_tests;
 pub mod plot;
 pub mod search;
 pub mod sweep;
+#[cfg(test)]
+mod uk_oracle_tests;
 pub mod virail;
 pub mod wheel_rail;
 
