@@ -165,6 +165,14 @@ pub enum Action {
             String,
         >,
     },
+    /// The measured crossing the session simulates was read (answer to
+    /// [`Effect::ReadMeasuredCrossing`]).
+    MeasuredCrossingRead {
+        /// The slice sets that were read.
+        source: Vec<frogbench_engine::session::ProfileRef>,
+        /// The crossing, or why it could not be read.
+        result: Result<Arc<frogbench_engine::geometry::MeasuredCrossing>, String>,
+    },
     /// A history file was read (answer to [`Effect::ReadHistory`]).
     HistoryRead {
         /// The file.
@@ -230,6 +238,14 @@ pub enum Effect {
     /// [`Action::GrindFromRead`]).
     ReadGrindFrom {
         /// The session (its `profiles.grind_from` or `profiles.measured_crossing`).
+        session: Box<Session>,
+        /// Folder relative slice-set paths start from.
+        base: PathBuf,
+    },
+    /// Read the measured crossing this session simulates (answered by
+    /// [`Action::MeasuredCrossingRead`]).
+    ReadMeasuredCrossing {
+        /// The session (its `profiles.measured_crossing`).
         session: Box<Session>,
         /// Folder relative slice-set paths start from.
         base: PathBuf,

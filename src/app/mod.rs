@@ -22,6 +22,7 @@ pub mod optim;
 mod prompt;
 pub mod recover;
 mod select;
+pub mod simulated;
 mod update;
 pub mod views;
 
@@ -34,11 +35,12 @@ pub use log::LogEntry;
 pub use optim::{HistoryEntry, OptimState, Running};
 pub use recover::{FileStamp, Recovered};
 pub use select::Target;
+pub use simulated::SimulatedState;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
 
 use frogbench_engine::geometry::{
-    reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS,
+    check, reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS,
 };
 use frogbench_engine::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_engine::session::Session;
@@ -217,11 +219,14 @@ pub struct App {
     pub reference_result: Option<Arc<RunResult>>,
     /// `resolve()` error of the current design, if invalid.
     pub design_error: Option<String>,
-    /// The current design's geometry (for drawing), if valid.
+    /// The current parametric design's geometry (drawn and edited), if valid. The crossing
+    /// the runs simulate is [`App::simulated`]: this design, or the session's measured
+    /// crossing.
     pub crossing: Option<Arc<Crossing>>,
     /// The reference design's geometry.
     pub reference_crossing: Option<Arc<Crossing>>,
-    /// Constraints of the current design (with the last result).
+    /// Constraints of the simulated crossing (with the last result): the parametric design's,
+    /// or the measured crossing's for a session that simulates one.
     pub constraints: Vec<Constraint>,
     /// Constraints of the reference design (with its result).
     pub reference_constraints: Vec<Constraint>,
@@ -259,6 +264,8 @@ pub struct App {
     pub optim: OptimState,
     /// The grinding plan against the session's measured crossing.
     pub grind: GrindState,
+    /// The crossing the session simulates (the design, or its measured crossing).
+    pub simulated: SimulatedState,
     /// What the last design run was asked with (the session without the FE-only parts), to
     /// re-run the design only when it changed.
     pub design_inputs: Option<Session>,
@@ -302,6 +309,11 @@ impl App {
             fe,
             optim,
             grind: GrindState::default(),
+            simulated: SimulatedState {
+                reading: frogbench_engine::run::inputs::simulates_measured(&session),
+                source: simulated::source(&session),
+                ..SimulatedState::default()
+            },
             model: ModelKind::QuasiStatic,
             design_inputs: None,
             reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
@@ -391,6 +403,7 @@ impl App {
             }
         }
         grind::replan(self);
+        simulated::refresh(self);
         self.refresh_results();
     }
 
@@ -401,7 +414,7 @@ impl App {
             .as_deref()
             .map(|c| c as &dyn frogbench_engine::geometry::CrossingGeometry);
         let r = self.reference_result.as_deref();
-        self.reference_constraints = constraints(&self.reference, geo, r);
+        self.reference_constraints = constraints(check(&self.reference), geo, r);
     }
 
     /// Recomputes objectives and constraints from the results held.
@@ -410,11 +423,8 @@ impl App {
             .result
             .as_deref()
             .filter(|r| r.generation == self.generation);
-        let geo = self
-            .crossing
-            .as_deref()
-            .map(|c| c as &dyn frogbench_engine::geometry::CrossingGeometry);
-        self.constraints = constraints(&self.session.crossing, geo, fresh);
+        let geo = self.simulated.geometry();
+        self.constraints = constraints(self.simulated.constraints(), geo.as_deref(), fresh);
         // Compare only with the reference run of the same model.
         let reference = self
             .reference_result
@@ -444,5 +454,7 @@ mod tests_prompt;
 mod tests_recover;
 #[cfg(test)]
 mod tests_run;
+#[cfg(test)]
+mod tests_simulated;
 #[cfg(test)]
 mod tests_views;

@@ -138,6 +138,10 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             super::grind::read(app, &source, result);
             vec![]
         }
+        Action::MeasuredCrossingRead { source, result } => {
+            super::simulated::read(app, &source, result);
+            vec![]
+        }
         Action::ToggleWheelInput => {
             use frogbench_engine::session::FeWheelInput as W;
             let fx = edit(app, |s| {
@@ -301,12 +305,17 @@ pub(super) fn edit(app: &mut App, f: impl FnOnce(&mut Session)) -> Vec<Effect> {
     if app.session == before {
         return vec![];
     }
+    let design_edited = before.crossing != app.session.crossing;
     app.undo.push(before);
     if app.undo.len() > MAX_UNDO {
         app.undo.remove(0);
     }
     app.redo.clear();
-    changed(app)
+    let fx = changed(app);
+    if design_edited {
+        super::simulated::say_design_edit(app);
+    }
+    fx
 }
 
 /// Sets a sleeper cell (one undo step); `None`: the case's pad, or no USP.
@@ -371,6 +380,7 @@ fn changed_with(app: &mut App, force: bool) -> Vec<Effect> {
     }
     fx.extend(fe::changed(app, false));
     fx.extend(super::grind::changed(app, false));
+    fx.extend(super::simulated::changed(app, force));
     app.optim.refresh(&app.session.history);
     fx
 }
@@ -405,6 +415,7 @@ pub(super) fn start(app: &mut App, with_reference: bool) -> Vec<Effect> {
     if with_reference {
         fx.extend(fe::changed(app, true));
         fx.extend(super::grind::changed(app, true));
+        fx.extend(super::simulated::changed(app, true));
     }
     fx.push(Effect::Watch(app.watched_files()));
     fx
@@ -413,9 +424,13 @@ pub(super) fn start(app: &mut App, with_reference: bool) -> Vec<Effect> {
 /// Runs the reference design and the design with the current model (not the FE model).
 pub(super) fn run_design_and_reference(app: &mut App) -> Vec<Effect> {
     app.reference_generation += 1;
+    // The reference is a parametric design, whatever crossing the session simulates (as
+    // `run::assess` runs it).
+    let mut session = app.reference_session();
+    session.profiles.measured_crossing.clear();
     let mut fx = vec![Effect::RunReference(Box::new(RunRequest {
         generation: app.reference_generation,
-        session: app.reference_session(),
+        session,
         base: app.base.clone(),
         grid: app.grid,
         model: app.model,

@@ -159,6 +159,11 @@ pub struct PatchReport {
 /// The report of `contact at`.
 #[derive(Debug, Serialize)]
 pub struct AtReport {
+    /// The crossing the contact is solved on, as `geometry` and `simulate` name it (the
+    /// parametric design, or the measured crossing with its slice sets).
+    pub crossing: Vec<String>,
+    /// That crossing at `x_mm` (nose width and top, wing top, VDBWN, flangeway; mm).
+    pub geometry: super::geometry_cmd::Sample,
     /// Contact model used.
     pub model: &'static str,
     /// Position along the crossing, mm from TP.
@@ -173,7 +178,12 @@ pub struct AtReport {
     pub patches: Vec<PatchReport>,
 }
 
-fn report(a: &AtArgs, st: &ContactState) -> AtReport {
+fn report(
+    a: &AtArgs,
+    st: &ContactState,
+    crossing: Vec<String>,
+    geometry: super::geometry_cmd::Sample,
+) -> AtReport {
     let patches = st
         .patches
         .iter()
@@ -214,6 +224,8 @@ fn report(a: &AtArgs, st: &ContactState) -> AtReport {
         })
         .collect();
     AtReport {
+        crossing,
+        geometry,
         model: st.model.name(),
         x_mm: a.x_mm,
         lateral_mm: a.lateral_mm,
@@ -242,11 +254,19 @@ pub fn run(a: &AtArgs) -> CmdResult {
         only: a.body.map(Into::into),
     };
     let st = contact_at(&session, &base, &q).map_err(CliError::input)?;
-    let r = report(a, &st);
+    let crossing = super::geometry_cmd::crossing_lines(&session, &base)?;
+    let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+        .map_err(CliError::input)?;
+    let r = report(
+        a,
+        &st,
+        crossing,
+        super::geometry_cmd::sample(geo.as_ref(), q.x),
+    );
     if a.json {
         return to_json(&r);
     }
-    let mut s = String::new();
+    let mut s = r.crossing.join("\n") + "\n";
     let _ = writeln!(
         s,
         "Contact at x = {} mm, lateral shift {} mm ({} model)",

@@ -4,7 +4,7 @@
 use super::{load_session, points_mm, round, to_json, CliError, CmdResult};
 use clap::{ArgGroup, Args};
 use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
-use frogbench_engine::run::inputs::{geometric_constraints, measured_crossing};
+use frogbench_engine::run::inputs::{geometric_constraints, measured_crossing, simulates_measured};
 use frogbench_engine::session::Session;
 use serde::Serialize;
 use std::fmt::Write;
@@ -182,18 +182,19 @@ pub fn parse_sweep(flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
     Ok((0..n).map(|i| (from + i as f64 * step) * 1e-3).collect())
 }
 
-/// What crossing a session describes, one line per item: the parametric design's name, or the
-/// measured crossing's slice sets with what was detected in each (unit, z axis, datum, slices,
+/// What crossing a session simulates ([`simulates_measured`]), one line per item: the
+/// parametric design's name, or the measured crossing's slice sets with what was detected in each (unit, z axis, datum, slices,
 /// split) and the repairs made while interpolating (`warning: ...`).
 pub fn crossing_lines(s: &Session, base: &Path) -> Result<Vec<String>, CliError> {
-    if s.profiles.measured_crossing.is_empty() {
+    if !simulates_measured(s) {
         return Ok(vec![format!(
             "Crossing: parametric design '{}'",
             s.crossing.name
         )]);
     }
     let (m, sets) = measured_crossing(s, base).map_err(CliError::input)?;
-    let mut out = vec!["Crossing: measured (the session's parametric design is not used)".into()];
+    let mut out =
+        vec!["Crossing: measured (the session's parametric design is not simulated)".into()];
     for r in &sets {
         let body = match r.body {
             None => "split at the groove into nose rail and wing rail".to_string(),
@@ -384,7 +385,7 @@ fn write_vdbwn(
             rows.len()
         )));
     }
-    let source = if session.profiles.measured_crossing.is_empty() {
+    let source = if !simulates_measured(session) {
         format!("the parametric design {}", session.crossing.name)
     } else {
         let paths: Vec<&str> = session

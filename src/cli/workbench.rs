@@ -3,15 +3,15 @@
 //! open on (crossing at its control sections, constraint values) and the CLI help.
 
 use super::geometry_cmd::sample;
-use frogbench_engine::geometry::check;
 use frogbench_engine::session::Session;
 use std::fmt::Write;
 use std::io::IsTerminal;
 use std::process::ExitCode;
 
-/// The text printed instead of the workbench when there is no terminal: session summary and
+/// The text printed instead of the workbench when there is no terminal: session summary (the
+/// crossing it simulates, with relative slice-set paths from `base`, and its constraints) and
 /// CLI help.
-pub fn summary(session: &Session) -> String {
+pub fn summary(session: &Session, base: &std::path::Path) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -33,11 +33,22 @@ pub fn summary(session: &Session) -> String {
         session.vehicle.static_wheel_load_kn,
         session.run.speed_kmh
     );
-    match frogbench_engine::run::inputs::crossing_geometry(session, std::path::Path::new(".")) {
+    let simulated = frogbench_engine::run::inputs::simulated_crossing(session, base);
+    match simulated
+        .as_ref()
+        .map_err(ToString::to_string)
+        .and_then(|c| c.geometry())
+    {
         Ok(geo) => {
+            let what = if simulated.as_ref().is_ok_and(|c| c.is_measured()) {
+                "the measured crossing (profiles.measured_crossing)".to_string()
+            } else {
+                format!("the parametric design '{}'", session.crossing.name)
+            };
+            let _ = writeln!(s, "\n  simulated crossing: {what}");
             let _ = writeln!(
                 s,
-                "\n  {:>8} {:>10} {:>10} {:>10} {:>9}   (mm)",
+                "  {:>8} {:>10} {:>10} {:>10} {:>9}   (mm)",
                 "x", "nose width", "nose top", "wing top", "VDBWN"
             );
             let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}"));
@@ -58,7 +69,7 @@ pub fn summary(session: &Session) -> String {
             let _ = writeln!(s, "  (the crossing could not be built: {e})");
         }
     }
-    let c = check(&session.crossing);
+    let c = simulated.map(|c| c.constraints()).unwrap_or_default();
     let bad: Vec<&str> = c
         .iter()
         .filter(|c| !c.feasible)
@@ -86,16 +97,13 @@ pub fn open(opts: crate::tui::Options) -> ExitCode {
     if std::io::stdout().is_terminal() {
         return crate::tui::run(opts);
     }
-    let session = match &opts.session {
-        None => Session::default_session(),
-        Some(p) => match Session::load(p) {
-            Ok(l) => l.session,
-            Err(e) => {
-                eprintln!("frogbench: error: {e}");
-                return ExitCode::from(2);
-            }
-        },
+    let (session, base) = match super::load_session(opts.session.as_deref()) {
+        Ok(loaded) => loaded,
+        Err(e) => {
+            eprintln!("frogbench: error: {e}");
+            return ExitCode::from(2);
+        }
     };
-    print!("{}", summary(&session));
+    print!("{}", summary(&session, &base));
     ExitCode::SUCCESS
 }

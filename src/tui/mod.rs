@@ -186,6 +186,9 @@ impl Loop {
             Effect::ReadGrindFrom { session, base } => {
                 return Some(crate::app::grind::read_action(&session, &base));
             }
+            Effect::ReadMeasuredCrossing { session, base } => {
+                return Some(crate::app::simulated::read_action(&session, &base));
+            }
             Effect::ReadHistory(path) => {
                 let result = std::fs::read_to_string(&path).map_err(|e| e.to_string());
                 return Some(Action::HistoryRead { path, result });

@@ -173,7 +173,7 @@ fn section(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, x_mm: f64, o
     let measured = if app.session.profiles.measured_crossing.is_empty() {
         ""
     } else {
-        " (parametric; the run uses the measured crossing)"
+        " (design drawn; the measured crossing is simulated)"
     };
     let grind = app
         .sections_mm

@@ -100,7 +100,7 @@ fn design(
         }
         let k = format!("{key}.session");
         let ds = design_session(ctx, &k, rel)?;
-        if !ds.profiles.measured_crossing.is_empty() {
+        if inputs::simulates_measured(&ds) {
             return Err(ctx.bad(&k, "a measured crossing is not a design of a campaign"));
         }
         let label = d.label.unwrap_or_else(|| rel.clone());

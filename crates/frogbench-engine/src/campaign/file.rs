@@ -101,7 +101,8 @@ pub struct Campaign {
     pub name: String,
     /// `fsutil::checksum` over the campaign file's bytes and those of every file it names.
     pub checksum: String,
-    /// The base session (measured crossing, results and history cleared).
+    /// The base session (results and history cleared; a session with a measured crossing is
+    /// refused).
     pub session: Session,
     /// The folder the base session's relative paths start from.
     pub session_dir: PathBuf,
@@ -416,7 +417,15 @@ fn base_session(ctx: &mut Ctx, rel: Option<&str>) -> Result<(Session, PathBuf), 
             (s, dir)
         }
     };
-    s.profiles.measured_crossing.clear();
+    // Every run of a campaign is a parametric design built on the base session's crossing: a
+    // measured crossing there would not be what the campaign runs.
+    if crate::run::inputs::simulates_measured(&s) {
+        return Err(ctx.bad(
+            "base_session",
+            "the session simulates a measured crossing (profiles.measured_crossing), and a \
+             campaign runs parametric designs: remove it (or name it in profiles.grind_from)",
+        ));
+    }
     s.results = toml::Table::new();
     s.history.clear();
     Ok((s, dir))

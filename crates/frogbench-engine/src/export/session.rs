@@ -43,7 +43,7 @@ pub fn export_session(
     let bad = |what: &str, e: &dyn std::fmt::Display| ExportError::Options(format!("{what}: {e}"));
     let parametric;
     let measured;
-    let mut design = if session.profiles.measured_crossing.is_empty() {
+    let mut design = if !crate::run::inputs::simulates_measured(session) {
         parametric = Crossing::new(&session.crossing).map_err(|e| bad("crossing", &e))?;
         ExportDesign::parametric(&parametric)
     } else {

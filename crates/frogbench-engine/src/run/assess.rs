@@ -2,7 +2,7 @@
 //! reference design computed by the same model (Paper C eq. 14), with a cache of reference runs
 //! so that an optimiser or the workbench computes each reference once.
 
-use super::inputs::{damage_settings, impact_zone, prepare};
+use super::inputs::{damage_settings, impact_zone, prepare, simulates_measured};
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Filtered, Indices};
 use crate::geometry::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
@@ -27,7 +27,7 @@ pub fn reference_of(s: &Session) -> Result<Option<CrossingDesign>, SimError> {
     let d = match name {
         "self" => return Ok(None),
         "auto" => {
-            if !s.profiles.measured_crossing.is_empty() {
+            if simulates_measured(s) {
                 return Ok(None);
             }
             let found = REFERENCE_DESIGNS.iter().find_map(|(n, _)| {
@@ -50,7 +50,7 @@ pub fn reference_of(s: &Session) -> Result<Option<CrossingDesign>, SimError> {
         name: String::new(),
         ..d.clone()
     };
-    if strip(&d) == strip(&s.crossing) && s.profiles.measured_crossing.is_empty() {
+    if strip(&d) == strip(&s.crossing) && !simulates_measured(s) {
         return Ok(None);
     }
     Ok(Some(d))

@@ -11,8 +11,8 @@ use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
 use crate::fsutil::resolve;
 use crate::geometry::{
-    check, check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
-    MeasuredCrossing, MeasuredSource,
+    check, check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingDesign,
+    CrossingGeometry, MeasuredCrossing, MeasuredSource,
 };
 use crate::profile::io::measured::{
     read_slice_set, DatumKind, LateralDatum, SliceReadOptions, SliceReadReport, VerticalAxis,
@@ -92,26 +92,95 @@ pub fn rail_profile(s: &Session, base: &Path) -> Result<Profile, SessionError> {
     )
 }
 
-/// The crossing geometry: the measured crossing when `profiles.measured_crossing` names slice
-/// sets, otherwise the parametric crossing of `[crossing]`.
+/// Whether the session simulates a measured crossing: `profiles.measured_crossing` names slice
+/// sets (its parametric `[crossing]` is then only edited, drawn and ground towards; a crossing
+/// named in `profiles.grind_from` alone is never simulated). The one rule every path follows
+/// ([`simulated_crossing`]).
+pub fn simulates_measured(s: &Session) -> bool {
+    !s.profiles.measured_crossing.is_empty()
+}
+
+/// The crossing a session simulates ([`simulated_crossing`]): its geometry and the geometric
+/// constraints it is held to.
+#[derive(Debug, Clone)]
+pub enum SimulatedCrossing {
+    /// The parametric design of `[crossing]`.
+    Parametric {
+        /// The design.
+        design: CrossingDesign,
+        /// Its geometry, or why it cannot be built.
+        crossing: Result<Arc<Crossing>, String>,
+    },
+    /// The measured crossing of `profiles.measured_crossing`.
+    Measured(Arc<MeasuredCrossing>),
+}
+
+impl SimulatedCrossing {
+    /// The parametric crossing of `design` (reads no file).
+    pub fn parametric(design: &CrossingDesign) -> SimulatedCrossing {
+        SimulatedCrossing::Parametric {
+            design: design.clone(),
+            crossing: Crossing::new(design)
+                .map(Arc::new)
+                .map_err(|e| e.to_string()),
+        }
+    }
+
+    /// Whether this is a measured crossing.
+    pub fn is_measured(&self) -> bool {
+        matches!(self, SimulatedCrossing::Measured(_))
+    }
+
+    /// The geometry (SI), or why the parametric design cannot be built.
+    pub fn geometry(&self) -> Result<Arc<dyn CrossingGeometry>, String> {
+        match self {
+            SimulatedCrossing::Parametric { crossing, .. } => {
+                crossing.clone().map(|c| c as Arc<dyn CrossingGeometry>)
+            }
+            SimulatedCrossing::Measured(m) => Ok(m.clone()),
+        }
+    }
+
+    /// The geometric constraints (`g <= 1`): of the parametric design
+    /// ([`crate::geometry::check`]: side limits, semi-axis pairs, monotone heights, convex
+    /// sections, flangeway; one infeasible `geometry (why)` when it cannot be built) or of the
+    /// measured geometry ([`crate::geometry::check_geometry`]).
+    pub fn constraints(&self) -> Vec<Constraint> {
+        match self {
+            SimulatedCrossing::Parametric { design, .. } => check(design),
+            SimulatedCrossing::Measured(m) => check_geometry(m.as_ref()),
+        }
+    }
+}
+
+/// The crossing the session simulates: the measured crossing when
+/// [`simulates_measured`], otherwise the parametric crossing of `[crossing]`. Every run, the
+/// geometry report, the FE wheel input and the workbench take their crossing and its
+/// geometric constraints from here. Errors: a slice set that cannot be read.
+pub fn simulated_crossing(s: &Session, base: &Path) -> Result<SimulatedCrossing, SessionError> {
+    if simulates_measured(s) {
+        return Ok(SimulatedCrossing::Measured(Arc::new(
+            measured_crossing(s, base)?.0,
+        )));
+    }
+    Ok(SimulatedCrossing::parametric(&s.crossing))
+}
+
+/// The geometry of the crossing the session simulates ([`simulated_crossing`]); the error
+/// names the key that failed (a slice set, or `crossing` for a design that cannot be built).
 pub fn crossing_geometry(
     s: &Session,
     base: &Path,
-) -> Result<Box<dyn CrossingGeometry>, SessionError> {
-    if s.profiles.measured_crossing.is_empty() {
-        return Ok(Box::new(design_crossing(s)?));
-    }
-    Ok(Box::new(measured_crossing(s, base)?.0))
+) -> Result<Arc<dyn CrossingGeometry>, SessionError> {
+    simulated_crossing(s, base)?
+        .geometry()
+        .map_err(|e| invalid(s, "crossing", e))
 }
 
-/// The geometric constraints of the session's crossing: of the parametric design
-/// ([`crate::geometry::check`]) or, for a measured crossing, of the measured geometry
-/// ([`crate::geometry::check_geometry`]).
+/// The geometric constraints of the crossing the session simulates
+/// ([`SimulatedCrossing::constraints`]).
 pub fn geometric_constraints(s: &Session, base: &Path) -> Result<Vec<Constraint>, SessionError> {
-    if s.profiles.measured_crossing.is_empty() {
-        return Ok(check(&s.crossing));
-    }
-    Ok(check_geometry(&measured_crossing(s, base)?.0))
+    Ok(simulated_crossing(s, base)?.constraints())
 }
 
 /// What was read for one slice set of a measured crossing (for the CLI and the workbench).
@@ -226,7 +295,7 @@ fn measured_sets(
 }
 
 /// The session's parametric crossing (`[crossing]`), whatever measured crossing it names: the
-/// design of a grinding plan.
+/// design of a grinding plan (the crossing it simulates is [`simulated_crossing`]).
 pub fn design_crossing(s: &Session) -> Result<Crossing, SessionError> {
     Crossing::new(&s.crossing).map_err(|e| invalid(s, "crossing", e))
 }
@@ -300,7 +369,7 @@ pub struct ContactInputs {
     /// The wheel's contact model (wheel surface, radius, friction, half gauge).
     pub contact: WheelRailContact,
     /// The crossing geometry.
-    pub geometry: Box<dyn CrossingGeometry>,
+    pub geometry: Arc<dyn CrossingGeometry>,
     /// The wheelset's lateral geometry.
     pub wheelset: WheelsetGeometry,
     /// The centred wheel's placement in the rail frame (tape circle over the rail, no roll).
@@ -361,8 +430,7 @@ pub fn prepare_with(
     vehicle_data: &VehicleData,
 ) -> Result<Prepared, SimError> {
     let rail = rail_profile(s, base).map_err(sim_input)?;
-    let geometry: Arc<dyn CrossingGeometry> =
-        Arc::from(crossing_geometry(s, base).map_err(sim_input)?);
+    let geometry = crossing_geometry(s, base).map_err(sim_input)?;
     let vehicle = vehicle_model(s);
     let track_data = TrackData::load(&s.track.file, base)
         .map_err(|e| SimError::Input(format!("track.file: {e}")))?;

@@ -3,9 +3,7 @@
 //! model, never typed in).
 
 use super::RunResult;
-use crate::geometry::{
-    check, impact_width, BodyKind, Constraint, CrossingDesign, CrossingGeometry,
-};
+use crate::geometry::{impact_width, BodyKind, Constraint, CrossingGeometry};
 
 use crate::signal::ks::{ks, RHO as KS_RHO};
 
@@ -114,19 +112,19 @@ pub fn objectives(result: &RunResult, reference: Option<&RunResult>) -> Vec<Obje
         .collect()
 }
 
-/// The constraints of a design with a run of it: the geometric ones of
-/// [`crate::geometry::check`], the nose width at the impact location (when the impact is on
-/// the nose, Paper C 5.4), and the constraints the model computed itself
-/// ([`RunResult::model_constraints`]: the dynamic model's contact force against the
-/// reference's, danger-zone contact, impact zone, derailment; a quasi-static run has none, and
-/// none are made up for it). A model constraint of the same name replaces the one derived
-/// here.
+/// The constraints of a crossing with a run of it: its geometric constraints `geometric`
+/// (those of [`super::inputs::SimulatedCrossing::constraints`]), the nose width of `geometry`
+/// at the impact location (when the impact is on the nose, Paper C 5.4), and the constraints
+/// the model computed itself ([`RunResult::model_constraints`]: the dynamic model's contact
+/// force against the reference's, danger-zone contact, impact zone, derailment; a
+/// quasi-static run has none, and none are made up for it). A model constraint of the same
+/// name replaces the one derived here.
 pub fn constraints(
-    design: &CrossingDesign,
+    geometric: Vec<Constraint>,
     geometry: Option<&dyn CrossingGeometry>,
     result: Option<&RunResult>,
 ) -> Vec<Constraint> {
-    let mut out = check(design);
+    let mut out = geometric;
     let model = result.map_or(&[][..], |r| &r.model_constraints[..]);
     if let (Some(g), Some(imp)) = (geometry, result.and_then(|r| r.impact)) {
         if imp.body == BodyKind::NoseRail {

@@ -86,7 +86,7 @@ fn objectives_compare_with_the_reference() {
     assert_eq!(w.value, None);
     let design = crate::session::Session::default_session().crossing;
     let geo = crate::geometry::Crossing::new(&design).unwrap();
-    let c = constraints(&design, Some(&geo), Some(&better));
+    let c = constraints(crate::geometry::check(&design), Some(&geo), Some(&better));
     // Impact at 200 mm on the nose, 200/15 = 13.3 mm wide: too narrow.
     let g = c
         .iter()
@@ -96,7 +96,10 @@ fn objectives_compare_with_the_reference() {
         !g.feasible && (g.value - 0.015 / (0.2 / 15.0)).abs() < 1e-9,
         "{g:?}"
     );
-    assert_eq!(constraints(&design, None, Some(&better)).len(), c.len() - 1);
+    assert_eq!(
+        constraints(crate::geometry::check(&design), None, Some(&better)).len(),
+        c.len() - 1
+    );
 }
 
 #[test]

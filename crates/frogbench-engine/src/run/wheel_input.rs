@@ -11,13 +11,16 @@
 //! puts it in place of the FE case's own `[trajectory]` base; the case's smoothing length and
 //! irregularities stay.
 
-use super::inputs::{crossing_geometry, rail_profile, wheel_profile, wheelset_geometry};
+use super::inputs::{
+    crossing_geometry, rail_profile, simulates_measured, wheel_profile, wheelset_geometry,
+};
 use crate::contact::search::{touching_height, SurfaceTable, WheelPlacement, DEFAULT_GRID};
 use crate::contact::sweep::{contact_at_shift, WheelContact, WheelsetGeometry};
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::session::{FeWheelInput, Session, SessionError};
 use crate::track::fe::{FeCase, FeError, Trajectory, TrajectoryBase};
 use std::path::Path;
+use std::sync::Arc;
 
 /// Sample step of the design trajectory, m (the reference case's 5 mm).
 pub const STEP_M: f64 = 0.005;
@@ -40,7 +43,7 @@ pub struct KinematicSetup {
     /// The plain rail's table (the opposite rail, and the reference height).
     pub plain: SurfaceTable,
     /// The crossing geometry under the crossing-side wheel.
-    pub geometry: Box<dyn CrossingGeometry>,
+    pub geometry: Arc<dyn CrossingGeometry>,
 }
 
 /// One x of a sweep along the crossing.
@@ -165,7 +168,7 @@ fn x_of(k: i64) -> f64 {
 pub fn describe(s: &Session, case_trajectory: Option<&Trajectory>) -> String {
     match s.track.fe_wheel_input {
         FeWheelInput::Design => {
-            let what = if s.profiles.measured_crossing.is_empty() {
+            let what = if !simulates_measured(s) {
                 format!("design '{}'", s.crossing.name)
             } else {
                 "the measured crossing".to_string()
@@ -195,7 +198,7 @@ pub fn describe_case(t: Option<&Trajectory>) -> String {
 pub fn label(s: &Session, t: Option<&Trajectory>) -> String {
     let what = match s.track.fe_wheel_input {
         FeWheelInput::Case => "case trajectory".to_string(),
-        FeWheelInput::Design if s.profiles.measured_crossing.is_empty() => {
+        FeWheelInput::Design if !simulates_measured(s) => {
             format!("design {}", s.crossing.name)
         }
         FeWheelInput::Design => "measured crossing".to_string(),

@@ -114,7 +114,7 @@ impl GrindFit {
             goal,
             scale: (r + m).max(MIN_SCALE),
             moves_measured: session.profiles.grind_from.is_empty()
-                && !session.profiles.measured_crossing.is_empty(),
+                && crate::run::inputs::simulates_measured(session),
         })
     }
 

@@ -5,6 +5,7 @@
 use super::ProblemError;
 use crate::geometry::{check, reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
 use crate::optim::DesignVariable;
+use crate::run::inputs::simulates_measured;
 use crate::session::Session;
 
 /// The nose parametrisation.
@@ -55,9 +56,8 @@ impl NoseDesign {
     /// family). The template (everything but the design vector) is the session's crossing if
     /// it is of the family, else the reference.
     pub fn from_session(s: &Session, family: NoseFamily) -> Result<Self, ProblemError> {
-        let own = (NoseFamily::of(&s.crossing.nose) == family
-            && s.profiles.measured_crossing.is_empty())
-        .then(|| s.crossing.clone());
+        let own = (NoseFamily::of(&s.crossing.nose) == family && !simulates_measured(s))
+            .then(|| s.crossing.clone());
         let name = s.run.reference_design.as_str();
         let reference = match name {
             "self" => own.clone().ok_or_else(|| {
@@ -145,7 +145,7 @@ impl NoseDesign {
 
     /// [`Self::session_point`] as the session says it, not clamped (for scoring it).
     pub fn exact_session_point(&self, s: &Session) -> Option<Vec<f64>> {
-        (NoseFamily::of(&s.crossing.nose) == self.family && s.profiles.measured_crossing.is_empty())
+        (NoseFamily::of(&s.crossing.nose) == self.family && !simulates_measured(s))
             .then(|| self.point_of(&s.crossing.nose))
     }
 

@@ -90,10 +90,17 @@ pub fn evaluate_session(
             "--problem grind-fit: the grinding fit is scored by `frogbench grind`".into(),
         ));
     }
+    if kind != ProblemKind::Elasticity && crate::run::inputs::simulates_measured(session) {
+        return Err(ProblemError::Input(format!(
+            "the session simulates its measured crossing (profiles.measured_crossing), which is \
+             not a design of problem {kind}: name it in profiles.grind_from instead to score the \
+             parametric design, or use `frogbench simulate` and `geometry --check` for the \
+             measured crossing"
+        )));
+    }
     if kind != ProblemKind::Elasticity && !has_session_point(kind, session) {
         return Err(ProblemError::Input(format!(
-            "the session's crossing is not a design of problem {kind}: crossing.nose must be {} \
-             and profiles.measured_crossing empty",
+            "the session's crossing is not a design of problem {kind}: crossing.nose must be {}",
             match kind {
                 ProblemKind::SemiEllipse => "a semi-ellipse nose (kind = \"semi-ellipse\")",
                 _ => "a B-spline nose (kind = \"bspline\")",

@@ -21,7 +21,7 @@ pub enum StartFrom {
 /// unedited FE case).
 pub fn has_session_point(kind: ProblemKind, session: &Session) -> bool {
     use crate::geometry::NoseSection;
-    let parametric = session.profiles.measured_crossing.is_empty();
+    let parametric = !crate::run::inputs::simulates_measured(session);
     match (kind, &session.crossing.nose) {
         (ProblemKind::SemiEllipse, NoseSection::SemiEllipse { .. }) => parametric,
         (ProblemKind::Bspline | ProblemKind::Robust, NoseSection::BSpline { .. }) => parametric,
