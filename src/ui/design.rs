@@ -156,8 +156,15 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
     let used: usize = title.iter().map(|s| s.content.chars().count()).sum();
     let room = area.width.saturating_sub(2 + used as u16);
+    // The constraints are those of the crossing simulated: say so when it is not the design.
+    let of = if app.simulated.is_measured() {
+        " of the measured crossing"
+    } else {
+        ""
+    };
     title.push(Span::raw(super::fit::first_fitting(
         &[
+            format!("Objectives ({model}) vs reference, constraints{of}"),
             format!("Objectives ({model}) vs reference, constraints"),
             "Objectives vs ref., constraints".into(),
             "Objectives".into(),
