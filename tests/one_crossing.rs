@@ -6,7 +6,6 @@
 mod common;
 use common::{bad_input, frogbench, json, short_session_toml, temp_dir};
 use frogbench::app::{simulated, update, Action, App, Effect};
-use frogbench_engine::geometry::CrossingGeometry;
 use frogbench_engine::session::Session;
 use std::path::{Path, PathBuf};
 

@@ -70,7 +70,7 @@ pub(crate) fn refresh(app: &mut App) {
         return;
     }
     app.simulated.crossing = Some(SimulatedCrossing::Parametric {
-        design: app.session.crossing.clone(),
+        design: Box::new(app.session.crossing.clone()),
         crossing: match (&app.crossing, &app.design_error) {
             (Some(c), _) => Ok(c.clone()),
             (None, why) => Err(why.clone().unwrap_or_default()),

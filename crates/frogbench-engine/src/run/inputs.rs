@@ -107,7 +107,7 @@ pub enum SimulatedCrossing {
     /// The parametric design of `[crossing]`.
     Parametric {
         /// The design.
-        design: CrossingDesign,
+        design: Box<CrossingDesign>,
         /// Its geometry, or why it cannot be built.
         crossing: Result<Arc<Crossing>, String>,
     },
@@ -119,7 +119,7 @@ impl SimulatedCrossing {
     /// The parametric crossing of `design` (reads no file).
     pub fn parametric(design: &CrossingDesign) -> SimulatedCrossing {
         SimulatedCrossing::Parametric {
-            design: design.clone(),
+            design: Box::new(design.clone()),
             crossing: Crossing::new(design)
                 .map(Arc::new)
                 .map_err(|e| e.to_string()),
