@@ -70,8 +70,15 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                 .map_or("-".into(), |v| format!("{:.1}", v * 1e3))
         })
         .collect();
+    // The parametric design is drawn; a session may simulate its measured crossing instead.
+    let of = if app.simulated.is_measured() {
+        " of the design"
+    } else {
+        ""
+    };
     let title = super::fit::first_fitting(
         &[
+            format!("Height profile{of}, VDBWN {} mm", vd.join("/")),
             format!("Height profile, VDBWN {} mm", vd.join("/")),
             format!("Heights, VDBWN {} mm", vd.join("/")),
             format!("VDBWN {} mm", vd.join("/")),
