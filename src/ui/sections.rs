@@ -207,7 +207,7 @@ fn section(
     let measured = if app.session.profiles.measured_crossing.is_empty() {
         ""
     } else {
-        " (parametric; the run uses the measured crossing)"
+        " (design drawn; the measured crossing is simulated)"
     };
     let title = super::fit::first_fitting(
         &[
