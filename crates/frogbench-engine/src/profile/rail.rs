@@ -1,4 +1,4 @@
-//! Rail heads 54E1, 60E1, 60E2 and 54E2 (EN 13674-1) as tangent arc chains, built from the
+//! Rail heads 54E1, 60E1, 60E2, 54E2 and 56E1 (EN 13674-1) as tangent arc chains, built from the
 //! compiled-in data file `profiles/rails/rail_arcs.txt`, and their placement in track
 //! coordinates with a rail inclination.
 
@@ -53,7 +53,7 @@ pub struct RailHead {
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum RailError {
     /// The rail name is not in the library.
-    #[error("unknown rail '{0}': expected one of 54E1, 60E1, 60E2, 54E2")]
+    #[error("unknown rail '{0}': expected one of 54E1, 60E1, 60E2, 54E2, 56E1")]
     Unknown(String),
     /// A line of the data file could not be parsed.
     #[error("rail_arcs.txt line {line}: {why}")]
@@ -82,7 +82,7 @@ pub fn library() -> Result<&'static [RailHead], RailError> {
         .map_err(Clone::clone)
 }
 
-/// The rail head named `name` (case-insensitive: "54E1", "60E1", "60E2", "54E2").
+/// The rail head named `name` (case-insensitive: "54E1", "60E1", "60E2", "54E2", "56E1").
 pub fn head(name: &str) -> Result<&'static RailHead, RailError> {
     library()?
         .iter()
@@ -260,37 +260,147 @@ pub fn inclination_one_in(n: f64) -> f64 {
 mod tests {
     use super::*;
 
-    #[test]
-    fn library_has_four_heads_with_tangent_chains() {
-        let lib = library().unwrap();
-        let names: Vec<&str> = lib.iter().map(|h| h.name.as_str()).collect();
-        assert_eq!(names, ["54E1", "60E1", "60E2", "54E2"]);
-        // Each element starts where the previous one ends (data consistency, 1e-4 mm printed).
-        for h in lib {
-            let mut end = [0.0, 0.0];
-            for e in &h.elements {
-                let (from, to) = match *e {
-                    Element::Arc { from, to, .. } | Element::Line { from, to } => (from, to),
-                };
-                assert!(
-                    (from[0] - end[0]).hypot(from[1] - end[1]) < 2e-7,
-                    "{}",
-                    h.name
-                );
-                end = to;
+    /// Unit tangent of an element at its start (`at_end = false`) or end, in the direction of
+    /// the chain (from the crown outwards).
+    fn tangent(e: &Element, at_end: bool) -> [f64; 2] {
+        match *e {
+            Element::Line { from, to } => {
+                let l = (to[0] - from[0]).hypot(to[1] - from[1]);
+                [(to[0] - from[0]) / l, (to[1] - from[1]) / l]
+            }
+            Element::Arc {
+                r,
+                centre,
+                from,
+                to,
+            } => {
+                let p = if at_end { to } else { from };
+                // Every head arc runs counter-clockwise (the chain turns left going outwards and
+                // down): the tangent is the radius turned by +90 degrees.
+                [-(p[1] - centre[1]) / r, (p[0] - centre[0]) / r]
             }
         }
     }
 
     #[test]
-    fn head_widths_at_14_mm_match_en_13674() {
-        // EN 13674-1: 54E1 head 70 mm, 60E1 72 mm wide; the arc reconstruction gives 69.988 and
-        // 71.962 mm (profiles/rails/rail_arcs.txt): within 0.05 mm of nominal, 1e-3 mm of the data.
-        for (name, nominal, recon) in [("54E1", 70.0, 69.988), ("60E1", 72.0, 71.962)] {
+    fn library_has_five_heads_with_tangent_chains() {
+        let lib = library().unwrap();
+        let names: Vec<&str> = lib.iter().map(|h| h.name.as_str()).collect();
+        assert_eq!(names, ["54E1", "60E1", "60E2", "54E2", "56E1"]);
+        for h in lib {
+            let mut end = [0.0, 0.0];
+            // At the crown the contour is horizontal (symmetric head).
+            let mut dir = [-1.0, 0.0];
+            for e in &h.elements {
+                let (from, to) = match *e {
+                    Element::Arc { from, to, .. } | Element::Line { from, to } => (from, to),
+                };
+                // Each element starts where the previous one ends (data printed to 1e-4 mm).
+                assert!(
+                    (from[0] - end[0]).hypot(from[1] - end[1]) < 2e-7,
+                    "{}",
+                    h.name
+                );
+                // ... in the previous one's direction: the points printed to 1e-4 mm give the
+                // tangent of the R2-R3 fillets to within about 5e-5 rad.
+                if let Element::Arc { r, centre, .. } = *e {
+                    let rr = (from[0] - centre[0]).hypot(from[1] - centre[1]);
+                    assert!((rr - r).abs() < 2e-7, "{}: start off its arc", h.name);
+                }
+                let t = tangent(e, false);
+                let kink = (dir[0] * t[1] - dir[1] * t[0]).atan2(dir[0] * t[0] + dir[1] * t[1]);
+                assert!(kink.abs() < 1e-4, "{}: kink {kink} rad", h.name);
+                end = to;
+                dir = tangent(e, true);
+            }
+        }
+    }
+
+    #[test]
+    fn head_widths_match_en_13674() {
+        // EN 13674-1 head widths: 54E1 70 mm, 60E1 72 mm, 56E1 69.85 mm (2.75 in, BS 113A),
+        // dimensioned where the gauge-corner arc meets the 1:20 flank (14.100, 14.300 and
+        // 14.530 mm below the crown in profiles/rails/rail_arcs.txt): the chains reproduce
+        // them within 1e-3 mm. At the gauge point, 14 mm below the crown, the head is narrower
+        // (still on the arc): 69.988, 71.962 and 69.775 mm (the data's printed half widths),
+        // within 0.1 mm of nominal.
+        for (name, nominal, flank_top, recon) in [
+            ("54E1", 70.0, 14.1001, 69.988),
+            ("60E1", 72.0, 14.3000, 71.962),
+            ("56E1", 69.85, 14.5301, 69.775),
+        ] {
             let p = head(name).unwrap().upright_profile(DEFAULT_STEP).unwrap();
             let w = p.width_at_height(-GAUGE_POINT_DEPTH).unwrap() * 1e3;
-            assert!((w - nominal).abs() < 0.05, "{name}: {w}");
+            assert!((w - nominal).abs() < 0.1, "{name}: {w}");
             assert!((w - recon).abs() < 1e-3, "{name}: {w}");
+            let w = p.width_at_height(-flank_top * 1e-3).unwrap() * 1e3;
+            assert!((w - nominal).abs() < 1e-3, "{name}: {w} at the flank's top");
+        }
+    }
+
+    /// RMS and largest distance (m) of the points of `measured` at most 14 mm below its top to
+    /// the polyline of `model`.
+    fn distance_to(measured: &Profile, model: &Profile) -> (f64, f64) {
+        let q = model.points();
+        let d: Vec<f64> = measured
+            .points()
+            .iter()
+            .filter(|p| p[1] >= -GAUGE_POINT_DEPTH)
+            .map(|p| {
+                q.windows(2)
+                    .map(|s| {
+                        let (a, b) = (s[0], s[1]);
+                        let ab = [b[0] - a[0], b[1] - a[1]];
+                        let l2 = ab[0] * ab[0] + ab[1] * ab[1];
+                        let t = if l2 > 0.0 {
+                            (((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / l2).clamp(0.0, 1.0)
+                        } else {
+                            0.0
+                        };
+                        (p[0] - a[0] - t * ab[0]).hypot(p[1] - a[1] - t * ab[1])
+                    })
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
+        let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+        (rms, d.iter().fold(0.0, |m: f64, &x| m.max(x)))
+    }
+
+    #[test]
+    fn the_56e1_head_is_the_uk_benchmark_crossings_plain_rail() {
+        // The S&C benchmark crossing's plain-rail slice 75 m before the nose (CONTACT testbank,
+        // profiles/measured/uk_crossing/Crossing_1.txt: metres, z down, gauge side at -y), placed
+        // as frogbench places a rail (highest point at z = 0, gauge point at y = 0), against the
+        // 56E1 chain placed the same way. Upright, the 151 points above the gauge point lie on
+        // the chain with RMS 0.010 mm (largest 0.051 mm): tolerance 0.02 mm RMS, 0.06 mm largest,
+        // the UIC60 check's 0.022 mm (profiles/rails/NOTICE.md). Inclined 1:40 or 1:20, as on
+        // plain track, the slice fits far worse (RMS 0.34 and 0.68 mm): the benchmark crossing
+        // is vertical.
+        let text = include_str!("../../../../profiles/measured/uk_crossing/Crossing_1.txt");
+        let pts: Vec<[f64; 2]> = text
+            .lines()
+            .filter_map(|l| {
+                let v: Vec<f64> = l
+                    .split_whitespace()
+                    .filter_map(|t| t.parse().ok())
+                    .collect();
+                (v.len() == 2).then(|| [v[0], -v[1]])
+            })
+            .collect();
+        assert_eq!(pts.len(), 163);
+        let m = Profile::new("Crossing_1", ProfileKind::Rail, pts, &[]).unwrap();
+        let top = m.bbox().z_max;
+        let gauge = m.crossings_at_height(top - GAUGE_POINT_DEPTH)[0];
+        let m = m.translated(-gauge, -top);
+        let h = head("56E1").unwrap();
+        let (rms, max) = distance_to(&m, &h.track_profile(0.0, DEFAULT_STEP).unwrap());
+        assert!(rms < 0.02e-3 && max < 0.06e-3, "upright: {rms} {max}");
+        for n in [40.0, 20.0] {
+            let inclined = h
+                .track_profile(inclination_one_in(n), DEFAULT_STEP)
+                .unwrap();
+            let (rms, _) = distance_to(&m, &inclined);
+            assert!(rms > 0.25e-3, "1:{n}: {rms}");
         }
     }
 
