@@ -266,3 +266,53 @@ fn a_vdbwn_table_needs_a_sweep() {
     );
     assert!(!csv.exists());
 }
+
+#[test]
+fn the_1in9_25_56e1_design_on_a_56e1_session_is_feasible() {
+    // The default session with the 56E1 rail and profiles/crossings/ref_1in9_25_56e1_bspline.toml
+    // as its [crossing]: feasible, and 300 mm after TP the nose is 300 / 9.223 mm wide with the
+    // UK benchmark crossing's 41.24 mm flangeway and 3.35 mm wing raise (measured on its
+    // slices, tools/uk-crossing/measure.py).
+    let d = temp_dir("uk56e1");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let design = std::fs::read_to_string(format!(
+        "{root}/profiles/crossings/ref_1in9_25_56e1_bspline.toml"
+    ))
+    .unwrap();
+    let mut design = design;
+    for t in ["control_x_mm", "nose_height_mm", "wing_raise_mm", "nose"] {
+        design = design.replace(&format!("\n[{t}]\n"), &format!("\n[crossing.{t}]\n"));
+    }
+    let base = frogbench_engine::session::DEFAULT_TOML;
+    let head = &base[..base.find("\n[crossing]\n").unwrap()];
+    assert!(head.contains("rail = { library = \"54E1\" }"));
+    let text = format!(
+        "{}\n[crossing]\n{design}",
+        head.replacen(
+            "rail = { library = \"54E1\" }",
+            "rail = { library = \"56E1\" }",
+            1
+        )
+    );
+    let s = d.join("uk.toml");
+    std::fs::write(&s, text).unwrap();
+    let s = s.to_str().unwrap();
+    let c = json(&["geometry", s, "--check", "--json"]);
+    assert_eq!(c["feasible"], true, "{c}");
+    let names: Vec<&str> = c["constraints"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c["name"].as_str().unwrap())
+        .collect();
+    assert!(names.contains(&"flangeway >= 34 mm"), "{names:?}");
+    let v = json(&["geometry", s, "--at", "300", "--json"]);
+    let f = |k: &str| v[k].as_f64().unwrap();
+    assert!((f("nose_width_mm") - 300.0 / 9.223).abs() < 1e-3);
+    assert!(
+        (f("flangeway_mm") - 41.24).abs() < 0.01,
+        "{}",
+        f("flangeway_mm")
+    );
+    assert!((f("wing_top_mm") - 3.35).abs() < 1e-3);
+}

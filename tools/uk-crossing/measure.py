@@ -185,6 +185,9 @@ def measure(slices):
             row["nose_top"] = nose[:, 1].max()
             row["wing_top"] = wing[:, 1].max()
             row["wing_edge"] = cw[0] if cw else None
+            # frogbench places a raised wing rail by its own gauge point, 14 mm below its top
+            cg = crossings(wing, row["wing_top"] + GAUGE)
+            row["wing_gauge_point"] = cg[0] if cg else None
             if len(cn) >= 2:
                 row["nose_gauge"], row["nose_field"] = cn[0], cn[-1]
         else:  # one rail: before the nose the wing rail, after it the nose
@@ -192,6 +195,7 @@ def measure(slices):
             row["top"] = z.max()
             row["edge"] = c[0]
             row["field"] = c[-1] if len(c) > 1 else None
+            row["own_gauge_point"] = crossings(p, z.max() + GAUGE)[0]
         rows.append(row)
     return rows
 
@@ -293,6 +297,19 @@ def summary(rows, slices):
     fw = [r["wing_edge"] - r["nose_field"] for r in rows if r.get("wing_edge") is not None and "nose_field" in r and r["nose_top"] >= GAUGE + 5]
     print(f"  flangeway (wing edge - nose field edge, {len(fw)} slices): {np.mean(fw):.3f} mm (range {min(fw):.3f} .. {max(fw):.3f})")
     print(f"  flangeway at TP (wing throat line - through gauge line): {at + bt * x0 - through:.3f} mm")
+    fo = [r["wing_gauge_point"] - r["nose_field"] for r in rows if r.get("wing_gauge_point") is not None and "nose_field" in r and r["nose_top"] >= GAUGE + 5 and r["wing_top"] > 3.35 - 0.01]
+    print(
+        f"  flangeway to the raised wing rail's own gauge point (14 mm below its top; {len(fo)} slices "
+        f"where the wing top is 3.35 mm): {np.mean(fo):.3f} mm (range {min(fo):.3f} .. {max(fo):.3f})"
+    )
+    throat = [(r["x"], r["own_gauge_point"]) for r in rows if "edge" in r and -470 < r["x"] < -60]
+    xt, yt = np.array(throat).T
+    at2, bt2, _, _ = fit_line(xt, yt)
+    xk2 = (through - at2) / bt2
+    print(
+        f"  the same in the throat: y = {at2:.3f} + x / {1 / bt2:.3f} mm; knuckle at x = {xk2:.1f} mm "
+        f"({xk2 - x0:.1f} mm from TP); at TP {at2 + bt2 * x0 - through:.3f} mm from the through gauge line"
+    )
 
     print("\nNose tip and height")
     first = next(i for i, r in enumerate(rows) if "nose_top" in r)

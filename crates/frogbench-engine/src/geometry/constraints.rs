@@ -246,9 +246,11 @@ mod tests {
             }
             assert!(cs.iter().any(|c| c.name == "flangeway >= 34 mm"));
         }
-        let d = reference_design("ref_1in12_60e1_bspline").unwrap();
-        for c in check(&d) {
-            assert!(c.feasible, "{} = {}", c.name, c.value);
+        for name in ["ref_1in12_60e1_bspline", "ref_1in9_25_56e1_bspline"] {
+            let d = reference_design(name).unwrap();
+            for c in check(&d) {
+                assert!(c.feasible, "{name}: {} = {}", c.name, c.value);
+            }
         }
     }
 

@@ -6,7 +6,7 @@ use super::GeometryError;
 use serde::{Deserialize, Serialize};
 
 /// The reference designs shipped in `profiles/crossings/`: `(name, TOML text)`.
-pub const REFERENCE_DESIGNS: [(&str, &str); 4] = [
+pub const REFERENCE_DESIGNS: [(&str, &str); 5] = [
     (
         "ref_1in15_semi_ellipse",
         include_str!("../../../../profiles/crossings/ref_1in15_semi_ellipse.toml"),
@@ -22,6 +22,10 @@ pub const REFERENCE_DESIGNS: [(&str, &str); 4] = [
     (
         "ref_1in12_60e1_bspline",
         include_str!("../../../../profiles/crossings/ref_1in12_60e1_bspline.toml"),
+    ),
+    (
+        "ref_1in9_25_56e1_bspline",
+        include_str!("../../../../profiles/crossings/ref_1in9_25_56e1_bspline.toml"),
     ),
 ];
 
@@ -44,6 +48,9 @@ pub enum RailName {
     /// EN 13674-1 60E1 (UIC60), head 72 mm wide.
     #[serde(rename = "60E1")]
     R60E1,
+    /// EN 13674-1 56E1 (BS 113A, the UK flat-bottom rail), head 69.85 mm wide.
+    #[serde(rename = "56E1")]
+    R56E1,
 }
 
 impl RailName {
@@ -52,6 +59,7 @@ impl RailName {
         match self {
             RailName::R54E1 => "54E1",
             RailName::R60E1 => "60E1",
+            RailName::R56E1 => "56E1",
         }
     }
 
@@ -60,6 +68,7 @@ impl RailName {
         match self {
             RailName::R54E1 => 70.0,
             RailName::R60E1 => 72.0,
+            RailName::R56E1 => 69.85,
         }
     }
 }

@@ -477,3 +477,121 @@ fn a_knee_and_paper_ds_literal_exchange_are_reported_sharp() {
     knee[1] = knee[2];
     assert!(r(&knee) < 1.5e-3, "{}", r(&knee));
 }
+
+/// A slice of the S&C benchmark crossing (CONTACT testbank, profiles/measured/uk_crossing/:
+/// metres, z down) as a rail profile in frogbench's orientation (z up), the file's frame kept.
+fn uk_slice(text: &str) -> Profile {
+    let pts: Vec<[f64; 2]> = text
+        .lines()
+        .filter_map(|l| {
+            let v: Vec<f64> = l
+                .split_whitespace()
+                .filter_map(|t| t.parse().ok())
+                .collect();
+            (v.len() == 2).then(|| [v[0], -v[1]])
+        })
+        .collect();
+    Profile::new("uk_crossing", crate::profile::ProfileKind::Rail, pts, &[]).unwrap()
+}
+
+#[test]
+fn the_1in9_25_56e1_design_has_the_plan_of_the_uk_benchmark_crossing() {
+    use BodyKind::*;
+    let c = crossing("ref_1in9_25_56e1_bspline");
+    let d = c.design();
+    let mm = d.x_sections.map(|v| (v * 1e5).round() / 1e2);
+    assert_eq!(mm, [0.0, 92.23, 184.46, 368.92, 648.2]);
+    // The knuckle measured on the slices (profiles/crossings/ref_1in9_25_56e1_bspline.toml).
+    assert_eq!(kinds(&c, -0.4709), [ClosureRail]);
+    assert_eq!(kinds(&c, -0.4707), [WingRail]);
+    assert_eq!(kinds(&c, 0.6482), [NoseRail, WingRail]);
+    assert_eq!(kinds(&c, 0.6483), [PlainRail]);
+    // The benchmark's slices at 163.84, 326.96 and 366.26 mm (Crossing_57, _75, _77), 3.53 mm
+    // after TP in frogbench's x (tools/uk-crossing/measure.py), against the design there:
+    // nose width and flangeway on the gauge line and the wing top. Tolerances: 0.03 mm on the
+    // width (the TP offset's 0.2 mm uncertainty over 9.223), 0.01 mm on the flangeway and
+    // wing top (the design's values are the slices' to 0.01 mm).
+    for (x_bench_mm, text) in [
+        (
+            163.84,
+            include_str!("../../../../profiles/measured/uk_crossing/Crossing_57.txt"),
+        ),
+        (
+            326.96,
+            include_str!("../../../../profiles/measured/uk_crossing/Crossing_75.txt"),
+        ),
+        (
+            366.26,
+            include_str!("../../../../profiles/measured/uk_crossing/Crossing_77.txt"),
+        ),
+    ] {
+        let s = uk_slice(text);
+        // Nose gauge-side edge, nose field-side edge, wing running edge.
+        let e = s.crossings_at_height(-GAUGE_LINE_DEPTH);
+        assert_eq!(e.len(), 3, "{x_bench_mm}: {e:?}");
+        let x = (x_bench_mm + 3.53) * 1e-3;
+        let w = c.nose_width(x).unwrap();
+        assert!(
+            (w - (e[1] - e[0])).abs() < 0.03e-3,
+            "{x_bench_mm}: {w} {e:?}"
+        );
+        let f = c.flangeway(x).unwrap();
+        assert!(
+            (f - (e[2] - e[1])).abs() < 0.01e-3,
+            "{x_bench_mm}: {f} {e:?}"
+        );
+        let top = s
+            .points()
+            .iter()
+            .filter(|p| p[0] > e[2])
+            .fold(f64::NEG_INFINITY, |m, p| m.max(p[1]));
+        let wt = c.wing_top(x).unwrap();
+        assert!((wt - top).abs() < 0.01e-3, "{x_bench_mm}: {wt} {top}");
+        // The bodies themselves: the nose's gauge-side edge on the through gauge line, the
+        // wing's running edge a flangeway beyond the nose (within 0.015 mm: the raised wing
+        // body's sampled flank against the flank line the flangeway is computed on).
+        let b = c.bodies_at(x);
+        let n = b[0].profile.crossings_at_height(-GAUGE_LINE_DEPTH);
+        let wg = b[1].profile.crossings_at_height(-GAUGE_LINE_DEPTH);
+        // (1 um: the last slice is just past V, where the body is blended towards the head.)
+        assert!(
+            n[0].abs() < 1e-9 && (n[n.len() - 1] - w).abs() < 1e-6,
+            "{x_bench_mm}: {n:?} {w}"
+        );
+        assert!((wg[0] - w - f).abs() < 0.015e-3, "{x_bench_mm}: {wg:?}");
+    }
+}
+
+#[test]
+fn the_1in9_25_56e1_nose_ends_on_the_56e1_rail() {
+    // At IV the nose is the upright 56E1 head, though the V is 70.28 mm wide there (IV at the
+    // benchmark's full-height section, 648.2 mm) and the head 69.775 mm (rail_arcs.txt): the
+    // foot approaches the head's half width between V and IV (docs/geometry.md 4).
+    let c = crossing("ref_1in9_25_56e1_bspline");
+    let nose = c.nose_profile(c.x_end()).unwrap();
+    let plain = &c.bodies_at(c.x_end() + 1e-4)[0].profile;
+    let expected = head("56E1").unwrap().track_profile(0.0, RAIL_STEP).unwrap();
+    assert_eq!(plain, &expected);
+    let w = c.nose_width(c.x_end()).unwrap();
+    assert!((w - 69.775e-3).abs() < 1e-6, "{w}");
+    let d = max_dz(&nose, plain, (1..70).map(|i| i as f64 * 1e-3));
+    assert!(d < 5e-5, "56E1 nose at IV vs plain rail: {d}");
+    // The height profile rises monotonically to the nominal top at IV; VDBWN falls to the
+    // wing raise there (3.30 mm, measured) instead of 0.
+    let n = 500;
+    let mut prev = f64::NEG_INFINITY;
+    for i in 0..=n {
+        let x = c.x_end() * i as f64 / n as f64;
+        let top = c.nose_top(x).unwrap();
+        assert!(top >= prev - 1e-15, "height falls at {x}");
+        prev = top;
+    }
+    assert!(prev.abs() < 1e-12);
+    assert!((c.vdbwn(c.x_end()).unwrap() - 3.30e-3).abs() < 1e-9);
+    let (x, s) = sharpest_section(&c).unwrap();
+    assert!(
+        s.radius > MIN_SECTION_RADIUS,
+        "{} mm at {x}",
+        s.radius * 1e3
+    );
+}
