@@ -16,11 +16,17 @@ fn s1002_flange_measures() {
 
 #[test]
 fn rail_head_widths() {
-    // EN 13674-1: 54E1 70 mm, 60E1 72 mm at 14 mm below the top (arc data: 69.988, 71.962).
-    for (name, w) in [("54E1", 70.0), ("60E1", 72.0)] {
+    // EN 13674-1: 54E1 70 mm, 60E1 72 mm at 14 mm below the top (arc data: 69.988, 71.962);
+    // 56E1 69.85 mm where its R12.7 gauge corner meets the flank, 14.53 mm below the top, and
+    // 69.775 mm at 14 mm (profiles/rails/NOTICE.md).
+    for (name, w, tol) in [
+        ("54E1", 70.0, 0.05),
+        ("60E1", 72.0, 0.05),
+        ("56E1", 69.85, 0.1),
+    ] {
         let v = json(&["profile", "show", name, "--json"]);
         let got = v["head_width_mm"].as_f64().unwrap();
-        assert!((got - w).abs() < 0.05, "{name}: {got}");
+        assert!((got - w).abs() < tol, "{name}: {got}");
     }
 }
 

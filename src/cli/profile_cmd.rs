@@ -16,7 +16,7 @@ pub enum ProfileCommand {
 /// Arguments of `profile show`.
 #[derive(Debug, Args)]
 pub struct ShowArgs {
-    /// A library name (S1002, 54E1, 60E1, 60E2, 54E2) or a profile file (.csv/.txt/.dat,
+    /// A library name (S1002, 54E1, 60E1, 60E2, 54E2, 56E1) or a profile file (.csv/.txt/.dat,
     /// MiniProf .ban/.whl, SIMPACK .prr/.prw).
     pub profile: String,
     /// Treat the file as a wheel or a rail (default: from the file type or its header).

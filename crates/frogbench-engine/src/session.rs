@@ -73,7 +73,7 @@ pub struct ProfileRefs {
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ProfileRef {
-    /// Library name: "S1002" for wheels; "54E1", "60E1", "60E2", "54E2" for rails.
+    /// Library name: "S1002" for wheels; "54E1", "60E1", "60E2", "54E2", "56E1" for rails.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub library: Option<String>,
     /// File path, relative to the session file's folder (or absolute).
