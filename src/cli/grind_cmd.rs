@@ -48,6 +48,10 @@ pub struct GrindArgs {
     /// With --datum offset: the files' y of the gauge point, mm.
     #[arg(long, requires = "measured", allow_hyphen_values = true)]
     pub datum_offset_mm: Option<f64>,
+    /// With --measured: the files' x of the crossing's theoretical point TP, mm (default 0:
+    /// the files' x is from TP).
+    #[arg(long, requires = "measured", allow_hyphen_values = true)]
+    pub x_tp_mm: Option<f64>,
     /// With --measured: the one rail body the set holds (default: nose, flangeway and wing in
     /// each slice, split at the groove).
     #[arg(long, value_enum, requires = "measured")]
@@ -272,6 +276,7 @@ fn with_measured(
             .map(|v| parse_enum::<DatumKind>("--datum", v))
             .transpose()?,
         datum_offset_mm: a.datum_offset_mm,
+        x_tp_mm: a.x_tp_mm,
         body: a.body.map(BodyKind::from),
         ..ProfileRef::default()
     };

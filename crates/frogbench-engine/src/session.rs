@@ -107,6 +107,10 @@ pub struct ProfileRef {
     /// folder (absolute paths, `..`, symbolic links leaving it); omitted: refused.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub outside_files: Option<bool>,
+    /// For a measured crossing: the slice positions' x of the crossing's theoretical point TP,
+    /// mm (frogbench's x = the file's x minus this); omitted: 0, the file's x is from TP.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub x_tp_mm: Option<f64>,
 }
 
 /// Vehicle settings.

@@ -198,13 +198,21 @@ pub struct MeasuredSetReport {
     pub body: Option<BodyKind>,
     /// For a set without `body`: which slices hold which bodies.
     pub split: Option<Split>,
+    /// The files' x of the theoretical point TP (`x_tp_mm`), m: frogbench's x is the files'
+    /// minus this.
+    pub x_tp: f64,
 }
 
 impl MeasuredSetReport {
     /// What the set's slices are, for the engineer: the one body it describes, or which slices
     /// hold which bodies after the split at the groove.
     pub fn bodies(&self) -> String {
-        match (&self.split, self.body) {
+        let tp = if self.x_tp != 0.0 {
+            format!("TP at the files' x = {:.1} mm, x from TP; ", self.x_tp * 1e3)
+        } else {
+            String::new()
+        };
+        tp + &match (&self.split, self.body) {
             (_, Some(k)) => format!("all {}", k.key()),
             (Some(sp), None) => format!("split at the groove: {}", sp.summary()),
             (None, None) => "split at the groove into nose rail and wing rail".into(),
@@ -296,8 +304,10 @@ fn measured_sets(
             return Err(invalid(s, &key, "needs `path`"));
         };
         let opts = slice_read_options(s, r, &key, base)?;
-        let (set, read) =
+        let (mut set, read) =
             read_slice_set(resolve(base, p), &opts).map_err(|e| invalid(s, &key, e))?;
+        let x_tp = r.x_tp_mm.unwrap_or(0.0) * 1e-3;
+        set.slices.iter_mut().for_each(|sl| sl.x -= x_tp);
         let slices = set.slices.len();
         let (source, split) = match r.body {
             Some(kind) => (
@@ -321,6 +331,7 @@ fn measured_sets(
             slices,
             body: r.body,
             split,
+            x_tp,
         });
         sources.push(source);
     }

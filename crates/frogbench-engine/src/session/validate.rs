@@ -145,6 +145,7 @@ impl Session {
                 ("datum", r.datum.is_some()),
                 ("datum_offset_mm", r.datum_offset_mm.is_some()),
                 ("outside_files", r.outside_files.is_some()),
+                ("x_tp_mm", r.x_tp_mm.is_some()),
             ];
             if let Some((name, _)) = set.iter().find(|(_, s)| *s) {
                 return Err(bad(
@@ -180,6 +181,15 @@ impl Session {
                         format!("unknown unit {u:?}: expected \"mm\", \"cm\", \"m\" or \"in\" (omit it to detect the unit)"),
                     ));
                 }
+            }
+            if let Some(v) = r.x_tp_mm.filter(|v| !v.is_finite() || v.abs() > 10_000.0) {
+                return Err(bad(
+                    key(".x_tp_mm"),
+                    format!(
+                        "{v} mm: the slices' x of the theoretical point must be finite and within \
+                         10 m of the files' x = 0"
+                    ),
+                ));
             }
             let offset = r.datum == Some(DatumKind::Offset);
             match r.datum_offset_mm {
