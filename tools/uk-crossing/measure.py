@@ -255,8 +255,8 @@ def summary(rows, slices):
     x0, se, b, sd, n, xlo, xhi = zero_width_x(rows)
     print(
         f"  {n} slices x = {xlo:.1f} .. {xhi:.1f} mm (nose top >= 5 mm above the gauge line): "
-        f"width = {b:.6f} (x - {x0:.2f}) mm, residual SD {sd * 1e3:.1f} um; "
-        f"TP at x = {x0:.2f} +- {se:.2f} mm (standard error)"
+        f"width = {b:.6f} (x {-x0:+.2f}) mm, residual SD {sd * 1e3:.1f} um; "
+        f"TP at x = {x0:.3f} +- {se:.3f} mm (standard error)"
     )
     spread = []
     for lo, hi, label in [(0, 600, "first half"), (600, 1e9, "second half")]:
