@@ -208,7 +208,10 @@ impl MeasuredSetReport {
     /// hold which bodies after the split at the groove.
     pub fn bodies(&self) -> String {
         let tp = if self.x_tp != 0.0 {
-            format!("TP at the files' x = {:.1} mm, x from TP; ", self.x_tp * 1e3)
+            format!(
+                "TP at the files' x = {:.1} mm, x from TP; ",
+                self.x_tp * 1e3
+            )
         } else {
             String::new()
         };
