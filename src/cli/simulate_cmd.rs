@@ -234,12 +234,19 @@ fn human(r: &SimulateReport) -> String {
         r.max_pressure_mpa, r.max_pressure_x_mm
     );
     let _ = writeln!(s, "  max T-gamma        {:9.1} N", r.max_t_gamma_n);
+    // The zone runs from the first nose contact to the last wing contact; when the wheel
+    // leaves the wing before it meets the nose, there is none, and the gap is a flight.
+    let zone = match (r.transition_start_mm, r.transition_end_mm) {
+        (Some(a), Some(b)) if a > b => format!(
+            "no transition zone: the wheel leaves the wing rail at {b:.0} mm and meets the nose \
+             at {a:.0} mm"
+        ),
+        (a, b) => format!("transition zone {} .. {} mm", opt(a), opt(b)),
+    };
     let _ = writeln!(
         s,
-        "  impact (max S on the nose) at {} mm; transition zone {} .. {} mm",
-        opt(r.impact_x_mm),
-        opt(r.transition_start_mm),
-        opt(r.transition_end_mm)
+        "  impact (max S on the nose) at {} mm; {zone}",
+        opt(r.impact_x_mm)
     );
     let _ = writeln!(
         s,
