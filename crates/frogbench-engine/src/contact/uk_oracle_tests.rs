@@ -174,7 +174,7 @@ fn kik_piotrowski_on_the_benchmark_crossing_against_contact() {
         );
         let [tf, tp, tw] = tolerances(&r);
         if ef.abs() > tf || ep.abs() > tp || (r.smooth && ew.abs() > tw) {
-            bad.push(format!("{}", table.lines().last().unwrap_or_default()));
+            bad.push(table.lines().last().unwrap_or_default().to_string());
         }
     }
     eprintln!("{table}");

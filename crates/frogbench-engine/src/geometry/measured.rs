@@ -183,7 +183,7 @@ impl SetModel {
                     s += 1;
                 }
                 let pts: Vec<Vec<[f64; 2]>> = if src.anchored {
-                    let run: Vec<(&[[f64; 2]], &[f64], (f64, f64))> = (start..s)
+                    let run: Vec<PartSlice> = (start..s)
                         .map(|i| {
                             let ab = present[i].unwrap_or((0.0, 0.0));
                             (set.slices[i].profile.points(), cum[i].as_slice(), ab)
@@ -405,13 +405,17 @@ fn resample(pts: &[[f64; 2]], cum: &[f64], a: f64, b: f64, n: usize) -> Vec<[f64
         .collect()
 }
 
+/// One slice's part: the slice's polyline, its summed chord lengths (m) and the part's chord
+/// range (m).
+type PartSlice<'a> = (&'a [[f64; 2]], &'a [f64], (f64, f64));
+
 /// Points of one part over a run of slices (each slice's polyline, its summed chord lengths and
 /// the part's chord range), corresponding at equal chord lengths from the part's gauge point
 /// (the first point, from the part's start, [`rail::GAUGE_POINT_DEPTH`] below its top; the
 /// start when it does not reach that deep), at most [`RESAMPLE_STEP`] apart over the union of
 /// the slices' ranges; where a slice's part is shorter, it is continued straight down from its
 /// end point (below the running surface, so that no point is repeated and no surface made up).
-fn resample_anchored(run: &[(&[[f64; 2]], &[f64], (f64, f64))]) -> Vec<Vec<[f64; 2]>> {
+fn resample_anchored(run: &[PartSlice]) -> Vec<Vec<[f64; 2]>> {
     let anchors: Vec<f64> = run
         .iter()
         .map(|&(pts, cum, (a, b))| gauge_chord(pts, cum, a, b))

@@ -163,3 +163,48 @@ fn the_surface_between_the_benchmark_slices_follows_them() {
         "{x} {y}"
     );
 }
+
+fn benchmark_set(datum: LateralDatum) -> (crate::profile::slices::SliceSet, Read) {
+    let p = std::path::Path::new(crate::REPO_ROOT).join("profiles/measured/uk_crossing.slcs");
+    let opts = SliceReadOptions {
+        datum,
+        whole_crossing: true,
+        ..SliceReadOptions::default()
+    };
+    read_slice_set(&p, &opts).unwrap_or_else(|e| panic!("{e}"))
+}
+
+#[test]
+fn a_misplaced_slice_or_a_set_of_one_rail_is_refused_and_a_wrong_datum_warned() {
+    // Slice 30 (wing rail alone) moved 200 mm to the field side: beside every body of its
+    // neighbour; named with its position and file.
+    let (mut set, _) = benchmark_set(LateralDatum::Detect);
+    let s = &mut set.slices[29];
+    s.profile = s.profile.translated(0.2, 0.0);
+    let e = nose_and_wing(set).unwrap_err().to_string();
+    assert!(
+        e.contains("uk_crossing")
+            && e.contains("slice 30 (x = -431.430 mm, 'Crossing_30')")
+            && e.contains("lies beside every body of its neighbour"),
+        "{e}"
+    );
+    // A set of one rail head (the benchmark's slices before the nose tip: the wing rail alone,
+    // as a check rail's or a stock rail's set would be): no slice holds both rails.
+    let (set, _) = benchmark_set(LateralDatum::Detect);
+    let mut one = set.clone();
+    one.slices.retain(|s| s.x < 0.1);
+    let e = nose_and_wing(one).unwrap_err().to_string();
+    assert!(
+        e.contains("no slice holds both the nose and the wing rail") && e.contains("`body`"),
+        "{e}"
+    );
+    // The files' own frame given as the datum: the plain end slices' gauge point is then
+    // 35.0 mm off y = 0, which the report says.
+    let (_, read) = benchmark_set(LateralDatum::AsInFile);
+    let w = read.warning.expect("a warning");
+    assert!(
+        w.contains("slice 1 (x = -75000.000 mm, 'uk_crossing/Crossing_1.txt')")
+            && w.contains("-35.0 mm instead of 0"),
+        "{w}"
+    );
+}

@@ -478,22 +478,6 @@ fn a_knee_and_paper_ds_literal_exchange_are_reported_sharp() {
     assert!(r(&knee) < 1.5e-3, "{}", r(&knee));
 }
 
-/// A slice of the S&C benchmark crossing (CONTACT testbank, profiles/measured/uk_crossing/:
-/// metres, z down) as a rail profile in frogbench's orientation (z up), the file's frame kept.
-fn uk_slice(text: &str) -> Profile {
-    let pts: Vec<[f64; 2]> = text
-        .lines()
-        .filter_map(|l| {
-            let v: Vec<f64> = l
-                .split_whitespace()
-                .filter_map(|t| t.parse().ok())
-                .collect();
-            (v.len() == 2).then(|| [v[0], -v[1]])
-        })
-        .collect();
-    Profile::new("uk_crossing", crate::profile::ProfileKind::Rail, pts, &[]).unwrap()
-}
-
 #[test]
 fn the_1in9_25_56e1_design_has_the_plan_of_the_uk_benchmark_crossing() {
     use BodyKind::*;
@@ -512,20 +496,11 @@ fn the_1in9_25_56e1_design_has_the_plan_of_the_uk_benchmark_crossing() {
     // width (the TP offset's 0.2 mm uncertainty over 9.223), 0.01 mm on the flangeway and
     // wing top (the design's values are the slices' to 0.01 mm).
     for (x_bench_mm, text) in [
-        (
-            163.84,
-            include_str!("../../../../profiles/measured/uk_crossing/Crossing_57.txt"),
-        ),
-        (
-            326.96,
-            include_str!("../../../../profiles/measured/uk_crossing/Crossing_75.txt"),
-        ),
-        (
-            366.26,
-            include_str!("../../../../profiles/measured/uk_crossing/Crossing_77.txt"),
-        ),
+        (163.84, "Crossing_57.txt"),
+        (326.96, "Crossing_75.txt"),
+        (366.26, "Crossing_77.txt"),
     ] {
-        let s = uk_slice(text);
+        let s = crate::profile::io::measured::tests::uk_slice(text);
         // Nose gauge-side edge, nose field-side edge, wing running edge.
         let e = s.crossings_at_height(-GAUGE_LINE_DEPTH);
         assert_eq!(e.len(), 3, "{x_bench_mm}: {e:?}");

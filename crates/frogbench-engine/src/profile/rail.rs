@@ -376,19 +376,8 @@ mod tests {
         // the UIC60 check's 0.022 mm (profiles/rails/NOTICE.md). Inclined 1:40 or 1:20, as on
         // plain track, the slice fits far worse (RMS 0.34 and 0.68 mm): the benchmark crossing
         // is vertical.
-        let text = include_str!("../../../../profiles/measured/uk_crossing/Crossing_1.txt");
-        let pts: Vec<[f64; 2]> = text
-            .lines()
-            .filter_map(|l| {
-                let v: Vec<f64> = l
-                    .split_whitespace()
-                    .filter_map(|t| t.parse().ok())
-                    .collect();
-                (v.len() == 2).then(|| [v[0], -v[1]])
-            })
-            .collect();
-        assert_eq!(pts.len(), 163);
-        let m = Profile::new("Crossing_1", ProfileKind::Rail, pts, &[]).unwrap();
+        let m = crate::profile::io::measured::tests::uk_slice("Crossing_1.txt");
+        assert_eq!(m.points().len(), 163);
         let top = m.bbox().z_max;
         let gauge = m.crossings_at_height(top - GAUGE_POINT_DEPTH)[0];
         let m = m.translated(-gauge, -top);

@@ -232,3 +232,19 @@ fn bad_sets_name_the_slice() {
     assert!(e.contains("positions table"), "{e}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A slice of the S&C benchmark crossing (profiles/measured/uk_crossing/`name`: metres, z down)
+/// as a rail profile with z up and the file's frame kept.
+pub(crate) fn uk_slice(name: &str) -> crate::profile::Profile {
+    let path = Path::new(crate::REPO_ROOT)
+        .join("profiles/measured/uk_crossing")
+        .join(name);
+    let opts = crate::profile::io::ReadOptions {
+        kind: Some(crate::profile::ProfileKind::Rail),
+        unit: Some(crate::profile::io::LengthUnit::Metre),
+        flip_z: Some(true),
+        placement: crate::profile::io::Placement::AsInFile,
+        ..Default::default()
+    };
+    crate::profile::io::read_profile(path, &opts).unwrap_or_else(|e| panic!("{e}"))
+}
