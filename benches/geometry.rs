@@ -105,6 +105,20 @@ fn measured(c: &mut Criterion) {
         b.iter(|| m.bodies_at(black_box(0.305)))
     });
     let _ = std::fs::remove_dir_all(&dir);
+    // The S&C benchmark crossing as the field delivers it (148 slices, m, z down, one-head
+    // slices, datum detected): read, split and build.
+    let uk = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("profiles/measured/uk_crossing.slcs");
+    let detect = SliceReadOptions {
+        datum: LateralDatum::Detect,
+        whole_crossing: true,
+        ..SliceReadOptions::default()
+    };
+    c.bench_function("benchmark crossing 148 slices: read, split, build", |b| {
+        b.iter(|| {
+            let (set, _) = read_slice_set(&uk, &detect).unwrap();
+            MeasuredCrossing::new(vec![nose_and_wing(set).unwrap().0]).unwrap()
+        })
+    });
 }
 
 /// The grinding plan (issue 13: <= 20 ms, live in the workbench): the reference design

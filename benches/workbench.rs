@@ -111,6 +111,27 @@ fn bench(c: &mut Criterion) {
             assert_eq!(app.result.as_ref().map(|r| r.model), Some("dynamic"));
         })
     });
+    // The measured S&C benchmark crossing (sessions/uk_crossing.toml, 148 slices): the
+    // quasi-static re-run of a session that simulates a measured crossing.
+    let path = PathBuf::from("sessions/uk_crossing.toml");
+    let uk = frogbench_engine::session::Session::load(&path)
+        .expect("sessions/uk_crossing.toml")
+        .session;
+    let model = QuasiStatic { threads: 1 };
+    let mut app = App::new(uk, Some(path), PathBuf::from("target/bench"));
+    press(&mut app, &model, &mut fe, Action::Start);
+    g.bench_function("benchmark_crossing_one_thread", |b| {
+        b.iter(|| {
+            press(
+                &mut app,
+                &model,
+                &mut fe,
+                Action::Step { up, coarse: false },
+            );
+            up = !up;
+            assert!(!app.result_is_stale() && !app.objectives.is_empty());
+        })
+    });
     // The same with the whole passage of the session (x_start .. x_end), for comparison.
     let full = Models {
         quasi_static: QuasiStatic::default(),
