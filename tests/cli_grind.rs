@@ -3,7 +3,7 @@
 //! design, the written files and bad input.
 
 mod common;
-use common::{bad_input, frogbench, json, temp_dir};
+use common::{bad_input, bad_usage, frogbench, json, temp_dir};
 use std::path::{Path, PathBuf};
 
 /// The default session with `h_mm` set, written into `dir` as `name`.
@@ -258,7 +258,10 @@ fn bad_input_exits_2_and_writes_nothing() {
         ],
         &["no sections"],
     );
-    bad_input(&["grind", "--unit", "mm"], &["required"]);
+    bad_usage(
+        &["grind", "--unit", "mm"],
+        &["required", "--measured <SET>"],
+    );
     assert!(!csv.exists());
     let s = session_with_h(&dir, "s.toml", 9.0, "");
     bad_input(

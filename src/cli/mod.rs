@@ -1,5 +1,6 @@
 //! The headless command-line interface: each part of the engine as a subcommand with human
-//! or JSON output. Exit codes: 0 success, 2 bad input (one-line message), 1 internal failure.
+//! or JSON output. Exit codes: 0 success, 2 bad input (a one-line message; a command line that
+//! clap refuses gets clap's whole message, usage line included), 1 internal failure.
 
 mod bench_cmd;
 mod campaign_cmd;
@@ -132,12 +133,7 @@ where
                 let _ = e.print();
                 return ExitCode::from(2);
             }
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("error: bad arguments");
-            eprintln!(
-                "frogbench: {} (see --help)",
-                first.trim_start_matches("error: ")
-            );
+            eprint!("{}", usage_error(&e.render().to_string()));
             return ExitCode::from(2);
         }
     };
@@ -184,6 +180,15 @@ where
 pub fn help_text() -> String {
     use clap::CommandFactory;
     Cli::command().render_help().to_string()
+}
+
+/// clap's whole message for a command line it refused (what was wrong, the missing
+/// argument's name, the possible values, a similar subcommand, the usage line and the pointer
+/// to --help), its first line under the tool's own prefix `frogbench: error: `.
+fn usage_error(clap_text: &str) -> String {
+    let body = clap_text.trim_end();
+    let body = body.strip_prefix("error: ").unwrap_or(body);
+    format!("frogbench: error: {body}\n")
 }
 
 fn one_line(s: &str) -> String {

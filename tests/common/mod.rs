@@ -85,3 +85,23 @@ pub fn campaign_dir(tag: &str, campaign: &str) -> std::path::PathBuf {
     std::fs::write(d.join("c.toml"), campaign).unwrap();
     d
 }
+
+/// Asserts a command line that clap refuses: exit 2, nothing on stdout, clap's whole message
+/// on stderr under the tool's prefix (`frogbench: error: ` on the first line, the pointer to
+/// --help on the last), containing every `needle`.
+pub fn bad_usage(args: &[&str], needles: &[&str]) -> String {
+    let (code, out, err) = frogbench(args);
+    assert_eq!(code, 2, "{args:?}: {err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.starts_with("frogbench: error: "), "{err}");
+    assert_eq!(err.matches("error:").count(), 1, "{err}");
+    assert!(
+        err.trim_end()
+            .ends_with("For more information, try '--help'."),
+        "{err}"
+    );
+    for n in needles {
+        assert!(err.contains(n), "'{n}' not in: {err}");
+    }
+    err
+}
