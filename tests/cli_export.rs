@@ -2,7 +2,7 @@
 //! read back by the project's readers, and bad input rejected with exit 2.
 
 mod common;
-use common::{bad_input, frogbench, json, measured_session, temp_dir};
+use common::{bad_input, bad_usage, frogbench, json, measured_session, temp_dir};
 use frogbench_engine::export::dxf::read_dxf;
 use frogbench_engine::profile::io::{read_profile, Placement, ReadOptions};
 
@@ -171,6 +171,8 @@ fn bad_input_exits_2_with_the_reason() {
     let d = temp_dir("export-bad");
     let out = d.join("t.csv");
     let o = s(&out);
+    let named = |ext: &str| d.join(format!("t.{ext}")).display().to_string();
+    let (dxf, svg, slcs) = (named("dxf"), named("svg"), named("slcs"));
     bad_input(
         &[
             "export",
@@ -189,7 +191,7 @@ fn bad_input_exits_2_with_the_reason() {
             "--format",
             "dxf",
             "--out",
-            o,
+            &dxf,
             "--sections",
             "300,2000",
         ],
@@ -205,14 +207,22 @@ fn bad_input_exits_2_with_the_reason() {
             "--format",
             "slcs",
             "--out",
-            o,
+            &slcs,
             "--sections",
             "300",
         ],
         &["--sections", "slcs"],
     );
     bad_input(
-        &["export", "--format", "slcs", "--out", o, "--step-mm", "0.1"],
+        &[
+            "export",
+            "--format",
+            "slcs",
+            "--out",
+            &slcs,
+            "--step-mm",
+            "0.1",
+        ],
         &["step", "at least 1 mm"],
     );
     bad_input(
@@ -221,7 +231,7 @@ fn bad_input_exits_2_with_the_reason() {
             "--format",
             "svg",
             "--out",
-            o,
+            &svg,
             "--reference",
             "nosuch",
         ],
@@ -239,8 +249,8 @@ fn bad_input_exits_2_with_the_reason() {
         ],
         &["--date", "YYYY-MM-DD"],
     );
-    bad_input(&["export", "--format", "pdf", "--out", o], &["pdf"]);
-    bad_input(
+    bad_usage(&["export", "--format", "pdf", "--out", o], &["pdf"]);
+    bad_usage(
         &[
             "export",
             "--format",
@@ -252,10 +262,12 @@ fn bad_input_exits_2_with_the_reason() {
         ],
         &["abc"],
     );
-    let missing = d.join("no/such/dir/t.dxf");
+    // A folder of --out that cannot be made: a file stands where it should be.
+    let blocker = temp_dir("export-bad-blocker").join("plain");
+    std::fs::write(&blocker, "x").unwrap();
     bad_input(
-        &["export", "--format", "dxf", "--out", s(&missing)],
-        &["t.dxf"],
+        &["export", "--out", s(&blocker.join("t.dxf"))],
+        &["cannot create the folder", "plain"],
     );
     bad_input(
         &["export", "--format", "csv", "--out", s(&d)],
@@ -340,4 +352,63 @@ fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous
         frogbench_engine::profile::io::read_slcs(&p, &ReadOptions::default())
             .unwrap_or_else(|e| panic!("{set} does not load: {e}"));
     }
+}
+
+#[test]
+fn the_format_follows_the_extension_of_out_and_missing_folders_are_made() {
+    let d = temp_dir("export-infer");
+    for (ext, format) in [("dxf", "dxf"), ("SVG", "svg"), ("csv", "csv")] {
+        let out = d.join(format!("new/{ext}/frog.{ext}"));
+        let v = json(&["export", "--out", s(&out), "--sections", "300", "--json"]);
+        assert_eq!(v["format"], format, "{v}");
+        let files = v["files"].as_array().unwrap();
+        assert!(!files.is_empty(), "{v}");
+        for f in files {
+            let p = std::path::Path::new(f["path"].as_str().unwrap());
+            assert!(p.is_file(), "{}", p.display());
+            assert_eq!(p.parent(), out.parent(), "{}", p.display());
+        }
+        // No temporary file of the atomic writes is left beside them.
+        let left: Vec<_> = std::fs::read_dir(out.parent().unwrap())
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .filter(|n| n.ends_with(".tmp"))
+            .collect();
+        assert!(left.is_empty(), "{left:?}");
+    }
+    let dxf = std::fs::read_to_string(d.join("new/dxf/frog.dxf")).unwrap();
+    assert!(read_dxf(&dxf).is_ok());
+}
+
+#[test]
+fn an_out_without_a_known_extension_needs_format_and_a_contradiction_is_refused() {
+    let d = temp_dir("export-infer-bad");
+    for name in ["frog", "frog.pdf", "frog.dxf.bak"] {
+        bad_input(
+            &["export", "--out", s(&d.join(name))],
+            &[
+                name,
+                "cannot tell the format",
+                ".csv, .dxf, .svg, .slcs",
+                "--format",
+            ],
+        );
+    }
+    bad_input(
+        &["export", "--format", "svg", "--out", s(&d.join("frog.dxf"))],
+        &["--format svg contradicts", "frog.dxf", ".svg"],
+    );
+    // An extension that names no format is the user's choice once --format says which.
+    let v = json(&[
+        "export",
+        "--format",
+        "svg",
+        "--out",
+        s(&d.join("frog.drawing")),
+        "--json",
+    ]);
+    assert_eq!(v["format"], "svg");
+    assert!(d.join("frog.drawing").is_file());
+    // The refused runs wrote nothing, and made no folder.
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
 }

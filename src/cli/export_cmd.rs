@@ -9,7 +9,7 @@ use frogbench_engine::export::{
 use frogbench_engine::geometry::BodyKind;
 use serde::Serialize;
 use std::fmt::Write;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The formats on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -29,11 +29,13 @@ pub enum FormatArg {
 pub struct ExportArgs {
     /// Session file (default: the embedded default session).
     pub session: Option<PathBuf>,
-    /// Output format.
+    /// Output format (default: from the extension of --out: .csv, .dxf, .svg or .slcs; a
+    /// format that contradicts that extension is refused).
     #[arg(long, value_enum)]
-    pub format: FormatArg,
+    pub format: Option<FormatArg>,
     /// Output file (DXF, SVG) or the name the files are made from (CSV: <stem>_nose_x300.csv;
-    /// slcs: <stem>_nose.slcs, <stem>_wing.slcs and their slice folders).
+    /// slcs: <stem>_nose.slcs, <stem>_wing.slcs and their slice folders). Missing folders
+    /// of the path are created.
     #[arg(long, value_name = "PATH")]
     pub out: PathBuf,
     /// Template sections, mm from TP, comma-separated (default 300,600,900 and the design's
@@ -125,10 +127,71 @@ fn check_date(d: &str) -> Result<(), CliError> {
     }
 }
 
+/// The format an output path names by its extension (case-insensitive), if any.
+fn format_of_extension(out: &Path) -> Option<FormatArg> {
+    let ext = out.extension()?.to_str()?.to_ascii_lowercase();
+    FormatArg::value_variants()
+        .iter()
+        .copied()
+        .find(|f| f.to_possible_value().is_some_and(|v| v.get_name() == ext))
+}
+
+/// The name of a format on the command line (`csv`, `dxf`, `svg`, `slcs`).
+fn format_name(f: FormatArg) -> String {
+    f.to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// The format to write: `--format` when given (refused when the extension of `--out` names
+/// another format; an extension that names none is the user's choice), else the one the
+/// extension of `--out` names.
+fn choose_format(given: Option<FormatArg>, out: &Path) -> Result<FormatArg, CliError> {
+    let known: Vec<String> = FormatArg::value_variants()
+        .iter()
+        .map(|&f| format_name(f))
+        .collect();
+    match (given, format_of_extension(out)) {
+        (Some(f), Some(e)) if f != e => Err(CliError::Input(format!(
+            "--format {} contradicts --out '{}' (a .{} name): give a matching --format, or an \
+             --out ending in .{}",
+            format_name(f),
+            out.display(),
+            format_name(e),
+            format_name(f)
+        ))),
+        (Some(f), _) => Ok(f),
+        (None, Some(e)) => Ok(e),
+        (None, None) => Err(CliError::Input(format!(
+            "--out '{}': cannot tell the format from its extension; expected a name ending in \
+             .{}, or --format <{}>",
+            out.display(),
+            known.join(", ."),
+            known.join("|")
+        ))),
+    }
+}
+
+/// Creates the missing folders of `out` (the files in them are then written atomically,
+/// each through a temporary file beside it).
+fn create_parent(out: &Path) -> Result<(), CliError> {
+    match out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(d) if !d.is_dir() => std::fs::create_dir_all(d).map_err(|e| {
+            CliError::Input(format!(
+                "--out '{}': cannot create the folder '{}': {e}",
+                out.display(),
+                d.display()
+            ))
+        }),
+        _ => Ok(()),
+    }
+}
+
 /// Runs `export`.
 pub fn run(a: ExportArgs) -> CmdResult {
+    let chosen = choose_format(a.format, &a.out)?;
     let (session, base) = load_session(a.session.as_deref())?;
-    let format = match a.format {
+    let format = match chosen {
         FormatArg::Csv => ExportFormat::Csv,
         FormatArg::Dxf => ExportFormat::Dxf,
         FormatArg::Svg => ExportFormat::Svg,
@@ -173,6 +236,7 @@ pub fn run(a: ExportArgs) -> CmdResult {
         Some(name) => ReferenceChoice::Named(name.to_string()),
         None => ReferenceChoice::Session,
     };
+    create_parent(&a.out)?;
     let r = export_session(&session, &base, &reference, &opts).map_err(|e| match a.reference {
         Some(_) if e.to_string().starts_with("reference:") => CliError::Input(format!("--{e}")),
         _ => CliError::input(e),
