@@ -17,6 +17,7 @@ mod interrupt;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
+mod shell_cmd;
 mod simulate_cmd;
 mod slurm;
 mod sweep_cmd;
@@ -85,6 +86,11 @@ pub enum Command {
     /// The grinding plan of the session's design against a measured crossing (removal and
     /// missing material per section, volumes, deepest points), and the fit of the design to it.
     Grind(grind_cmd::GrindArgs),
+    /// The completion script for a shell (bash, zsh, fish, elvish, powershell) on standard
+    /// output.
+    Completions(shell_cmd::CompletionsArgs),
+    /// The manual page (roff) on standard output, or one page per command into --out.
+    Man(shell_cmd::ManArgs),
 }
 
 /// A failed command: bad input (exit 2) or an internal failure (exit 1).
@@ -157,6 +163,8 @@ where
         Command::Campaign(c) => campaign_cmd::run(c),
         Command::Export(a) => export_cmd::run(a),
         Command::Grind(a) => grind_cmd::run(a),
+        Command::Completions(a) => shell_cmd::completions(a),
+        Command::Man(a) => shell_cmd::man(a),
     };
     match result {
         Ok(out) => {
