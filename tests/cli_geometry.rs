@@ -1,7 +1,7 @@
 //! CLI tests of `frogbench geometry` and of session files given to the CLI.
 
 mod common;
-use common::{bad_input, json, measured_session, temp_dir};
+use common::{bad_input, bad_usage, json, measured_session, temp_dir};
 
 #[test]
 fn at_reports_the_contract_fields() {
@@ -91,7 +91,10 @@ fn bad_session_files_name_file_line_and_key() {
 #[test]
 fn bad_arguments() {
     bad_input(&["geometry", "--sweep", "0:10:0"], &["--sweep"]);
-    bad_input(&["geometry"], &[]);
+    bad_usage(
+        &["geometry"],
+        &["<--at <X_MM>|--sweep <FROM:TO:STEP>|--check>"],
+    );
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! keeps each run to seconds.
 
 mod common;
-use common::{bad_input, frogbench, json, temp_dir};
+use common::{bad_input, bad_usage, frogbench, json, temp_dir};
 use std::path::PathBuf;
 
 fn fast_session(dir: &std::path::Path, extra: &[(&str, &str)]) -> PathBuf {
@@ -122,7 +122,10 @@ fn optimise_bad_input() {
         &["optimise", sp, "--problem", "semi-ellipse", "--starts", "0"],
         &["--starts"],
     );
-    bad_input(&["optimise", sp, "--problem", "nope"], &["nope"]);
+    bad_usage(
+        &["optimise", sp, "--problem", "nope"],
+        &["nope", "expected semi-ellipse, bspline"],
+    );
     bad_input(
         &["optimise", "missing.toml", "--problem", "bspline"],
         &["missing.toml"],
