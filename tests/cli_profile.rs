@@ -1,7 +1,7 @@
 //! CLI tests of `frogbench profile show`: the JSON contract and bad input handling.
 
 mod common;
-use common::{bad_input, frogbench, json};
+use common::{bad_input, bad_usage, frogbench, json};
 
 #[test]
 fn s1002_flange_measures() {
@@ -83,7 +83,13 @@ fn a_bad_file_names_file_and_line() {
 
 #[test]
 fn unknown_flag_exits_2() {
-    bad_input(&["profile", "show", "S1002", "--bogus"], &["--bogus"]);
+    bad_usage(
+        &["profile", "show", "S1002", "--bogus"],
+        &[
+            "unexpected argument '--bogus'",
+            "Usage: frogbench profile show",
+        ],
+    );
 }
 
 #[test]
