@@ -1,5 +1,6 @@
 //! The headless command-line interface: each part of the engine as a subcommand with human
-//! or JSON output. Exit codes: 0 success, 2 bad input (one-line message), 1 internal failure.
+//! or JSON output. Exit codes: 0 success, 2 bad input (a one-line message; a command line that
+//! clap refuses gets clap's whole message, usage line included), 1 internal failure.
 
 mod bench_cmd;
 mod campaign_cmd;
@@ -16,6 +17,7 @@ mod interrupt;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
+mod shell_cmd;
 mod simulate_cmd;
 mod slurm;
 mod sweep_cmd;
@@ -84,6 +86,11 @@ pub enum Command {
     /// The grinding plan of the session's design against a measured crossing (removal and
     /// missing material per section, volumes, deepest points), and the fit of the design to it.
     Grind(grind_cmd::GrindArgs),
+    /// The completion script for a shell (bash, zsh, fish, elvish, powershell) on standard
+    /// output.
+    Completions(shell_cmd::CompletionsArgs),
+    /// The manual page (roff) on standard output, or one page per command into --out.
+    Man(shell_cmd::ManArgs),
 }
 
 /// A failed command: bad input (exit 2) or an internal failure (exit 1).
@@ -132,12 +139,7 @@ where
                 let _ = e.print();
                 return ExitCode::from(2);
             }
-            let text = e.render().to_string();
-            let first = text.lines().next().unwrap_or("error: bad arguments");
-            eprintln!(
-                "frogbench: {} (see --help)",
-                first.trim_start_matches("error: ")
-            );
+            eprint!("{}", usage_error(&e.render().to_string()));
             return ExitCode::from(2);
         }
     };
@@ -161,6 +163,8 @@ where
         Command::Campaign(c) => campaign_cmd::run(c),
         Command::Export(a) => export_cmd::run(a),
         Command::Grind(a) => grind_cmd::run(a),
+        Command::Completions(a) => shell_cmd::completions(a),
+        Command::Man(a) => shell_cmd::man(a),
     };
     match result {
         Ok(out) => {
@@ -184,6 +188,15 @@ where
 pub fn help_text() -> String {
     use clap::CommandFactory;
     Cli::command().render_help().to_string()
+}
+
+/// clap's whole message for a command line it refused (what was wrong, the missing
+/// argument's name, the possible values, a similar subcommand, the usage line and the pointer
+/// to --help), its first line under the tool's own prefix `frogbench: error: `.
+fn usage_error(clap_text: &str) -> String {
+    let body = clap_text.trim_end();
+    let body = body.strip_prefix("error: ").unwrap_or(body);
+    format!("frogbench: error: {body}\n")
 }
 
 fn one_line(s: &str) -> String {
