@@ -44,6 +44,20 @@ fn press(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, action: Action)
     }
 }
 
+/// One fine step of the selected value, alternately up and down, with the runs it asks for.
+fn step(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, up: &mut bool) {
+    press(
+        app,
+        model,
+        fe,
+        Action::Step {
+            up: *up,
+            coarse: false,
+        },
+    );
+    *up = !*up;
+}
+
 fn fe_done(fe: &mut FeRunner, r: &frogbench_engine::run::fe::FeRequest, reference: bool) -> Action {
     Action::FeRunFinished {
         generation: r.generation,
@@ -81,13 +95,7 @@ fn bench(c: &mut Criterion) {
         };
         g.bench_function(name, |b| {
             b.iter(|| {
-                press(
-                    &mut app,
-                    &model,
-                    &mut fe,
-                    Action::Step { up, coarse: false },
-                );
-                up = !up;
+                step(&mut app, &model, &mut fe, &mut up);
                 assert!(!app.result_is_stale() && !app.objectives.is_empty());
             })
         });
@@ -100,13 +108,7 @@ fn bench(c: &mut Criterion) {
     let mut up = true;
     g.bench_function("dynamic_fast", |b| {
         b.iter(|| {
-            press(
-                &mut app,
-                &models,
-                &mut fe,
-                Action::Step { up, coarse: false },
-            );
-            up = !up;
+            step(&mut app, &models, &mut fe, &mut up);
             assert!(!app.result_is_stale());
             assert_eq!(app.result.as_ref().map(|r| r.model), Some("dynamic"));
         })
@@ -122,13 +124,7 @@ fn bench(c: &mut Criterion) {
     press(&mut app, &model, &mut fe, Action::Start);
     g.bench_function("benchmark_crossing_one_thread", |b| {
         b.iter(|| {
-            press(
-                &mut app,
-                &model,
-                &mut fe,
-                Action::Step { up, coarse: false },
-            );
-            up = !up;
+            step(&mut app, &model, &mut fe, &mut up);
             assert!(!app.result_is_stale() && !app.objectives.is_empty());
         })
     });
@@ -140,8 +136,7 @@ fn bench(c: &mut Criterion) {
     let mut app = ready(&full, &mut fe, true);
     g.bench_function("dynamic_full", |b| {
         b.iter(|| {
-            press(&mut app, &full, &mut fe, Action::Step { up, coarse: false });
-            up = !up;
+            step(&mut app, &full, &mut fe, &mut up);
             assert!(!app.result_is_stale());
         })
     });
@@ -151,13 +146,7 @@ fn bench(c: &mut Criterion) {
     app.selected = app.fields().len() + 4;
     g.bench_function("fe_sleeper", |b| {
         b.iter(|| {
-            press(
-                &mut app,
-                &models,
-                &mut fe,
-                Action::Step { up, coarse: false },
-            );
-            up = !up;
+            step(&mut app, &models, &mut fe, &mut up);
             assert!(!app.fe.is_stale() && app.fe.objective().is_some());
         })
     });

@@ -224,12 +224,7 @@ pub fn read_slice_set(
         IoError::new(
             &file,
             Some(entries[k].line),
-            IoReason::Invalid(format!(
-                "slice {} (x = {:.3} mm, '{}'): {why}",
-                k + 1,
-                entries[k].x * 1e3,
-                entries[k].name
-            )),
+            IoReason::Invalid(format!("{}: {why}", entry_name(&entries, k))),
         )
     };
     check_along_x(&set, &slice_err)?;
@@ -580,6 +575,16 @@ fn detected_datum(plain: Option<(f64, f64)>) -> LateralDatum {
     }
 }
 
+/// Slice `k` of a set's layout for a message: its number from 1, position (mm) and file.
+fn entry_name(entries: &[Entry], k: usize) -> String {
+    format!(
+        "slice {} (x = {:.3} mm, '{}')",
+        k + 1,
+        entries[k].x * 1e3,
+        entries[k].name
+    )
+}
+
 /// A warning when the plain end slices put the gauge point elsewhere than the datum applied
 /// (shift `y_shift`, m), or disagree with each other.
 fn datum_warning(
@@ -588,14 +593,7 @@ fn datum_warning(
     detected: bool,
     entries: &[Entry],
 ) -> Option<String> {
-    let name = |k: usize| {
-        format!(
-            "slice {} (x = {:.3} mm, '{}')",
-            k + 1,
-            entries[k].x * 1e3,
-            entries[k].name
-        )
-    };
+    let name = |k: usize| entry_name(entries, k);
     if let [(a, (ga, _)), (b, (gb, _))] = plain {
         if (ga - gb).abs() > DATUM_TOLERANCE {
             return Some(format!(
