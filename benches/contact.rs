@@ -3,7 +3,7 @@
 //! each model, creep forces) on one and on two patches. Run with `cargo bench --bench contact`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench_engine::contact::{
+use frogbench_models::contact::{
     fastsim, kalker_coefficients, Creepage, Curvatures, FastsimOptions, Flexibilities, HertzPatch,
     MaterialPair, TractionBound,
 };
@@ -39,20 +39,20 @@ fn bench(c: &mut Criterion) {
 /// The whole evaluation of one wheel on the crossing in the transition zone, where the wheel
 /// touches wing and nose at once: search on both bodies, Hertz and FASTSIM on each patch.
 fn full_evaluation(c: &mut Criterion) {
-    use frogbench_engine::contact::model::ContactModel;
-    use frogbench_engine::contact::search::WheelPlacement;
-    use frogbench_engine::contact::search::{search, SearchSettings, SurfaceTable, DEFAULT_GRID};
-    use frogbench_engine::contact::wheel_rail::WheelRailContact;
-    use frogbench_engine::contact::WheelsetKinematics;
-    use frogbench_engine::session::Session;
+    use frogbench_models::contact::model::ContactModel;
+    use frogbench_models::contact::search::WheelPlacement;
+    use frogbench_models::contact::search::{search, SearchSettings, SurfaceTable, DEFAULT_GRID};
+    use frogbench_models::contact::wheel_rail::WheelRailContact;
+    use frogbench_models::contact::WheelsetKinematics;
+    use frogbench_study::session::Session;
 
     let s = Session::default_session();
     let base = std::path::Path::new(".");
     let wheel = SurfaceTable::from_profile(
-        &frogbench_engine::run::inputs::wheel_profile(&s, base).unwrap(),
+        &frogbench_study::run::inputs::wheel_profile(&s, base).unwrap(),
         DEFAULT_GRID,
     );
-    let geo = frogbench_engine::run::inputs::crossing_geometry(&s, base).unwrap();
+    let geo = frogbench_study::run::inputs::crossing_geometry(&s, base).unwrap();
     let mut model = WheelRailContact::new(wheel, 0.46, 0.4, 0.7175);
     model.model = ContactModel::Hertz;
     let kin = WheelsetKinematics::straight(38.9, 0.46);

@@ -3,12 +3,12 @@
 //! crossing (issue 13: <= 200 ms) and `bodies_at` on it.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench_engine::geometry::{
+use frogbench_models::geometry::{
     nose_and_wing, reference_design, BodyKind, Crossing, CrossingGeometry, MeasuredCrossing,
     MeasuredSource,
 };
-use frogbench_engine::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use frogbench_engine::profile::io::{read_slcs, ReadOptions};
+use frogbench_models::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
+use frogbench_models::profile::io::{read_slcs, ReadOptions};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -126,8 +126,8 @@ fn measured(c: &mut Criterion) {
 /// (sections every 10 mm over 0-1050 mm, lateral grid 0.1 mm), and the same after a design edit
 /// (a new crossing and its plan: what the workbench does on a key press).
 fn grind(c: &mut Criterion) {
-    use frogbench_engine::export::slcs::as_measured;
-    use frogbench_engine::geometry::{grinding_plan, GrindSettings};
+    use frogbench_models::geometry::{grinding_plan, GrindSettings};
+    use frogbench_study::export::slcs::as_measured;
     let d = reference_design("ref_1in15_bspline").unwrap();
     let cr = Crossing::new(&d).unwrap();
     let xs: Vec<f64> = (-31..=60).map(|k| k as f64 * 0.02).collect();

@@ -9,8 +9,8 @@
 //! a new one.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use frogbench_engine::optim::testproblems::*;
-use frogbench_engine::optim::{
+use frogbench_optim::testproblems::*;
+use frogbench_optim::{
     evaluate_batch, evaluations_to_accuracy, multi_start, Cobyla, DesignVariable, Evaluation, Mam,
     MamSettings, NoObserver, OptimResult, Optimiser, Problem,
 };
@@ -229,9 +229,9 @@ fn starts_to_accuracy(runs: &[OptimResult], f_star: f64, tol: f64) -> Option<usi
 /// pads + USPs the best point either method found), totals, and the optimiser's own time as a
 /// fraction of the evaluation time.
 fn elasticity_table() {
-    use frogbench_engine::optim::problems::elasticity::*;
-    use frogbench_engine::optim::problems::ModelProblem;
-    let session = frogbench_engine::session::Session::default_session();
+    use frogbench_study::problems::elasticity::*;
+    use frogbench_study::problems::ModelProblem;
+    let session = frogbench_study::session::Session::default_session();
     let o = ElasticityOptions {
         duration_s: Some(LEADING_BOGIE_DURATION_S),
     };
@@ -322,10 +322,10 @@ fn elasticity_table() {
 /// simulator per passage (what `ElasticityProblem::evaluate` does) against a kept `Simulator`
 /// whose symbolic factorisation `set_model` re-uses (what a pool of simulators would save).
 fn elasticity(c: &mut Criterion) {
-    use frogbench_engine::optim::problems::elasticity::*;
-    use frogbench_engine::track::fe::{reference_case, simulate, Simulator};
+    use frogbench_models::track::fe::{reference_case, simulate, Simulator};
+    use frogbench_study::problems::elasticity::*;
     elasticity_table();
-    let session = frogbench_engine::session::Session::default_session();
+    let session = frogbench_study::session::Session::default_session();
     let v = ElasticityVariant::HomogeneousPads;
     let p = ElasticityProblem::from_session(&session, std::path::Path::new("."), v)
         .expect("problem IV");

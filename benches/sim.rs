@@ -3,7 +3,7 @@
 //! design (rail tables, model, static equilibrium). Run with `cargo bench --bench sim`.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
-use frogbench_engine::session::{Session, VehicleKind};
+use frogbench_study::session::{Session, VehicleKind};
 use std::path::Path;
 use std::time::Duration;
 
@@ -13,7 +13,7 @@ fn passage(c: &mut Criterion) {
     for model in VehicleKind::ALL {
         let mut s = Session::default_session();
         s.vehicle.model = model;
-        let p = frogbench_engine::run::inputs::prepare(&s, Path::new(".")).unwrap();
+        let p = frogbench_study::run::inputs::prepare(&s, Path::new(".")).unwrap();
         g.bench_function(model.name(), |b| b.iter(|| black_box(p.run().unwrap())));
     }
     g.finish();
@@ -24,7 +24,7 @@ fn prepare(c: &mut Criterion) {
     g.sample_size(10).measurement_time(Duration::from_secs(3));
     let s = Session::default_session();
     g.bench_function("wheelset", |b| {
-        b.iter(|| frogbench_engine::run::inputs::prepare(black_box(&s), Path::new(".")).unwrap())
+        b.iter(|| frogbench_study::run::inputs::prepare(black_box(&s), Path::new(".")).unwrap())
     });
     g.finish();
 }

@@ -3,7 +3,7 @@
 //! after one pad edit on a kept `Simulator` (symbolic factorisation reused).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use frogbench_engine::track::fe::{load_case, simulate, FeVehicle, OneWheel, Simulator};
+use frogbench_models::track::fe::{load_case, simulate, FeVehicle, OneWheel, Simulator};
 use std::hint::black_box;
 use std::path::Path;
 

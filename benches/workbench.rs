@@ -15,11 +15,11 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use frogbench::app::{update, Action, App, Effect};
-use frogbench_engine::run::dynamic::MovingTrack;
-use frogbench_engine::run::fe::FeRunner;
-use frogbench_engine::run::quasi_static::QuasiStatic;
-use frogbench_engine::run::{Models, RunModel};
-use frogbench_engine::session::Session;
+use frogbench_study::run::dynamic::MovingTrack;
+use frogbench_study::run::fe::FeRunner;
+use frogbench_study::run::quasi_static::QuasiStatic;
+use frogbench_study::run::{Models, RunModel};
+use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -27,7 +27,7 @@ use std::sync::Arc;
 fn press(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, action: Action) {
     let mut fx = update(app, action);
     while let Some(e) = fx.pop() {
-        let design = |r: &frogbench_engine::run::RunRequest, reference| Action::RunFinished {
+        let design = |r: &frogbench_study::run::RunRequest, reference| Action::RunFinished {
             generation: r.generation,
             reference,
             result: model.run(r).map(Arc::new).map_err(|e| e.to_string()),
@@ -58,7 +58,7 @@ fn step(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, up: &mut bool) {
     *up = !*up;
 }
 
-fn fe_done(fe: &mut FeRunner, r: &frogbench_engine::run::fe::FeRequest, reference: bool) -> Action {
+fn fe_done(fe: &mut FeRunner, r: &frogbench_study::run::fe::FeRequest, reference: bool) -> Action {
     Action::FeRunFinished {
         generation: r.generation,
         reference,
@@ -116,7 +116,7 @@ fn bench(c: &mut Criterion) {
     // The measured S&C benchmark crossing (sessions/uk_crossing.toml, 148 slices): the
     // quasi-static re-run of a session that simulates a measured crossing.
     let path = PathBuf::from("sessions/uk_crossing.toml");
-    let uk = frogbench_engine::session::Session::load(&path)
+    let uk = frogbench_study::session::Session::load(&path)
         .expect("sessions/uk_crossing.toml")
         .session;
     let model = QuasiStatic { threads: 1 };

@@ -1,7 +1,7 @@
-//! The layout rules of docs/architecture.md, checked on the sources: the top-level modules of
-//! each crate import each other without cycles, and only the adapter (`run`) and the layers
-//! above it (the optimisation problems, the session export) read a `Session`. (The engine's
-//! dependencies are checked by `.ci/run` with `cargo tree`.)
+//! The layout rules of docs/architecture.md, checked on the sources: each crate depends only
+//! on the crates below it, each module of a crate uses only the layers below it (no cycles),
+//! and the models never see a session. (That the library crates depend on no UI crate is
+//! checked by `.ci/run` with `cargo tree`.)
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
@@ -130,54 +130,193 @@ fn the_crate_references_are_read_from_paths_and_groups() {
     assert!(cycles(&g).is_empty());
 }
 
+/// The layers of each crate, lowest first: a module may use only modules of lower layers of
+/// its crate (and whatever its crate depends on). Modules of one layer do not use each other.
+const LAYERS: &[(&str, &[&[&str]])] = &[
+    (
+        "crates/frogbench-models/src",
+        &[
+            &["num", "csvfile", "fsutil", "linalg", "signal"],
+            &["check", "plot"],
+            &["datafile", "memory"],
+            &["profile"],
+            &["geometry"],
+            &["contact", "vehicle", "track"],
+            &["sim"],
+            &["damage"],
+        ],
+    ),
+    (
+        "crates/frogbench-study/src",
+        &[
+            &["session"],
+            &["session_layout", "run"],
+            &["export", "problems"],
+            &["campaign"],
+        ],
+    ),
+    (
+        "crates/frogbench-jobs/src",
+        &[&["slurm", "worker"], &["optimisation"]],
+    ),
+    ("src", &[&["app"], &["ui"], &["tui"], &["cli"]]),
+];
+
+/// The crates of the workspace, lowest first, with the workspace crates each may depend on.
+const CRATES: &[(&str, &[&str])] = &[
+    ("crates/frogbench-models", &[]),
+    ("crates/frogbench-optim", &[]),
+    (
+        "crates/frogbench-study",
+        &["frogbench-models", "frogbench-optim"],
+    ),
+    ("crates/frogbench-jobs", &["frogbench-study"]),
+    (
+        ".",
+        &[
+            "frogbench-models",
+            "frogbench-optim",
+            "frogbench-study",
+            "frogbench-jobs",
+        ],
+    ),
+];
+
+/// The layer of each module of a crate's layer table.
+fn ranks(layers: &[&[&str]]) -> BTreeMap<String, usize> {
+    layers
+        .iter()
+        .enumerate()
+        .flat_map(|(k, l)| l.iter().map(move |m| (m.to_string(), k)))
+        .collect()
+}
+
+/// The imports of `g` that break the layer order `layers` (a module using one of its own or a
+/// higher layer), and the modules the table does not place.
+fn layer_violations(
+    g: &BTreeMap<String, BTreeSet<String>>,
+    layers: &[&[&str]],
+) -> (Vec<(String, String)>, Vec<String>) {
+    let rank = ranks(layers);
+    let unplaced = g
+        .keys()
+        .filter(|m| !rank.contains_key(*m))
+        .cloned()
+        .collect();
+    let mut bad = Vec::new();
+    for (m, deps) in g {
+        for d in deps {
+            if let (Some(a), Some(b)) = (rank.get(m), rank.get(d)) {
+                if b >= a {
+                    bad.push((m.clone(), d.clone()));
+                }
+            }
+        }
+    }
+    (bad, unplaced)
+}
+
 #[test]
-fn the_engine_modules_import_each_other_without_cycles() {
-    let g = graph(&root().join("crates/frogbench-engine/src"));
-    assert!(g.contains_key("run") && g.contains_key("sim"), "{g:?}");
+fn every_module_uses_only_the_layers_below_it() {
+    for (src, layers) in LAYERS {
+        let g = graph(&root().join(src));
+        let (bad, unplaced) = layer_violations(&g, layers);
+        assert_eq!(
+            unplaced,
+            Vec::<String>::new(),
+            "{src}: modules without a layer"
+        );
+        assert_eq!(bad, Vec::new(), "{src}: imports against the layer order");
+    }
+}
+
+#[test]
+fn the_layer_check_finds_an_import_upwards_and_within_a_layer() {
+    let mut g = BTreeMap::new();
+    g.insert("a".to_string(), BTreeSet::new());
+    g.insert("b".to_string(), BTreeSet::from(["a".to_string()]));
+    g.insert("c".to_string(), BTreeSet::from(["b".to_string()]));
+    let layers: &[&[&str]] = &[&["a"], &["b", "c"]];
+    let (bad, unplaced) = layer_violations(&g, layers);
+    assert_eq!(bad, vec![("c".to_string(), "b".to_string())]);
+    assert!(unplaced.is_empty());
+    g.get_mut("a").unwrap().insert("c".to_string());
+    assert_eq!(layer_violations(&g, layers).0.len(), 2);
+    g.insert("d".to_string(), BTreeSet::new());
+    assert_eq!(layer_violations(&g, layers).1, vec!["d".to_string()]);
+}
+
+/// The workspace crates named in the `[dependencies]` table of `manifest`.
+fn workspace_dependencies(manifest: &str) -> BTreeSet<String> {
+    let value: toml::Value = toml::from_str(manifest).unwrap();
+    value
+        .get("dependencies")
+        .and_then(|d| d.as_table())
+        .into_iter()
+        .flat_map(|t| t.keys())
+        .filter(|k| k.starts_with("frogbench"))
+        .cloned()
+        .collect()
+}
+
+#[test]
+fn each_crate_depends_only_on_the_crates_below_it() {
+    let members: BTreeSet<String> = CRATES.iter().map(|(d, _)| d.to_string()).collect();
+    let top: toml::Value =
+        toml::from_str(&std::fs::read_to_string(root().join("Cargo.toml")).unwrap()).unwrap();
+    let listed: BTreeSet<String> = top["workspace"]["members"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m.as_str().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        listed, members,
+        "the workspace's members and the table differ"
+    );
+    for (dir, allowed) in CRATES {
+        let text = std::fs::read_to_string(root().join(dir).join("Cargo.toml")).unwrap();
+        let deps = workspace_dependencies(&text);
+        let extra: Vec<_> = deps
+            .iter()
+            .filter(|d| !allowed.contains(&d.as_str()))
+            .collect();
+        assert!(extra.is_empty(), "{dir} depends on {extra:?}");
+    }
+}
+
+#[test]
+fn the_modules_of_every_crate_import_each_other_without_cycles() {
+    for (src, _) in LAYERS {
+        let g = graph(&root().join(src));
+        assert_eq!(cycles(&g), Vec::new(), "module cycles in {src}: {g:#?}");
+    }
+    let g = graph(&root().join("crates/frogbench-optim/src"));
+    assert!(g.contains_key("mam") && g.contains_key("robust"), "{g:?}");
     assert_eq!(
         cycles(&g),
         Vec::new(),
-        "module cycles in the engine: {g:#?}"
+        "module cycles in the optimiser: {g:#?}"
     );
 }
 
 #[test]
-fn the_workbench_and_cli_modules_import_each_other_without_cycles() {
-    let g = graph(&root().join("src"));
-    assert!(g.contains_key("app") && g.contains_key("tui"), "{g:?}");
-    assert_eq!(cycles(&g), Vec::new(), "module cycles in frogbench: {g:#?}");
-    // `app` is pure state and actions; `ui` draws it: neither reaches up to the terminal.
-    for m in ["app", "ui"] {
-        let bad: Vec<_> = g[m]
-            .iter()
-            .filter(|d| ["tui", "cli"].contains(&d.as_str()))
-            .collect();
-        assert!(bad.is_empty(), "{m} imports {bad:?}");
-    }
-}
-
-#[test]
-fn only_the_adapter_and_the_layers_above_it_read_sessions() {
-    // run/ turns a session into model inputs; the optimisation problems and the session export
-    // use it, and so do campaigns (sessions per run, above run/). Models (profile, geometry, contact, vehicle, track, sim, damage) never see one.
-    let allowed = [
-        "session",
-        "run/",
-        "optim/problems/",
-        "campaign/",
-        "export/session.rs",
-    ];
-    let src = root().join("crates/frogbench-engine/src");
+fn only_the_study_layer_reads_sessions() {
+    // The models never see a session: no model module names one. (The study layer's own
+    // modules all may; the crate boundary keeps the models from reaching it.)
+    let src = root().join("crates/frogbench-models/src");
     let mut offenders = Vec::new();
     for (rel, text) in sources(&src) {
-        if allowed.iter().any(|a| rel.starts_with(a)) {
-            continue;
-        }
-        if let Some(code) = code(&rel, &text) {
-            if crate_refs(&code).contains("session") {
-                offenders.push(rel);
-            }
+        if text.contains("Session")
+            || text.contains("session::")
+            || text.contains("frogbench_study")
+        {
+            offenders.push(rel);
         }
     }
-    assert_eq!(offenders, Vec::<String>::new(), "these read sessions");
+    assert_eq!(
+        offenders,
+        Vec::<String>::new(),
+        "these models name a session"
+    );
 }

@@ -3,8 +3,8 @@
 
 mod common;
 use common::{bad_input, bad_usage, frogbench, json, measured_session, temp_dir};
-use frogbench_engine::export::dxf::read_dxf;
-use frogbench_engine::profile::io::{read_profile, Placement, ReadOptions};
+use frogbench_models::profile::io::{read_profile, Placement, ReadOptions};
+use frogbench_study::export::dxf::read_dxf;
 
 fn s(p: &std::path::Path) -> &str {
     p.to_str().unwrap()
@@ -132,7 +132,7 @@ fn slcs_export_is_usable_as_the_measured_crossing_of_a_session() {
         .all(|f| std::path::Path::new(f["path"].as_str().unwrap()).exists()));
     // A session using the two slice sets as its crossing: the nose top at section III is
     // the parametric design's (-5 mm), the flangeway 42 mm (cli_geometry's values).
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         &format!(
             "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [\
@@ -349,7 +349,7 @@ fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous
     assert_eq!(folders(), ["frog_nose.v2", "frog_wing.v2"]);
     for set in ["frog_nose.slcs", "frog_wing.slcs"] {
         let p = d.join(set);
-        frogbench_engine::profile::io::read_slcs(&p, &ReadOptions::default())
+        frogbench_models::profile::io::read_slcs(&p, &ReadOptions::default())
             .unwrap_or_else(|e| panic!("{set} does not load: {e}"));
     }
 }

@@ -46,7 +46,7 @@ fn measured_crossing_from_slcs_files() {
     // nose rises along x, so its top at +100 mm is above its top at -100 mm.
     let d = temp_dir("measured");
     let root = env!("CARGO_MANIFEST_DIR");
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         &format!(
             "rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{{ path = \"{root}/profiles/measured/cross_nose.slcs\", body = \"nose_rail\" }}]"
@@ -67,7 +67,7 @@ fn bad_session_files_name_file_line_and_key() {
     let d = temp_dir("badsession");
     let f = d.join("s.toml");
     let text =
-        frogbench_engine::session::DEFAULT_TOML.replacen("friction = 0.4", "friction = \"x\"", 1);
+        frogbench_study::session::DEFAULT_TOML.replacen("friction = 0.4", "friction = \"x\"", 1);
     std::fs::write(&f, &text).unwrap();
     let line = text
         .lines()
@@ -79,7 +79,7 @@ fn bad_session_files_name_file_line_and_key() {
         &["geometry", p, "--at", "0"],
         &[&format!("{p}:{line}"), "run.friction"],
     );
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 20.0", 1);
+    let text = frogbench_study::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 20.0", 1);
     std::fs::write(&f, &text).unwrap();
     bad_input(&["geometry", p, "--check"], &["h_mm", "20"]);
     bad_input(
@@ -228,7 +228,7 @@ fn a_measured_crossing_drives_the_fe_track_through_its_vdbwn() {
     let case = format!("{}{}{}", &case[..start], traj, &case[end..]);
     let case_path = d.join("case.toml");
     std::fs::write(&case_path, case).unwrap();
-    let session = frogbench_engine::session::DEFAULT_TOML;
+    let session = frogbench_study::session::DEFAULT_TOML;
     let with_case = session.replacen(
         "fe_case = \"\"",
         &format!("fe_case = \"{}\"", case_path.display()),
@@ -286,7 +286,7 @@ fn the_1in9_25_56e1_design_on_a_56e1_session_is_feasible() {
     for t in ["control_x_mm", "nose_height_mm", "wing_raise_mm", "nose"] {
         design = design.replace(&format!("\n[{t}]\n"), &format!("\n[crossing.{t}]\n"));
     }
-    let base = frogbench_engine::session::DEFAULT_TOML;
+    let base = frogbench_study::session::DEFAULT_TOML;
     let head = &base[..base.find("\n[crossing]\n").unwrap()];
     assert!(head.contains("rail = { library = \"54E1\" }"));
     let text = format!(

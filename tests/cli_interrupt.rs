@@ -97,7 +97,7 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
         "no start after the signal ({cores} cores): {out}"
     );
     assert!(v["best_objective"].as_f64().unwrap().is_finite());
-    let s = frogbench_engine::session::Session::load(&save)
+    let s = frogbench_study::session::Session::load(&save)
         .unwrap()
         .session;
     assert_eq!(s.history.len(), 1);

@@ -6,7 +6,7 @@ use common::{bad_input, temp_dir};
 
 /// The default session with `from` replaced by `to`, written to a fresh folder.
 fn session_with(tag: &str, from: &str, to: &str) -> String {
-    let text = frogbench_engine::session::DEFAULT_TOML;
+    let text = frogbench_study::session::DEFAULT_TOML;
     assert!(text.contains(from), "test setup: {from}");
     let p = temp_dir(tag).join("s.toml");
     std::fs::write(&p, text.replacen(from, to, 1)).unwrap();
@@ -49,7 +49,7 @@ fn huge_session_values_are_refused_before_any_run() {
 #[test]
 fn a_passage_over_the_budget_is_refused_with_the_figure() {
     // Within every range, but 1 km at 1 km/h sampled at 1 MHz: 3.6e9 samples.
-    let text = frogbench_engine::session::DEFAULT_TOML
+    let text = frogbench_study::session::DEFAULT_TOML
         .replacen("speed_kmh = 140.0", "speed_kmh = 1.0", 1)
         .replacen("x_end_m = 30.0", "x_end_m = 1000.0", 1)
         .replacen("output_rate_hz = 5000.0", "output_rate_hz = 1e6", 1)
@@ -158,7 +158,7 @@ fn two_sets_of_the_same_body_are_refused() {
 
 #[test]
 fn missing_data_files_name_their_key() {
-    let text = frogbench_engine::session::DEFAULT_TOML;
+    let text = frogbench_study::session::DEFAULT_TOML;
     let vehicle = text.replacen(
         "model = \"wheelset\"\nfile = \"\"",
         "model = \"wheelset\"\nfile = \"nope.toml\"",

@@ -7,7 +7,7 @@ use common::{bad_input, bad_usage, frogbench, json, temp_dir};
 use std::path::PathBuf;
 
 fn fast_session(dir: &std::path::Path, extra: &[(&str, &str)]) -> PathBuf {
-    let mut text = frogbench_engine::session::DEFAULT_TOML
+    let mut text = frogbench_study::session::DEFAULT_TOML
         .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
         .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1);
     for (a, b) in extra {
@@ -80,20 +80,20 @@ fn optimise_json_contract_history_save_and_plot() {
     assert!(it["points"][0]["constraints"].as_array().unwrap().len() == 7);
     assert_eq!(it["move_limits_lower"].as_array().unwrap().len(), 4);
     // The saved session: the best design and the history, loadable.
-    let saved = frogbench_engine::session::Session::load(&out)
+    let saved = frogbench_study::session::Session::load(&out)
         .unwrap()
         .session;
     assert_eq!(saved.history.len(), 1);
     assert_eq!(saved.history[0]["kind"].as_str(), Some("optimise"));
     assert_eq!(saved.history[0]["problem"].as_str(), Some("semi-ellipse"));
     match saved.crossing.nose {
-        frogbench_engine::geometry::NoseSection::SemiEllipse { a1_mm, .. } => {
+        frogbench_models::geometry::NoseSection::SemiEllipse { a1_mm, .. } => {
             assert!((a1_mm - x[0]["value"].as_f64().unwrap()).abs() < 1e-5)
         }
         other => panic!("{other:?}"),
     }
     let runs = saved.history[0]["runs"].as_array().unwrap();
-    let replay: frogbench_engine::optim::History = runs[0].clone().try_into().unwrap();
+    let replay: frogbench_optim::History = runs[0].clone().try_into().unwrap();
     assert_eq!(
         replay.iterations.len() as u64,
         v["iterations"].as_u64().unwrap()
@@ -186,15 +186,13 @@ fn pareto_and_doe_json_and_plots() {
         saved.to_str().unwrap(),
     ]);
     // The saved session keeps the design and holds the sweep as a history entry.
-    let s2 = frogbench_engine::session::Session::load(&saved)
+    let s2 = frogbench_study::session::Session::load(&saved)
         .unwrap()
         .session;
-    let s1 = frogbench_engine::session::Session::load(&s)
-        .unwrap()
-        .session;
+    let s1 = frogbench_study::session::Session::load(&s).unwrap().session;
     assert_eq!(s2.crossing, s1.crossing);
-    let e = frogbench_engine::optim::problems::HistoryEntry::from_table(s2.history.last().unwrap())
-        .unwrap();
+    let e =
+        frogbench_study::problems::HistoryEntry::from_table(s2.history.last().unwrap()).unwrap();
     assert_eq!(e.kind, "pareto");
     let rec = e.sweep.expect("the sweep");
     assert_eq!(rec.sweep.points.len(), 2);
@@ -256,7 +254,7 @@ fn optimise_elasticity_homogeneous_pads_improves_and_saves_the_pads() {
     assert_eq!(kp["unit"], "MN/m");
     let kp = kp["value"].as_f64().unwrap();
     assert!(kp < 3000.0, "{kp}");
-    let saved = frogbench_engine::session::Session::load(&out)
+    let saved = frogbench_study::session::Session::load(&out)
         .unwrap()
         .session;
     assert_eq!(saved.track.fe_sleepers.len(), 11);

@@ -50,7 +50,7 @@ fn a_modified_design_is_normalised_by_its_reference() {
     // against the automatically chosen reference ref_1in15_bspline exceeds 1 (measured
     // 1.189, W/W* 1.396). The pressure falls slightly instead (S/S* 0.982): the raised nose
     // takes the wheel where Paper D's sections are round (docs/thesis.md, passage_tests.rs).
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 10.0", 1);
+    let text = frogbench_study::session::DEFAULT_TOML.replacen("h_mm = 9.0", "h_mm = 10.0", 1);
     let path = temp("raised.toml");
     std::fs::write(&path, text).unwrap();
     let v = json(&["simulate", path.to_str().unwrap(), "--json"]);
@@ -87,7 +87,7 @@ fn bad_input_is_reported_in_one_line() {
     let (code, _, err) = frogbench(&["simulate", "no/such/session.toml"]);
     assert_eq!(code, 2);
     assert_eq!(err.trim().lines().count(), 1, "{err}");
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "reference_design = \"auto\"",
         "reference_design = \"ref_nowhere\"",
         1,
@@ -113,7 +113,7 @@ fn the_reference_is_built_by_the_sessions_construction_rules() {
     // The shipped reference design with PCHIP heights along x: its reference is the shipped
     // design built by the same rules, i.e. itself (objective 1), not the thesis' construction
     // of the shipped file (against which PCHIP's higher nose would score about 1.1).
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "interpolation = \"thesis\"",
         "interpolation = \"pchip\"",
         1,

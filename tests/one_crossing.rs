@@ -6,7 +6,7 @@
 mod common;
 use common::{bad_input, frogbench, json, short_session_toml, temp_dir};
 use frogbench::app::{simulated, update, Action, App, Effect};
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 
 /// Where the nose is compared, mm from TP.

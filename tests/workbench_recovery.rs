@@ -8,7 +8,7 @@
 mod common;
 
 use common::tmux::{done, h_mm, recovery_files, tmux_missing, wait_until, workspace, Tmux};
-use frogbench_engine::session::{Session, DEFAULT_TOML};
+use frogbench_study::session::{Session, DEFAULT_TOML};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -196,7 +196,7 @@ fn external_edits_and_saves_over_a_changed_file_ask_and_keep_the_edits() {
     let edit_file = |from: &str, to: &str| {
         let text = std::fs::read_to_string(&work).unwrap();
         assert!(text.contains(from), "{from} not in the file");
-        frogbench_engine::fsutil::atomic_write(&work, text.replace(from, to).as_bytes()).unwrap();
+        frogbench_models::fsutil::atomic_write(&work, text.replace(from, to).as_bytes()).unwrap();
     };
     // An external edit while h is edited: asked; k keeps the edit, s then overwrites.
     t.keys(&["L"]);

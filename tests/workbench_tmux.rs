@@ -8,7 +8,7 @@
 mod common;
 
 use common::tmux::{done, h_mm, recovery_files, tmux_missing, workspace, Tmux};
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
@@ -109,7 +109,7 @@ fn an_external_edit_reloads_and_an_invalid_one_is_rejected() {
     let text = std::fs::read_to_string(&file).unwrap();
     let edited = text.replace("h_mm = 9.0", "h_mm = 12.0");
     assert_ne!(edited, text);
-    frogbench_engine::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
+    frogbench_models::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
     let s = t.wait("the reload", |s| {
         s.contains("reloaded") && s.contains("12.00")
     });
@@ -196,8 +196,7 @@ fn run_an_optimisation_in_the_view_store_it_apply_it_and_stop_another() {
     t.wait_saved();
     let saved = Session::load(&file).unwrap().session;
     assert_eq!(saved.history.len(), 1);
-    let entry =
-        frogbench_engine::optim::problems::HistoryEntry::from_table(&saved.history[0]).unwrap();
+    let entry = frogbench_study::problems::HistoryEntry::from_table(&saved.history[0]).unwrap();
     assert_eq!(
         (entry.problem.as_str(), entry.starts),
         ("elasticity-pads", 3)

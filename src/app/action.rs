@@ -3,12 +3,12 @@
 
 use super::export::ExportRequest;
 use super::recover::{FileStamp, Recovered};
-use frogbench_engine::optim::problems::{OptimiseRequest, Optimised};
-use frogbench_engine::optim::{History, IterationRecord};
-use frogbench_engine::run::fe::{FePanel, FeRequest};
-use frogbench_engine::run::{RunRequest, RunResult};
-use frogbench_engine::session::Session;
-use frogbench_engine::track::fe::FeRunResult;
+use frogbench_models::track::fe::FeRunResult;
+use frogbench_optim::{History, IterationRecord};
+use frogbench_study::problems::{OptimiseRequest, Optimised};
+use frogbench_study::run::fe::{FePanel, FeRequest};
+use frogbench_study::run::{RunRequest, RunResult};
+use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -154,11 +154,11 @@ pub enum Action {
     /// [`Effect::ReadGrindFrom`]).
     GrindFromRead {
         /// The slice sets that were read.
-        source: Vec<frogbench_engine::session::ProfileRef>,
+        source: Vec<frogbench_study::session::ProfileRef>,
         /// The crossing with what was detected per slice set, or why it could not be read.
         result: Result<
             (
-                Arc<frogbench_engine::geometry::MeasuredCrossing>,
+                Arc<frogbench_models::geometry::MeasuredCrossing>,
                 Vec<String>,
             ),
             String,
@@ -168,9 +168,9 @@ pub enum Action {
     /// [`Effect::ReadMeasuredCrossing`]).
     MeasuredCrossingRead {
         /// The slice sets that were read.
-        source: Vec<frogbench_engine::session::ProfileRef>,
+        source: Vec<frogbench_study::session::ProfileRef>,
         /// The crossing, or why it could not be read.
-        result: Result<Arc<frogbench_engine::geometry::MeasuredCrossing>, String>,
+        result: Result<Arc<frogbench_models::geometry::MeasuredCrossing>, String>,
     },
     /// A history file was read (answer to [`Effect::ReadHistory`]).
     HistoryRead {

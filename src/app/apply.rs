@@ -3,8 +3,8 @@
 //! FE track's per-sleeper pads and USPs of problem IV.
 
 use super::{fields, App, Level, View};
-use frogbench_engine::optim::problems::elasticity::{apply_groups, ElasticityVariant};
-use frogbench_engine::optim::problems::nose::{NoseDesign, NoseFamily};
+use frogbench_study::problems::elasticity::{apply_groups, ElasticityVariant};
+use frogbench_study::problems::nose::{NoseDesign, NoseFamily};
 
 /// Applies the selected iteration's (or weight pair's) best point, one undo step: problem IV's
 /// pads and USPs to the FE sleepers (track view); nose variables to the design (design view),

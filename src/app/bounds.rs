@@ -45,7 +45,7 @@ impl Bounds {
 
     /// The bounds as shown: `[5, 14]`, `> 0`, `>= 0`.
     pub fn text(&self) -> String {
-        let n = frogbench_engine::check::show;
+        let n = frogbench_models::check::show;
         match (self.lower_open, self.upper == f64::MAX) {
             (true, true) => format!("> {}", n(self.lower)),
             (false, true) => format!(">= {}", n(self.lower)),
@@ -57,7 +57,7 @@ impl Bounds {
 
 /// The bounds of the field with session key `key` (every key of [`super::FIELDS`]).
 pub fn of_key(key: &str) -> Bounds {
-    if let Some((lo, hi)) = frogbench_engine::session::physical_range(key) {
+    if let Some((lo, hi)) = frogbench_study::session::physical_range(key) {
         // The loader's own table: the same bounds by construction.
         return Bounds::closed(lo, hi);
     }
@@ -87,7 +87,7 @@ pub fn typed(f: &Field, v: f64) -> Result<f64, String> {
     } else {
         Err(format!(
             "{} is outside the bounds {} {}",
-            frogbench_engine::check::show(v),
+            frogbench_models::check::show(v),
             b.text(),
             f.unit
         )

@@ -4,14 +4,14 @@
 
 use super::update::Effect;
 use super::{App, Level, Prompt};
-use frogbench_engine::export::{fmt_mm, ExportFormat, SessionExport};
-use frogbench_engine::geometry::GrindPlan;
-use frogbench_engine::session::Session;
+use frogbench_models::geometry::GrindPlan;
+use frogbench_study::export::{fmt_mm, ExportFormat, SessionExport};
+use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 /// The grinding plan written beside the templates: its CSV and SVG exactly as
-/// `frogbench grind --csv/--svg` writes them (`frogbench_engine::run::grind::plan_csv`,
+/// `frogbench grind --csv/--svg` writes them (`frogbench_study::run::grind::plan_csv`,
 /// `plan_svg_text`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct GrindExport {
@@ -55,7 +55,7 @@ pub struct ExportRequest {
     /// The output file (DXF, SVG) or the name the files are made from (CSV, `.slcs`).
     pub out: PathBuf,
     /// Template sections, mm from TP: the design view's sections (chosen with `c`); empty:
-    /// the engine's default sections (`frogbench_engine::export::default_sections`). Not used
+    /// the engine's default sections (`frogbench_study::export::default_sections`). Not used
     /// by `.slcs`, which samples the whole crossing.
     pub sections_mm: Vec<f64>,
     /// The design's name in the file headers: the session file's stem (or the session's name).

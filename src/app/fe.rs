@@ -3,10 +3,10 @@
 //! (latest wins, like the design runs) and their results against the unedited case.
 
 use super::{App, Effect, RunStatus};
-use frogbench_engine::run::fe::{unedited, FePanel, FeRequest};
-use frogbench_engine::run::wheel_input::design_key;
-use frogbench_engine::session::{FeWheelInput, Session, SleeperEdit};
-use frogbench_engine::track::fe::FeRunResult;
+use frogbench_models::track::fe::FeRunResult;
+use frogbench_study::run::fe::{unedited, FePanel, FeRequest};
+use frogbench_study::run::wheel_input::design_key;
+use frogbench_study::session::{FeWheelInput, Session, SleeperEdit};
 use std::sync::Arc;
 
 /// A column of the sleeper table that can be edited.

@@ -2,8 +2,8 @@
 //! write them on a session. Views list their fields from here; the help and the status line
 //! name them by their session key.
 
-use frogbench_engine::geometry::NoseSection;
-use frogbench_engine::session::Session;
+use frogbench_models::geometry::NoseSection;
+use frogbench_study::session::Session;
 
 /// Which view a field belongs to.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

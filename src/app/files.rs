@@ -86,7 +86,7 @@ pub(super) fn external_edit(app: &mut App, l: Loaded) -> Vec<Effect> {
 pub(super) fn saved(
     app: &mut App,
     path: std::path::PathBuf,
-    result: Result<Box<frogbench_engine::session::Session>, String>,
+    result: Result<Box<frogbench_study::session::Session>, String>,
     stamp: Option<super::FileStamp>,
 ) -> Vec<Effect> {
     match result {

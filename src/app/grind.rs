@@ -6,9 +6,9 @@
 //! cross-section overlay.
 
 use super::{Action, App, Effect};
-use frogbench_engine::geometry::grind::{section, GrindSection};
-use frogbench_engine::geometry::{grinding_plan, GrindPlan, GrindSettings, MeasuredCrossing};
-use frogbench_engine::session::{ProfileRef, Session};
+use frogbench_models::geometry::grind::{section, GrindSection};
+use frogbench_models::geometry::{grinding_plan, GrindPlan, GrindSettings, MeasuredCrossing};
+use frogbench_study::session::{ProfileRef, Session};
 use std::sync::Arc;
 
 /// The workbench's grinding state.
@@ -123,7 +123,7 @@ pub(crate) fn replan(app: &mut App) {
 
 /// The action that answers a read of the slice sets of `session`.
 pub fn read_action(session: &Session, base: &std::path::Path) -> Action {
-    let result = frogbench_engine::run::inputs::grind_from(session, base)
+    let result = frogbench_study::run::inputs::grind_from(session, base)
         .map(|(m, reports)| {
             let detected = reports
                 .iter()

@@ -3,7 +3,7 @@
 //! VDBWN), and the same numbers for every sample as a table.
 
 use super::App;
-use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
+use frogbench_models::geometry::{BodyKind, CrossingGeometry};
 
 /// The inspector's state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -44,7 +44,7 @@ pub struct Sample {
 
 /// A short name of a body for tables (`nose`, `wing`, ...).
 pub fn body_name(kind: BodyKind) -> &'static str {
-    frogbench_engine::export::kind_tag(kind)
+    frogbench_study::export::kind_tag(kind)
 }
 
 /// The values at sample `i` of the design's result (`None` without a result or beyond it).

@@ -39,11 +39,11 @@ pub use simulated::SimulatedState;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
 
-use frogbench_engine::geometry::{
+use frogbench_models::geometry::{
     check, reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS,
 };
-use frogbench_engine::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
-use frogbench_engine::session::Session;
+use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
+use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -286,7 +286,7 @@ pub fn reference_for(session: &Session) -> CrossingDesign {
         .and_then(|(n, _)| reference_design(n).ok())
         .map(|d| d.built_like(design))
         .or_else(|| {
-            frogbench_engine::run::assess::reference_of(session)
+            frogbench_study::run::assess::reference_of(session)
                 .ok()
                 .flatten()
         })
@@ -310,7 +310,7 @@ impl App {
             optim,
             grind: GrindState::default(),
             simulated: SimulatedState {
-                reading: frogbench_engine::run::inputs::simulates_measured(&session),
+                reading: frogbench_study::run::inputs::simulates_measured(&session),
                 source: simulated::source(&session),
                 ..SimulatedState::default()
             },
@@ -412,7 +412,7 @@ impl App {
         let geo = self
             .reference_crossing
             .as_deref()
-            .map(|c| c as &dyn frogbench_engine::geometry::CrossingGeometry);
+            .map(|c| c as &dyn frogbench_models::geometry::CrossingGeometry);
         let r = self.reference_result.as_deref();
         self.reference_constraints = constraints(check(&self.reference), geo, r);
     }

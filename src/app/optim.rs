@@ -2,9 +2,9 @@
 //! history files opened by path, weight sweeps among them), the running optimisation, the
 //! selected history and iteration.
 
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{ProblemKind, StartFrom, SweepRecord};
-use frogbench_engine::optim::{History, IterationRecord};
+use frogbench_optim::{History, IterationRecord};
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{ProblemKind, StartFrom, SweepRecord};
 use std::path::PathBuf;
 
 /// One history the view lists.
@@ -270,10 +270,10 @@ impl OptimState {
 pub const LIVE: &str = "running:";
 
 /// The view's entries of the session's history table `k`: one per start of an optimisation
-/// entry (`optim::problems::HistoryEntry`, written by `frogbench optimise` and the workbench),
+/// entry (`problems::HistoryEntry`, written by `frogbench optimise` and the workbench),
 /// or the table itself read as a bare `History`.
 fn session_entries(k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
-    if let Ok(e) = frogbench_engine::optim::problems::HistoryEntry::from_table(t) {
+    if let Ok(e) = frogbench_study::problems::HistoryEntry::from_table(t) {
         if let Some(sweep) = e.sweep {
             return vec![HistoryEntry {
                 source: format!("session #{} weight sweep", k + 1),
@@ -328,7 +328,7 @@ pub fn evaluations(h: &History) -> usize {
 
 /// Termination as text ("running or unknown" when absent).
 pub fn termination(h: &History) -> String {
-    use frogbench_engine::optim::Termination as T;
+    use frogbench_optim::Termination as T;
     match &h.termination {
         None => "unknown".into(),
         Some(T::Converged) => "converged".into(),
@@ -345,7 +345,7 @@ pub fn termination(h: &History) -> String {
 /// for tests.
 #[cfg(test)]
 pub(crate) fn synthetic_history() -> History {
-    use frogbench_engine::optim::{DesignVariable, PointRecord, Termination};
+    use frogbench_optim::{DesignVariable, PointRecord, Termination};
     let point = |x: [f64; 3], f: f64, g: [f64; 2]| PointRecord {
         x: x.to_vec(),
         objective: Some(f),

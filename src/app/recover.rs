@@ -6,7 +6,7 @@
 use super::keys::{Key, KeyCode};
 use super::update::{changed, recovery_text, start, Action, Effect};
 use super::{App, Level, Prompt};
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::path::PathBuf;
 
 /// What identifies the content of a session file on disk: its modification time and the

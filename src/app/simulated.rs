@@ -8,9 +8,9 @@
 //! and drawn (it is what grinding aims at); editing it says that the simulated crossing stays.
 
 use super::{Action, App, Effect, Level};
-use frogbench_engine::geometry::{Constraint, CrossingGeometry, MeasuredCrossing};
-use frogbench_engine::run::inputs::{measured_crossing, simulates_measured, SimulatedCrossing};
-use frogbench_engine::session::{ProfileRef, Session};
+use frogbench_models::geometry::{Constraint, CrossingGeometry, MeasuredCrossing};
+use frogbench_study::run::inputs::{measured_crossing, simulates_measured, SimulatedCrossing};
+use frogbench_study::session::{ProfileRef, Session};
 use std::sync::Arc;
 
 /// The workbench's simulated crossing.

@@ -1,9 +1,9 @@
 //! The update logic as pure functions: actions in, state and effects out.
 
 use super::*;
-use frogbench_engine::geometry::BodyKind;
-use frogbench_engine::geometry::NoseSection;
-use frogbench_engine::run::{BodySeries, RunResult};
+use frogbench_models::geometry::BodyKind;
+use frogbench_models::geometry::NoseSection;
+use frogbench_study::run::{BodySeries, RunResult};
 
 pub(super) fn app() -> App {
     App::new(
@@ -307,7 +307,7 @@ fn views_selection_sections_and_help() {
 #[test]
 fn the_semi_ellipse_nose_offers_its_semi_axes() {
     let mut s = Session::default_session();
-    s.crossing = frogbench_engine::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+    s.crossing = frogbench_models::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
     let a = App::new(s, None, PathBuf::from("."));
     let keys: Vec<&str> = a.fields().iter().map(|f| f.key).collect();
     assert_eq!(
@@ -341,7 +341,7 @@ fn extreme_typed_values_never_panic() {
     let semi = {
         let mut s = Session::default_session();
         s.crossing =
-            frogbench_engine::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+            frogbench_models::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
         s
     };
     for session in [Session::default_session(), semi] {

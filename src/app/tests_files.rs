@@ -193,7 +193,7 @@ fn a_failed_save_keeps_the_changes_and_says_why() {
 #[test]
 fn a_changed_profile_file_reruns_and_profile_files_are_watched() {
     let mut a = app();
-    a.session.profiles.wheel = frogbench_engine::session::ProfileRef {
+    a.session.profiles.wheel = frogbench_study::session::ProfileRef {
         library: None,
         path: Some("../profiles/w.whl".into()),
         checksum: None,
@@ -253,7 +253,7 @@ fn export_asks_for_a_path_whose_extension_is_the_format() {
     assert!(a.prompt.is_none());
     match fx.as_slice() {
         [Effect::Export(r)] => {
-            assert_eq!(r.format, frogbench_engine::export::ExportFormat::Svg);
+            assert_eq!(r.format, frogbench_study::export::ExportFormat::Svg);
             assert_eq!(r.out, PathBuf::from("exports/default.SVG"));
             assert_eq!(r.sections_mm, vec![200.0, 300.0, 600.0, 900.0]);
             assert!(r.grind.is_none());
@@ -277,7 +277,7 @@ fn export_asks_for_a_path_whose_extension_is_the_format() {
 
 #[test]
 fn export_path_formats() {
-    use frogbench_engine::export::ExportFormat as F;
+    use frogbench_study::export::ExportFormat as F;
     let f = |p: &str| export::format_of(std::path::Path::new(p));
     assert_eq!(f("a/b.csv"), Ok(F::Csv));
     assert_eq!(f("b.Dxf"), Ok(F::Dxf));

@@ -5,9 +5,9 @@
 
 use super::tests::key;
 use super::*;
-use frogbench_engine::export::slcs::as_measured;
-use frogbench_engine::geometry::{BodyKind, MeasuredCrossing, NoseSection};
-use frogbench_engine::session::ProfileRef;
+use frogbench_models::geometry::{BodyKind, MeasuredCrossing, NoseSection};
+use frogbench_study::export::slcs::as_measured;
+use frogbench_study::session::ProfileRef;
 
 /// The default design with `h_mm = h`, as a measured crossing sliced every 20 mm.
 fn measured_with_h(h: f64) -> Arc<MeasuredCrossing> {
@@ -159,7 +159,7 @@ fn export_carries_the_chosen_sections_and_the_plan() {
 /// A fresh folder holding `m_nose.slcs`, `m_wing.slcs` (the default design with h = 10 mm as
 /// slices every 10 mm) and `s.toml`, the default design grinding from them.
 fn h9_against_h10_on_disk(tag: &str) -> (PathBuf, PathBuf) {
-    use frogbench_engine::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
+    use frogbench_study::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
     let dir = std::env::temp_dir().join(format!("fb-grind-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();

@@ -3,8 +3,8 @@
 
 use super::tests::{app, key, result_of};
 use super::*;
-use frogbench_engine::geometry::BodyKind;
-use frogbench_engine::run::BodySeries;
+use frogbench_models::geometry::BodyKind;
+use frogbench_study::run::BodySeries;
 
 fn with_result(a: &mut App) {
     let n = 3;

@@ -3,8 +3,8 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_engine::geometry::NoseSection;
-use frogbench_engine::optim::problems::{ProblemKind, StartFrom};
+use frogbench_models::geometry::NoseSection;
+use frogbench_study::problems::{ProblemKind, StartFrom};
 
 fn set_h_t(a: &mut App, h: f64, t: f64) {
     if let NoseSection::BSpline { h_mm, t_mm, .. } = &mut a.session.crossing.nose {
@@ -12,7 +12,7 @@ fn set_h_t(a: &mut App, h: f64, t: f64) {
     }
 }
 
-fn started(fx: &[Effect]) -> &frogbench_engine::optim::problems::OptimiseRequest {
+fn started(fx: &[Effect]) -> &frogbench_study::problems::OptimiseRequest {
     fx.iter()
         .find_map(|e| match e {
             Effect::StartOptimisation(r) => Some(r.as_ref()),

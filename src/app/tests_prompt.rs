@@ -109,7 +109,7 @@ fn opening_or_restoring_a_session_keeps_the_time_and_the_log() {
     let mut a = app();
     update(&mut a, Action::Tick(1000.0));
     a.say(Level::Info, "before".into());
-    let mut s = frogbench_engine::session::Session::default_session();
+    let mut s = frogbench_study::session::Session::default_session();
     s.name = "restored one".into();
     update(
         &mut a,

@@ -3,8 +3,8 @@
 
 use super::tests::{app, key, runs};
 use super::*;
-use frogbench_engine::geometry::{reference_design, NoseSection};
-use frogbench_engine::session_layout::text_keeping_layout;
+use frogbench_models::geometry::{reference_design, NoseSection};
+use frogbench_study::session_layout::text_keeping_layout;
 use std::path::Path;
 
 fn recovered(file: &str, flangeway: f64) -> Recovered {
@@ -269,7 +269,7 @@ fn every_field_at_its_bounds_saves_a_session_the_loader_reads_back() {
             assert!(bounds::typed(f, v).is_ok(), "{} = {v}", f.key);
             let mut s = base.clone();
             (f.set)(&mut s, v);
-            let text = text_keeping_layout(&s, Some(frogbench_engine::session::DEFAULT_TOML), "t")
+            let text = text_keeping_layout(&s, Some(frogbench_study::session::DEFAULT_TOML), "t")
                 .unwrap_or_else(|e| panic!("{} = {v}: {e}", f.key));
             assert_eq!(Session::parse(&text, "t").unwrap(), s, "{} = {v}", f.key);
             tried += 1;

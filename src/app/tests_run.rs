@@ -4,11 +4,9 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{
-    HistoryEntry as Entry, OptimiseRequest, Optimised, ProblemKind,
-};
-use frogbench_engine::optim::{DesignVariable, History, IterationRecord};
+use frogbench_optim::{DesignVariable, History, IterationRecord};
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{HistoryEntry as Entry, OptimiseRequest, Optimised, ProblemKind};
 
 fn started(fx: &[Effect]) -> Option<&OptimiseRequest> {
     fx.iter().find_map(|e| match e {
@@ -191,7 +189,7 @@ fn a_finished_run_becomes_a_session_history_whose_best_applies_in_mm() {
     key(&mut a, Key::ch('k'));
     key(&mut a, Key::ch('a'));
     match a.session.crossing.nose {
-        frogbench_engine::geometry::NoseSection::BSpline {
+        frogbench_models::geometry::NoseSection::BSpline {
             h_mm, t_mm, lambda, ..
         } => {
             assert!((h_mm - 10.0).abs() < 1e-9 && (t_mm - 2.5).abs() < 1e-9);
@@ -261,7 +259,7 @@ fn an_elasticity_history_applies_its_pads_to_the_fe_sleepers() {
 /// The default session with a stored weight sweep of problem I (semi-ellipse variables in m):
 /// three pairs, the first two in the compromise set.
 fn with_sweep() -> App {
-    use frogbench_engine::optim::{SweepPoint, WeightSweep};
+    use frogbench_optim::{SweepPoint, WeightSweep};
     let point = |w1: f64, x: [f64; 4], o: [f64; 2], feasible| SweepPoint {
         weights: [w1, 1.0 - w1],
         x: x.to_vec(),
@@ -271,7 +269,7 @@ fn with_sweep() -> App {
         evaluations: 50,
     };
     let mm = |v: f64| v / 1e3;
-    let rec = frogbench_engine::optim::problems::SweepRecord {
+    let rec = frogbench_study::problems::SweepRecord {
         objectives: ["S/S*".into(), "W/W*".into()],
         variables: ["a1", "b1", "a2", "b2"]
             .iter()
@@ -338,12 +336,12 @@ fn a_weight_sweep_is_one_entry_whose_pairs_step_and_apply_to_a_semi_ellipse_nose
     // The default session's nose is a B-spline: the semi-ellipse pair replaces the section.
     assert!(matches!(
         a.session.crossing.nose,
-        frogbench_engine::geometry::NoseSection::BSpline { .. }
+        frogbench_models::geometry::NoseSection::BSpline { .. }
     ));
     key(&mut a, Key::ch('a'));
     assert_eq!(a.view, View::Design);
     match a.session.crossing.nose {
-        frogbench_engine::geometry::NoseSection::SemiEllipse {
+        frogbench_models::geometry::NoseSection::SemiEllipse {
             a1_mm,
             b1_mm,
             a2_mm,
@@ -358,6 +356,6 @@ fn a_weight_sweep_is_one_entry_whose_pairs_step_and_apply_to_a_semi_ellipse_nose
     key(&mut a, Key::ch('u'));
     assert!(matches!(
         a.session.crossing.nose,
-        frogbench_engine::geometry::NoseSection::BSpline { .. }
+        frogbench_models::geometry::NoseSection::BSpline { .. }
     ));
 }

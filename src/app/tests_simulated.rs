@@ -3,9 +3,9 @@
 //! reference stays parametric; a design edit of a measured session says what it changes.
 
 use super::*;
-use frogbench_engine::geometry::{check_geometry, CrossingGeometry};
-use frogbench_engine::run::inputs::{measured_crossing, simulated_crossing};
-use frogbench_engine::session::ProfileRef;
+use frogbench_models::geometry::{check_geometry, CrossingGeometry};
+use frogbench_study::run::inputs::{measured_crossing, simulated_crossing};
+use frogbench_study::session::ProfileRef;
 
 /// The default session simulating the testbank's one-polyline crossing (`cross+wing.slcs`,
 /// lateral datum at the gauge point).
@@ -19,7 +19,7 @@ fn measured_session() -> Session {
             )
             .into(),
         ),
-        datum: Some(frogbench_engine::profile::io::measured::DatumKind::GaugePoint),
+        datum: Some(frogbench_models::profile::io::measured::DatumKind::GaugePoint),
         ..ProfileRef::default()
     }];
     s
@@ -133,17 +133,17 @@ fn a_parametric_session_shows_its_designs_constraints() {
         .any(|e| matches!(e, Effect::ReadMeasuredCrossing { .. })));
     assert_eq!(
         values(&a.constraints),
-        values(&frogbench_engine::geometry::check(&s.crossing))
+        values(&frogbench_models::geometry::check(&s.crossing))
     );
     // A design edit changes the constraints shown, and says nothing about a measured crossing.
     super::tests::key(&mut a, Key::ch('+'));
     assert_eq!(
         values(&a.constraints),
-        values(&frogbench_engine::geometry::check(&a.session.crossing))
+        values(&frogbench_models::geometry::check(&a.session.crossing))
     );
     assert_ne!(
         values(&a.constraints),
-        values(&frogbench_engine::geometry::check(&s.crossing))
+        values(&frogbench_models::geometry::check(&s.crossing))
     );
     let said = a.message.as_ref().map(|m| m.1.clone()).unwrap_or_default();
     assert!(!said.contains("measured"), "{said}");

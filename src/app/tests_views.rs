@@ -3,9 +3,9 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_engine::run::fe::{FePanel, FeRequest, FeRunner};
-use frogbench_engine::run::ModelKind;
-use frogbench_engine::session::SleeperEdit;
+use frogbench_study::run::fe::{FePanel, FeRequest, FeRunner};
+use frogbench_study::run::ModelKind;
+use frogbench_study::session::SleeperEdit;
 
 fn fe_runs(fx: &[Effect]) -> Vec<(u64, bool)> {
     fx.iter()
@@ -182,7 +182,7 @@ fn pads_stay_positive_and_a_pad_back_at_the_case_value_is_no_edit() {
     assert!(edits(&a).is_empty());
 }
 
-fn fe_result(session: &Session) -> Arc<frogbench_engine::track::fe::FeRunResult> {
+fn fe_result(session: &Session) -> Arc<frogbench_models::track::fe::FeRunResult> {
     let req = FeRequest {
         generation: 0,
         session: session.clone(),
@@ -267,7 +267,7 @@ fn the_model_switch_reruns_both_with_the_dynamic_model_and_ignores_late_results(
     // The FE model does not depend on it and is not re-run.
     assert!(fe_runs(&fx).is_empty());
     // A quasi-static answer to the earlier request is ignored.
-    let old = frogbench_engine::run::RunResult {
+    let old = frogbench_study::run::RunResult {
         generation: g,
         model: "quasi-static",
         x: vec![],
@@ -342,7 +342,7 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     assert_eq!(super::tests::runs(&fx).len(), 1);
     assert_eq!(a.view, View::Design);
     match a.session.crossing.nose {
-        frogbench_engine::geometry::NoseSection::BSpline {
+        frogbench_models::geometry::NoseSection::BSpline {
             h_mm, t_mm, lambda, ..
         } => assert_eq!((h_mm, t_mm, lambda), (10.0, 2.5, 0.4)),
         _ => panic!("B-spline nose expected"),
@@ -434,7 +434,7 @@ fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
     // step, the reference re-run because its wheel changed, the old reference dropped); with
     // the design input a design edit re-runs the FE track and its reference, with the case
     // input it does not (the first test above).
-    use frogbench_engine::session::FeWheelInput;
+    use frogbench_study::session::FeWheelInput;
     let mut a = app();
     update(&mut a, Action::Start);
     a.fe.reference = Some(Arc::new(

@@ -2,9 +2,9 @@
 
 pub use super::action::{Action, Effect, Loaded};
 use super::{fe, fields, App, Level, Prompt, RunStatus, Target, View};
-use frogbench_engine::fsutil::resolve;
-use frogbench_engine::run::{RunRequest, RunResult};
-use frogbench_engine::session::Session;
+use frogbench_models::fsutil::resolve;
+use frogbench_study::run::{RunRequest, RunResult};
+use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -143,7 +143,7 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::ToggleWheelInput => {
-            use frogbench_engine::session::FeWheelInput as W;
+            use frogbench_study::session::FeWheelInput as W;
             let fx = edit(app, |s| {
                 s.track.fe_wheel_input = match s.track.fe_wheel_input {
                     W::Case => W::Design,

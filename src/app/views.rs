@@ -3,8 +3,8 @@
 use super::optim::Running;
 use super::update::{Action, Effect};
 use super::{fe, App, Level, Prompt, View};
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{
     has_session_point, OptimiseRequest, Optimised, ProblemKind, StartFrom,
 };
 
@@ -177,9 +177,9 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::HistoryRead { path, result } => {
-            match result.and_then(|t| {
-                frogbench_engine::optim::History::from_toml(&t).map_err(|e| e.to_string())
-            }) {
+            match result
+                .and_then(|t| frogbench_optim::History::from_toml(&t).map_err(|e| e.to_string()))
+            {
                 Ok(h) => {
                     app.say(Level::Info, format!("opened history {}", path.display()));
                     app.optim.add_file(path, h);

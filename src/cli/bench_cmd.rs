@@ -3,8 +3,8 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::session::VehicleKind;
-use frogbench_engine::sim::SimError;
+use frogbench_models::sim::SimError;
+use frogbench_study::session::VehicleKind;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write;
@@ -66,7 +66,7 @@ pub fn run(a: BenchArgs) -> CmdResult {
         let mut s = session.clone();
         s.vehicle.model = model.parse().map_err(CliError::Input)?;
         let t = Instant::now();
-        let p = frogbench_engine::run::inputs::prepare(&s, &base).map_err(sim_error)?;
+        let p = frogbench_study::run::inputs::prepare(&s, &base).map_err(sim_error)?;
         let prepare_ms = t.elapsed().as_secs_f64() * 1e3;
         // One untimed warm-up passage.
         let first = p.run().map_err(sim_error)?;

@@ -7,8 +7,8 @@
 use super::interrupt::Interrupt;
 use super::{to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
-use frogbench_engine::campaign::runs::{local_shards, shard_range};
-use frogbench_engine::campaign::{
+use frogbench_study::campaign::runs::{local_shards, shard_range};
+use frogbench_study::campaign::{
     collect, run_shard, scan, status, Campaign, CampaignError, Collected, Executor, Row, Status,
 };
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -181,7 +181,7 @@ fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> Cm
     let bar = bar(a.file.json, todo as u64);
     let failed = std::sync::atomic::AtomicUsize::new(0);
     let done = |r: &Row| {
-        if r.outcome != frogbench_engine::campaign::Outcome::Ok {
+        if r.outcome != frogbench_study::campaign::Outcome::Ok {
             failed.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         }
         bar.inc(1);
@@ -417,14 +417,14 @@ fn plan(a: PlanArgs) -> CmdResult {
         .then(|| calibrate(&c, n, a.calibrate))
         .transpose()?;
     let mode = match &c.mode {
-        frogbench_engine::campaign::Mode::Passage { .. } => "passage".to_string(),
-        frogbench_engine::campaign::Mode::Problem { kind, .. } => format!("problem {kind}"),
+        frogbench_study::campaign::Mode::Passage { .. } => "passage".to_string(),
+        frogbench_study::campaign::Mode::Problem { kind, .. } => format!("problem {kind}"),
     };
     let p = Plan {
         campaign: c.file.display().to_string(),
         checksum: sum,
         mode,
-        axes: frogbench_engine::campaign::AXES
+        axes: frogbench_study::campaign::AXES
             .iter()
             .zip(c.axis_lengths())
             .map(|(a, n)| (a.to_string(), n))

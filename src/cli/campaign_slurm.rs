@@ -4,12 +4,12 @@
 //! `squeue`/`sacct`). docs/campaigns.md, "Slurm".
 
 use super::campaign_cmd::{load_campaign, status_report, status_text, FileArgs, RUNS_PER_SHARD};
-use super::slurm::{self, ArrayJob, TaskState};
 use super::{to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::campaign::runs::{local_shards, shard_range};
-use frogbench_engine::campaign::{pending, Campaign, Status};
-use frogbench_engine::fsutil::atomic_write;
+use frogbench_jobs::slurm::{self, ArrayJob, TaskState};
+use frogbench_models::fsutil::atomic_write;
+use frogbench_study::campaign::runs::{local_shards, shard_range};
+use frogbench_study::campaign::{pending, Campaign, Status};
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
 use std::path::PathBuf;

@@ -4,10 +4,10 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
-use frogbench_engine::contact::model::{ContactModel, PatchShape};
-use frogbench_engine::contact::Creepage;
-use frogbench_engine::geometry::BodyKind;
-use frogbench_engine::run::contact_at::{contact_at, ContactQuery, ContactState, Loading};
+use frogbench_models::contact::model::{ContactModel, PatchShape};
+use frogbench_models::contact::Creepage;
+use frogbench_models::geometry::BodyKind;
+use frogbench_study::run::contact_at::{contact_at, ContactQuery, ContactState, Loading};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -255,7 +255,7 @@ pub fn run(a: &AtArgs) -> CmdResult {
     };
     let st = contact_at(&session, &base, &q).map_err(CliError::input)?;
     let crossing = super::geometry_cmd::crossing_lines(&session, &base)?;
-    let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+    let geo = frogbench_study::run::inputs::crossing_geometry(&session, &base)
         .map_err(CliError::input)?;
     let r = report(
         a,

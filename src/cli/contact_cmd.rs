@@ -2,7 +2,7 @@
 
 use super::{round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand, ValueEnum};
-use frogbench_engine::contact::{
+use frogbench_models::contact::{
     fastsim, kalker_coefficients, Creepage, Curvatures, FastsimOptions, Flexibilities, HertzPatch,
     Material, MaterialPair, TractionBound,
 };
@@ -175,7 +175,7 @@ fn radius(flag: &str, r: f64, signed: bool) -> Result<(), CliError> {
         return Err(CliError::Input(format!(
             "{flag}: expected a radius of at least 1 mm{} (or inf), found {}",
             if signed { " in magnitude" } else { "" },
-            frogbench_engine::check::show(r)
+            frogbench_models::check::show(r)
         )));
     }
     Ok(())

@@ -6,9 +6,9 @@ use super::interrupt::Interrupt;
 use super::optimise_cmd::problem_error;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::optim::problems::doe::{paper_d_doe_until, DoeOutcome, DoeResponse};
-use frogbench_engine::optim::problems::plots::grid_svg;
-use frogbench_engine::optim::{DoeAnalysis, DoeFactor};
+use frogbench_optim::{DoeAnalysis, DoeFactor};
+use frogbench_study::problems::doe::{paper_d_doe_until, DoeOutcome, DoeResponse};
+use frogbench_study::problems::plots::{self, grid_svg};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -64,7 +64,7 @@ pub struct InterruptedReport {
 
 fn interrupted(
     json: bool,
-    design: &frogbench_engine::optim::FullFactorial,
+    design: &frogbench_optim::FullFactorial,
     runs: Vec<Vec<i8>>,
     values: &[[f64; 3]],
 ) -> CmdResult {
@@ -148,13 +148,12 @@ pub fn run(a: DoeArgs) -> CmdResult {
             .iter()
             .flat_map(|r| {
                 [
-                    r.analysis
-                        .mean_plot_svg(&format!("DOE mean plot: {}", r.name)),
-                    r.analysis.effects_plot_svg(&format!("Effects: {}", r.name)),
+                    plots::doe_mean_plot_svg(&r.analysis, &format!("DOE mean plot: {}", r.name)),
+                    plots::doe_effects_plot_svg(&r.analysis, &format!("Effects: {}", r.name)),
                 ]
             })
             .collect();
-        frogbench_engine::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
+        frogbench_models::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     let report = DoeReport {

@@ -1,15 +1,15 @@
 //! `frogbench evaluate [SESSION] --problem semi-ellipse|bspline|robust|elasticity`: the
 //! session's own design scored against one of the thesis' problems without optimising (the
 //! objective, every constraint and the indices behind them, normalised by the reference design
-//! as the optimiser does; `optim::problems::report`).
+//! as the optimiser does; `problems::report`).
 
 use super::optimise_cmd::{
     named, named_text, problem_error, ConstraintValue, NamedValue, ProblemArgs, ACTIVE_BAND,
 };
 use super::{load_session, round, to_json, CmdResult};
 use clap::Args;
-use frogbench_engine::optim::problems::report::{evaluate_session, Detail, Report};
-use frogbench_engine::optim::problems::ProblemKind;
+use frogbench_study::problems::report::{evaluate_session, Detail, Report};
+use frogbench_study::problems::ProblemKind;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -160,6 +160,6 @@ fn short(v: f64) -> String {
     if v.is_nan() {
         "-".into()
     } else {
-        frogbench_engine::check::show(v)
+        frogbench_models::check::show(v)
     }
 }

@@ -5,13 +5,13 @@
 //! evaluates the batches on this process's threads.
 
 use super::campaign_slurm::{submit_campaign, JobOptions, Submitted};
-use super::slurm;
 use super::CliError;
-use frogbench_engine::campaign::{results, status, Campaign};
-use frogbench_engine::fsutil::atomic_write;
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{ModelProblem, ProblemKind};
-use frogbench_engine::optim::{DesignVariable, Evaluation, Problem};
+use frogbench_jobs::slurm;
+use frogbench_models::fsutil::atomic_write;
+use frogbench_optim::{DesignVariable, Evaluation, Problem};
+use frogbench_study::campaign::{results, status, Campaign};
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{ModelProblem, ProblemKind};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

@@ -3,10 +3,10 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
-use frogbench_engine::export::{
+use frogbench_models::geometry::BodyKind;
+use frogbench_study::export::{
     export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
 };
-use frogbench_engine::geometry::BodyKind;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};

@@ -3,9 +3,9 @@
 
 use super::{load_session, points_mm, round, to_json, CliError, CmdResult};
 use clap::{ArgGroup, Args};
-use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
-use frogbench_engine::run::inputs::{geometric_constraints, measured_crossing, simulates_measured};
-use frogbench_engine::session::Session;
+use frogbench_models::geometry::{BodyKind, CrossingGeometry};
+use frogbench_study::run::inputs::{geometric_constraints, measured_crossing, simulates_measured};
+use frogbench_study::session::Session;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -130,8 +130,8 @@ impl Smoothness {
 }
 
 fn smoothness(g: &dyn CrossingGeometry) -> Smoothness {
-    let s = frogbench_engine::geometry::sharpest_section(g);
-    let threshold = frogbench_engine::geometry::MIN_SECTION_RADIUS;
+    let s = frogbench_models::geometry::sharpest_section(g);
+    let threshold = frogbench_models::geometry::MIN_SECTION_RADIUS;
     Smoothness {
         min_radius_mm: s.map(|(_, s)| round(s.radius * 1e3, 4)),
         x_mm: s.map(|(x, _)| round(x * 1e3, 3)),
@@ -177,7 +177,7 @@ pub fn parse_sweep(flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
     if !(within(from) && within(to) && step.is_finite() && step > 0.0 && to >= from) {
         return Err(bad());
     }
-    let n = frogbench_engine::num::count(((to - from) / step + 1e-9).floor() + 1.0, 100_000)
+    let n = frogbench_models::num::count(((to - from) / step + 1e-9).floor() + 1.0, 100_000)
         .ok_or_else(bad)?;
     Ok((0..n).map(|i| (from + i as f64 * step) * 1e-3).collect())
 }
@@ -230,7 +230,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
             })
             .collect();
         let feasible = c.iter().all(|c| c.feasible);
-        let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+        let geo = frogbench_study::run::inputs::crossing_geometry(&session, &base)
             .map_err(CliError::input)?;
         let smooth = smoothness(geo.as_ref());
         if a.json {
@@ -259,7 +259,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
         let _ = writeln!(s, "{}", smooth.text());
         return Ok(s);
     }
-    let geo = frogbench_engine::run::inputs::crossing_geometry(&session, &base)
+    let geo = frogbench_study::run::inputs::crossing_geometry(&session, &base)
         .map_err(CliError::input)?;
     if let Some(x_mm) = a.at {
         if !x_mm.is_finite() {
@@ -361,7 +361,7 @@ fn at_text(r: &AtReport) -> String {
 /// where it comes from; refused when no sample has both rails.
 fn write_vdbwn(
     path: &std::path::Path,
-    session: &frogbench_engine::session::Session,
+    session: &frogbench_study::session::Session,
     samples: &[Sample],
 ) -> Result<(), CliError> {
     let rows: Vec<(f64, f64)> = samples
@@ -397,7 +397,7 @@ fn write_vdbwn(
     for (x, v) in rows {
         let _ = writeln!(text, "{x:.3},{v:.4}");
     }
-    frogbench_engine::fsutil::atomic_write(path, text.as_bytes())
+    frogbench_models::fsutil::atomic_write(path, text.as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }
 

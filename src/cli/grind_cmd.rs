@@ -8,11 +8,11 @@ use super::contact_at_cmd::BodyArg;
 use super::optimise_cmd::{progress, refuse_input_session, save_session};
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
-use frogbench_engine::geometry::grind::{BodyTotals, Extreme, GrindSection};
-use frogbench_engine::geometry::{BodyKind, GrindSettings};
-use frogbench_engine::optim::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
-use frogbench_engine::run::grind::{plan_csv, plan_svg_text, GrindError, GrindInputs};
-use frogbench_engine::session::{DatumKind, ProfileRef, VerticalAxis};
+use frogbench_models::geometry::grind::{BodyTotals, Extreme, GrindSection};
+use frogbench_models::geometry::{BodyKind, GrindSettings};
+use frogbench_study::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
+use frogbench_study::run::grind::{plan_csv, plan_svg_text, GrindError, GrindInputs};
+use frogbench_study::session::{DatumKind, ProfileRef, VerticalAxis};
 use serde::de::IntoDeserializer;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write;
@@ -255,9 +255,9 @@ fn parse_enum<'de, T: Deserialize<'de>>(flag: &str, v: &'de str) -> Result<T, Cl
 
 /// The session with `--measured` as its `profiles.grind_from`.
 fn with_measured(
-    mut s: frogbench_engine::session::Session,
+    mut s: frogbench_study::session::Session,
     a: &GrindArgs,
-) -> Result<frogbench_engine::session::Session, CliError> {
+) -> Result<frogbench_study::session::Session, CliError> {
     let Some(m) = &a.measured else {
         return Ok(s);
     };
@@ -339,7 +339,7 @@ pub fn run(a: GrindArgs) -> CmdResult {
         .map(|_| plan_svg_text(shown, &design_name(&s, fitted.as_ref())));
     for (path, text) in [(&a.csv, &csv), (&a.svg, &svg)] {
         if let (Some(p), Some(t)) = (path, text) {
-            frogbench_engine::fsutil::atomic_write(p, t.as_bytes())
+            frogbench_models::fsutil::atomic_write(p, t.as_bytes())
                 .map_err(|e| CliError::Input(format!("{}: {e}", p.display())))?;
         }
     }
@@ -380,7 +380,7 @@ pub fn run(a: GrindArgs) -> CmdResult {
     Ok(text_report(&report, &a))
 }
 
-fn design_name(s: &frogbench_engine::session::Session, f: Option<&(FitGoal, Fitted)>) -> String {
+fn design_name(s: &frogbench_study::session::Session, f: Option<&(FitGoal, Fitted)>) -> String {
     match f {
         Some((_, f)) => f.session.crossing.name.clone(),
         None => s.crossing.name.clone(),

@@ -19,7 +19,6 @@ mod pareto_cmd;
 mod profile_cmd;
 mod shell_cmd;
 mod simulate_cmd;
-mod slurm;
 mod sweep_cmd;
 mod track_cmd;
 pub mod workbench;
@@ -207,14 +206,14 @@ fn one_line(s: &str) -> String {
 /// start from; load warnings go to standard error.
 fn load_session(
     path: Option<&std::path::Path>,
-) -> Result<(frogbench_engine::session::Session, std::path::PathBuf), CliError> {
+) -> Result<(frogbench_study::session::Session, std::path::PathBuf), CliError> {
     match path {
         None => Ok((
-            frogbench_engine::session::Session::default_session(),
+            frogbench_study::session::Session::default_session(),
             std::path::PathBuf::from("."),
         )),
         Some(p) => {
-            let loaded = frogbench_engine::session::Session::load(p).map_err(CliError::input)?;
+            let loaded = frogbench_study::session::Session::load(p).map_err(CliError::input)?;
             for w in &loaded.warnings {
                 eprintln!("frogbench: warning: {w}");
             }
@@ -231,7 +230,7 @@ fn load_session(
 /// `Err` (bad input naming the flag and the range) for the first `(flag, value, lo, hi)`
 /// whose value is not finite in `lo..=hi`.
 fn flags(limits: &[(&str, f64, f64, f64)]) -> Result<(), CliError> {
-    frogbench_engine::check::within(limits).map_err(CliError::input)
+    frogbench_models::check::within(limits).map_err(CliError::input)
 }
 
 /// Pretty JSON of a serialisable value, newline-terminated.
@@ -249,7 +248,7 @@ fn round(v: f64, digits: i32) -> f64 {
 }
 
 /// Points in mm rounded to 1e-6 mm.
-fn points_mm(p: &frogbench_engine::profile::Profile) -> Vec<[f64; 2]> {
+fn points_mm(p: &frogbench_models::profile::Profile) -> Vec<[f64; 2]> {
     p.points_mm()
         .into_iter()
         .map(|q| [round(q[0], 6), round(q[1], 6)])

@@ -1,6 +1,6 @@
 //! `frogbench optimise [SESSION] --problem semi-ellipse|bspline|robust|elasticity`: the
 //! thesis' optimisation problems I-III on the moving-track model and IV on the FE track model
-//! (`optim::problems`), multi-started
+//! (`problems`), multi-started
 //! with MAM or COBYLA, a progress bar on stderr, the history into the session (`--save`).
 
 use super::campaign_slurm::JobOptions;
@@ -8,15 +8,13 @@ use super::executor::{BatchSpec, ExecutorKind, SlurmProblem};
 use super::interrupt::Interrupt;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
-use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
-use frogbench_engine::optim::problems::{
-    build, plots, HistoryEntry, Observed, ProblemError, ProblemKind,
-};
-use frogbench_engine::optim::{
+use frogbench_optim::{
     multi_start, Cobyla, CobylaSettings, DesignVariable, History, IterationRecord, Mam,
     MamSettings, MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
 };
-use frogbench_engine::session::Session;
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{build, plots, HistoryEntry, Observed, ProblemError, ProblemKind};
+use frogbench_study::session::Session;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;
@@ -603,7 +601,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     };
     if let Some(path) = &a.plot {
         let svg = plots::history_svg(&best.history, &format!("Problem {}", p.name()));
-        frogbench_engine::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_models::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {

@@ -9,10 +9,10 @@ use super::optimise_cmd::{
 };
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::optim::problems::{
+use frogbench_optim::{weight_sweep, BiObjectiveProblem};
+use frogbench_study::problems::{
     plots, HistoryEntry, ModelProblem, Observed, SemiEllipseProblem, SweepRecord,
 };
-use frogbench_engine::optim::{weight_sweep, BiObjectiveProblem};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -129,7 +129,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
     };
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
-        frogbench_engine::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_models::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {
@@ -137,7 +137,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         let b = sweep.points.get(best);
         let entry = HistoryEntry {
             kind: "pareto".into(),
-            problem: frogbench_engine::optim::Problem::name(&problem),
+            problem: frogbench_optim::Problem::name(&problem),
             method: method.name().into(),
             seed: a.search.seed,
             starts: a.search.starts.unwrap_or(1),

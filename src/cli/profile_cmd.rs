@@ -2,7 +2,7 @@
 
 use super::{points_mm, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand, ValueEnum};
-use frogbench_engine::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
+use frogbench_models::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
 use serde::Serialize;
 use std::fmt::Write;
 

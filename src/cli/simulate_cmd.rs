@@ -4,9 +4,9 @@
 use super::geometry_cmd::ConstraintReport;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::run::assess::{reference_of, Assessment, ReferenceCache};
-use frogbench_engine::session::{ProfileRef, Session};
-use frogbench_engine::sim::SimError;
+use frogbench_models::sim::SimError;
+use frogbench_study::run::assess::{reference_of, Assessment, ReferenceCache};
+use frogbench_study::session::{ProfileRef, Session};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -43,7 +43,7 @@ pub struct DerailmentReport {
     /// "crossing" or "opposite".
     pub wheel: &'static str,
     /// What happened.
-    pub reason: frogbench_engine::sim::DerailmentReason,
+    pub reason: frogbench_models::sim::DerailmentReason,
 }
 
 /// The `simulate --json` report (SI at the engine, mm / kN / MPa / N here).
@@ -154,7 +154,7 @@ fn report(s: &Session, base: &Path, a: &Assessment) -> Result<SimulateReport, Cl
     let mm = |v: Option<f64>| v.map(|x| round(x * 1e3, 2));
     // The measured crossing's own constraints when the session has one, not its unused design's.
     let geometric =
-        frogbench_engine::run::inputs::geometric_constraints(s, base).map_err(CliError::input)?;
+        frogbench_study::run::inputs::geometric_constraints(s, base).map_err(CliError::input)?;
     let mut constraints: Vec<ConstraintReport> = a
         .objectives
         .constraints
@@ -306,6 +306,6 @@ pub fn run(a: SimulateArgs) -> CmdResult {
 }
 
 fn write_series(path: &Path, a: &Assessment) -> Result<(), CliError> {
-    frogbench_engine::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
+    frogbench_models::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }

@@ -4,12 +4,12 @@
 use super::geometry_cmd::parse_sweep;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_engine::contact::search::SurfaceTable;
-use frogbench_engine::contact::sweep::{
+use frogbench_models::contact::search::SurfaceTable;
+use frogbench_models::contact::sweep::{
     contact_at_shift, equivalent_conicity, interpolate, WheelContact,
 };
-use frogbench_engine::geometry::BodyKind;
-use frogbench_engine::run::wheel_input::KinematicSetup;
+use frogbench_models::geometry::BodyKind;
+use frogbench_study::run::wheel_input::KinematicSetup;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;

@@ -3,10 +3,10 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
-use frogbench_engine::csvfile::{self, Row};
-use frogbench_engine::track::fe::case::PADS;
-use frogbench_engine::track::fe::outputs::FeSeries;
-use frogbench_engine::track::fe::{
+use frogbench_models::csvfile::{self, Row};
+use frogbench_models::track::fe::case::PADS;
+use frogbench_models::track::fe::outputs::FeSeries;
+use frogbench_models::track::fe::{
     receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
     SimSettings, TrackModel, Trajectory,
 };
@@ -75,7 +75,7 @@ pub fn run(cmd: TrackCommand) -> CmdResult {
 /// that is empty, with the session's `track.fe_sleepers` edits).
 pub fn session_case(session: Option<&Path>) -> Result<FeCase, CliError> {
     let (s, base) = load_session(session)?;
-    frogbench_engine::run::inputs::fe_case(&s, &base).map_err(CliError::input)
+    frogbench_study::run::inputs::fe_case(&s, &base).map_err(CliError::input)
 }
 
 fn middle_support(m: &TrackModel) -> f64 {
@@ -92,7 +92,7 @@ fn static_cmd(a: &StaticArgs) -> CmdResult {
     if !(a.load_kn.is_finite() && a.load_kn > 0.0 && a.load_kn <= 1000.0) {
         return Err(CliError::Input(format!(
             "--load-kn: expected a positive load of at most 1000 kN, found {}",
-            frogbench_engine::check::show(a.load_kn)
+            frogbench_models::check::show(a.load_kn)
         )));
     }
     let case = session_case(a.case.session.as_deref())?;
@@ -256,7 +256,7 @@ fn cache_file(m: &TrackModel, v: &FeVehicle, t: &Trajectory, s: &SimSettings) ->
         meta.len(),
         meta.modified().ok()
     );
-    let sum = frogbench_engine::fsutil::checksum(key.as_bytes()).replace(':', "-");
+    let sum = frogbench_models::fsutil::checksum(key.as_bytes()).replace(':', "-");
     Some(
         cache_dir()?
             .join("fe_reference")
@@ -275,16 +275,16 @@ fn store_reference(file: Option<&Path>, r: &ReferenceForces) {
         if f.parent()
             .is_some_and(|d| std::fs::create_dir_all(d).is_ok())
         {
-            let _ = frogbench_engine::fsutil::atomic_write(f, text.as_bytes());
+            let _ = frogbench_models::fsutil::atomic_write(f, text.as_bytes());
         }
     }
 }
 
 fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     let (session, base) = load_session(a.case.session.as_deref())?;
-    let case = frogbench_engine::run::inputs::fe_case(&session, &base).map_err(CliError::input)?;
+    let case = frogbench_study::run::inputs::fe_case(&session, &base).map_err(CliError::input)?;
     let wheel_input =
-        frogbench_engine::run::wheel_input::describe(&session, case.trajectory.as_ref());
+        frogbench_study::run::wheel_input::describe(&session, case.trajectory.as_ref());
     let missing = |what: &str| CliError::Input(format!("the FE case has no [{what}] section"));
     let vehicle = case.vehicle.ok_or_else(|| missing("vehicle"))?;
     let trajectory = case
@@ -324,7 +324,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     let reference = r.reference.unwrap_or_else(|| r.reference_forces());
     if let Some(path) = &a.series {
         let text = series_csv(&r.series);
-        frogbench_engine::fsutil::atomic_write(path, text.as_bytes())
+        frogbench_models::fsutil::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
     }
     if a.case.json {

@@ -3,7 +3,7 @@
 //! open on (crossing at its control sections, constraint values) and the CLI help.
 
 use super::geometry_cmd::sample;
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::fmt::Write;
 use std::io::IsTerminal;
 use std::process::ExitCode;
@@ -33,7 +33,7 @@ pub fn summary(session: &Session, base: &std::path::Path) -> String {
         session.vehicle.static_wheel_load_kn,
         session.run.speed_kmh
     );
-    let simulated = frogbench_engine::run::inputs::simulated_crossing(session, base);
+    let simulated = frogbench_study::run::inputs::simulated_crossing(session, base);
     match simulated
         .as_ref()
         .map_err(ToString::to_string)

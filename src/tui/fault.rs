@@ -5,7 +5,7 @@
 //! ranges), so the tests need this to see a panicking model reported as a failed
 //! run while the workbench keeps its screen. Without the variable nothing changes.
 
-use frogbench_engine::run::{ModelKind, RunError, RunModel, RunRequest, RunResult};
+use frogbench_study::run::{ModelKind, RunError, RunModel, RunRequest, RunResult};
 use std::sync::atomic::{AtomicU32, Ordering};
 
 /// The model behind the live runs, made to panic when `FROGBENCH_FAULT` asks.

@@ -3,11 +3,11 @@
 
 use crate::app::export::{grind_paths, ExportDone, ExportRequest};
 use crate::app::{Action, FileStamp, Loaded};
-use frogbench_engine::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
-use frogbench_engine::fsutil::{atomic_write, checksum};
-use frogbench_engine::run::grind::{plan_csv, plan_svg_text};
-use frogbench_engine::session::Session;
-use frogbench_engine::session_layout::save_keeping_layout;
+use frogbench_models::fsutil::{atomic_write, checksum};
+use frogbench_study::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
+use frogbench_study::run::grind::{plan_csv, plan_svg_text};
+use frogbench_study::session::Session;
+use frogbench_study::session_layout::save_keeping_layout;
 use std::path::{Path, PathBuf};
 
 /// The sessions folder: `$FROGBENCH_SESSIONS_DIR`, else `sessions/` in the current folder.

@@ -4,7 +4,7 @@
 //! crashed) is stale and taken over; a lock of another host cannot be checked and is left to
 //! its holder (remove it by hand when that host is gone).
 
-use frogbench_engine::fsutil::atomic_write;
+use frogbench_models::fsutil::atomic_write;
 use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::{Path, PathBuf};

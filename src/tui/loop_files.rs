@@ -3,7 +3,7 @@
 
 use super::{files, lock, Loop};
 use crate::app::{Action, FileStamp, Level};
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 
 impl Loop {
@@ -62,7 +62,7 @@ impl Loop {
         }
         let original = match &self.app.path {
             Some(p) => std::fs::read_to_string(p).ok(),
-            None => Some(frogbench_engine::session::DEFAULT_TOML.to_string()),
+            None => Some(frogbench_study::session::DEFAULT_TOML.to_string()),
         };
         let saved = files::save(path, session, original.as_deref());
         if matches!(saved, Action::Saved { result: Ok(_), .. }) && new_lock.is_some() {

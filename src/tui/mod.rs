@@ -5,13 +5,13 @@
 mod fault;
 pub(crate) mod files;
 mod input;
+mod jobs;
 pub mod lock;
 mod loop_files;
 pub mod recovery;
 mod signals;
 mod terminal;
 mod watcher;
-pub mod worker;
 
 pub use files::sessions_dir;
 pub use recovery::RECOVERY_DIR;
@@ -19,12 +19,13 @@ pub use terminal::{restore, TerminalGuard};
 
 use crate::app::{action_for_key, update, Action, App, Effect, Level};
 use crate::ui::{self, Theme};
-use frogbench_engine::optim::problems::{optimise, OptimiseRequest, Optimised, Progress};
-use frogbench_engine::optim::{History, IterationRecord};
-use frogbench_engine::run::fe::FePanel;
-use frogbench_engine::run::{ModelKind, Models, RunModel, RunResult};
-use frogbench_engine::session::Session;
-use frogbench_engine::track::fe::FeRunResult;
+use frogbench_jobs::worker::Worker;
+use frogbench_models::track::fe::FeRunResult;
+use frogbench_optim::{History, IterationRecord};
+use frogbench_study::problems::{OptimiseRequest, Optimised, Progress};
+use frogbench_study::run::fe::FePanel;
+use frogbench_study::run::{ModelKind, Models, RunModel, RunResult};
+use frogbench_study::session::Session;
 use ratatui::crossterm::event::{self, Event};
 use std::collections::{BTreeMap, VecDeque};
 use std::path::PathBuf;
@@ -34,7 +35,6 @@ use std::sync::mpsc::{channel, RecvTimeoutError, Sender};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 use watcher::FileWatcher;
-use worker::Worker;
 
 /// Quiet time after a file event before the file is read (editors write in several steps).
 const DEBOUNCE: Duration = Duration::from_millis(150);
@@ -145,8 +145,8 @@ pub fn run_with(opts: Options, model: Box<dyn RunModel>) -> ExitCode {
 
 struct Loop {
     app: App,
-    worker: Worker<frogbench_engine::run::RunRequest>,
-    fe_worker: Worker<frogbench_engine::run::fe::FeRequest>,
+    worker: Worker<frogbench_study::run::RunRequest>,
+    fe_worker: Worker<frogbench_study::run::fe::FeRequest>,
     watcher: FileWatcher,
     pending: BTreeMap<PathBuf, Instant>,
     tx: Sender<Msg>,
@@ -174,10 +174,15 @@ impl Loop {
 
     fn execute(&mut self, e: Effect) -> Option<Action> {
         match e {
-            Effect::Run(req) => self.worker.submit(*req, false),
-            Effect::RunReference(req) => self.worker.submit(*req, true),
-            Effect::RunFe(req) => self.fe_worker.submit(*req, false),
-            Effect::RunFeReference(req) => self.fe_worker.submit(*req, true),
+            Effect::Run(req) => self.worker.submit(req.generation, *req, jobs::slot(false)),
+            Effect::RunReference(req) => self.worker.submit(req.generation, *req, jobs::slot(true)),
+            Effect::RunFe(req) => self
+                .fe_worker
+                .submit(req.generation, *req, jobs::slot(false)),
+            Effect::RunFeReference(req) => {
+                self.fe_worker
+                    .submit(req.generation, *req, jobs::slot(true))
+            }
             Effect::ReadFeCase { session, base } => {
                 let fe_case = session.track.fe_case.clone();
                 let result = FePanel::of_session(&session, &base).map(Arc::new);
@@ -230,35 +235,20 @@ impl Loop {
     /// Runs the optimisation on its own thread: every iteration and the end come back as
     /// messages; a panic is a failed optimisation.
     fn start_optimisation(&mut self, req: OptimiseRequest) {
-        let stop = Arc::new(AtomicBool::new(false));
-        self.optim_stop = Some(stop.clone());
-        let tx = self.tx.clone();
-        let spawned = std::thread::Builder::new()
-            .name(worker::WORKER_THREAD.into())
-            .spawn(move || {
-                let progress_tx = tx.clone();
-                let out = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                    optimise(&req, &stop, move |p| {
-                        let _ = progress_tx.send(match p {
-                            Progress::Started(h) => Msg::OptimStarted(Box::new(h.clone())),
-                            Progress::Iteration(r) => Msg::OptimProgress(Box::new(r.clone())),
-                        });
-                    })
-                }));
-                let result = match out {
-                    Ok(r) => r.map(Box::new),
-                    Err(p) => Err(format!(
-                        "the optimisation panicked: {}",
-                        worker::panic_text(&p)
-                    )),
-                };
-                let _ = tx.send(Msg::OptimDone(result));
-            });
-        if let Err(e) = spawned {
-            let _ = self
-                .tx
-                .send(Msg::OptimDone(Err(format!("cannot start a thread: {e}"))));
-        }
+        let (progress_tx, done_tx) = (self.tx.clone(), self.tx.clone());
+        let stop = frogbench_jobs::optimisation::start(
+            req,
+            move |p| {
+                let _ = progress_tx.send(match p {
+                    Progress::Started(h) => Msg::OptimStarted(Box::new(h.clone())),
+                    Progress::Iteration(r) => Msg::OptimProgress(Box::new(r.clone())),
+                });
+            },
+            move |result| {
+                let _ = done_tx.send(Msg::OptimDone(result.map(Box::new)));
+            },
+        );
+        self.optim_stop = Some(stop);
     }
 
     /// Reads the files whose events have been quiet for [`DEBOUNCE`].
@@ -342,8 +332,8 @@ fn event_loop(
     let (watcher, watch_error) = FileWatcher::new(tx.clone());
     let app_dir = app.sessions_dir.clone();
     let mut lp = Loop {
-        worker: Worker::spawn(model, tx.clone()),
-        fe_worker: Worker::spawn_fe(tx.clone()),
+        worker: jobs::design_worker(model, tx.clone()),
+        fe_worker: jobs::fe_worker(tx.clone()),
         app,
         watcher,
         pending: BTreeMap::new(),

@@ -8,8 +8,8 @@
 
 use super::lock::{alive, host, owner_text};
 use crate::app::{Recovered, RECOVERY_HEADER};
-use frogbench_engine::fsutil::{atomic_write, checksum};
-use frogbench_engine::session::Session;
+use frogbench_models::fsutil::{atomic_write, checksum};
+use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 
 /// The folder of the recovery files, inside the sessions folder.
@@ -170,7 +170,7 @@ mod tests {
 
     fn text(h: f64) -> String {
         let body =
-            frogbench_engine::session::DEFAULT_TOML.replace("h_mm = 9.0", &format!("h_mm = {h}"));
+            frogbench_study::session::DEFAULT_TOML.replace("h_mm = 9.0", &format!("h_mm = {h}"));
         format!("{RECOVERY_HEADER}whatever\n{body}")
     }
 
@@ -181,7 +181,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let (a, b) = (dir.join("a.toml"), dir.join("b.toml"));
         for p in [&a, &b] {
-            std::fs::write(p, frogbench_engine::session::DEFAULT_TOML).unwrap();
+            std::fs::write(p, frogbench_study::session::DEFAULT_TOML).unwrap();
         }
         let mut mine = Recovery::new(&dir);
         mine.write(Some(&a), &text(10.0)).unwrap();

@@ -5,8 +5,8 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use frogbench_engine::geometry::{BodyKind, CrossingGeometry};
-use frogbench_engine::run::RunResult;
+use frogbench_models::geometry::{BodyKind, CrossingGeometry};
+use frogbench_study::run::RunResult;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
 use ratatui::symbols::Marker;

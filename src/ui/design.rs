@@ -245,7 +245,7 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
             .cmp(&b.feasible)
             .then(b.value.total_cmp(&a.value))
     });
-    let row = |c: &frogbench_engine::geometry::Constraint| {
+    let row = |c: &frogbench_models::geometry::Constraint| {
         let r = refs.iter().find(|r| r.name == c.name).map(|r| r.value);
         let (status, role) = if c.feasible {
             ("ok", Role::Good)
@@ -266,7 +266,7 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // weighted objective and its own constraints (the dynamic ones), the other objectives,
     // then the satisfied geometric constraints.
     let (bad, good): (Vec<_>, Vec<_>) = cons.into_iter().partition(|c| !c.feasible);
-    let of_model = |c: &&frogbench_engine::geometry::Constraint| {
+    let of_model = |c: &&frogbench_models::geometry::Constraint| {
         app.result
             .as_ref()
             .is_some_and(|r| r.model_constraints.iter().any(|m| m.name == c.name))

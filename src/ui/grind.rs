@@ -6,8 +6,8 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use frogbench_engine::geometry::grind::GrindSection;
-use frogbench_engine::geometry::BodyKind;
+use frogbench_models::geometry::grind::GrindSection;
+use frogbench_models::geometry::BodyKind;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};
@@ -254,8 +254,8 @@ pub fn totals_height(app: &App, width: u16) -> u16 {
 
 /// The totals of the rails the block lists: the nose and the wing rail.
 fn rails(
-    p: &frogbench_engine::geometry::GrindPlan,
-) -> impl Iterator<Item = &frogbench_engine::geometry::grind::BodyTotals> {
+    p: &frogbench_models::geometry::GrindPlan,
+) -> impl Iterator<Item = &frogbench_models::geometry::grind::BodyTotals> {
     p.totals
         .iter()
         .filter(|t| t.kind == BodyKind::NoseRail || t.kind == BodyKind::WingRail)

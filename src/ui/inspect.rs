@@ -6,7 +6,7 @@ use super::{Role, Theme};
 use crate::app::inspect::{body_name, sample, samples, Sample};
 use crate::app::num::eng;
 use crate::app::App;
-use frogbench_engine::geometry::BodyKind;
+use frogbench_models::geometry::BodyKind;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::widgets::{Block, Clear, Paragraph, Row, Table, TableState, Wrap};
 use ratatui::Frame;

@@ -5,7 +5,7 @@
 use super::{Role, Theme};
 use crate::app::optim::{best_max_constraint, evaluations, termination, LIVE};
 use crate::app::App;
-use frogbench_engine::optim::History;
+use frogbench_optim::History;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::Line;

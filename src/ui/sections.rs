@@ -8,8 +8,8 @@
 
 use super::{grind, Role, Theme};
 use crate::app::App;
-use frogbench_engine::geometry::grind::GrindSection;
-use frogbench_engine::geometry::{
+use frogbench_models::geometry::grind::GrindSection;
+use frogbench_models::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
     GAUGE_LINE_DEPTH, MIN_SECTION_RADIUS,
 };

@@ -3,7 +3,7 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use frogbench_engine::optim::problems::SweepRecord;
+use frogbench_study::problems::SweepRecord;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::widgets::{Axis, Block, Cell, Chart, Dataset, GraphType, Row, Table, TableState};
 use ratatui::Frame;

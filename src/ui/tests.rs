@@ -4,11 +4,11 @@
 
 use super::*;
 use crate::app::{update, Action, App, Key, KeyCode};
-use frogbench_engine::run::dynamic::MovingTrack;
-use frogbench_engine::run::fe::FeRunner;
-use frogbench_engine::run::quasi_static::QuasiStatic;
-use frogbench_engine::run::{Models, RunModel, RunRequest};
-use frogbench_engine::session::Session;
+use frogbench_study::run::dynamic::MovingTrack;
+use frogbench_study::run::fe::FeRunner;
+use frogbench_study::run::quasi_static::QuasiStatic;
+use frogbench_study::run::{Models, RunModel, RunRequest};
+use frogbench_study::session::Session;
 use ratatui::backend::TestBackend;
 use ratatui::style::Color;
 use ratatui::Terminal;
@@ -122,7 +122,7 @@ fn invalid_design_is_explained_and_the_result_marked_stale() {
     let mut app = ready();
     // Typing 2 is refused at the field now; an invalid design arrives otherwise (an applied
     // optimisation point): set it and re-run as a changed file does.
-    if let frogbench_engine::geometry::NoseSection::BSpline { h_mm, .. } =
+    if let frogbench_models::geometry::NoseSection::BSpline { h_mm, .. } =
         &mut app.session.crossing.nose
     {
         *h_mm = 2.0;
@@ -270,7 +270,7 @@ fn design_view_with_the_dynamic_model_120x40() {
 
 #[test]
 fn a_running_optimisation_shows_its_progress_in_the_view_and_the_status_line() {
-    use frogbench_engine::optim::IterationRecord;
+    use frogbench_optim::IterationRecord;
     let mut app = ready();
     press(&mut app, Key::ch('g'));
     for (iteration, evaluations, best) in [(0, 7, 1.0), (1, 14, 0.8125)] {
@@ -303,7 +303,7 @@ fn a_running_optimisation_shows_its_progress_in_the_view_and_the_status_line() {
 #[test]
 fn a_weight_sweep_shows_the_pairs_and_the_compromise_set_120x40() {
     let mut app = crate::app::App::new(
-        frogbench_engine::session::Session::load(std::path::Path::new(
+        frogbench_study::session::Session::load(std::path::Path::new(
             "docs/screenshots/optimised_session.toml",
         ))
         .unwrap()

@@ -5,14 +5,14 @@
 
 use super::tests::{press, settle, snap};
 use crate::app::{update, Action, App, Key, KeyCode};
-use frogbench_engine::export::slcs::as_measured;
-use frogbench_engine::geometry::{Crossing, NoseSection};
-use frogbench_engine::session::{ProfileRef, Session};
+use frogbench_models::geometry::{Crossing, NoseSection};
+use frogbench_study::export::slcs::as_measured;
+use frogbench_study::session::{ProfileRef, Session};
 use std::path::PathBuf;
 use std::sync::Arc;
 
 /// The default design with nose height `h` mm at section III, sliced every 10 mm.
-fn sliced_with_h(h: f64) -> Arc<frogbench_engine::geometry::MeasuredCrossing> {
+fn sliced_with_h(h: f64) -> Arc<frogbench_models::geometry::MeasuredCrossing> {
     let mut d = Session::default_session().crossing;
     if let NoseSection::BSpline { h_mm, .. } = &mut d.nose {
         *h_mm = h;

@@ -104,7 +104,7 @@ fn at_80x24_the_views_show_their_essentials_without_cut_labels() {
     }
     // A violated constraint is listed, in full (wrapped), first.
     app.constraints
-        .push(frogbench_engine::geometry::Constraint::new(
+        .push(frogbench_models::geometry::Constraint::new(
             "nose width >= 15 mm at impact",
             1.5,
         ));

@@ -5,7 +5,7 @@
 use super::design::fields_table;
 use super::{Role, Theme};
 use crate::app::{fe, App, RunStatus, SleeperCell, SleeperColumn, View};
-use frogbench_engine::run::fe::{fe_constraints, FePanel};
+use frogbench_study::run::fe::{fe_constraints, FePanel};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
 use ratatui::text::{Line, Span};

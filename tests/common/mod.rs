@@ -55,7 +55,7 @@ pub fn temp_dir(tag: &str) -> std::path::PathBuf {
 /// The default session with `[profiles] measured_crossing = [measured]` (`measured`: the TOML
 /// inline tables of the slice sets), written as `m.toml` in `d`.
 pub fn measured_session(d: &std::path::Path, measured: &str) -> std::path::PathBuf {
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         &format!("rail = {{ library = \"54E1\" }}\nmeasured_crossing = [{measured}]"),
         1,
@@ -67,7 +67,7 @@ pub fn measured_session(d: &std::path::Path, measured: &str) -> std::path::PathB
 
 /// The default session on a short passage (-3..3 m around TP): runs of tenths of a second.
 pub fn short_session_toml() -> String {
-    frogbench_engine::session::DEFAULT_TOML
+    frogbench_study::session::DEFAULT_TOML
         .replacen("x_start_m = -15.0", "x_start_m = -3.0", 1)
         .replacen("x_end_m = 30.0", "x_end_m = 3.0", 1)
 }

@@ -2,7 +2,7 @@
 //! built workbench in a pane, its screen read back, keys sent, conditions polled with a time
 //! limit.
 
-use frogbench_engine::session::Session;
+use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -162,14 +162,14 @@ pub fn workspace(tag: &str) -> (PathBuf, PathBuf) {
     let dir = super::temp_dir(tag);
     std::fs::create_dir_all(dir.join("sessions")).unwrap();
     let file = dir.join("sessions/work.toml");
-    std::fs::write(&file, frogbench_engine::session::DEFAULT_TOML).unwrap();
+    std::fs::write(&file, frogbench_study::session::DEFAULT_TOML).unwrap();
     (dir, file)
 }
 
 /// The B-spline nose's h of `s`, mm (NaN for another nose).
 pub fn h_mm(s: &Session) -> f64 {
     match s.crossing.nose {
-        frogbench_engine::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
+        frogbench_models::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
         _ => f64::NAN,
     }
 }

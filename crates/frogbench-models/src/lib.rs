@@ -1,0 +1,36 @@
+//! frogbench-models: the models of frogbench, the workbench for the design of railway
+//! crossing noses and of the track elasticity under them (C. Wan, "Optimisation of
+//! vehicle-track interaction at railway crossings", PhD thesis, TU Delft, 2016).
+//!
+//! Profiles, crossing geometry, wheel-rail contact, the vehicle, the moving-track and FE track
+//! models, the passage simulation and the damage indices, with the small helpers they share
+//! (range checks, numeric tables, atomic files, the SVG writer, linear algebra). SI units in
+//! and out; no session, no UI. The study layer (`frogbench-study`) turns a session into these
+//! models' inputs; see `docs/architecture.md` for the layers and the data flow.
+
+// Float casts saturate (`1e300 as usize` is usize::MAX): conversions of values that can come
+// from input go through `num`'s checked helpers.
+#![warn(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+
+pub mod check;
+pub mod contact;
+pub mod csvfile;
+pub mod damage;
+pub mod datafile;
+pub mod fsutil;
+pub mod geometry;
+mod linalg;
+pub mod memory;
+pub mod num;
+pub mod plot;
+pub mod profile;
+pub mod signal;
+pub mod sim;
+pub mod track;
+pub mod vehicle;
+
+#[cfg(test)]
+mod datafile_ranges_tests;
+/// The repository's top folder (profiles, sessions, docs), for the models' tests.
+#[cfg(test)]
+pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");

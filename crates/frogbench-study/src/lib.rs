@@ -1,0 +1,29 @@
+//! frogbench-study: the study layer of frogbench. The session format and the data files it
+//! names, the runs of the models a session describes (`run`), the thesis' optimisation
+//! problems I-IV on the models (`problems`), campaigns over designs, wheels, alignments,
+//! speeds, loads and friction (`campaign`), and the exports (grinding templates, slice sets).
+//!
+//! It sits on the models (`frogbench-models`, SI in and out) and the generic optimisation
+//! library (`frogbench-optim`); the job layer and the binary sit on it. Nothing here prints or
+//! touches a terminal. See `docs/architecture.md`.
+
+#![warn(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+
+// The models' modules, named at this crate's root so that the study code reads
+// `crate::geometry` as the models' geometry.
+pub(crate) use frogbench_models::{
+    check, contact, damage, datafile, fsutil, geometry, num, plot, profile, signal, sim, track,
+    vehicle,
+};
+pub(crate) use frogbench_optim as optim;
+
+pub mod campaign;
+pub mod export;
+pub mod problems;
+pub mod run;
+pub mod session;
+pub mod session_layout;
+
+/// The repository's top folder (profiles, sessions, docs), for the study layer's tests.
+#[cfg(test)]
+pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");
