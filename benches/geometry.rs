@@ -1,6 +1,6 @@
 //! Cost of the crossing geometry: building a crossing from its design, and `bodies_at` in
 //! each zone (it is called for every time step of a simulation); loading a 150-slice measured
-//! crossing (issue 13: <= 200 ms) and `bodies_at` on it.
+//! crossing (target <= 200 ms) and `bodies_at` on it.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use frogbench_models::geometry::{
@@ -121,7 +121,7 @@ fn measured(c: &mut Criterion) {
     });
 }
 
-/// The grinding plan (issue 13: <= 20 ms, live in the workbench): the reference design
+/// The grinding plan (target <= 20 ms, live in the workbench): the reference design
 /// against its own slice export every 20 mm (read as a measured crossing), default settings
 /// (sections every 10 mm over 0-1050 mm, lateral grid 0.1 mm), and the same after a design edit
 /// (a new crossing and its plan: what the workbench does on a key press).

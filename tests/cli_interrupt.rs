@@ -1,4 +1,4 @@
-//! Issue 16: SIGINT/SIGTERM during `optimise`, `pareto` and `doe` stop after the current
+//! SIGINT/SIGTERM during `optimise`, `pareto` and `doe` stop after the current
 //! evaluation batch and report (and with `--save` save) the best point so far with termination
 //! `interrupted`; a second signal exits at once (status 130). `--save` conflicts are refused
 //! before the run.

@@ -1,4 +1,4 @@
-//! Issue 16: the CLI refuses values that ask for unbounded memory or time, or that make no
+//! The CLI refuses values that ask for unbounded memory or time, or that make no
 //! physical sense, with exit 2 and a message naming the flag or the session key (and its line).
 
 mod common;

@@ -39,9 +39,7 @@ pub use simulated::SimulatedState;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
 
-use frogbench_models::geometry::{
-    check, reference_design, Constraint, Crossing, CrossingDesign, REFERENCE_DESIGNS,
-};
+use frogbench_models::geometry::{check, Constraint, Crossing, CrossingDesign};
 use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_study::session::Session;
 use std::path::PathBuf;
@@ -271,26 +269,11 @@ pub struct App {
     pub design_inputs: Option<Session>,
 }
 
-/// The reference design of a session, built by the session's construction rules
-/// ([`CrossingDesign::built_like`]): the shipped reference design of the same name
-/// (`profiles/crossings/`) when the crossing's name is one; else the session's
-/// `run.reference_design` when it names one (for "auto" the shipped design of the same
-/// family, crossing angle and rail, as the optimisation problems normalise by it, so that an
-/// optimised design is compared with where the optimisation started); otherwise the design as
-/// loaded.
+/// The reference design of a session, drawn dashed and run beside the design: the study
+/// layer's one rule ([`frogbench_study::run::assess::compared_design`]: the session's
+/// `run.reference_design` built by its construction rules, else the design as loaded).
 pub fn reference_for(session: &Session) -> CrossingDesign {
-    let design = &session.crossing;
-    REFERENCE_DESIGNS
-        .iter()
-        .find(|(n, _)| *n == design.name)
-        .and_then(|(n, _)| reference_design(n).ok())
-        .map(|d| d.built_like(design))
-        .or_else(|| {
-            frogbench_study::run::assess::reference_of(session)
-                .ok()
-                .flatten()
-        })
-        .unwrap_or_else(|| design.clone())
+    frogbench_study::run::assess::compared_design(session)
 }
 
 impl App {

@@ -424,10 +424,13 @@ pub(super) fn start(app: &mut App, with_reference: bool) -> Vec<Effect> {
 /// Runs the reference design and the design with the current model (not the FE model).
 pub(super) fn run_design_and_reference(app: &mut App) -> Vec<Effect> {
     app.reference_generation += 1;
-    // The reference is a parametric design, whatever crossing the session simulates (as
-    // `run::assess` runs it).
-    let mut session = app.reference_session();
-    session.profiles.measured_crossing.clear();
+    // The reference runs as `run::assess` runs it (one rule): the session's reference design,
+    // or the session as loaded when it is its own reference (its measured crossing included).
+    let mut session = frogbench_study::run::assess::reference_session(&app.loaded)
+        .ok()
+        .flatten()
+        .unwrap_or_else(|| app.loaded.clone());
+    session.track.fe_sleepers.clear();
     let mut fx = vec![Effect::RunReference(Box::new(RunRequest {
         generation: app.reference_generation,
         session,

@@ -20,7 +20,7 @@ use std::sync::Arc;
 pub(super) fn settle(app: &mut App, fx: Vec<crate::app::Effect>) {
     use crate::app::Effect;
     let models = Models {
-        quasi_static: QuasiStatic { threads: 1 },
+        quasi_static: QuasiStatic::with_threads(1),
         dynamic: MovingTrack::new(true),
     };
     let mut fe = FeRunner::default();

@@ -214,7 +214,7 @@ fn kp_is_closer_to_contact_than_hertz_on_the_reference_nose() {
 }
 
 /// Writes `docs/reference/contact/validation.md`: every CONTACT patch beside frogbench's three
-/// models. `cargo test --release -p frogbench-engine contact::oracle_tests -- --ignored`.
+/// models. `cargo test --release -p frogbench-models contact::oracle_tests -- --ignored`.
 #[test]
 #[ignore]
 fn write_validation_table() {

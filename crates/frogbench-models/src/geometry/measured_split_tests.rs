@@ -215,7 +215,7 @@ fn parametric_crossing_round_trips_through_awkward_forms() {
         };
         let (back, _) = read_slice_set(&path, &opts).unwrap_or_else(|e| panic!("{e}"));
         let m = MeasuredCrossing::new(vec![nose_and_wing(back).unwrap().0]).unwrap();
-        // Issue 13: the same geometry within 0.05 mm at the slices.
+        // A measured crossing read back: the same geometry within 0.05 mm at the slices.
         for &x in &xs {
             for (what, p, q) in [
                 ("nose top", c.nose_top(x), m.nose_top(x)),

@@ -2,7 +2,8 @@
 //! reference design computed by the same model (Paper C eq. 14), with a cache of reference runs
 //! so that an optimiser or the workbench computes each reference once.
 
-use super::inputs::{damage_settings, impact_zone, prepare, simulates_measured};
+use super::inputs::simulates_measured;
+use super::resolved::{input_key, InputKey, Resolver};
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Filtered, Indices};
 use crate::geometry::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
@@ -56,6 +57,27 @@ pub fn reference_of(s: &Session) -> Result<Option<CrossingDesign>, SimError> {
     Ok(Some(d))
 }
 
+/// The session the reference of `s` runs as (the one rule of the reference, used by every
+/// assessment and by the workbench): `s` with the crossing of [`reference_of`] and no measured
+/// crossing, or `None` when `s`'s own design (or measured crossing) is its reference.
+pub fn reference_session(s: &Session) -> Result<Option<Session>, SimError> {
+    let Some(d) = reference_of(s)? else {
+        return Ok(None);
+    };
+    let mut r = s.clone();
+    r.crossing = d;
+    r.profiles.measured_crossing.clear();
+    Ok(Some(r))
+}
+
+/// The design `s`'s results are compared with: [`reference_of`], else its own design.
+pub fn compared_design(s: &Session) -> CrossingDesign {
+    reference_of(s)
+        .ok()
+        .flatten()
+        .unwrap_or_else(|| s.crossing.clone())
+}
+
 /// Everything computed for one design.
 #[derive(Debug, Clone)]
 pub struct Assessment {
@@ -71,12 +93,15 @@ pub struct Assessment {
     pub objectives: Objectives,
 }
 
-/// Reference indices computed so far, keyed by the reference session's TOML text.
-#[derive(Debug, Clone, Default)]
+/// Reference indices computed so far, keyed by the reference's resolved input
+/// ([`InputKey`]), and the resolver of the designs assessed (so that a measured crossing is
+/// read once across edits of other settings).
+#[derive(Debug, Default)]
 pub struct ReferenceCache {
-    entries: Vec<(String, Indices)>,
+    entries: Vec<(InputKey, Indices)>,
     /// Reference passages simulated (not found in the cache).
     pub runs: usize,
+    resolver: Resolver,
 }
 
 impl ReferenceCache {
@@ -88,20 +113,16 @@ impl ReferenceCache {
         base: &Path,
         own: &Indices,
     ) -> Result<Indices, SimError> {
-        let Some(d) = reference_of(s)? else {
+        let Some(r) = reference_session(s)? else {
             return Ok(own.clone());
         };
-        let mut r = s.clone();
-        r.crossing = d;
-        r.profiles.measured_crossing.clear();
-        r.results = toml::Table::new();
-        r.history.clear();
-        let key = r.to_toml().map_err(|e| SimError::Input(e.to_string()))?;
+        let key = input_key(&r, base);
         if let Some((_, i)) = self.entries.iter().find(|(k, _)| *k == key) {
             return Ok(i.clone());
         }
-        let p = prepare(&r, base)?.run()?;
-        let (i, _) = evaluate(&p, &damage_settings(&r));
+        let resolved = super::resolved::resolve(&r, base)?;
+        let p = resolved.prepare()?.run()?;
+        let (i, _) = evaluate(&p, &resolved.damage);
         self.runs += 1;
         self.entries.push((key, i.clone()));
         Ok(i)
@@ -109,15 +130,16 @@ impl ReferenceCache {
 
     /// Simulates and assesses the session's design.
     pub fn assess(&mut self, s: &Session, base: &Path) -> Result<Assessment, SimError> {
-        let prepared = prepare(s, base)?;
+        let input = self.resolver.resolve(s, base)?;
+        let prepared = input.prepare()?;
         let passage = prepared.run()?;
-        let (indices, filtered) = evaluate(&passage, &damage_settings(s));
+        let (indices, filtered) = evaluate(&passage, &input.damage);
         let reference = self.reference(s, base, &indices)?;
         let objectives = objectives(
             &indices,
             &reference,
-            s.run.objective_weights,
-            impact_zone(s),
+            input.objective_weights,
+            input.impact_zone,
             prepared.geometry(),
         );
         Ok(Assessment {

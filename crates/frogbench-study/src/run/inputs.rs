@@ -20,15 +20,13 @@ use crate::profile::io::measured::{
 use crate::profile::io::{read_profile, LengthUnit, ReadOptions};
 use crate::profile::{rail, s1002, Profile, ProfileKind};
 use crate::session::{ProfileRef, Session, SessionError};
-use crate::sim::alignment::Alignment;
-use crate::sim::{Passage, PassageInputs, Prepared, SimError};
+use crate::sim::{Passage, Prepared, SimError};
 use crate::track::fe::{apply_sleeper_edits, load_case, reference_case, FeCase, FeError};
-use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::path::Path;
 use std::sync::Arc;
 
-fn invalid(s: &Session, key: &str, why: impl std::fmt::Display) -> SessionError {
+pub(crate) fn invalid(s: &Session, key: &str, why: impl std::fmt::Display) -> SessionError {
     SessionError::Invalid {
         line: 0,
         path: s.name.clone(),
@@ -401,11 +399,8 @@ fn slice_read_options(
 /// The wheelset's lateral geometry from `track.gauge_mm`, `vehicle.flange_back_distance_mm`
 /// and `vehicle.wheel_radius_mm` (SI).
 pub fn wheelset_geometry(s: &Session) -> WheelsetGeometry {
-    WheelsetGeometry::new(
-        s.track.gauge_mm * 1e-3,
-        s.vehicle.flange_back_distance_mm * 1e-3,
-        s.vehicle.wheel_radius_mm * 1e-3,
-    )
+    let p = super::resolved::PassageSettings::of(s);
+    WheelsetGeometry::new(p.gauge, p.flange_back_distance, p.wheel_radius)
 }
 
 /// The static wheel load `vehicle.static_wheel_load_kn`, N.
@@ -433,25 +428,42 @@ pub struct ContactInputs {
 pub fn contact_inputs(s: &Session, base: &Path) -> Result<ContactInputs, SessionError> {
     let wheel = wheel_profile(s, base)?;
     let geometry = crossing_geometry(s, base)?;
-    let wheelset = wheelset_geometry(s);
-    let mut contact = WheelRailContact::new(
-        SurfaceTable::from_profile(&wheel, DEFAULT_GRID),
-        wheelset.r0,
-        s.run.friction,
-        0.5 * s.track.gauge_mm * 1e-3,
-    );
-    contact.model = s.run.numerics.contact_model;
-    Ok(ContactInputs {
-        contact,
-        geometry,
-        placement: WheelPlacement {
-            y: wheelset.tape_y,
-            z: 0.0,
-            roll: 0.0,
-        },
-        wheelset,
-        static_wheel_load: static_wheel_load(s),
-    })
+    let passage = super::resolved::PassageSettings::of(s);
+    Ok(ContactInputs::new(&wheel, geometry, &passage))
+}
+
+impl ContactInputs {
+    /// The contact inputs of `wheel` on `geometry` with the wheelset, friction, contact model
+    /// and static load of `passage`.
+    pub fn new(
+        wheel: &Profile,
+        geometry: Arc<dyn CrossingGeometry>,
+        passage: &super::resolved::PassageSettings,
+    ) -> ContactInputs {
+        let wheelset = WheelsetGeometry::new(
+            passage.gauge,
+            passage.flange_back_distance,
+            passage.wheel_radius,
+        );
+        let mut contact = WheelRailContact::new(
+            SurfaceTable::from_profile(wheel, DEFAULT_GRID),
+            wheelset.r0,
+            passage.friction,
+            0.5 * passage.gauge,
+        );
+        contact.model = passage.numerics.contact_model;
+        ContactInputs {
+            contact,
+            geometry,
+            placement: WheelPlacement {
+                y: wheelset.tape_y,
+                z: 0.0,
+                roll: 0.0,
+            },
+            wheelset,
+            static_wheel_load: passage.static_wheel_load,
+        }
+    }
 }
 
 /// The vehicle configuration of `vehicle.model` and `vehicle.frame`.
@@ -465,11 +477,10 @@ pub fn vehicle_data(s: &Session, base: &Path) -> Result<VehicleData, SimError> {
         .map_err(|e| SimError::Input(format!("vehicle.file: {e}")))
 }
 
-/// Prepares the session's passage, reading every file it names.
+/// Prepares the session's passage, reading every file it names
+/// ([`super::resolved::resolve`]).
 pub fn prepare(s: &Session, base: &Path) -> Result<Prepared, SimError> {
-    let wheel = wheel_profile(s, base).map_err(sim_input)?;
-    let vehicle_data = vehicle_data(s, base)?;
-    prepare_with(s, base, &wheel, &vehicle_data)
+    super::resolved::resolve(s, base)?.prepare()
 }
 
 /// As [`prepare`] with the wheel profile (tape-circle convention) and the vehicle data given
@@ -480,42 +491,7 @@ pub fn prepare_with(
     wheel: &Profile,
     vehicle_data: &VehicleData,
 ) -> Result<Prepared, SimError> {
-    let rail = rail_profile(s, base).map_err(sim_input)?;
-    let geometry = crossing_geometry(s, base).map_err(sim_input)?;
-    let vehicle = vehicle_model(s);
-    let track_data = TrackData::load(&s.track.file, base)
-        .map_err(|e| SimError::Input(format!("track.file: {e}")))?;
-    let t = &s.track;
-    let r = &s.run;
-    let alignment = Alignment::new(&r.alignment, &r.irregularities, base)
-        .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?;
-    Prepared::new(PassageInputs {
-        wheel,
-        rail: &rail,
-        geometry,
-        vehicle,
-        vehicle_data,
-        track_data: &track_data,
-        rail_pad: Kelvin {
-            k: t.rail_pad_stiffness_mn_per_m * 1e6,
-            c: t.rail_pad_damping_kns_per_m * 1e3,
-        },
-        ballast: Kelvin {
-            k: t.ballast_stiffness_mn_per_m * 1e6,
-            c: t.ballast_damping_kns_per_m * 1e3,
-        },
-        gauge: t.gauge_mm * 1e-3,
-        flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
-        wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
-        static_wheel_load: static_wheel_load(s),
-        friction: r.friction,
-        speed: r.speed_kmh / 3.6,
-        x_start: r.x_start_m,
-        x_end: r.x_end_m,
-        output_rate: r.output_rate_hz,
-        numerics: r.numerics.clone(),
-        alignment,
-    })
+    super::resolved::resolve(s, base)?.prepare_with(wheel, vehicle_data)
 }
 
 /// Prepares and runs the session's passage.
@@ -565,8 +541,4 @@ pub fn damage_settings(s: &Session) -> DamageSettings {
 pub fn impact_zone(s: &Session) -> (f64, f64) {
     let z = s.run.impact_zone_mm;
     (z[0] * 1e-3, z[1] * 1e-3)
-}
-
-fn sim_input(e: impl std::fmt::Display) -> SimError {
-    SimError::Input(e.to_string())
 }

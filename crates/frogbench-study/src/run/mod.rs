@@ -18,6 +18,7 @@ pub mod inputs;
 mod objectives;
 pub mod plot;
 pub mod quasi_static;
+pub mod resolved;
 pub mod wheel_input;
 
 pub use objectives::{constraints, objectives, Objective};

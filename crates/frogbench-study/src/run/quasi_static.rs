@@ -10,7 +10,8 @@
 //! the results are labelled "quasi-static" wherever they are shown. The dynamic moving-track
 //! model implements the same [`RunModel`] and can replace it.
 
-use super::inputs::{contact_inputs, ContactInputs};
+use super::inputs::ContactInputs;
+use super::resolved::Resolver;
 use super::{BodySeries, RunError, RunModel, RunRequest, RunResult};
 use crate::contact::search::{
     search, GeometricContact, SurfaceTable, WheelPlacement, DEFAULT_GRID,
@@ -26,10 +27,12 @@ const BODY_ORDER: [BodyKind; 4] = [
 ];
 
 /// The quasi-static evaluator (see the module docs).
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Default)]
 pub struct QuasiStatic {
     /// Threads to spread the grid over; 0 means one per available core.
     pub threads: usize,
+    /// The last resolved input (a measured crossing is read once across edits).
+    resolver: std::sync::Mutex<Resolver>,
 }
 
 /// One position's contact: per body (in [`BODY_ORDER`]) force, pressure, y, s; and wheel z.
@@ -40,8 +43,27 @@ struct Sample {
 }
 
 impl QuasiStatic {
-    fn setup(req: &RunRequest) -> Result<ContactInputs, RunError> {
-        contact_inputs(&req.session, &req.base).map_err(|e| RunError::Setup(e.to_string()))
+    /// The evaluator spreading its grid over `threads` threads (0: one per core).
+    pub fn with_threads(threads: usize) -> QuasiStatic {
+        QuasiStatic {
+            threads,
+            ..QuasiStatic::default()
+        }
+    }
+
+    fn setup(&self, req: &RunRequest) -> Result<ContactInputs, RunError> {
+        let setup = |e: String| RunError::Setup(e);
+        let input = self
+            .resolver
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .resolve(&req.session, &req.base)
+            .map_err(|e| setup(e.to_string()))?;
+        let geometry = input
+            .crossing
+            .geometry()
+            .map_err(|e| setup(super::inputs::invalid(&req.session, "crossing", e).to_string()))?;
+        Ok(ContactInputs::new(&input.wheel, geometry, &input.passage))
     }
 
     fn sample(
@@ -121,7 +143,7 @@ impl RunModel for QuasiStatic {
     }
 
     fn run(&self, req: &RunRequest) -> Result<RunResult, RunError> {
-        let st = Self::setup(req)?;
+        let st = self.setup(req)?;
         let xs = req.grid.points();
         if xs.is_empty() {
             return Err(RunError::Setup("the x grid is empty".into()));
@@ -234,8 +256,8 @@ mod tests {
             end: 0.5,
             step: 0.02,
         };
-        let a = QuasiStatic { threads: 1 }.run(&request(g)).unwrap();
-        let b = QuasiStatic { threads: 2 }.run(&request(g)).unwrap();
+        let a = QuasiStatic::with_threads(1).run(&request(g)).unwrap();
+        let b = QuasiStatic::with_threads(2).run(&request(g)).unwrap();
         // NaN marks "no contact": compare the printed forms (NaN != NaN).
         assert_eq!(format!("{a:?}"), format!("{b:?}"));
     }

@@ -1,4 +1,4 @@
-//! Issue 16, items 3 and 4: slice-set paths stay inside the set's folder, errors do not quote
+//! The safety of slice sets: paths stay inside the set's folder, errors do not quote
 //! files that are not profiles, exports switch atomically and leave nothing stale, and the
 //! readers refuse files beyond [`super::MAX_FILE_BYTES`].
 

@@ -1,0 +1,442 @@
+//! A session resolved: every file it names read once, every value the passage models take
+//! converted to SI once, in one immutable value with a key of its content. The passage of any
+//! caller (the CLI, the workbench, the problems, campaigns) is prepared from it
+//! ([`Resolved::prepare`]); a [`Resolver`] keeps the last one and reuses what an edit did not
+//! change (the measured crossing above all: reading and splitting a field slice set is most of
+//! a re-run on it).
+
+use super::inputs::{
+    damage_settings, impact_zone, rail_profile, simulated_crossing, static_wheel_load,
+    vehicle_data, vehicle_model, wheel_profile, SimulatedCrossing,
+};
+use crate::damage::DamageSettings;
+use crate::fsutil::resolve as in_folder;
+use crate::profile::Profile;
+use crate::session::{ProfileRef, Session};
+use crate::sim::alignment::Alignment;
+use crate::sim::{Numerics, PassageInputs, Prepared, SimError};
+use crate::track::moving::{Kelvin, TrackData};
+use crate::vehicle::{VehicleData, VehicleModel};
+use std::hash::{Hash, Hasher};
+use std::path::Path;
+
+/// The key of a resolved input: equal keys, equal model inputs. A 64-bit FNV-1a hash of the
+/// session's model sections and of the content (bytes, or for the files of a measured
+/// crossing their size and modification time) of every file they name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct InputKey(pub u64);
+
+/// The passage settings of a session in SI: the values `sim::PassageInputs` takes besides the
+/// profiles, the geometry and the data files. The one place the session's edge units (mm, kN,
+/// km/h, MN/m, kNs/m) of a passage become SI.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassageSettings {
+    /// Rail pad stiffness (N/m) and damping (Ns/m).
+    pub rail_pad: Kelvin,
+    /// Ballast stiffness (N/m) and damping (Ns/m).
+    pub ballast: Kelvin,
+    /// Track gauge, m.
+    pub gauge: f64,
+    /// Flange back distance of the wheelset, m.
+    pub flange_back_distance: f64,
+    /// Nominal wheel radius, m.
+    pub wheel_radius: f64,
+    /// Static wheel load, N.
+    pub static_wheel_load: f64,
+    /// Wheel-rail friction coefficient.
+    pub friction: f64,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Start of the passage, m from TP.
+    pub x_start: f64,
+    /// End of the passage, m from TP.
+    pub x_end: f64,
+    /// Output rate of the recorded series, Hz.
+    pub output_rate: f64,
+    /// Time steps and contact settings.
+    pub numerics: Numerics,
+}
+
+impl PassageSettings {
+    /// The settings of session `s`.
+    pub fn of(s: &Session) -> PassageSettings {
+        let t = &s.track;
+        let r = &s.run;
+        PassageSettings {
+            rail_pad: Kelvin {
+                k: t.rail_pad_stiffness_mn_per_m * 1e6,
+                c: t.rail_pad_damping_kns_per_m * 1e3,
+            },
+            ballast: Kelvin {
+                k: t.ballast_stiffness_mn_per_m * 1e6,
+                c: t.ballast_damping_kns_per_m * 1e3,
+            },
+            gauge: t.gauge_mm * 1e-3,
+            flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
+            wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
+            static_wheel_load: static_wheel_load(s),
+            friction: r.friction,
+            speed: r.speed_kmh / 3.6,
+            x_start: r.x_start_m,
+            x_end: r.x_end_m,
+            output_rate: r.output_rate_hz,
+            numerics: r.numerics.clone(),
+        }
+    }
+}
+
+/// Everything a passage of a session needs, read and converted (module docs).
+#[derive(Debug, Clone)]
+pub struct Resolved {
+    /// The content key.
+    pub key: InputKey,
+    /// The wheel profile (`profiles.wheel`).
+    pub wheel: Profile,
+    /// The rail profile (`profiles.rail`).
+    pub rail: Profile,
+    /// The crossing the session simulates and its geometric constraints.
+    pub crossing: SimulatedCrossing,
+    /// The vehicle configuration.
+    pub vehicle: VehicleModel,
+    /// The vehicle data (`vehicle.file`).
+    pub vehicle_data: VehicleData,
+    /// The moving track's data (`track.file`).
+    pub track_data: TrackData,
+    /// The track alignment (`run.alignment`, `[[run.irregularities]]`).
+    pub alignment: Alignment,
+    /// The passage settings in SI.
+    pub passage: PassageSettings,
+    /// The damage settings (filter, crossing zone, KS parameter).
+    pub damage: DamageSettings,
+    /// The allowed zone of the impact location, m from TP.
+    pub impact_zone: (f64, f64),
+    /// The objective's weights `[w1, w2]` of `w1 S/S* + w2 W/W*`.
+    pub objective_weights: [f64; 2],
+}
+
+impl Resolved {
+    /// The prepared passage (nothing is read).
+    pub fn prepare(&self) -> Result<Prepared, SimError> {
+        self.prepare_with(&self.wheel, &self.vehicle_data)
+    }
+
+    /// As [`Self::prepare`] with another wheel profile and vehicle data (the wheel-profile
+    /// sets of the optimisation problems).
+    pub fn prepare_with(
+        &self,
+        wheel: &Profile,
+        vehicle_data: &VehicleData,
+    ) -> Result<Prepared, SimError> {
+        let geometry = self.crossing.geometry().map_err(SimError::Input)?;
+        let p = &self.passage;
+        Prepared::new(PassageInputs {
+            wheel,
+            rail: &self.rail,
+            geometry,
+            vehicle: self.vehicle,
+            vehicle_data,
+            track_data: &self.track_data,
+            rail_pad: p.rail_pad,
+            ballast: p.ballast,
+            gauge: p.gauge,
+            flange_back_distance: p.flange_back_distance,
+            wheel_radius: p.wheel_radius,
+            static_wheel_load: p.static_wheel_load,
+            friction: p.friction,
+            speed: p.speed,
+            x_start: p.x_start,
+            x_end: p.x_end,
+            output_rate: p.output_rate,
+            numerics: p.numerics.clone(),
+            alignment: self.alignment.clone(),
+        })
+    }
+}
+
+/// FNV-1a 64 as a [`Hasher`] (stable across runs and platforms, unlike the standard one).
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for b in bytes {
+            self.0 ^= u64::from(*b);
+            self.0 = self.0.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+}
+
+/// Hashes the content of the file `path` (relative to `base`), or that it cannot be read.
+fn hash_file(h: &mut Fnv, base: &Path, path: &str) {
+    path.hash(h);
+    match std::fs::read(in_folder(base, path)) {
+        Ok(bytes) => bytes.hash(h),
+        Err(e) => e.kind().to_string().hash(h),
+    }
+}
+
+/// Hashes the size and modification time of every file in the folder of a slice set's index
+/// and in the folders beside it (where its slice files are), two levels deep.
+fn hash_slice_set(h: &mut Fnv, base: &Path, r: &ProfileRef) {
+    let Some(path) = r.path.as_deref() else {
+        return;
+    };
+    hash_file(h, base, path);
+    let index = in_folder(base, path);
+    let mut todo = vec![(index.with_extension(""), 0u8)];
+    if index.is_dir() {
+        todo.push((index.clone(), 0));
+    }
+    while let Some((dir, depth)) = todo.pop() {
+        let Ok(entries) = std::fs::read_dir(&dir) else {
+            continue;
+        };
+        let mut entries: Vec<_> = entries.filter_map(Result::ok).collect();
+        entries.sort_by_key(|e| e.file_name());
+        for e in entries {
+            let Ok(m) = e.metadata() else { continue };
+            e.file_name().hash(h);
+            if m.is_dir() && depth < 1 {
+                todo.push((e.path(), depth + 1));
+            } else {
+                m.len().hash(h);
+                if let Ok(t) = m
+                    .modified()
+                    .map(|t| t.duration_since(std::time::UNIX_EPOCH))
+                {
+                    t.map(|d| d.as_nanos()).unwrap_or_default().hash(h);
+                }
+            }
+        }
+    }
+}
+
+/// The content key of session `s` with its files in `base` ([`InputKey`]): the TOML of its
+/// model sections (`[crossing]`, `[profiles]`, `[vehicle]`, `[track]`, `[run]`), the bytes of
+/// the profile, vehicle, track and irregularity files, and the stamps of measured slice sets.
+pub fn input_key(s: &Session, base: &Path) -> InputKey {
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    let sections = (&s.crossing, &s.profiles, &s.vehicle, &s.track, &s.run);
+    toml::to_string(&Keyed(sections))
+        .unwrap_or_else(|e| e.to_string())
+        .hash(&mut h);
+    for r in [&s.profiles.wheel, &s.profiles.rail] {
+        if let Some(p) = &r.path {
+            hash_file(&mut h, base, p);
+        }
+    }
+    for f in [&s.vehicle.file, &s.track.file] {
+        if !f.is_empty() {
+            hash_file(&mut h, base, f);
+        }
+    }
+    for irr in &s.run.irregularities {
+        if let Some(f) = &irr.file {
+            hash_file(&mut h, base, f);
+        }
+    }
+    for r in &s.profiles.measured_crossing {
+        hash_slice_set(&mut h, base, r);
+    }
+    InputKey(h.finish())
+}
+
+/// The model sections of a session, serialised together for its key.
+#[derive(serde::Serialize)]
+struct Keyed<'a>(
+    (
+        &'a crate::geometry::CrossingDesign,
+        &'a crate::session::ProfileRefs,
+        &'a crate::session::VehicleSettings,
+        &'a crate::session::TrackSettings,
+        &'a crate::session::RunSettings,
+    ),
+);
+
+/// Resolves session `s` (relative files from `base`): reads every file it names once.
+pub fn resolve(s: &Session, base: &Path) -> Result<Resolved, SimError> {
+    let key = input_key(s, base);
+    let crossing = simulated_crossing(s, base).map_err(sim_input)?;
+    resolve_with(s, base, key, crossing)
+}
+
+/// As [`resolve`] with the key and the simulated crossing already known.
+fn resolve_with(
+    s: &Session,
+    base: &Path,
+    key: InputKey,
+    crossing: SimulatedCrossing,
+) -> Result<Resolved, SimError> {
+    let r = &s.run;
+    Ok(Resolved {
+        key,
+        wheel: wheel_profile(s, base).map_err(sim_input)?,
+        rail: rail_profile(s, base).map_err(sim_input)?,
+        crossing,
+        vehicle: vehicle_model(s),
+        vehicle_data: vehicle_data(s, base)?,
+        track_data: TrackData::load(&s.track.file, base)
+            .map_err(|e| SimError::Input(format!("track.file: {e}")))?,
+        alignment: Alignment::new(&r.alignment, &r.irregularities, base)
+            .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?,
+        passage: PassageSettings::of(s),
+        damage: damage_settings(s),
+        impact_zone: impact_zone(s),
+        objective_weights: r.objective_weights,
+    })
+}
+
+/// Keeps the last resolved input and the last measured crossing read, so that a run whose
+/// key is unchanged reads nothing and an edit of a measured session's settings does not read
+/// its slice sets again.
+#[derive(Debug, Default)]
+pub struct Resolver {
+    last: Option<std::sync::Arc<Resolved>>,
+    measured: Option<(InputKey, SimulatedCrossing)>,
+    /// Inputs resolved (not found as the last one).
+    pub resolved: usize,
+}
+
+impl Resolver {
+    /// The resolved input of `s`: the last one when its key is unchanged.
+    pub fn resolve(
+        &mut self,
+        s: &Session,
+        base: &Path,
+    ) -> Result<std::sync::Arc<Resolved>, SimError> {
+        let key = input_key(s, base);
+        if let Some(r) = self.last.as_ref().filter(|r| r.key == key) {
+            return Ok(r.clone());
+        }
+        let crossing = self.crossing(s, base)?;
+        let r = std::sync::Arc::new(resolve_with(s, base, key, crossing)?);
+        self.resolved += 1;
+        self.last = Some(r.clone());
+        Ok(r)
+    }
+
+    /// The simulated crossing of `s`: a measured one is read again only when its slice sets
+    /// (their session entries or their files) changed.
+    fn crossing(&mut self, s: &Session, base: &Path) -> Result<SimulatedCrossing, SimError> {
+        if s.profiles.measured_crossing.is_empty() {
+            return simulated_crossing(s, base).map_err(sim_input);
+        }
+        let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+        for r in &s.profiles.measured_crossing {
+            toml::to_string(r).unwrap_or_default().hash(&mut h);
+            hash_slice_set(&mut h, base, r);
+        }
+        // The rail is the datum of a set given relative to the rail centre.
+        toml::to_string(&s.profiles.rail)
+            .unwrap_or_default()
+            .hash(&mut h);
+        s.crossing.inclination_one_in.to_bits().hash(&mut h);
+        let key = InputKey(h.finish());
+        if let Some((k, c)) = &self.measured {
+            if *k == key {
+                return Ok(c.clone());
+            }
+        }
+        let c = simulated_crossing(s, base).map_err(sim_input)?;
+        self.measured = Some((key, c.clone()));
+        Ok(c)
+    }
+}
+
+fn sim_input(e: impl std::fmt::Display) -> SimError {
+    SimError::Input(e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn top() -> &'static Path {
+        Path::new(crate::REPO_ROOT)
+    }
+
+    #[test]
+    fn the_key_follows_the_model_inputs_and_ignores_results_and_history() {
+        let s = Session::default_session();
+        let k = input_key(&s, top());
+        assert_eq!(input_key(&s, top()), k, "a key is deterministic");
+        let mut t = s.clone();
+        t.results.insert("x".into(), toml::Value::Integer(1));
+        t.history.clear();
+        assert_eq!(input_key(&t, top()), k, "results are not inputs");
+        let mut t = s.clone();
+        t.track.rail_pad_stiffness_mn_per_m *= 2.0;
+        assert_ne!(input_key(&t, top()), k);
+        let mut t = s.clone();
+        t.crossing.flangeway_mm += 0.001;
+        assert_ne!(input_key(&t, top()), k);
+    }
+
+    #[test]
+    fn a_file_edit_changes_the_key() {
+        let d = std::env::temp_dir().join(format!("frogbench-key-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let wheel = Path::new(crate::REPO_ROOT).join("profiles/measured/Car7813_0001r.whl");
+        std::fs::copy(&wheel, d.join("w.whl")).unwrap();
+        let mut s = Session::default_session();
+        s.profiles.wheel = ProfileRef {
+            path: Some("w.whl".into()),
+            ..ProfileRef::default()
+        };
+        let k = input_key(&s, &d);
+        let mut text = std::fs::read_to_string(d.join("w.whl")).unwrap();
+        text.push('\n');
+        std::fs::write(d.join("w.whl"), text).unwrap();
+        assert_ne!(input_key(&s, &d), k);
+        std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_resolved_passage_is_the_one_prepared_from_the_session() {
+        // The same inputs by both routes: the passages agree to the last bit.
+        let mut s = Session::default_session();
+        s.run.x_start_m = -1.0;
+        s.run.x_end_m = 1.5;
+        let r = resolve(&s, top()).unwrap();
+        let a = r.prepare().unwrap().run().unwrap();
+        let b = super::super::inputs::prepare(&s, top())
+            .unwrap()
+            .run()
+            .unwrap();
+        assert_eq!(a.series.x, b.series.x);
+        assert_eq!(
+            a.series.channels[0].normal_force,
+            b.series.channels[0].normal_force
+        );
+    }
+
+    #[test]
+    fn the_resolver_reads_a_measured_crossing_once_across_edits_of_other_keys() {
+        let path = Path::new(crate::REPO_ROOT).join("sessions/uk_crossing.toml");
+        let s = Session::load(&path).unwrap().session;
+        let base = path.parent().unwrap();
+        let mut r = Resolver::default();
+        let a = r.resolve(&s, base).unwrap();
+        let again = r.resolve(&s, base).unwrap();
+        assert!(
+            std::sync::Arc::ptr_eq(&a, &again),
+            "an unchanged key resolves nothing"
+        );
+        let mut t = s.clone();
+        t.run.speed_kmh += 10.0;
+        let b = r.resolve(&t, base).unwrap();
+        assert_eq!(r.resolved, 2);
+        assert_ne!(a.key, b.key);
+        let (SimulatedCrossing::Measured(ma), SimulatedCrossing::Measured(mb)) =
+            (&a.crossing, &b.crossing)
+        else {
+            panic!("the benchmark session simulates its measured crossing");
+        };
+        assert!(
+            std::sync::Arc::ptr_eq(ma, mb),
+            "the slice sets were read again"
+        );
+    }
+}
