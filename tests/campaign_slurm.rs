@@ -171,6 +171,35 @@ fn a_missing_or_failing_sbatch_is_named_and_nothing_is_recorded() {
 }
 
 #[test]
+fn an_sbatch_that_never_answers_is_killed_at_the_timeout_and_nothing_is_recorded() {
+    // A controller that does not answer: the fake sbatch sleeps far past the timeout, which
+    // the test shortens to 1 s (FROGBENCH_SLURM_TIMEOUT_S; the default is 60 s).
+    let a = setup("slurm-hang");
+    let fa = arg(&a.join("c.toml"));
+    let fake = a.join("fake-bin");
+    std::fs::create_dir_all(&fake).unwrap();
+    let sbatch = fake.join("sbatch");
+    std::fs::write(&sbatch, "#!/bin/sh\nsleep 30\necho 12\n").unwrap();
+    use std::os::unix::fs::PermissionsExt;
+    std::fs::set_permissions(&sbatch, std::fs::Permissions::from_mode(0o755)).unwrap();
+    let path = format!("{}:/usr/bin:/bin", fake.display());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_frogbench"))
+        .args(["campaign", "submit", &fa, "--slurm"])
+        .env("PATH", &path)
+        .env("FROGBENCH_SLURM_TIMEOUT_S", "1")
+        .output()
+        .expect("run frogbench");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("did not end within 1 s and was killed"),
+        "{err}"
+    );
+    assert!(err.contains("sbatch --parsable"), "{err}");
+    assert!(!a.join("c.results/slurm/submissions.jsonl").exists());
+}
+
+#[test]
 fn a_campaign_changed_after_its_shards_ran_is_not_submitted() {
     let a = setup("slurm-changed");
     let fa = arg(&a.join("c.toml"));

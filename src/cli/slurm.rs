@@ -128,6 +128,17 @@ pub fn script(job: &ArrayJob) -> Result<String, String> {
     Ok(s)
 }
 
+/// How long `sbatch` may take to accept a job array before it is killed, s: slurmctld answers
+/// a submission within seconds; a minute covers a loaded controller.
+pub const SBATCH_TIMEOUT_S: u64 = 60;
+
+/// How long `squeue` or `sacct` may take to answer before it is killed, s.
+pub const QUERY_TIMEOUT_S: u64 = 20;
+
+/// The environment variable that replaces both timeouts (whole seconds, at least 1): for tests
+/// with a fake Slurm command that never answers.
+pub const TIMEOUT_ENV: &str = "FROGBENCH_SLURM_TIMEOUT_S";
+
 /// Why a Slurm command failed.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SlurmError {
@@ -135,6 +146,8 @@ pub enum SlurmError {
     Missing(String),
     /// It ran and failed: its name, exit status and what it printed.
     Failed(String),
+    /// It did not end within the timeout and was killed: the command line and the timeout, s.
+    TimedOut(String, u64),
 }
 
 impl std::fmt::Display for SlurmError {
@@ -146,26 +159,104 @@ impl std::fmt::Display for SlurmError {
                  docs/campaigns.md)"
             ),
             SlurmError::Failed(m) => f.write_str(m),
+            SlurmError::TimedOut(cmd, s) => write!(
+                f,
+                "{cmd} did not end within {s} s and was killed: is slurmctld reachable \
+                 (`scontrol ping`)? Nothing was recorded; try again when Slurm answers"
+            ),
         }
     }
 }
 
-/// Runs `program args` and returns its standard output.
+/// The timeout of `program`, s: [`SBATCH_TIMEOUT_S`] for `sbatch`, [`QUERY_TIMEOUT_S`] for the
+/// queries, or the whole seconds of [`TIMEOUT_ENV`] when it is set.
+fn timeout_s(program: &str) -> u64 {
+    let given = std::env::var(TIMEOUT_ENV)
+        .ok()
+        .and_then(|v| v.trim().parse::<u64>().ok())
+        .filter(|&s| s >= 1);
+    given.unwrap_or(if program == "sbatch" {
+        SBATCH_TIMEOUT_S
+    } else {
+        QUERY_TIMEOUT_S
+    })
+}
+
+/// Runs `program args` and returns its standard output; killed after [`timeout_s`].
 fn run(program: &str, args: &[&str]) -> Result<String, SlurmError> {
-    let out = Command::new(program).args(args).output().map_err(|e| {
-        if e.kind() == std::io::ErrorKind::NotFound {
-            SlurmError::Missing(program.into())
-        } else {
-            SlurmError::Failed(format!("{program}: {e}"))
+    run_within(
+        program,
+        args,
+        std::time::Duration::from_secs(timeout_s(program)),
+    )
+}
+
+/// As [`run`] with the timeout `limit`: the child is killed when it has not ended by then. Its
+/// output is read by two threads (a full pipe would block it); after a kill they are left to
+/// end on their own, since a grandchild (a shell script's `sleep`) may hold the pipes open.
+fn run_within(
+    program: &str,
+    args: &[&str],
+    limit: std::time::Duration,
+) -> Result<String, SlurmError> {
+    use std::io::Read;
+    use std::process::Stdio;
+    let mut child = Command::new(program)
+        .args(args)
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| {
+            if e.kind() == std::io::ErrorKind::NotFound {
+                SlurmError::Missing(program.into())
+            } else {
+                SlurmError::Failed(format!("{program}: {e}"))
+            }
+        })?;
+    let reader = |pipe: Option<Box<dyn Read + Send>>| {
+        let (tx, rx) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let mut buf = Vec::new();
+            if let Some(mut p) = pipe {
+                let _ = p.read_to_end(&mut buf);
+            }
+            let _ = tx.send(buf);
+        });
+        rx
+    };
+    let stdout = reader(child.stdout.take().map(|p| Box::new(p) as _));
+    let stderr = reader(child.stderr.take().map(|p| Box::new(p) as _));
+    let start = std::time::Instant::now();
+    let status = loop {
+        match child.try_wait() {
+            Ok(Some(st)) => break st,
+            Ok(None) if start.elapsed() < limit => {
+                std::thread::sleep(std::time::Duration::from_millis(20));
+            }
+            Ok(None) => {
+                let _ = child.kill();
+                let _ = child.wait();
+                let line = std::iter::once(program).chain(args.iter().copied());
+                return Err(SlurmError::TimedOut(
+                    line.collect::<Vec<_>>().join(" "),
+                    limit.as_secs().max(1),
+                ));
+            }
+            Err(e) => return Err(SlurmError::Failed(format!("{program}: {e}"))),
         }
-    })?;
-    if !out.status.success() {
-        let err = String::from_utf8_lossy(&out.stderr);
+    };
+    // The child has ended; its pipes close unless a grandchild still holds them.
+    let grace = std::time::Duration::from_secs(2);
+    let out = stdout.recv_timeout(grace).unwrap_or_default();
+    let err = stderr.recv_timeout(grace).unwrap_or_default();
+    if !status.success() {
+        let err = String::from_utf8_lossy(&err);
         let said = err.trim();
         return Err(SlurmError::Failed(format!(
             "{program} {} failed ({}){}",
             args.join(" "),
-            out.status,
+            status,
             if said.is_empty() {
                 String::new()
             } else {
@@ -173,7 +264,7 @@ fn run(program: &str, args: &[&str]) -> Result<String, SlurmError> {
             }
         )));
     }
-    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+    Ok(String::from_utf8_lossy(&out).into_owned())
 }
 
 /// Submits the script at `path` with `sbatch --parsable`; returns the array's job id.
@@ -380,5 +471,15 @@ mod tests {
         let e = run("frogbench-no-such-sbatch", &[]).unwrap_err();
         assert_eq!(e, SlurmError::Missing("frogbench-no-such-sbatch".into()));
         assert!(e.to_string().contains("not found"), "{e}");
+    }
+
+    #[test]
+    fn a_command_that_does_not_end_is_killed_at_the_timeout() {
+        let limit = std::time::Duration::from_secs(1);
+        let e = run_within("sleep", &["30"], limit).unwrap_err();
+        assert_eq!(e, SlurmError::TimedOut("sleep 30".into(), 1));
+        assert!(e.to_string().contains("did not end within 1 s"), "{e}");
+        // One that ends in time gives its output.
+        assert_eq!(run_within("echo", &["12"], limit).unwrap(), "12\n");
     }
 }
