@@ -20,6 +20,7 @@ pub mod csvfile;
 pub mod damage;
 pub mod datafile;
 pub mod export;
+pub mod fileset;
 pub mod fsutil;
 pub mod geometry;
 mod linalg;

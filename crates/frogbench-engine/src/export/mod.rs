@@ -94,6 +94,9 @@ pub enum ExportError {
     /// A file could not be written (the error names it).
     #[error(transparent)]
     Io(#[from] IoError),
+    /// A `.slcs` file set could not be written or switched (the error names the file or lock).
+    #[error(transparent)]
+    Set(#[from] crate::fileset::SetError),
 }
 
 /// The design being exported: its geometry and what the file headers say about it.
@@ -411,3 +414,5 @@ pub fn design_parameters(c: &Crossing) -> String {
 mod tests;
 #[cfg(test)]
 mod tests_session;
+#[cfg(test)]
+mod tests_slcs_set;

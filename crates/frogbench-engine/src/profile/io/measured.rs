@@ -180,7 +180,8 @@ pub fn read_slice_set(
     path: impl AsRef<Path>,
     opts: &SliceReadOptions,
 ) -> Result<(SliceSet, SliceReadReport), IoError> {
-    let path = path.as_ref();
+    // A member of a frogbench file set is read as its manifest says (docs/export.md).
+    let path = &crate::fileset::member_to_read(path.as_ref());
     let (file, layout, name) = if path.is_dir() {
         let file = path.join(POSITIONS_FILE);
         let layout = positions_layout(&file)?;

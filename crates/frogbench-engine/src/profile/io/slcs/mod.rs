@@ -30,7 +30,8 @@ const MIN_SLICE_STEP: f64 = 1e-6;
 /// Reads a `.slcs` file and its slice files (relative to the `.slcs` file's folder); slice
 /// positions, profiles and feature chord lengths of the result are in metres.
 pub fn read_slcs(path: impl AsRef<Path>, opts: &ReadOptions) -> Result<SliceSet, IoError> {
-    let path = path.as_ref();
+    // A member of a frogbench file set is read as its manifest says (docs/export.md).
+    let path = &crate::fileset::member_to_read(path.as_ref());
     let text = read_text(path)?;
     parse_slcs(&text, path, opts)
 }
@@ -475,6 +476,7 @@ fn slice_line(s: &str) -> Option<(Option<f64>, String)> {
 
 mod write;
 pub use write::write_slcs;
+pub(crate) use write::{check_set, index_text};
 
 #[cfg(test)]
 mod tests;

@@ -17,35 +17,8 @@ use std::path::{Path, PathBuf};
 /// written when the slices have more than one (NFEAT 0 or 1 means "whole profile").
 pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>, IoError> {
     let path = path.as_ref();
+    check_set(set, path)?;
     let invalid = |msg: String| IoError::new(path, None, IoReason::Invalid(msg));
-    if set.slices.is_empty() {
-        return Err(invalid("a slice set needs at least one slice".into()));
-    }
-    for w in set.slices.windows(2) {
-        let step = w[1].x - w[0].x;
-        if step.is_nan() || step < MIN_SLICE_STEP {
-            return Err(invalid(format!(
-                "slice positions must increase: {:.4} mm after {:.4} mm",
-                w[1].x * 1e3,
-                w[0].x * 1e3
-            )));
-        }
-    }
-    let nfeat = set.slices[0].features.len();
-    if set.slices.iter().any(|s| s.features.len() != nfeat) {
-        return Err(invalid(
-            "all slices must have the same number of features".into(),
-        ));
-    }
-    let nfeat_written = if nfeat > 1 { nfeat } else { 0 };
-    let nparts = nfeat.saturating_sub(1);
-    for &p in set.kinks.iter().chain(&set.accelerations) {
-        if p < 1 || p >= nparts {
-            return Err(invalid(format!(
-                "part number {p} of a kink or acceleration does not lie between two of the {nparts} parts"
-            )));
-        }
-    }
     let stem = path
         .file_stem()
         .and_then(|s| s.to_str())
@@ -68,8 +41,58 @@ pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>
     }
     let folder = dir.join(&version);
     std::fs::rename(&tmp, &folder).map_err(|e| io(&folder, e))?;
+    let t = index_text(set, &names, None);
+    atomic_write(path, t.as_bytes())?;
+    remove_old_versions(dir, stem, &version);
+    Ok(names.iter().map(|n| dir.join(n)).collect())
+}
+
+/// Checks that `set` can be written as a `.slcs` file at `path` (named in the errors): at least
+/// one slice, positions increasing, the same number of features on every slice, kinks and
+/// accelerations between parts.
+pub(crate) fn check_set(set: &SliceSet, path: &Path) -> Result<(), IoError> {
+    let invalid = |msg: String| IoError::new(path, None, IoReason::Invalid(msg));
+    if set.slices.is_empty() {
+        return Err(invalid("a slice set needs at least one slice".into()));
+    }
+    for w in set.slices.windows(2) {
+        let step = w[1].x - w[0].x;
+        if step.is_nan() || step < MIN_SLICE_STEP {
+            return Err(invalid(format!(
+                "slice positions must increase: {:.4} mm after {:.4} mm",
+                w[1].x * 1e3,
+                w[0].x * 1e3
+            )));
+        }
+    }
+    let nfeat = set.slices[0].features.len();
+    if set.slices.iter().any(|s| s.features.len() != nfeat) {
+        return Err(invalid(
+            "all slices must have the same number of features".into(),
+        ));
+    }
+    let nparts = nfeat.saturating_sub(1);
+    for &p in set.kinks.iter().chain(&set.accelerations) {
+        if p < 1 || p >= nparts {
+            return Err(invalid(format!(
+                "part number {p} of a kink or acceleration does not lie between two of the {nparts} parts"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The text of the `.slcs` file of `set` whose slice files are `names` (relative to the file's
+/// folder), with the comment line `marker` after the first line when given (a file set's
+/// version, [`crate::fileset::marker`]).
+pub(crate) fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> String {
+    let nfeat = set.slices[0].features.len();
+    let nfeat_written = if nfeat > 1 { nfeat } else { 0 };
     let mut t = String::new();
     let _ = writeln!(t, "% frogbench slice set '{}'", set.name);
+    if let Some(m) = marker {
+        let _ = writeln!(t, "% {m}");
+    }
     let _ = writeln!(t, "\n%  - general parameters and counters\n");
     let _ = writeln!(
         t,
@@ -89,7 +112,7 @@ pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>
     };
     let _ = writeln!(t, "   {code:<16} U_INTPOL (1=intpol, 2=approx)");
     let _ = writeln!(t, "\n%  - slice positions U_SLC [mm] and file names\n");
-    for (s, name) in set.slices.iter().zip(&names) {
+    for (s, name) in set.slices.iter().zip(names) {
         let _ = writeln!(t, "   {:14.6}   '{name}'", s.x * 1e3);
     }
     for (list, what) in [(&set.kinks, "P_KINK"), (&set.accelerations, "P_ACCEL")] {
@@ -108,9 +131,7 @@ pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>
             let _ = writeln!(t);
         }
     }
-    atomic_write(path, t.as_bytes())?;
-    remove_old_versions(dir, stem, &version);
-    Ok(names.iter().map(|n| dir.join(n)).collect())
+    t
 }
 
 /// 1 + the largest `N` of the `<stem>.vN` folders (and their temporary `.<stem>.vN.tmp`) in
