@@ -344,9 +344,10 @@ fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous
         v
     };
     run();
-    assert_eq!(folders(), ["frog_nose.v1", "frog_wing.v1"]);
+    assert_eq!(folders(), ["frog.set.v1"]);
     run();
-    assert_eq!(folders(), ["frog_nose.v2", "frog_wing.v2"]);
+    assert_eq!(folders(), ["frog.set.v2"]);
+    assert!(d.join("frog.set").is_file() && !d.join("frog.set.lock").exists());
     for set in ["frog_nose.slcs", "frog_wing.slcs"] {
         let p = d.join(set);
         frogbench_engine::profile::io::read_slcs(&p, &ReadOptions::default())
@@ -411,4 +412,40 @@ fn an_out_without_a_known_extension_needs_format_and_a_contradiction_is_refused(
     assert!(d.join("frog.drawing").is_file());
     // The refused runs wrote nothing, and made no folder.
     assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+}
+
+#[test]
+fn an_slcs_step_too_coarse_to_read_back_is_refused_and_a_fine_one_reads_back() {
+    // 100 mm puts the nose tip's slice (6 mm high) beside one 18 mm high: the measured reader
+    // would take it for another body, so the export refuses it (exit 2) and keeps the set.
+    let d = temp_dir("export-slcs-coarse");
+    let run = |step: &str| {
+        let args = ["export", "--format", "slcs", "--out", "frog.slcs", "--wing"];
+        common::frogbench_in(&d, &[&args[..], &["--step-mm", step]].concat())
+    };
+    let (code, _, err) = run("75");
+    assert_eq!(code, 0, "{err}");
+    let (code, out, err) = run("100");
+    assert_eq!((code, out.as_str()), (2, ""), "{err}");
+    assert!(
+        err.contains("would not read back") && err.contains("smaller"),
+        "{err}"
+    );
+    // The 75 mm set is still there and reads back as a session's measured crossing.
+    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+        "rail = { library = \"54E1\" }",
+        "rail = { library = \"54E1\" }\nmeasured_crossing = [\
+         { path = \"frog_nose.slcs\", body = \"nose_rail\" }, \
+         { path = \"frog_wing.slcs\", body = \"wing_rail\" }]",
+        1,
+    );
+    std::fs::write(d.join("m.toml"), text).unwrap();
+    let (code, out, err) =
+        common::frogbench_in(&d, &["geometry", "m.toml", "--at", "300", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let g: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert!(
+        (g["nose_top_mm"].as_f64().unwrap() + 5.0).abs() < 1e-3,
+        "{g}"
+    );
 }
