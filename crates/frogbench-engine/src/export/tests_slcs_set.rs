@@ -41,7 +41,7 @@ fn positions(dir: &Path, tag: &str) -> Vec<i64> {
     let (set, _) = read_slice_set(&p, &opts).unwrap_or_else(|e| panic!("{tag}: {e}"));
     set.slices
         .iter()
-        .map(|s| (s.x * 1e6).round() as i64)
+        .map(|s| crate::num::clamp_i64((s.x * 1e6).round()))
         .collect()
 }
 
