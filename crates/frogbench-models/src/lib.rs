@@ -17,6 +17,7 @@ pub mod contact;
 pub mod csvfile;
 pub mod damage;
 pub mod datafile;
+pub mod fileset;
 pub mod fsutil;
 pub mod geometry;
 mod linalg;
