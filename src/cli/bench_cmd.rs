@@ -1,5 +1,7 @@
 //! `frogbench bench [SESSION]`: timings of the standard passage for each vehicle
-//! configuration, and the real-time factor (simulated time / wall time).
+//! configuration, and the real-time factor (simulated time / wall time), beside the machine's
+//! load and core count (figures taken at a load of [`QUIET_LOAD`] or more are flagged: they
+//! are not from a quiet machine).
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
@@ -26,6 +28,83 @@ pub struct BenchArgs {
     /// Machine-readable output.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The 1-minute load average at or above which the machine is not quiet.
+pub const QUIET_LOAD: f64 = 1.5;
+
+/// The machine the figures were taken on.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Machine {
+    /// 1-minute load average before the first timing (`/proc/loadavg`; `None` where the
+    /// system does not provide it).
+    pub load_1min: Option<f64>,
+    /// 1-minute load average after the last timing.
+    pub load_1min_end: Option<f64>,
+    /// Cores available to this process (`std::thread::available_parallelism`).
+    pub cores: usize,
+    /// Whether both load averages are known and below [`QUIET_LOAD`].
+    pub quiet: bool,
+}
+
+/// The 1-minute load average from the text of `/proc/loadavg` (its first field).
+pub fn parse_loadavg(text: &str) -> Option<f64> {
+    text.split_whitespace()
+        .next()?
+        .parse::<f64>()
+        .ok()
+        .filter(|l| l.is_finite() && *l >= 0.0)
+}
+
+/// The machine's 1-minute load average now (`None` without `/proc/loadavg`).
+fn load_now() -> Option<f64> {
+    std::fs::read_to_string("/proc/loadavg")
+        .ok()
+        .and_then(|t| parse_loadavg(&t))
+}
+
+impl Machine {
+    /// The machine with the load averages taken before and after the timings.
+    fn new(load_1min: Option<f64>, load_1min_end: Option<f64>) -> Machine {
+        let quiet = [load_1min, load_1min_end]
+            .iter()
+            .all(|l| l.is_some_and(|l| l < QUIET_LOAD));
+        Machine {
+            load_1min,
+            load_1min_end,
+            cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
+            quiet,
+        }
+    }
+
+    /// One line of text: the loads, the cores and, when not quiet, the warning.
+    fn describe(&self) -> String {
+        let show = |l: Option<f64>| l.map_or_else(|| "unknown".to_string(), |l| format!("{l:.2}"));
+        let mut s = format!(
+            "Machine: load average (1 min) {} at start, {} at end; {} cores\n",
+            show(self.load_1min),
+            show(self.load_1min_end),
+            self.cores
+        );
+        if !self.quiet {
+            let _ = writeln!(
+                s,
+                "warning: the load is {QUIET_LOAD} or more (or unknown): these figures are not \
+                 from a quiet machine"
+            );
+        }
+        s
+    }
+}
+
+/// The whole output: the machine and the timings of each configuration (by name).
+#[derive(Debug, Serialize)]
+pub struct BenchOutput {
+    /// The machine the figures were taken on.
+    pub machine: Machine,
+    /// Timings by configuration name.
+    #[serde(flatten)]
+    pub models: BTreeMap<String, BenchReport>,
 }
 
 /// Timings of one configuration.
@@ -61,6 +140,7 @@ fn sim_error(e: SimError) -> CliError {
 /// Runs `bench`.
 pub fn run(a: BenchArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
+    let load_start = load_now();
     let mut out = BTreeMap::new();
     for model in &a.models {
         let mut s = session.clone();
@@ -98,12 +178,15 @@ pub fn run(a: BenchArgs) -> CmdResult {
             },
         );
     }
+    let machine = Machine::new(load_start, load_now());
     if a.json {
-        return to_json(&out);
+        return to_json(&BenchOutput {
+            machine,
+            models: out,
+        });
     }
-    let mut s = String::from(
-        "Standard passage (session run settings), one core, median of the timed runs:\n",
-    );
+    let mut s = machine.describe();
+    s.push_str("Standard passage (session run settings), one core, median of the timed runs:\n");
     let _ = writeln!(
         s,
         "  {:<9} {:>11} {:>11} {:>8} {:>8} {:>10}",
@@ -117,4 +200,33 @@ pub fn run(a: BenchArgs) -> CmdResult {
         );
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_load_is_the_first_field_of_proc_loadavg() {
+        assert_eq!(parse_loadavg("0.36 1.19 1.63 3/134 11478\n"), Some(0.36));
+        assert_eq!(parse_loadavg(""), None);
+        assert_eq!(parse_loadavg("high 1 1"), None);
+        assert_eq!(parse_loadavg("-1 0 0"), None);
+    }
+
+    #[test]
+    fn a_machine_is_quiet_only_below_the_threshold_at_both_ends() {
+        assert!(Machine::new(Some(0.2), Some(1.49)).quiet);
+        assert!(!Machine::new(Some(0.2), Some(QUIET_LOAD)).quiet);
+        assert!(!Machine::new(Some(1.6), Some(0.1)).quiet);
+        assert!(!Machine::new(None, Some(0.1)).quiet);
+        let busy = Machine::new(Some(8.4), Some(8.3)).describe();
+        assert!(
+            busy.contains("8.40 at start") && busy.contains("warning"),
+            "{busy}"
+        );
+        assert!(!Machine::new(Some(0.4), Some(0.5))
+            .describe()
+            .contains("warning"));
+    }
 }
