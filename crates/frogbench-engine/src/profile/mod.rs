@@ -318,19 +318,50 @@ impl Profile {
 
     /// The running-surface heights (m) at `y0 + i * dy` for `i in 0..n` (NaN where the
     /// profile has no surface), in one pass over the curve: O(points + n), the same values as
-    /// [`Profile::z_at`] at each grid position.
+    /// [`Profile::z_at`] at each grid position (only the height is evaluated: no slope or
+    /// curvature).
     pub fn envelope_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<f64> {
-        self.surface_on_grid(y0, dy, n)
-            .into_iter()
-            .map(|s| s.map_or(f64::NAN, |s| s.z))
-            .collect()
+        self.walk_grid(
+            y0,
+            dy,
+            n,
+            |piece, k, ends, y| {
+                let t = solve_between(&piece.y, k, ends, y);
+                piece.z.eval_in(k, t).0
+            },
+            |z| *z,
+        )
+        .into_iter()
+        .map(|z| z.unwrap_or(f64::NAN))
+        .collect()
     }
 
     /// The running surface at `y0 + i * dy` (m) for `i in 0..n` (`None` where the profile has
     /// no surface), in one pass over the curve: O(points + n), the same points as
     /// [`Profile::surface_at`] at each grid position.
     pub fn surface_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<Option<SurfacePoint>> {
-        let mut out: Vec<Option<SurfacePoint>> = vec![None; n];
+        self.walk_grid(
+            y0,
+            dy,
+            n,
+            |piece, k, ends, y| self.surface_from(piece, k, solve_between(&piece.y, k, ends, y), y),
+            |sp| sp.z,
+        )
+    }
+
+    /// The grid walk behind [`Profile::surface_on_grid`] and [`Profile::envelope_on_grid`]:
+    /// `eval(piece, k, ends, y)` evaluates interval `k` of `piece` at the grid position `y`
+    /// (m), `ends` being the interval's end nodes and their `y` values (computed once per
+    /// interval); of several values at one position the envelope's (by `z`, m) is kept.
+    fn walk_grid<T>(
+        &self,
+        y0: f64,
+        dy: f64,
+        n: usize,
+        eval: impl Fn(&Piece, usize, IntervalEnds, f64) -> T,
+        z: impl Fn(&T) -> f64,
+    ) -> Vec<Option<T>> {
+        let mut out: Vec<Option<T>> = std::iter::repeat_with(|| None).take(n).collect();
         if dy.is_nan() || dy <= 0.0 || n == 0 {
             return out;
         }
@@ -349,16 +380,21 @@ impl Profile {
                     continue;
                 }
                 let i1 = crate::num::clamp_index(i1, n - 1);
+                if i0 > i1 {
+                    continue;
+                }
+                let k = i - piece.first;
+                let ends = IntervalEnds::of(&piece.y, k);
                 for (j, slot) in out.iter_mut().enumerate().take(i1 + 1).skip(i0) {
                     let y = y0 + j as f64 * dy;
-                    let sp = self.solve_y(piece, i - piece.first, y);
+                    let v = eval(piece, k, ends, y);
                     let better = match slot {
                         None => true,
-                        Some(b) if rail => sp.z > b.z,
-                        Some(b) => sp.z < b.z,
+                        Some(b) if rail => z(&v) > z(b),
+                        Some(b) => z(&v) < z(b),
                     };
                     if better {
-                        *slot = Some(sp);
+                        *slot = Some(v);
                     }
                 }
             }
@@ -382,8 +418,7 @@ impl Profile {
                     continue;
                 }
                 let k = i - piece.first;
-                let (ta, tb) = (piece.z.nodes()[k], piece.z.nodes()[k + 1]);
-                let t = solve_on(&piece.z, k, ta, tb, z);
+                let t = solve_between(&piece.z, k, IntervalEnds::of(&piece.z, k), z);
                 out.push(piece.y.eval_in(k, t).0);
             }
         }
@@ -507,8 +542,12 @@ impl Profile {
 
     /// Solves `y(t) = y` on interval `k` of a piece and evaluates the surface there.
     fn solve_y(&self, piece: &Piece, k: usize, y: f64) -> SurfacePoint {
-        let (ta, tb) = (piece.y.nodes()[k], piece.y.nodes()[k + 1]);
-        let t = solve_on(&piece.y, k, ta, tb, y);
+        let t = solve_between(&piece.y, k, IntervalEnds::of(&piece.y, k), y);
+        self.surface_from(piece, k, t, y)
+    }
+
+    /// The surface point at parameter `t` of interval `k` of a piece, at lateral position `y`.
+    fn surface_from(&self, piece: &Piece, k: usize, t: f64, y: f64) -> SurfacePoint {
         let (_, y1, y2) = piece.y.eval_in(k, t);
         let (z, z1, z2) = piece.z.eval_in(k, t);
         let slope = z1 / y1;
@@ -539,11 +578,31 @@ impl Profile {
     }
 }
 
-/// Finds `t` in `[ta, tb]` with `s(t) = target` (s monotone across the interval ends) by
-/// safeguarded Newton iteration.
-fn solve_on(s: &Cubic, k: usize, ta: f64, tb: f64, target: f64) -> f64 {
-    let (fa, _, _) = s.eval_in(k, ta);
-    let (fb, _, _) = s.eval_in(k, tb);
+/// The end nodes `ta`, `tb` of interval `k` of a spline `s` and its values `fa`, `fb` there.
+#[derive(Debug, Clone, Copy)]
+struct IntervalEnds {
+    ta: f64,
+    tb: f64,
+    fa: f64,
+    fb: f64,
+}
+
+impl IntervalEnds {
+    fn of(s: &Cubic, k: usize) -> IntervalEnds {
+        let (ta, tb) = (s.nodes()[k], s.nodes()[k + 1]);
+        IntervalEnds {
+            ta,
+            tb,
+            fa: s.eval_in(k, ta).0,
+            fb: s.eval_in(k, tb).0,
+        }
+    }
+}
+
+/// Finds `t` in `[ends.ta, ends.tb]` with `s(t) = target` (s monotone across the interval
+/// ends) by safeguarded Newton iteration.
+fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
+    let IntervalEnds { ta, tb, fa, fb } = ends;
     let (mut lo, mut hi) = (ta, tb);
     let increasing = fb >= fa;
     let mut t = if fb != fa {
