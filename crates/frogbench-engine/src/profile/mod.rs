@@ -698,21 +698,22 @@ fn check_self_intersection(pts: &[[f64; 2]]) -> Result<(), ProfileError> {
     let h = (2.0 * total / (n - 1) as f64).max(extent / 256.0).max(1e-9);
     let (y0, z0) = (lo[0], lo[1]);
     let cell = |v: f64, o: f64| crate::num::clamp_i64(((v - o) / h).floor());
-    let mut cells: std::collections::HashMap<(i64, i64), Vec<usize>> =
-        std::collections::HashMap::new();
+    // (cell, segment) for every cell a segment's bounding box covers, sorted: each cell's
+    // segments are then one run, in increasing segment order.
+    let mut entries: Vec<((i64, i64), usize)> = Vec::with_capacity(2 * n);
     for i in 0..n - 1 {
         let (a, b) = (pts[i], pts[i + 1]);
         for cy in cell(a[0].min(b[0]), y0)..=cell(a[0].max(b[0]), y0) {
             for cz in cell(a[1].min(b[1]), z0)..=cell(a[1].max(b[1]), z0) {
-                cells.entry((cy, cz)).or_default().push(i);
+                entries.push(((cy, cz), i));
             }
         }
     }
+    entries.sort_unstable();
     let mut first: Option<(usize, usize)> = None;
-    for list in cells.values() {
-        for (k, &i) in list.iter().enumerate() {
-            for &j in &list[k + 1..] {
-                let (i, j) = (i.min(j), i.max(j));
+    for run in entries.chunk_by(|p, q| p.0 == q.0) {
+        for (k, &(_, i)) in run.iter().enumerate() {
+            for &(_, j) in &run[k + 1..] {
                 if j == i + 1 || first.is_some_and(|f| f <= (i, j)) {
                     continue;
                 }
@@ -826,8 +827,15 @@ mod tests {
         pts.push([0.199, 0.01]);
         pts.push([0.0005, -0.01]);
         let e = Profile::new("loop", ProfileKind::Rail, pts, &[]);
+        // The closing segment (200) crosses z = 0 at y = 0.09975 m, inside segment 99.
         assert!(
-            matches!(e, Err(ProfileError::SelfIntersection { .. })),
+            matches!(
+                e,
+                Err(ProfileError::SelfIntersection {
+                    first: 99,
+                    second: 200
+                })
+            ),
             "{e:?}"
         );
     }
