@@ -318,19 +318,50 @@ impl Profile {
 
     /// The running-surface heights (m) at `y0 + i * dy` for `i in 0..n` (NaN where the
     /// profile has no surface), in one pass over the curve: O(points + n), the same values as
-    /// [`Profile::z_at`] at each grid position.
+    /// [`Profile::z_at`] at each grid position (only the height is evaluated: no slope or
+    /// curvature).
     pub fn envelope_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<f64> {
-        self.surface_on_grid(y0, dy, n)
-            .into_iter()
-            .map(|s| s.map_or(f64::NAN, |s| s.z))
-            .collect()
+        self.walk_grid(
+            y0,
+            dy,
+            n,
+            |piece, k, ends, y| {
+                let t = solve_between(&piece.y, k, ends, y);
+                piece.z.eval_in(k, t).0
+            },
+            |z| *z,
+        )
+        .into_iter()
+        .map(|z| z.unwrap_or(f64::NAN))
+        .collect()
     }
 
     /// The running surface at `y0 + i * dy` (m) for `i in 0..n` (`None` where the profile has
     /// no surface), in one pass over the curve: O(points + n), the same points as
     /// [`Profile::surface_at`] at each grid position.
     pub fn surface_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<Option<SurfacePoint>> {
-        let mut out: Vec<Option<SurfacePoint>> = vec![None; n];
+        self.walk_grid(
+            y0,
+            dy,
+            n,
+            |piece, k, ends, y| self.surface_from(piece, k, solve_between(&piece.y, k, ends, y), y),
+            |sp| sp.z,
+        )
+    }
+
+    /// The grid walk behind [`Profile::surface_on_grid`] and [`Profile::envelope_on_grid`]:
+    /// `eval(piece, k, ends, y)` evaluates interval `k` of `piece` at the grid position `y`
+    /// (m), `ends` being the interval's end nodes and their `y` values (computed once per
+    /// interval); of several values at one position the envelope's (by `z`, m) is kept.
+    fn walk_grid<T>(
+        &self,
+        y0: f64,
+        dy: f64,
+        n: usize,
+        eval: impl Fn(&Piece, usize, IntervalEnds, f64) -> T,
+        z: impl Fn(&T) -> f64,
+    ) -> Vec<Option<T>> {
+        let mut out: Vec<Option<T>> = std::iter::repeat_with(|| None).take(n).collect();
         if dy.is_nan() || dy <= 0.0 || n == 0 {
             return out;
         }
@@ -349,16 +380,21 @@ impl Profile {
                     continue;
                 }
                 let i1 = crate::num::clamp_index(i1, n - 1);
+                if i0 > i1 {
+                    continue;
+                }
+                let k = i - piece.first;
+                let ends = IntervalEnds::of(&piece.y, k);
                 for (j, slot) in out.iter_mut().enumerate().take(i1 + 1).skip(i0) {
                     let y = y0 + j as f64 * dy;
-                    let sp = self.solve_y(piece, i - piece.first, y);
+                    let v = eval(piece, k, ends, y);
                     let better = match slot {
                         None => true,
-                        Some(b) if rail => sp.z > b.z,
-                        Some(b) => sp.z < b.z,
+                        Some(b) if rail => z(&v) > z(b),
+                        Some(b) => z(&v) < z(b),
                     };
                     if better {
-                        *slot = Some(sp);
+                        *slot = Some(v);
                     }
                 }
             }
@@ -382,8 +418,7 @@ impl Profile {
                     continue;
                 }
                 let k = i - piece.first;
-                let (ta, tb) = (piece.z.nodes()[k], piece.z.nodes()[k + 1]);
-                let t = solve_on(&piece.z, k, ta, tb, z);
+                let t = solve_between(&piece.z, k, IntervalEnds::of(&piece.z, k), z);
                 out.push(piece.y.eval_in(k, t).0);
             }
         }
@@ -507,8 +542,12 @@ impl Profile {
 
     /// Solves `y(t) = y` on interval `k` of a piece and evaluates the surface there.
     fn solve_y(&self, piece: &Piece, k: usize, y: f64) -> SurfacePoint {
-        let (ta, tb) = (piece.y.nodes()[k], piece.y.nodes()[k + 1]);
-        let t = solve_on(&piece.y, k, ta, tb, y);
+        let t = solve_between(&piece.y, k, IntervalEnds::of(&piece.y, k), y);
+        self.surface_from(piece, k, t, y)
+    }
+
+    /// The surface point at parameter `t` of interval `k` of a piece, at lateral position `y`.
+    fn surface_from(&self, piece: &Piece, k: usize, t: f64, y: f64) -> SurfacePoint {
         let (_, y1, y2) = piece.y.eval_in(k, t);
         let (z, z1, z2) = piece.z.eval_in(k, t);
         let slope = z1 / y1;
@@ -539,11 +578,31 @@ impl Profile {
     }
 }
 
-/// Finds `t` in `[ta, tb]` with `s(t) = target` (s monotone across the interval ends) by
-/// safeguarded Newton iteration.
-fn solve_on(s: &Cubic, k: usize, ta: f64, tb: f64, target: f64) -> f64 {
-    let (fa, _, _) = s.eval_in(k, ta);
-    let (fb, _, _) = s.eval_in(k, tb);
+/// The end nodes `ta`, `tb` of interval `k` of a spline `s` and its values `fa`, `fb` there.
+#[derive(Debug, Clone, Copy)]
+struct IntervalEnds {
+    ta: f64,
+    tb: f64,
+    fa: f64,
+    fb: f64,
+}
+
+impl IntervalEnds {
+    fn of(s: &Cubic, k: usize) -> IntervalEnds {
+        let (ta, tb) = (s.nodes()[k], s.nodes()[k + 1]);
+        IntervalEnds {
+            ta,
+            tb,
+            fa: s.eval_in(k, ta).0,
+            fb: s.eval_in(k, tb).0,
+        }
+    }
+}
+
+/// Finds `t` in `[ends.ta, ends.tb]` with `s(t) = target` (s monotone across the interval
+/// ends) by safeguarded Newton iteration.
+fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
+    let IntervalEnds { ta, tb, fa, fb } = ends;
     let (mut lo, mut hi) = (ta, tb);
     let increasing = fb >= fa;
     let mut t = if fb != fa {
@@ -639,21 +698,22 @@ fn check_self_intersection(pts: &[[f64; 2]]) -> Result<(), ProfileError> {
     let h = (2.0 * total / (n - 1) as f64).max(extent / 256.0).max(1e-9);
     let (y0, z0) = (lo[0], lo[1]);
     let cell = |v: f64, o: f64| crate::num::clamp_i64(((v - o) / h).floor());
-    let mut cells: std::collections::HashMap<(i64, i64), Vec<usize>> =
-        std::collections::HashMap::new();
+    // (cell, segment) for every cell a segment's bounding box covers, sorted: each cell's
+    // segments are then one run, in increasing segment order.
+    let mut entries: Vec<((i64, i64), usize)> = Vec::with_capacity(2 * n);
     for i in 0..n - 1 {
         let (a, b) = (pts[i], pts[i + 1]);
         for cy in cell(a[0].min(b[0]), y0)..=cell(a[0].max(b[0]), y0) {
             for cz in cell(a[1].min(b[1]), z0)..=cell(a[1].max(b[1]), z0) {
-                cells.entry((cy, cz)).or_default().push(i);
+                entries.push(((cy, cz), i));
             }
         }
     }
+    entries.sort_unstable();
     let mut first: Option<(usize, usize)> = None;
-    for list in cells.values() {
-        for (k, &i) in list.iter().enumerate() {
-            for &j in &list[k + 1..] {
-                let (i, j) = (i.min(j), i.max(j));
+    for run in entries.chunk_by(|p, q| p.0 == q.0) {
+        for (k, &(_, i)) in run.iter().enumerate() {
+            for &(_, j) in &run[k + 1..] {
                 if j == i + 1 || first.is_some_and(|f| f <= (i, j)) {
                     continue;
                 }
@@ -767,8 +827,15 @@ mod tests {
         pts.push([0.199, 0.01]);
         pts.push([0.0005, -0.01]);
         let e = Profile::new("loop", ProfileKind::Rail, pts, &[]);
+        // The closing segment (200) crosses z = 0 at y = 0.09975 m, inside segment 99.
         assert!(
-            matches!(e, Err(ProfileError::SelfIntersection { .. })),
+            matches!(
+                e,
+                Err(ProfileError::SelfIntersection {
+                    first: 99,
+                    second: 200
+                })
+            ),
             "{e:?}"
         );
     }
