@@ -137,7 +137,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
         "crates/frogbench-models/src",
         &[
             &["num", "csvfile", "fsutil", "linalg", "signal"],
-            &["check", "plot"],
+            &["check", "plot", "fileset"],
             &["datafile", "memory"],
             &["profile"],
             &["geometry"],

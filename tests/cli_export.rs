@@ -432,7 +432,7 @@ fn an_slcs_step_too_coarse_to_read_back_is_refused_and_a_fine_one_reads_back() {
         "{err}"
     );
     // The 75 mm set is still there and reads back as a session's measured crossing.
-    let text = frogbench_engine::session::DEFAULT_TOML.replacen(
+    let text = frogbench_study::session::DEFAULT_TOML.replacen(
         "rail = { library = \"54E1\" }",
         "rail = { library = \"54E1\" }\nmeasured_crossing = [\
          { path = \"frog_nose.slcs\", body = \"nose_rail\" }, \

@@ -12,7 +12,7 @@
 // The models' modules, named at this crate's root so that the study code reads
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
-    check, contact, damage, datafile, fsutil, geometry, num, plot, profile, signal, sim, track,
+    check, contact, damage, datafile, fileset, fsutil, geometry, num, plot, profile, signal, sim, track,
     vehicle,
 };
 pub(crate) use frogbench_optim as optim;
