@@ -12,8 +12,8 @@
 // The models' modules, named at this crate's root so that the study code reads
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
-    check, contact, damage, datafile, fileset, fsutil, geometry, num, plot, profile, signal, sim, track,
-    vehicle,
+    check, contact, damage, datafile, fileset, fsutil, geometry, num, plot, profile, signal, sim,
+    track, vehicle,
 };
 pub(crate) use frogbench_optim as optim;
 
