@@ -85,7 +85,7 @@ fn bench(c: &mut Criterion) {
     g.sample_size(20);
     let mut fe = FeRunner::default();
     for threads in [1, 0] {
-        let model = QuasiStatic { threads };
+        let model = QuasiStatic::with_threads(threads);
         let mut app = ready(&model, &mut fe, false);
         let mut up = true;
         let name = if threads == 1 {
@@ -119,7 +119,7 @@ fn bench(c: &mut Criterion) {
     let uk = frogbench_study::session::Session::load(&path)
         .expect("sessions/uk_crossing.toml")
         .session;
-    let model = QuasiStatic { threads: 1 };
+    let model = QuasiStatic::with_threads(1);
     let mut app = App::new(uk, Some(path), PathBuf::from("target/bench"));
     press(&mut app, &model, &mut fe, Action::Start);
     g.bench_function("benchmark_crossing_one_thread", |b| {

@@ -476,7 +476,7 @@ fn slice_line(s: &str) -> Option<(Option<f64>, String)> {
 
 mod write;
 pub use write::write_slcs;
-pub(crate) use write::{check_set, index_text};
+pub use write::{check_set, index_text};
 
 #[cfg(test)]
 mod tests;

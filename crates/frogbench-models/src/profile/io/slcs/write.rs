@@ -50,7 +50,7 @@ pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>
 /// Checks that `set` can be written as a `.slcs` file at `path` (named in the errors): at least
 /// one slice, positions increasing, the same number of features on every slice, kinks and
 /// accelerations between parts.
-pub(crate) fn check_set(set: &SliceSet, path: &Path) -> Result<(), IoError> {
+pub fn check_set(set: &SliceSet, path: &Path) -> Result<(), IoError> {
     let invalid = |msg: String| IoError::new(path, None, IoReason::Invalid(msg));
     if set.slices.is_empty() {
         return Err(invalid("a slice set needs at least one slice".into()));
@@ -85,7 +85,7 @@ pub(crate) fn check_set(set: &SliceSet, path: &Path) -> Result<(), IoError> {
 /// The text of the `.slcs` file of `set` whose slice files are `names` (relative to the file's
 /// folder), with the comment line `marker` after the first line when given (a file set's
 /// version, [`crate::fileset::marker`]).
-pub(crate) fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> String {
+pub fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> String {
     let nfeat = set.slices[0].features.len();
     let nfeat_written = if nfeat > 1 { nfeat } else { 0 };
     let mut t = String::new();
