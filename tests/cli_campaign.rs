@@ -42,6 +42,31 @@ fn local_and_sharded_runs_give_the_same_table_and_missing_shards_are_rerun() {
     json(&["campaign", "collect", &fa, "--json"]);
     let local = std::fs::read_to_string(a.join("c.results/results.csv")).unwrap();
     assert_eq!(local.lines().count(), 9);
+    // The tables speak the tool's units with identifier-like names, and no cell is NaN.
+    let summary_a = std::fs::read_to_string(a.join("c.results/summary.csv")).unwrap();
+    for table in [&local, &summary_a] {
+        let head: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+        assert!(
+            head.iter().all(|h| h
+                .chars()
+                .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')),
+            "{head:?}"
+        );
+        assert!(!table.contains("NaN") && !table.contains("inf"), "{table}");
+    }
+    for col in [
+        "max_normal_force_kn",
+        "ks_pressure_mpa",
+        "impact_x_mm",
+        "g_no_derailment",
+    ] {
+        assert!(local.lines().next().unwrap().contains(col), "{col}");
+    }
+    assert!(summary_a
+        .lines()
+        .next()
+        .unwrap()
+        .contains("max_normal_force_kn_mean"));
 
     let b = setup("campaign-shards");
     let fb = arg(&b.join("c.toml"));
@@ -211,11 +236,12 @@ fn an_interrupted_run_keeps_whole_shard_files_and_reports_the_rest_missing() {
         .unwrap();
     assert!(sent.success());
     let out = child.wait_with_output().unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let err = String::from_utf8_lossy(&out.stderr);
+    // Exit 130, so that `campaign run && campaign collect` does not collect an incomplete set.
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert!(
+        err.contains("stopping after this iteration; Ctrl-C again to abort"),
+        "{err}"
     );
     let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let s = &r["status"];

@@ -1,7 +1,8 @@
-//! Issue 16: SIGINT/SIGTERM during `optimise`, `pareto` and `doe` stop after the current
-//! evaluation batch and report (and with `--save` save) the best point so far with termination
-//! `interrupted`; a second signal exits at once (status 130). `--save` conflicts are refused
-//! before the run.
+//! SIGINT, SIGTERM and SIGHUP during `optimise`, `pareto` and `doe`: the first signal is
+//! acknowledged at once on stderr, the run stops after the current iteration (evaluations not
+//! yet begun are skipped) and reports the best point so far with termination `interrupted`,
+//! exit status 130; `--save` then saves only a feasible point better than the reference. A
+//! second signal exits at once (130). `--save` conflicts are refused before the run.
 
 mod common;
 use common::{bad_input, temp_dir};
@@ -85,7 +86,8 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
     std::thread::sleep(Duration::from_millis(1500));
     signal(&child, "-INT");
     let (code, out, err) = finish(child, Duration::from_secs(600));
-    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(code, Some(130), "{err}");
+    assert!(err.contains(ACK), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(v["termination"], "interrupted", "{out}");
     // The starts run in parallel: those begun before the signal (at most one per core) stop
@@ -97,10 +99,59 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
         "no start after the signal ({cores} cores): {out}"
     );
     assert!(v["best_objective"].as_f64().unwrap().is_finite());
-    let s = frogbench_engine::session::Session::load(&save)
-        .unwrap()
-        .session;
-    assert_eq!(s.history.len(), 1);
+    assert_interrupted_save(&v, &save);
+}
+
+/// What `--save` did after an interrupt: the best point saved only when it is feasible and
+/// better than the reference (then the file holds the history), else no file and a report
+/// saying why.
+fn assert_interrupted_save(v: &serde_json::Value, save: &std::path::Path) {
+    let saved = v["saved"].as_str().expect("a save report");
+    let best = v["best_objective"].as_f64().unwrap();
+    let better =
+        v["feasible"] == true && v["reference_objective"].as_f64().is_some_and(|r| best < r);
+    if better {
+        assert!(saved.starts_with("saved "), "{v}");
+        let s = frogbench_engine::session::Session::load(save)
+            .unwrap()
+            .session;
+        assert_eq!(s.history.len(), 1);
+    } else {
+        assert!(saved.contains("nothing saved"), "{v}");
+        assert!(!save.exists(), "an interrupted run's worse point was saved");
+    }
+}
+
+/// The acknowledgement of the first signal.
+const ACK: &str = "stopping after this iteration; Ctrl-C again to abort";
+
+#[test]
+fn a_hangup_stops_an_optimise_like_ctrl_c_and_says_what_was_saved() {
+    // A dropped SSH link: SIGHUP. One start of problem II, the human report.
+    let d = temp_dir("sighup-optimise");
+    let save = d.join("out.toml");
+    let child = spawn(&[
+        "optimise",
+        "--problem",
+        "bspline",
+        "--save",
+        &save.display().to_string(),
+    ]);
+    std::thread::sleep(Duration::from_millis(1500));
+    signal(&child, "-HUP");
+    let (code, out, err) = finish(child, Duration::from_secs(600));
+    assert_eq!(code, Some(130), "{err}");
+    assert!(err.contains(ACK), "{err}");
+    assert!(out.contains("interrupted: the best point"), "{out}");
+    // The legend of the abbreviated constraints.
+    assert!(out.contains("g_iml: impact location"), "{out}");
+    assert!(
+        err.contains("nothing saved") || err.contains("saved ") && save.exists(),
+        "{err}"
+    );
+    if err.contains("nothing saved") {
+        assert!(!save.exists());
+    }
 }
 
 #[test]
@@ -111,9 +162,10 @@ fn a_second_signal_exits_at_once() {
     signal(&child, "-TERM");
     std::thread::sleep(Duration::from_millis(200));
     signal(&child, "-INT");
-    let (code, out, _) = finish(child, Duration::from_secs(20));
+    let (code, out, err) = finish(child, Duration::from_secs(20));
     assert_eq!(code, Some(130));
     assert!(out.is_empty(), "{out}");
+    assert!(err.contains(ACK), "{err}");
 }
 
 #[test]
@@ -123,7 +175,7 @@ fn an_interrupted_doe_reports_the_runs_done() {
     std::thread::sleep(Duration::from_millis(1500));
     signal(&child, "-TERM");
     let (code, out, err) = finish(child, Duration::from_secs(600));
-    assert_eq!(code, Some(0), "{err}");
+    assert_eq!(code, Some(130), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(v["termination"], "interrupted", "{out}");
     assert!(v["runs"].as_array().unwrap().len() < 16, "{out}");

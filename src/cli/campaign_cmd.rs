@@ -144,10 +144,11 @@ fn bar(hidden: bool, total: u64) -> ProgressBar {
     }
     let b = ProgressBar::with_draw_target(Some(total), ProgressDrawTarget::stderr());
     if let Ok(style) = ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:30}] {pos}/{len} runs {msg} (eta {eta})",
+        "{spinner} {elapsed_precise} [{bar:30}] {pos}/{len} runs {msg} (eta {eta})",
     ) {
         b.set_style(style.progress_chars("=> "));
     }
+    b.enable_steady_tick(std::time::Duration::from_millis(200));
     b
 }
 
@@ -179,6 +180,7 @@ fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> Cm
         .sum::<usize>()
         .min(before.missing + before.error);
     let bar = bar(a.file.json, todo as u64);
+    interrupt.attach(&bar);
     let failed = std::sync::atomic::AtomicUsize::new(0);
     let done = |r: &Row| {
         if r.outcome != frogbench_engine::campaign::Outcome::Ok {
@@ -214,7 +216,7 @@ fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> Cm
         status: status_report(c)?,
     };
     if a.file.json {
-        return to_json(&report);
+        return interrupt.finish(to_json(&report));
     }
     let mut out = String::new();
     let _ = writeln!(
@@ -235,7 +237,7 @@ fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> Cm
         let _ = writeln!(out, "wrote {}", f.display());
     }
     out.push_str(&status_text(&report.status));
-    Ok(out)
+    interrupt.finish(Ok(out))
 }
 
 fn run_local(a: RunArgs) -> CmdResult {

@@ -4,6 +4,7 @@
 
 use super::interrupt::Interrupt;
 use super::optimise_cmd::problem_error;
+use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_engine::optim::problems::doe::{paper_d_doe_until, DoeOutcome, DoeResponse};
@@ -88,7 +89,7 @@ fn interrupted(
     for (run, v) in r.runs.iter().zip(&r.values) {
         let _ = writeln!(
             s,
-            "  {run:?}  max elastic contact pressure S {:.4} MPa  T-gamma {:.4} N  impact {:.1} mm",
+            "  {run:?}  max elastic contact pressure S {:.0} MPa  T-gamma {:.1} N  impact {:.1} mm",
             v[0], v[1], v[2]
         );
     }
@@ -123,13 +124,17 @@ fn edge(r: &DoeResponse) -> (String, f64) {
 pub fn run(a: DoeArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
     let interrupt = Interrupt::install()?;
-    let doe = match paper_d_doe_until(&session, &base, interrupt.flag()).map_err(problem_error)? {
+    let bar = progress::spinner(a.json, "Paper D 8 DOE: 16 passages");
+    interrupt.attach(&bar);
+    let outcome = paper_d_doe_until(&session, &base, interrupt.flag()).map_err(problem_error);
+    bar.finish_and_clear();
+    let doe = match outcome? {
         DoeOutcome::Complete(d) => d,
         DoeOutcome::Interrupted {
             design,
             runs,
             values,
-        } => return interrupted(a.json, &design, runs, &values),
+        } => return interrupt.finish(interrupted(a.json, &design, runs, &values)),
     };
     let responses: Vec<ResponseReport> = doe
         .responses
@@ -162,9 +167,37 @@ pub fn run(a: DoeArgs) -> CmdResult {
         runs: doe.runs.clone(),
         responses,
     };
-    if a.json {
-        return to_json(&report);
+    let out = if a.json {
+        to_json(&report)
+    } else {
+        Ok(text(&report))
+    };
+    interrupt.finish(out)
+}
+
+/// `v` rounded to what a response in this unit means: MPa to 1 MPa, N and mm to 0.1, a ratio
+/// to 4 significant digits.
+fn shown(name: &str, v: f64) -> String {
+    if name.ends_with("_mpa") {
+        format!("{v:.0}")
+    } else if name.ends_with("_n") || name.ends_with("_mm") {
+        format!("{v:.1}")
+    } else {
+        significant(v, 4)
     }
+}
+
+/// `v` to `digits` significant digits, in plain notation.
+fn significant(v: f64, digits: i32) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let decimals = (digits - 1 - v.abs().log10().floor() as i32).max(0);
+    format!("{v:.*}", decimals as usize)
+}
+
+/// The DOE as text: the factors, then per response its mean and main effects.
+fn text(report: &DoeReport) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -175,17 +208,33 @@ pub fn run(a: DoeArgs) -> CmdResult {
         let _ = writeln!(s, "  {}: - {} / + {}", f.name, f.low, f.high);
     }
     for r in &report.responses {
-        let _ = writeln!(s, "{} (mean {:.4}):", r.name, r.analysis.mean);
+        let n = &r.name;
+        let _ = writeln!(s, "{n} (mean {}):", shown(n, r.analysis.mean));
         for e in &r.analysis.main {
             let _ = writeln!(
                 s,
-                "  {}  - {:12.4}  + {:12.4}  effect {:7.1} %",
+                "  {}  - {:>10}  + {:>10}  effect {:7.1} %",
                 e.name,
-                e.mean_low,
-                e.mean_high,
+                shown(n, e.mean_low),
+                shown(n, e.mean_high),
                 100.0 * e.normalised_effect
             );
         }
     }
-    Ok(s)
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn responses_are_rounded_to_what_they_mean() {
+        assert_eq!(shown("ks_pressure_mpa", 1843.4567), "1843");
+        assert_eq!(shown("ks_t_gamma_n", 152.345), "152.3");
+        assert_eq!(shown("impact_x_mm", 412.36), "412.4");
+        assert_eq!(shown("combined", 0.987654), "0.9877");
+        assert_eq!(shown("combined", 1.23456), "1.235");
+        assert_eq!(shown("combined", 0.0), "0");
+    }
 }

@@ -5,12 +5,15 @@
 //! missing material that meets the geometric constraints (MAM on the design's variables).
 
 use super::contact_at_cmd::BodyArg;
-use super::optimise_cmd::{progress, refuse_input_session, save_session};
+use super::interrupt::{say, Interrupt};
+use super::optimise_cmd::{refuse_input_session, save_session, save_verdict};
+use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::geometry::grind::{BodyTotals, Extreme, GrindSection};
 use frogbench_engine::geometry::{BodyKind, GrindSettings};
 use frogbench_engine::optim::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
+use frogbench_engine::optim::MamSettings;
 use frogbench_engine::run::grind::{plan_csv, plan_svg_text, GrindError, GrindInputs};
 use frogbench_engine::session::{DatumKind, ProfileRef, VerticalAxis};
 use serde::de::IntoDeserializer;
@@ -317,17 +320,17 @@ pub fn run(a: GrindArgs) -> CmdResult {
     let settings = settings(&a);
     let inputs = GrindInputs::load(&s, &base).map_err(grind_error)?;
     let plan = inputs.plan(&settings).map_err(grind_error)?;
-    let fitted = match a.fit {
-        None => None,
+    // Only a fit is a long run that stops early; a plan alone ends at the first signal.
+    let (interrupt, fitted) = match a.fit {
+        None => (None, None),
         Some(goal) => {
             let goal = match goal {
                 FitArg::Removal => FitGoal::Removal,
                 FitArg::Missing => FitGoal::Missing,
             };
-            let (bar, mut observe) = progress(a.json, 1, 200);
-            let f = fit(&s, &inputs, &settings, goal, &mut observe).map_err(fit_error);
-            bar.finish_and_clear();
-            Some((goal, f?))
+            let interrupt = Interrupt::install()?;
+            let f = run_fit(&s, &inputs, &settings, goal, a.json, &interrupt)?;
+            (Some(interrupt), Some((goal, f)))
         }
     };
     // Everything is computed before anything is written.
@@ -344,7 +347,16 @@ pub fn run(a: GrindArgs) -> CmdResult {
         }
     }
     if let (Some(path), Some((_, f))) = (&a.save, &fitted) {
-        save_session(f.session.clone(), a.session.as_deref(), &base, path)?;
+        let r = &f.result;
+        let reference = r.history.points().next().and_then(|p| p.objective);
+        let stopped = interrupt.as_ref().is_some_and(Interrupt::raised);
+        match save_verdict(stopped, r.feasible, r.best.objective, reference) {
+            Ok(()) => save_session(f.session.clone(), a.session.as_deref(), &base, path)?,
+            Err(why) => say(
+                None,
+                &format!("frogbench: --save {}: nothing saved: {why}", path.display()),
+            ),
+        }
     }
     let report = GrindReport {
         design: s.crossing.name.clone(),
@@ -374,10 +386,36 @@ pub fn run(a: GrindArgs) -> CmdResult {
         sections: plan.sections.iter().map(section).collect(),
         fit: fitted.as_ref().map(|(goal, f)| fit_report(*goal, f)),
     };
-    if a.json {
-        return to_json(&report);
+    let out = if a.json {
+        to_json(&report)
+    } else {
+        Ok(text_report(&report, &a))
+    };
+    match &interrupt {
+        Some(i) => i.finish(out),
+        None => out,
     }
-    Ok(text_report(&report, &a))
+}
+
+/// The fit of `goal` with a progress bar on stderr (hidden with `json`), stopped by `interrupt`.
+fn run_fit(
+    s: &frogbench_engine::session::Session,
+    inputs: &GrindInputs,
+    settings: &GrindSettings,
+    goal: FitGoal,
+    json: bool,
+    interrupt: &Interrupt,
+) -> Result<Fitted, CliError> {
+    let cap = MamSettings::default().max_evaluations as u64;
+    let bar = progress::bar(json, cap, "evaluations", "fitting the design");
+    interrupt.attach(&bar);
+    let mut observe = progress::Stoppable {
+        inner: progress::iterations(&bar, 1, true),
+        stop: interrupt.flag(),
+    };
+    let f = fit(s, inputs, settings, goal, &mut observe).map_err(fit_error);
+    bar.finish_and_clear();
+    f
 }
 
 fn design_name(s: &frogbench_engine::session::Session, f: Option<&(FitGoal, Fitted)>) -> String {

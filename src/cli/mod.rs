@@ -17,6 +17,7 @@ mod interrupt;
 mod optimise_cmd;
 mod pareto_cmd;
 mod profile_cmd;
+mod progress;
 mod shell_cmd;
 mod simulate_cmd;
 mod slurm;
@@ -93,19 +94,23 @@ pub enum Command {
     Man(shell_cmd::ManArgs),
 }
 
-/// A failed command: bad input (exit 2) or an internal failure (exit 1).
+/// A failed command: bad input (exit 2), an internal failure (exit 1) or an interrupted run
+/// (exit 130).
 #[derive(Debug)]
 pub enum CliError {
     /// The user's input is wrong: a file, an argument, a value.
     Input(String),
     /// Something failed that is not the user's fault.
     Internal(String),
+    /// A signal interrupted the run: the report of the work done so far (printed on standard
+    /// output; exit 130).
+    Interrupted(String),
 }
 
 impl std::fmt::Display for CliError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            CliError::Input(m) | CliError::Internal(m) => f.write_str(m),
+            CliError::Input(m) | CliError::Internal(m) | CliError::Interrupted(m) => f.write_str(m),
         }
     }
 }
@@ -180,6 +185,10 @@ where
         Err(CliError::Internal(msg)) => {
             eprintln!("frogbench: internal error: {}", one_line(&msg));
             ExitCode::from(1)
+        }
+        Err(CliError::Interrupted(out)) => {
+            let _ = std::io::stdout().lock().write_all(out.as_bytes());
+            ExitCode::from(interrupt::INTERRUPTED_EXIT as u8)
         }
     }
 }

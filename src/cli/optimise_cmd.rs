@@ -5,7 +5,8 @@
 
 use super::campaign_slurm::JobOptions;
 use super::executor::{BatchSpec, ExecutorKind, SlurmProblem};
-use super::interrupt::Interrupt;
+use super::interrupt::{say, Interrupt};
+use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_engine::optim::problems::elasticity::ElasticityVariant;
@@ -13,14 +14,12 @@ use frogbench_engine::optim::problems::{
     build, plots, HistoryEntry, Observed, ProblemError, ProblemKind,
 };
 use frogbench_engine::optim::{
-    multi_start, Cobyla, CobylaSettings, DesignVariable, History, IterationRecord, Mam,
-    MamSettings, MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
+    multi_start, Cobyla, CobylaSettings, DesignVariable, History, Mam, MamSettings,
+    MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
 };
 use frogbench_engine::session::Session;
-use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -181,46 +180,6 @@ pub(super) fn optimiser(a: &SearchArgs) -> Result<Box<dyn Optimiser>, CliError> 
     })
 }
 
-/// A progress bar on stderr (hidden when `hidden` or stderr is not a terminal) and the
-/// observer that drives it: start, iteration, evaluations, best objective, feasibility.
-pub(super) fn progress(
-    hidden: bool,
-    runs: usize,
-    cap: usize,
-) -> (ProgressBar, impl FnMut(&IterationRecord) + Send) {
-    let bar = if hidden || !std::io::stderr().is_terminal() {
-        ProgressBar::hidden()
-    } else {
-        let b =
-            ProgressBar::with_draw_target(Some((runs * cap) as u64), ProgressDrawTarget::stderr());
-        if let Ok(style) = ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {msg}") {
-            b.set_style(style.progress_chars("=> "));
-        }
-        b
-    };
-    let b = bar.clone();
-    let (mut run, mut done) = (0usize, 0u64);
-    let observe = move |r: &IterationRecord| {
-        if r.iteration == 0 {
-            run += 1;
-            done = b.position();
-        }
-        b.set_position(done + r.evaluations as u64);
-        b.set_message(format!(
-            "run {run}/{runs} iteration {} evaluations {} best {:.5} {}",
-            r.iteration,
-            r.evaluations,
-            r.best_objective,
-            if r.best_feasible {
-                "feasible"
-            } else {
-                "infeasible"
-            }
-        ));
-    };
-    (bar, observe)
-}
-
 /// A design variable's value at the edge: lengths in mm.
 #[derive(Debug, Serialize)]
 pub struct NamedValue {
@@ -353,8 +312,13 @@ pub struct OptimiseReport {
     pub iterations: usize,
     /// Wall time, s.
     pub seconds: f64,
-    /// "complete", or "interrupted" (SIGINT/SIGTERM: the best point of the evaluations done).
+    /// "complete", or "interrupted" (SIGINT, SIGTERM or SIGHUP: the best point of the
+    /// evaluations done; exit status 130).
     pub termination: String,
+    /// With `--save`: "saved FILE", or why nothing was saved (after an interrupt, only a
+    /// feasible point better than the reference is saved).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub saved: Option<String>,
     /// Every start.
     pub runs: Vec<RunSummary>,
     /// The best run's iterations.
@@ -545,15 +509,23 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     let interrupt = Interrupt::install()?;
     let t0 = Instant::now();
     let (kind, variant) = (a.which.problem, a.which.variant);
+    let starts = a.search.starts.unwrap_or(kind.default_starts());
+    let cap = a.search.max_evaluations.unwrap_or(300);
+    let bar = progress::bar(
+        a.json,
+        (starts * cap) as u64,
+        "evaluations",
+        &format!("problem {kind}: running the reference design"),
+    );
+    interrupt.attach(&bar);
     let problem = build(kind, variant, &session, &base, weights).map_err(|e| match e {
         ProblemError::Input(m) if m.starts_with("weights") => CliError::Input(format!("--{m}")),
         e => problem_error(e),
     })?;
-    let starts = a.search.starts.unwrap_or(kind.default_starts());
     let x_ref = problem.reference_point();
-    let cap = a.search.max_evaluations.unwrap_or(300);
-    let (bar, observe) = progress(a.json, starts, cap);
-    let observed = Observed::new(method.as_ref(), observe).with_stop(interrupt.flag());
+    bar.set_message("starting");
+    let observed = Observed::new(method.as_ref(), progress::iterations(&bar, starts, false))
+        .with_stop(interrupt.flag());
     let remote = match a.executor {
         ExecutorKind::Local => None,
         ExecutorKind::Slurm => Some(SlurmProblem::new(
@@ -566,8 +538,16 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
         Some(r) => r,
         None => problem.as_ref(),
     };
-    let ms = multi_start(&observed, p, Some(&x_ref), starts, a.search.seed).map_err(optim_error)?;
+    let counted = progress::Counted::new(p, &bar, interrupt.flag());
+    let outcome = multi_start(&observed, &counted, Some(&x_ref), starts, a.search.seed);
     bar.finish_and_clear();
+    let ms = match outcome {
+        Ok(ms) => ms,
+        Err(OptimError::NoSuccessfulEvaluation(_)) if interrupt.raised() => {
+            return Err(CliError::Interrupted(nothing_evaluated(a.save.is_some())));
+        }
+        Err(e) => return Err(optim_error(e)),
+    };
     let best = ms.best_run();
     let vars = p.variables();
     let reference_objective = ms
@@ -575,7 +555,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
         .first()
         .and_then(|r| r.history.points().find(|q| q.x == x_ref))
         .and_then(|q| q.objective);
-    let report = OptimiseReport {
+    let mut report = OptimiseReport {
         problem: p.name(),
         method: method.name().into(),
         seed: a.search.seed,
@@ -598,6 +578,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
         iterations: ms.runs.iter().map(|r| r.iterations).sum(),
         seconds: round(t0.elapsed().as_secs_f64(), 3),
         termination: interrupt.termination("complete"),
+        saved: None,
         runs: run_summary(&vars, &ms),
         history: history_report(&best.history),
     };
@@ -607,33 +588,86 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {
-        let mut s = problem
-            .apply(&session, &best.best_x)
-            .map_err(problem_error)?;
-        let entry = HistoryEntry::of_multi_start(
-            "optimise",
-            &report.problem,
-            &report.method,
-            a.search.seed,
-            starts,
-            &ms,
+        let verdict = save_verdict(
+            interrupt.raised(),
+            best.feasible,
+            best.best.objective,
+            reference_objective,
         );
-        let table = entry.to_table().map_err(CliError::Internal)?;
-        s.history.push(table);
-        save_session(s, a.session.as_deref(), &base, path)?;
+        if verdict.is_ok() {
+            let mut s = problem
+                .apply(&session, &best.best_x)
+                .map_err(problem_error)?;
+            let entry = HistoryEntry::of_multi_start(
+                "optimise",
+                &report.problem,
+                &report.method,
+                a.search.seed,
+                starts,
+                &ms,
+            );
+            let table = entry.to_table().map_err(CliError::Internal)?;
+            s.history.push(table);
+            save_session(s, a.session.as_deref(), &base, path)?;
+        }
+        let note = match verdict {
+            Ok(()) => format!("saved {}", path.display()),
+            Err(why) => format!("--save {}: nothing saved: {why}", path.display()),
+        };
+        if !a.json {
+            say(None, &format!("frogbench: {note}"));
+        }
+        report.saved = Some(note);
     }
-    if a.json {
+    let out = if a.json {
         to_json(&report)
     } else {
         Ok(human(&report))
+    };
+    interrupt.finish(out)
+}
+
+/// Whether an optimisation's best point may become the saved session's design: always after a
+/// complete run; after an interrupt only a feasible point better than the reference (an
+/// interrupted run's best may be an infeasible point worse than the design it started from).
+/// `Err` says why not.
+pub(super) fn save_verdict(
+    interrupted: bool,
+    feasible: bool,
+    objective: f64,
+    reference: Option<f64>,
+) -> Result<(), String> {
+    if !interrupted {
+        return Ok(());
+    }
+    if !feasible {
+        return Err("the run was interrupted before it found a feasible point".into());
+    }
+    match reference {
+        Some(r) if objective < r => Ok(()),
+        Some(r) => Err(format!(
+            "the run was interrupted before it found a feasible point better than the \
+             reference (objective {r:.5})"
+        )),
+        None => Err("the run was interrupted before the reference design was evaluated".into()),
     }
 }
 
-/// Named values as text: `h = 9 mm, t = 2 mm, lambda = 0.333333`.
+/// The report of a run interrupted before any evaluation finished.
+fn nothing_evaluated(save: bool) -> String {
+    format!(
+        "interrupted before any design was evaluated{}\n",
+        if save { "; nothing saved" } else { "" }
+    )
+}
+
+/// Named values as text: `h = 9 mm, t = 2 mm, lambda = 0.3333` (lengths to 1 um, others to
+/// 4 decimals).
 pub(super) fn named_text(v: &[NamedValue]) -> String {
     v.iter()
         .map(|n| {
-            format!("{} = {} {}", n.name, n.value, n.unit)
+            let digits = if n.unit == "mm" { 3 } else { 4 };
+            format!("{} = {} {}", n.name, round(n.value, digits), n.unit)
                 .trim_end()
                 .to_string()
         })
@@ -683,5 +717,79 @@ fn human(r: &OptimiseReport) -> String {
         };
         let _ = writeln!(s, "  {:<32} {:10.4}  {flag}", c.name, c.value);
     }
+    let names: Vec<&str> = r.constraints.iter().map(|c| c.name.as_str()).collect();
+    for line in constraint_legend(&names) {
+        let _ = writeln!(s, "  {line}");
+    }
     s
+}
+
+/// What each named constraint `g <= 1` measures, for the constraints of the problems.
+const CONSTRAINT_MEANINGS: [(&str, &str); 10] = [
+    (
+        "g_geo",
+        "the design's geometric checks (monotone heights, convex sections, flangeway >= 34 mm)",
+    ),
+    (
+        "g_iml",
+        "impact location 250-650 mm from the theoretical point (worst wheel and alignment)",
+    ),
+    (
+        "g_drm",
+        "no danger-zone contact and no derailment (worst wheel and alignment)",
+    ),
+    (
+        "rsd",
+        "relative standard deviation of the objective over the variances / 0.05",
+    ),
+    (
+        "g_missing",
+        "deepest missing material against the grinding tolerance",
+    ),
+    ("Ur", "rail deflection / its limit"),
+    ("Usl", "sleeper displacement / its limit"),
+    ("Dp", "rail-pad compression / its limit"),
+    ("Mr", "rail bending moment / its limit"),
+    ("Shr", "rail shear force / its limit"),
+];
+
+/// One line per abbreviated constraint among `names`: `g_iml: impact location ...`; every
+/// value is feasible at `<= 1`.
+pub(super) fn constraint_legend(names: &[&str]) -> Vec<String> {
+    CONSTRAINT_MEANINGS
+        .iter()
+        .filter(|(n, _)| names.contains(n))
+        .map(|(n, what)| format!("{n}: {what} (met when <= 1)"))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{constraint_legend, save_verdict};
+
+    #[test]
+    fn an_interrupted_run_saves_only_a_feasible_point_better_than_the_reference() {
+        // A complete run saves its best as before.
+        assert!(save_verdict(false, false, 1.3, Some(1.0)).is_ok());
+        // Interrupted: an infeasible point, or a feasible one no better than the reference,
+        // or no reference evaluated, is not saved; a feasible better point is.
+        let no = save_verdict(true, false, 0.5, Some(1.0)).unwrap_err();
+        assert!(no.contains("feasible"), "{no}");
+        let worse = save_verdict(true, true, 1.288, Some(1.0)).unwrap_err();
+        assert!(worse.contains("reference (objective 1.00000)"), "{worse}");
+        assert!(save_verdict(true, true, 1.0, Some(1.0)).is_err());
+        assert!(save_verdict(true, true, 0.9, None).is_err());
+        assert!(save_verdict(true, true, 0.9, Some(1.0)).is_ok());
+    }
+
+    #[test]
+    fn abbreviated_constraints_are_explained() {
+        let l = constraint_legend(&["a1 <= a2", "g_geo", "g_iml", "g_drm"]);
+        assert_eq!(l.len(), 3, "{l:?}");
+        assert!(
+            l[1].starts_with("g_iml: impact location 250-650 mm"),
+            "{l:?}"
+        );
+        assert!(constraint_legend(&["no derailment"]).is_empty());
+    }
 }

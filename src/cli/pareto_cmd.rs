@@ -4,9 +4,10 @@
 
 use super::interrupt::Interrupt;
 use super::optimise_cmd::{
-    check_save, named, optim_error, optimiser, problem_error, progress, save_session, NamedValue,
+    check_save, named, named_text, optim_error, optimiser, problem_error, save_session, NamedValue,
     SearchArgs,
 };
+use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_engine::optim::problems::{
@@ -87,6 +88,15 @@ pub fn run(a: ParetoArgs) -> CmdResult {
     check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
     let interrupt = Interrupt::install()?;
+    let runs = a.steps * a.search.starts.unwrap_or(1);
+    let cap = a.search.max_evaluations.unwrap_or(300);
+    let bar = progress::bar(
+        a.json,
+        (runs * cap) as u64,
+        "evaluations",
+        "problem I: running the reference design",
+    );
+    interrupt.attach(&bar);
     let problem = SemiEllipseProblem::new(&session, &base, None).map_err(problem_error)?;
     let weights: Vec<[f64; 2]> = (0..a.steps)
         .map(|k| {
@@ -94,9 +104,8 @@ pub fn run(a: ParetoArgs) -> CmdResult {
             [w1, 1.0 - w1]
         })
         .collect();
-    let cap = a.search.max_evaluations.unwrap_or(300);
-    let (bar, observe) = progress(a.json, a.steps * a.search.starts.unwrap_or(1), cap);
-    let observed = Observed::new(method.as_ref(), observe).with_stop(interrupt.flag());
+    let observed = Observed::new(method.as_ref(), progress::iterations(&bar, runs, true))
+        .with_stop(interrupt.flag());
     let x_ref = problem.reference_point();
     let sweep = weight_sweep(
         &observed,
@@ -157,9 +166,16 @@ pub fn run(a: ParetoArgs) -> CmdResult {
             .push(entry.to_table().map_err(CliError::Internal)?);
         save_session(s, a.session.as_deref(), &base, path)?;
     }
-    if a.json {
-        return to_json(&report);
-    }
+    let out = if a.json {
+        to_json(&report)
+    } else {
+        Ok(text(&report, a.steps))
+    };
+    interrupt.finish(out)
+}
+
+/// The sweep as text: one line per weight pair with its named design.
+fn text(report: &ParetoReport, steps: usize) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -172,26 +188,29 @@ pub fn run(a: ParetoArgs) -> CmdResult {
             s,
             "  interrupted after {} of {} pairs: the best points so far",
             report.points.len(),
-            a.steps
+            steps
         );
     }
     for (i, p) in report.points.iter().enumerate() {
-        let x: Vec<String> = p.x.iter().map(|n| format!("{}", n.value)).collect();
         let _ = writeln!(
             s,
-            "  [{:.2}, {:.2}] S/S* {:.4} W/W* {:.4} x = [{}] mm {}{}",
+            "  [{:.2}, {:.2}] S/S* {:.4} W/W* {:.4}  {}{}{}",
             p.weights[0],
             p.weights[1],
             p.pressure_ratio,
             p.t_gamma_ratio,
-            x.join(", "),
-            if p.feasible { "" } else { "INFEASIBLE " },
+            named_text(&p.x),
+            if p.feasible { "" } else { " INFEASIBLE" },
             if report.pareto.contains(&i) {
-                "(compromise set)"
+                " (compromise set)"
             } else {
                 ""
             }
         );
     }
-    Ok(s)
+    let _ = writeln!(
+        s,
+        "  S/S*: maximum contact pressure, W/W*: T-gamma wear number, each against the reference"
+    );
+    s
 }

@@ -9,7 +9,9 @@
 //! Paper E 6) and `spread.svg`.
 
 use super::file::Campaign;
-use super::results::{json_line, rows, scan, Outcome, ResultFile, Row};
+use super::results::{
+    constraint_column, edge_column, json_line, rows, scan, Outcome, ResultFile, Row,
+};
 use super::CampaignError;
 use crate::fsutil::{atomic_write, atomic_write_with};
 use crate::optim::{Spread, SpreadDeviations, SpreadSum};
@@ -248,8 +250,10 @@ pub(super) fn csv_error(e: csv::Error) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
 
+/// A table cell: the value, or empty when there is none or it is not finite.
 pub(super) fn num(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| x.to_string())
+    v.filter(|x| x.is_finite())
+        .map_or(String::new(), |x| x.to_string())
 }
 
 /// Collects `c`'s results (module docs); `Err` on a result file that is not the campaign's.
@@ -315,8 +319,8 @@ pub fn collect(c: &Campaign) -> Result<Collected, CampaignError> {
     ]
     .iter()
     .map(|s| s.to_string())
-    .chain(constraint_names.iter().cloned())
-    .chain(value_names.iter().cloned())
+    .chain(constraint_names.iter().map(|n| constraint_column(n)))
+    .chain(value_names.iter().map(|n| edge_column(n).0))
     .collect();
     let written = atomic_write_with(&csv_path, |wc| {
         atomic_write_with(&jsonl_path, |wj| {
@@ -402,10 +406,18 @@ fn csv_record(row: &Row, constraints: &[String], values: &[String]) -> Vec<Strin
         row.reason.clone().unwrap_or_default(),
         num(row.objective),
     ];
-    let find = |list: &[super::results::Named], n: &str| {
-        num(list.iter().find(|v| v.name == n).and_then(|v| v.value))
+    let find = |list: &[super::results::Named], n: &str, k: f64| {
+        num(list
+            .iter()
+            .find(|v| v.name == n)
+            .and_then(|v| v.value)
+            .map(|v| v * k))
     };
-    r.extend(constraints.iter().map(|n| find(&row.constraints, n)));
-    r.extend(values.iter().map(|n| find(&row.values, n)));
+    r.extend(constraints.iter().map(|n| find(&row.constraints, n, 1.0)));
+    r.extend(
+        values
+            .iter()
+            .map(|n| find(&row.values, n, edge_column(n).1)),
+    );
     r
 }

@@ -131,6 +131,42 @@ pub struct Row {
     pub values: Vec<Named>,
 }
 
+/// A value's table column in the tool's units: the name with its SI unit suffix replaced
+/// (`_pa` by `_mpa`, a force's `_n` by `_kn`, `_m` by `_mm`) and the factor from SI. T-gamma
+/// stays in N (its values are tens to hundreds of N); names without a unit are kept.
+pub fn edge_column(name: &str) -> (String, f64) {
+    let swap = |si: &str, edge: &str, k: f64| {
+        name.strip_suffix(si)
+            .map(|stem| (format!("{stem}{edge}"), k))
+    };
+    let force = !name.contains("t_gamma");
+    swap("_pa", "_mpa", 1e-6)
+        .or_else(|| force.then(|| swap("_n", "_kn", 1e-3)).flatten())
+        .or_else(|| swap("_m", "_mm", 1e3))
+        .unwrap_or_else(|| (name.to_string(), 1.0))
+}
+
+/// A constraint's table column: its name as an identifier (lower case, `<=` as `le`, `>=` as
+/// `ge`, every other run of non-alphanumerics as `_`), prefixed `g_` unless it is already:
+/// `normal force <= reference` is `g_normal_force_le_reference`.
+pub fn constraint_column(name: &str) -> String {
+    let words = name.replace("<=", " le ").replace(">=", " ge ");
+    let mut id = String::new();
+    for c in words.chars() {
+        if c.is_ascii_alphanumeric() {
+            id.push(c.to_ascii_lowercase());
+        } else if !id.is_empty() && !id.ends_with('_') {
+            id.push('_');
+        }
+    }
+    let id = id.trim_end_matches('_');
+    if id.starts_with("g_") {
+        id.to_string()
+    } else {
+        format!("g_{id}")
+    }
+}
+
 /// The damage indices of a row, SI with the unit in the name.
 pub fn index_values(i: &Indices) -> Vec<Named> {
     vec![
@@ -451,4 +487,37 @@ pub fn run_shard(
 /// lists only: serialising them cannot fail).
 pub(super) fn json_line<T: Serialize>(v: &T) -> String {
     serde_json::to_string(v).unwrap_or_default() + "\n"
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{constraint_column, edge_column};
+
+    #[test]
+    fn table_columns_are_identifiers_in_the_tools_units() {
+        assert_eq!(
+            edge_column("max_normal_force_n"),
+            ("max_normal_force_kn".into(), 1e-3)
+        );
+        assert_eq!(
+            edge_column("ks_pressure_pa"),
+            ("ks_pressure_mpa".into(), 1e-6)
+        );
+        assert_eq!(edge_column("impact_x_m"), ("impact_x_mm".into(), 1e3));
+        assert_eq!(edge_column("ks_t_gamma_n"), ("ks_t_gamma_n".into(), 1.0));
+        assert_eq!(
+            edge_column("pressure_ratio"),
+            ("pressure_ratio".into(), 1.0)
+        );
+        assert_eq!(
+            constraint_column("normal force <= reference"),
+            "g_normal_force_le_reference"
+        );
+        assert_eq!(
+            constraint_column("nose width >= 15 mm at impact"),
+            "g_nose_width_ge_15_mm_at_impact"
+        );
+        assert_eq!(constraint_column("g_iml"), "g_iml");
+        assert_eq!(constraint_column("no derailment"), "g_no_derailment");
+    }
 }

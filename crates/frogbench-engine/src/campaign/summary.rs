@@ -3,6 +3,7 @@
 
 use super::collect::{csv_error, num, Acc, DesignSummary, Quantity, Robust};
 use super::file::Campaign;
+use super::results::edge_column;
 use crate::optim::{penalised_rsd, RobustSettings};
 
 pub(super) fn summaries(
@@ -85,7 +86,10 @@ pub(super) fn summary_csv_text(
     .iter()
     .map(|s| s.to_string())
     .collect();
-    for n in std::iter::once("objective").chain(value_names.iter().map(|s| s.as_str())) {
+    let columns: Vec<(String, f64)> = std::iter::once(("objective".to_string(), 1.0))
+        .chain(value_names.iter().map(|n| edge_column(n)))
+        .collect();
+    for (n, _) in &columns {
         for s in ["mean", "sd", "rsd", "worst"] {
             head.push(format!("{n}_{s}"));
         }
@@ -106,12 +110,12 @@ pub(super) fn summary_csv_text(
                 .as_ref()
                 .map_or(String::new(), |r| r.infeasible.to_string()),
         ];
-        for s in std::iter::once(&d.objective).chain(&d.values) {
+        for (s, (_, k)) in std::iter::once(&d.objective).chain(&d.values).zip(&columns) {
             let sp = s.spread;
-            r.push(num(sp.map(|s| s.mean)));
-            r.push(num(sp.map(|s| s.std_dev)));
+            r.push(num(sp.map(|s| s.mean * k)));
+            r.push(num(sp.map(|s| s.std_dev * k)));
             r.push(num(sp.map(|s| s.rsd)));
-            r.push(num(s.worst));
+            r.push(num(s.worst.map(|w| w * k)));
         }
         w.write_record(&r).map_err(csv_error)?;
     }

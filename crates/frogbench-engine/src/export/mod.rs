@@ -314,11 +314,8 @@ pub fn export_design(
             &dxf::dxf_text(&t, &r, &header),
             &t,
         )?],
-        ExportFormat::Svg => vec![write_drawing(
-            &opts.out,
-            &svg::svg_text(&t, &r, &header),
-            &t,
-        )?],
+        // One file per A4 page.
+        ExportFormat::Svg => svg::write_pages(&opts.out, &t, &r, &header)?,
         ExportFormat::Slcs => unreachable!("handled above"),
     };
     Ok(ExportReport {

@@ -1,30 +1,46 @@
-//! Grinding templates as one SVG drawing at true scale: printed at 100 %, 1 mm of the drawing
-//! is 1 mm of rail (the document's width and height are given in mm).
+//! Grinding templates as SVG pages at true scale: each page is an A4 portrait sheet (210 x
+//! 297 mm) with 10 mm printer margins, and printed at 100 %, 1 mm of the drawing is 1 mm of
+//! rail (the document's width and height are given in mm). Text is at least 2.5 mm high.
 //!
-//! A header block (design and its parameters, crossing type, date, datum, units, frogbench version, the reference
-//! design's parameters), then one panel per section: the design's nose rail (and wing rail) solid, the
-//! reference design's dashed, in track coordinates with axes in mm (equal scales), the datum
-//! lines (nominal rail top `z = 0`, gauge line `z = -14 mm`, running edge `y = 0`), the section
-//! label and a 10 mm scale bar.
+//! The first page opens with a header block (design and its parameters, crossing type, date,
+//! datum, units, frogbench version, the reference design's parameters, the legend); every page
+//! names the design and its page number. Then one panel per section and rail: the design's
+//! rail solid, the reference design's dashed, in track coordinates with axes in mm (equal
+//! scales), the datum lines (nominal rail top `z = 0`, gauge line `z = -14 mm`, running edge
+//! `y = 0`), the panel's label and a 10 mm scale bar. The panels of one rail share one range,
+//! so that the sections compare at a glance; they flow down the page, side by side where two
+//! fit, onto as many pages as they need. A panel larger than a page's printable area (a very
+//! wide measured rail) gets a page of its own sized to it.
 
-use super::{one_line, Header, Template, VERSION};
+use super::{one_line, ExportError, Header, Template, Written, VERSION};
 use crate::geometry::BodyKind;
 use crate::plot::colour::DATUM;
 use crate::plot::{document_true_scale, legend_entry, text, Axis, Frame, Stroke, COLOURS};
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
 
-/// Drawing units (px of the view box) per mm of rail.
-pub const PX_PER_MM: f64 = 8.0;
+/// Drawing units (px of the view box) per mm of rail: the drawing's 10 px text is 2.5 mm.
+pub const PX_PER_MM: f64 = 4.0;
+/// The page, mm: A4 portrait.
+pub const PAGE_MM: (f64, f64) = (210.0, 297.0);
+/// The printer margin on every side, mm.
+pub const MARGIN_MM: f64 = 10.0;
+/// The smallest text of the drawing, px (2.5 mm at [`PX_PER_MM`]).
+const SMALL: f64 = 10.0;
 /// Length of the scale bar, mm.
 const SCALE_BAR_MM: f64 = 10.0;
-/// Left margin (tick labels, axis label), px.
+/// Tick spacing of the axes, mm.
+const TICK_MM: f64 = 10.0;
+/// Left margin of a panel (tick labels, axis label), px.
 const LEFT: f64 = 64.0;
-/// Right margin (datum labels), px.
-const RIGHT: f64 = 120.0;
+/// Right margin of a panel (datum labels), px.
+const RIGHT: f64 = 104.0;
 /// Space above each panel (its label), px.
 const LABEL_PX: f64 = 24.0;
 /// Space below each panel (tick labels, axis label), px.
-const GAP_PX: f64 = 58.0;
+const GAP_PX: f64 = 50.0;
+/// Line spacing of the header block, px.
+const LINE_PX: f64 = 18.0;
 
 /// The colour of the rail `kind` in the drawing.
 fn colour(kind: BodyKind) -> &'static str {
@@ -34,14 +50,17 @@ fn colour(kind: BodyKind) -> &'static str {
     }
 }
 
-/// The data range (mm) of the panels showing `ts`: their extent with the datum lines, with a
-/// margin, rounded out to 5 mm.
+/// The data range (mm) of the panels showing `ts`: their extent with the gauge and rail-top
+/// lines, with a margin, rounded out to 5 mm.
 fn panel_range(ts: &[&Template]) -> ((f64, f64), (f64, f64)) {
-    let (mut y, mut z) = ((0.0f64, 0.0f64), (-14.0f64, 0.0f64));
+    let (mut y, mut z) = ((f64::INFINITY, f64::NEG_INFINITY), (-14.0f64, 0.0f64));
     for t in ts {
         let b = t.profile.bbox();
         y = (y.0.min(b.y_min * 1e3), y.1.max(b.y_max * 1e3));
         z = (z.0.min(b.z_min * 1e3), z.1.max(b.z_max * 1e3));
+    }
+    if !y.0.is_finite() {
+        y = (0.0, 0.0);
     }
     let out = |a: f64, b: f64| {
         (
@@ -52,25 +71,67 @@ fn panel_range(ts: &[&Template]) -> ((f64, f64), (f64, f64)) {
     (out(y.0, y.1), out(z.0, z.1))
 }
 
-/// The SVG text of `templates` with `reference` (the reference design's templates at the same
-/// sections, may be empty) overlaid, and the header block of `h`. Every panel has the same
-/// range, so that the sections compare at a glance.
-pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> String {
-    let mut xs: Vec<f64> = templates.iter().map(|t| t.x).collect();
-    xs.dedup();
-    let all: Vec<&Template> = templates.iter().chain(reference).collect();
-    let (yr, zr) = panel_range(&all);
-    let (fw, fh) = ((yr.1 - yr.0) * PX_PER_MM, (zr.1 - zr.0) * PX_PER_MM);
-    let width = LEFT + fw + RIGHT;
-    let mut body = String::new();
-    let header = [
+/// One panel: a section's rail (the design's and the reference's templates there).
+struct Panel<'a> {
+    x: f64,
+    kind: BodyKind,
+    own: Vec<&'a Template>,
+    refs: Vec<&'a Template>,
+    range: ((f64, f64), (f64, f64)),
+}
+
+impl Panel<'_> {
+    /// Its data size, px.
+    fn frame_px(&self) -> (f64, f64) {
+        let (yr, zr) = self.range;
+        ((yr.1 - yr.0) * PX_PER_MM, (zr.1 - zr.0) * PX_PER_MM)
+    }
+    /// Its size with labels and margins, px.
+    fn size_px(&self) -> (f64, f64) {
+        let (fw, fh) = self.frame_px();
+        (LEFT + fw + RIGHT, LABEL_PX + fh + GAP_PX)
+    }
+}
+
+/// The panels of `templates`: one per section and rail kind, in section order, every panel of
+/// a kind with the range of all that kind's templates (design and reference).
+fn panels<'a>(templates: &'a [Template], reference: &'a [Template]) -> Vec<Panel<'a>> {
+    let mut out: Vec<Panel<'a>> = Vec::new();
+    for t in templates {
+        match out.iter_mut().find(|p| p.x == t.x && p.kind == t.kind) {
+            Some(p) => p.own.push(t),
+            None => out.push(Panel {
+                x: t.x,
+                kind: t.kind,
+                own: vec![t],
+                refs: Vec::new(),
+                range: ((0.0, 0.0), (0.0, 0.0)),
+            }),
+        }
+    }
+    for p in &mut out {
+        p.refs = reference
+            .iter()
+            .filter(|r| r.x == p.x && r.kind == p.kind)
+            .collect();
+        let kind: Vec<&Template> = templates
+            .iter()
+            .chain(reference)
+            .filter(|t| t.kind == p.kind)
+            .collect();
+        p.range = panel_range(&kind);
+    }
+    out
+}
+
+/// The header block's lines and legend entries (first page).
+fn header_lines(h: &Header) -> Vec<String> {
+    [
         format!("frogbench grinding templates: {}", h.design),
         format!("design parameters: {}", h.parameters),
         format!("crossing type: {}", h.crossing_type),
-        format!(
-            "date {}   units mm   true scale 1:1 when printed at 100 %   frogbench {VERSION}",
-            h.date
-        ),
+        format!("date {}   units mm   frogbench {VERSION}", h.date),
+        "true scale 1:1 when printed at 100 % on A4 (no fit to page)".to_string(),
         "datum: y from the running edge of the through route (+ field side), z up from the \
          nominal rail top; x from TP"
             .to_string(),
@@ -81,19 +142,37 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
             .as_ref()
             .map(|p| format!("reference parameters: {p}")),
     )
-    .collect::<Vec<_>>();
-    for (i, line) in header.iter().enumerate() {
-        let size = if i == 0 { 15.0 } else { 11.0 };
-        text(
-            &mut body,
-            16.0,
-            22.0 + 18.0 * i as f64,
-            &one_line(line),
-            size,
-            "start",
-        );
+    .flat_map(|l| wrap(&l, WRAP_CHARS))
+    .collect()
+}
+
+/// The most characters of a header line: the printable width at the small text size.
+const WRAP_CHARS: usize = 120;
+
+/// `line` broken at spaces into lines of at most `width` characters (a longer word stays
+/// whole); the continuation lines indented.
+fn wrap(line: &str, width: usize) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    let mut cur = String::new();
+    for word in line.split(' ') {
+        if !cur.is_empty() && cur.chars().count() + 1 + word.chars().count() > width {
+            out.push(std::mem::replace(&mut cur, "    ".into()));
+        } else if !cur.is_empty() && !cur.trim().is_empty() {
+            cur.push(' ');
+        }
+        cur.push_str(word);
     }
-    let mut keys: Vec<(String, &str, &str)> = Vec::new();
+    out.push(cur);
+    out
+}
+
+/// The legend: each rail of the design solid, of the reference dashed.
+fn legend<'a>(
+    templates: &[Template],
+    reference: &[Template],
+    h: &'a Header,
+) -> Vec<(String, &'a str, &'a str)> {
+    let mut keys = Vec::new();
     for kind in [BodyKind::NoseRail, BodyKind::WingRail] {
         let w = super::kind_words(kind);
         if templates.iter().any(|t| t.kind == kind) {
@@ -106,52 +185,191 @@ pub fn svg_text(templates: &[Template], reference: &[Template], h: &Header) -> S
             }
         }
     }
+    keys
+}
+
+/// One page being laid out: its body and where the next panel goes (px, page coordinates).
+struct Page {
+    body: String,
+    x: f64,
+    y: f64,
+    row: f64,
+    bottom: f64,
+    right: f64,
+    panels: usize,
+    points: usize,
+}
+
+impl Page {
+    fn new(top: f64) -> Page {
+        let m = MARGIN_MM * PX_PER_MM;
+        Page {
+            body: String::new(),
+            x: m,
+            y: top,
+            row: 0.0,
+            bottom: top,
+            right: m,
+            panels: 0,
+            points: 0,
+        }
+    }
+}
+
+/// The SVG pages of `templates` with `reference` (the reference design's templates at the
+/// same sections, may be empty) overlaid and the header block of `h` (module docs): one
+/// document per A4 page.
+pub fn svg_pages(templates: &[Template], reference: &[Template], h: &Header) -> Vec<String> {
+    layout(templates, reference, h)
+        .into_iter()
+        .map(|(text, _)| text)
+        .collect()
+}
+
+/// The file of page `k` (from 1) of `n`: `out` itself for a single page, else
+/// `<stem>_page<k>.<extension of out>` beside it (`frog.svg` -> `frog_page2.svg`).
+pub fn page_path(out: &Path, k: usize, n: usize) -> PathBuf {
+    if n == 1 {
+        return out.to_path_buf();
+    }
+    let ext = out
+        .extension()
+        .map_or("svg".into(), |e| e.to_string_lossy().into_owned());
+    super::sibling(out, &format!("_page{k}"), &ext)
+}
+
+/// Writes the pages of [`svg_pages`] to `out` ([`page_path`]), each atomically.
+pub(crate) fn write_pages(
+    out: &Path,
+    templates: &[Template],
+    reference: &[Template],
+    h: &Header,
+) -> Result<Vec<Written>, ExportError> {
+    let pages = layout(templates, reference, h);
+    let n = pages.len();
+    let mut files = Vec::new();
+    for (k, (text, points)) in pages.into_iter().enumerate() {
+        let path = page_path(out, k + 1, n);
+        crate::profile::io::atomic_write(&path, text.as_bytes())?;
+        files.push(Written {
+            path,
+            x: None,
+            kind: None,
+            points,
+        });
+    }
+    Ok(files)
+}
+
+/// The pages' SVG texts and the number of profile points each holds.
+fn layout(templates: &[Template], reference: &[Template], h: &Header) -> Vec<(String, usize)> {
+    let m = MARGIN_MM * PX_PER_MM;
+    let (page_w, page_h) = (PAGE_MM.0 * PX_PER_MM, PAGE_MM.1 * PX_PER_MM);
+    let (limit_x, limit_y) = (page_w - m, page_h - m);
+    let mut pages: Vec<Page> = Vec::new();
+    let mut page = Page::new(m + 2.0 * LINE_PX);
+    let lines = header_lines(h);
+    for (i, line) in lines.iter().enumerate() {
+        let size = if i == 0 { 14.0 } else { SMALL };
+        let y = page.y + LINE_PX * i as f64;
+        text(&mut page.body, m, y, &one_line(line), size, "start");
+    }
+    let keys = legend(templates, reference, h);
     for (i, (label, c, dash)) in keys.iter().enumerate() {
-        let y = 22.0 + 18.0 * (header.len() + i) as f64 - 4.0;
-        legend_entry(&mut body, 16.0, y, label, &Stroke::new(c, 1.8, dash));
+        let y = page.y + LINE_PX * (lines.len() + i) as f64 - 4.0;
+        legend_entry(&mut page.body, m, y, label, &Stroke::new(c, 1.8, dash));
     }
-    let mut top = 22.0 + 18.0 * (header.len() + keys.len()) as f64 + LABEL_PX;
-    for (i, &x) in xs.iter().enumerate() {
-        let f = Frame::new(LEFT, top, (fw, fh), yr, zr).clipped(i);
-        let own: Vec<&Template> = templates.iter().filter(|t| t.x == x).collect();
-        let mut rails: Vec<&str> = own.iter().map(|t| super::kind_words(t.kind)).collect();
-        rails.dedup();
-        text(
-            &mut body,
-            f.left,
-            f.top - 8.0,
-            &format!("x = {} mm from TP: {}", super::fmt_mm(x), rails.join(", ")),
-            13.0,
-            "start",
-        );
-        f.axes(
-            &mut body,
-            Axis::step("y [mm]", 5.0),
-            Axis::step("z [mm]", 5.0),
-        );
-        for (pts, dash) in [
-            ([[yr.0, 0.0], [yr.1, 0.0]], Stroke::DOTTED),
-            ([[yr.0, -14.0], [yr.1, -14.0]], "5 3"),
-            ([[0.0, zr.0], [0.0, zr.1]], Stroke::DOTTED),
-        ] {
-            f.line(&mut body, &pts, &Stroke::new(DATUM, 1.0, dash));
+    page.y += LINE_PX * (lines.len() + keys.len()) as f64;
+    page.bottom = page.y;
+    for (i, p) in panels(templates, reference).iter().enumerate() {
+        let (w, hgt) = p.size_px();
+        if page.x + w > limit_x && page.x > m {
+            page.x = m;
+            page.y += page.row;
+            page.row = 0.0;
         }
-        for (z, what) in [(0.0, "rail top z = 0"), (-14.0, "gauge line z = -14")] {
-            let (px, py) = f.px(yr.1, z);
-            text(&mut body, px + 4.0, py + 4.0, what, 10.0, "start");
+        if page.y + hgt > limit_y && page.panels > 0 {
+            pages.push(page);
+            page = Page::new(m + 2.0 * LINE_PX);
         }
+        draw_panel(&mut page.body, p, page.x, page.y, i);
+        page.x += w;
+        page.row = page.row.max(hgt);
+        page.right = page.right.max(page.x);
+        page.bottom = page.bottom.max(page.y + hgt);
+        page.panels += 1;
+        page.points += p
+            .own
+            .iter()
+            .map(|t| t.profile.points().len())
+            .sum::<usize>();
+    }
+    pages.push(page);
+    let n = pages.len();
+    pages
+        .into_iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let (w, hgt) = (page_w.max(p.right + m), page_h.max(p.bottom + m));
+            let mut body = String::new();
+            let title = format!(
+                "{}: grinding templates, page {} of {n}, 1:1 at 100 %",
+                h.design,
+                k + 1
+            );
+            text(
+                &mut body,
+                m,
+                m + LINE_PX * 0.5,
+                &one_line(&title),
+                SMALL,
+                "start",
+            );
+            body.push_str(&p.body);
+            (document_true_scale(w, hgt, PX_PER_MM, &body), p.points)
+        })
+        .collect()
+}
+
+/// Draws panel `p` with its top-left corner (label included) at `(left, top)` px; `i` names
+/// its clip path.
+fn draw_panel(body: &mut String, p: &Panel, left: f64, top: f64, i: usize) {
+    let (yr, zr) = p.range;
+    let f = Frame::new(left + LEFT, top + LABEL_PX, p.frame_px(), yr, zr).clipped(i);
+    let label = format!(
+        "x = {} mm from TP: {}",
+        super::fmt_mm(p.x),
+        super::kind_words(p.kind)
+    );
+    text(body, f.left, f.top - 8.0, &label, 13.0, "start");
+    f.axes(
+        body,
+        Axis::step("y [mm]", TICK_MM),
+        Axis::step("z [mm]", TICK_MM),
+    );
+    for (pts, dash) in [
+        ([[yr.0, 0.0], [yr.1, 0.0]], Stroke::DOTTED),
+        ([[yr.0, -14.0], [yr.1, -14.0]], "5 3"),
+    ] {
+        f.line(body, &pts, &Stroke::new(DATUM, 1.0, dash));
+    }
+    for (z, what) in [(0.0, "rail top z = 0"), (-14.0, "gauge z = -14")] {
+        let (px, py) = f.px(yr.1, z);
+        text(body, px + 4.0, py + 4.0, what, SMALL, "start");
+    }
+    // The running edge where the panel reaches it (a wing rail's panel may not).
+    if yr.0 <= 0.0 && yr.1 >= 0.0 {
+        let edge = [[0.0, zr.0], [0.0, zr.1]];
+        f.line(body, &edge, &Stroke::new(DATUM, 1.0, Stroke::DOTTED));
         let (px, py) = f.px(0.0, zr.1);
-        text(&mut body, px + 3.0, py + 12.0, "y = 0", 10.0, "start");
-        let refs = reference.iter().filter(|t| t.x == x);
-        let refs = refs.map(|t| (t, Stroke::DASHED));
-        for (t, dash) in own.iter().map(|t| (*t, "")).chain(refs) {
-            let stroke = Stroke::new(colour(t.kind), 1.8, dash);
-            f.line(&mut body, &t.profile.points_mm(), &stroke);
-        }
-        scale_bar(&mut body, &f);
-        top += fh + GAP_PX + LABEL_PX;
+        text(body, px + 3.0, py + 12.0, "y = 0", SMALL, "start");
     }
-    document_true_scale(width, top - LABEL_PX, PX_PER_MM, &body)
+    let own = p.own.iter().map(|t| (*t, ""));
+    for (t, dash) in own.chain(p.refs.iter().map(|t| (*t, Stroke::DASHED))) {
+        let stroke = Stroke::new(colour(t.kind), 1.8, dash);
+        f.line(body, &t.profile.points_mm(), &stroke);
+    }
+    scale_bar(body, &f);
 }
 
 /// A [`SCALE_BAR_MM`] bar with end ticks and its length, in the bottom-left corner of `f`.
@@ -170,7 +388,7 @@ fn scale_bar(out: &mut String, f: &Frame) {
         0.5 * (x0 + x1),
         y - 6.0,
         &format!("{SCALE_BAR_MM} mm"),
-        10.0,
+        SMALL,
         "middle",
     );
 }

@@ -163,9 +163,21 @@ fn dxf_parses_back_to_the_same_points_on_one_layer_per_section() {
     let t = templates(&c, &[0.24, 0.6, 0.8125], true).unwrap();
     let text = dxf_text(&t, &[], &header());
     let d = read_dxf(&text).unwrap();
-    assert_eq!(d.version, "AC1009");
-    assert_eq!(d.sections, ["HEADER", "TABLES", "ENTITIES"]);
+    assert_eq!(d.version, "AC1015");
+    assert_eq!(d.insunits, Some(4), "millimetres");
+    assert_eq!(
+        d.sections,
+        ["HEADER", "CLASSES", "TABLES", "BLOCKS", "ENTITIES", "OBJECTS"]
+    );
     assert!(text.ends_with("  0\nEOF\n"));
+    // One block per section, inserted side by side from left to right.
+    let blocks: Vec<&str> = d.inserts.iter().map(|i| i.0.as_str()).collect();
+    assert_eq!(blocks, ["SECTION_X240", "SECTION_X600", "SECTION_X812_5"]);
+    assert!(d
+        .inserts
+        .windows(2)
+        .all(|w| w[1].1[0] > w[0].1[0] && w[1].1[1] == 0.0));
+    assert_eq!(d.inserts[0].1, [0.0, 0.0]);
     assert_eq!(d.polylines.len(), t.len());
     let layers: Vec<&str> = d.polylines.iter().map(|p| p.0.as_str()).collect();
     assert_eq!(
@@ -214,6 +226,46 @@ fn dxf_parses_back_to_the_same_points_on_one_layer_per_section() {
 }
 
 #[test]
+fn dxf_reference_is_dashed_and_text_is_drawing_size() {
+    let c = crossing("ref_1in15_bspline");
+    let e = crossing("ref_1in15_semi_ellipse");
+    let t = templates(&c, &[0.3, 0.6], false).unwrap();
+    let r = reference_templates(&e, &[0.3, 0.6], false);
+    let text = dxf_text(&t, &r, &header());
+    let d = read_dxf(&text).unwrap();
+    assert!(
+        d.linetypes.iter().any(|l| l == "DASHED"),
+        "{:?}",
+        d.linetypes
+    );
+    for layer in ["REF_NOSE_X300", "REF_NOSE_X600"] {
+        assert!(
+            d.layer_linetypes
+                .iter()
+                .any(|(l, lt)| l == layer && lt == "DASHED"),
+            "{layer}: {:?}",
+            d.layer_linetypes
+        );
+        assert!(d.polylines.iter().any(|p| p.0 == layer));
+    }
+    // Every text height (group 40 after a TEXT's insertion point) is at least 2.5 mm.
+    let lines: Vec<&str> = text.lines().collect();
+    let mut heights = Vec::new();
+    let mut in_text = false;
+    for pair in lines.chunks(2) {
+        match (pair[0].trim(), pair[1].trim()) {
+            ("0", v) => in_text = v == "TEXT",
+            ("40", v) if in_text => heights.push(v.parse::<f64>().unwrap()),
+            _ => {}
+        }
+    }
+    assert!(
+        heights.len() > 10 && heights.iter().all(|&h| h >= 2.5),
+        "{heights:?}"
+    );
+}
+
+#[test]
 fn dxf_reader_rejects_broken_files() {
     let c = crossing("ref_1in15_bspline");
     let good = dxf_text(&templates(&c, &[0.3], false).unwrap(), &[], &header());
@@ -222,9 +274,11 @@ fn dxf_reader_rejects_broken_files() {
     assert!(read_dxf(&good[..good.len() - 1].replace("\nEOF", ""))
         .unwrap_err()
         .contains("lines"));
-    let vertex = "VERTEX\n  8\nNOSE_X300\n 10\n";
-    assert!(good.contains(vertex));
-    let bad_num = good.replacen(vertex, &format!("{vertex}abc\n 10\n"), 1);
+    // The first vertex's X of the polyline made unreadable.
+    let at = good.find("LWPOLYLINE").unwrap();
+    let k = at + good[at..].find("\n 10\n").unwrap() + 5;
+    let end = k + good[k..].find('\n').unwrap();
+    let bad_num = format!("{}abc{}", &good[..k], &good[end..]);
     assert!(read_dxf(&bad_num)
         .unwrap_err()
         .contains("'abc' is not a number"));
@@ -242,8 +296,11 @@ fn svg_is_a_true_scale_drawing_with_the_reference_overlaid() {
     let t = templates(&c, &xs, false).unwrap();
     let r = reference_templates(&e, &xs, false);
     assert_eq!(r.len(), 3);
-    let s = svg::svg_text(&t, &r, &header());
-    assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"));
+    let pages = svg::svg_pages(&t, &r, &header());
+    for p in &pages {
+        assert!(p.starts_with("<svg") && p.trim_end().ends_with("</svg>"));
+    }
+    let s = pages.concat();
     // width="W mm" with a view box W * PX_PER_MM wide: 1 mm of drawing is 1 mm of rail.
     let attr = |name: &str| -> String {
         let i = s.find(&format!("{name}=\"")).unwrap() + name.len() + 2;
@@ -276,6 +333,53 @@ fn svg_is_a_true_scale_drawing_with_the_reference_overlaid() {
     }
 }
 
+#[test]
+fn svg_pages_fit_a4_with_margins_and_drawing_size_text() {
+    // The wing with the nose at five sections: more than one A4 page.
+    let c = crossing("ref_1in15_bspline");
+    let e = crossing("ref_1in15_semi_ellipse");
+    let xs = [0.2, 0.3, 0.45, 0.6, 0.9];
+    let t = templates(&c, &xs, true).unwrap();
+    let r = reference_templates(&e, &xs, true);
+    let pages = svg::svg_pages(&t, &r, &header());
+    assert!(pages.len() > 1, "{} pages", pages.len());
+    let number = |s: &str, at: usize| -> f64 {
+        let end = s[at..].find(|c: char| !(c.is_ascii_digit() || c == '.' || c == '-'));
+        s[at..at + end.unwrap()].parse().unwrap()
+    };
+    for (k, p) in pages.iter().enumerate() {
+        assert!(
+            p.contains(r#"width="210.000mm" height="297.000mm""#),
+            "page {k}"
+        );
+        assert!(p.contains(&format!("page {} of {}", k + 1, pages.len())));
+        // Every text at least 2.5 mm high.
+        for (at, _) in p.match_indices("font-size=\"") {
+            let px = number(p, at + 11);
+            assert!(px / svg::PX_PER_MM >= 2.5 - 1e-9, "page {k}: {px} px");
+        }
+        // Everything drawn inside the 10 mm margins: every path and polyline point.
+        let (lo, hi) = (svg::MARGIN_MM, [200.0, 287.0]);
+        for (at, _) in p.match_indices("points=\"") {
+            let list = &p[at + 8..at + 8 + p[at + 8..].find('"').unwrap()];
+            for xy in list.split_whitespace() {
+                let (x, y) = xy.split_once(',').unwrap();
+                let (x, y): (f64, f64) = (x.parse().unwrap(), y.parse().unwrap());
+                let (x, y) = (x / svg::PX_PER_MM, y / svg::PX_PER_MM);
+                assert!(x >= lo - 1e-6 && x <= hi[0] + 1e-6, "page {k}: x {x} mm");
+                assert!(y >= lo - 1e-6 && y <= hi[1] + 1e-6, "page {k}: y {y} mm");
+            }
+        }
+    }
+    // Every section's nose and wing are drawn once, on some page.
+    let all = pages.concat();
+    for x in ["200", "300", "450", "600", "900"] {
+        for rail in ["nose rail", "wing rail"] {
+            let label = format!("x = {x} mm from TP: {rail}");
+            assert_eq!(all.matches(&label).count(), 1, "{label}");
+        }
+    }
+}
 #[test]
 fn slcs_export_reads_back_and_serves_as_a_measured_crossing() {
     let c = crossing("ref_1in15_bspline");
