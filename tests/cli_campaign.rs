@@ -46,13 +46,21 @@ fn local_and_sharded_runs_give_the_same_table_and_missing_shards_are_rerun() {
     let summary_a = std::fs::read_to_string(a.join("c.results/summary.csv")).unwrap();
     for table in [&local, &summary_a] {
         let head: Vec<&str> = table.lines().next().unwrap().split(',').collect();
+        let mut names = head.clone();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), head.len(), "a column name twice: {head:?}");
         assert!(
             head.iter().all(|h| h
                 .chars()
                 .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')),
             "{head:?}"
         );
-        assert!(!table.contains("NaN") && !table.contains("inf"), "{table}");
+        let bad = |c: &str| matches!(c.to_ascii_lowercase().as_str(), "nan" | "inf" | "-inf");
+        assert!(
+            !table.lines().flat_map(|l| l.split(',')).any(bad),
+            "{table}"
+        );
     }
     for col in [
         "max_normal_force_kn",

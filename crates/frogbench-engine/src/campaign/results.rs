@@ -133,12 +133,18 @@ pub struct Row {
 
 /// A value's table column in the tool's units: the name with its SI unit suffix replaced
 /// (`_pa` by `_mpa`, a force's `_n` by `_kn`, `_m` by `_mm`) and the factor from SI. T-gamma
-/// stays in N (its values are tens to hundreds of N); names without a unit are kept.
+/// stays in N (its values are tens to hundreds of N); names without a unit are kept; the
+/// passage's static wheel load is `passage_static_wheel_load_kn` (the run's input column is
+/// `static_wheel_load_kn`).
 pub fn edge_column(name: &str) -> (String, f64) {
     let swap = |si: &str, edge: &str, k: f64| {
         name.strip_suffix(si)
             .map(|stem| (format!("{stem}{edge}"), k))
     };
+    // The load the passage used, named apart from the run's input `static_wheel_load_kn`.
+    if name == "static_wheel_load_n" {
+        return ("passage_static_wheel_load_kn".into(), 1e-3);
+    }
     let force = !name.contains("t_gamma");
     swap("_pa", "_mpa", 1e-6)
         .or_else(|| force.then(|| swap("_n", "_kn", 1e-3)).flatten())
