@@ -104,6 +104,17 @@ fn dxf_and_svg_hold_all_sections_in_one_file() {
         out.contains("frog.svg") && out.contains("sections (mm from TP)"),
         "{out}"
     );
+    // The five default sections do not fit one A4 page: page 1 is the --out file, page 2
+    // beside it; each an A4 sheet.
+    assert!(out.contains("frog_page2.svg"), "{out}");
+    for page in [svg.clone(), d.join("frog_page2.svg")] {
+        let text = std::fs::read_to_string(&page).unwrap();
+        assert!(
+            text.contains(r#"width="210.000mm" height="297.000mm""#),
+            "{}",
+            page.display()
+        );
+    }
 }
 
 #[test]

@@ -90,6 +90,16 @@ fn an_interrupted_optimise_saves_the_best_point_so_far() {
     assert!(err.contains(ACK), "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
     assert_eq!(v["termination"], "interrupted", "{out}");
+    if v["evaluations"] == 0 {
+        // The signal came while the problem ran its reference design: nothing evaluated,
+        // nothing saved.
+        assert!(
+            v["saved"].as_str().unwrap().contains("nothing saved"),
+            "{out}"
+        );
+        assert!(!save.exists());
+        return;
+    }
     // The starts run in parallel: those begun before the signal (at most one per core) stop
     // after their current iteration; none begins after it.
     let runs = v["runs"].as_array().unwrap();
@@ -137,11 +147,16 @@ fn a_hangup_stops_an_optimise_like_ctrl_c_and_says_what_was_saved() {
         "--save",
         &save.display().to_string(),
     ]);
-    std::thread::sleep(Duration::from_millis(1500));
+    // Late enough that the first iteration's evaluations are usually running.
+    std::thread::sleep(Duration::from_millis(6000));
     signal(&child, "-HUP");
     let (code, out, err) = finish(child, Duration::from_secs(600));
     assert_eq!(code, Some(130), "{err}");
     assert!(err.contains(ACK), "{err}");
+    if out.contains("interrupted before any design was evaluated") {
+        assert!(err.contains("nothing saved") && !save.exists(), "{err}");
+        return;
+    }
     assert!(out.contains("interrupted: the best point"), "{out}");
     // The legend of the abbreviated constraints.
     assert!(out.contains("g_iml: impact location"), "{out}");

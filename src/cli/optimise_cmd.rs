@@ -544,7 +544,8 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     let ms = match outcome {
         Ok(ms) => ms,
         Err(OptimError::NoSuccessfulEvaluation(_)) if interrupt.raised() => {
-            return Err(CliError::Interrupted(nothing_evaluated(a.save.is_some())));
+            let out = nothing_evaluated(a.json, &p.name(), a.save.as_deref())?;
+            return Err(CliError::Interrupted(out));
         }
         Err(e) => return Err(optim_error(e)),
     };
@@ -653,12 +654,30 @@ pub(super) fn save_verdict(
     }
 }
 
-/// The report of a run interrupted before any evaluation finished.
-fn nothing_evaluated(save: bool) -> String {
-    format!(
-        "interrupted before any design was evaluated{}\n",
-        if save { "; nothing saved" } else { "" }
-    )
+/// The report of a run interrupted before any evaluation began (text, or JSON with `json`).
+fn nothing_evaluated(json: bool, problem: &str, save: Option<&Path>) -> CmdResult {
+    let saved = save.map(|p| {
+        format!(
+            "--save {}: nothing saved: the run was interrupted before any design was evaluated",
+            p.display()
+        )
+    });
+    if let Some(note) = &saved {
+        if !json {
+            say(None, &format!("frogbench: {note}"));
+        }
+    }
+    if json {
+        return to_json(&serde_json::json!({
+            "problem": problem,
+            "termination": "interrupted",
+            "evaluations": 0,
+            "saved": saved,
+        }));
+    }
+    Ok(format!(
+        "Problem {problem}: interrupted before any design was evaluated\n"
+    ))
 }
 
 /// Named values as text: `h = 9 mm, t = 2 mm, lambda = 0.3333` (lengths to 1 um, others to

@@ -226,10 +226,10 @@ pub fn svg_pages(templates: &[Template], reference: &[Template], h: &Header) -> 
         .collect()
 }
 
-/// The file of page `k` (from 1) of `n`: `out` itself for a single page, else
+/// The file of page `k` (from 1): `out` itself for the first page, else
 /// `<stem>_page<k>.<extension of out>` beside it (`frog.svg` -> `frog_page2.svg`).
-pub fn page_path(out: &Path, k: usize, n: usize) -> PathBuf {
-    if n == 1 {
+pub fn page_path(out: &Path, k: usize) -> PathBuf {
+    if k == 1 {
         return out.to_path_buf();
     }
     let ext = out
@@ -246,10 +246,9 @@ pub(crate) fn write_pages(
     h: &Header,
 ) -> Result<Vec<Written>, ExportError> {
     let pages = layout(templates, reference, h);
-    let n = pages.len();
     let mut files = Vec::new();
     for (k, (text, points)) in pages.into_iter().enumerate() {
-        let path = page_path(out, k + 1, n);
+        let path = page_path(out, k + 1);
         crate::profile::io::atomic_write(&path, text.as_bytes())?;
         files.push(Written {
             path,
