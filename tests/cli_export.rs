@@ -420,6 +420,10 @@ fn an_out_without_a_known_extension_needs_format_and_a_contradiction_is_refused(
     ]);
     assert_eq!(v["format"], "svg");
     assert!(d.join("frog.drawing").is_file());
-    // The refused runs wrote nothing, and made no folder.
-    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+    // Its two A4 pages keep the extension given.
+    assert!(d.join("frog_page2.drawing").is_file());
+    // The refused runs wrote nothing, and made no folder: only the pages are there.
+    let pages = v["files"].as_array().unwrap().len();
+    assert_eq!(pages, 2, "{v}");
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), pages);
 }
