@@ -104,6 +104,17 @@ fn dxf_and_svg_hold_all_sections_in_one_file() {
         out.contains("frog.svg") && out.contains("sections (mm from TP)"),
         "{out}"
     );
+    // The five default sections do not fit one A4 page: page 1 is the --out file, page 2
+    // beside it; each an A4 sheet.
+    assert!(out.contains("frog_page2.svg"), "{out}");
+    for page in [svg.clone(), d.join("frog_page2.svg")] {
+        let text = std::fs::read_to_string(&page).unwrap();
+        assert!(
+            text.contains(r#"width="210.000mm" height="297.000mm""#),
+            "{}",
+            page.display()
+        );
+    }
 }
 
 #[test]
@@ -410,8 +421,12 @@ fn an_out_without_a_known_extension_needs_format_and_a_contradiction_is_refused(
     ]);
     assert_eq!(v["format"], "svg");
     assert!(d.join("frog.drawing").is_file());
-    // The refused runs wrote nothing, and made no folder.
-    assert_eq!(std::fs::read_dir(&d).unwrap().count(), 1);
+    // Its two A4 pages keep the extension given.
+    assert!(d.join("frog_page2.drawing").is_file());
+    // The refused runs wrote nothing, and made no folder: only the pages are there.
+    let pages = v["files"].as_array().unwrap().len();
+    assert_eq!(pages, 2, "{v}");
+    assert_eq!(std::fs::read_dir(&d).unwrap().count(), pages);
 }
 
 #[test]
