@@ -9,14 +9,12 @@ use super::interrupt::{say, Interrupt};
 use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
-use frogbench_study::problems::elasticity::ElasticityVariant;
-use frogbench_study::problems::{
-    build, plots, HistoryEntry, Observed, ProblemError, ProblemKind,
-};
 use frogbench_optim::{
     multi_start, Cobyla, CobylaSettings, DesignVariable, History, Mam, MamSettings,
     MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
 };
+use frogbench_study::problems::elasticity::ElasticityVariant;
+use frogbench_study::problems::{build, plots, HistoryEntry, Observed, ProblemError, ProblemKind};
 use frogbench_study::session::Session;
 use serde::Serialize;
 use std::fmt::Write;
