@@ -27,17 +27,18 @@ use std::sync::Arc;
 fn press(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, action: Action) {
     let mut fx = update(app, action);
     while let Some(e) = fx.pop() {
-        let design = |r: &frogbench_study::run::RunRequest, reference| Action::RunFinished {
-            generation: r.generation,
-            reference,
-            result: model.run(r).map(Arc::new).map_err(|e| e.to_string()),
-            ms: 0,
-        };
+        let design =
+            |generation, r: &frogbench_study::run::RunRequest, reference| Action::RunFinished {
+                generation,
+                reference,
+                result: model.run(r).map(Arc::new).map_err(|e| e.to_string()),
+                ms: 0,
+            };
         let a = match e {
-            Effect::Run(r) => design(&r, false),
-            Effect::RunReference(r) => design(&r, true),
-            Effect::RunFe(r) => fe_done(fe, &r, false),
-            Effect::RunFeReference(r) => fe_done(fe, &r, true),
+            Effect::Run(g, r) => design(g, &r, false),
+            Effect::RunReference(g, r) => design(g, &r, true),
+            Effect::RunFe(g, r) => fe_done(fe, g, &r, false),
+            Effect::RunFeReference(g, r) => fe_done(fe, g, &r, true),
             _ => continue,
         };
         fx.extend(update(app, a));
@@ -58,9 +59,14 @@ fn step(app: &mut App, model: &dyn RunModel, fe: &mut FeRunner, up: &mut bool) {
     *up = !*up;
 }
 
-fn fe_done(fe: &mut FeRunner, r: &frogbench_study::run::fe::FeRequest, reference: bool) -> Action {
+fn fe_done(
+    fe: &mut FeRunner,
+    generation: u64,
+    r: &frogbench_study::run::fe::FeRequest,
+    reference: bool,
+) -> Action {
     Action::FeRunFinished {
-        generation: r.generation,
+        generation,
         reference,
         result: fe.run(r).map(Arc::new),
         ms: 0,

@@ -218,14 +218,17 @@ pub enum Action {
 /// What the outside world must do after an update.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Effect {
-    /// Run the design on screen in the background (replaces any queued request).
-    Run(Box<RunRequest>),
-    /// Run the reference design in the background.
-    RunReference(Box<RunRequest>),
-    /// Run the FE track model on the session's sleepers in the background (latest wins).
-    RunFe(Box<FeRequest>),
-    /// Run the FE track model on the unedited case (the reference).
-    RunFeReference(Box<FeRequest>),
+    /// Run the design on screen in the background (replaces any queued request): the
+    /// generation of the design state it was built from, and the request.
+    Run(u64, Box<RunRequest>),
+    /// Run the reference design in the background (its generation, the request).
+    RunReference(u64, Box<RunRequest>),
+    /// Run the FE track model on the session's sleepers in the background (latest wins): the
+    /// generation of the FE inputs, and the request.
+    RunFe(u64, Box<FeRequest>),
+    /// Run the FE track model on the unedited case (the reference; its generation, the
+    /// request).
+    RunFeReference(u64, Box<FeRequest>),
     /// Read the FE case file of this session (answered by [`Action::FeCaseRead`]).
     ReadFeCase {
         /// The session (its `track.fe_case`).

@@ -271,11 +271,13 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     }
     if case_changed || wheel_changed || force {
         app.fe.reference_generation += 1;
-        out.push(Effect::RunFeReference(Box::new(FeRequest {
-            generation: app.fe.reference_generation,
-            session: unedited(&app.session),
-            base: app.base.clone(),
-        })));
+        out.push(Effect::RunFeReference(
+            app.fe.reference_generation,
+            Box::new(FeRequest {
+                session: unedited(&app.session),
+                base: app.base.clone(),
+            }),
+        ));
     }
     app.fe.inputs = now;
     app.fe.generation += 1;
@@ -288,11 +290,13 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     app.fe.run = RunStatus::Running {
         generation: app.fe.generation,
     };
-    out.push(Effect::RunFe(Box::new(FeRequest {
-        generation: app.fe.generation,
-        session: app.session.clone(),
-        base: app.base.clone(),
-    })));
+    out.push(Effect::RunFe(
+        app.fe.generation,
+        Box::new(FeRequest {
+            session: app.session.clone(),
+            base: app.base.clone(),
+        }),
+    ));
     out
 }
 

@@ -213,6 +213,8 @@ pub struct App {
     pub run: RunStatus,
     /// The last good result (may be stale).
     pub result: Option<Arc<RunResult>>,
+    /// The generation of the design state [`Self::result`] belongs to.
+    pub result_generation: u64,
     /// The reference design's result.
     pub reference_result: Option<Arc<RunResult>>,
     /// `resolve()` error of the current design, if invalid.
@@ -318,6 +320,7 @@ impl App {
             reference_generation: 0,
             run: RunStatus::Idle,
             result: None,
+            result_generation: 0,
             reference_result: None,
             design_error: None,
             crossing: None,
@@ -365,7 +368,7 @@ impl App {
     pub fn result_is_stale(&self) -> bool {
         self.result
             .as_ref()
-            .is_some_and(|r| r.generation != self.generation)
+            .is_some_and(|_| self.result_generation != self.generation)
     }
 
     /// Recomputes what derives from the design: validity, geometry, constraints, objectives.
@@ -405,7 +408,7 @@ impl App {
         let fresh = self
             .result
             .as_deref()
-            .filter(|r| r.generation == self.generation);
+            .filter(|_| self.result_generation == self.generation);
         let geo = self.simulated.geometry();
         self.constraints = constraints(self.simulated.constraints(), geo.as_deref(), fresh);
         // Compare only with the reference run of the same model.

@@ -27,17 +27,16 @@ pub(super) fn key(app: &mut App, k: Key) -> Vec<Effect> {
     }
 }
 
-fn fake_result(generation: u64, s_max: f64) -> Arc<RunResult> {
+fn fake_result(s_max: f64) -> Arc<RunResult> {
     let mut nose = BodySeries::empty(BodyKind::NoseRail, 2, false);
     nose.normal_force = vec![5e4, 9e4];
     nose.pressure = vec![1e9, s_max];
-    result_of(generation, vec![0.3, 0.4], vec![nose])
+    result_of(vec![0.3, 0.4], vec![nose])
 }
 
 /// A finished result of `generation` at `x` (m) with these bodies.
-pub(super) fn result_of(generation: u64, x: Vec<f64>, bodies: Vec<BodySeries>) -> Arc<RunResult> {
+pub(super) fn result_of(x: Vec<f64>, bodies: Vec<BodySeries>) -> Arc<RunResult> {
     let mut r = RunResult {
-        generation,
         model: "quasi-static",
         wheel_z: vec![0.0; x.len()],
         x,
@@ -56,7 +55,7 @@ pub(super) fn result_of(generation: u64, x: Vec<f64>, bodies: Vec<BodySeries>) -
 pub(super) fn runs(fx: &[Effect]) -> Vec<u64> {
     fx.iter()
         .filter_map(|e| match e {
-            Effect::Run(r) => Some(r.generation),
+            Effect::Run(g, _) => Some(*g),
             _ => None,
         })
         .collect()
@@ -66,9 +65,7 @@ pub(super) fn runs(fx: &[Effect]) -> Vec<u64> {
 fn start_runs_the_reference_and_the_design_and_watches() {
     let mut a = app();
     let fx = update(&mut a, Action::Start);
-    assert!(fx
-        .iter()
-        .any(|e| matches!(e, Effect::RunReference(r) if r.generation == 1)));
+    assert!(fx.iter().any(|e| matches!(e, Effect::RunReference(1, _))));
     assert_eq!(runs(&fx), vec![0]);
     assert!(fx
         .iter()
@@ -159,7 +156,7 @@ fn an_invalid_design_says_why_keeps_the_result_and_does_not_run() {
         Action::RunFinished {
             generation: 0,
             reference: false,
-            result: Ok(fake_result(0, 2e9)),
+            result: Ok(fake_result(2e9)),
             ms: 40,
         },
     );
@@ -206,7 +203,7 @@ fn latest_wins_older_results_are_ignored() {
         Action::RunFinished {
             generation: 1,
             reference: false,
-            result: Ok(fake_result(1, 3e9)),
+            result: Ok(fake_result(3e9)),
             ms: 5,
         },
     );
@@ -233,7 +230,7 @@ fn objectives_compare_with_the_reference_run() {
         Action::RunFinished {
             generation: 1,
             reference: true,
-            result: Ok(fake_result(1, 2e9)),
+            result: Ok(fake_result(2e9)),
             ms: 5,
         },
     );
@@ -242,7 +239,7 @@ fn objectives_compare_with_the_reference_run() {
         Action::RunFinished {
             generation: 0,
             reference: false,
-            result: Ok(fake_result(0, 2.5e9)),
+            result: Ok(fake_result(2.5e9)),
             ms: 5,
         },
     );

@@ -142,7 +142,7 @@ fn open_lists_the_sessions_folder_and_opens_the_chosen_file() {
         ("b", "b.toml")
     );
     assert_eq!(a.base, PathBuf::from("s"));
-    assert!(fx.iter().any(|e| matches!(e, Effect::RunReference(_))));
+    assert!(fx.iter().any(|e| matches!(e, Effect::RunReference(..))));
     assert_eq!(runs(&fx).len(), 1);
     assert!(fx.contains(&Effect::Watch(vec![PathBuf::from("s/b.toml")])));
     // A bad file is reported and the session kept.

@@ -18,11 +18,8 @@ fn with_result(a: &mut App) {
     wing.pressure = vec![1.5e9, 0.5e9, f64::NAN];
     wing.t_gamma = Some(vec![30.0, 20.0, f64::NAN]);
     wing.contact_y = vec![0.06, 0.05, f64::NAN];
-    a.result = Some(result_of(
-        a.generation,
-        vec![0.2, 0.3, 0.4],
-        vec![nose, wing],
-    ));
+    a.result = Some(result_of(vec![0.2, 0.3, 0.4], vec![nose, wing]));
+    a.result_generation = a.generation;
 }
 
 #[test]

@@ -75,7 +75,7 @@ fn a_measured_session_shows_the_measured_crossings_constraints_and_geometry() {
     assert!((geo.nose_top(x).unwrap() - design.nose_top(x).unwrap()).abs() > 2e-3);
     // The reference run is of the parametric reference design.
     let reference = fx.iter().find_map(|e| match e {
-        Effect::RunReference(r) => Some(r),
+        Effect::RunReference(_, r) => Some(r),
         _ => None,
     });
     assert!(reference
@@ -86,7 +86,7 @@ fn a_measured_session_shows_the_measured_crossings_constraints_and_geometry() {
         .is_empty());
     // The design run simulates the measured crossing.
     let run = fx.iter().find_map(|e| match e {
-        Effect::Run(r) => Some(r),
+        Effect::Run(_, r) => Some(r),
         _ => None,
     });
     assert_eq!(

@@ -10,8 +10,8 @@ use frogbench_study::session::SleeperEdit;
 fn fe_runs(fx: &[Effect]) -> Vec<(u64, bool)> {
     fx.iter()
         .filter_map(|e| match e {
-            Effect::RunFe(r) => Some((r.generation, false)),
-            Effect::RunFeReference(r) => Some((r.generation, true)),
+            Effect::RunFe(g, _) => Some((*g, false)),
+            Effect::RunFeReference(g, _) => Some((*g, true)),
             _ => None,
         })
         .collect()
@@ -44,7 +44,7 @@ fn start_runs_the_fe_reference_and_the_fe_case() {
     assert_eq!(a.fe.run, RunStatus::Running { generation: 1 });
     // The reference is the case without edits.
     let reference = fx.iter().find_map(|e| match e {
-        Effect::RunFeReference(r) => Some(r),
+        Effect::RunFeReference(_, r) => Some(r),
         _ => None,
     });
     assert!(reference.unwrap().session.track.fe_sleepers.is_empty());
@@ -184,7 +184,6 @@ fn pads_stay_positive_and_a_pad_back_at_the_case_value_is_no_edit() {
 
 fn fe_result(session: &Session) -> Arc<frogbench_models::track::fe::FeRunResult> {
     let req = FeRequest {
-        generation: 0,
         session: session.clone(),
         base: ".".into(),
     };
@@ -255,8 +254,8 @@ fn the_model_switch_reruns_both_with_the_dynamic_model_and_ignores_late_results(
     let models: Vec<(bool, ModelKind)> = fx
         .iter()
         .filter_map(|e| match e {
-            Effect::Run(r) => Some((false, r.model)),
-            Effect::RunReference(r) => Some((true, r.model)),
+            Effect::Run(_, r) => Some((false, r.model)),
+            Effect::RunReference(_, r) => Some((true, r.model)),
             _ => None,
         })
         .collect();
@@ -268,7 +267,6 @@ fn the_model_switch_reruns_both_with_the_dynamic_model_and_ignores_late_results(
     assert!(fe_runs(&fx).is_empty());
     // A quasi-static answer to the earlier request is ignored.
     let old = frogbench_study::run::RunResult {
-        generation: g,
         model: "quasi-static",
         x: vec![],
         wheel_z: vec![],
@@ -440,7 +438,6 @@ fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
     a.fe.reference = Some(Arc::new(
         FeRunner::default()
             .run(&FeRequest {
-                generation: 1,
                 session: a.session.clone(),
                 base: ".".into(),
             })

@@ -396,13 +396,15 @@ fn run_current(app: &mut App) -> Option<Effect> {
     app.run = RunStatus::Running {
         generation: app.generation,
     };
-    Some(Effect::Run(Box::new(RunRequest {
-        generation: app.generation,
-        session: app.session.clone(),
-        base: app.base.clone(),
-        grid: app.grid,
-        model: app.model,
-    })))
+    Some(Effect::Run(
+        app.generation,
+        Box::new(RunRequest {
+            session: app.session.clone(),
+            base: app.base.clone(),
+            grid: app.grid,
+            model: app.model,
+        }),
+    ))
 }
 
 /// Runs the reference and the design and watches the files.
@@ -431,13 +433,15 @@ pub(super) fn run_design_and_reference(app: &mut App) -> Vec<Effect> {
         .flatten()
         .unwrap_or_else(|| app.loaded.clone());
     session.track.fe_sleepers.clear();
-    let mut fx = vec![Effect::RunReference(Box::new(RunRequest {
-        generation: app.reference_generation,
-        session,
-        base: app.base.clone(),
-        grid: app.grid,
-        model: app.model,
-    }))];
+    let mut fx = vec![Effect::RunReference(
+        app.reference_generation,
+        Box::new(RunRequest {
+            session,
+            base: app.base.clone(),
+            grid: app.grid,
+            model: app.model,
+        }),
+    )];
     fx.extend(run_current(app));
     fx
 }
@@ -467,6 +471,7 @@ fn finished(
         match result {
             Ok(r) => {
                 app.result = Some(r);
+                app.result_generation = generation;
                 app.run = RunStatus::Done { ms };
             }
             Err(why) => app.run = RunStatus::Failed { why },

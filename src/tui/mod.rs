@@ -174,15 +174,10 @@ impl Loop {
 
     fn execute(&mut self, e: Effect) -> Option<Action> {
         match e {
-            Effect::Run(req) => self.worker.submit(req.generation, *req, jobs::slot(false)),
-            Effect::RunReference(req) => self.worker.submit(req.generation, *req, jobs::slot(true)),
-            Effect::RunFe(req) => self
-                .fe_worker
-                .submit(req.generation, *req, jobs::slot(false)),
-            Effect::RunFeReference(req) => {
-                self.fe_worker
-                    .submit(req.generation, *req, jobs::slot(true))
-            }
+            Effect::Run(g, req) => self.worker.submit(g, *req, jobs::slot(false)),
+            Effect::RunReference(g, req) => self.worker.submit(g, *req, jobs::slot(true)),
+            Effect::RunFe(g, req) => self.fe_worker.submit(g, *req, jobs::slot(false)),
+            Effect::RunFeReference(g, req) => self.fe_worker.submit(g, *req, jobs::slot(true)),
             Effect::ReadFeCase { session, base } => {
                 let fe_case = session.track.fe_case.clone();
                 let result = FePanel::of_session(&session, &base).map(Arc::new);

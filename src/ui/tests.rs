@@ -27,28 +27,28 @@ pub(super) fn settle(app: &mut App, fx: Vec<crate::app::Effect>) {
     let mut queue = fx;
     while let Some(e) = queue.pop() {
         let a = match e {
-            Effect::Run(_) | Effect::RunReference(_) => {
-                let (req, reference): (Box<RunRequest>, bool) = match e {
-                    Effect::Run(r) => (r, false),
-                    Effect::RunReference(r) => (r, true),
+            Effect::Run(..) | Effect::RunReference(..) => {
+                let (generation, req, reference): (u64, Box<RunRequest>, bool) = match e {
+                    Effect::Run(g, r) => (g, r, false),
+                    Effect::RunReference(g, r) => (g, r, true),
                     _ => continue,
                 };
                 let result = models.run(&req).map(Arc::new).map_err(|e| e.to_string());
                 Action::RunFinished {
-                    generation: req.generation,
+                    generation,
                     reference,
                     result,
                     ms: 42,
                 }
             }
-            Effect::RunFe(_) | Effect::RunFeReference(_) => {
-                let (req, reference) = match e {
-                    Effect::RunFe(r) => (r, false),
-                    Effect::RunFeReference(r) => (r, true),
+            Effect::RunFe(..) | Effect::RunFeReference(..) => {
+                let (generation, req, reference) = match e {
+                    Effect::RunFe(g, r) => (g, r, false),
+                    Effect::RunFeReference(g, r) => (g, r, true),
                     _ => continue,
                 };
                 Action::FeRunFinished {
-                    generation: req.generation,
+                    generation,
                     reference,
                     result: fe.run(&req).map(Arc::new),
                     ms: 42,

@@ -170,10 +170,10 @@ impl Model {
         for s in &self.sets {
             for w in &s.wheels {
                 let t = w.track;
-                d[t] += tv.pad.c;
-                d[t + 1] += tv.pad.c + tv.ballast.c;
-                d[t + 2] += tl.pad.c;
-                d[t + 3] += tl.pad.c + tl.ballast.c;
+                d[t] += tv.pad.damping;
+                d[t + 1] += tv.pad.damping + tv.ballast.damping;
+                d[t + 2] += tl.pad.damping;
+                d[t + 3] += tl.pad.damping + tl.ballast.damping;
             }
         }
         self.damp = d.clone();

@@ -1,5 +1,16 @@
 //! Track models: the moving track of the vehicle-turnout simulation (`moving`) and the 2-D
-//! finite-element track with per-sleeper supports (`fe`).
+//! finite-element track with per-sleeper supports (`fe`), and the spring-damper element both
+//! are built of.
 
 pub mod fe;
 pub mod moving;
+
+/// A linear spring and a viscous damper in parallel (a Kelvin element), SI: a rail pad, a
+/// ballast or under-sleeper-pad layer, a suspension stage.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kelvin {
+    /// Stiffness, N/m.
+    pub stiffness: f64,
+    /// Damping, N s/m.
+    pub damping: f64,
+}

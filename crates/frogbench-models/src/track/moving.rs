@@ -209,14 +209,8 @@ impl TrackData {
     }
 }
 
-/// A spring-damper pair, SI: stiffness N/m and damping N s/m.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Kelvin {
-    /// Stiffness, N/m.
-    pub k: f64,
-    /// Damping, N s/m.
-    pub c: f64,
-}
+/// The spring-damper element of the supports (the one of both track models).
+pub use super::Kelvin;
 
 /// A rail on discrete supports, in one direction (vertical or lateral), SI.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -238,7 +232,7 @@ pub struct BeamOnSupports {
 impl BeamOnSupports {
     /// Winkler foundation modulus `k = k_s / a` with `k_s` pad and ballast in series, N/m^2.
     pub fn winkler_modulus(&self) -> f64 {
-        series(self.pad.k, self.ballast.k) / self.spacing
+        series(self.pad.stiffness, self.ballast.stiffness) / self.spacing
     }
 
     /// `beta = (k / (4 EI))^(1/4)`, 1/m.
@@ -263,12 +257,12 @@ impl BeamOnSupports {
             rail_mass: self.rail_mass_per_m * self.effective_length(),
             sleeper_mass: self.sleeper_mass * f,
             pad: Kelvin {
-                k: self.pad.k * f,
-                c: self.pad.c * f,
+                stiffness: self.pad.stiffness * f,
+                damping: self.pad.damping * f,
             },
             ballast: Kelvin {
-                k: self.ballast.k * f,
-                c: self.ballast.c * f,
+                stiffness: self.ballast.stiffness * f,
+                damping: self.ballast.damping * f,
             },
         }
     }
@@ -296,7 +290,7 @@ pub struct SupportChain {
 impl SupportChain {
     /// Static stiffness at the rail, N/m.
     pub fn static_stiffness(&self) -> f64 {
-        series(self.pad.k, self.ballast.k)
+        series(self.pad.stiffness, self.ballast.stiffness)
     }
 
     /// Undamped natural frequencies (low, high), Hz.
@@ -304,8 +298,8 @@ impl SupportChain {
         let (mr, ms, kp, kb) = (
             self.rail_mass,
             self.sleeper_mass,
-            self.pad.k,
-            self.ballast.k,
+            self.pad.stiffness,
+            self.ballast.stiffness,
         );
         // mr ms w^4 - (mr (kp + kb) + ms kp) w^2 + kp kb = 0
         let b = mr * (kp + kb) + ms * kp;
@@ -318,15 +312,15 @@ impl SupportChain {
     /// `u_r`, `u_s` (m) and velocities `v_r`, `v_s` (m/s): pad and ballast only.
     #[inline]
     pub fn forces(&self, u_r: f64, u_s: f64, v_r: f64, v_s: f64) -> (f64, f64) {
-        let pad = self.pad.k * (u_r - u_s) + self.pad.c * (v_r - v_s);
-        let bal = self.ballast.k * u_s + self.ballast.c * v_s;
+        let pad = self.pad.stiffness * (u_r - u_s) + self.pad.damping * (v_r - v_s);
+        let bal = self.ballast.stiffness * u_s + self.ballast.damping * v_s;
         (-pad, pad - bal)
     }
 
     /// Static displacements (rail, sleeper) under a force `f` (N) on the rail, m.
     pub fn static_displacement(&self, f: f64) -> (f64, f64) {
-        let us = f / self.ballast.k;
-        (us + f / self.pad.k, us)
+        let us = f / self.ballast.stiffness;
+        (us + f / self.pad.stiffness, us)
     }
 }
 
@@ -360,12 +354,12 @@ impl MovingTrack {
         let lateral_beam = beam(
             data.rail.lateral_inertia_cm4,
             Kelvin {
-                k: l.pad_stiffness_mn_per_m * 1e6,
-                c: l.pad_damping_kns_per_m * 1e3,
+                stiffness: l.pad_stiffness_mn_per_m * 1e6,
+                damping: l.pad_damping_kns_per_m * 1e3,
             },
             Kelvin {
-                k: l.ballast_stiffness_mn_per_m * 1e6,
-                c: l.ballast_damping_kns_per_m * 1e3,
+                stiffness: l.ballast_stiffness_mn_per_m * 1e6,
+                damping: l.ballast_damping_kns_per_m * 1e3,
             },
         );
         MovingTrack {

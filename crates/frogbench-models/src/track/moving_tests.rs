@@ -7,8 +7,14 @@ fn default_track() -> MovingTrack {
     // The defaults of new sessions: pad 200 MN/m, 28 kNs/m; ballast 40 MN/m, 47 kNs/m (railFE).
     MovingTrack::new(
         &TrackData::builtin(),
-        Kelvin { k: 200e6, c: 28e3 },
-        Kelvin { k: 40e6, c: 47e3 },
+        Kelvin {
+            stiffness: 200e6,
+            damping: 28e3,
+        },
+        Kelvin {
+            stiffness: 40e6,
+            damping: 47e3,
+        },
     )
 }
 
@@ -101,8 +107,11 @@ fn discrete_receptance(b: &BeamOnSupports, spans: usize, omega: f64) -> f64 {
             }
         }
     }
-    let pad = C(b.pad.k, omega * b.pad.c);
-    let under = C(b.ballast.k - w2 * b.sleeper_mass, omega * b.ballast.c);
+    let pad = C(b.pad.stiffness, omega * b.pad.damping);
+    let under = C(
+        b.ballast.stiffness - w2 * b.sleeper_mass,
+        omega * b.ballast.damping,
+    );
     let support = pad.inv().add(under.inv()).inv();
     for s in 0..=spans {
         let g = 2 * (2 * s);
@@ -136,8 +145,11 @@ fn discrete_receptance(b: &BeamOnSupports, spans: usize, omega: f64) -> f64 {
 /// |w/F| of the moving-track chain at `omega` (rad/s), m/N.
 fn chain_receptance(c: &SupportChain, omega: f64) -> f64 {
     let w2 = omega * omega;
-    let pad = C(c.pad.k, omega * c.pad.c);
-    let under = C(c.ballast.k - w2 * c.sleeper_mass, omega * c.ballast.c);
+    let pad = C(c.pad.stiffness, omega * c.pad.damping);
+    let under = C(
+        c.ballast.stiffness - w2 * c.sleeper_mass,
+        omega * c.ballast.damping,
+    );
     let support = pad.inv().add(under.inv()).inv();
     support.add(C(-w2 * c.rail_mass, 0.0)).inv().abs()
 }
@@ -165,8 +177,14 @@ fn static_stiffness_agrees_with_a_beam_on_discrete_supports() {
     for (pad, bal) in [(200e6, 40e6), (65e6, 137.75e6), (300e6, 40e6)] {
         let t = MovingTrack::new(
             &TrackData::builtin(),
-            Kelvin { k: pad, c: 0.0 },
-            Kelvin { k: bal, c: 0.0 },
+            Kelvin {
+                stiffness: pad,
+                damping: 0.0,
+            },
+            Kelvin {
+                stiffness: bal,
+                damping: 0.0,
+            },
         );
         let k_discrete = 1.0 / discrete_receptance(&t.vertical_beam, 40, 1e-6);
         let k_moving = t.vertical.static_stiffness();

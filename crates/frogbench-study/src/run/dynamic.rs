@@ -113,7 +113,6 @@ pub fn result_of(a: &Assessment, req: &RunRequest, label: &'static str) -> RunRe
     }
     let ind = &a.indices;
     let mut r = RunResult {
-        generation: req.generation,
         model: label,
         x: keep.iter().map(|&i| s.x[i]).collect(),
         wheel_z: keep.iter().map(|&i| s.wheel_z[i]).collect(),
@@ -167,7 +166,6 @@ mod tests {
 
     fn request(s: Session) -> RunRequest {
         RunRequest {
-            generation: 3,
             session: s,
             base: ".".into(),
             grid: XGrid::fast(),
@@ -179,7 +177,7 @@ mod tests {
     fn the_fast_passage_of_the_reference_fills_t_gamma_the_transition_and_the_impact() {
         let m = MovingTrack::new(true);
         let r = m.run(&request(Session::default_session())).unwrap();
-        assert_eq!((r.generation, r.model), (3, "dynamic"));
+        assert_eq!(r.model, "dynamic");
         // Output at 5 kHz and 140 km/h: a sample every 7.8 mm over the 1.5 m of the grid.
         assert!(r.x.len() > 150 && r.x.len() < 250, "{}", r.x.len());
         let nose = r.body(BodyKind::NoseRail).expect("nose contact");

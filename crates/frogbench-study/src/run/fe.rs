@@ -110,11 +110,9 @@ pub fn unedited(s: &Session) -> Session {
 }
 
 /// What an FE run is asked: the session snapshot (its `track.fe_case` and
-/// `track.fe_sleepers`) and the generation of the FE inputs it was built from.
+/// `track.fe_sleepers`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeRequest {
-    /// Generation of the FE inputs (increases with every edit of the sleepers or the case).
-    pub generation: u64,
     /// The session as it was when the request was made.
     pub session: Session,
     /// Folder that a relative `track.fe_case` starts from.
@@ -223,8 +221,7 @@ mod tests {
         // nose) from 3032 to 100 MN/m: P1 must drop.
         let mut s = Session::default_session();
         let mut runner = FeRunner::default();
-        let req = |s: &Session, g| FeRequest {
-            generation: g,
+        let req = |s: &Session, _generation: u64| FeRequest {
             session: s.clone(),
             base: ".".into(),
         };

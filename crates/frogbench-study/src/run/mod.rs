@@ -80,13 +80,10 @@ impl XGrid {
     }
 }
 
-/// What a run is asked: a snapshot of the session and the grid to report on. `generation`
-/// identifies the design state it was built from, so that a result can be matched to the
-/// design on screen (latest wins).
+/// What a run is asked: a snapshot of the session and the grid to report on. (Which state of
+/// the caller it belongs to travels beside it, as the job layer's tag.)
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunRequest {
-    /// The design state this request belongs to (increases with every edit).
-    pub generation: u64,
     /// The session as it was when the request was made.
     pub session: Session,
     /// Folder that relative profile paths start from.
@@ -186,8 +183,6 @@ pub struct Impact {
 /// What a run returns.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunResult {
-    /// The request's generation.
-    pub generation: u64,
     /// Short label of the model that produced it, shown on screen (e.g. "quasi-static").
     pub model: &'static str,
     /// Positions, m from TP.

@@ -195,7 +195,6 @@ impl RunModel for QuasiStatic {
             bodies.push(b);
         }
         let mut r = RunResult {
-            generation: req.generation,
             model: self.label(),
             x: xs,
             wheel_z: samples.iter().map(|s| s.wheel_z).collect(),
@@ -220,7 +219,6 @@ mod tests {
 
     fn request(grid: XGrid) -> RunRequest {
         RunRequest {
-            generation: 7,
             session: Session::default_session(),
             base: ".".into(),
             grid,
@@ -231,7 +229,6 @@ mod tests {
     #[test]
     fn the_reference_crossing_has_a_transition_and_an_impact_on_the_nose() {
         let r = QuasiStatic::default().run(&request(XGrid::fast())).unwrap();
-        assert_eq!(r.generation, 7);
         assert_eq!(r.x.len(), 301);
         let (a, b) = r.transition_zone.expect("transition zone");
         assert!(0.0 < a && a <= b && b < 1.05, "transition {a} .. {b}");
@@ -289,7 +286,6 @@ mod measured_tests {
             ..Default::default()
         }];
         let req = RunRequest {
-            generation: 1,
             session: s,
             base: crate::REPO_ROOT.into(),
             grid: XGrid {

@@ -64,12 +64,12 @@ impl PassageSettings {
         let r = &s.run;
         PassageSettings {
             rail_pad: Kelvin {
-                k: t.rail_pad_stiffness_mn_per_m * 1e6,
-                c: t.rail_pad_damping_kns_per_m * 1e3,
+                stiffness: t.rail_pad_stiffness_mn_per_m * 1e6,
+                damping: t.rail_pad_damping_kns_per_m * 1e3,
             },
             ballast: Kelvin {
-                k: t.ballast_stiffness_mn_per_m * 1e6,
-                c: t.ballast_damping_kns_per_m * 1e3,
+                stiffness: t.ballast_stiffness_mn_per_m * 1e6,
+                damping: t.ballast_damping_kns_per_m * 1e3,
             },
             gauge: t.gauge_mm * 1e-3,
             flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,

@@ -31,7 +31,6 @@ fn result() -> RunResult {
     nose.normal_force = vec![f64::NAN, f64::NAN, 5e4, 9e4];
     nose.pressure = vec![f64::NAN, f64::NAN, 2e9, 1.5e9];
     let mut r = RunResult {
-        generation: 1,
         model: "test",
         x,
         wheel_z: vec![0.0; 4],

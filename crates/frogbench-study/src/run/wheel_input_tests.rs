@@ -102,8 +102,7 @@ fn the_runner_follows_the_design_and_says_which_wheel_it_uses() {
     // wheel's transfer and so the FE forces; the case input ignores the design.
     let mut s = Session::default_session();
     s.track.fe_wheel_input = FeWheelInput::Design;
-    let req = |s: &Session, g| FeRequest {
-        generation: g,
+    let req = |s: &Session, _generation: u64| FeRequest {
         session: s.clone(),
         base: ".".into(),
     };

@@ -84,14 +84,7 @@ pub struct RailZone {
     pub section: RailSection,
 }
 
-/// A linear spring and a viscous damper in parallel.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Kelvin {
-    /// Stiffness, N/m.
-    pub stiffness: f64,
-    /// Damping, N s/m.
-    pub damping: f64,
-}
+pub use crate::track::Kelvin;
 
 impl Kelvin {
     fn validate(&self, field: &str) -> Result<(), FeError> {
