@@ -73,17 +73,20 @@ fn a_measured_session_shows_the_measured_crossings_constraints_and_geometry() {
     let design = a.crossing.as_deref().unwrap();
     assert!((design.nose_top(x).unwrap() + 5e-3).abs() < 1e-9);
     assert!((geo.nose_top(x).unwrap() - design.nose_top(x).unwrap()).abs() > 2e-3);
-    // The reference run is of the parametric reference design.
+    // The reference run is the study layer's one rule, as `frogbench simulate` normalises:
+    // with `run.reference_design = "auto"` a measured crossing is its own reference.
     let reference = fx.iter().find_map(|e| match e {
         Effect::RunReference(_, r) => Some(r),
         _ => None,
     });
-    assert!(reference
-        .unwrap()
-        .session
-        .profiles
-        .measured_crossing
-        .is_empty());
+    assert_eq!(
+        frogbench_study::run::assess::reference_session(&s).unwrap(),
+        None
+    );
+    assert_eq!(
+        reference.unwrap().session.profiles.measured_crossing,
+        s.profiles.measured_crossing
+    );
     // The design run simulates the measured crossing.
     let run = fx.iter().find_map(|e| match e {
         Effect::Run(_, r) => Some(r),
