@@ -173,7 +173,10 @@ fn record_path(c: &Campaign) -> PathBuf {
 /// The submissions recorded for `c` (none when there is no record).
 pub fn submissions(c: &Campaign) -> Result<Vec<Submission>, CliError> {
     let path = record_path(c);
-    let text = match std::fs::read_to_string(&path) {
+    let text = match frogbench_engine::fsutil::read::read_text(
+        &path,
+        frogbench_engine::fsutil::read::DATA_FILE,
+    ) {
         Ok(t) => t,
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
         Err(e) => return Err(CliError::Internal(format!("{}: {e}", path.display()))),

@@ -266,7 +266,10 @@ fn cache_file(m: &TrackModel, v: &FeVehicle, t: &Trajectory, s: &SimSettings) ->
 
 /// The reference forces of `case` from the cache, if this case was run before.
 fn cached_reference(file: Option<&Path>) -> Option<ReferenceForces> {
-    serde_json::from_str(&std::fs::read_to_string(file?).ok()?).ok()
+    let text =
+        frogbench_engine::fsutil::read::read_text(file?, frogbench_engine::fsutil::read::DATA_FILE)
+            .ok()?;
+    serde_json::from_str(&text).ok()
 }
 
 /// Stores `r` for the case; a cache that cannot be written is skipped (it only saves time).

@@ -18,7 +18,9 @@ pub fn sessions_dir() -> PathBuf {
 
 /// The stamp of the file `path` now (`None`: it cannot be read).
 pub fn stamp(path: &Path) -> Option<FileStamp> {
-    let bytes = std::fs::read(path).ok()?;
+    let bytes =
+        frogbench_engine::fsutil::read::read_bytes(path, frogbench_engine::fsutil::read::SESSION)
+            .ok()?;
     let modified_ms = std::fs::metadata(path)
         .and_then(|m| m.modified())
         .ok()

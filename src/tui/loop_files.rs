@@ -61,7 +61,11 @@ impl Loop {
             }
         }
         let original = match &self.app.path {
-            Some(p) => std::fs::read_to_string(p).ok(),
+            Some(p) => frogbench_engine::fsutil::read::read_text(
+                p,
+                frogbench_engine::fsutil::read::SESSION,
+            )
+            .ok(),
             None => Some(frogbench_engine::session::DEFAULT_TOML.to_string()),
         };
         let saved = files::save(path, session, original.as_deref());

@@ -190,7 +190,11 @@ impl Loop {
                 return Some(crate::app::simulated::read_action(&session, &base));
             }
             Effect::ReadHistory(path) => {
-                let result = std::fs::read_to_string(&path).map_err(|e| e.to_string());
+                let result = frogbench_engine::fsutil::read::read_text(
+                    &path,
+                    frogbench_engine::fsutil::read::DATA_FILE,
+                )
+                .map_err(|e| e.to_string());
                 return Some(Action::HistoryRead { path, result });
             }
             Effect::Save {

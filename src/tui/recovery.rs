@@ -2,11 +2,15 @@
 //! session file and workbench (`work-<hash of its canonical path>.<pid>-<start>.toml`;
 //! `unnamed-...` for the embedded default), rewritten atomically after every change and
 //! removed when the work is saved or quitting discards it. Each starts with the session file's
-//! canonical path and its owner (pid and host), so that a workbench offers only the recovery
-//! files of the session it opens whose owner no longer runs, and removes only its own (or one
-//! the user restored or discarded).
+//! canonical path, its owner (pid and host) and the owner process's start time and boot id, so
+//! that a workbench offers only the recovery files of the session it opens whose owner no
+//! longer runs, and removes only its own (or one the user restored or discarded). A running
+//! process with the owner's pid but another start time or boot is not the owner (pids are
+//! reused, after a reboot within seconds): its file is offered. A file without the process
+//! line (written by an older frogbench) is judged by its pid alone, as that version did: a
+//! still running older workbench's work is not offered to another.
 
-use super::lock::{alive, host, owner_text};
+use super::lock::{host, owner_text, read_small, Owner};
 use crate::app::{Recovered, RECOVERY_HEADER};
 use frogbench_engine::fsutil::{atomic_write, checksum};
 use frogbench_engine::session::Session;
@@ -16,6 +20,63 @@ use std::path::{Path, PathBuf};
 pub const RECOVERY_DIR: &str = ".recovery";
 /// Second line of a recovery file; "pid N on HOST" follows.
 const OWNER_HEADER: &str = "# owner: ";
+/// Third line of a recovery file; "start T boot B" follows (the owner's start time in clock
+/// ticks since boot and the boot id; each `-` where not known).
+const PROCESS_HEADER: &str = "# process: ";
+
+/// The process line's text of `o` (after [`PROCESS_HEADER`]).
+fn process_text(o: &Owner) -> String {
+    format!(
+        "start {} boot {}",
+        o.start.map_or_else(|| "-".into(), |s| s.to_string()),
+        o.boot.as_deref().unwrap_or("-")
+    )
+}
+
+/// The owner of pid `pid` with the start time and boot id of a process line's `text`.
+fn parse_process(pid: u32, text: &str) -> Owner {
+    let mut f = text.split_whitespace();
+    let mut start = None;
+    let mut boot = None;
+    while let (Some(k), Some(v)) = (f.next(), f.next()) {
+        match k {
+            "start" => start = v.parse().ok(),
+            "boot" if v != "-" => boot = Some(v.to_string()),
+            _ => {}
+        }
+    }
+    Owner { pid, start, boot }
+}
+
+/// Whether the owner line `owner` ("pid N on HOST") and the process line `process` (if the
+/// file has one) name a workbench that runs now, other than this one (`me`).
+fn owner_runs(owner: &str, process: Option<&str>, here: &str, me: u32) -> bool {
+    let Some((pid, h)) = owner
+        .strip_prefix("pid ")
+        .and_then(|r| r.split_once(" on "))
+    else {
+        return false;
+    };
+    let Ok(pid) = pid.parse::<u32>() else {
+        return false;
+    };
+    if h != here {
+        return true; // another host's: cannot be checked
+    }
+    // Our own pid on a file that is not ours: an earlier process with this pid.
+    if pid == me {
+        return false;
+    }
+    match process {
+        Some(p) => parse_process(pid, p).alive(),
+        None => Owner {
+            pid,
+            start: None,
+            boot: None,
+        }
+        .alive(),
+    }
+}
 
 /// This workbench's recovery file and where the others are.
 #[derive(Debug)]
@@ -71,10 +132,12 @@ impl Recovery {
     /// atomically; the file of an earlier path of this workbench is removed.
     pub fn write(&mut self, path: Option<&Path>, text: &str) -> std::io::Result<()> {
         let body = text.split_once('\n').map_or("", |(_, b)| b);
+        let me = Owner::me();
         let full = format!(
-            "{RECOVERY_HEADER}{}\n{OWNER_HEADER}{}\n{body}",
+            "{RECOVERY_HEADER}{}\n{OWNER_HEADER}{}\n{PROCESS_HEADER}{}\n{body}",
             canonical(path),
-            owner_text(std::process::id(), &host())
+            owner_text(me.pid, &host()),
+            process_text(&me)
         );
         std::fs::create_dir_all(&self.dir)?;
         let file = self.file_for(path);
@@ -112,9 +175,7 @@ impl Recovery {
             {
                 continue;
             }
-            let Ok(text) = std::fs::read_to_string(&file) else {
-                continue;
-            };
+            let text = read_small(&file);
             let mut lines = text.splitn(3, '\n');
             let (Some(first), Some(second)) = (lines.next(), lines.next()) else {
                 continue;
@@ -123,21 +184,14 @@ impl Recovery {
                 continue; // another session's
             }
             let owner = second.strip_prefix(OWNER_HEADER).unwrap_or("").trim();
-            let live = match owner
-                .strip_prefix("pid ")
-                .and_then(|r| r.split_once(" on "))
-            {
-                // Our own pid on a file that is not ours: an earlier process with this pid.
-                Some((pid, h)) => match pid.parse::<u32>() {
-                    Ok(pid) => h != here || (pid != me && alive(pid)),
-                    Err(_) => false,
-                },
-                None => false,
-            };
-            if live {
+            let rest = lines.next().unwrap_or("");
+            let process = rest
+                .strip_prefix(PROCESS_HEADER)
+                .map(|r| r.split('\n').next().unwrap_or(""));
+            if owner_runs(owner, process, &here, me) {
                 continue; // a running workbench's work, not ours to offer
             }
-            match Session::parse(lines.next().unwrap_or(""), &file.display().to_string()) {
+            match Session::parse(rest, &file.display().to_string()) {
                 Ok(session) => {
                     let t = std::fs::metadata(&file)
                         .and_then(|m| m.modified())
@@ -223,6 +277,47 @@ mod tests {
         assert!(!dead.exists());
         mine.delete();
         assert!(!mine.file_for(Some(&a)).exists());
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn a_live_pid_with_another_start_time_or_boot_is_not_the_owner() {
+        use super::super::lock::{boot_id, start_time};
+        // pid 1 runs on every Linux host; its start time and the boot id come from /proc.
+        let (Some(start), Some(boot)) = (start_time(1), boot_id()) else {
+            return; // no /proc: ownership is by pid alone
+        };
+        let dir = std::env::temp_dir().join(format!("fb-recovery-own-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join(RECOVERY_DIR)).unwrap();
+        let s = dir.join("s.toml");
+        std::fs::write(&s, frogbench_engine::session::DEFAULT_TOML).unwrap();
+        let canon = std::fs::canonicalize(&s).unwrap().display().to_string();
+        let body = text(13.0);
+        let body = body.split_once('\n').unwrap().1;
+        let file = dir.join(RECOVERY_DIR).join("s-x.1-1.toml");
+        let offered = |process: &str| {
+            let head = format!(
+                "{RECOVERY_HEADER}{canon}\n{OWNER_HEADER}pid 1 on {}\n",
+                host()
+            );
+            std::fs::write(&file, format!("{head}{process}{body}")).unwrap();
+            Recovery::new(&dir).find(Some(&s)).0.len() == 1
+        };
+        // The running pid 1 itself: its work is not offered.
+        assert!(!offered(&format!(
+            "{PROCESS_HEADER}start {start} boot {boot}\n"
+        )));
+        // The pid reused by another process (another start time), or after a reboot.
+        assert!(offered(&format!(
+            "{PROCESS_HEADER}start {} boot {boot}\n",
+            start + 1
+        )));
+        assert!(offered(&format!(
+            "{PROCESS_HEADER}start {start} boot 00000000-0000-0000-0000-000000000000\n"
+        )));
+        // A file of an older frogbench (no process line): judged by the pid, which runs.
+        assert!(!offered(""));
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

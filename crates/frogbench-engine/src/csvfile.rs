@@ -3,7 +3,9 @@
 //! into a serde type (e.g. `(f64, f64)` or `(f64, f64, Option<f64>)`).
 //!
 //! Every table accepts `#` comments (to the end of the line) and blank lines; fields are
-//! trimmed. Errors name the file, the 1-based line and what was expected.
+//! trimmed. Errors name the file, the 1-based line and what was expected, the column by name,
+//! and never quote the file's content (a table named by a case or session may be any file,
+//! e.g. a wrong path to a system file). Files are read through [`crate::fsutil::read`].
 
 use serde::de::DeserializeOwned;
 use std::path::Path;
@@ -84,11 +86,12 @@ pub struct Row<T> {
 /// Reads the table `path` (layout [`Table`]).
 pub fn read<T: DeserializeOwned>(path: &Path, t: &Table) -> Result<Vec<Row<T>>, CsvError> {
     let origin = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| CsvError {
-        path: origin.clone(),
-        line: 0,
-        why: e.to_string(),
-    })?;
+    let text =
+        crate::fsutil::read::read_text(path, crate::fsutil::read::TABLE).map_err(|e| CsvError {
+            path: origin.clone(),
+            line: 0,
+            why: e.to_string(),
+        })?;
     parse(&text, &origin, t)
 }
 
@@ -174,9 +177,11 @@ fn check_header(rec: &csv::StringRecord, t: &Table) -> Result<(), String> {
     let (req, opt) = t.columns.split_at(t.required.min(t.columns.len()));
     let optional: String = opt.iter().map(|c| format!("[,{c}]")).collect();
     Err(format!(
-        "expected the header `{}{optional}`, found `{}`",
+        "expected the header `{}{optional}`, found a line of {} field{} that is not it (the \
+         line is not shown)",
         req.join(","),
-        names.join(",")
+        names.len(),
+        if names.len() == 1 { "" } else { "s" }
     ))
 }
 
@@ -199,7 +204,10 @@ fn row<T: DeserializeOwned>(rec: &csv::StringRecord, t: &Table) -> Result<T, Str
             return Err(format!("{} is missing", name(k)));
         }
         if f.parse::<f64>().is_ok_and(|v| !v.is_finite()) {
-            return Err(format!("`{f}` is not a finite number ({})", name(k)));
+            return Err(format!(
+                "column {}: expected a finite number, found NaN or infinity",
+                name(k)
+            ));
         }
     }
     // Absent optional columns are empty fields (`None` for an `Option`).
@@ -214,8 +222,7 @@ fn row<T: DeserializeOwned>(rec: &csv::StringRecord, t: &Table) -> Result<T, Str
                 csv::DeserializeErrorKind::ParseFloat(_)
                 | csv::DeserializeErrorKind::ParseInt(_) => {
                     format!(
-                        "`{}` is not a number ({})",
-                        rec.get(k).unwrap_or(""),
+                        "column {}: expected a number (the field is not shown)",
                         name(k)
                     )
                 }

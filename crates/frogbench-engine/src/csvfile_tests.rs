@@ -37,23 +37,30 @@ fn optional_columns_are_none_when_absent_or_empty() {
     let e = parse::<(f64, f64, Option<f64>)>("x,k\n0.3,65\n", "p.csv", &PADS).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "p.csv:1: expected the header `x_m,k[,usp]`, found `x,k`"
+        "p.csv:1: expected the header `x_m,k[,usp]`, found a line of 2 fields that is not it \
+         (the line is not shown)"
     );
 }
 
 #[test]
 fn a_bad_number_names_the_file_line_and_column() {
     let e = xy("x_mm,v_mm\n0,23\n120,abc\n").unwrap_err();
-    assert_eq!(e.to_string(), "t.csv:3: `abc` is not a number (v_mm)");
+    assert_eq!(
+        e.to_string(),
+        "t.csv:3: column v_mm: expected a number (the field is not shown)"
+    );
     let e = xy("x_mm,v_mm\n0,inf\n1,2\n").unwrap_err();
     assert_eq!(
         e.to_string(),
-        "t.csv:2: `inf` is not a finite number (v_mm)"
+        "t.csv:2: column v_mm: expected a finite number, found NaN or infinity"
     );
     let e = parse::<(f64, f64)>("1 2\n# c\n3 x4\n", "m.txt", &LOOSE).unwrap_err();
     assert_eq!(
         (e.line, e.why.as_str()),
-        (3, "`x4` is not a number (value_mm)")
+        (
+            3,
+            "column value_mm: expected a number (the field is not shown)"
+        )
     );
 }
 

@@ -43,11 +43,14 @@ pub enum DataFileError {
     },
 }
 
-/// Reads the text of `path`.
+/// Reads the text of `path` through the input primitive ([`crate::fsutil::read`]: a regular
+/// file of at most 64 MiB, opened without blocking).
 pub fn read(path: &Path) -> Result<String, DataFileError> {
-    std::fs::read_to_string(path).map_err(|e| DataFileError::Io {
-        path: path.display().to_string(),
-        why: e.to_string(),
+    crate::fsutil::read::read_text(path, crate::fsutil::read::DATA_FILE).map_err(|e| {
+        DataFileError::Io {
+            path: path.display().to_string(),
+            why: e.to_string(),
+        }
     })
 }
 

@@ -1,7 +1,9 @@
 //! The memory budget of one run: an estimate of the largest buffers a run would hold (series
 //! samples times channels, an FE passage's stored time steps), checked before anything is
 //! allocated, so that a run that fits the other limits but would still exhaust the machine is
-//! refused with the figure instead of dying in the allocator.
+//! refused with the figure instead of dying in the allocator; and the caps of what is read
+//! from input files (bytes per file, bytes per streamed line, slices and points of a slice
+//! set), so that no input file, whatever it holds, can fill the memory.
 
 use crate::check::show;
 
@@ -11,6 +13,27 @@ const GIB: f64 = 1024.0 * 1024.0 * 1024.0;
 /// The most memory one run may ask for by the estimate, bytes (2 GiB: a tenth of a 16 GB
 /// workstation, and some 30 times the reference FE passage).
 pub const MEMORY_BUDGET_BYTES: f64 = 2.0 * GIB;
+
+/// The most bytes read of one input file held in memory (64 MiB): sessions, data files,
+/// tables, profiles and slice files, campaign files are some kB to a few MB; the cap keeps a
+/// wrong path (a 1 GB log, a disk image) from filling the memory.
+pub const MAX_INPUT_BYTES: u64 = 64 << 20;
+
+/// The longest line of a streamed result file (a campaign shard's JSON line), bytes
+/// (16 MiB): a result row is some hundred bytes, the header a few kB.
+pub const MAX_RESULT_LINE_BYTES: usize = 16 << 20;
+
+/// The most slices of one slice set (10,000): a measured crossing has some tens, an export
+/// some hundred; each slice is a whole profile in memory.
+pub const MAX_SLICES: usize = 10_000;
+
+/// The most points of one slice's profile (100,000): a measured slice has some hundred.
+pub const MAX_POINTS_PER_SLICE: usize = 100_000;
+
+/// The most points of all the slices of a set together (5,000,000, some 0.5 GB with the
+/// interpolation's working copies): the slice count and points per slice each within their
+/// caps can still multiply to more than a machine holds.
+pub const MAX_SET_POINTS: usize = 5_000_000;
 
 /// `Err` with the figure when `bytes` (an estimate for `what`, e.g. "the FE passage's
 /// series") exceeds [`MEMORY_BUDGET_BYTES`]: "`what` would need about 9.3 GiB, the budget is

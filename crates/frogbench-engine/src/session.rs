@@ -6,7 +6,7 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
-use crate::fsutil::{atomic_write, checksum, resolve};
+use crate::fsutil::{atomic_write, resolve};
 use crate::geometry::{BodyKind, CrossingDesign};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -348,10 +348,12 @@ impl Session {
 
     /// Loads a session file, checking the checksums of the profile files it names.
     pub fn load(path: &Path) -> Result<Loaded, SessionError> {
-        let text = std::fs::read_to_string(path).map_err(|source| SessionError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
+        let text = crate::fsutil::read::read_text(path, crate::fsutil::read::SESSION).map_err(
+            |source| SessionError::Io {
+                path: path.display().to_string(),
+                source,
+            },
+        )?;
         let session = Session::parse(&text, &path.display().to_string())?;
         let base = path.parent().unwrap_or(Path::new("."));
         let mut warnings = Vec::new();
@@ -360,12 +362,12 @@ impl Session {
                 continue;
             };
             let full = resolve(base, p);
-            match std::fs::read(&full) {
-                Ok(bytes) if checksum(&bytes) != *sum => warnings.push(format!(
+            match crate::fsutil::read::checksum_file(&full) {
+                Ok(now) if now != *sum => warnings.push(format!(
                     "{key}: {} changed since the session was saved (checksum {} now {})",
                     full.display(),
                     sum,
-                    checksum(&bytes)
+                    now
                 )),
                 Ok(_) => {}
                 Err(e) => warnings.push(format!("{key}: {}: {e}", full.display())),
@@ -401,8 +403,8 @@ impl Session {
     pub fn refresh_checksums(&mut self, base: &Path) {
         for r in self.profile_refs_mut() {
             if let Some(p) = &r.path {
-                if let Ok(bytes) = std::fs::read(resolve(base, p)) {
-                    r.checksum = Some(checksum(&bytes));
+                if let Ok(sum) = crate::fsutil::read::checksum_file(&resolve(base, p)) {
+                    r.checksum = Some(sum);
                 }
             }
         }

@@ -225,7 +225,10 @@ pub(super) fn wheels(
             .or_else(|| w.library.clone())
             .unwrap_or_else(|| "S1002".into());
         if let Some(p) = &w.path {
-            if let Ok(bytes) = std::fs::read(crate::fsutil::resolve(session_dir, p)) {
+            if let Ok(bytes) = crate::fsutil::read::read_bytes(
+                &crate::fsutil::resolve(session_dir, p),
+                crate::fsutil::read::CAMPAIGN_INPUT,
+            ) {
                 ctx.hash(p, &bytes);
             }
         }
@@ -307,7 +310,7 @@ fn folder(ctx: &mut Ctx, key: &str, dir: &str) -> Result<Vec<WheelCase>, Campaig
     for n in names {
         let rel = format!("{}/{n}", dir.trim_end_matches('/'));
         let path = full.join(&n);
-        let parsed = std::fs::read(&path)
+        let parsed = crate::fsutil::read::read_bytes(&path, crate::fsutil::read::CAMPAIGN_INPUT)
             .map_err(|e| e.to_string())
             .and_then(|b| String::from_utf8(b).map_err(|_| "not UTF-8 text".to_string()))
             .and_then(|t| {

@@ -195,8 +195,8 @@ impl Ctx<'_> {
         rel: &str,
     ) -> Result<(PathBuf, Vec<u8>), CampaignError> {
         let path = resolve(&self.dir, rel);
-        let bytes =
-            std::fs::read(&path).map_err(|e| self.bad(key, format!("{}: {e}", path.display())))?;
+        let bytes = crate::fsutil::read::read_bytes(&path, crate::fsutil::read::CAMPAIGN_INPUT)
+            .map_err(|e| self.bad(key, format!("{}: {e}", path.display())))?;
         self.hash(rel, &bytes);
         Ok((path, bytes))
     }
@@ -272,12 +272,15 @@ impl Campaign {
     /// Reads and checks the campaign file `path` and every file it names.
     pub fn load(path: &Path) -> Result<Campaign, CampaignError> {
         let file = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| CampaignError::Input {
-            file: file.clone(),
-            line: 0,
-            key: "(file)".into(),
-            why: e.to_string(),
-        })?;
+        let bytes =
+            crate::fsutil::read::read_bytes(path, crate::fsutil::read::CAMPAIGN).map_err(|e| {
+                CampaignError::Input {
+                    file: file.clone(),
+                    line: 0,
+                    key: "(file)".into(),
+                    why: e.to_string(),
+                }
+            })?;
         let text = String::from_utf8(bytes).map_err(|_| CampaignError::Input {
             file: file.clone(),
             line: 0,
@@ -517,7 +520,9 @@ fn hash_session_files(ctx: &mut Ctx, s: &Session, dir: &Path, alignments: &[Stri
     for rel in named.filter(|r| !r.is_empty()) {
         let path = resolve(dir, rel);
         if path.is_file() {
-            if let Ok(bytes) = std::fs::read(&path) {
+            if let Ok(bytes) =
+                crate::fsutil::read::read_bytes(&path, crate::fsutil::read::CAMPAIGN_INPUT)
+            {
                 ctx.hash(rel, &bytes);
             }
         }

@@ -11,7 +11,6 @@ use crate::damage::Indices;
 use crate::fsutil::atomic_write;
 use crate::optim::problems::passage::CaseResult;
 use serde::{Deserialize, Serialize};
-use std::io::BufRead;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 
@@ -240,14 +239,38 @@ fn bad_file(path: &Path, why: impl Into<String>) -> CampaignError {
     }
 }
 
+/// The lines of a shard file, each capped, through the input primitive.
+fn shard_lines(
+    path: &Path,
+) -> Result<impl Iterator<Item = std::io::Result<String>>, CampaignError> {
+    crate::fsutil::read::lines_capped(path, crate::memory::MAX_RESULT_LINE_BYTES)
+        .map_err(|e| bad_file(path, e.to_string()))
+}
+
+/// What is wrong with a JSON line, by position only (the line's content is not quoted: a
+/// shard's name may lead to any file).
+fn json_why(e: &serde_json::Error) -> String {
+    use serde_json::error::Category;
+    let what = match e.classify() {
+        Category::Io => "unreadable",
+        Category::Syntax => "not JSON",
+        Category::Data => "JSON of another form",
+        Category::Eof => "JSON cut short",
+    };
+    format!("{what} (at column {})", e.column())
+}
+
 fn read_header(path: &Path) -> Result<ShardHeader, CampaignError> {
-    let f = std::fs::File::open(path).map_err(|e| bad_file(path, e.to_string()))?;
-    let mut line = String::new();
-    std::io::BufReader::new(f)
-        .read_line(&mut line)
-        .map_err(|e| bad_file(path, e.to_string()))?;
-    serde_json::from_str(&line)
-        .map_err(|e| bad_file(path, format!("line 1: not a shard header: {e}")))
+    let line = match shard_lines(path)?.next() {
+        Some(l) => l.map_err(|e| bad_file(path, e.to_string()))?,
+        None => String::new(),
+    };
+    serde_json::from_str(&line).map_err(|e| {
+        bad_file(
+            path,
+            format!("line 1: not a shard header: {}", json_why(&e)),
+        )
+    })
 }
 
 /// Why `h` does not belong to `c`, if it does not.
@@ -327,17 +350,16 @@ pub fn rows<'a>(
     c: &'a Campaign,
     file: &'a ResultFile,
 ) -> Result<impl Iterator<Item = Result<Row, CampaignError>> + 'a, CampaignError> {
-    let f = std::fs::File::open(&file.path).map_err(|e| bad_file(&file.path, e.to_string()))?;
+    let lines = shard_lines(&file.path)?;
     let n = c.run_count();
-    Ok(std::io::BufReader::new(f)
-        .lines()
+    Ok(lines
         .enumerate()
         .skip(1)
         .filter(|(_, l)| !l.as_ref().is_ok_and(|l| l.trim().is_empty()))
         .map(move |(k, l)| {
             let at = |why: String| bad_file(&file.path, format!("line {}: {why}", k + 1));
             let l = l.map_err(|e| at(e.to_string()))?;
-            let row: Row = serde_json::from_str(&l).map_err(|e| at(e.to_string()))?;
+            let row: Row = serde_json::from_str(&l).map_err(|e| at(json_why(&e)))?;
             if row.index >= n || c.run(row.index).id() != row.run {
                 return Err(at(format!(
                     "run {} #{} is not in the campaign",

@@ -22,9 +22,12 @@
 //! Slice files must lie inside the set's folder. A slice whose size breaks the trend of its
 //! neighbours is refused, naming the slice.
 
-use super::slcs::{check_entries, load_layout, parse_layout, redact, slice_path, Entry, Layout};
+use super::slcs::{
+    check_entries, load_layout, parse_layout, redact, slice_path, too_many_slices, Entry, Layout,
+};
 use super::{parse_points, read_text, IoError, IoReason, LengthUnit, ReadOptions};
 use crate::csvfile;
+use crate::memory::MAX_SLICES;
 use crate::profile::slices::{SliceInterpolation, SliceSet};
 use crate::profile::{rail, Profile};
 use std::path::Path;
@@ -305,6 +308,9 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
     let table = csvfile::Table::with_header(&["x_mm", "file"], 2, 1);
     let rows: Vec<csvfile::Row<(f64, String)>> =
         csvfile::read(file, &table).map_err(|e| invalid(Some(e.line).filter(|&l| l > 0), e.why))?;
+    if let Some(r) = rows.get(MAX_SLICES) {
+        return Err(invalid(Some(r.line), too_many_slices(rows.len())));
+    }
     let mut entries: Vec<Entry> = Vec::with_capacity(rows.len());
     for r in rows {
         let (x_mm, name) = r.value;

@@ -120,7 +120,8 @@ pub enum IoReason {
         y_mm: f64,
     },
     /// A length unit that is not mm, cm, m or in.
-    #[error("unknown unit '{0}' (expected mm, cm, m or in)")]
+    /// (The token is kept for the program, not shown: the content of the file is not quoted.)
+    #[error("unknown unit (expected mm, cm, m or in)")]
     UnknownUnit(String),
     /// The file format could not be recognised.
     #[error("unknown format: {0}")]
@@ -129,7 +130,11 @@ pub enum IoReason {
     #[error("missing header key '{0}'")]
     MissingKey(String),
     /// A field that should be a number is not.
-    #[error("unreadable number '{0}'")]
+    /// (The field is kept for the program, never shown: the file may be anything, e.g. a wrong
+    /// path to a system file, and its content is not quoted.)
+    #[error(
+        "unreadable number: a field that should be a number is not (its content is not shown)"
+    )]
     BadNumber(String),
     /// The operating system refused to read or write.
     #[error("I/O error: {0}")]
@@ -291,11 +296,11 @@ pub struct ReadOptions {
     pub outside_files: bool,
 }
 
-/// The largest profile or slice file read, bytes (64 MiB): a measured profile is some 10 kB,
-/// a slice set's index a few kB; the cap keeps a wrong path (a 1 GB file, `/dev/zero`) from
-/// filling the memory. Files are read through a bounded reader, so the cap holds for
-/// devices and pipes too.
-pub const MAX_FILE_BYTES: u64 = 64 << 20;
+/// The largest profile or slice file read, bytes (64 MiB, [`crate::memory::MAX_INPUT_BYTES`]):
+/// a measured profile is some 10 kB, a slice set's index a few kB; the cap keeps a wrong path
+/// (a 1 GB file) from filling the memory. Files are read through the input primitive
+/// ([`crate::fsutil::read`]): devices, FIFOs and directories are refused without blocking.
+pub const MAX_FILE_BYTES: u64 = crate::fsutil::read::PROFILE.max_bytes;
 
 /// Reads one profile, choosing the format by content and extension (`.csv/.txt/.dat` plain,
 /// `.ban/.whl` MiniProf, `.prr/.prw` SIMPACK), and normalises it (module documentation). The
@@ -321,24 +326,15 @@ pub fn parse_profile(
 /// Reads a file as text: invalid UTF-8 is replaced (MiniProf headers may be Latin-1), NUL bytes
 /// mark binary data and are an error.
 pub(crate) fn read_text(path: &Path) -> Result<String, IoError> {
-    use std::io::Read;
-    let io = |e| IoError::new(path, None, IoReason::Io(e));
-    let file = std::fs::File::open(path).map_err(io)?;
-    let mut bytes = Vec::new();
-    file.take(MAX_FILE_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > MAX_FILE_BYTES {
-        return Err(IoError::new(
-            path,
-            None,
-            IoReason::Invalid(format!(
-                "larger than {} MiB: not a profile or slice file (a measured profile is some \
-                 10 kB)",
-                MAX_FILE_BYTES >> 20
-            )),
-        ));
-    }
+    let bytes =
+        crate::fsutil::read::read_bytes(path, crate::fsutil::read::PROFILE).map_err(|e| {
+            let reason = if e.kind() == std::io::ErrorKind::InvalidInput {
+                IoReason::Invalid(e.to_string())
+            } else {
+                IoReason::Io(e)
+            };
+            IoError::new(path, None, reason)
+        })?;
     if bytes.contains(&0) {
         return Err(IoError::new(
             path,

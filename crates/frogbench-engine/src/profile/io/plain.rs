@@ -53,12 +53,10 @@ pub(crate) fn parse(text: &str, path: &Path, opts: &ReadOptions) -> Result<Parse
                             kind = Some(match value.to_ascii_lowercase().as_str() {
                                 "wheel" => ProfileKind::Wheel,
                                 "rail" => ProfileKind::Rail,
-                                other => {
+                                _ => {
                                     return Err(err(
                                         ln,
-                                        IoReason::Invalid(format!(
-                                            "kind must be 'wheel' or 'rail', not '{other}'"
-                                        )),
+                                        IoReason::Invalid("kind must be 'wheel' or 'rail'".into()),
                                     ))
                                 }
                             })

@@ -122,7 +122,9 @@ pub(crate) fn parse(text: &str, path: &Path, opts: &ReadOptions) -> Result<Parse
         let Some(eq) = t.find('=') else {
             return Err(err(
                 ln,
-                IoReason::Invalid(format!("expected 'key = value' or a section marker: '{t}'")),
+                IoReason::Invalid(
+                    "expected 'key = value' or a section marker (the line is not shown)".into(),
+                ),
             ));
         };
         let key = t[..eq].trim().to_ascii_lowercase();

@@ -20,6 +20,7 @@
 //! reversed and the feature chord lengths and part numbers are mapped to the new order.
 
 use super::{leading_numbers, read_text, split_fields, IoError, IoReason, Placement, ReadOptions};
+use crate::memory::{MAX_POINTS_PER_SLICE, MAX_SET_POINTS, MAX_SLICES};
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
 use crate::profile::ProfileKind;
 use std::path::{Path, PathBuf};
@@ -110,6 +111,9 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
             format!("NSLC must be a whole number >= 1, not {}", v[0]),
         )
     })?;
+    if nslc > MAX_SLICES {
+        return Err(invalid(ln, too_many_slices(nslc)));
+    }
     let (ln, v) = header("NFEAT NKINK NACCEL", 1)?;
     let mut counts = [0usize; 3];
     for (k, x) in v.iter().take(3).enumerate() {
@@ -292,6 +296,32 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
     })
 }
 
+/// The error of a set of `n` slices, over [`MAX_SLICES`].
+pub(crate) fn too_many_slices(n: usize) -> String {
+    format!(
+        "{n} slices: a slice set holds at most {MAX_SLICES} (the cap of a set's slice count; \
+         each slice is a whole profile in memory)"
+    )
+}
+
+/// `Err` when a slice of `points` points, `total` points with those of the slices before it,
+/// passes [`MAX_POINTS_PER_SLICE`] or [`MAX_SET_POINTS`].
+fn check_points(points: usize, total: usize) -> Result<(), String> {
+    if points > MAX_POINTS_PER_SLICE {
+        return Err(format!(
+            "the slice has {points} points: at most {MAX_POINTS_PER_SLICE} per slice (the cap \
+             of a slice's points)"
+        ));
+    }
+    if total > MAX_SET_POINTS {
+        return Err(format!(
+            "the slices up to this one have {total} points: at most {MAX_SET_POINTS} in a set \
+             (the cap of a set's points)"
+        ));
+    }
+    Ok(())
+}
+
 /// A slice file name must stay inside the set's folder: relative, without `..`.
 pub(crate) fn check_inside(name: &str) -> Result<(), String> {
     let p = Path::new(name);
@@ -398,12 +428,16 @@ pub(crate) fn load_layout(
     check_entries(&entries, dir, opts.outside_files, path)?;
     let mut slices = Vec::with_capacity(nslc);
     let mut reversed = Vec::with_capacity(nslc);
+    let mut total_points = 0usize;
     for (Entry { line: ln, x, name }, feats) in entries.into_iter().zip(features) {
         let file = slice_path(dir, &name, opts.outside_files)
             .map_err(|why| err(ln, IoReason::Invalid(why)))?;
         let loaded = read_text(&file)
             .and_then(|t| super::load(&t, &file, None, &slice_opts))
             .map_err(|e| err(ln, IoReason::SliceFile(Box::new(redact(e)))))?;
+        let points = loaded.profile.points().len();
+        total_points += points;
+        check_points(points, total_points).map_err(|why| err(ln, IoReason::Invalid(why)))?;
         reversed.push(loaded.reversed);
         slices.push(Slice {
             x,

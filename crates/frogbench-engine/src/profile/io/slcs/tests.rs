@@ -204,7 +204,8 @@ fn header_and_feature_errors() {
     let e = try_read(&dir, "% only a comment\n").unwrap_err();
     assert_err(&e, "t.slcs", None, "missing header key 'U_OFFSET U_SCALE'");
     let e = try_read(&dir, " 0 abc\n").unwrap_err();
-    assert_err(&e, "t.slcs", Some(1), "unreadable number 'abc'");
+    assert_err(&e, "t.slcs", Some(1), "unreadable number: a field");
+    assert!(!e.to_string().contains("abc"), "{e}");
     let body = " 0 'sl/s1.txt'\n 10 'sl/s2.txt'\n 0 0 5\n 10 0\n";
     let e = try_read(&dir, &slcs_text(2, 2, 1, body)).unwrap_err();
     assert_err(

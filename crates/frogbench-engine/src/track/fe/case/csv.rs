@@ -15,9 +15,11 @@ pub const PADS: Table<'static> = Table::with_header(
 /// Reads a two-column CSV table with the header `names` (e.g. `x_mm,vdbwn_mm`), `#` comments
 /// and blank lines allowed; values are returned in metres (both columns in mm in the file).
 pub fn read_mm_table(path: &Path, names: [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeError> {
-    let text = std::fs::read_to_string(path).map_err(|e| FeError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
+    let text = crate::fsutil::read::read_text(path, crate::fsutil::read::TABLE).map_err(|e| {
+        FeError::Io {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        }
     })?;
     parse_mm_table(&text, path, names)
 }

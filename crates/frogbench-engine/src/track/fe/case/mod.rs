@@ -32,10 +32,13 @@ pub struct FeCase {
 
 /// Loads a case file; errors name the file and the field.
 pub fn load_case(path: &Path) -> Result<FeCase, FeError> {
-    let text = std::fs::read_to_string(path).map_err(|e| FeError::Io {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    })?;
+    let text =
+        crate::fsutil::read::read_text(path, crate::fsutil::read::DATA_FILE).map_err(|e| {
+            FeError::Io {
+                path: path.to_path_buf(),
+                message: e.to_string(),
+            }
+        })?;
     parse_case(&text, path)
 }
 

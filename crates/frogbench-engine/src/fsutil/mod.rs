@@ -1,4 +1,7 @@
-//! File helpers: atomic writes, content checksums, and paths relative to a folder.
+//! File helpers: atomic writes, the input primitive every reader uses ([`read`]), content
+//! checksums, and paths relative to a folder.
+
+pub mod read;
 
 use std::fs::OpenOptions;
 use std::io::Write;
@@ -201,13 +204,31 @@ fn process_alive(pid: u32) -> bool {
 
 /// FNV-1a 64-bit hash of `bytes`, as `fnv1a64:` followed by 16 hex digits: the checksum
 /// sessions keep for the profile files they use (detects a changed file, not tampering).
+/// [`read::checksum_file`] gives the same of a file, streamed.
 pub fn checksum(bytes: &[u8]) -> String {
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for &b in bytes {
-        h ^= u64::from(b);
-        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    let mut h = Fnv1a::new();
+    h.update(bytes);
+    h.finish()
+}
+
+/// The running state of an FNV-1a 64-bit hash.
+struct Fnv1a(u64);
+
+impl Fnv1a {
+    fn new() -> Fnv1a {
+        Fnv1a(0xcbf2_9ce4_8422_2325)
     }
-    format!("fnv1a64:{h:016x}")
+
+    fn update(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= u64::from(b);
+            self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
+        }
+    }
+
+    fn finish(&self) -> String {
+        format!("fnv1a64:{:016x}", self.0)
+    }
 }
 
 /// The file `p` names, relative to the folder `base` unless `p` is absolute (how sessions and
