@@ -57,7 +57,7 @@ fn a_million_line_slice_index_is_refused_by_its_slice_count() {
     }
     let p = d.join("big.slcs");
     std::fs::write(&p, &text).unwrap();
-    assert!(text.len() < MAX_INPUT_BYTES as usize, "under the byte cap");
+    assert!((text.len() as u64) < MAX_INPUT_BYTES, "under the byte cap");
     let e = read_slcs(&p, &ReadOptions::default())
         .unwrap_err()
         .to_string();

@@ -72,7 +72,9 @@ fn text_must_be_utf8_and_the_checksum_streams_the_same_hash() {
     let e = read_text(&p, TABLE).unwrap_err();
     assert_eq!(e.kind(), std::io::ErrorKind::InvalidData);
     assert!(e.to_string().contains("offset 2"), "{e}");
-    let content: Vec<u8> = (0..200_000u32).map(|i| (i % 251) as u8).collect();
+    let content: Vec<u8> = (0..200_000u32)
+        .map(|i| u8::try_from(i % 251).unwrap())
+        .collect();
     std::fs::write(&p, &content).unwrap();
     assert_eq!(checksum_file(&p).unwrap(), super::super::checksum(&content));
     let _ = std::fs::remove_dir_all(&dir);

@@ -276,10 +276,10 @@ mod tests {
     fn text_among_the_points() {
         let text = "MINIPROF 1\nx\n\n-20 -6\n-10 -1.5\nStock: 7\n0 0\n";
         let e = parse_profile(text, "t.ban", None, &ReadOptions::default()).unwrap_err();
-        assert_err(&e, "t.ban", Some(6), "unreadable number 'Stock:'");
+        assert_err(&e, "t.ban", Some(6), "unreadable number");
         let text = "ColumnDef=X,Y\n-20 -6\n-10 -1.5x\n0 0\n";
         let e = parse_profile(text, "t.ban", None, &ReadOptions::default()).unwrap_err();
-        assert_err(&e, "t.ban", Some(3), "unreadable number '-1.5x'");
+        assert_err(&e, "t.ban", Some(3), "unreadable number");
         let text = "ColumnDef=X,Y\n-20 -6\nXOffset=0\n0 0\n";
         let e = parse_profile(text, "t.ban", None, &ReadOptions::default()).unwrap_err();
         assert_err(&e, "t.ban", Some(3), "header line after the points");

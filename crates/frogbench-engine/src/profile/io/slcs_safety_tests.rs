@@ -142,7 +142,7 @@ fn oversized_and_endless_files_are_refused_quickly() {
     let e = read_profile("/dev/zero", &ReadOptions::default())
         .unwrap_err()
         .to_string();
-    assert!(e.contains("larger than 64 MiB"), "{e}");
+    assert!(e.contains("it is a device"), "{e}");
     let dir = temp_dir("big");
     let p = dir.join("big.txt");
     let f = std::fs::File::create(&p).unwrap();

@@ -373,7 +373,7 @@ fn empty_binary_and_junk_inputs_give_errors() {
         assert_err(&e, name, Some(line), "unreadable number");
     }
     let e = slcs::parse_slcs("0 1\n999999999\n0\n1\n", Path::new("big.slcs"), &opts).unwrap_err();
-    assert_err(&e, "big.slcs", Some(4), "wrong NSLC count");
+    assert_err(&e, "big.slcs", Some(2), "a slice set holds at most 10000");
     // Pseudo-random text made of digits, signs, separators and keywords: never a panic.
     let alphabet: Vec<&str> = vec![
         "0",
