@@ -106,7 +106,7 @@ fn too_large(kind: InputKind) -> std::io::Error {
 
 /// A byte count in MiB when whole, else in bytes.
 fn show_bytes(n: u64) -> String {
-    if n >= 1 << 20 && n % (1 << 20) == 0 {
+    if n >= 1 << 20 && n.is_multiple_of(1 << 20) {
         format!("{} MiB", n >> 20)
     } else {
         format!("{n} bytes")
