@@ -16,7 +16,10 @@ fn temp(tag: &str) -> PathBuf {
 }
 
 fn session_error(p: &Path) -> String {
-    Session::load(p).err().expect("refused").to_string()
+    match Session::load(p) {
+        Ok(_) => panic!("{} accepted", p.display()),
+        Err(e) => e.to_string(),
+    }
 }
 
 #[test]
