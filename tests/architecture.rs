@@ -136,9 +136,11 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-models/src",
         &[
-            &["num", "csvfile", "fsutil", "linalg", "signal"],
-            &["check", "plot", "fileset"],
-            &["datafile", "memory"],
+            &["num", "linalg", "signal"],
+            &["check", "plot"],
+            &["memory"],
+            &["fsutil"],
+            &["csvfile", "datafile", "fileset"],
             &["profile"],
             &["geometry"],
             &["contact", "vehicle", "track"],
@@ -307,6 +309,9 @@ fn only_the_study_layer_reads_sessions() {
     let src = root().join("crates/frogbench-models/src");
     let mut offenders = Vec::new();
     for (rel, text) in sources(&src) {
+        let Some(text) = code(&rel, &text) else {
+            continue;
+        };
         if text.contains("Session")
             || text.contains("session::")
             || text.contains("frogbench_study")

@@ -171,7 +171,9 @@ impl Hasher for Fnv {
 /// Hashes the content of the file `path` (relative to `base`), or that it cannot be read.
 fn hash_file(h: &mut Fnv, base: &Path, path: &str) {
     path.hash(h);
-    match std::fs::read(in_folder(base, path)) {
+    // Through the input primitive: a device or a FIFO named by the session is refused by the
+    // reader that follows, never waited on here.
+    match crate::fsutil::read::read_bytes(&in_folder(base, path), crate::fsutil::read::DATA_FILE) {
         Ok(bytes) => bytes.hash(h),
         Err(e) => e.kind().to_string().hash(h),
     }
