@@ -220,9 +220,17 @@ fn hash_slice_set(h: &mut Fnv, base: &Path, r: &ProfileRef) {
 /// the profile, vehicle, track and irregularity files, and the stamps of measured slice sets.
 pub fn input_key(s: &Session, base: &Path) -> InputKey {
     let mut h = Fnv(0xcbf2_9ce4_8422_2325);
-    let sections = (&s.crossing, &s.profiles, &s.vehicle, &s.track, &s.run);
-    toml::to_string(&Keyed(sections))
-        .unwrap_or_else(|e| e.to_string())
+    let sections = Keyed {
+        crossing: &s.crossing,
+        profiles: &s.profiles,
+        vehicle: &s.vehicle,
+        track: &s.track,
+        run: &s.run,
+    };
+    // The TOML text as a session file holds it; should a section not serialise, its Debug
+    // form (complete, and as deterministic within one program) keys it instead.
+    toml::to_string(&sections)
+        .unwrap_or_else(|_| format!("{sections:?}"))
         .hash(&mut h);
     for r in [&s.profiles.wheel, &s.profiles.rail] {
         if let Some(p) = &r.path {
@@ -246,16 +254,14 @@ pub fn input_key(s: &Session, base: &Path) -> InputKey {
 }
 
 /// The model sections of a session, serialised together for its key.
-#[derive(serde::Serialize)]
-struct Keyed<'a>(
-    (
-        &'a crate::geometry::CrossingDesign,
-        &'a crate::session::ProfileRefs,
-        &'a crate::session::VehicleSettings,
-        &'a crate::session::TrackSettings,
-        &'a crate::session::RunSettings,
-    ),
-);
+#[derive(Debug, serde::Serialize)]
+struct Keyed<'a> {
+    crossing: &'a crate::geometry::CrossingDesign,
+    profiles: &'a crate::session::ProfileRefs,
+    vehicle: &'a crate::session::VehicleSettings,
+    track: &'a crate::session::TrackSettings,
+    run: &'a crate::session::RunSettings,
+}
 
 /// Resolves session `s` (relative files from `base`): reads every file it names once.
 pub fn resolve(s: &Session, base: &Path) -> Result<Resolved, SimError> {
@@ -364,6 +370,18 @@ mod tests {
         let s = Session::default_session();
         let k = input_key(&s, top());
         assert_eq!(input_key(&s, top()), k, "a key is deterministic");
+        let keyed = Keyed {
+            crossing: &s.crossing,
+            profiles: &s.profiles,
+            vehicle: &s.vehicle,
+            track: &s.track,
+            run: &s.run,
+        };
+        let text = toml::to_string(&keyed).expect("the model sections serialise as TOML");
+        assert!(
+            text.contains("[crossing") && text.contains("[run"),
+            "{text}"
+        );
         let mut t = s.clone();
         t.results.insert("x".into(), toml::Value::Integer(1));
         t.history.clear();
