@@ -164,27 +164,9 @@ pub fn marker(name: &str, v: u64) -> String {
     format!("frogbench file set '{name}' version {v}")
 }
 
-/// `path` with its symbolic links followed (up to 40): where a write through it goes. A link to
-/// a missing file gives that file's path.
-pub fn follow_links(path: &Path) -> std::io::Result<PathBuf> {
-    let mut p = path.to_path_buf();
-    for _ in 0..40 {
-        match std::fs::symlink_metadata(&p) {
-            Ok(m) if m.file_type().is_symlink() => {
-                let to = std::fs::read_link(&p)?;
-                p = match p.parent() {
-                    Some(d) if to.is_relative() => d.join(to),
-                    _ => to,
-                };
-            }
-            _ => return Ok(p),
-        }
-    }
-    Err(std::io::Error::other(format!(
-        "{}: too many levels of symbolic links",
-        path.display()
-    )))
-}
+/// `path` with its symbolic links followed: where a write through it goes
+/// ([`crate::fsutil::follow_links`]).
+pub use crate::fsutil::follow_links;
 
 /// Writes `set` (see the module's plan); `verify` checks the filled version folder before
 /// anything is switched (an error refuses the write, nothing changed).

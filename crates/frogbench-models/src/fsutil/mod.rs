@@ -147,7 +147,7 @@ fn other_names(m: &std::fs::Metadata) -> u64 {
 
 /// `path` with its symbolic links followed (up to 40, as the kernel does): the file a write
 /// through `path` must replace. A link to a missing file gives that file's path.
-fn follow_links(path: &Path) -> std::io::Result<PathBuf> {
+pub fn follow_links(path: &Path) -> std::io::Result<PathBuf> {
     let mut p = path.to_path_buf();
     for _ in 0..40 {
         match std::fs::symlink_metadata(&p) {

@@ -123,23 +123,10 @@ fn input(e: impl std::fmt::Display) -> SimError {
     SimError::Input(e.to_string())
 }
 
-/// Everything a passage needs, loaded and in SI (built from a session by
-/// `crate::run::inputs::prepare_with`, the one place that reads sessions).
-#[derive(Clone)]
-pub struct PassageInputs<'a> {
-    /// The wheel profile (tape-circle convention).
-    pub wheel: &'a Profile,
-    /// The plain (stock) rail profile in track coordinates, used when the crossing geometry
-    /// has no closure rail.
-    pub rail: &'a Profile,
-    /// The crossing geometry under the crossing-side wheel.
-    pub geometry: Arc<dyn CrossingGeometry>,
-    /// The vehicle configuration.
-    pub vehicle: VehicleModel,
-    /// The vehicle's masses, inertias and suspensions.
-    pub vehicle_data: &'a VehicleData,
-    /// The track data (rail, sleepers, check rail).
-    pub track_data: &'a TrackData,
+/// The values of a passage besides its profiles, geometry, data files and alignment, SI (the
+/// study layer converts a session's edge units into it once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PassageSettings {
     /// Vertical rail pad (N/m, N s/m).
     pub rail_pad: Kelvin,
     /// Vertical ballast per rail seat (N/m, N s/m).
@@ -164,6 +151,27 @@ pub struct PassageInputs<'a> {
     pub output_rate: f64,
     /// Time steps, crossing zone, rail tabulation, FASTSIM grid (units in the field names).
     pub numerics: Numerics,
+}
+
+/// Everything a passage needs, loaded and in SI (built from a session's resolved input by the
+/// study layer, `run::resolved`).
+#[derive(Clone)]
+pub struct PassageInputs<'a> {
+    /// The wheel profile (tape-circle convention).
+    pub wheel: &'a Profile,
+    /// The plain (stock) rail profile in track coordinates, used when the crossing geometry
+    /// has no closure rail.
+    pub rail: &'a Profile,
+    /// The crossing geometry under the crossing-side wheel.
+    pub geometry: Arc<dyn CrossingGeometry>,
+    /// The vehicle configuration.
+    pub vehicle: VehicleModel,
+    /// The vehicle's masses, inertias and suspensions.
+    pub vehicle_data: &'a VehicleData,
+    /// The track data (rail, sleepers, check rail).
+    pub track_data: &'a TrackData,
+    /// The passage's values in SI (track, wheelset, load, friction, speed, range, numerics).
+    pub settings: PassageSettings,
     /// The track alignment (rail offsets along the track).
     pub alignment: alignment::Alignment,
 }
@@ -171,10 +179,11 @@ pub struct PassageInputs<'a> {
 impl Prepared {
     /// Prepares a passage: tabulates the rail bodies, builds the model and finds the static
     /// equilibrium.
-    pub fn new(p: PassageInputs<'_>) -> Result<Prepared, SimError> {
-        let geo = p.geometry;
-        let vehicle = p.vehicle;
-        let track = MovingTrack::new(p.track_data, p.rail_pad, p.ballast);
+    pub fn new(inputs: PassageInputs<'_>) -> Result<Prepared, SimError> {
+        let geo = inputs.geometry;
+        let p = &inputs.settings;
+        let vehicle = inputs.vehicle;
+        let track = MovingTrack::new(inputs.track_data, p.rail_pad, p.ballast);
         let n = &p.numerics;
         // The budget first: nothing is tabulated for a passage that cannot run.
         let stepping = budget::stepping(
@@ -189,7 +198,7 @@ impl Prepared {
         let q = p.static_wheel_load;
         let geom = WheelsetGeometry::new(gauge, p.flange_back_distance, r0);
         let mut contact = WheelRailContact::new(
-            SurfaceTable::from_profile(p.wheel, DEFAULT_GRID),
+            SurfaceTable::from_profile(inputs.wheel, DEFAULT_GRID),
             r0,
             p.friction,
             0.5 * gauge,
@@ -198,7 +207,8 @@ impl Prepared {
             FastsimOptions::new(n.fastsim_grid, n.fastsim_grid, TractionBound::Parabolic)
                 .map_err(input)?;
         contact.model = n.contact_model;
-        let asm = assemble::assemble(vehicle, p.vehicle_data, q, r0).map_err(|e| input(e.0))?;
+        let asm =
+            assemble::assemble(vehicle, inputs.vehicle_data, q, r0).map_err(|e| input(e.0))?;
         let tables = rails::RailTables::new(geo.as_ref(), n.table_step_mm * 1e-3, DEFAULT_GRID);
         let stock = match tables.closure_rail() {
             Some(t) => rails::RailView {
@@ -208,7 +218,7 @@ impl Prepared {
             },
             None => rails::RailView::single(
                 BodyKind::PlainRail,
-                p.rail,
+                inputs.rail,
                 DEFAULT_GRID,
                 rails::VERSION_STOCK,
             )
@@ -252,8 +262,8 @@ impl Prepared {
             x_start: p.x_start,
             rails: Arc::new(tables),
             stock,
-            check: model::CheckRail::new(&p.track_data.check_rail),
-            alignment: p.alignment,
+            check: model::CheckRail::new(&inputs.track_data.check_rail),
+            alignment: inputs.alignment,
         };
         m.init_masses();
         let (q0, v0) = statics::equilibrium(&mut m, q)?;

@@ -399,7 +399,7 @@ fn slice_read_options(
 /// The wheelset's lateral geometry from `track.gauge_mm`, `vehicle.flange_back_distance_mm`
 /// and `vehicle.wheel_radius_mm` (SI).
 pub fn wheelset_geometry(s: &Session) -> WheelsetGeometry {
-    let p = super::resolved::PassageSettings::of(s);
+    let p = super::resolved::passage_settings(s);
     WheelsetGeometry::new(p.gauge, p.flange_back_distance, p.wheel_radius)
 }
 
@@ -428,7 +428,7 @@ pub struct ContactInputs {
 pub fn contact_inputs(s: &Session, base: &Path) -> Result<ContactInputs, SessionError> {
     let wheel = wheel_profile(s, base)?;
     let geometry = crossing_geometry(s, base)?;
-    let passage = super::resolved::PassageSettings::of(s);
+    let passage = super::resolved::passage_settings(s);
     Ok(ContactInputs::new(&wheel, geometry, &passage))
 }
 
@@ -438,7 +438,7 @@ impl ContactInputs {
     pub fn new(
         wheel: &Profile,
         geometry: Arc<dyn CrossingGeometry>,
-        passage: &super::resolved::PassageSettings,
+        passage: &crate::sim::PassageSettings,
     ) -> ContactInputs {
         let wheelset = WheelsetGeometry::new(
             passage.gauge,

@@ -14,7 +14,7 @@ use crate::fsutil::resolve as in_folder;
 use crate::profile::Profile;
 use crate::session::{ProfileRef, Session};
 use crate::sim::alignment::Alignment;
-use crate::sim::{Numerics, PassageInputs, Prepared, SimError};
+use crate::sim::{PassageInputs, PassageSettings, Prepared, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::hash::{Hash, Hasher};
@@ -26,62 +26,30 @@ use std::path::Path;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct InputKey(pub u64);
 
-/// The passage settings of a session in SI: the values `sim::PassageInputs` takes besides the
-/// profiles, the geometry and the data files. The one place the session's edge units (mm, kN,
-/// km/h, MN/m, kNs/m) of a passage become SI.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PassageSettings {
-    /// Rail pad stiffness (N/m) and damping (Ns/m).
-    pub rail_pad: Kelvin,
-    /// Ballast stiffness (N/m) and damping (Ns/m).
-    pub ballast: Kelvin,
-    /// Track gauge, m.
-    pub gauge: f64,
-    /// Flange back distance of the wheelset, m.
-    pub flange_back_distance: f64,
-    /// Nominal wheel radius, m.
-    pub wheel_radius: f64,
-    /// Static wheel load, N.
-    pub static_wheel_load: f64,
-    /// Wheel-rail friction coefficient.
-    pub friction: f64,
-    /// Speed, m/s.
-    pub speed: f64,
-    /// Start of the passage, m from TP.
-    pub x_start: f64,
-    /// End of the passage, m from TP.
-    pub x_end: f64,
-    /// Output rate of the recorded series, Hz.
-    pub output_rate: f64,
-    /// Time steps and contact settings.
-    pub numerics: Numerics,
-}
-
-impl PassageSettings {
-    /// The settings of session `s`.
-    pub fn of(s: &Session) -> PassageSettings {
-        let t = &s.track;
-        let r = &s.run;
-        PassageSettings {
-            rail_pad: Kelvin {
-                stiffness: t.rail_pad_stiffness_mn_per_m * 1e6,
-                damping: t.rail_pad_damping_kns_per_m * 1e3,
-            },
-            ballast: Kelvin {
-                stiffness: t.ballast_stiffness_mn_per_m * 1e6,
-                damping: t.ballast_damping_kns_per_m * 1e3,
-            },
-            gauge: t.gauge_mm * 1e-3,
-            flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
-            wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
-            static_wheel_load: static_wheel_load(s),
-            friction: r.friction,
-            speed: r.speed_kmh / 3.6,
-            x_start: r.x_start_m,
-            x_end: r.x_end_m,
-            output_rate: r.output_rate_hz,
-            numerics: r.numerics.clone(),
-        }
+/// The passage settings of session `s` in SI: the one place the session's edge units of a
+/// passage (mm, kN, km/h, MN/m, kNs/m) become SI.
+pub fn passage_settings(s: &Session) -> PassageSettings {
+    let t = &s.track;
+    let r = &s.run;
+    PassageSettings {
+        rail_pad: Kelvin {
+            stiffness: t.rail_pad_stiffness_mn_per_m * 1e6,
+            damping: t.rail_pad_damping_kns_per_m * 1e3,
+        },
+        ballast: Kelvin {
+            stiffness: t.ballast_stiffness_mn_per_m * 1e6,
+            damping: t.ballast_damping_kns_per_m * 1e3,
+        },
+        gauge: t.gauge_mm * 1e-3,
+        flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
+        wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
+        static_wheel_load: static_wheel_load(s),
+        friction: r.friction,
+        speed: r.speed_kmh / 3.6,
+        x_start: r.x_start_m,
+        x_end: r.x_end_m,
+        output_rate: r.output_rate_hz,
+        numerics: r.numerics.clone(),
     }
 }
 
@@ -128,7 +96,6 @@ impl Resolved {
         vehicle_data: &VehicleData,
     ) -> Result<Prepared, SimError> {
         let geometry = self.crossing.geometry().map_err(SimError::Input)?;
-        let p = &self.passage;
         Prepared::new(PassageInputs {
             wheel,
             rail: &self.rail,
@@ -136,18 +103,7 @@ impl Resolved {
             vehicle: self.vehicle,
             vehicle_data,
             track_data: &self.track_data,
-            rail_pad: p.rail_pad,
-            ballast: p.ballast,
-            gauge: p.gauge,
-            flange_back_distance: p.flange_back_distance,
-            wheel_radius: p.wheel_radius,
-            static_wheel_load: p.static_wheel_load,
-            friction: p.friction,
-            speed: p.speed,
-            x_start: p.x_start,
-            x_end: p.x_end,
-            output_rate: p.output_rate,
-            numerics: p.numerics.clone(),
+            settings: self.passage.clone(),
             alignment: self.alignment.clone(),
         })
     }
@@ -289,7 +245,7 @@ fn resolve_with(
             .map_err(|e| SimError::Input(format!("track.file: {e}")))?,
         alignment: Alignment::new(&r.alignment, &r.irregularities, base)
             .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?,
-        passage: PassageSettings::of(s),
+        passage: passage_settings(s),
         damage: damage_settings(s),
         impact_zone: impact_zone(s),
         objective_weights: r.objective_weights,
