@@ -200,6 +200,14 @@ pub enum Action {
         /// The file's stamp after the save.
         stamp: Option<FileStamp>,
     },
+    /// A save-as was not done: the file exists and is not the session's own (answer to an
+    /// [`Effect::Save`] with `confirm`).
+    SaveTargetExists {
+        /// The file.
+        path: PathBuf,
+        /// The name typed in the save-as prompt.
+        text: String,
+    },
     /// Unsaved work of workbenches that ended without saving, for the session open now.
     RecoveryFound(Vec<Recovered>),
     /// The session file is held by another workbench (who).
@@ -270,6 +278,10 @@ pub enum Effect {
         /// The stamp the file must still have (else [`Action::SaveConflict`]); `None`: write
         /// whatever is there.
         expect: Option<FileStamp>,
+        /// A save-as to another file than the session's own: when the file exists, do not
+        /// write it but answer [`Action::SaveTargetExists`] with this text (the name typed,
+        /// given back to the save-as prompt); `None`: write it.
+        confirm: Option<String>,
     },
     /// Remove this recovery file of another (ended) workbench: restored or discarded.
     DeleteRecoveryFile(PathBuf),

@@ -93,9 +93,10 @@ pub(super) fn saved(
         Ok(saved) => {
             app.disk = stamp;
             app.read_only = None;
+            // Keep edits made while the save was in flight; take the checksums the save
+            // wrote, so that "unsaved" compares with the session as saved.
+            take_checksums(&mut app.session.profiles, &saved.profiles);
             let same = *saved == app.session;
-            // Keep edits made while the save was in flight; take the new checksums.
-            app.session.profiles = saved.profiles.clone();
             app.pristine = Some(*saved);
             app.dirty = !same;
             app.path = Some(path.clone());
@@ -112,6 +113,27 @@ pub(super) fn saved(
                 format!("could not save {}: {why}", path.display()),
             );
             vec![]
+        }
+    }
+}
+
+/// Takes the checksums of `saved` for each profile reference of `to` that names the same file
+/// (the references a save refreshed; others, edited since, keep theirs).
+fn take_checksums(
+    to: &mut frogbench_study::session::ProfileRefs,
+    saved: &frogbench_study::session::ProfileRefs,
+) {
+    let pairs = [(&mut to.wheel, &saved.wheel), (&mut to.rail, &saved.rail)]
+        .into_iter()
+        .chain(
+            to.measured_crossing
+                .iter_mut()
+                .zip(&saved.measured_crossing),
+        )
+        .chain(to.grind_from.iter_mut().zip(&saved.grind_from));
+    for (r, s) in pairs {
+        if r.path == s.path {
+            r.checksum = s.checksum.clone();
         }
     }
 }

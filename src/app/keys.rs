@@ -355,9 +355,21 @@ fn prompt_key(p: &Prompt, key: Key) -> Option<Action> {
     if let Some(a) = super::recover::dialog_key(p, key) {
         return a;
     }
+    if let Prompt::ConfirmOverwrite { .. } = p {
+        // Only `y` overwrites; any other key goes back to the name.
+        let yes = !key.ctrl && matches!(key.code, K::Char('y' | 'Y'));
+        return Some(if yes {
+            Action::PromptAccept
+        } else {
+            Action::PromptCancel
+        });
+    }
     let text = !matches!(
         p,
-        Prompt::Open { .. } | Prompt::Restore { .. } | Prompt::ConfirmQuit
+        Prompt::Open { .. }
+            | Prompt::Restore { .. }
+            | Prompt::ConfirmQuit
+            | Prompt::ConfirmOverwrite { .. }
     );
     if key.ctrl {
         let edit = match key.code {

@@ -162,6 +162,14 @@ pub enum Prompt {
     },
     /// Quit with unsaved changes?
     ConfirmQuit,
+    /// The save-as file exists (and is not the session's own): `y` overwrites it, any other
+    /// key goes back to the save-as prompt with the name typed.
+    ConfirmOverwrite {
+        /// The file.
+        path: PathBuf,
+        /// The name typed in the save-as prompt.
+        text: String,
+    },
 }
 
 /// How important a status message is.

@@ -64,6 +64,11 @@ fn text_mut(p: &mut Prompt) -> Option<&mut String> {
 
 fn cancel(app: &mut App, p: Prompt) -> Vec<Effect> {
     match p {
+        Prompt::ConfirmOverwrite { text, .. } => {
+            app.say(Level::Info, "not saved: choose another name".into());
+            app.prompt = Some(Prompt::SaveAs { text });
+            vec![]
+        }
         p @ (Prompt::Restore { .. }
         | Prompt::Locked { .. }
         | Prompt::ExternalConflict { .. }
@@ -142,7 +147,7 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
             }
         }
         Prompt::SaveAs { text } => match save_as_path(&app.sessions_dir, &text)
-            .and_then(|path| super::recover::save_effect(app, path))
+            .and_then(|path| super::recover::save_effect(app, path, Some(text.clone())))
         {
             Ok(e) => vec![e],
             Err(why) => {
@@ -173,6 +178,12 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
             app.prompt = Some(p);
             vec![]
         }
+        Prompt::ConfirmOverwrite { path, .. } => vec![Effect::Save {
+            path,
+            session: Box::new(app.session.clone()),
+            expect: None,
+            confirm: None,
+        }],
         Prompt::ConfirmQuit => {
             app.quit = true;
             vec![Effect::DeleteRecovery, Effect::Quit]

@@ -82,8 +82,13 @@ pub(super) fn save_conflict(app: &mut App, path: PathBuf, why: String) {
 }
 
 /// The save of the session to `path`, expecting the file as it was last seen there; refused
-/// while the session is read-only.
-pub(super) fn save_effect(app: &App, path: PathBuf) -> Result<Effect, String> {
+/// while the session is read-only. `typed`: the name typed in the save-as prompt, given back
+/// to it when `path` is another existing file (the user is asked first).
+pub(super) fn save_effect(
+    app: &App,
+    path: PathBuf,
+    typed: Option<String>,
+) -> Result<Effect, String> {
     let own = app.path.as_ref() == Some(&path);
     if let (true, Some(holder)) = (own, &app.read_only) {
         return Err(format!(
@@ -93,6 +98,7 @@ pub(super) fn save_effect(app: &App, path: PathBuf) -> Result<Effect, String> {
     }
     Ok(Effect::Save {
         expect: if own { app.disk.clone() } else { None },
+        confirm: if own { None } else { typed },
         path,
         session: Box::new(app.session.clone()),
     })
@@ -162,6 +168,7 @@ pub(super) fn choose(app: &mut App, c: char) -> Vec<Effect> {
             path,
             session: Box::new(app.session.clone()),
             expect: None,
+            confirm: None,
         }],
         (Prompt::SaveConflict { path, .. }, 'r') => vec![Effect::Reload(path)],
         (Prompt::SaveConflict { .. }, 'a') => super::update::update(app, Action::StartSaveAs),

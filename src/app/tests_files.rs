@@ -284,3 +284,165 @@ fn export_path_formats() {
     assert_eq!(f("b.slcs"), Ok(F::Slcs));
     assert!(f("b").is_err() && f("b.dwg").is_err());
 }
+
+/// Types `s` into the prompt open.
+fn type_text(a: &mut App, s: &str) {
+    for c in s.chars() {
+        key(a, Key::ch(c));
+    }
+}
+
+#[test]
+fn save_as_asks_before_overwriting_another_file_and_keeps_the_name_typed() {
+    let mut a = app();
+    a.path = Some(PathBuf::from("/tmp/fb-sessions/own.toml"));
+    key(&mut a, Key::ch('+'));
+    key(&mut a, Key::ch('S'));
+    type_text(&mut a, "other");
+    let fx = key(&mut a, Key::plain(KeyCode::Enter));
+    let path = PathBuf::from("/tmp/fb-sessions/other.toml");
+    assert!(
+        matches!(fx.as_slice(), [Effect::Save { path: p, confirm: Some(t), expect: None, .. }]
+            if *p == path && t == "other"),
+        "{fx:?}"
+    );
+    // The file exists: asked, nothing written.
+    let fx = update(
+        &mut a,
+        Action::SaveTargetExists {
+            path: path.clone(),
+            text: "other".into(),
+        },
+    );
+    assert!(fx.is_empty());
+    assert!(matches!(&a.prompt, Some(Prompt::ConfirmOverwrite { path: p, .. }) if *p == path));
+    assert_eq!(
+        a.message.as_ref().unwrap().1,
+        "/tmp/fb-sessions/other.toml exists: overwrite? y/n"
+    );
+    // Any key but `y` (Enter too) goes back to the name as typed, the cursor at its end.
+    for k in [
+        Key::ch('n'),
+        Key::plain(KeyCode::Enter),
+        Key::plain(KeyCode::Esc),
+    ] {
+        update(
+            &mut a,
+            Action::SaveTargetExists {
+                path: path.clone(),
+                text: "other".into(),
+            },
+        );
+        assert!(key(&mut a, k).is_empty());
+        assert!(
+            matches!(&a.prompt, Some(Prompt::SaveAs { text }) if text == "other"),
+            "{:?}",
+            a.prompt
+        );
+        assert!(a.dirty && !a.quit);
+    }
+    // Typing goes on after the name (it is not replaced).
+    type_text(&mut a, "2");
+    assert!(matches!(&a.prompt, Some(Prompt::SaveAs { text }) if text == "other2"));
+    // `y` overwrites.
+    key(&mut a, Key::plain(KeyCode::Backspace));
+    key(&mut a, Key::plain(KeyCode::Enter));
+    update(
+        &mut a,
+        Action::SaveTargetExists {
+            path: path.clone(),
+            text: "other".into(),
+        },
+    );
+    let fx = key(&mut a, Key::ch('y'));
+    assert!(
+        matches!(fx.as_slice(), [Effect::Save { path: p, confirm: None, expect: None, .. }]
+            if *p == path),
+        "{fx:?}"
+    );
+    assert!(a.prompt.is_none());
+}
+
+#[test]
+fn save_as_to_the_sessions_own_file_does_not_ask() {
+    let mut a = app();
+    a.path = Some(PathBuf::from("/tmp/fb-sessions/own.toml"));
+    key(&mut a, Key::ch('S'));
+    let fx = key(&mut a, Key::plain(KeyCode::Enter));
+    assert!(
+        matches!(fx.as_slice(), [Effect::Save { confirm: None, .. }]),
+        "{fx:?}"
+    );
+}
+
+#[test]
+fn the_first_save_of_a_grind_from_session_adds_checksums_and_clears_unsaved() {
+    use frogbench_study::session_layout::save_keeping_layout;
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let dir = std::env::temp_dir().join(format!("fb-first-save-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("sessions")).unwrap();
+    std::fs::create_dir_all(dir.join("profiles/measured")).unwrap();
+    for f in ["MBench_S1002_v3.prw", "uk_crossing.slcs"] {
+        let from = root.join("profiles/measured").join(f);
+        std::fs::copy(from, dir.join("profiles/measured").join(f)).unwrap();
+    }
+    let original = std::fs::read_to_string(root.join("sessions/uk_crossing_grind.toml")).unwrap();
+    let path = dir.join("sessions/grind.toml");
+    std::fs::write(&path, &original).unwrap();
+    let loaded = Session::load(&path).unwrap().session;
+    assert!(loaded.profiles.grind_from[0].checksum.is_none());
+    assert!(loaded.profiles.wheel.checksum.is_none());
+    let mut a = App::new(loaded, Some(path.clone()), dir.join("sessions"));
+    // An edit, then its save (as the tui writes it).
+    key(&mut a, Key::ch('+'));
+    assert!(a.dirty);
+    let fx = key(&mut a, Key::ch('s'));
+    let Some(Effect::Save { session, .. }) = fx.first() else {
+        panic!("{fx:?}")
+    };
+    let mut written = (**session).clone();
+    save_keeping_layout(&mut written, &path, Some(&original)).unwrap();
+    assert!(written.profiles.grind_from[0].checksum.is_some());
+    assert!(written.profiles.wheel.checksum.is_some());
+    let fx = update(
+        &mut a,
+        Action::Saved {
+            path: path.clone(),
+            result: Ok(Box::new(written.clone())),
+            stamp: None,
+        },
+    );
+    assert!(!a.dirty, "a saved session is not unsaved");
+    assert_eq!(a.session, written);
+    assert_eq!(a.pristine.as_ref(), Some(&written));
+    assert!(fx.contains(&Effect::DeleteRecovery), "{fx:?}");
+    assert!(key(&mut a, Key::ch('q')).contains(&Effect::Quit));
+    assert!(a.prompt.is_none());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_edit_made_while_a_save_was_in_flight_stays_unsaved() {
+    let mut a = app();
+    a.path = Some("/tmp/fb-sessions/x.toml".into());
+    key(&mut a, Key::ch('+'));
+    let fx = key(&mut a, Key::ch('s'));
+    let Some(Effect::Save { session, .. }) = fx.first() else {
+        panic!("{fx:?}")
+    };
+    let mut written = (**session).clone();
+    written.profiles.wheel.checksum = Some("fnv1a64:0123".into());
+    key(&mut a, Key::ch('+'));
+    let fx = update(
+        &mut a,
+        Action::Saved {
+            path: "/tmp/fb-sessions/x.toml".into(),
+            result: Ok(Box::new(written)),
+            stamp: None,
+        },
+    );
+    assert!(a.dirty && !fx.contains(&Effect::DeleteRecovery));
+    assert!(key(&mut a, Key::ch('q')).is_empty());
+    assert_eq!(a.prompt, Some(Prompt::ConfirmQuit));
+}

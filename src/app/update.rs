@@ -28,8 +28,12 @@ pub fn recovery_text(app: &App) -> Option<String> {
 /// opens (or changes kind) starts with its cursor at the end and its text selected.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     let before = app.prompt.as_ref().map(std::mem::discriminant);
+    // Back from the overwrite question: the save-as prompt's text and cursor as they were.
+    let back = matches!(app.prompt, Some(Prompt::ConfirmOverwrite { .. }));
     let fx = apply_action(app, action);
-    super::prompt::fresh_line_if_opened(app, before);
+    if !back {
+        super::prompt::fresh_line_if_opened(app, before);
+    }
     fx
 }
 
@@ -202,7 +206,7 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::Save => match app.path.clone() {
-            Some(path) => match super::recover::save_effect(app, path) {
+            Some(path) => match super::recover::save_effect(app, path, None) {
                 Ok(e) => vec![e],
                 Err(why) => {
                     app.say(Level::Error, why);
@@ -270,6 +274,14 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             result,
             stamp,
         } => super::files::saved(app, path, result, stamp),
+        Action::SaveTargetExists { path, text } => {
+            app.say(
+                Level::Error,
+                format!("{} exists: overwrite? y/n", path.display()),
+            );
+            app.prompt = Some(Prompt::ConfirmOverwrite { path, text });
+            vec![]
+        }
         Action::RecoveryFound(list) => super::recover::found(app, list),
         Action::LockedBy(holder) => {
             super::recover::locked(app, holder);

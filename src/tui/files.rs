@@ -114,6 +114,19 @@ pub fn save(path: PathBuf, mut session: Session, original: Option<&str>) -> Acti
     }
 }
 
+/// Whether `path` names an existing file (or link) that is not `own` (the session's own
+/// file, compared by their canonical paths): a save-as there asks first.
+pub fn exists_besides(path: &Path, own: Option<&Path>) -> bool {
+    if std::fs::symlink_metadata(path).is_err() {
+        return false;
+    }
+    let canonical = |p: &Path| std::fs::canonicalize(p).ok();
+    match (canonical(path), own.and_then(canonical)) {
+        (Some(a), Some(b)) => a != b,
+        _ => true,
+    }
+}
+
 /// The session files (`*.toml`, not hidden) of `dir`, sorted.
 pub fn list_sessions(dir: &Path) -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -146,6 +159,25 @@ mod tests {
             design_name: "my design".into(),
             grind: None,
         }
+    }
+
+    #[test]
+    fn a_save_as_asks_only_for_another_existing_file() {
+        let dir = std::env::temp_dir().join(format!("fb-tui-exists-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let (own, other) = (dir.join("own.toml"), dir.join("other.toml"));
+        std::fs::write(&own, "x").unwrap();
+        assert!(!exists_besides(&other, Some(&own)), "a new file");
+        std::fs::write(&other, "y").unwrap();
+        assert!(exists_besides(&other, Some(&own)));
+        assert!(
+            exists_besides(&other, None),
+            "the embedded default has no file"
+        );
+        // The own file under another spelling of its path is still the own file.
+        assert!(!exists_besides(&dir.join(".").join("own.toml"), Some(&own)));
+        let _ = std::fs::remove_dir_all(&dir);
     }
 
     #[test]

@@ -201,7 +201,15 @@ impl Loop {
                 path,
                 session,
                 expect,
-            } => return Some(self.save(path, *session, expect)),
+                confirm,
+            } => {
+                if let Some(text) = confirm {
+                    if files::exists_besides(&path, self.app.path.as_deref()) {
+                        return Some(Action::SaveTargetExists { path, text });
+                    }
+                }
+                return Some(self.save(path, *session, expect));
+            }
             Effect::Reload(p) => return Some(Action::Reloaded(files::load(&p))),
             Effect::FindRecovery => return self.find_recovery(),
             Effect::DeleteRecoveryFile(p) => self.recovery.delete_other(&p),

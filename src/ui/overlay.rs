@@ -137,6 +137,13 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
         | Prompt::Locked { .. }
         | Prompt::ExternalConflict { .. }
         | Prompt::SaveConflict { .. }) => super::dialogs::lines(p, app),
+        Prompt::ConfirmOverwrite { path, .. } => (
+            "Overwrite?".into(),
+            vec![Line::from(format!(
+                "{} exists: overwrite? y/n (n or any other key: back to the name)",
+                path.display()
+            ))],
+        ),
         Prompt::ConfirmQuit => (
             "Quit".into(),
             vec![Line::from(
