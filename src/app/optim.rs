@@ -148,7 +148,7 @@ impl OptimState {
         self.stored = history
             .iter()
             .enumerate()
-            .flat_map(|(k, t)| session_entries(k, t))
+            .flat_map(|(k, t)| table_entries("session", k, t))
             .collect();
         self.rebuild();
     }
@@ -215,18 +215,34 @@ impl OptimState {
         r
     }
 
-    /// Adds a history read from a file and selects it.
-    pub fn add_file(&mut self, path: PathBuf, history: History) {
-        let e = HistoryEntry {
-            source: path.display().to_string(),
-            history: Ok(history),
-            sweep: None,
+    /// Adds the histories read from the file `path` (replacing those opened from it before)
+    /// and selects the first: one bare history, or the `[[history]]` tables of a session file.
+    pub fn add_file(&mut self, path: PathBuf, found: FileHistories) {
+        let name = path.display().to_string();
+        let new: Vec<HistoryEntry> = match found {
+            FileHistories::Bare(h) => vec![HistoryEntry {
+                source: name.clone(),
+                history: Ok(h),
+                sweep: None,
+            }],
+            FileHistories::Tables(tables) => tables
+                .iter()
+                .enumerate()
+                .flat_map(|(k, t)| table_entries(&name, k, t))
+                .collect(),
         };
-        self.files.retain(|f| f.source != e.source);
-        self.files.push(e.clone());
-        self.entries.retain(|f| f.source != e.source);
-        self.entries.push(e);
-        self.selected = self.entries.len() - 1;
+        let of_file = |e: &HistoryEntry| {
+            e.source == name
+                || e.source
+                    .strip_prefix(name.as_str())
+                    .is_some_and(|r| r.starts_with(" #"))
+        };
+        self.files.retain(|f| !of_file(f));
+        self.entries.retain(|f| !of_file(f));
+        let first = self.entries.len();
+        self.files.extend(new.iter().cloned());
+        self.entries.extend(new);
+        self.selected = first.min(self.entries.len().saturating_sub(1));
         self.iteration = self.last_iteration();
     }
 
@@ -269,14 +285,52 @@ impl OptimState {
 /// Source label of the running start's entry.
 pub const LIVE: &str = "running:";
 
-/// The view's entries of the session's history table `k`: one per start of an optimisation
-/// entry (`problems::HistoryEntry`, written by `frogbench optimise` and the workbench),
-/// or the table itself read as a bare `History`.
-fn session_entries(k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
+/// The histories of a history file: one bare history, or the `[[history]]` tables of a
+/// session file.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FileHistories {
+    /// A history file (`History` as TOML).
+    Bare(History),
+    /// The `[[history]]` tables of a session file (at least one).
+    Tables(Vec<toml::Table>),
+}
+
+/// The histories in the text of the file `path`, or why there are none (a message naming the
+/// file): a session file's `[[history]]` tables, else the file read as one history; a file
+/// with neither (a session without `[[history]]`, a history without iterations) has no
+/// optimisation history.
+pub fn file_histories(path: &std::path::Path, text: &str) -> Result<FileHistories, String> {
+    let bad = |why: String| format!("cannot read history {}: {why}", path.display());
+    let table: toml::Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| bad(e.to_string()))?;
+    let none = || format!("{} has no optimisation history", path.display());
+    if let Some(v) = table.get("history") {
+        let tables: Vec<toml::Table> = v
+            .as_array()
+            .map(|a| a.iter().filter_map(|t| t.as_table().cloned()).collect())
+            .ok_or_else(|| bad("`history` is not an array of tables ([[history]])".into()))?;
+        return if tables.is_empty() {
+            Err(none())
+        } else {
+            Ok(FileHistories::Tables(tables))
+        };
+    }
+    let h = History::from_toml(text).map_err(|e| bad(e.to_string()))?;
+    if h.iterations.is_empty() {
+        return Err(none());
+    }
+    Ok(FileHistories::Bare(h))
+}
+
+/// The view's entries of the history table `k` of `label` (the session, or a session file's
+/// path): one per start of an optimisation entry (`problems::HistoryEntry`, written by
+/// `frogbench optimise` and the workbench), or the table itself read as a bare `History`.
+fn table_entries(label: &str, k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
     if let Ok(e) = frogbench_study::problems::HistoryEntry::from_table(t) {
         if let Some(sweep) = e.sweep {
             return vec![HistoryEntry {
-                source: format!("session #{} weight sweep", k + 1),
+                source: format!("{label} #{} weight sweep", k + 1),
                 history: Ok(sweep.as_history(&e.method, &e.problem)),
                 sweep: Some(sweep),
             }];
@@ -288,7 +342,7 @@ fn session_entries(k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
             .enumerate()
             .map(|(r, h)| HistoryEntry {
                 source: format!(
-                    "session #{} start {}/{n}{}",
+                    "{label} #{} start {}/{n}{}",
                     k + 1,
                     r + 1,
                     if r == e.best_run { " (best)" } else { "" }
@@ -299,7 +353,7 @@ fn session_entries(k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
             .collect();
     }
     vec![HistoryEntry {
-        source: format!("session #{}", k + 1),
+        source: format!("{label} #{}", k + 1),
         history: t.clone().try_into::<History>().map_err(|e| e.to_string()),
         sweep: None,
     }]

@@ -350,7 +350,8 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     // Variables that are not design fields (a pad of Paper B) are not guessed.
     let mut h = optim::synthetic_history();
     h.variables[0].name = "pad_5".into();
-    a.optim.add_file(PathBuf::from("h.toml"), h);
+    a.optim
+        .add_file(PathBuf::from("h.toml"), optim::FileHistories::Bare(h));
     key(&mut a, Key::ch('3'));
     let fx = key(&mut a, Key::ch('a'));
     assert!(fx.is_empty());
@@ -458,4 +459,84 @@ fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
     assert_eq!(a.session.track.fe_wheel_input, FeWheelInput::Case);
     let shown = a.fe.panel.as_ref().unwrap().wheel_input(&a.session);
     assert!(shown.starts_with("the FE case's trajectory"), "{shown}");
+}
+
+/// The text of a session file holding one optimisation entry of two starts (the second best).
+fn session_file_with_histories() -> String {
+    let h = optim::synthetic_history();
+    let entry = frogbench_study::problems::HistoryEntry {
+        kind: "optimise".into(),
+        problem: h.problem.clone(),
+        method: h.method.clone(),
+        seed: 1,
+        starts: 2,
+        best_run: 1,
+        best_objective: 0.93,
+        feasible: true,
+        best_x: vec![10.0, 2.5, 0.4],
+        runs: vec![h.clone(), h],
+        sweep: None,
+    };
+    let mut s = Session::default_session();
+    s.history.push(entry.to_table().unwrap());
+    s.to_toml().unwrap()
+}
+
+#[test]
+fn o_opens_the_histories_of_a_session_file() {
+    let mut a = app();
+    key(&mut a, Key::ch('3'));
+    for _ in 0..2 {
+        update(
+            &mut a,
+            Action::HistoryRead {
+                path: "sessions/opt.toml".into(),
+                result: Ok(session_file_with_histories()),
+            },
+        );
+    }
+    // Opened twice: its entries once, the first selected.
+    let sources: Vec<&str> = a.optim.entries.iter().map(|e| e.source.as_str()).collect();
+    assert_eq!(
+        sources,
+        [
+            "sessions/opt.toml #1 start 1/2",
+            "sessions/opt.toml #1 start 2/2 (best)"
+        ]
+    );
+    assert_eq!(a.optim.selected, 0);
+    assert_eq!(a.optim.history().unwrap().iterations.len(), 3);
+    assert_eq!(
+        a.message.clone().unwrap(),
+        (
+            Level::Info,
+            "opened 1 history table of sessions/opt.toml".into()
+        )
+    );
+}
+
+#[test]
+fn o_on_a_session_file_without_histories_says_so() {
+    let mut a = app();
+    key(&mut a, Key::ch('3'));
+    for text in [
+        Session::default_session().to_toml().unwrap(),
+        frogbench_optim::History::default().to_toml().unwrap(),
+    ] {
+        update(
+            &mut a,
+            Action::HistoryRead {
+                path: "sessions/plain.toml".into(),
+                result: Ok(text),
+            },
+        );
+        assert!(a.optim.entries.is_empty());
+        assert_eq!(
+            a.message.clone().unwrap(),
+            (
+                Level::Error,
+                "sessions/plain.toml has no optimisation history".into()
+            )
+        );
+    }
 }

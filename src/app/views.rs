@@ -177,17 +177,21 @@ pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::HistoryRead { path, result } => {
-            match result
-                .and_then(|t| frogbench_optim::History::from_toml(&t).map_err(|e| e.to_string()))
-            {
-                Ok(h) => {
-                    app.say(Level::Info, format!("opened history {}", path.display()));
-                    app.optim.add_file(path, h);
+            use super::optim::{file_histories, FileHistories};
+            let read = result
+                .map_err(|why| format!("cannot read history {}: {why}", path.display()))
+                .and_then(|t| file_histories(&path, &t));
+            match read {
+                Ok(found) => {
+                    let what = match &found {
+                        FileHistories::Bare(_) => "history".to_string(),
+                        FileHistories::Tables(t) if t.len() == 1 => "1 history table".into(),
+                        FileHistories::Tables(t) => format!("{} history tables", t.len()),
+                    };
+                    app.say(Level::Info, format!("opened {what} of {}", path.display()));
+                    app.optim.add_file(path, found);
                 }
-                Err(why) => app.say(
-                    Level::Error,
-                    format!("cannot read history {}: {why}", path.display()),
-                ),
+                Err(why) => app.say(Level::Error, why),
             }
             vec![]
         }

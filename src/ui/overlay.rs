@@ -95,7 +95,7 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
             vec![input(text, target.unit())],
         ),
         Prompt::HistoryFile { text } => (
-            "Open an optimisation history (TOML file path)".into(),
+            "Open optimisation histories (path of a session or history file)".into(),
             vec![input(text, "")],
         ),
         Prompt::Sections { text } => (
