@@ -38,14 +38,19 @@ pub fn draw_optimisation(frame: &mut Frame, area: Rect, app: &App, theme: &Theme
         );
         return;
     }
-    let list_h = (o.entries.len() as u16 + 3).min(area.height / 3).max(4);
+    let rows = history_rows(app, theme, area.width);
+    // Borders and header, then the rows by their heights (a wrapped row is two lines), up to
+    // a third of the view; always room for the selected row.
+    let all: u16 = rows.iter().map(|r| r.1).sum();
+    let selected_h = rows.get(o.selected).map_or(1, |r| r.1);
+    let list_h = (all + 3).min(area.height / 3).max(selected_h + 3).max(4);
     let [list, mid, detail] = Layout::vertical([
         Constraint::Length(list_h),
         Constraint::Min(0),
         Constraint::Length(4),
     ])
     .areas(area);
-    histories(frame, list, app, theme);
+    histories(frame, list, app, rows, theme);
     let Some(h) = o.history() else {
         let why = o
             .entries
@@ -111,27 +116,21 @@ fn run_status(app: &App, theme: &Theme, width: u16) -> Paragraph<'static> {
     }
 }
 
-fn histories(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
-    // Narrow (80 columns): short headers, so that the source ("session #1 start 2") fits.
-    let narrow = area.width < 100;
-    let (it, ev) = if narrow {
-        ("iters", "evals")
-    } else {
-        ("iterations", "evaluations")
-    };
-    let header = Row::new(vec!["method", "problem", it, ev, "termination", "from"])
-        .style(theme.style(Role::Dim));
-    let rows: Vec<Row> = app
-        .optim
+/// The rows of the histories table at the view's width `width`, each with its height in
+/// lines (the problem and the source wrap, not cut, when narrow).
+fn history_rows(app: &App, theme: &Theme, width: u16) -> Vec<(Row<'static>, u16)> {
+    let narrow = width < 100;
+    app.optim
         .entries
         .iter()
         .map(|e| match &e.history {
             Ok(h) => {
                 // Wrapped, not cut, when narrow: "semi-ellipse sweep", "session #1 start 1/1".
-                let from_w = usize::from(area.width).saturating_sub(if narrow { 55 } else { 71 });
+                let from_w = usize::from(width).saturating_sub(if narrow { 55 } else { 71 });
                 let (problem, a) = super::fit::wrapped(&h.problem, 16);
                 let (from, b) = super::fit::wrapped(&e.source, from_w.max(8));
-                Row::new(vec![
+                let lines = a.max(b);
+                let row = Row::new(vec![
                     Cell::from(h.method.clone()),
                     Cell::from(problem),
                     Cell::from(h.iterations.len().to_string()),
@@ -145,18 +144,41 @@ fn histories(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
                     }),
                     Cell::from(from),
                 ])
-                .height(a.max(b))
+                .height(lines);
+                (row, lines)
             }
-            Err(_) => Row::new(vec![
-                Cell::from("UNREADABLE").style(theme.style(Role::Bad)),
-                Cell::from(""),
-                Cell::from(""),
-                Cell::from(""),
-                Cell::from(""),
-                Cell::from(e.source.clone()),
-            ]),
+            Err(_) => (
+                Row::new(vec![
+                    Cell::from("UNREADABLE").style(theme.style(Role::Bad)),
+                    Cell::from(""),
+                    Cell::from(""),
+                    Cell::from(""),
+                    Cell::from(""),
+                    Cell::from(e.source.clone()),
+                ]),
+                1,
+            ),
         })
-        .collect();
+        .collect()
+}
+
+fn histories(
+    frame: &mut Frame,
+    area: Rect,
+    app: &App,
+    rows: Vec<(Row<'static>, u16)>,
+    theme: &Theme,
+) {
+    // Narrow (80 columns): short headers, so that the source ("session #1 start 2") fits.
+    let narrow = area.width < 100;
+    let (it, ev) = if narrow {
+        ("iters", "evals")
+    } else {
+        ("iterations", "evaluations")
+    };
+    let header = Row::new(vec!["method", "problem", it, ev, "termination", "from"])
+        .style(theme.style(Role::Dim));
+    let rows = rows.into_iter().map(|r| r.0);
     let table = Table::new(
         rows,
         [

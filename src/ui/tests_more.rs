@@ -145,3 +145,34 @@ fn the_inspector_marks_its_cursor_and_shows_the_numbers_80x24_and_120x40() {
     insta::assert_snapshot!("inspect_table_80x24", s);
     insta::assert_snapshot!("inspect_table_120x40", snap(&app, 120, 40));
 }
+
+#[test]
+fn one_optimisation_entry_shows_its_wrapped_history_row_at_80x24() {
+    // `frogbench optimise --save` stores one entry of one start: its source
+    // ("session #1 start 1/1 (best)") wraps into two lines at 80 columns.
+    let h = crate::app::optim::synthetic_history();
+    let entry = frogbench_study::problems::HistoryEntry {
+        kind: "optimise".into(),
+        problem: h.problem.clone(),
+        method: h.method.clone(),
+        seed: 1,
+        starts: 1,
+        best_run: 0,
+        best_objective: 0.93,
+        feasible: true,
+        best_x: vec![10.0, 2.5, 0.4],
+        runs: vec![h],
+        sweep: None,
+    };
+    let mut s = frogbench_study::session::Session::default_session();
+    s.history.push(entry.to_table().unwrap());
+    let mut app = App::new(s, None, std::path::PathBuf::from("sessions"));
+    press(&mut app, Key::ch('3'));
+    let s = snap(&app, 80, 24);
+    assert!(
+        s.contains(">mam     nose_bspline     3     21     converged      session #1 start 1/1"),
+        "{s}"
+    );
+    assert!(s.contains("(best)"), "{s}");
+    insta::assert_snapshot!("optimisation_one_entry_80x24", s);
+}
