@@ -222,7 +222,7 @@ impl OptimState {
         let new: Vec<HistoryEntry> = match found {
             FileHistories::Bare(h) => vec![HistoryEntry {
                 source: name.clone(),
-                history: Ok(h),
+                history: Ok(*h),
                 sweep: None,
             }],
             FileHistories::Tables(tables) => tables
@@ -290,7 +290,7 @@ pub const LIVE: &str = "running:";
 #[derive(Debug, Clone, PartialEq)]
 pub enum FileHistories {
     /// A history file (`History` as TOML).
-    Bare(History),
+    Bare(Box<History>),
     /// The `[[history]]` tables of a session file (at least one).
     Tables(Vec<toml::Table>),
 }
@@ -320,7 +320,7 @@ pub fn file_histories(path: &std::path::Path, text: &str) -> Result<FileHistorie
     if h.iterations.is_empty() {
         return Err(none());
     }
-    Ok(FileHistories::Bare(h))
+    Ok(FileHistories::Bare(Box::new(h)))
 }
 
 /// The view's entries of the history table `k` of `label` (the session, or a session file's

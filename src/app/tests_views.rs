@@ -350,8 +350,10 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     // Variables that are not design fields (a pad of Paper B) are not guessed.
     let mut h = optim::synthetic_history();
     h.variables[0].name = "pad_5".into();
-    a.optim
-        .add_file(PathBuf::from("h.toml"), optim::FileHistories::Bare(h));
+    a.optim.add_file(
+        PathBuf::from("h.toml"),
+        optim::FileHistories::Bare(Box::new(h)),
+    );
     key(&mut a, Key::ch('3'));
     let fx = key(&mut a, Key::ch('a'));
     assert!(fx.is_empty());
