@@ -95,7 +95,7 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
             vec![input(text, target.unit())],
         ),
         Prompt::HistoryFile { text } => (
-            "Open an optimisation history (TOML file path)".into(),
+            "Open optimisation histories (path of a session or history file)".into(),
             vec![input(text, "")],
         ),
         Prompt::Sections { text } => (
@@ -137,6 +137,13 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
         | Prompt::Locked { .. }
         | Prompt::ExternalConflict { .. }
         | Prompt::SaveConflict { .. }) => super::dialogs::lines(p, app),
+        Prompt::ConfirmOverwrite { path, .. } => (
+            "Overwrite?".into(),
+            vec![Line::from(format!(
+                "{} exists: overwrite? y/n (n or any other key: back to the name)",
+                path.display()
+            ))],
+        ),
         Prompt::ConfirmQuit => (
             "Quit".into(),
             vec![Line::from(
