@@ -4,7 +4,7 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
 use frogbench_models::csvfile::{self, Row};
-use frogbench_models::track::fe::case::PADS;
+use frogbench_models::track::fe::case::{check_track_value, PADS};
 use frogbench_models::track::fe::outputs::FeSeries;
 use frogbench_models::track::fe::{
     receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
@@ -202,12 +202,9 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
         value: (x, k, usp),
     } in &rows
     {
-        if !(k.is_finite() && k > 0.0) {
-            return Err(bad(
-                line,
-                &format!("pad_stiffness_mn_per_m must be a positive number, got {k}"),
-            ));
-        }
+        // The FE case file's physical ranges (pads 0.1-1e5 MN/m, USP moduli 0-1e5 MN/m3).
+        check_track_value("pad_stiffness_mn_per_m", k, false)
+            .map_err(|e| bad(line, &e.to_string()))?;
         let j = (0..model.supports.len())
             .min_by(|&a, &b| {
                 let d = |j: usize| (model.supports[j].x - x).abs();
@@ -217,12 +214,8 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
             .ok_or_else(|| bad(line, &format!("no sleeper within 50 mm of x = {x} m")))?;
         model.set_pad_stiffness(j, k * 1e6);
         if let Some(u) = usp {
-            if !(u.is_finite() && u > 0.0) {
-                return Err(bad(
-                    line,
-                    &format!("usp_modulus_mn_per_m3 must be a positive number, got {u}"),
-                ));
-            }
+            check_track_value("usp_modulus_mn_per_m3", u, false)
+                .map_err(|e| bad(line, &e.to_string()))?;
             model.set_usp_modulus(j, Some(u * 1e6));
         }
     }

@@ -78,6 +78,12 @@ pub fn non_negative(key: &str, value: f64) -> Result<(), RangeError> {
     check(key, value, value >= 0.0, "a number >= 0")
 }
 
+/// `Err` unless `value` is finite, > 0 and <= `hi`.
+pub fn positive_at_most(key: &str, value: f64, hi: f64) -> Result<(), RangeError> {
+    let ok = value > 0.0 && value <= hi;
+    check(key, value, ok, format!("a number in (0, {}]", show(hi)))
+}
+
 /// `Err` unless `value` is finite and in `lo..=hi`.
 pub fn in_range(key: &str, value: f64, lo: f64, hi: f64) -> Result<(), RangeError> {
     let ok = value >= lo && value <= hi;
@@ -125,6 +131,11 @@ mod tests {
             finite("f", f64::INFINITY).unwrap_err().why(),
             "expected a finite number, found inf"
         );
+        assert!(positive_at_most("w", 1.0, 1.0).is_ok());
+        let e = positive_at_most("w", 0.0, 1.0).unwrap_err();
+        assert_eq!(e.why(), "expected a number in (0, 1], found 0");
+        assert!(positive_at_most("w", f64::NAN, 1.0).is_err());
+        assert!(positive_at_most("w", 1e300, 1.0).is_err());
         assert_eq!(show(-1.2345678e-20), "-1.23457e-20");
         assert_eq!(show(0.1 + 0.2), "0.3");
         assert_eq!(show(1234.56789012), "1234.57");

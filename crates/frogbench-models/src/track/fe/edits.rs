@@ -5,6 +5,7 @@
 //! Crossing sleepers are numbered from 1 at the start of the case's crossing panel
 //! (`[track.crossing]`, Paper B Figure B-5: 11 sleepers in the 1:9 reference case).
 
+use super::case::check_track_value;
 use super::model::{Kelvin, TrackModel};
 use super::FeError;
 use serde::{Deserialize, Serialize};
@@ -83,21 +84,13 @@ pub fn apply_sleeper_edits(model: &mut TrackModel, edits: &[SleeperEdit]) -> Res
             }
         };
         if let Some(kp) = e.pad_stiffness_mn_per_m {
-            if !(kp.is_finite() && kp > 0.0) {
-                return Err(FeError::invalid(
-                    field("pad_stiffness_mn_per_m"),
-                    format!("expected a positive stiffness, found {kp}"),
-                ));
-            }
+            // The case file's physical range of pads (0.1-1e5 MN/m).
+            check_track_value(&field("pad_stiffness_mn_per_m"), kp, false)?;
             model.set_pad_stiffness(i, kp * 1e6);
         }
         if let Some(u) = e.usp_modulus_mn_per_m3 {
-            if !(u.is_finite() && u >= 0.0) {
-                return Err(FeError::invalid(
-                    field("usp_modulus_mn_per_m3"),
-                    format!("expected a modulus >= 0 (0 removes the USP), found {u}"),
-                ));
-            }
+            // The case file's range of USP moduli (0-1e5 MN/m3; 0 removes the USP).
+            check_track_value(&field("usp_modulus_mn_per_m3"), u, true)?;
             model.set_usp_modulus(i, (u > 0.0).then_some(u * 1e6));
         }
     }
@@ -158,6 +151,19 @@ mod tests {
         assert!(e.to_string().contains("1..=11"), "{e}");
         let e = apply_sleeper_edits(&mut m, &[edit(1, Some(-1.0), None)]).unwrap_err();
         assert!(e.to_string().contains("pad_stiffness_mn_per_m"), "{e}");
+        // Pads and USPs outside the case file's physical ranges.
+        for (pad, usp) in [
+            (Some(1e11), None),
+            (Some(1e-300), None),
+            (None, Some(1e300)),
+        ] {
+            let e = apply_sleeper_edits(&mut m, &[edit(1, pad, usp)]).unwrap_err();
+            let e = e.to_string();
+            assert!(
+                e.contains("expected 0.1..=100000") || e.contains("expected 0..=100000"),
+                "{e}"
+            );
+        }
         let e = apply_sleeper_edits(&mut m, &[edit(0, None, None)]).unwrap_err();
         assert!(e.to_string().contains("sleeper"), "{e}");
     }

@@ -72,3 +72,41 @@ fn settings_messages_print_numbers_short() {
     );
     assert!(e.len() < 200, "{e}");
 }
+
+#[test]
+fn objective_weights_and_limits_out_of_range_are_refused_at_their_line() {
+    let path = std::path::Path::new(crate::REPO_ROOT).join("profiles/tracks/fe_1in9_paper_b.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let line_of = |t: &str, s: &str| t.lines().position(|l| l.starts_with(s)).unwrap() + 1;
+    let refused = |from: &str, to: &str, expected: &str| {
+        let bad = text.replacen(from, to, 1);
+        assert_ne!(bad, text, "{from}");
+        let e = case::parse_case(&bad, &path).unwrap_err().to_string();
+        let line = line_of(&bad, to);
+        assert!(
+            e.contains("fe_1in9_paper_b.toml")
+                && e.contains(&format!(":{line}"))
+                && e.contains(expected),
+            "{to}: {e}"
+        );
+    };
+    for p1 in ["nan", "0.0", "-1.0", "1e300"] {
+        refused(
+            "p1 = 0.80",
+            &format!("p1 = {p1}"),
+            "`objective.p1`: expected a number in (0, 1]",
+        );
+    }
+    refused(
+        "ur_mm = 2.0",
+        "ur_mm = 1e300",
+        "`limits.ur_mm`: expected 0.01..=50, found 1e300",
+    );
+    refused(
+        "shr_kn = 300.0",
+        "shr_kn = 0.0",
+        "`limits.shr_kn`: expected 1..=10000, found 0",
+    );
+    // The reference case itself loads.
+    case::parse_case(&text, &path).unwrap();
+}

@@ -37,11 +37,31 @@ pub fn parse_mm_table(
             line: e.line,
             message: e.why,
         })?;
+    for r in &rows {
+        let (x, v) = r.value;
+        crate::check::within(&[
+            (names[0], x, -X_LIMIT_MM, X_LIMIT_MM),
+            (names[1], v, -HEIGHT_LIMIT_MM, HEIGHT_LIMIT_MM),
+        ])
+        .map_err(|e| FeError::Csv {
+            path: path.to_path_buf(),
+            line: r.line,
+            message: e.to_string(),
+        })?;
+    }
     Ok(rows
         .iter()
         .map(|r| (r.value.0 * 1e-3, r.value.1 * 1e-3))
         .unzip())
 }
+
+/// The largest |x| of a table's row, mm: the models' [`crate::check::X_LIMIT_M`].
+const X_LIMIT_MM: f64 = crate::check::X_LIMIT_M * 1e3;
+
+/// The largest |value| of a table's row, mm: a VDBWN or a wheel's height over a crossing
+/// stays within the flange height (some 30 mm; the reference tables reach 20 mm VDBWN and
+/// -2.9 mm of wheel height), so 100 mm is no crossing and would give forces of thousands of kN.
+const HEIGHT_LIMIT_MM: f64 = 100.0;
 
 #[cfg(test)]
 mod tests {
@@ -61,6 +81,18 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("line 3") && e.contains("v.csv"), "{e}");
+        // A row beyond the physical limits is refused by its file and line.
+        std::fs::write(&p, "x_mm,z_mm\n0,0\n120,1e300\n").unwrap();
+        let e = read_mm_table(&p, ["x_mm", "z_mm"]).unwrap_err().to_string();
+        assert!(
+            e.contains("v.csv")
+                && e.contains("line 3")
+                && e.contains("z_mm: expected -100..=100, found 1e300"),
+            "{e}"
+        );
+        std::fs::write(&p, "x_mm,z_mm\n0,0\n2e6,1\n").unwrap();
+        let e = read_mm_table(&p, ["x_mm", "z_mm"]).unwrap_err().to_string();
+        assert!(e.contains("line 3") && e.contains("x_mm"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

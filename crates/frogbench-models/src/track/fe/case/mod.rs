@@ -4,7 +4,7 @@
 
 use super::model::{Kelvin, TrackModel};
 use super::newmark::{Newmark, SimSettings};
-use super::outputs::Limits;
+use super::outputs::{Limits, ObjectiveWeights};
 use super::trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
 use super::vehicle::{FeVehicle, FullVehicle, OneWheel};
 use super::FeError;
@@ -12,6 +12,7 @@ pub use csv::{parse_mm_table, read_mm_table, PADS};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
 use track::build_track;
+pub use track::check as check_track_value;
 
 mod csv;
 mod spec;
@@ -99,6 +100,7 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
         (Some(r), Some(l)) => Some({
             // Speeds as a session's run.speed_kmh (1-600 km/h).
             crate::check::in_range("run.speed_km_per_h", r.speed_km_per_h, 1.0, 600.0)?;
+            check_limits(l)?;
             SimSettings {
                 speed: r.speed_km_per_h / 3.6,
                 duration: r.duration_s,
@@ -124,6 +126,9 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
             }
         }),
     };
+    if let Some(w) = &spec.objective {
+        check_weights(w)?;
+    }
     if let Some(s) = &settings {
         s.validate()?;
     }
@@ -133,6 +138,42 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
         trajectory,
         settings,
     })
+}
+
+/// The physical ranges of the response limits of `[limits]` in their keys' units. The
+/// reference case's (Paper B Table B-5 as inferred there: Ur 2.0 mm, Usl 2.0 mm, Dp 1.4 mm,
+/// Mr 70 kN m, Shr 300 kN) sit a decade inside; beyond the upper bounds a limit constrains
+/// nothing a track can do (a rail deflecting 50 mm has left its fastenings; a rail's plastic
+/// moment is some 150 kN m for 54E1, a few hundred for a nose block; its web shears off near
+/// 1 500 kN), below the lower ones no track is feasible.
+const LIMIT_RANGES: [(&str, f64, f64); 5] = [
+    ("limits.ur_mm", 0.01, 50.0),
+    ("limits.usl_mm", 0.01, 50.0),
+    ("limits.dp_mm", 0.01, 20.0),
+    ("limits.mr_knm", 0.1, 5000.0),
+    ("limits.shr_kn", 1.0, 1e4),
+];
+
+fn check_limits(l: &spec::LimitsSpec) -> Result<(), FeError> {
+    let values = [l.ur_mm, l.usl_mm, l.dp_mm, l.mr_knm, l.shr_kn];
+    for (&(key, lo, hi), v) in LIMIT_RANGES.iter().zip(values) {
+        crate::check::in_range(key, v, lo, hi)?;
+    }
+    Ok(())
+}
+
+/// The objective's weights: each in (0, 1] (Paper B eq. 5 weighs the normalised forces by
+/// 0.80, 0.15 and 0.05, summing to 1; a weight of 0 or NaN makes the objective blind to a
+/// force or NaN).
+fn check_weights(w: &ObjectiveWeights) -> Result<(), FeError> {
+    for (key, v) in [
+        ("objective.p1", w.p1),
+        ("objective.fbl", w.fbl),
+        ("objective.fsl", w.fsl),
+    ] {
+        crate::check::positive_at_most(key, v, 1.0)?;
+    }
+    Ok(())
 }
 
 /// The physical range of a Hertz constant, N/m^1.5: 9.3e10 for a 0.46 m wheel on a 0.3 m

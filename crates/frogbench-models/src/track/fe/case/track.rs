@@ -41,7 +41,7 @@ pub(super) const MAX_CROSSING_SLEEPERS: usize = 1000;
 /// `v` when it lies in the physical range of its data name ([`TRACK_RANGES`]; the name of
 /// `field` without the tables and index), else an error naming `field`. Names without a
 /// range (under-sleeper pad damping) must be finite and positive, or >= 0 with `allow_zero`.
-pub(super) fn check(field: &str, v: f64, allow_zero: bool) -> Result<f64, FeError> {
+pub fn check(field: &str, v: f64, allow_zero: bool) -> Result<f64, FeError> {
     let name = field.rsplit('.').next().unwrap_or(field);
     let name = name.split('[').next().unwrap_or(name);
     let range = TRACK_RANGES.iter().find(|(n, _, _)| *n == name);
