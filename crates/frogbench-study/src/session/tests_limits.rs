@@ -147,3 +147,58 @@ fn zones_are_bounded() {
         "1e300",
     );
 }
+
+/// The default session with one irregularity entry appended.
+fn irregularity(body: &str) -> Result<Session, SessionError> {
+    let text = format!("{DEFAULT_TOML}\n[[run.irregularities]]\n{body}\n");
+    Session::parse(&text, "s.toml")
+}
+
+#[test]
+fn irregularities_are_bounded_and_on_the_passage() {
+    let ok = "kind = \"dip\"\nrail = \"both\"\ndirection = \"vertical\"\nstart_m = 1.0\n\
+              end_m = 2.0\namplitude_mm = -2.0";
+    irregularity(ok).unwrap();
+    let e = irregularity(&ok.replace("-2.0", "1e300"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("run.irregularities[0].amplitude_mm: expected -50..=50, found 1e300"),
+        "{e}"
+    );
+    let e = irregularity(&ok.replace("end_m = 2.0", "end_m = 0.5"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("run.irregularities[0].end_m") && e.contains("found 1 .. 0.5 m"),
+        "{e}"
+    );
+    let e = irregularity(&ok.replace(
+        "start_m = 1.0\nend_m = 2.0",
+        "start_m = 500.0\nend_m = 600.0",
+    ))
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("on the passage"), "{e}");
+    let sine = "kind = \"sine\"\nrail = \"both\"\ndirection = \"vertical\"\nstart_m = 1.0\n\
+                end_m = 2.0\namplitude_mm = 1.0\nwavelength_m = 0.0";
+    let e = irregularity(sine).unwrap_err().to_string();
+    assert!(
+        e.contains("run.irregularities[0].wavelength_m: expected 0.01..=1000"),
+        "{e}"
+    );
+}
+
+#[test]
+fn a_step_longer_than_the_output_period_is_refused_not_ignored() {
+    let default = DEFAULT_TOML
+        .lines()
+        .find(|l| l.starts_with("fine_step_us"))
+        .unwrap();
+    refused(
+        default,
+        "fine_step_us = 1e300",
+        "run.numerics.fine_step_us",
+        "found 1e300",
+    );
+}

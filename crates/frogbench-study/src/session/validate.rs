@@ -29,6 +29,15 @@ pub const PHYSICAL_RANGES: [(&str, f64, f64); 14] = [
     ("run.friction", 0.0, 1.0),
 ];
 
+/// The largest |amplitude| of a user irregularity, mm: EN 13848-5's immediate-action limits of
+/// the longitudinal level and alignment (D1, 3-25 m) are some 20-35 mm; beyond 50 mm a wheel
+/// leaves the rail rather than running over a track fault.
+pub const IRREGULARITY_AMPLITUDE_MM: f64 = 50.0;
+
+/// The range of a sine irregularity's wavelength, m: EN 13848-1's wavelength bands reach from
+/// D1 (3-25 m) to D3 (70-200 m); 0.01 m covers corrugation, 1000 m is the longest passage.
+pub const IRREGULARITY_WAVELENGTH_M: (f64, f64) = (0.01, 1000.0);
+
 /// The physical range `(lowest, highest)` of session key `key`, if it has one
 /// ([`PHYSICAL_RANGES`]).
 pub fn physical_range(key: &str) -> Option<(f64, f64)> {
@@ -90,6 +99,7 @@ impl Session {
             ));
         }
         self.validate_simulation(origin)?;
+        self.validate_irregularities(origin)?;
         self.validate_measured(origin)?;
         self.crossing
             .resolve()
@@ -124,6 +134,49 @@ impl Session {
                 (key, value, lo, hi)
             })
             .collect()
+    }
+
+    /// Checks the user's irregularities (`[[run.irregularities]]`), naming the entry's key:
+    /// amplitudes within [`IRREGULARITY_AMPLITUDE_MM`], wavelengths within
+    /// [`IRREGULARITY_WAVELENGTH_M`], and a span `start_m < end_m` that meets the passage.
+    fn validate_irregularities(&self, origin: &str) -> Result<(), SessionError> {
+        use crate::sim::alignment::IrregularityKind;
+        let r = &self.run;
+        let bad = |key: String, why: String| SessionError::Invalid {
+            line: 0,
+            path: origin.to_string(),
+            key,
+            why,
+        };
+        for (i, irr) in r.irregularities.iter().enumerate() {
+            let key = |f: &str| format!("run.irregularities[{i}].{f}");
+            let a = IRREGULARITY_AMPLITUDE_MM;
+            check::in_range(&key("amplitude_mm"), irr.amplitude_mm, -a, a)
+                .map_err(|e| bad(e.key.clone(), e.why()))?;
+            if let Some(w) = irr.wavelength_m {
+                let (lo, hi) = IRREGULARITY_WAVELENGTH_M;
+                check::in_range(&key("wavelength_m"), w, lo, hi)
+                    .map_err(|e| bad(e.key.clone(), e.why()))?;
+            }
+            if irr.kind == IrregularityKind::Measured {
+                continue;
+            }
+            let (s, e) = (irr.start_m, irr.end_m);
+            if !(s.is_finite() && e.is_finite() && s < e && e > r.x_start_m && s < r.x_end_m) {
+                return Err(bad(
+                    key("end_m"),
+                    format!(
+                        "expected start_m < end_m on the passage (run.x_start_m {} m .. \
+                         run.x_end_m {} m), found {} .. {} m",
+                        check::show(r.x_start_m),
+                        check::show(r.x_end_m),
+                        check::show(s),
+                        check::show(e)
+                    ),
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Checks the measured crossing's slice-set options, naming the key.
@@ -260,7 +313,10 @@ impl Session {
             ("run.numerics.far_step_us", n.far_step_us),
         ] {
             let k = period_us / h;
-            if !(h.is_finite() && h > 0.0 && (k - k.round()).abs() < 1e-6 && k.round() <= 1e4) {
+            // A step longer than the output period divides it into no step at all (k rounds
+            // to 0) and would be ignored by the passage: at least one step per period.
+            let whole = (k - k.round()).abs() < 1e-6 && (1.0..=1e4).contains(&k.round());
+            if !(h.is_finite() && h > 0.0 && whole) {
                 return Err(bad(
                     key,
                     format!(
