@@ -202,3 +202,17 @@ fn a_step_longer_than_the_output_period_is_refused_not_ignored() {
         "found 1e300",
     );
 }
+
+#[test]
+fn a_passage_must_cross_the_impact_zone() {
+    refused(
+        "x_start_m = -15.0",
+        "x_start_m = 15.0",
+        "run.x_start_m",
+        "run.x_end_m (15 .. 30 m) must cross the impact zone run.impact_zone_mm (250 .. 650 mm",
+    );
+    let e = Session::parse(&with("x_end_m = 30.0", "x_end_m = 0.3"), "s.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("must cross the impact zone"), "{e}");
+}

@@ -295,6 +295,21 @@ impl Session {
                 ),
             ));
         }
+        // The passage must cross the impact zone, the part of the crossing its results are
+        // taken from: a passage starting beyond it reports a force of 0 kN at NaN mm.
+        if !(r.x_start_m * 1e3 < z[0] && r.x_end_m * 1e3 > z[1]) {
+            return Err(bad(
+                "run.x_start_m",
+                format!(
+                    "the passage run.x_start_m .. run.x_end_m ({} .. {} m) must cross the \
+                     impact zone run.impact_zone_mm ({} .. {} mm from TP)",
+                    check::show(r.x_start_m),
+                    check::show(r.x_end_m),
+                    check::show(z[0]),
+                    check::show(z[1])
+                ),
+            ));
+        }
         let n = &r.numerics;
         let f = n.fine_zone_m;
         if !(f[0] >= -X_LIMIT_M && f[1] <= X_LIMIT_M && f[1] > f[0]) {
