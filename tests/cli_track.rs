@@ -96,7 +96,7 @@ fn bad_track_inputs() {
     let ps = p.to_str().unwrap();
     bad_input(
         &["track", "simulate", "--pads", ps],
-        &[format!("{ps}:2:").as_str(), "positive"],
+        &[format!("{ps}:2:").as_str(), "0.1..=100000", "-65"],
     );
     std::fs::write(&p, "x_m,pad_stiffness_mn_per_m\n17.0,65\n").unwrap();
     bad_input(

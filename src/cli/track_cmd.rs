@@ -214,6 +214,9 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
             .ok_or_else(|| bad(line, &format!("no sleeper within 50 mm of x = {x} m")))?;
         model.set_pad_stiffness(j, k * 1e6);
         if let Some(u) = usp {
+            // A USP given in a pads file is one: zero (no USP) is an empty cell there.
+            frogbench_models::check::positive("usp_modulus_mn_per_m3", u)
+                .map_err(|e| bad(line, &e.to_string()))?;
             check_track_value("usp_modulus_mn_per_m3", u, false)
                 .map_err(|e| bad(line, &e.to_string()))?;
             model.set_usp_modulus(j, Some(u * 1e6));
