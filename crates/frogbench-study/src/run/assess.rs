@@ -120,7 +120,7 @@ impl ReferenceCache {
         if let Some((_, i)) = self.entries.iter().find(|(k, _)| *k == key) {
             return Ok(i.clone());
         }
-        let resolved = super::resolved::resolve(&r, base)?;
+        let resolved = super::resolved::resolve_keyed(&r, base, key)?;
         let p = resolved.prepare()?.run()?;
         let (i, _) = evaluate(&p, &resolved.damage);
         self.runs += 1;

@@ -221,7 +221,11 @@ struct Keyed<'a> {
 
 /// Resolves session `s` (relative files from `base`): reads every file it names once.
 pub fn resolve(s: &Session, base: &Path) -> Result<Resolved, SimError> {
-    let key = input_key(s, base);
+    resolve_keyed(s, base, input_key(s, base))
+}
+
+/// As [`resolve`] with the key already computed (by [`input_key`] on the same session).
+pub(crate) fn resolve_keyed(s: &Session, base: &Path, key: InputKey) -> Result<Resolved, SimError> {
     let crossing = simulated_crossing(s, base).map_err(sim_input)?;
     resolve_with(s, base, key, crossing)
 }
