@@ -240,7 +240,7 @@ pub enum Effect {
     /// Read the FE case file of this session (answered by [`Action::FeCaseRead`]).
     ReadFeCase {
         /// The session (its `track.fe_case`).
-        session: Box<Session>,
+        session: Arc<Session>,
         /// Folder a relative `track.fe_case` starts from.
         base: PathBuf,
     },
@@ -248,7 +248,7 @@ pub enum Effect {
     /// [`Action::GrindFromRead`]).
     ReadGrindFrom {
         /// The session (its `profiles.grind_from` or `profiles.measured_crossing`).
-        session: Box<Session>,
+        session: Arc<Session>,
         /// Folder relative slice-set paths start from.
         base: PathBuf,
     },
@@ -256,7 +256,7 @@ pub enum Effect {
     /// [`Action::MeasuredCrossingRead`]).
     ReadMeasuredCrossing {
         /// The session (its `profiles.measured_crossing`).
-        session: Box<Session>,
+        session: Arc<Session>,
         /// Folder relative slice-set paths start from.
         base: PathBuf,
     },
@@ -274,7 +274,7 @@ pub enum Effect {
         /// The file.
         path: PathBuf,
         /// What to save.
-        session: Box<Session>,
+        session: Arc<Session>,
         /// The stamp the file must still have (else [`Action::SaveConflict`]); `None`: write
         /// whatever is there.
         expect: Option<FileStamp>,

@@ -47,7 +47,7 @@ pub struct ExportDone {
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExportRequest {
     /// The session whose design is exported.
-    pub session: Session,
+    pub session: std::sync::Arc<Session>,
     /// Folder that the session's relative profile paths start from.
     pub base: PathBuf,
     /// The format (from the path's extension).

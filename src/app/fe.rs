@@ -6,6 +6,7 @@ use super::{App, Effect, RunStatus};
 use frogbench_models::track::fe::FeRunResult;
 use frogbench_study::run::fe::{unedited, FePanel, FeRequest};
 use frogbench_study::run::wheel_input::design_key;
+use frogbench_study::run::key::{key_of, InputKey};
 use frogbench_study::session::{FeWheelInput, Session, SleeperEdit};
 use std::sync::Arc;
 
@@ -86,24 +87,24 @@ pub struct FeState {
 /// The parts of a session an FE run depends on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeInputs {
-    /// `track.fe_case`.
+    /// `track.fe_case` (the file the case is read from, as the session names it).
     pub case: String,
-    /// `track.fe_sleepers`.
-    pub sleepers: Vec<SleeperEdit>,
-    /// The wheel input: `track.fe_wheel_input` and, for `"design"`, what the design
+    /// The key of `track.fe_sleepers`.
+    pub sleepers: InputKey,
+    /// The key of the wheel input: `track.fe_wheel_input` and, for `"design"`, what the design
     /// trajectory depends on (`run::wheel_input::design_key`); a change re-runs the reference.
-    pub wheel: String,
+    pub wheel: InputKey,
 }
 
 fn inputs(s: &Session) -> FeInputs {
     let wheel = match s.track.fe_wheel_input {
-        FeWheelInput::Case => String::from("case"),
-        FeWheelInput::Design => format!("design|{}", design_key(s)),
+        FeWheelInput::Case => None,
+        FeWheelInput::Design => Some(design_key(s)),
     };
     FeInputs {
         case: s.track.fe_case.clone(),
-        sleepers: s.track.fe_sleepers.clone(),
-        wheel,
+        sleepers: key_of(&s.track.fe_sleepers),
+        wheel: key_of(&wheel),
     }
 }
 
@@ -261,7 +262,7 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
     if (case_changed || force) && !now.case.is_empty() {
         app.fe.reading = true;
         out.push(Effect::ReadFeCase {
-            session: Box::new(unedited(&app.session)),
+            session: Arc::new(unedited(&app.session)),
             base: app.base.clone(),
         });
     }
@@ -274,7 +275,7 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
         out.push(Effect::RunFeReference(
             app.fe.reference_generation,
             Box::new(FeRequest {
-                session: unedited(&app.session),
+                session: Arc::new(unedited(&app.session)),
                 base: app.base.clone(),
             }),
         ));

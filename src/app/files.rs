@@ -50,9 +50,9 @@ pub(super) fn external_edit(app: &mut App, l: Loaded) -> Vec<Effect> {
             );
             vec![]
         }
-        Ok((session, _)) if session == app.session => {
+        Ok((session, _)) if session == *app.session => {
             let was_dirty = app.dirty;
-            app.pristine = Some(session);
+            app.mark_saved(&session);
             app.disk = l.stamp;
             app.dirty = false;
             if was_dirty {
@@ -95,10 +95,9 @@ pub(super) fn saved(
             app.read_only = None;
             // Keep edits made while the save was in flight; take the checksums the save
             // wrote, so that "unsaved" compares with the session as saved.
-            take_checksums(&mut app.session.profiles, &saved.profiles);
-            let same = *saved == app.session;
-            app.pristine = Some(*saved);
-            app.dirty = !same;
+            take_checksums(&mut std::sync::Arc::make_mut(&mut app.session).profiles, &saved.profiles);
+            let same = *saved == *app.session;
+            app.mark_saved(&saved);
             app.path = Some(path.clone());
             app.say(Level::Info, format!("saved {}", path.display()));
             let mut fx = vec![Effect::Watch(app.watched_files())];

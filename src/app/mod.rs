@@ -41,6 +41,7 @@ pub use views::choice_label;
 
 use frogbench_models::geometry::{check, Constraint, Crossing, CrossingDesign};
 use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
+use frogbench_study::run::key::{design_run_key, session_key, InputKey};
 use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -184,10 +185,17 @@ pub enum Level {
 /// The whole workbench state.
 #[derive(Debug, Clone)]
 pub struct App {
-    /// The session being edited.
-    pub session: Session,
-    /// The session as loaded (reference of the track and vehicle settings).
-    pub loaded: Session,
+    /// The session being edited (shared with the undo stack and the runs asked: an edit
+    /// clones it once, copy on write).
+    pub session: Arc<Session>,
+    /// The session the reference is read from: the session as loaded with its reference
+    /// design ([`reference_for`]) and without FE sleeper edits. A reset goes back to it; the
+    /// reference run simulates it ([`App::reference_run_session`]).
+    pub reference_input: Arc<Session>,
+    /// The reference design is another design than the loaded session's own (its
+    /// `run.reference_design`): the reference run simulates that design, not the session's
+    /// measured crossing.
+    pub reference_is_other: bool,
     /// The file it is saved to; `None` for the embedded default until saved.
     pub path: Option<PathBuf>,
     /// Folder of session files (open, save-as, recovery file).
@@ -196,10 +204,11 @@ pub struct App {
     pub base: PathBuf,
     /// The reference design (see [`reference_for`]).
     pub reference: CrossingDesign,
-    /// The session as it is in its file (as loaded or last saved): what "no unsaved changes"
-    /// means; `None` when unknown (restored work of another file).
-    pub pristine: Option<Session>,
-    /// Unsaved changes: the session differs from `pristine`.
+    /// The key ([`session_key`]) of the session as it is in its file (as loaded or last
+    /// saved): what "no unsaved changes" means; `None` when unknown (restored work of another
+    /// file).
+    pub saved_key: Option<InputKey>,
+    /// Unsaved changes: the session's key differs from `saved_key`.
     pub dirty: bool,
     /// The view shown.
     pub view: View,
@@ -210,9 +219,9 @@ pub struct App {
     /// The cross-section shown first when not all fit.
     pub section_focus: usize,
     /// Undo and redo stacks of session snapshots.
-    pub undo: Vec<Session>,
+    pub undo: Vec<Arc<Session>>,
     /// See `undo`.
-    pub redo: Vec<Session>,
+    pub redo: Vec<Arc<Session>>,
     /// Generation of the design on screen (increases with every change).
     pub generation: u64,
     /// Generation of the reference run asked for last.
@@ -274,9 +283,9 @@ pub struct App {
     pub grind: GrindState,
     /// The crossing the session simulates (the design, or its measured crossing).
     pub simulated: SimulatedState,
-    /// What the last design run was asked with (the session without the FE-only parts), to
-    /// re-run the design only when it changed.
-    pub design_inputs: Option<Session>,
+    /// The key of what the last design run was asked with ([`design_run_key`]: the session
+    /// without the FE-only parts), to re-run the design only when it changed.
+    pub design_key: Option<InputKey>,
 }
 
 /// The reference design of a session, drawn dashed and run beside the design: the study
@@ -295,6 +304,13 @@ impl App {
             .filter(|d| !d.as_os_str().is_empty())
             .map_or_else(|| PathBuf::from("."), |d| d.to_path_buf());
         let reference = reference_for(&session);
+        let reference_is_other = frogbench_study::run::assess::reference_of(&session)
+            .ok()
+            .flatten()
+            .is_some();
+        let mut reference_input = session.clone();
+        reference_input.crossing = reference.clone();
+        reference_input.track.fe_sleepers.clear();
         let fe = FeState::new(&session);
         let mut optim = OptimState::default();
         optim.refresh(&session.history);
@@ -308,12 +324,13 @@ impl App {
                 ..SimulatedState::default()
             },
             model: ModelKind::QuasiStatic,
-            design_inputs: None,
+            design_key: None,
             reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
             reference,
-            loaded: session.clone(),
-            pristine: Some(session.clone()),
-            session,
+            reference_input: Arc::new(reference_input),
+            reference_is_other,
+            saved_key: Some(session_key(&session)),
+            session: Arc::new(session),
             path,
             sessions_dir,
             base,
@@ -351,6 +368,29 @@ impl App {
         app.refresh_design();
         app.refresh_reference();
         app
+    }
+
+    /// Takes `saved` as the session in its file: "unsaved" compares with it from now on.
+    pub(crate) fn mark_saved(&mut self, saved: &Session) {
+        self.saved_key = Some(session_key(saved));
+        self.refresh_dirty();
+    }
+
+    /// Recomputes [`App::dirty`]: the session differs from the one in its file.
+    pub(crate) fn refresh_dirty(&mut self) {
+        self.dirty = self.saved_key != Some(session_key(&self.session));
+    }
+
+    /// Whether the design run's inputs differ from those of the last run asked.
+    pub(crate) fn design_inputs_changed(&self) -> bool {
+        self.design_key != Some(design_run_key(&self.session))
+    }
+
+    /// The session to change in place (cloned first when the undo stack or a run shares it:
+    /// copy on write). A change through it is no undo step and asks for no run: edits go
+    /// through the update's `edit`.
+    pub fn session_mut(&mut self) -> &mut Session {
+        Arc::make_mut(&mut self.session)
     }
 
     /// Display name of the session file (or "embedded default").

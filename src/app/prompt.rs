@@ -180,7 +180,7 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
         }
         Prompt::ConfirmOverwrite { path, .. } => vec![Effect::Save {
             path,
-            session: Box::new(app.session.clone()),
+            session: app.session.clone(),
             expect: None,
             confirm: None,
         }],

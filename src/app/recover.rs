@@ -100,7 +100,7 @@ pub(super) fn save_effect(
         expect: if own { app.disk.clone() } else { None },
         confirm: if own { None } else { typed },
         path,
-        session: Box::new(app.session.clone()),
+        session: app.session.clone(),
     })
 }
 
@@ -112,9 +112,9 @@ pub(super) fn reload(
     stamp: Option<FileStamp>,
     keep_recovery: bool,
 ) -> Vec<Effect> {
-    app.pristine = Some(session.clone());
+    app.mark_saved(&session);
     app.disk = stamp;
-    let before = std::mem::replace(&mut app.session, session);
+    let before = std::mem::replace(&mut app.session, std::sync::Arc::new(session));
     app.undo.push(before);
     app.redo.clear();
     app.say(
@@ -156,7 +156,7 @@ pub(super) fn choose(app: &mut App, c: char) -> Vec<Effect> {
         (Prompt::ExternalConflict { session, stamp }, 'r') => reload(app, *session, stamp, true),
         (Prompt::ExternalConflict { session, stamp }, 'k') => {
             // The file's version is now what "unsaved" compares with; saving overwrites it.
-            app.pristine = Some(*session);
+            app.mark_saved(&session);
             app.disk = stamp;
             app.say(
                 Level::Info,
@@ -166,7 +166,7 @@ pub(super) fn choose(app: &mut App, c: char) -> Vec<Effect> {
         }
         (Prompt::SaveConflict { path, .. }, 'o') => vec![Effect::Save {
             path,
-            session: Box::new(app.session.clone()),
+            session: app.session.clone(),
             expect: None,
             confirm: None,
         }],
@@ -220,15 +220,15 @@ fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
         app.model,
         app.path.clone(),
     );
-    let (pristine, disk, read_only) = (app.pristine.take(), app.disk.take(), app.read_only.take());
+    let (saved_key, disk, read_only) = (app.saved_key.take(), app.disk.take(), app.read_only.take());
     // The time and the message log carry over (the restore message shows on the status line).
     super::log::renew(app, App::new(*r.session, path, dir));
     app.view = view;
     app.model = model;
-    app.pristine = pristine;
+    app.saved_key = saved_key;
     app.disk = disk;
     app.read_only = read_only;
-    app.dirty = app.pristine.as_ref() != Some(&app.session);
+    app.refresh_dirty();
     app.say(
         Level::Info,
         format!("restored the unsaved work of {}", r.owner),

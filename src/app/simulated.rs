@@ -97,7 +97,7 @@ pub(super) fn changed(app: &mut App, force: bool) -> Vec<Effect> {
         return Vec::new();
     }
     vec![Effect::ReadMeasuredCrossing {
-        session: Box::new(app.session.clone()),
+        session: app.session.clone(),
         base: app.base.clone(),
     }]
 }

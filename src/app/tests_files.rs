@@ -22,7 +22,7 @@ fn save_without_a_file_asks_for_a_name_in_the_sessions_folder() {
         panic!("{fx:?}")
     };
     assert_eq!(path, &PathBuf::from("/tmp/fb-sessions/mine.toml"));
-    let saved = session.clone();
+    let saved = Box::new((**session).clone());
     let fx = update(
         &mut a,
         Action::Saved {
@@ -193,7 +193,7 @@ fn a_failed_save_keeps_the_changes_and_says_why() {
 #[test]
 fn a_changed_profile_file_reruns_and_profile_files_are_watched() {
     let mut a = app();
-    a.session.profiles.wheel = frogbench_study::session::ProfileRef {
+    a.session_mut().profiles.wheel = frogbench_study::session::ProfileRef {
         library: None,
         path: Some("../profiles/w.whl".into()),
         checksum: None,
@@ -414,8 +414,11 @@ fn the_first_save_of_a_grind_from_session_adds_checksums_and_clears_unsaved() {
         },
     );
     assert!(!a.dirty, "a saved session is not unsaved");
-    assert_eq!(a.session, written);
-    assert_eq!(a.pristine.as_ref(), Some(&written));
+    assert_eq!(*a.session, written);
+    assert_eq!(
+        a.saved_key,
+        Some(frogbench_study::run::key::session_key(&written))
+    );
     assert!(fx.contains(&Effect::DeleteRecovery), "{fx:?}");
     assert!(key(&mut a, Key::ch('q')).contains(&Effect::Quit));
     assert!(a.prompt.is_none());

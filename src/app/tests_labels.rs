@@ -7,7 +7,7 @@ use frogbench_models::geometry::NoseSection;
 use frogbench_study::problems::{ProblemKind, StartFrom};
 
 fn set_h_t(a: &mut App, h: f64, t: f64) {
-    if let NoseSection::BSpline { h_mm, t_mm, .. } = &mut a.session.crossing.nose {
+    if let NoseSection::BSpline { h_mm, t_mm, .. } = &mut a.session_mut().crossing.nose {
         (*h_mm, *t_mm) = (h, t);
     }
 }

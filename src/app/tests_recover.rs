@@ -103,7 +103,7 @@ fn a_held_session_is_read_only_saves_are_refused_and_a_copy_is_allowed() {
         (path, expect),
         (&PathBuf::from("/tmp/fb-sessions/y.toml"), &None)
     );
-    let saved = Box::new(a.session.clone());
+    let saved = Box::new((*a.session).clone());
     update(
         &mut a,
         Action::Saved {

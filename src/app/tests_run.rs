@@ -64,7 +64,7 @@ fn g_starts_the_chosen_problem_on_the_session_and_g_again_asks_it_to_stop() {
     let fx = key(&mut a, Key::ch('g'));
     let req = started(&fx).expect("a start effect");
     assert_eq!(req.kind, ProblemKind::Bspline);
-    assert_eq!(req.session, a.session);
+    assert_eq!(req.session, *a.session);
     assert_eq!(req.starts, ProblemKind::Bspline.default_starts());
     assert_eq!(a.view, View::Optimisation);
     let run = a.optim.running.as_ref().unwrap();
@@ -243,7 +243,9 @@ fn an_elasticity_history_applies_its_pads_to_the_fe_sleepers() {
         }],
         termination: None,
     };
-    a.session.history.push(toml::Table::try_from(&h).unwrap());
+    a.session_mut()
+        .history
+        .push(toml::Table::try_from(&h).unwrap());
     a.optim.refresh(&a.session.history);
     key(&mut a, Key::ch('3'));
     a.optim.selected = a.optim.entries.len() - 1;

@@ -184,7 +184,7 @@ fn pads_stay_positive_and_a_pad_back_at_the_case_value_is_no_edit() {
 
 fn fe_result(session: &Session) -> Arc<frogbench_models::track::fe::FeRunResult> {
     let req = FeRequest {
-        session: session.clone(),
+        session: Arc::new(session.clone()),
         base: ".".into(),
     };
     Arc::new(FeRunner::default().run(&req).unwrap())
@@ -335,6 +335,7 @@ fn histories_are_listed_and_stepped_through() {
 #[test]
 fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     let mut a = with_history();
+    let loaded = a.session.clone();
     key(&mut a, Key::ch('k')); // iteration 1: best [10, 2.5, 0.4]
     let fx = key(&mut a, Key::plain(KeyCode::Enter));
     assert_eq!(super::tests::runs(&fx).len(), 1);
@@ -346,7 +347,7 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
         _ => panic!("B-spline nose expected"),
     }
     key(&mut a, Key::ch('u'));
-    assert_eq!(a.session, a.loaded);
+    assert_eq!(a.session, loaded);
     // Variables that are not design fields (a pad of Paper B) are not guessed.
     let mut h = optim::synthetic_history();
     h.variables[0].name = "pad_5".into();

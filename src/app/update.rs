@@ -173,15 +173,14 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             let Some(f) = app.selected_field() else {
                 return vec![];
             };
-            let reference = app.reference_session();
-            match (f.get)(&reference) {
+            match (f.get)(app.reference_session()) {
                 Some(v) => edit(app, |s| (f.set)(s, v)),
                 None => vec![],
             }
         }
         Action::ResetAll => {
-            let reference = app.reference_session();
-            edit(app, |s| *s = reference)
+            let reference = app.reference_input.clone();
+            edit(app, |s| *s = (*reference).clone())
         }
         Action::EditSections => {
             let text = app.sections_mm.map(|x| format!("{x}")).join(" ");
@@ -313,7 +312,7 @@ fn go_view(app: &mut App, by: i32) -> Vec<Effect> {
 /// Applies an edit of the session as one undo step.
 pub(super) fn edit(app: &mut App, f: impl FnOnce(&mut Session)) -> Vec<Effect> {
     let before = app.session.clone();
-    f(&mut app.session);
+    f(Arc::make_mut(&mut app.session));
     if app.session == before {
         return vec![];
     }
@@ -365,27 +364,17 @@ pub(super) fn changed(app: &mut App) -> Vec<Effect> {
     changed_with(app, false)
 }
 
-/// The session without what only the FE track model and the optimisation view read: what a
-/// design run depends on.
-fn design_inputs(s: &Session) -> Session {
-    let mut s = s.clone();
-    s.track.fe_sleepers.clear();
-    s.track.fe_case.clear();
-    s.history.clear();
-    s
-}
-
 /// [`changed`]; `force`: re-run the design even if the session's design inputs are the same
 /// (a profile file changed on disk).
 fn changed_with(app: &mut App, force: bool) -> Vec<Effect> {
-    app.dirty = app.pristine.as_ref() != Some(&app.session);
+    app.refresh_dirty();
     let mut fx = Vec::new();
     if app.dirty {
         fx.extend(recovery_text(app).map(Effect::WriteRecovery));
     } else {
         fx.push(Effect::DeleteRecovery);
     }
-    if force || app.design_inputs.as_ref() != Some(&design_inputs(&app.session)) {
+    if force || app.design_inputs_changed() {
         app.generation += 1;
         app.refresh_design();
         fx.extend(run_current(app));
@@ -398,7 +387,7 @@ fn changed_with(app: &mut App, force: bool) -> Vec<Effect> {
 }
 
 fn run_current(app: &mut App) -> Option<Effect> {
-    app.design_inputs = Some(design_inputs(&app.session));
+    app.design_key = Some(frogbench_study::run::key::design_run_key(&app.session));
     if let Some(why) = &app.design_error {
         app.run = RunStatus::Failed {
             why: format!("not run, invalid design: {why}"),
@@ -438,13 +427,7 @@ pub(super) fn start(app: &mut App, with_reference: bool) -> Vec<Effect> {
 /// Runs the reference design and the design with the current model (not the FE model).
 pub(super) fn run_design_and_reference(app: &mut App) -> Vec<Effect> {
     app.reference_generation += 1;
-    // The reference runs as `run::assess` runs it (one rule): the session's reference design,
-    // or the session as loaded when it is its own reference (its measured crossing included).
-    let mut session = frogbench_study::run::assess::reference_session(&app.loaded)
-        .ok()
-        .flatten()
-        .unwrap_or_else(|| app.loaded.clone());
-    session.track.fe_sleepers.clear();
+    let session = app.reference_run_session();
     let mut fx = vec![Effect::RunReference(
         app.reference_generation,
         Box::new(RunRequest {
@@ -495,11 +478,21 @@ fn finished(
 impl App {
     /// The session with the reference design (and the track and vehicle settings as loaded;
     /// the FE case without per-sleeper edits, the FE model's reference).
-    pub fn reference_session(&self) -> Session {
-        let mut s = self.loaded.clone();
-        s.crossing = self.reference.clone();
-        s.track.fe_sleepers.clear();
-        s
+    pub fn reference_session(&self) -> &Session {
+        &self.reference_input
+    }
+
+    /// The session the reference run simulates, as `run::assess` runs it (one rule,
+    /// [`frogbench_study::run::assess::reference_session`]): the session's reference design,
+    /// or the session as loaded when it is its own reference (its measured crossing included).
+    pub fn reference_run_session(&self) -> Arc<Session> {
+        if self.reference_is_other {
+            let mut s = (*self.reference_input).clone();
+            s.profiles.measured_crossing.clear();
+            Arc::new(s)
+        } else {
+            self.reference_input.clone()
+        }
     }
 
     /// The files to watch: the session file and the profile files it names.

@@ -93,7 +93,7 @@ fn toggle_optimisation(app: &mut App) -> Vec<Effect> {
         return vec![Effect::StopOptimisation];
     }
     let (kind, variant) = (app.optim.problem, app.optim.variant);
-    let mut req = OptimiseRequest::new(kind, variant, app.session.clone(), &app.base);
+    let mut req = OptimiseRequest::new(kind, variant, (*app.session).clone(), &app.base);
     req.start_from = app.optim.start_from;
     app.optim.run_started(Running::new(kind, req.starts));
     app.view = View::Optimisation;

@@ -151,7 +151,7 @@ mod tests {
 
     fn request(format: ExportFormat, out: PathBuf) -> ExportRequest {
         ExportRequest {
-            session: Session::default_session(),
+            session: Session::default_session().into(),
             base: PathBuf::from("."),
             format,
             out,

@@ -208,7 +208,7 @@ impl Loop {
                         return Some(Action::SaveTargetExists { path, text });
                     }
                 }
-                return Some(self.save(path, *session, expect));
+                return Some(self.save(path, std::sync::Arc::unwrap_or_clone(session), expect));
             }
             Effect::Reload(p) => return Some(Action::Reloaded(files::load(&p))),
             Effect::FindRecovery => return self.find_recovery(),

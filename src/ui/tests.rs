@@ -123,7 +123,7 @@ fn invalid_design_is_explained_and_the_result_marked_stale() {
     // Typing 2 is refused at the field now; an invalid design arrives otherwise (an applied
     // optimisation point): set it and re-run as a changed file does.
     if let frogbench_models::geometry::NoseSection::BSpline { h_mm, .. } =
-        &mut app.session.crossing.nose
+        &mut app.session_mut().crossing.nose
     {
         *h_mm = 2.0;
     }

@@ -166,7 +166,7 @@ mod tests {
 
     fn request(s: Session) -> RunRequest {
         RunRequest {
-            session: s,
+            session: s.into(),
             base: ".".into(),
             grid: XGrid::fast(),
             model: crate::run::ModelKind::Dynamic,

@@ -113,8 +113,8 @@ pub fn unedited(s: &Session) -> Session {
 /// `track.fe_sleepers`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeRequest {
-    /// The session as it was when the request was made.
-    pub session: Session,
+    /// The session as it was when the request was made (shared with the caller's state).
+    pub session: std::sync::Arc<Session>,
     /// Folder that a relative `track.fe_case` starts from.
     pub base: PathBuf,
 }
@@ -125,7 +125,7 @@ pub struct FeRequest {
 pub struct FeRunner {
     sim: Option<(f64, Simulator)>,
     /// The last design trajectory (`track.fe_wheel_input = "design"`) and its design's key.
-    design: Option<(String, TrajectoryBase)>,
+    design: Option<(super::key::InputKey, TrajectoryBase)>,
 }
 
 impl FeRunner {
@@ -222,7 +222,7 @@ mod tests {
         let mut s = Session::default_session();
         let mut runner = FeRunner::default();
         let req = |s: &Session, _generation: u64| FeRequest {
-            session: s.clone(),
+            session: s.clone().into(),
             base: ".".into(),
         };
         let stiff = runner.run(&req(&s, 1)).unwrap();

@@ -15,6 +15,7 @@ pub mod dynamic;
 pub mod fe;
 pub mod grind;
 pub mod inputs;
+pub mod key;
 mod objectives;
 pub mod plot;
 pub mod quasi_static;
@@ -84,8 +85,8 @@ impl XGrid {
 /// the caller it belongs to travels beside it, as the job layer's tag.)
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunRequest {
-    /// The session as it was when the request was made.
-    pub session: Session,
+    /// The session as it was when the request was made (shared with the caller's state).
+    pub session: std::sync::Arc<Session>,
     /// Folder that relative profile paths start from.
     pub base: PathBuf,
     /// Where to report.

@@ -219,7 +219,7 @@ mod tests {
 
     fn request(grid: XGrid) -> RunRequest {
         RunRequest {
-            session: Session::default_session(),
+            session: Session::default_session().into(),
             base: ".".into(),
             grid,
             model: Default::default(),
@@ -262,7 +262,7 @@ mod tests {
     #[test]
     fn an_invalid_design_is_a_setup_error() {
         let mut req = request(XGrid::fast());
-        req.session.crossing.flangeway_mm = 5.0;
+        std::sync::Arc::make_mut(&mut req.session).crossing.flangeway_mm = 5.0;
         let e = QuasiStatic::default().run(&req).unwrap_err();
         assert!(e.to_string().contains("flangeway_mm"), "{e}");
     }
@@ -286,7 +286,7 @@ mod measured_tests {
             ..Default::default()
         }];
         let req = RunRequest {
-            session: s,
+            session: s.into(),
             base: crate::REPO_ROOT.into(),
             grid: XGrid {
                 start: -0.1,

@@ -17,14 +17,11 @@ use crate::sim::alignment::Alignment;
 use crate::sim::{PassageInputs, PassageSettings, Prepared, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
-use std::hash::{Hash, Hasher};
+use std::hash::Hash;
 use std::path::Path;
 
-/// The key of a resolved input: equal keys, equal model inputs. A 64-bit FNV-1a hash of the
-/// session's model sections and of the content (bytes, or for the files of a measured
-/// crossing their size and modification time) of every file they name.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub struct InputKey(pub u64);
+pub use super::key::InputKey;
+use super::key::{Fnv, ModelSections};
 
 /// The passage settings of session `s` in SI: the one place the session's edge units of a
 /// passage (mm, kN, km/h, MN/m, kNs/m) become SI.
@@ -109,21 +106,6 @@ impl Resolved {
     }
 }
 
-/// FNV-1a 64 as a [`Hasher`] (stable across runs and platforms, unlike the standard one).
-struct Fnv(u64);
-
-impl Hasher for Fnv {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-    fn write(&mut self, bytes: &[u8]) {
-        for b in bytes {
-            self.0 ^= u64::from(*b);
-            self.0 = self.0.wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-}
-
 /// Hashes the content of the file `path` (relative to `base`), or that it cannot be read.
 fn hash_file(h: &mut Fnv, base: &Path, path: &str) {
     path.hash(h);
@@ -175,19 +157,8 @@ fn hash_slice_set(h: &mut Fnv, base: &Path, r: &ProfileRef) {
 /// model sections (`[crossing]`, `[profiles]`, `[vehicle]`, `[track]`, `[run]`), the bytes of
 /// the profile, vehicle, track and irregularity files, and the stamps of measured slice sets.
 pub fn input_key(s: &Session, base: &Path) -> InputKey {
-    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
-    let sections = Keyed {
-        crossing: &s.crossing,
-        profiles: &s.profiles,
-        vehicle: &s.vehicle,
-        track: &s.track,
-        run: &s.run,
-    };
-    // The TOML text as a session file holds it; should a section not serialise, its Debug
-    // form (complete, and as deterministic within one program) keys it instead.
-    toml::to_string(&sections)
-        .unwrap_or_else(|_| format!("{sections:?}"))
-        .hash(&mut h);
+    let mut h = Fnv::new();
+    h.add(&ModelSections::of(s));
     for r in [&s.profiles.wheel, &s.profiles.rail] {
         if let Some(p) = &r.path {
             hash_file(&mut h, base, p);
@@ -206,17 +177,7 @@ pub fn input_key(s: &Session, base: &Path) -> InputKey {
     for r in &s.profiles.measured_crossing {
         hash_slice_set(&mut h, base, r);
     }
-    InputKey(h.finish())
-}
-
-/// The model sections of a session, serialised together for its key.
-#[derive(Debug, serde::Serialize)]
-struct Keyed<'a> {
-    crossing: &'a crate::geometry::CrossingDesign,
-    profiles: &'a crate::session::ProfileRefs,
-    vehicle: &'a crate::session::VehicleSettings,
-    track: &'a crate::session::TrackSettings,
-    run: &'a crate::session::RunSettings,
+    h.key()
 }
 
 /// Resolves session `s` (relative files from `base`): reads every file it names once.
@@ -291,17 +252,15 @@ impl Resolver {
         if s.profiles.measured_crossing.is_empty() {
             return simulated_crossing(s, base).map_err(sim_input);
         }
-        let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+        let mut h = Fnv::new();
         for r in &s.profiles.measured_crossing {
-            toml::to_string(r).unwrap_or_default().hash(&mut h);
+            h.add(r);
             hash_slice_set(&mut h, base, r);
         }
         // The rail is the datum of a set given relative to the rail centre.
-        toml::to_string(&s.profiles.rail)
-            .unwrap_or_default()
-            .hash(&mut h);
+        h.add(&s.profiles.rail);
         s.crossing.inclination_one_in.to_bits().hash(&mut h);
-        let key = InputKey(h.finish());
+        let key = h.key();
         if let Some((k, c)) = &self.measured {
             if *k == key {
                 return Ok(c.clone());
@@ -330,14 +289,7 @@ mod tests {
         let s = Session::default_session();
         let k = input_key(&s, top());
         assert_eq!(input_key(&s, top()), k, "a key is deterministic");
-        let keyed = Keyed {
-            crossing: &s.crossing,
-            profiles: &s.profiles,
-            vehicle: &s.vehicle,
-            track: &s.track,
-            run: &s.run,
-        };
-        let text = toml::to_string(&keyed).expect("the model sections serialise as TOML");
+        let text = toml::to_string(&ModelSections::of(&s)).expect("the model sections serialise as TOML");
         assert!(
             text.contains("[crossing") && text.contains("[run"),
             "{text}"

@@ -255,15 +255,22 @@ pub fn design_base(s: &Session, base: &Path) -> Result<TrajectoryBase, String> {
     Ok(TrajectoryBase::Tabulated { x, z })
 }
 
-/// The part of a session the design trajectory depends on, as text (a cache key): crossing,
-/// profiles, gauge, flange-back distance and wheel radius.
-pub fn design_key(s: &Session) -> String {
-    format!(
-        "{:?}|{:?}|{}|{}|{}",
-        s.crossing,
-        s.profiles,
-        s.track.gauge_mm,
-        s.vehicle.flange_back_distance_mm,
-        s.vehicle.wheel_radius_mm
-    )
+/// The key of the part of a session the design trajectory depends on: crossing, profiles,
+/// gauge, flange-back distance and wheel radius (mm, as the session gives them).
+pub fn design_key(s: &Session) -> super::key::InputKey {
+    #[derive(Debug, serde::Serialize)]
+    struct TrajectoryInputs<'a> {
+        crossing: &'a crate::geometry::CrossingDesign,
+        profiles: &'a crate::session::ProfileRefs,
+        gauge_mm: f64,
+        flange_back_distance_mm: f64,
+        wheel_radius_mm: f64,
+    }
+    super::key::key_of(&TrajectoryInputs {
+        crossing: &s.crossing,
+        profiles: &s.profiles,
+        gauge_mm: s.track.gauge_mm,
+        flange_back_distance_mm: s.vehicle.flange_back_distance_mm,
+        wheel_radius_mm: s.vehicle.wheel_radius_mm,
+    })
 }

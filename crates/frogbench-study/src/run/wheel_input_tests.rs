@@ -103,7 +103,7 @@ fn the_runner_follows_the_design_and_says_which_wheel_it_uses() {
     let mut s = Session::default_session();
     s.track.fe_wheel_input = FeWheelInput::Design;
     let req = |s: &Session, _generation: u64| FeRequest {
-        session: s.clone(),
+        session: s.clone().into(),
         base: ".".into(),
     };
     let mut runner = FeRunner::default();
