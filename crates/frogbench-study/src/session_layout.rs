@@ -1,13 +1,20 @@
 //! Saving a session into the text of an existing session file, keeping its comments, key
 //! order and layout (`toml_edit`): only the values that changed are rewritten (with the
 //! comments around them), keys that the new session adds are appended to their table, keys
-//! it drops are removed. What is written is always read back with the loader first: nothing
-//! is saved that [`Session::parse`] refuses or that reads back as another session.
+//! it drops are removed. The tables are written in a fixed order: the session's tables in the
+//! order of the original file (a new one after the table before it in the session), then the
+//! optimisation histories (`[[history]]` and their sub-tables) last, in their own order; a
+//! comment above a table header or a key moves with it. What is written is always read back
+//! with the loader first: nothing is saved that [`Session::parse`] refuses or that reads back
+//! as another session.
 
 use crate::fsutil::atomic_write;
 use crate::session::{Session, SessionError};
 use std::path::Path;
-use toml_edit::{DocumentMut, Item, TableLike};
+use toml_edit::{ArrayOfTables, DocumentMut, Item, Table, TableLike};
+
+/// The top-level key of the optimisation histories, written after every session table.
+const HISTORY: &str = "history";
 
 /// The TOML text of `session` laid out as `original` (the text of a session file): its
 /// comments and layout kept, its values updated. When `original` is not a readable session
@@ -61,7 +68,67 @@ fn merge(original: &str, session: &Session) -> Option<String> {
     let new = value_of(session)?;
     let mut doc: DocumentMut = original.parse().ok()?;
     update_table(doc.as_table_mut(), &old, &new);
+    order_tables(&mut doc);
     Some(doc.to_string())
+}
+
+/// Numbers the document's tables (their header positions) in the fixed order: the session's
+/// tables by their position in the original file (a table without one, new, right after the
+/// table visited before it), then the histories' tables in their array order.
+fn order_tables(doc: &mut DocumentMut) {
+    let mut keys = Vec::new();
+    let mut last = 0;
+    visit(doc.as_table(), true, false, &mut |t, history| {
+        // The root's keys come before every header.
+        last = if keys.is_empty() {
+            0
+        } else {
+            t.position().unwrap_or(last)
+        };
+        keys.push((history, if history { 0 } else { last }, keys.len()));
+    });
+    let mut sorted: Vec<usize> = (0..keys.len()).collect();
+    sorted.sort_by_key(|&i| keys[i]);
+    let mut rank = vec![0; keys.len()];
+    for (r, &i) in sorted.iter().enumerate() {
+        rank[i] = r;
+    }
+    let mut n = 0;
+    visit_mut(doc.as_table_mut(), &mut |t| {
+        t.set_position(rank[n]);
+        n += 1;
+    });
+}
+
+/// Calls `f` on every table with a header under `t` (itself first unless dotted) in the order
+/// the document writer visits them, with whether it belongs to the histories (`top`: `t` is
+/// the document's root table; `history`: `t` is a history's).
+fn visit<'a>(t: &'a Table, top: bool, history: bool, f: &mut dyn FnMut(&'a Table, bool)) {
+    if !t.is_dotted() {
+        f(t, history);
+    }
+    for (k, item) in t.iter() {
+        let history = history || (top && k == HISTORY);
+        match item {
+            Item::Table(sub) => visit(sub, false, history, f),
+            Item::ArrayOfTables(a) => a.iter().for_each(|sub| visit(sub, false, history, f)),
+            _ => {}
+        }
+    }
+}
+
+/// [`visit`] with mutable tables, in the same order.
+fn visit_mut(t: &mut Table, f: &mut dyn FnMut(&mut Table)) {
+    if !t.is_dotted() {
+        f(t);
+    }
+    for (_, item) in t.iter_mut() {
+        match item {
+            Item::Table(sub) => visit_mut(sub, f),
+            Item::ArrayOfTables(a) => a.iter_mut().for_each(|sub| visit_mut(sub, f)),
+            _ => {}
+        }
+    }
 }
 
 /// Brings the document table `doc` (whose session values are `old`) to `new`.
@@ -87,6 +154,11 @@ fn update_table(doc: &mut dyn TableLike, old: &toml::Table, new: &toml::Table) {
                     update_table(t, ot, nt);
                 }
             }
+            (
+                Some(Item::ArrayOfTables(a)),
+                Some(toml::Value::Array(oa)),
+                toml::Value::Array(na),
+            ) if tables_only(na) => update_tables(a, oa, na),
             (Some(item), _, _) => replace(item, nv),
             (None, _, _) => {
                 if let Some(fresh) = item_of(nv, doc.get(k).is_none()) {
@@ -94,6 +166,43 @@ fn update_table(doc: &mut dyn TableLike, old: &toml::Table, new: &toml::Table) {
                 }
             }
         }
+    }
+}
+
+/// Whether every element of `a` is a table (an array of tables in the file).
+fn tables_only(a: &[toml::Value]) -> bool {
+    a.iter().all(toml::Value::is_table)
+}
+
+/// Brings the array of tables `doc` (whose values are `old`) to `new` element by element, so
+/// that the comments of the tables kept stay with them.
+fn update_tables(doc: &mut ArrayOfTables, old: &[toml::Value], new: &[toml::Value]) {
+    while doc.len() > new.len() {
+        doc.remove(doc.len() - 1);
+    }
+    for (i, nv) in new.iter().enumerate() {
+        let Some(nt) = nv.as_table() else { continue };
+        match (doc.get_mut(i), old.get(i).and_then(toml::Value::as_table)) {
+            (Some(t), Some(ot)) => update_table(t, ot, nt),
+            (Some(t), None) => {
+                if let Some(fresh) = table_of(nt) {
+                    *t = fresh;
+                }
+            }
+            (None, _) => {
+                if let Some(fresh) = table_of(nt) {
+                    doc.push(fresh);
+                }
+            }
+        }
+    }
+}
+
+/// `t` as a document table with its sub-tables, none placed yet (new to the document).
+fn table_of(t: &toml::Table) -> Option<Table> {
+    match item_of(&toml::Value::Table(t.clone()), true)? {
+        Item::Table(t) => Some(t),
+        _ => None,
     }
 }
 
@@ -119,9 +228,34 @@ fn item_of(v: &toml::Value, block: bool) -> Option<Item> {
     let mut doc: DocumentMut = text.parse().ok()?;
     let item = doc.remove("x")?;
     if block {
-        return Some(item);
+        return Some(unplaced(item));
     }
     item.into_value().ok().map(Item::Value)
+}
+
+/// `item` with its tables rebuilt without a position: placed in the document after the table
+/// before them (their positions were those of the text they were parsed from).
+fn unplaced(item: Item) -> Item {
+    match item {
+        Item::Table(t) => Item::Table(unplaced_table(t)),
+        Item::ArrayOfTables(a) => {
+            let mut out = ArrayOfTables::new();
+            a.into_iter().for_each(|t| out.push(unplaced_table(t)));
+            Item::ArrayOfTables(out)
+        }
+        other => other,
+    }
+}
+
+fn unplaced_table(t: Table) -> Table {
+    let mut out = Table::new();
+    out.set_implicit(t.is_implicit());
+    out.set_dotted(t.is_dotted());
+    *out.decor_mut() = t.decor().clone();
+    for (k, v) in t {
+        out.insert(&k, unplaced(v));
+    }
+    out
 }
 
 #[cfg(test)]
@@ -178,5 +312,90 @@ mod tests {
         bad.crossing.flangeway_mm = 200.0;
         let e = text_keeping_layout(&bad, Some(DEFAULT_TOML), "f.toml").unwrap_err();
         assert!(e.to_string().contains("flangeway_mm"), "{e}");
+    }
+
+    /// The line numbers of the lines of `text` that start with `start`.
+    fn lines_starting(text: &str, start: &str) -> Vec<usize> {
+        let lines = text.lines().enumerate();
+        lines
+            .filter(|(_, l)| l.starts_with(start))
+            .map(|(i, _)| i)
+            .collect()
+    }
+
+    /// The line after the comment `c` in `text`.
+    fn after(text: &str, c: &str) -> String {
+        let lines: Vec<&str> = text.lines().collect();
+        let i = lines
+            .iter()
+            .position(|l| *l == c)
+            .unwrap_or_else(|| panic!("{c}: {text}"));
+        lines[i + 1].to_string()
+    }
+
+    #[test]
+    fn a_save_writes_session_tables_first_histories_last_with_their_comments() {
+        // A hand-edited file: two histories between [profiles] and [vehicle], one with a
+        // sub-table, each with a comment above its header and one above a key.
+        let histories = "# first run: problem II\n[[history]]\nproblem = \"bspline\"\n\
+            # the best objective found\nbest_objective = 0.6\n\n\
+            [history.settings]\nmax_iterations = 60\n\n\
+            # second run\n[[history]]\nproblem = \"semi-ellipse\"\n\n";
+        let original = DEFAULT_TOML.replacen("[vehicle]\n", &format!("{histories}[vehicle]\n"), 1);
+        let loaded = Session::parse(&original, "t").unwrap();
+        assert_eq!(loaded.history.len(), 2);
+        // The workbench appends a third history and edits a track value.
+        let mut s = loaded.clone();
+        s.history.push(toml::Table::from_iter([(
+            "problem".to_string(),
+            toml::Value::String("robust".into()),
+        )]));
+        s.track.rail_pad_stiffness_mn_per_m = 321.0;
+        let text = text_keeping_layout(&s, Some(&original), "t").unwrap();
+        assert_eq!(Session::parse(&text, "t").unwrap(), s, "{text}");
+        // Every session table before the first history, the three histories in their order.
+        let headers = lines_starting(&text, "[");
+        let first_history = lines_starting(&text, "[[history]]")[0];
+        let session_headers = headers
+            .iter()
+            .filter(|&&i| !text.lines().nth(i).unwrap().contains("history"));
+        assert!(
+            session_headers.clone().all(|&i| i < first_history),
+            "{text}"
+        );
+        assert!(session_headers.count() >= 9, "{text}");
+        let problems: Vec<&str> = text
+            .lines()
+            .filter(|l| l.starts_with("problem = "))
+            .collect();
+        assert_eq!(
+            problems,
+            [
+                "problem = \"bspline\"",
+                "problem = \"semi-ellipse\"",
+                "problem = \"robust\""
+            ],
+            "{text}"
+        );
+        // Each comment beside its key or header.
+        assert_eq!(after(&text, "# first run: problem II"), "[[history]]");
+        assert_eq!(
+            after(&text, "# the best objective found"),
+            "best_objective = 0.6"
+        );
+        assert_eq!(after(&text, "# second run"), "[[history]]");
+        let vehicle =
+            "# Paper D/E: Dutch VIRM double-deck intercity coach, static wheel load 89 kN.";
+        assert!(text.contains(&format!("[vehicle]\n{vehicle}\n")), "{text}");
+        assert_eq!(after(&text, "# file: track data (rail section, sleepers, lateral supports, check rail); empty = the"),
+            "# built-in profiles/tracks/ballasted_54e1.toml.");
+        // The history's sub-table follows its own history.
+        let settings = lines_starting(&text, "[history.settings]")[0];
+        let second = lines_starting(&text, "[[history]]")[1];
+        assert!(first_history < settings && settings < second, "{text}");
+        // Nothing else lost: every comment of the original is kept.
+        assert_eq!(comments(&text).len(), comments(&original).len(), "{text}");
+        // A save of the saved file changes nothing.
+        assert_eq!(text_keeping_layout(&s, Some(&text), "t").unwrap(), text);
     }
 }
