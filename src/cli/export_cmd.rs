@@ -204,6 +204,7 @@ pub fn run(a: ExportArgs) -> CmdResult {
         .as_deref()
         .and_then(|p| p.file_stem())
         .map(|s| s.to_string_lossy().into_owned());
+    opts.session_file = a.session.as_ref().map(|p| p.display().to_string());
     if let Some(d) = &a.date {
         check_date(d)?;
         opts.date = d.clone();

@@ -17,9 +17,11 @@
 //!   the lines `z = 0` (nominal rail top), `z = -14 mm` (gauge line) and `y = 0` (running
 //!   edge), each labelled, and the section's title;
 //! - `ENTITIES`: the section blocks inserted side by side (`INSERT`, section k at
-//!   `X = k * pitch`, the pitch the rails' width plus 30 mm), and on `INFO` the header texts
-//!   (design and its parameters, crossing type, date, datum, units, reference design and its
-//!   parameters, frogbench version) above them;
+//!   `X = k * pitch`, the pitch the rails' width plus 30 mm), and on `INFO` the title block
+//!   below them, right-aligned with the drawing: a frame of `LINE`s with one row per item of
+//!   the provenance (the design, where its geometry comes from, its parameters, the crossing
+//!   type, the session file, the reference design, the section positions, the datum, scale
+//!   1:1, units mm, the date and the frogbench version), each row one `TEXT` "item: value";
 //! - `OBJECTS`: the root dictionary with an empty `ACAD_GROUP`;
 //! - `EOF`.
 //!
@@ -181,26 +183,90 @@ fn extent<'a>(ts: impl Iterator<Item = &'a Template>) -> ([f64; 2], [f64; 2]) {
     (lo, hi)
 }
 
-/// The header texts of `h`.
-fn info_lines(h: &Header) -> Vec<String> {
+/// Height of a title block row, mm.
+const ROW_HEIGHT: f64 = 6.0;
+/// Space between the section blocks and the title block, mm.
+const TITLE_GAP: f64 = 12.0;
+/// Width of a character of the Standard text style per unit of text height (an estimate for
+/// the frame's width: the font's widest letters are about 0.8 of the height).
+const CHAR_WIDTH: f64 = 0.8;
+/// Narrowest title block, mm.
+const TITLE_MIN_WIDTH: f64 = 120.0;
+
+/// The title block's rows ("item: value") for the header `h` and the sections `xs` (m).
+fn title_rows(h: &Header, xs: &[f64]) -> Vec<String> {
+    let sections: Vec<String> = xs.iter().map(|&x| super::fmt_mm(x)).collect();
+    let reference = h
+        .reference
+        .as_ref()
+        .map_or_else(|| "none".into(), |r| format!("{r} (dashed)"));
     vec![
         format!("frogbench grinding templates: {}", h.design),
+        format!("design source: {}", h.source),
         format!("design parameters: {}", h.parameters),
         format!("crossing type: {}", h.crossing_type),
         format!(
-            "date: {}   units: mm   frogbench {VERSION}   reference design: {}",
-            h.date,
-            h.reference.as_deref().unwrap_or("none")
+            "session file: {}",
+            h.session_file.as_deref().unwrap_or("not named")
         ),
+        format!("reference design: {reference}"),
         format!(
             "reference parameters: {}",
             h.reference_parameters.as_deref().unwrap_or("none")
         ),
-        "datum: in each section block X = y lateral from the running edge of the through \
-         route (+ field side), Y = z up from the nominal rail top; sections x from TP, side \
-         by side"
+        format!(
+            "sections: x = {} mm from TP, left to right",
+            sections.join(", ")
+        ),
+        "datum: per section block X = y from the running edge (+ field side), Y = z up from \
+         the nominal rail top"
             .to_string(),
+        "scale: 1:1   units: mm".to_string(),
+        format!("date: {}   frogbench {VERSION}", h.date),
     ]
+}
+
+/// The title block's frame and rows at the top left corner `at` (mm), `width` wide, on
+/// `INFO` in model space (`owner`); the first row (the drawing's title) in the larger text.
+fn title_block(w: &mut Writer, owner: &str, at: [f64; 2], width: f64, rows: &[String]) {
+    let [x0, top] = at;
+    let x1 = x0 + width;
+    let bottom = top - ROW_HEIGHT * rows.len() as f64;
+    for (a, b) in [
+        ([x0, top], [x1, top]),
+        ([x1, top], [x1, bottom]),
+        ([x1, bottom], [x0, bottom]),
+        ([x0, bottom], [x0, top]),
+    ] {
+        w.line(owner, "INFO", a, b);
+    }
+    for (i, row) in rows.iter().enumerate() {
+        let z = top - ROW_HEIGHT * (i + 1) as f64;
+        if i > 0 {
+            w.line(owner, "INFO", [x0, z + ROW_HEIGHT], [x1, z + ROW_HEIGHT]);
+        }
+        let height = if i == 0 { INFO_HEIGHT } else { LABEL_HEIGHT };
+        w.text(
+            owner,
+            "INFO",
+            [x0 + 2.0, z + 0.5 * (ROW_HEIGHT - height)],
+            height,
+            row,
+        );
+    }
+}
+
+/// The width (mm) of a title block holding `rows`.
+fn title_width(rows: &[String]) -> f64 {
+    let widest = rows
+        .iter()
+        .enumerate()
+        .map(|(i, r)| {
+            let h = if i == 0 { INFO_HEIGHT } else { LABEL_HEIGHT };
+            r.chars().count() as f64 * h * CHAR_WIDTH
+        })
+        .fold(0.0, f64::max);
+    (widest + 4.0).max(TITLE_MIN_WIDTH)
 }
 
 /// The line types: name, description, dash pattern (mm; negative a gap).
@@ -226,11 +292,13 @@ pub fn dxf_text(templates: &[Template], reference: &[Template], h: &Header) -> S
         .max()
         .unwrap_or(0);
     let title_z = hi[1] + 4.0 + 4.0 * per_section as f64;
-    let info = info_lines(h);
-    let info_top = title_z + 8.0 + 5.0 * info.len() as f64;
-    let ext_lo = [y0, lo[1] - 6.0];
+    let rows = title_rows(h, &xs);
+    let width = title_width(&rows);
     let right = y0 + pitch * xs.len().max(1) as f64 - SECTION_GAP;
-    let ext_hi = [right.max(y0 + 150.0), info_top + INFO_HEIGHT];
+    // Below the sections, its right edge on the drawing's (left-aligned when wider).
+    let title_at = [(right - width).max(y0), lo[1] - 6.0 - TITLE_GAP];
+    let ext_lo = [y0, title_at[1] - ROW_HEIGHT * rows.len() as f64];
+    let ext_hi = [right.max(title_at[0] + width), title_z + INFO_HEIGHT];
 
     let mut layers: Vec<(String, i32, &str)> = vec![("0".into(), 7, "Continuous")];
     for t in templates {
@@ -370,10 +438,7 @@ pub fn dxf_text(templates: &[Template], reference: &[Template], h: &Header) -> S
         w.group(2, name);
         w.point(10, [pitch * k as f64, 0.0]);
     }
-    for (i, v) in info.iter().enumerate() {
-        let z = info_top - 5.0 * i as f64;
-        w.text(&model, "INFO", [y0, z], INFO_HEIGHT, v);
-    }
+    title_block(&mut w, &model, title_at, width, &rows);
     w.group(0, "ENDSEC");
 
     w.group(0, "SECTION");
@@ -651,4 +716,82 @@ pub fn read_dxf(text: &str) -> Result<DxfDrawing, String> {
         return Err(format!("a vertex on layer {layer} lacks a coordinate"));
     }
     Ok(d)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::{reference_templates, templates, Header};
+    use crate::geometry::{reference_design, Crossing};
+
+    fn header(session_file: Option<&str>) -> Header {
+        Header {
+            design: "frog".into(),
+            crossing_type: "fixed common crossing 1:15".into(),
+            parameters: "B-spline h 9 mm".into(),
+            reference: Some("ref_1in15_semi_ellipse".into()),
+            reference_parameters: Some("semi-ellipse a1 4 mm".into()),
+            date: "2024-02-29".into(),
+            source: "parametric design 'ref_1in15_bspline'".into(),
+            session_file: session_file.map(str::to_string),
+        }
+    }
+
+    /// The value of the group `code` after the header variable `var`.
+    fn header_point(text: &str, var: &str) -> [f64; 2] {
+        let lines: Vec<&str> = text.lines().map(str::trim).collect();
+        let i = lines.iter().position(|l| *l == var).unwrap();
+        [lines[i + 2].parse().unwrap(), lines[i + 4].parse().unwrap()]
+    }
+
+    #[test]
+    fn the_title_block_names_the_provenance_below_the_sections_inside_the_extents() {
+        let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
+        let e = Crossing::new(&reference_design("ref_1in15_semi_ellipse").unwrap()).unwrap();
+        let xs = [0.3, 0.45, 0.6];
+        let t = templates(&c, &xs, true).unwrap();
+        let r = reference_templates(&e, &xs, true);
+        let text = dxf_text(&t, &r, &header(Some("sessions/frog.toml")));
+        let d = read_dxf(&text).unwrap();
+        let info: Vec<&str> = d
+            .texts
+            .iter()
+            .filter(|(l, _)| l == "INFO")
+            .map(|(_, s)| s.as_str())
+            .collect();
+        for row in [
+            "frogbench grinding templates: frog",
+            "design source: parametric design 'ref_1in15_bspline'",
+            "session file: sessions/frog.toml",
+            "reference design: ref_1in15_semi_ellipse (dashed)",
+            "reference parameters: semi-ellipse a1 4 mm",
+            "sections: x = 300, 450, 600 mm from TP, left to right",
+            "scale: 1:1   units: mm",
+            &format!("date: 2024-02-29   frogbench {VERSION}"),
+        ] {
+            assert!(info.contains(&row), "{row} not in {info:?}");
+        }
+        // Eleven rows, each with its frame line: 4 sides and 10 row lines on INFO in model
+        // space, after the inserts.
+        let entities = &text[text.find("ENTITIES").unwrap()..];
+        assert_eq!(entities.matches("\n  8\nINFO\n").count(), 11 + 4 + 10);
+        // The block lies below the sections (their lowest text is 6 mm under the rails)
+        // and inside the drawing's extents.
+        let lo = header_point(&text, "$EXTMIN");
+        let hi = header_point(&text, "$EXTMAX");
+        let rails_lo = t
+            .iter()
+            .chain(&r)
+            .flat_map(|t| t.profile.points())
+            .map(|p| p[1] * 1e3)
+            .fold(-14.0, f64::min);
+        assert!(
+            (lo[1] - (rails_lo - 6.0 - TITLE_GAP - ROW_HEIGHT * 11.0)).abs() < 1e-6,
+            "{lo:?}"
+        );
+        assert!(hi[0] > lo[0] + TITLE_MIN_WIDTH, "{lo:?} {hi:?}");
+        // Without a session file the row says so rather than naming one.
+        let none = dxf_text(&t, &r, &header(None));
+        assert!(none.contains("session file: not named"));
+    }
 }

@@ -113,6 +113,9 @@ pub struct ExportDesign<'a> {
     /// Its control sections, m from TP, added to the default template sections (empty for a
     /// measured crossing).
     pub control_sections: Vec<f64>,
+    /// Where the geometry comes from, for the title block (the parametric design it was
+    /// built from, or the measured slice sets).
+    pub source: String,
 }
 
 impl<'a> ExportDesign<'a> {
@@ -124,6 +127,7 @@ impl<'a> ExportDesign<'a> {
             parameters: design_parameters(c),
             geometry: c,
             control_sections: c.design().x_sections.to_vec(),
+            source: format!("parametric [crossing] named '{}'", c.design().name),
         }
     }
 
@@ -135,6 +139,7 @@ impl<'a> ExportDesign<'a> {
             parameters: "measured: no design variables".into(),
             geometry,
             control_sections: Vec::new(),
+            source: format!("measured crossing '{name}'"),
         }
     }
 }
@@ -169,6 +174,9 @@ pub struct ExportOptions {
     /// The design's name in the headers (the session file's stem, as `frogbench export` and
     /// the workbench give it); `None`: the session's name, else the crossing's.
     pub design_name: Option<String>,
+    /// The session file the design comes from, as the title block names it; `None`: not
+    /// named (the embedded default session, or a caller that does not say).
+    pub session_file: Option<String>,
 }
 
 impl ExportOptions {
@@ -183,6 +191,7 @@ impl ExportOptions {
             step: DEFAULT_STEP,
             date: today_utc(),
             design_name: None,
+            session_file: None,
         }
     }
 }
@@ -237,6 +246,10 @@ pub struct Header {
     pub reference_parameters: Option<String>,
     /// Date of the export (YYYY-MM-DD).
     pub date: String,
+    /// Where the design's geometry comes from ([`ExportDesign::source`]).
+    pub source: String,
+    /// The session file it was exported from, if named ([`ExportOptions::session_file`]).
+    pub session_file: Option<String>,
 }
 
 /// The datum of every export, in words (for the file headers).
@@ -261,6 +274,8 @@ pub fn export_design(
         reference: reference.map(|r| r.name.clone()),
         reference_parameters: reference.map(|r| r.parameters.clone()),
         date: opts.date.clone(),
+        source: design.source.clone(),
+        session_file: opts.session_file.clone(),
     };
     if opts.out.is_dir() {
         return Err(ExportError::Options(format!(

@@ -49,7 +49,9 @@ pub fn export_session(
     } else {
         measured = crate::run::inputs::crossing_geometry(session, base)
             .map_err(|e| bad("measured crossing", &e))?;
-        ExportDesign::measured(&session.name, measured.as_ref())
+        let mut d = ExportDesign::measured(&session.name, measured.as_ref());
+        d.source = measured_source(session);
+        d
     };
     // The design by its own name (the session file's or the session's), not the crossing's:
     // a design edited from a reference still carries the reference's crossing name.
@@ -78,4 +80,15 @@ pub fn export_session(
         design: design.name.clone(),
         reference: reference.map(|r| r.name.clone()),
     })
+}
+
+/// The measured crossing's slice sets, as the title block names them.
+fn measured_source(session: &Session) -> String {
+    let sets: Vec<&str> = session
+        .profiles
+        .measured_crossing
+        .iter()
+        .filter_map(|r| r.path.as_deref().or(r.library.as_deref()))
+        .collect();
+    format!("measured crossing, slice sets {}", sets.join(", "))
 }

@@ -35,6 +35,8 @@ fn header() -> Header {
         reference: Some("ref_1in15_semi_ellipse".into()),
         reference_parameters: Some("semi-ellipse a1 8 mm".into()),
         date: "2024-02-29".into(),
+        source: "parametric [crossing] named 'ref_1in15_bspline'".into(),
+        session_file: Some("sessions/test.toml".into()),
     }
 }
 
