@@ -1,8 +1,8 @@
 #!/bin/sh
 # Audits the DXF template export with ezdxf (`pip install ezdxf`; not run in CI): a strict
 # load (ezdxf.readfile), then ezdxf's auditor; fails on any load error or audit error, and
-# checks the units ($INSUNITS = 4, mm), the DASHED line type of the reference layers and the
-# section blocks inserted side by side.
+# checks the units ($INSUNITS = 4, mm), the DASHED line type of the reference layers, the
+# section blocks inserted side by side and the title block's provenance rows.
 # Usage: tools/dxf_audit.sh [path/to/frogbench]   (default target/release/frogbench)
 set -eu
 bin=${1:-target/release/frogbench}
@@ -29,8 +29,13 @@ assert refs and all(l.dxf.linetype == "DASHED" for l in refs), "reference layers
 inserts = [e for e in doc.modelspace() if e.dxftype() == "INSERT"]
 xs = [e.dxf.insert.x for e in inserts]
 assert len(xs) == 5 and xs == sorted(set(xs)), xs
+texts = [e.dxf.text for e in doc.modelspace() if e.dxftype() == "TEXT"]
+for row in ("scale: 1:1   units: mm", "sections: x = 200, 300, 450, 600, 900 mm from TP",
+            "design source: ", "session file: ", "date: "):
+    assert any(t.startswith(row) for t in texts), f"title block lacks '{row}': {texts}"
 print(f"{path}: AC1015, $INSUNITS 4, {len(refs)} dashed reference layers, "
-      f"{len(inserts)} section blocks, {len(auditor.errors)} audit errors, "
+      f"{len(inserts)} section blocks, {len(texts)} title block rows, "
+      f"{len(auditor.errors)} audit errors, "
       f"{len(auditor.fixes)} fixes")
 sys.exit(1 if auditor.has_errors else 0)
 PY
