@@ -287,3 +287,65 @@ fn a_panicking_model_is_a_failed_run_on_a_working_screen_and_the_next_run_is_cle
     });
     assert!(!s.contains("poisoned") && !s.contains("FAILED"), "{s}");
 }
+
+/// The `.toml` files in `dir`.
+fn toml_files(dir: &Path) -> Vec<PathBuf> {
+    let entries = std::fs::read_dir(dir).into_iter().flatten().flatten();
+    let files = entries.map(|e| e.path());
+    files
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect()
+}
+
+#[test]
+fn without_a_sessions_folder_set_recovery_files_go_to_the_xdg_state_folder() {
+    if tmux_missing() {
+        return;
+    }
+    let (dir, work) = workspace("rec-xdg");
+    let state = dir.join("state");
+    let recovery = state.join("frogbench/recovery");
+    // Started in the workspace without FROGBENCH_SESSIONS_DIR (the harness always sets it).
+    let t = Tmux {
+        socket: format!("frogbench-test-{}-rec-xdg", std::process::id()),
+    };
+    let start = |t: &Tmux| {
+        let cmd = format!(
+            "cd '{}' && exec env -u FROGBENCH_SESSIONS_DIR XDG_STATE_HOME='{}' \
+             TERM=xterm-256color '{}' --session '{}'",
+            dir.display(),
+            state.display(),
+            env!("CARGO_BIN_EXE_frogbench"),
+            work.display()
+        );
+        let args = [
+            "new-session",
+            "-d",
+            "-s",
+            "wb",
+            "-x",
+            "100",
+            "-y",
+            "30",
+            &cmd,
+        ];
+        t.tmux(&args);
+    };
+    start(&t);
+    t.wait("the first result", done);
+    t.keys(&["L"]);
+    wait_until("a recovery file in the state folder", || {
+        toml_files(&recovery).len() == 1
+    });
+    assert!(recovery_files(&dir).is_empty(), "sessions/.recovery used");
+    assert!(!dir.join("sessions/.recovery").exists());
+    // Killed, the next workbench started there offers it from the state folder.
+    kill("9", t.pane_pid().expect("pane pid") as u32);
+    t.wait_gone();
+    start(&t);
+    t.wait("the restore offer", |s| s.contains("Unsaved work found"));
+    t.keys(&["y"]);
+    let s = t.wait("restored", |s| s.contains("restored") && done(s));
+    assert!(s.contains("10.00") && s.contains("[+] unsaved"), "{s}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,4 +1,6 @@
-//! Recovery files: the unsaved work of each workbench, in `<sessions>/.recovery/`, one file per
+//! Recovery files: the unsaved work of each workbench, in frogbench's state folder
+//! (`$XDG_STATE_HOME/frogbench/recovery/`, by default `~/.local/state/frogbench/recovery/`;
+//! `<sessions>/.recovery/` when `FROGBENCH_SESSIONS_DIR` names the sessions folder), one file per
 //! session file and workbench (`work-<hash of its canonical path>.<pid>-<start>.toml`;
 //! `unnamed-...` for the embedded default), rewritten atomically after every change and
 //! removed when the work is saved or quitting discards it. Each starts with the session file's
@@ -14,10 +16,42 @@ use super::lock::{host, owner_text, read_small, Owner};
 use crate::app::{Recovered, RECOVERY_HEADER};
 use frogbench_models::fsutil::{atomic_write, checksum};
 use frogbench_study::session::Session;
+use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 
-/// The folder of the recovery files, inside the sessions folder.
+/// The folder of the recovery files inside a sessions folder named by [`SESSIONS_ENV`] (and
+/// where a workbench started without it looked before the state folder).
 pub const RECOVERY_DIR: &str = ".recovery";
+/// The environment variable naming the sessions folder; when it is set, the recovery files
+/// are kept in its [`RECOVERY_DIR`].
+pub const SESSIONS_ENV: &str = "FROGBENCH_SESSIONS_DIR";
+/// The folder of the recovery files inside frogbench's state folder.
+const STATE_RECOVERY: &str = "frogbench/recovery";
+
+/// `v` as a path when it is an absolute one.
+fn absolute(v: Option<&OsStr>) -> Option<&Path> {
+    v.map(Path::new).filter(|p| p.is_absolute())
+}
+
+/// The folder of the recovery files of a workbench with the sessions folder `sessions_dir`:
+/// its [`RECOVERY_DIR`] when [`SESSIONS_ENV`] set it (`sessions_set`); else `frogbench/recovery`
+/// in the state folder of the XDG base directories, `state_home` (`$XDG_STATE_HOME`, used only
+/// when absolute, as the specification says) or `<home>/.local/state`; the sessions folder's
+/// [`RECOVERY_DIR`] when neither is known.
+pub fn recovery_dir(
+    sessions_dir: &Path,
+    sessions_set: bool,
+    state_home: Option<&OsStr>,
+    home: Option<&OsStr>,
+) -> PathBuf {
+    let state = absolute(state_home)
+        .map(Path::to_path_buf)
+        .or_else(|| absolute(home).map(|h| h.join(".local/state")));
+    match state {
+        Some(s) if !sessions_set => s.join(STATE_RECOVERY),
+        _ => sessions_dir.join(RECOVERY_DIR),
+    }
+}
 /// Second line of a recovery file; "pid N on HOST" follows.
 const OWNER_HEADER: &str = "# owner: ";
 /// Third line of a recovery file; "start T boot B" follows (the owner's start time in clock
@@ -82,6 +116,9 @@ fn owner_runs(owner: &str, process: Option<&str>, here: &str, me: u32) -> bool {
 #[derive(Debug)]
 pub struct Recovery {
     dir: PathBuf,
+    /// The sessions folder's [`RECOVERY_DIR`] when the files are elsewhere: an older
+    /// frogbench's unsaved work there is still offered.
+    legacy: Option<PathBuf>,
     tag: String,
     current: Option<PathBuf>,
 }
@@ -99,13 +136,30 @@ fn canonical(path: Option<&Path>) -> String {
 }
 
 impl Recovery {
-    /// The recovery files of the sessions folder `sessions_dir`, for this process.
+    /// The recovery files of this process, in [`recovery_dir`] of the sessions folder
+    /// `sessions_dir` and this process's environment.
     pub fn new(sessions_dir: &Path) -> Recovery {
+        let dir = recovery_dir(
+            sessions_dir,
+            std::env::var_os(SESSIONS_ENV).is_some(),
+            std::env::var_os("XDG_STATE_HOME").as_deref(),
+            std::env::var_os("HOME").as_deref(),
+        );
+        let legacy = Some(sessions_dir.join(RECOVERY_DIR)).filter(|l| *l != dir);
+        Recovery {
+            legacy,
+            ..Recovery::at(dir)
+        }
+    }
+
+    /// The recovery files of this process in the folder `dir`.
+    pub fn at(dir: PathBuf) -> Recovery {
         let ms = std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map_or(0, |d| d.as_millis());
         Recovery {
-            dir: sessions_dir.join(RECOVERY_DIR),
+            dir,
+            legacy: None,
             tag: format!("{}-{ms}", std::process::id()),
             current: None,
         }
@@ -155,9 +209,12 @@ impl Recovery {
         }
     }
 
-    /// Removes the recovery file `file` of another workbench (only inside the folder).
+    /// Removes the recovery file `file` of another workbench (only inside the folder, or the
+    /// older one).
     pub fn delete_other(&self, file: &Path) {
-        if file.parent() == Some(self.dir.as_path()) && Some(file) != self.current.as_deref() {
+        let ours = |d: &Path| file.parent() == Some(d);
+        let inside = ours(&self.dir) || self.legacy.as_deref().is_some_and(ours);
+        if inside && Some(file) != self.current.as_deref() {
             let _ = std::fs::remove_file(file);
         }
     }
@@ -169,7 +226,8 @@ impl Recovery {
         let (here, me) = (host(), std::process::id());
         let mut found: Vec<(std::time::SystemTime, Recovered)> = Vec::new();
         let mut skipped = Vec::new();
-        let entries = std::fs::read_dir(&self.dir).into_iter().flatten().flatten();
+        let dirs = std::iter::once(&self.dir).chain(self.legacy.as_ref());
+        let entries = dirs.flat_map(|d| std::fs::read_dir(d).into_iter().flatten().flatten());
         for file in entries.map(|e| e.path()) {
             if file.extension().is_none_or(|e| e != "toml") || Some(&file) == self.current.as_ref()
             {
@@ -237,7 +295,7 @@ mod tests {
         for p in [&a, &b] {
             std::fs::write(p, frogbench_study::session::DEFAULT_TOML).unwrap();
         }
-        let mut mine = Recovery::new(&dir);
+        let mut mine = Recovery::at(dir.join(RECOVERY_DIR));
         mine.write(Some(&a), &text(10.0)).unwrap();
         mine.write(None, &text(11.0)).unwrap();
         // Moving to the default session removed a's file.
@@ -263,7 +321,7 @@ mod tests {
             format!("{}{body}", head(1)),
         )
         .unwrap();
-        let other = Recovery::new(&dir);
+        let other = Recovery::at(dir.join(RECOVERY_DIR));
         let (found, skipped) = other.find(Some(&b));
         assert!(skipped.is_empty(), "{skipped:?}");
         assert_eq!(found.len(), 1);
@@ -302,7 +360,7 @@ mod tests {
                 host()
             );
             std::fs::write(&file, format!("{head}{process}{body}")).unwrap();
-            Recovery::new(&dir).find(Some(&s)).0.len() == 1
+            Recovery::at(dir.join(RECOVERY_DIR)).find(Some(&s)).0.len() == 1
         };
         // The running pid 1 itself: its work is not offered.
         assert!(!offered(&format!(
@@ -318,6 +376,60 @@ mod tests {
         )));
         // A file of an older frogbench (no process line): judged by the pid, which runs.
         assert!(!offered(""));
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn recovery_files_go_to_the_state_folder_unless_the_sessions_folder_is_set() {
+        let os = |s: &'static str| Some(OsStr::new(s));
+        let sessions = Path::new("/w/sessions");
+        let at = |set, state, home| recovery_dir(sessions, set, state, home);
+        assert_eq!(
+            at(false, os("/s"), os("/h")),
+            Path::new("/s/frogbench/recovery")
+        );
+        assert_eq!(
+            at(false, None, os("/h")),
+            Path::new("/h/.local/state/frogbench/recovery")
+        );
+        // A relative XDG_STATE_HOME is ignored (XDG base directory specification).
+        assert_eq!(
+            at(false, os("rel"), os("/h")),
+            Path::new("/h/.local/state/frogbench/recovery")
+        );
+        // FROGBENCH_SESSIONS_DIR keeps them in its folder, as before; so does an unknown home.
+        assert_eq!(at(true, os("/s"), os("/h")), sessions.join(RECOVERY_DIR));
+        assert_eq!(at(false, None, None), sessions.join(RECOVERY_DIR));
+    }
+
+    #[test]
+    fn an_older_workbench_s_file_in_the_sessions_folder_is_still_offered() {
+        let dir = std::env::temp_dir().join(format!("fb-recovery-old-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join(RECOVERY_DIR)).unwrap();
+        let s = dir.join("s.toml");
+        std::fs::write(&s, frogbench_study::session::DEFAULT_TOML).unwrap();
+        let canon = std::fs::canonicalize(&s).unwrap().display().to_string();
+        let body = text(14.0);
+        let body = body.split_once('\n').unwrap().1;
+        let old = dir.join(RECOVERY_DIR).join("s-x.4000000-1.toml");
+        let head = format!(
+            "{RECOVERY_HEADER}{canon}\n{OWNER_HEADER}pid 4000000 on {}\n",
+            host()
+        );
+        std::fs::write(&old, format!("{head}{body}")).unwrap();
+        let state = Recovery {
+            legacy: Some(dir.join(RECOVERY_DIR)),
+            ..Recovery::at(dir.join("state"))
+        };
+        let found = state.find(Some(&s)).0;
+        assert_eq!(found.len(), 1);
+        assert_eq!(found[0].file, old);
+        state.delete_other(&old);
+        assert!(!old.exists());
+        // Without the older folder, nothing is offered.
+        std::fs::write(&old, format!("{head}{body}")).unwrap();
+        assert!(Recovery::at(dir.join("state")).find(Some(&s)).0.is_empty());
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
