@@ -124,6 +124,8 @@ pub struct FeRequest {
 #[derive(Debug, Default)]
 pub struct FeRunner {
     sim: Option<(f64, Simulator)>,
+    /// The session's case, read again only when its files change.
+    reader: super::fe_case::FeCaseReader,
     /// The last design trajectory (`track.fe_wheel_input = "design"`) and its design's key.
     design: Option<(super::key::InputKey, TrajectoryBase)>,
 }
@@ -162,7 +164,7 @@ impl FeRunner {
     /// The session's case with its wheel input; the design trajectory is computed again only
     /// when the design changed since the last run.
     fn case(&mut self, s: &Session, base: &Path) -> Result<FeCase, String> {
-        let mut case = fe_case_data(s, base).map_err(|e| e.to_string())?;
+        let mut case = self.reader.edited(s, base).map_err(|e| e.to_string())?;
         let known = if s.track.fe_wheel_input == FeWheelInput::Design {
             let key = wheel_input::design_key(s);
             if self.design.as_ref().is_none_or(|(k, _)| *k != key) {

@@ -21,7 +21,7 @@ use crate::profile::io::{read_profile, LengthUnit, ReadOptions};
 use crate::profile::{rail, s1002, Profile, ProfileKind};
 use crate::session::{ProfileRef, Session, SessionError};
 use crate::sim::{Passage, Prepared, SimError};
-use crate::track::fe::{apply_sleeper_edits, load_case, reference_case, FeCase, FeError};
+use crate::track::fe::{FeCase, FeError};
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::path::Path;
 use std::sync::Arc;
@@ -512,19 +512,7 @@ pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
 /// (no `track.fe_wheel_input`): the sleepers and settings without computing a design
 /// trajectory.
 pub fn fe_case_data(s: &Session, base: &Path) -> Result<FeCase, FeError> {
-    let mut case = if s.track.fe_case.is_empty() {
-        reference_case()?
-    } else {
-        load_case(&resolve(base, &s.track.fe_case)).map_err(|e| match e {
-            FeError::Io { path, message } => FeError::Io {
-                path,
-                message: format!("{message} (the file of track.fe_case)"),
-            },
-            e => e,
-        })?
-    };
-    apply_sleeper_edits(&mut case.model, &s.track.fe_sleepers)?;
-    Ok(case)
+    super::fe_case::FeCaseReader::default().edited(s, base)
 }
 
 /// The damage settings of the session's passages: `run.lowpass_hz`, the crossing zone

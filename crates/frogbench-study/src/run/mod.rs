@@ -13,6 +13,7 @@ pub mod assess;
 pub mod contact_at;
 pub mod dynamic;
 pub mod fe;
+pub mod fe_case;
 pub mod grind;
 pub mod inputs;
 pub mod key;

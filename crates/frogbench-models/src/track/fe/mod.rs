@@ -37,7 +37,9 @@ pub mod vehicle;
 #[cfg(test)]
 mod limits_tests;
 
-pub use case::{load_case, load_model, parse_case, read_mm_table, reference_case, FeCase};
+pub use case::{
+    load_case, load_case_with_files, load_model, parse_case, read_mm_table, reference_case, FeCase,
+};
 pub use edits::{apply_sleeper_edits, SleeperEdit, USP_DAMPING_PER_AREA};
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};
 pub use newmark::{simulate, Newmark, SimSettings, Simulator};

@@ -33,6 +33,12 @@ pub struct FeCase {
 
 /// Loads a case file; errors name the file and the field.
 pub fn load_case(path: &Path) -> Result<FeCase, FeError> {
+    load_case_with_files(path).map(|(case, _)| case)
+}
+
+/// Loads a case file as [`load_case`] does, and names the data files its tables were read
+/// from (trajectory, VDBWN), so that a caller can tell later whether any of them changed.
+pub fn load_case_with_files(path: &Path) -> Result<(FeCase, Vec<std::path::PathBuf>), FeError> {
     let text =
         crate::fsutil::read::read_text(path, crate::fsutil::read::DATA_FILE).map_err(|e| {
             FeError::Io {
@@ -40,7 +46,12 @@ pub fn load_case(path: &Path) -> Result<FeCase, FeError> {
                 message: e.to_string(),
             }
         })?;
-    parse_case(&text, path)
+    let files = std::cell::RefCell::new(Vec::new());
+    let case = parse_case_with(&text, path, &|p: &Path, h: [&str; 2]| {
+        files.borrow_mut().push(p.to_path_buf());
+        read_mm_table(p, h)
+    })?;
+    Ok((case, files.into_inner()))
 }
 
 /// Loads only the track model of a case file.
