@@ -41,6 +41,16 @@ pub enum Action {
     GoView(usize),
     /// Move the field selection by this many rows.
     Select(i32),
+    /// A click selected row `row` of a table of `view` (ignored when another view or a
+    /// prompt is shown by now).
+    SelectRow {
+        /// The view the table was drawn in.
+        view: super::View,
+        /// Which table.
+        rows: super::views::Rows,
+        /// The row, from 0.
+        row: usize,
+    },
     /// Step the selected field.
     Step {
         /// Increase (else decrease).

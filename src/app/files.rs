@@ -105,12 +105,29 @@ pub(super) fn saved(
             if same {
                 fx.push(Effect::DeleteRecovery);
             }
+            if let Some(next) = app.pending_open.take() {
+                if same {
+                    fx.push(Effect::Open(next));
+                } else {
+                    app.say(
+                        Level::Error,
+                        format!(
+                            "edits made during the save are unsaved: {} not opened",
+                            next.display()
+                        ),
+                    );
+                }
+            }
             fx
         }
         Err(why) => {
+            let not_opened = app
+                .pending_open
+                .take()
+                .map_or(String::new(), |p| format!("; {} not opened", p.display()));
             app.say(
                 Level::Error,
-                format!("could not save {}: {why}", path.display()),
+                format!("could not save {}: {why}{not_opened}", path.display()),
             );
             vec![]
         }

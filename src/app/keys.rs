@@ -1,9 +1,13 @@
-//! Key handling as a pure function: a [`Key`] and the state give an [`Action`]. The key
-//! bindings are data ([`BINDINGS`]); the help overlay is generated from the same table.
+//! Key handling as a pure function: a [`Key`] and the state give an [`Action`]. Every key
+//! binding is data ([`BINDINGS`], in `keytable.rs`): where it applies (everywhere, in one
+//! view, or in a mode such as a prompt or a dialog), its keys, its action, its label on the
+//! key bar and its help text. The handler looks keys up in that table only, and the key bar
+//! and the help overlay are drawn from it, so that what is shown is what is handled.
 
-use super::line::Edit;
 use super::update::Action;
-use super::{App, Prompt};
+use super::{App, Prompt, View};
+
+pub use super::keytable::BINDINGS;
 
 /// A key, independent of the terminal library.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -96,321 +100,228 @@ impl Key {
     }
 }
 
-/// One key binding: the keys, what they do, and the help text.
+/// A state that takes the keys instead of the views: an overlay, the inspector, a prompt or
+/// a dialog.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// The help overlay.
+    Help,
+    /// The message log overlay.
+    Log,
+    /// The chart inspector of the design view.
+    Inspect,
+    /// A text prompt: a value, cross-sections, a file name or path.
+    Text,
+    /// The list of session files to open.
+    List,
+    /// Unsaved work found in a recovery file.
+    Restore,
+    /// The session file is held by another workbench.
+    Locked,
+    /// The session file changed on disk while there are unsaved edits.
+    ExternalConflict,
+    /// A save found the file changed on disk.
+    SaveConflict,
+    /// Quit with unsaved changes.
+    ConfirmQuit,
+    /// Save as to another existing file.
+    ConfirmOverwrite,
+    /// Open another session with unsaved changes.
+    ConfirmOpen,
+}
+
+impl Mode {
+    /// Every mode, in the order the help lists them.
+    pub const ALL: [Mode; 12] = [
+        Mode::Help,
+        Mode::Log,
+        Mode::Inspect,
+        Mode::Text,
+        Mode::List,
+        Mode::Restore,
+        Mode::Locked,
+        Mode::ExternalConflict,
+        Mode::SaveConflict,
+        Mode::ConfirmQuit,
+        Mode::ConfirmOverwrite,
+        Mode::ConfirmOpen,
+    ];
+
+    /// The mode's name, as the help titles its keys.
+    pub fn title(self) -> &'static str {
+        match self {
+            Mode::Help => "help",
+            Mode::Log => "message log",
+            Mode::Inspect => "inspector",
+            Mode::Text => "typing (values, names, paths)",
+            Mode::List => "open list",
+            Mode::Restore => "restore dialog",
+            Mode::Locked => "read-only dialog",
+            Mode::ExternalConflict => "file changed dialog",
+            Mode::SaveConflict => "save conflict dialog",
+            Mode::ConfirmQuit => "quit dialog",
+            Mode::ConfirmOverwrite => "overwrite dialog",
+            Mode::ConfirmOpen => "open dialog",
+        }
+    }
+
+    /// Whether the mode's letters are answers taken in either case (`Y` as `y`).
+    pub fn any_case(self) -> bool {
+        matches!(
+            self,
+            Mode::Restore
+                | Mode::Locked
+                | Mode::ExternalConflict
+                | Mode::SaveConflict
+                | Mode::ConfirmQuit
+                | Mode::ConfirmOverwrite
+                | Mode::ConfirmOpen
+        )
+    }
+
+    /// The mode of a prompt.
+    pub fn of_prompt(p: &Prompt) -> Mode {
+        match p {
+            Prompt::Value { .. }
+            | Prompt::Sections { .. }
+            | Prompt::HistoryFile { .. }
+            | Prompt::Export { .. }
+            | Prompt::SaveAs { .. } => Mode::Text,
+            Prompt::Open { .. } => Mode::List,
+            Prompt::Restore { .. } => Mode::Restore,
+            Prompt::Locked { .. } => Mode::Locked,
+            Prompt::ExternalConflict { .. } => Mode::ExternalConflict,
+            Prompt::SaveConflict { .. } => Mode::SaveConflict,
+            Prompt::ConfirmQuit => Mode::ConfirmQuit,
+            Prompt::ConfirmOverwrite { .. } => Mode::ConfirmOverwrite,
+            Prompt::ConfirmOpen { .. } => Mode::ConfirmOpen,
+        }
+    }
+}
+
+/// Where a binding applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Scope {
+    /// In every view (not in a mode).
+    Global,
+    /// In this view (not in a mode).
+    View(View),
+    /// In this mode only.
+    Mode(Mode),
+}
+
+/// The keys of a binding.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Keys {
+    /// These keys.
+    List(&'static [Key]),
+    /// Any printable character without Ctrl that no other binding of the scope takes.
+    Typing,
+    /// Any key that no other binding of the scope takes.
+    Other,
+}
+
+/// What a binding does.
+#[derive(Debug, Clone)]
+pub enum Does {
+    /// This action.
+    Act(Action),
+    /// Types the key's character into the prompt ([`Action::PromptChar`]).
+    Type,
+}
+
+/// One key binding: where it applies, its keys, what it does, how the key bar shows it and
+/// its help text.
 #[derive(Debug, Clone)]
 pub struct Binding {
-    /// Keys that trigger it.
-    pub keys: &'static [Key],
+    /// Where it applies.
+    pub scope: Scope,
+    /// The keys.
+    pub keys: Keys,
     /// The action.
-    pub action: Action,
+    pub does: Does,
+    /// On the key bar: the keys as written there and a short label (`("h/l", "value")`);
+    /// `None` for a binding the bar shows with its pair.
+    pub bar: Option<(&'static str, &'static str)>,
     /// What it does, for the help overlay.
     pub help: &'static str,
 }
 
-use KeyCode as K;
+impl Binding {
+    /// The keys as the help writes them ("Down j", "typing", "any other key").
+    pub fn keys_label(&self) -> String {
+        match self.keys {
+            Keys::List(ks) => ks.iter().map(Key::label).collect::<Vec<_>>().join(" "),
+            Keys::Typing => "typing".into(),
+            Keys::Other => "any other key".into(),
+        }
+    }
 
-/// The key bindings of the views (prompts and the help overlay have their own fixed keys,
-/// listed in the help as well).
-pub const BINDINGS: &[Binding] = &[
-    Binding {
-        keys: &[Key::ch('?')],
-        action: Action::ToggleHelp,
-        help: "show / hide this help",
-    },
-    Binding {
-        keys: &[Key::ch('!')],
-        action: Action::ToggleLog,
-        help: "message log (full text)",
-    },
-    Binding {
-        keys: &[Key::ch('q'), Key::ctrl('c')],
-        action: Action::Quit,
-        help: "quit (asks if unsaved)",
-    },
-    Binding {
-        keys: &[Key::plain(K::Tab)],
-        action: Action::NextView,
-        help: "next view",
-    },
-    Binding {
-        keys: &[Key::plain(K::BackTab)],
-        action: Action::PrevView,
-        help: "previous view",
-    },
-    Binding {
-        keys: &[Key::ch('1')],
-        action: Action::GoView(0),
-        help: "design view",
-    },
-    Binding {
-        keys: &[Key::ch('2')],
-        action: Action::GoView(1),
-        help: "track view",
-    },
-    Binding {
-        keys: &[Key::ch('3')],
-        action: Action::GoView(2),
-        help: "optimisation view",
-    },
-    Binding {
-        keys: &[Key::plain(K::Down), Key::ch('j')],
-        action: Action::Select(1),
-        help: "next field/sleeper/iter.",
-    },
-    Binding {
-        keys: &[Key::plain(K::Up), Key::ch('k')],
-        action: Action::Select(-1),
-        help: "prev. field/sleeper/iter.",
-    },
-    Binding {
-        keys: &[Key::plain(K::Right), Key::ch('l'), Key::ch('+')],
-        action: Action::Step {
-            up: true,
-            coarse: false,
-        },
-        help: "increase, fine step",
-    },
-    Binding {
-        keys: &[Key::plain(K::Left), Key::ch('h'), Key::ch('-')],
-        action: Action::Step {
-            up: false,
-            coarse: false,
-        },
-        help: "decrease, fine step",
-    },
-    Binding {
-        keys: &[Key::ch('L'), Key::ch('>'), Key::plain(K::PageUp)],
-        action: Action::Step {
-            up: true,
-            coarse: true,
-        },
-        help: "increase, coarse step",
-    },
-    Binding {
-        keys: &[Key::ch('H'), Key::ch('<'), Key::plain(K::PageDown)],
-        action: Action::Step {
-            up: false,
-            coarse: true,
-        },
-        help: "decrease, coarse step",
-    },
-    Binding {
-        keys: &[Key::plain(K::Enter), Key::ch('=')],
-        action: Action::StartTyping,
-        help: "type value; optim.: apply",
-    },
-    Binding {
-        keys: &[Key::ch('u'), Key::ctrl('z')],
-        action: Action::Undo,
-        help: "undo",
-    },
-    Binding {
-        keys: &[Key::ch('U'), Key::ctrl('r'), Key::ctrl('y')],
-        action: Action::Redo,
-        help: "redo",
-    },
-    Binding {
-        keys: &[Key::ch('r')],
-        action: Action::ResetField,
-        help: "variable to reference",
-    },
-    Binding {
-        keys: &[Key::ch('R')],
-        action: Action::ResetAll,
-        help: "design to reference",
-    },
-    Binding {
-        keys: &[Key::ch('i')],
-        action: Action::ToggleInspect,
-        help: "inspect the charts along x",
-    },
-    Binding {
-        keys: &[Key::ch('c')],
-        action: Action::EditSections,
-        help: "cross-section distances",
-    },
-    Binding {
-        keys: &[Key::ch(']')],
-        action: Action::FocusSection(1),
-        help: "next section/column/hist.",
-    },
-    Binding {
-        keys: &[Key::ch('[')],
-        action: Action::FocusSection(-1),
-        help: "prev. section/column/hist.",
-    },
-    Binding {
-        keys: &[Key::ch('m')],
-        action: Action::ToggleModel,
-        help: "model quasi-static/dynamic",
-    },
-    Binding {
-        keys: &[Key::ch('w')],
-        action: Action::ToggleWheelInput,
-        help: "FE wheel: case / design",
-    },
-    Binding {
-        keys: &[Key::ch('a')],
-        action: Action::ApplyIteration,
-        help: "optim.: best x to design",
-    },
-    Binding {
-        keys: &[Key::ch('O')],
-        action: Action::StartOpenHistory,
-        help: "optim.: open history file",
-    },
-    Binding {
-        keys: &[Key::ch('g')],
-        action: Action::ToggleOptimisation,
-        help: "optim.: start / stop run",
-    },
-    Binding {
-        keys: &[Key::ch('p')],
-        action: Action::CycleProblem,
-        help: "optim.: next problem",
-    },
-    Binding {
-        keys: &[Key::ch('f')],
-        action: Action::ToggleStart,
-        help: "optim.: start design/ref.",
-    },
-    Binding {
-        keys: &[Key::ch('x')],
-        action: Action::StartExport,
-        help: "export (csv dxf svg slcs)",
-    },
-    Binding {
-        keys: &[Key::ch('s'), Key::ctrl('s')],
-        action: Action::Save,
-        help: "save the session",
-    },
-    Binding {
-        keys: &[Key::ch('S')],
-        action: Action::StartSaveAs,
-        help: "save as (in sessions/)",
-    },
-    Binding {
-        keys: &[Key::ch('o')],
-        action: Action::StartOpen,
-        help: "open (from sessions/)",
-    },
-];
+    /// The action for `key` when this binding takes it.
+    fn action(&self, key: Key) -> Option<Action> {
+        match (&self.does, key.code) {
+            (Does::Act(a), _) => Some(a.clone()),
+            (Does::Type, KeyCode::Char(c)) => Some(Action::PromptChar(c)),
+            (Does::Type, _) => None,
+        }
+    }
+}
 
-/// Keys of prompts and dialogs, for the help overlay.
-pub const PROMPT_HELP: &[(&str, &str)] = &[
-    ("Enter Esc", "prompt: accept / cancel"),
-    ("typing", "prompt: replaces pre-fill"),
-    ("C-a C-e", "prompt: start/end, Home End"),
-    ("Left Right", "prompt: move the cursor"),
-    ("Bksp Del", "prompt: delete at cursor"),
-    ("C-u C-w C-k", "prompt: kill start/word/end"),
-    ("Left Right", "inspect: move, H L by 10"),
-    ("Enter", "inspect: numbers as a table"),
-    ("y / n", "answer restore / quit"),
-    ("Up Down", "open: choose; log: scroll"),
-];
+/// The mode taking the keys now, if any (the help, then a prompt, then the log, then the
+/// inspector).
+pub fn mode(app: &App) -> Option<Mode> {
+    if app.help {
+        Some(Mode::Help)
+    } else if let Some(p) = &app.prompt {
+        Some(Mode::of_prompt(p))
+    } else if app.log_view.is_some() {
+        Some(Mode::Log)
+    } else if app.inspect.is_some() {
+        Some(Mode::Inspect)
+    } else {
+        None
+    }
+}
+
+/// The scopes whose bindings apply now: the mode's, else the view's and the global ones.
+pub fn active_scopes(app: &App) -> Vec<Scope> {
+    match mode(app) {
+        Some(m) => vec![Scope::Mode(m)],
+        None => vec![Scope::View(app.view), Scope::Global],
+    }
+}
+
+/// The bindings of these scopes, in the table's order.
+pub fn bindings_of(scopes: &[Scope]) -> impl Iterator<Item = &'static Binding> + '_ {
+    BINDINGS.iter().filter(move |b| scopes.contains(&b.scope))
+}
+
+/// The binding and action for `key` among the bindings of `scopes`: a listed key first, then
+/// typing, then "any other key". Answers of dialogs are taken in either case.
+pub fn lookup(scopes: &[Scope], key: Key) -> Option<(&'static Binding, Action)> {
+    let any_case = scopes
+        .iter()
+        .any(|s| matches!(s, Scope::Mode(m) if m.any_case()));
+    let key = match key.code {
+        KeyCode::Char(c) if any_case && !key.ctrl => Key::ch(c.to_ascii_lowercase()),
+        _ => key,
+    };
+    let listed = bindings_of(scopes).find(|b| matches!(b.keys, Keys::List(ks) if ks.contains(&key)));
+    let typing = || {
+        bindings_of(scopes)
+            .find(|b| b.keys == Keys::Typing)
+            .filter(|_| !key.ctrl && matches!(key.code, KeyCode::Char(_)))
+    };
+    let other = || bindings_of(scopes).find(|b| b.keys == Keys::Other);
+    let b = listed.or_else(typing).or_else(other)?;
+    b.action(key).map(|a| (b, a))
+}
 
 /// The action for `key` in state `app` (`None`: the key does nothing here).
 pub fn action_for_key(app: &App, key: Key) -> Option<Action> {
-    if app.help {
-        return matches!(key.code, K::Esc | K::Char('?') | K::Char('q') | K::Enter)
-            .then_some(Action::ToggleHelp);
-    }
-    if let Some(p) = &app.prompt {
-        return prompt_key(p, key);
-    }
-    if app.inspect.is_some() && app.prompt.is_none() && app.log_view.is_none() {
-        return match key.code {
-            K::Esc | K::Char('i') | K::Char('q') => Some(Action::ToggleInspect),
-            K::Left | K::Char('h') | K::Up | K::Char('k') => Some(Action::InspectMove(-1)),
-            K::Right | K::Char('l') | K::Down | K::Char('j') => Some(Action::InspectMove(1)),
-            K::Char('H') | K::PageUp => Some(Action::InspectMove(-10)),
-            K::Char('L') | K::PageDown => Some(Action::InspectMove(10)),
-            K::Home => Some(Action::InspectMove(i64::MIN / 2)),
-            K::End => Some(Action::InspectMove(i64::MAX / 2)),
-            K::Enter => Some(Action::InspectTable),
-            K::Char('!') => Some(Action::ToggleLog),
-            _ => None,
-        };
-    }
-    if app.log_view.is_some() {
-        return match key.code {
-            K::Esc | K::Char('!') | K::Char('q') | K::Enter => Some(Action::ToggleLog),
-            K::Up | K::Char('k') => Some(Action::LogScroll(1)),
-            K::Down | K::Char('j') => Some(Action::LogScroll(-1)),
-            K::PageUp => Some(Action::LogScroll(10)),
-            K::PageDown => Some(Action::LogScroll(-10)),
-            K::Home => Some(Action::LogScroll(i32::MAX)),
-            K::End => Some(Action::LogScroll(i32::MIN)),
-            _ => None,
-        };
-    }
-    BINDINGS
-        .iter()
-        .find(|b| b.keys.contains(&key))
-        .map(|b| b.action.clone())
+    lookup(&active_scopes(app), key).map(|(_, a)| a)
 }
 
-fn prompt_key(p: &Prompt, key: Key) -> Option<Action> {
-    if let Some(a) = super::recover::dialog_key(p, key) {
-        return a;
-    }
-    if let Prompt::ConfirmOverwrite { .. } = p {
-        // Only `y` overwrites; any other key goes back to the name.
-        let yes = !key.ctrl && matches!(key.code, K::Char('y' | 'Y'));
-        return Some(if yes {
-            Action::PromptAccept
-        } else {
-            Action::PromptCancel
-        });
-    }
-    let text = !matches!(
-        p,
-        Prompt::Open { .. }
-            | Prompt::Restore { .. }
-            | Prompt::ConfirmQuit
-            | Prompt::ConfirmOverwrite { .. }
-    );
-    if key.ctrl {
-        let edit = match key.code {
-            K::Char('c') => return Some(Action::PromptCancel),
-            K::Char('a') => Edit::Home,
-            K::Char('e') => Edit::End,
-            K::Char('u') => Edit::KillToStart,
-            K::Char('w') => Edit::KillWord,
-            K::Char('k') => Edit::KillToEnd,
-            _ => return None,
-        };
-        return text.then_some(Action::PromptEdit(edit));
-    }
-    if text {
-        let edit = match key.code {
-            K::Home => Some(Edit::Home),
-            K::End => Some(Edit::End),
-            K::Left => Some(Edit::Left),
-            K::Right => Some(Edit::Right),
-            K::Delete => Some(Edit::Delete),
-            _ => None,
-        };
-        if let Some(e) = edit {
-            return Some(Action::PromptEdit(e));
-        }
-    }
-    match (p, key.code) {
-        (_, K::Esc) => Some(Action::PromptCancel),
-        (Prompt::Restore { .. } | Prompt::ConfirmQuit, K::Char('y' | 'Y') | K::Enter) => {
-            Some(Action::PromptAccept)
-        }
-        (Prompt::Restore { .. } | Prompt::ConfirmQuit, K::Char('n' | 'N')) => {
-            Some(Action::PromptCancel)
-        }
-        (Prompt::Restore { .. } | Prompt::ConfirmQuit, _) => None,
-        (_, K::Enter) => Some(Action::PromptAccept),
-        (Prompt::Open { .. }, K::Up | K::Char('k')) => Some(Action::PromptMove(-1)),
-        (Prompt::Open { .. }, K::Down | K::Char('j')) => Some(Action::PromptMove(1)),
-        (Prompt::Open { .. }, _) => None,
-        (_, K::Backspace) => Some(Action::PromptBackspace),
-        (_, K::Char(c)) => Some(Action::PromptChar(c)),
-        _ => None,
-    }
-}
+#[cfg(test)]
+#[path = "tests_keys.rs"]
+mod tests;

@@ -15,6 +15,7 @@ mod files;
 pub mod grind;
 pub mod inspect;
 pub mod keys;
+mod keytable;
 pub mod line;
 pub mod log;
 pub mod num;
@@ -170,6 +171,12 @@ pub enum Prompt {
         /// The name typed in the save-as prompt.
         text: String,
     },
+    /// Open another session file with unsaved changes: `s` save then open, `d` discard them
+    /// and open, `Esc` stay.
+    ConfirmOpen {
+        /// The file to open.
+        path: PathBuf,
+    },
 }
 
 /// How important a status message is.
@@ -277,6 +284,8 @@ pub struct App {
     /// What the last design run was asked with (the session without the FE-only parts), to
     /// re-run the design only when it changed.
     pub design_inputs: Option<Session>,
+    /// The session file to open once the save under way has succeeded (save, then open).
+    pub pending_open: Option<PathBuf>,
 }
 
 /// The reference design of a session, drawn dashed and run beside the design: the study
@@ -309,6 +318,7 @@ impl App {
             },
             model: ModelKind::QuasiStatic,
             design_inputs: None,
+            pending_open: None,
             reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
             reference,
             loaded: session.clone(),

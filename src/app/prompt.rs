@@ -72,7 +72,13 @@ fn cancel(app: &mut App, p: Prompt) -> Vec<Effect> {
         p @ (Prompt::Restore { .. }
         | Prompt::Locked { .. }
         | Prompt::ExternalConflict { .. }
-        | Prompt::SaveConflict { .. }) => super::recover::later(app, p),
+        | Prompt::SaveConflict { .. }
+        | Prompt::ConfirmOpen { .. }) => super::recover::later(app, p),
+        Prompt::SaveAs { .. } => {
+            // A save-then-open that was not saved opens nothing.
+            app.pending_open = None;
+            vec![]
+        }
         _ => vec![],
     }
 }
@@ -158,13 +164,7 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
         },
         Prompt::Open { files, selected } => match files.get(selected) {
             Some(p) if app.dirty => {
-                app.say(
-                    Level::Error,
-                    format!(
-                        "unsaved changes: save (s) or undo them before opening {}",
-                        p.display()
-                    ),
-                );
+                app.prompt = Some(Prompt::ConfirmOpen { path: p.clone() });
                 vec![]
             }
             Some(p) => vec![Effect::Open(p.clone())],
@@ -173,7 +173,8 @@ fn accept(app: &mut App, p: Prompt) -> Vec<Effect> {
         p @ (Prompt::Restore { .. }
         | Prompt::Locked { .. }
         | Prompt::ExternalConflict { .. }
-        | Prompt::SaveConflict { .. }) => {
+        | Prompt::SaveConflict { .. }
+        | Prompt::ConfirmOpen { .. }) => {
             // Answered by letters (PromptChoose), not by Enter.
             app.prompt = Some(p);
             vec![]

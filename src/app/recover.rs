@@ -3,7 +3,6 @@
 //! file changed on disk while there are unsaved edits (keep / reload) and before a save
 //! (overwrite / reload / save as).
 
-use super::keys::{Key, KeyCode};
 use super::update::{changed, recovery_text, start, Action, Effect};
 use super::{App, Level, Prompt};
 use frogbench_study::session::Session;
@@ -32,26 +31,6 @@ pub struct Recovered {
     pub owner: String,
 }
 
-/// The keys of the dialogs of this module (`None` for another prompt): letters choose, Esc
-/// cancels (decides later); Enter is no answer, so that no choice is made by accident.
-pub fn dialog_key(p: &Prompt, key: Key) -> Option<Option<Action>> {
-    let ours = matches!(
-        p,
-        Prompt::Restore { .. }
-            | Prompt::Locked { .. }
-            | Prompt::ExternalConflict { .. }
-            | Prompt::SaveConflict { .. }
-    );
-    if !ours {
-        return None;
-    }
-    Some(match key.code {
-        KeyCode::Esc => Some(Action::PromptCancel),
-        KeyCode::Char(c) if !key.ctrl => Some(Action::PromptChoose(c.to_ascii_lowercase())),
-        _ => None,
-    })
-}
-
 /// Recovery files were found: offer the first.
 pub(super) fn found(app: &mut App, mut list: Vec<Recovered>) -> Vec<Effect> {
     if list.is_empty() {
@@ -78,6 +57,7 @@ pub(super) fn locked(app: &mut App, holder: String) {
 /// The save to `path` was not done: the file changed on disk (`why`).
 pub(super) fn save_conflict(app: &mut App, path: PathBuf, why: String) {
     app.say(Level::Error, format!("not saved: {why}"));
+    app.pending_open = None;
     app.prompt = Some(Prompt::SaveConflict { path, why });
 }
 
@@ -172,8 +152,35 @@ pub(super) fn choose(app: &mut App, c: char) -> Vec<Effect> {
         }],
         (Prompt::SaveConflict { path, .. }, 'r') => vec![Effect::Reload(path)],
         (Prompt::SaveConflict { .. }, 'a') => super::update::update(app, Action::StartSaveAs),
+        (Prompt::ConfirmOpen { path }, 's') => save_then_open(app, path),
+        (Prompt::ConfirmOpen { path }, 'd') => {
+            app.say(
+                Level::Info,
+                format!("discarded the unsaved edits; opening {}", path.display()),
+            );
+            vec![Effect::DeleteRecovery, Effect::Open(path)]
+        }
         (p, _) => {
             app.prompt = Some(p);
+            vec![]
+        }
+    }
+}
+
+/// Saves the session to its file and opens `path` once the save succeeded (the save-as
+/// prompt first for a session without a file); a save that cannot start opens nothing.
+fn save_then_open(app: &mut App, path: PathBuf) -> Vec<Effect> {
+    let Some(own) = app.path.clone() else {
+        app.pending_open = Some(path);
+        return super::update::update(app, Action::StartSaveAs);
+    };
+    match save_effect(app, own, None) {
+        Ok(e) => {
+            app.pending_open = Some(path);
+            vec![e]
+        }
+        Err(why) => {
+            app.say(Level::Error, format!("{why}; nothing opened"));
             vec![]
         }
     }
@@ -200,6 +207,10 @@ pub(super) fn later(app: &mut App, p: Prompt) -> Vec<Effect> {
             app.say(Level::Info, "kept your edits; saving will ask".into())
         }
         Prompt::SaveConflict { .. } => app.say(Level::Info, "not saved".into()),
+        Prompt::ConfirmOpen { path } => app.say(
+            Level::Info,
+            format!("not opened {}: your edits stay", path.display()),
+        ),
         _ => {}
     }
     vec![]
@@ -221,8 +232,12 @@ fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
         app.path.clone(),
     );
     let (pristine, disk, read_only) = (app.pristine.take(), app.disk.take(), app.read_only.take());
+    // The session before the restore is one undo step back (with the steps before it).
+    let mut undo = std::mem::take(&mut app.undo);
+    undo.push(app.session.clone());
     // The time and the message log carry over (the restore message shows on the status line).
     super::log::renew(app, App::new(*r.session, path, dir));
+    app.undo = undo;
     app.view = view;
     app.model = model;
     app.pristine = pristine;
@@ -231,7 +246,7 @@ fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
     app.dirty = app.pristine.as_ref() != Some(&app.session);
     app.say(
         Level::Info,
-        format!("restored the unsaved work of {}", r.owner),
+        format!("restored the unsaved work of {} (u undoes)", r.owner),
     );
     let mut fx = start(app, true);
     if app.dirty {

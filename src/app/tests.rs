@@ -321,18 +321,6 @@ fn the_semi_ellipse_nose_offers_its_semi_axes() {
 }
 
 #[test]
-fn every_binding_has_help_and_no_key_is_bound_twice() {
-    let mut seen = Vec::new();
-    for b in BINDINGS {
-        assert!(!b.help.is_empty());
-        for k in b.keys {
-            assert!(!seen.contains(k), "{k:?} bound twice");
-            seen.push(*k);
-        }
-    }
-}
-
-#[test]
 fn extreme_typed_values_never_panic() {
     use ratatui::backend::TestBackend;
     let semi = {

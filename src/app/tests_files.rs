@@ -105,8 +105,15 @@ fn external_edits_reload_or_are_rejected() {
 fn the_readme_lists_every_binding() {
     let readme = include_str!("../../README.md");
     for b in BINDINGS {
-        let keys: Vec<String> = b.keys.iter().map(|k| format!("`{}`", k.label())).collect();
-        let row = format!("| {} | {} |", keys.join(" "), b.help);
+        let keys = match b.keys {
+            keys::Keys::List(ks) => ks
+                .iter()
+                .map(|k| format!("`{}`", k.label()))
+                .collect::<Vec<_>>()
+                .join(" "),
+            _ => b.keys_label(),
+        };
+        let row = format!("| {keys} | {} |", b.help);
         assert!(readme.contains(&row), "README lacks the key row: {row}");
     }
 }
@@ -157,18 +164,6 @@ fn open_lists_the_sessions_folder_and_opens_the_chosen_file() {
     );
     assert_eq!(a.session.name, "b");
     assert!(a.message.as_ref().unwrap().1.contains("cannot open"));
-}
-
-#[test]
-fn opening_with_unsaved_changes_is_refused() {
-    let mut a = app();
-    key(&mut a, Key::ch('+'));
-    update(
-        &mut a,
-        Action::SessionFiles(vec![PathBuf::from("s/a.toml")]),
-    );
-    assert!(key(&mut a, Key::plain(KeyCode::Enter)).is_empty());
-    assert!(a.message.as_ref().unwrap().1.contains("unsaved changes"));
 }
 
 #[test]

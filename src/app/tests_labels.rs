@@ -31,6 +31,7 @@ fn the_optimisation_starts_from_the_sessions_design_and_f_switches_to_the_refere
         label.starts_with("from the session's design: h 8.5 t 1.5 lambda 0.333"),
         "{label}"
     );
+    key(&mut a, Key::ch('3'));
     key(&mut a, Key::ch('f'));
     assert_eq!(a.optim.start_from, StartFrom::Reference);
     assert_eq!(

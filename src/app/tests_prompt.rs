@@ -46,9 +46,8 @@ fn every_message_is_logged_with_its_time_and_the_status_line_clears() {
     assert_eq!(a.log_view, Some(1));
     key(&mut a, Key::plain(KeyCode::Esc));
     assert_eq!(a.log_view, None);
-    assert!(BINDINGS
-        .iter()
-        .any(|b| matches!(b.action, Action::ToggleLog) && b.keys.contains(&Key::ch('!'))));
+    let global = keys::lookup(&[keys::Scope::Global], Key::ch('!'));
+    assert!(matches!(global, Some((_, Action::ToggleLog))));
 }
 
 #[test]

@@ -60,6 +60,7 @@ fn finished_bspline() -> Optimised {
 #[test]
 fn g_starts_the_chosen_problem_on_the_session_and_g_again_asks_it_to_stop() {
     let mut a = app();
+    key(&mut a, Key::ch('3')); // the optimisation view's keys
     assert_eq!(a.optim.problem, ProblemKind::Bspline);
     let fx = key(&mut a, Key::ch('g'));
     let req = started(&fx).expect("a start effect");
@@ -81,6 +82,7 @@ fn g_starts_the_chosen_problem_on_the_session_and_g_again_asks_it_to_stop() {
 #[test]
 fn p_cycles_through_the_problems_and_is_refused_while_a_run_is_going() {
     let mut a = app();
+    key(&mut a, Key::ch('3')); // the optimisation view's keys
     let mut seen = vec![(a.optim.problem, a.optim.variant)];
     for _ in 0..8 {
         key(&mut a, Key::ch('p'));
@@ -111,6 +113,7 @@ fn p_cycles_through_the_problems_and_is_refused_while_a_run_is_going() {
 #[test]
 fn progress_counts_iterations_and_evaluations_over_starts_and_keeps_the_best() {
     let mut a = app();
+    key(&mut a, Key::ch('3')); // the optimisation view's keys
     key(&mut a, Key::ch('g'));
     let report = |a: &mut App, r: IterationRecord| {
         update(a, Action::OptimisationProgress(Box::new(r)));
@@ -164,6 +167,7 @@ fn progress_counts_iterations_and_evaluations_over_starts_and_keeps_the_best() {
 #[test]
 fn a_finished_run_becomes_a_session_history_whose_best_applies_in_mm() {
     let mut a = app();
+    key(&mut a, Key::ch('3')); // the optimisation view's keys
     key(&mut a, Key::ch('g'));
     let n = a.session.history.len();
     update(
@@ -206,6 +210,7 @@ fn a_finished_run_becomes_a_session_history_whose_best_applies_in_mm() {
 #[test]
 fn a_failed_run_says_why_and_stores_nothing() {
     let mut a = app();
+    key(&mut a, Key::ch('3')); // the optimisation view's keys
     key(&mut a, Key::ch('g'));
     let n = a.session.history.len();
     update(

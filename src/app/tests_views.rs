@@ -446,6 +446,7 @@ fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
             })
             .unwrap(),
     ));
+    a.view = View::Track; // the track view's key
     let fx = key(&mut a, Key::ch('w'));
     assert_eq!(a.session.track.fe_wheel_input, FeWheelInput::Design);
     assert_eq!(fe_runs(&fx), vec![(2, true), (2, false)]);
@@ -454,6 +455,7 @@ fn w_switches_the_fe_wheel_input_and_design_edits_then_drive_the_fe_track() {
     assert!(shown.starts_with("design 'ref_1in15_bspline'"), "{shown}");
     let label = a.fe.panel.as_ref().unwrap().wheel_label(&a.session);
     assert_eq!(label, "design ref_1in15_bspline, 15 mm");
+    a.view = View::Design;
     let fx = key(&mut a, Key::ch('+'));
     assert_eq!(fe_runs(&fx), vec![(3, true), (3, false)]);
     key(&mut a, Key::ch('u'));

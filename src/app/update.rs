@@ -69,6 +69,10 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             }
             vec![]
         }
+        Action::SelectRow { view, rows, row } => {
+            super::views::select_row(app, view, rows, row);
+            vec![]
+        }
         Action::Select(d) if app.view == View::Optimisation => {
             app.optim.step_iteration(d as i64);
             vec![]

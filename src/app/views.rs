@@ -156,6 +156,37 @@ fn optimisation_finished(app: &mut App, result: Result<Box<Optimised>, String>) 
     fx
 }
 
+/// The tables whose rows a click selects.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Rows {
+    /// The view's fields, then (track view) its sleepers: [`App::targets`].
+    Targets,
+    /// The optimisation histories.
+    Histories,
+    /// The iterations of the selected history.
+    Iterations,
+}
+
+/// Selects row `row` of the table `rows` of `view` (a click): nothing when `view` is not
+/// shown, a mode takes the keys, or the row does not exist.
+pub(super) fn select_row(app: &mut App, view: View, rows: Rows, row: usize) {
+    if app.view != view || super::keys::mode(app).is_some() {
+        return;
+    }
+    match rows {
+        Rows::Targets if row < app.targets().len() => app.selected = row,
+        Rows::Histories if row < app.optim.entries.len() && row != app.optim.selected => {
+            app.optim
+                .select_history(row as i32 - app.optim.selected as i32)
+        }
+        // Clamped to the history's iterations.
+        Rows::Iterations => app
+            .optim
+            .step_iteration(row as i64 - app.optim.iteration as i64),
+        _ => {}
+    }
+}
+
 /// Applies one of the actions above; other actions do nothing here.
 pub(super) fn handle(app: &mut App, action: Action) -> Vec<Effect> {
     match action {

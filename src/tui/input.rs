@@ -1,9 +1,10 @@
 //! Terminal events to workbench keys and actions (key presses only; mouse wheel and clicks
-//! when mouse support is on).
+//! when mouse support is on, mapped through the last frame's hit-map).
 
 use crate::app::{Action, Key, KeyCode};
+use crate::ui::HitMap;
 use ratatui::crossterm::event::{
-    Event, KeyCode as CKey, KeyEvent, KeyEventKind, KeyModifiers, MouseEventKind,
+    Event, KeyCode as CKey, KeyEvent, KeyEventKind, KeyModifiers, MouseButton, MouseEventKind,
 };
 
 /// The workbench key for a crossterm key event; `None` for releases, repeats of other kinds
@@ -47,25 +48,15 @@ pub fn paste(ev: &Event, prompt_open: bool) -> Option<Action> {
     }
 }
 
-/// Mouse events as actions: the wheel moves the selection, a click on the top row's tabs
-/// switches views.
-pub fn mouse(ev: &Event) -> Option<Action> {
+/// Mouse events as actions: the wheel moves the selection; a left click on a tab or a table
+/// row gives the action the last frame's hit-map has there (a tab switches views, a row is
+/// selected).
+pub fn mouse(ev: &Event, hits: &HitMap) -> Option<Action> {
     let Event::Mouse(m) = ev else { return None };
     match m.kind {
         MouseEventKind::ScrollDown => Some(Action::Select(1)),
         MouseEventKind::ScrollUp => Some(Action::Select(-1)),
-        MouseEventKind::Down(_) if m.row == 0 => {
-            // Tab titles "1 Design|2 Track|3 Optimisation" with one space of padding each.
-            let col = m.column as usize;
-            let view = if col < 10 {
-                0
-            } else if col < 20 {
-                1
-            } else {
-                2
-            };
-            Some(Action::GoView(view))
-        }
+        MouseEventKind::Down(MouseButton::Left) => hits.click(m.column, m.row),
         _ => None,
     }
 }
@@ -85,8 +76,11 @@ mod tests {
     }
 
     #[test]
-    fn mouse_wheel_selects_and_clicks_on_the_tabs_switch_views() {
-        use ratatui::crossterm::event::{MouseButton, MouseEvent};
+    fn the_wheel_selects_and_a_left_click_gives_the_hit_maps_action() {
+        use crate::app::views::Rows;
+        use crate::app::View;
+        use ratatui::crossterm::event::MouseEvent;
+        use ratatui::layout::Rect;
         let m = |kind, column, row| {
             Event::Mouse(MouseEvent {
                 kind,
@@ -95,18 +89,37 @@ mod tests {
                 modifiers: KeyModifiers::NONE,
             })
         };
+        let none = HitMap::default();
         assert!(matches!(
-            mouse(&m(MouseEventKind::ScrollDown, 5, 5)),
+            mouse(&m(MouseEventKind::ScrollDown, 5, 5), &none),
             Some(Action::Select(1))
         ));
         assert!(matches!(
-            mouse(&m(MouseEventKind::ScrollUp, 5, 5)),
+            mouse(&m(MouseEventKind::ScrollUp, 5, 5), &none),
             Some(Action::Select(-1))
         ));
-        let click = MouseEventKind::Down(MouseButton::Left);
-        assert!(matches!(mouse(&m(click, 14, 0)), Some(Action::GoView(1))));
-        assert!(matches!(mouse(&m(click, 25, 0)), Some(Action::GoView(2))));
-        assert!(mouse(&m(click, 14, 3)).is_none());
+        let row = Action::SelectRow {
+            view: View::Track,
+            rows: Rows::Targets,
+            row: 4,
+        };
+        let hits = HitMap {
+            areas: vec![
+                (Rect::new(0, 0, 10, 1), Action::GoView(0)),
+                (Rect::new(10, 0, 9, 1), Action::GoView(1)),
+                (Rect::new(40, 7, 30, 1), row),
+            ],
+        };
+        let left = MouseEventKind::Down(MouseButton::Left);
+        assert!(matches!(mouse(&m(left, 14, 0), &hits), Some(Action::GoView(1))));
+        assert!(matches!(
+            mouse(&m(left, 69, 7), &hits),
+            Some(Action::SelectRow { row: 4, .. })
+        ));
+        assert!(mouse(&m(left, 70, 7), &hits).is_none());
+        assert!(mouse(&m(left, 25, 0), &hits).is_none());
+        let right = MouseEventKind::Down(MouseButton::Right);
+        assert!(mouse(&m(right, 14, 0), &hits).is_none());
     }
 
     #[test]

@@ -85,7 +85,7 @@ pub enum Msg {
 pub struct Options {
     /// The session file to open; the embedded default session when `None`.
     pub session: Option<PathBuf>,
-    /// Mouse support (wheel selects, clicks on the tabs switch views).
+    /// Mouse support (wheel selects, a click selects a table row or switches to a tab).
     pub mouse: bool,
 }
 
@@ -369,9 +369,13 @@ fn event_loop(
         }
     }
     let mut redraw = true;
+    // Where the last frame drew its tabs and rows (mouse clicks are mapped through it).
+    let mut hits = ui::HitMap::default();
     while !lp.app.quit {
         if redraw {
-            guard.terminal.draw(|f| ui::draw(f, &lp.app, &theme))?;
+            guard
+                .terminal
+                .draw(|f| hits = ui::draw_mapped(f, &lp.app, &theme))?;
             redraw = false;
         }
         let msg = match rx.recv_timeout(lp.next_timeout()) {
@@ -397,7 +401,7 @@ fn event_loop(
             }
             Msg::Term(ev) => {
                 let paste = input::paste(&ev, lp.app.prompt.is_some());
-                if let Some(a) = paste.or_else(|| input::mouse(&ev)) {
+                if let Some(a) = paste.or_else(|| input::mouse(&ev, &hits)) {
                     lp.dispatch(a);
                     redraw = true;
                 }

@@ -139,6 +139,7 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
     let mut state =
         TableState::default().with_selected((app.selected < fs.len()).then_some(app.selected));
     frame.render_stateful_widget(table, area, &mut state);
+    super::hits::targets(area, 0, state.offset(), fs.len(), 0, app.view);
 }
 
 /// A value in its unit: 3 decimals for dimensionless ones (the objective), else 1.

@@ -7,7 +7,10 @@ mod design;
 mod dialogs;
 mod fit;
 mod grind;
+mod help;
+pub mod hits;
 mod inspect;
+mod keybar;
 mod optim;
 mod overlay;
 mod sections;
@@ -15,6 +18,7 @@ mod sweep;
 pub mod theme;
 mod track;
 
+pub use hits::HitMap;
 pub use theme::{ColorMode, Role, Theme};
 
 use crate::app::{App, Level, RunStatus, View};
@@ -36,12 +40,14 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         too_small(frame, area);
         return;
     }
+    let [main, keys] =
+        Layout::vertical([Constraint::Min(0), Constraint::Length(1)]).areas(area);
     let [tabs, body, status] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(0),
         Constraint::Length(1),
     ])
-    .areas(area);
+    .areas(main);
     draw_tabs(frame, tabs, app, theme);
     match app.view {
         View::Design => design::draw(frame, body, app, theme),
@@ -50,15 +56,28 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
     }
     draw_status(frame, status, app, theme);
     if let Some(p) = &app.prompt {
-        overlay::prompt(frame, area, p, app, theme);
+        overlay::prompt(frame, main, p, app, theme);
     }
     inspect::table(frame, body, app, theme);
     if app.log_view.is_some() {
-        overlay::log(frame, area, app, theme);
+        overlay::log(frame, main, app, theme);
     }
     if app.help {
-        overlay::help(frame, area, theme);
+        help::draw(frame, main, app.view, theme);
     }
+    keybar::draw(frame, keys, app, theme);
+}
+
+/// [`draw`], and the frame's hit-map: the tabs and the table rows a click selects (none
+/// while a prompt, a dialog or an overlay takes the keys).
+pub fn draw_mapped(frame: &mut Frame, app: &App, theme: &Theme) -> HitMap {
+    hits::begin();
+    draw(frame, app, theme);
+    let map = hits::take();
+    if crate::app::keys::mode(app).is_some() {
+        return HitMap::default();
+    }
+    map
 }
 
 fn too_small(frame: &mut Frame, area: Rect) {
@@ -76,13 +95,21 @@ fn too_small(frame: &mut Frame, area: Rect) {
 fn draw_tabs(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let titles: Vec<&str> = View::ALL.iter().map(|v| v.title()).collect();
     let selected = View::ALL.iter().position(|&v| v == app.view).unwrap_or(0);
-    let tabs = Tabs::new(titles)
+    let tabs = Tabs::new(titles.clone())
         .select(selected)
         .highlight_style(theme.highlight().add_modifier(Modifier::BOLD))
         .divider("|");
     let [left, right] =
         Layout::horizontal([Constraint::Min(0), Constraint::Length(22)]).areas(area);
     frame.render_widget(tabs, left);
+    // Each title has one column of padding either side and a divider after it.
+    let mut x = left.x;
+    for (i, t) in titles.iter().enumerate() {
+        let w = t.chars().count() as u16 + 2;
+        let r = Rect { x, width: w, ..left }.intersection(left);
+        hits::area(r, crate::app::Action::GoView(i));
+        x += w + 1;
+    }
     let right_text = match &app.read_only {
         Some(_) => "READ-ONLY   ? help",
         None => "frogbench   ? help",

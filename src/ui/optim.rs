@@ -178,6 +178,7 @@ fn histories(
     };
     let header = Row::new(vec!["method", "problem", it, ev, "termination", "from"])
         .style(theme.style(Role::Dim));
+    let heights: Vec<u16> = rows.iter().map(|r| r.1).collect();
     let rows = rows.into_iter().map(|r| r.0);
     let table = Table::new(
         rows,
@@ -196,6 +197,7 @@ fn histories(
     .highlight_symbol(">");
     let mut state = TableState::default().with_selected(Some(app.optim.selected));
     frame.render_stateful_widget(table, area, &mut state);
+    super::hits::histories(area, state.offset(), &heights);
 }
 
 fn progress_chart(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &Theme) {
@@ -310,6 +312,7 @@ fn iterations(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &The
     .highlight_symbol(">");
     let mut state = TableState::default().with_selected(Some(app.optim.iteration));
     frame.render_stateful_widget(table, area, &mut state);
+    super::hits::iterations(area, state.offset(), h.iterations.len());
 }
 
 fn details(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &Theme) {

@@ -1,11 +1,10 @@
-//! Overlays: the help generated from the key-binding table, and the prompts.
+//! Overlays: the prompts and dialogs, and the message log (the help overlay is in `help`).
 
 use super::{Role, Theme};
-use crate::app::keys::PROMPT_HELP;
-use crate::app::{App, Prompt, BINDINGS};
+use crate::app::{App, Prompt};
 use ratatui::layout::{Constraint, Flex, Layout, Rect};
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Clear, Paragraph, Row, Table, Wrap};
+use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 use ratatui::Frame;
 
 fn centered(area: Rect, w: u16, h: u16) -> Rect {
@@ -16,41 +15,6 @@ fn centered(area: Rect, w: u16, h: u16) -> Rect {
         .flex(Flex::Center)
         .areas(v);
     r
-}
-
-/// The help overlay: every binding of [`BINDINGS`] and the prompt keys, in two columns when
-/// one does not fit.
-pub fn help(frame: &mut Frame, area: Rect, theme: &Theme) {
-    let mut rows: Vec<(String, &str)> = BINDINGS
-        .iter()
-        .map(|b| {
-            let keys: Vec<String> = b.keys.iter().map(|k| k.label()).collect();
-            (keys.join(" "), b.help)
-        })
-        .collect();
-    rows.extend(PROMPT_HELP.iter().map(|(k, h)| (k.to_string(), *h)));
-    let fit = area.height.saturating_sub(2) as usize;
-    let cols = if rows.len() <= fit { 1 } else { 2 };
-    let per = rows.len().div_ceil(cols);
-    let w = if cols == 1 { 76 } else { area.width };
-    let r = centered(area, w, per as u16 + 2);
-    frame.render_widget(Clear, r);
-    let block = Block::bordered()
-        .title("Keys (? or Esc closes)")
-        .border_style(theme.style(Role::Mark));
-    let inner = block.inner(r);
-    frame.render_widget(block, r);
-    let parts = Layout::horizontal(vec![Constraint::Ratio(1, cols as u32); cols]).split(inner);
-    for (chunk, a) in rows.chunks(per).zip(parts.iter()) {
-        let key_w = if cols == 1 { 18 } else { 11 };
-        let t = Table::new(
-            chunk
-                .iter()
-                .map(|(k, h)| Row::new(vec![k.clone(), h.to_string()])),
-            [Constraint::Length(key_w), Constraint::Min(0)],
-        );
-        frame.render_widget(t, *a);
-    }
 }
 
 /// Width of the prompt box, columns.
@@ -143,6 +107,18 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
                 "{} exists: overwrite? y/n (n or any other key: back to the name)",
                 path.display()
             ))],
+        ),
+        Prompt::ConfirmOpen { path } => (
+            "Open another session".into(),
+            vec![
+                Line::from(format!(
+                    "There are unsaved changes. Open {}?",
+                    path.file_name()
+                        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into())
+                )),
+                Line::from("s = save them, then open   d = discard them and open"),
+                Line::from("Esc = stay (nothing is lost)"),
+            ],
         ),
         Prompt::ConfirmQuit => (
             "Quit".into(),
