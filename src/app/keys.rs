@@ -306,7 +306,8 @@ pub fn lookup(scopes: &[Scope], key: Key) -> Option<(&'static Binding, Action)> 
         KeyCode::Char(c) if any_case && !key.ctrl => Key::ch(c.to_ascii_lowercase()),
         _ => key,
     };
-    let listed = bindings_of(scopes).find(|b| matches!(b.keys, Keys::List(ks) if ks.contains(&key)));
+    let listed =
+        bindings_of(scopes).find(|b| matches!(b.keys, Keys::List(ks) if ks.contains(&key)));
     let typing = || {
         bindings_of(scopes)
             .find(|b| b.keys == Keys::Typing)

@@ -65,7 +65,9 @@ fn states() -> Vec<(String, App, Vec<Scope>)> {
             found: Box::new(recovered()),
             more: vec![],
         },
-        Prompt::Locked { holder: "pid 1 on h".into() },
+        Prompt::Locked {
+            holder: "pid 1 on h".into(),
+        },
         Prompt::ExternalConflict {
             session: Box::new(Session::default_session()),
             stamp: None,
@@ -108,7 +110,10 @@ fn states() -> Vec<(String, App, Vec<Scope>)> {
 /// through the handler's lookup): a listed key (either case for dialog answers), else
 /// typing, else "any other key".
 fn table_says(scopes: &[Scope], key: Key) -> Option<String> {
-    let bs: Vec<&Binding> = BINDINGS.iter().filter(|b| scopes.contains(&b.scope)).collect();
+    let bs: Vec<&Binding> = BINDINGS
+        .iter()
+        .filter(|b| scopes.contains(&b.scope))
+        .collect();
     let any_case = scopes
         .iter()
         .any(|s| matches!(s, Scope::Mode(m) if m.any_case()));
@@ -241,7 +246,10 @@ fn open_with_unsaved_edits_offers_save_discard_and_cancel() {
     // d: opens without saving, this workbench's recovery file of the edits removed.
     let mut a = asked_to_open();
     let fx = key(&mut a, Key::ch('d'));
-    assert_eq!(fx, vec![Effect::DeleteRecovery, Effect::Open(other.clone())]);
+    assert_eq!(
+        fx,
+        vec![Effect::DeleteRecovery, Effect::Open(other.clone())]
+    );
     // s: saves; the file opens only once the save succeeded.
     let mut a = asked_to_open();
     let fx = key(&mut a, Key::ch('s'));

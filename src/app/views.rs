@@ -175,10 +175,9 @@ pub(super) fn select_row(app: &mut App, view: View, rows: Rows, row: usize) {
     }
     match rows {
         Rows::Targets if row < app.targets().len() => app.selected = row,
-        Rows::Histories if row < app.optim.entries.len() && row != app.optim.selected => {
-            app.optim
-                .select_history(row as i32 - app.optim.selected as i32)
-        }
+        Rows::Histories if row < app.optim.entries.len() && row != app.optim.selected => app
+            .optim
+            .select_history(row as i32 - app.optim.selected as i32),
         // Clamped to the history's iterations.
         Rows::Iterations => app
             .optim

@@ -111,7 +111,10 @@ mod tests {
             ],
         };
         let left = MouseEventKind::Down(MouseButton::Left);
-        assert!(matches!(mouse(&m(left, 14, 0), &hits), Some(Action::GoView(1))));
+        assert!(matches!(
+            mouse(&m(left, 14, 0), &hits),
+            Some(Action::GoView(1))
+        ));
         assert!(matches!(
             mouse(&m(left, 69, 7), &hits),
             Some(Action::SelectRow { row: 4, .. })

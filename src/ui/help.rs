@@ -57,29 +57,75 @@ fn rows_of(g: &Group) -> usize {
     g.1.len() + 1
 }
 
+/// The help's lines as (keys, text) rows, `None` keys for a heading.
+type Lines = Vec<(Option<String>, String)>;
+
+fn lines_of(groups: &[Group]) -> Lines {
+    groups
+        .iter()
+        .flat_map(|(title, rows)| {
+            std::iter::once((None, title.clone()))
+                .chain(rows.iter().map(|(k, h)| (Some(k.clone()), h.to_string())))
+        })
+        .collect()
+}
+
+/// The key column's width of each column of `lines` split into `cols` columns of `per` rows,
+/// if every row fits `col_w` columns whole.
+fn key_widths(lines: &Lines, per: usize, col_w: usize) -> Option<Vec<usize>> {
+    lines
+        .chunks(per.max(1))
+        .map(|chunk| {
+            let key_w = chunk
+                .iter()
+                .filter_map(|(k, _)| k.as_ref().map(|k| k.chars().count() + 1))
+                .max()
+                .unwrap_or(0);
+            let fits = chunk.iter().all(|(k, h)| {
+                let k = if k.is_some() { key_w } else { 0 };
+                k + h.chars().count() <= col_w
+            });
+            fits.then_some(key_w)
+        })
+        .collect()
+}
+
 /// Draws the help of the current view in `area`, in as many columns as it needs (at most
-/// three, each at least 38 wide); optional groups are added whole while they fit.
+/// three, each at least 38 wide); optional groups are added whole while every row still
+/// fits whole.
 pub fn draw(frame: &mut Frame, area: Rect, view: View, theme: &Theme) {
     let fit = usize::from(area.height.saturating_sub(2)).max(1);
-    let max_cols = (usize::from(area.width) / 38).clamp(1, 3);
-    let (mut shown, optional) = groups(view);
-    let mut total: usize = shown.iter().map(rows_of).sum();
-    for g in optional {
-        if total + rows_of(&g) <= fit * max_cols {
-            total += rows_of(&g);
-            shown.push(g);
-        }
-    }
-    let cols = total.div_ceil(fit).clamp(1, max_cols);
-    let per = total.div_ceil(cols);
-    let key_w = shown
-        .iter()
-        .flat_map(|g| g.1.iter().map(|r| r.0.chars().count()))
+    let inner_w = usize::from(area.width.saturating_sub(2));
+    let max_cols = (inner_w / 38).clamp(1, 3);
+    let (required, optional) = groups(view);
+    // The most optional groups that fit, else the required ones alone.
+    let layout = (0..=optional.len()).rev().find_map(|n| {
+        let mut shown = required.clone();
+        shown.extend(optional[..n].iter().cloned());
+        let lines = lines_of(&shown);
+        let cols = lines.len().div_ceil(fit).clamp(1, max_cols);
+        let per = lines.len().div_ceil(cols);
+        let fits_height = per <= fit || n == 0;
+        let widths = key_widths(&lines, per, inner_w / cols)?;
+        fits_height.then_some((lines, cols, per, widths))
+    });
+    let (lines, cols, per, widths) = layout.unwrap_or_else(|| {
+        let lines = lines_of(&required);
+        let per = lines.len().div_ceil(max_cols);
+        (lines, max_cols, per, vec![12; max_cols])
+    });
+    let col_w = lines
+        .chunks(per.max(1))
+        .zip(&widths)
+        .map(|(c, k)| {
+            c.iter()
+                .map(|(_, h)| k + h.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
         .max()
         .unwrap_or(0)
-        .min(16)
-        + 1;
-    let col_w = key_w + 34;
+        .max(36);
     let w = ((col_w * cols) as u16 + 2).min(area.width);
     let [v] = Layout::vertical([Constraint::Length((per as u16 + 2).min(area.height))])
         .flex(Flex::Center)
@@ -94,21 +140,18 @@ pub fn draw(frame: &mut Frame, area: Rect, view: View, theme: &Theme) {
     let inner = block.inner(r);
     frame.render_widget(block, r);
     let heading = theme.style(Role::Mark).add_modifier(Modifier::BOLD);
-    let lines: Vec<Line> = shown
-        .iter()
-        .flat_map(|(title, rows)| {
-            std::iter::once(Line::styled(title.clone(), heading)).chain(rows.iter().map(
-                move |(k, h)| {
-                    Line::from(vec![
-                        Span::raw(format!("{k:<key_w$}")),
-                        Span::raw(h.to_string()),
-                    ])
-                },
-            ))
-        })
-        .collect();
     let parts = Layout::horizontal(vec![Constraint::Ratio(1, cols as u32); cols]).split(inner);
-    for (chunk, a) in lines.chunks(per).zip(parts.iter()) {
-        frame.render_widget(Paragraph::new(chunk.to_vec()), *a);
+    for ((chunk, a), &key_w) in lines.chunks(per.max(1)).zip(parts.iter()).zip(&widths) {
+        let text: Vec<Line> = chunk
+            .iter()
+            .map(|(k, h)| match k {
+                None => Line::styled(h.clone(), heading),
+                Some(k) => Line::from(vec![
+                    Span::raw(format!("{k:<key_w$}")),
+                    Span::raw(h.clone()),
+                ]),
+            })
+            .collect();
+        frame.render_widget(Paragraph::new(text), *a);
     }
 }

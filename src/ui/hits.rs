@@ -38,7 +38,9 @@ pub(super) fn begin() {
 
 /// Ends the recording and gives the frame's map.
 pub(super) fn take() -> HitMap {
-    RECORDING.with(|r| r.borrow_mut().take()).unwrap_or_default()
+    RECORDING
+        .with(|r| r.borrow_mut().take())
+        .unwrap_or_default()
 }
 
 /// Records one clickable rectangle (nothing when not recording).
@@ -72,7 +74,14 @@ pub(super) fn rows(
             break;
         }
         let h = h.max(1).min(bottom - y);
-        area(Rect { y, height: h, ..inner }, action(i));
+        area(
+            Rect {
+                y,
+                height: h,
+                ..inner
+            },
+            action(i),
+        );
         y += h;
     }
 }

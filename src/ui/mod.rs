@@ -40,8 +40,7 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         too_small(frame, area);
         return;
     }
-    let [main, keys] =
-        Layout::vertical([Constraint::Min(0), Constraint::Length(1)]).areas(area);
+    let [main, keys] = Layout::vertical([Constraint::Min(0), Constraint::Length(1)]).areas(area);
     let [tabs, body, status] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Min(0),
@@ -106,7 +105,12 @@ fn draw_tabs(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let mut x = left.x;
     for (i, t) in titles.iter().enumerate() {
         let w = t.chars().count() as u16 + 2;
-        let r = Rect { x, width: w, ..left }.intersection(left);
+        let r = Rect {
+            x,
+            width: w,
+            ..left
+        }
+        .intersection(left);
         hits::area(r, crate::app::Action::GoView(i));
         x += w + 1;
     }
@@ -186,5 +190,7 @@ fn draw_status(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 mod tests;
 #[cfg(test)]
 mod tests_grind;
+#[cfg(test)]
+mod tests_keys;
 #[cfg(test)]
 mod tests_more;

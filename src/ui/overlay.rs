@@ -113,8 +113,10 @@ pub fn prompt(frame: &mut Frame, area: Rect, p: &Prompt, app: &App, theme: &Them
             vec![
                 Line::from(format!(
                     "There are unsaved changes. Open {}?",
-                    path.file_name()
-                        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into())
+                    path.file_name().map_or_else(
+                        || path.display().to_string(),
+                        |n| n.to_string_lossy().into()
+                    )
                 )),
                 Line::from("s = save them, then open   d = discard them and open"),
                 Line::from("Esc = stay (nothing is lost)"),

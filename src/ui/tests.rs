@@ -272,6 +272,7 @@ fn design_view_with_the_dynamic_model_120x40() {
 fn a_running_optimisation_shows_its_progress_in_the_view_and_the_status_line() {
     use frogbench_optim::IterationRecord;
     let mut app = ready();
+    press(&mut app, Key::ch('3'));
     press(&mut app, Key::ch('g'));
     for (iteration, evaluations, best) in [(0, 7, 1.0), (1, 14, 0.8125)] {
         let r = IterationRecord {

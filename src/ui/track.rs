@@ -136,7 +136,14 @@ fn sleeper_table(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, them
     .highlight_symbol(">");
     let mut state = TableState::default().with_selected(selected_row);
     frame.render_stateful_widget(table, area, &mut state);
-    super::hits::targets(area, 1, state.offset(), panel.sleepers.len(), fields, View::Track);
+    super::hits::targets(
+        area,
+        1,
+        state.offset(),
+        panel.sleepers.len(),
+        fields,
+        View::Track,
+    );
 }
 
 fn bar_charts(frame: &mut Frame, area: Rect, app: &App, panel: &FePanel, theme: &Theme) {
