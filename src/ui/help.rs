@@ -53,10 +53,6 @@ pub fn groups(v: View) -> (Vec<Group>, Vec<Group>) {
     (required, optional)
 }
 
-fn rows_of(g: &Group) -> usize {
-    g.1.len() + 1
-}
-
 /// The help's lines as (keys, text) rows, `None` keys for a heading.
 type Lines = Vec<(Option<String>, String)>;
 
