@@ -31,7 +31,10 @@ fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
     assert!(s.contains("work.toml"), "{s}");
     // The key bar: the design view's keys on the bottom line, `h/l` named as changing the value.
     let bar = s.lines().last().unwrap_or_default();
-    assert!(bar.contains("h/l value") && bar.trim_end().ends_with("? help"), "{s}");
+    assert!(
+        bar.contains("h/l value") && bar.trim_end().ends_with("? help"),
+        "{s}"
+    );
     t.keys(&["L"]);
     let s = t.wait("the edited result", |s| {
         s.contains("[+] unsaved") && done(s) && s_max_change(s).is_some_and(|c| c != "+0.0")
@@ -48,7 +51,10 @@ fn edit_a_control_point_see_the_objectives_change_save_and_check_the_file() {
     let s = t.wait("the export prompt", |s| s.contains("> exports/work.dxf"));
     // In a prompt the bar shows the prompt's keys instead.
     let bar = s.lines().last().unwrap_or_default();
-    assert!(bar.contains("Enter accept") && !bar.contains("? help"), "{s}");
+    assert!(
+        bar.contains("Enter accept") && !bar.contains("? help"),
+        "{s}"
+    );
     t.keys(&["Enter"]);
     t.wait("the export", |s| s.contains("exported exports/work.dxf"));
     let dxf = std::fs::read_to_string(dir.join("exports/work.dxf")).unwrap();

@@ -222,6 +222,9 @@ pub enum Keys {
 }
 
 /// What a binding does.
+// The table is a `const` (no box possible there) and is never moved: the size of `Action`
+// costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub enum Does {
     /// This action.
