@@ -159,7 +159,11 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     ),
     (
         "crates/frogbench-jobs/src",
-        &[&["slurm", "worker"], &["optimisation"]],
+        &[
+            &["slurm", "worker"],
+            &["optimisation", "submission"],
+            &["executor"],
+        ],
     ),
     ("src", &[&["app"], &["ui"], &["tui"], &["cli"]]),
 ];
@@ -172,7 +176,10 @@ const CRATES: &[(&str, &[&str])] = &[
         "crates/frogbench-study",
         &["frogbench-models", "frogbench-optim"],
     ),
-    ("crates/frogbench-jobs", &["frogbench-study"]),
+    (
+        "crates/frogbench-jobs",
+        &["frogbench-models", "frogbench-optim", "frogbench-study"],
+    ),
     (
         ".",
         &[

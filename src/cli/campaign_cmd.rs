@@ -1,7 +1,8 @@
 //! `frogbench campaign plan|run|run-shard|status|collect FILE` (docs/campaigns.md): campaigns
 //! of passages or problem evaluations over the product of their axes, run locally in shards
 //! (`run`: every missing run, rayon, progress bar) or one shard at a time (`run-shard`, for a
-//! job array), their status and their collected results. Timing (the plan's calibration)
+//! job array), their status and their collected results (`submit` and the Slurm half of
+//! `status`: `campaign_slurm.rs` on the job layer). Timing (the plan's calibration)
 //! happens here, never in the engine.
 
 use super::interrupt::Interrupt;
@@ -83,8 +84,9 @@ pub struct RunShardArgs {
     pub of: usize,
 }
 
-/// Runs per shard file of `campaign run` (a kill loses at most this many runs' work).
-pub const RUNS_PER_SHARD: usize = 64;
+/// Runs per shard file of `campaign run` (a kill loses at most this many runs' work), as
+/// the job layer's array tasks.
+pub const RUNS_PER_SHARD: usize = frogbench_jobs::submission::RUNS_PER_SHARD;
 
 /// The most runs a campaign may have (the status keeps a byte per run).
 pub const MAX_RUNS: usize = 100_000_000;
@@ -273,7 +275,7 @@ fn run_one_shard(a: RunShardArgs) -> CmdResult {
 
 /// The status of `c` from its result files: the part of `campaign status` that reads the
 /// results folder (the Slurm queue is asked elsewhere).
-pub(super) fn status_report(c: &Campaign) -> Result<Status, CliError> {
+fn status_report(c: &Campaign) -> Result<Status, CliError> {
     status(c).map_err(campaign_error)
 }
 

@@ -470,7 +470,7 @@ fn batch_spec(
         weights,
         session: file,
         dir,
-        job: a.job.clone(),
+        job: a.job.options(),
     })
 }
 

@@ -1,6 +1,8 @@
 //! Slurm through its commands: the job-array script of a campaign (`sbatch`), its submission,
-//! and the state of its array tasks (`squeue`, and `sacct` where accounting is enabled). Only
-//! the CLI runs these programs; the engine knows nothing of Slurm.
+//! the state of its array tasks (`squeue`, and `sacct` where accounting is enabled) and its
+//! cancellation (`scancel`). Only
+//! the job layer runs these programs, each killed after a timeout; the engine knows nothing of
+//! Slurm.
 
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -132,11 +134,11 @@ pub fn script(job: &ArrayJob) -> Result<String, String> {
 /// a submission within seconds; a minute covers a loaded controller.
 pub const SBATCH_TIMEOUT_S: u64 = 60;
 
-/// How long `squeue` or `sacct` may take to answer before it is killed, s.
+/// How long `squeue`, `sacct` or `scancel` may take to answer before it is killed, s.
 pub const QUERY_TIMEOUT_S: u64 = 20;
 
-/// The environment variable that replaces both timeouts (whole seconds, at least 1): for tests
-/// with a fake Slurm command that never answers.
+/// The environment variable that replaces every timeout (whole seconds, at least 1): for
+/// tests with a fake Slurm command that never answers.
 pub const TIMEOUT_ENV: &str = "FROGBENCH_SLURM_TIMEOUT_S";
 
 /// Why a Slurm command failed.
@@ -168,8 +170,10 @@ impl std::fmt::Display for SlurmError {
     }
 }
 
+impl std::error::Error for SlurmError {}
+
 /// The timeout of `program`, s: [`SBATCH_TIMEOUT_S`] for `sbatch`, [`QUERY_TIMEOUT_S`] for the
-/// queries, or the whole seconds of [`TIMEOUT_ENV`] when it is set.
+/// queries and `scancel`, or the whole seconds of [`TIMEOUT_ENV`] when it is set.
 fn timeout_s(program: &str) -> u64 {
     let given = std::env::var(TIMEOUT_ENV)
         .ok()
@@ -281,6 +285,12 @@ pub fn submit(path: &Path) -> Result<String, SlurmError> {
     Ok(id)
 }
 
+/// Cancels job `id` (every task of the array) with `scancel`, killed after the timeout like
+/// the other Slurm commands.
+pub fn cancel(id: &str) -> Result<(), SlurmError> {
+    run("scancel", &[id]).map(|_| ())
+}
+
 /// One array task's state as Slurm reports it.
 #[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
 pub struct TaskState {
@@ -288,6 +298,22 @@ pub struct TaskState {
     pub task: usize,
     /// Slurm's state (`PENDING`, `RUNNING`, `COMPLETED`, `FAILED`, `TIMEOUT`, ...).
     pub state: String,
+}
+
+impl TaskState {
+    /// Whether Slurm reports the task as ended (not pending, running or about to run again).
+    pub fn ended(&self) -> bool {
+        !matches!(
+            self.state.as_str(),
+            "PENDING"
+                | "RUNNING"
+                | "CONFIGURING"
+                | "COMPLETING"
+                | "REQUEUED"
+                | "RESIZING"
+                | "SUSPENDED"
+        )
+    }
 }
 
 /// Parses `task|state` lines; lines of a pending range (`0-3|PENDING`, `[4-7]|PENDING`) give
@@ -464,6 +490,35 @@ mod tests {
         );
         // sacct's "CANCELLED by 0" keeps the state word.
         assert_eq!(parse_states("3|CANCELLED by 0")[0].state, "CANCELLED");
+    }
+
+    #[test]
+    fn pending_and_running_tasks_have_not_ended() {
+        let t = |s: &str| TaskState {
+            task: 0,
+            state: s.into(),
+        };
+        for s in ["PENDING", "RUNNING", "COMPLETING", "REQUEUED"] {
+            assert!(!t(s).ended(), "{s}");
+        }
+        for s in [
+            "COMPLETED",
+            "FAILED",
+            "TIMEOUT",
+            "CANCELLED",
+            "OUT_OF_MEMORY",
+        ] {
+            assert!(t(s).ended(), "{s}");
+        }
+    }
+
+    #[test]
+    fn scancel_has_the_queries_timeout() {
+        assert_eq!(timeout_s("scancel"), timeout_s("squeue"));
+        if std::env::var_os(TIMEOUT_ENV).is_none() {
+            assert_eq!(timeout_s("scancel"), QUERY_TIMEOUT_S);
+            assert_ne!(timeout_s("scancel"), timeout_s("sbatch"));
+        }
     }
 
     #[test]

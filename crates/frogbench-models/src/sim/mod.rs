@@ -8,7 +8,10 @@
 //!
 //! Use: [`Prepared::new`] once per design with its [`PassageInputs`] (tabulates the rail
 //! bodies, builds the model, finds the static equilibrium), then [`Prepared::run`] (any number
-//! of times: it does not change the prepared state). The inputs of a session's design are
+//! of times: it does not change the prepared state). The passages over one crossing that
+//! differ in other inputs (wheel, speed, friction, alignment, load, vehicle) share its
+//! tabulated rail bodies: [`PreparedCrossing::new`] once, then [`Prepared::on_crossing`]
+//! for each, the same prepared passage as [`Prepared::new`]'s. The inputs of a session's design are
 //! built by `crate::run::inputs`; the assessment against the reference design (damage
 //! indices, objective) is `crate::run::assess`.
 
@@ -176,10 +179,66 @@ pub struct PassageInputs<'a> {
     pub alignment: alignment::Alignment,
 }
 
+/// A crossing geometry with its rail bodies tabulated along the track: the part of a
+/// passage's preparation that depends on the design and the rail tabulation step alone, so
+/// that the passages over one crossing (other wheels, speeds, friction values, alignments,
+/// loads, vehicles) share it ([`Prepared::on_crossing`]).
+#[derive(Clone)]
+pub struct PreparedCrossing {
+    geometry: Arc<dyn CrossingGeometry>,
+    table_step: f64,
+    tables: Arc<rails::RailTables>,
+}
+
+impl PreparedCrossing {
+    /// Tabulates `geometry` every `numerics.table_step_mm` along the track.
+    pub fn new(geometry: Arc<dyn CrossingGeometry>, numerics: &Numerics) -> PreparedCrossing {
+        let table_step = numerics.table_step_mm * 1e-3;
+        let tables = Arc::new(rails::RailTables::new(
+            geometry.as_ref(),
+            table_step,
+            DEFAULT_GRID,
+        ));
+        PreparedCrossing {
+            geometry,
+            table_step,
+            tables,
+        }
+    }
+
+    /// The crossing geometry.
+    pub fn geometry(&self) -> &Arc<dyn CrossingGeometry> {
+        &self.geometry
+    }
+
+    /// Whether these are the tables of `geometry` (the same value) at step `step`, m.
+    fn fits(&self, geometry: &Arc<dyn CrossingGeometry>, step: f64) -> bool {
+        std::ptr::addr_eq(Arc::as_ptr(&self.geometry), Arc::as_ptr(geometry))
+            && self.table_step.to_bits() == step.to_bits()
+    }
+}
+
 impl Prepared {
     /// Prepares a passage: tabulates the rail bodies, builds the model and finds the static
     /// equilibrium.
     pub fn new(inputs: PassageInputs<'_>) -> Result<Prepared, SimError> {
+        Self::build(inputs, None)
+    }
+
+    /// As [`Prepared::new`] on the rail tables of `crossing` when `inputs.geometry` is that
+    /// crossing's geometry (the same value) at the same tabulation step, else (another
+    /// geometry) tabulated afresh: the same prepared passage either way.
+    pub fn on_crossing(
+        inputs: PassageInputs<'_>,
+        crossing: &PreparedCrossing,
+    ) -> Result<Prepared, SimError> {
+        Self::build(inputs, Some(crossing))
+    }
+
+    fn build(
+        inputs: PassageInputs<'_>,
+        crossing: Option<&PreparedCrossing>,
+    ) -> Result<Prepared, SimError> {
         let geo = inputs.geometry;
         let p = &inputs.settings;
         let vehicle = inputs.vehicle;
@@ -209,7 +268,11 @@ impl Prepared {
         contact.model = n.contact_model;
         let asm =
             assemble::assemble(vehicle, inputs.vehicle_data, q, r0).map_err(|e| input(e.0))?;
-        let tables = rails::RailTables::new(geo.as_ref(), n.table_step_mm * 1e-3, DEFAULT_GRID);
+        let step = n.table_step_mm * 1e-3;
+        let tables = match crossing.filter(|c| c.fits(&geo, step)) {
+            Some(c) => Arc::clone(&c.tables),
+            None => Arc::new(rails::RailTables::new(geo.as_ref(), step, DEFAULT_GRID)),
+        };
         let stock = match tables.closure_rail() {
             Some(t) => rails::RailView {
                 tables: vec![t],
@@ -260,7 +323,7 @@ impl Prepared {
             half_gauge: 0.5 * gauge,
             speed,
             x_start: p.x_start,
-            rails: Arc::new(tables),
+            rails: tables,
             stock,
             check: model::CheckRail::new(&inputs.track_data.check_rail),
             alignment: inputs.alignment,

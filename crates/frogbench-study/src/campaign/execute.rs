@@ -1,5 +1,6 @@
 //! Running runs. Passage mode: one moving-track passage per run
-//! ([`crate::problems::passage::run_passage`], the passage of the problems' case sets),
+//! ([`crate::problems::passage::run_passage`], the passage of the problems' case sets; the
+//! runs of one design share its crossing, built and tabulated once, [`SharedCrossing`]),
 //! objectives against the reference design's run of the same case, computed once per case on
 //! first need and kept in the [`Executor`]; the reference's own row is that run. Problem mode:
 //! the problem is built once per executor (its reference runs once) and each design is one
@@ -12,7 +13,7 @@ use super::runs::Run;
 use super::CampaignError;
 use crate::damage::Indices;
 use crate::optim::{evaluate_checked, Evaluation};
-use crate::problems::passage::{run_passage, CaseResult};
+use crate::problems::passage::{run_passage, run_passage_on, CaseResult, SharedCrossing};
 use crate::problems::{build, ModelProblem, ProblemError};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -29,6 +30,10 @@ pub struct RunOutput {
     /// The time series (CSV), passage mode with `series = true`.
     pub series: Option<String>,
 }
+
+/// The most designs whose prepared crossings (geometry and rail tables, a few MB each) a
+/// passage campaign holds at once.
+pub const MAX_SHARED_CROSSINGS: usize = 8;
 
 /// A passage of one run: its result and series, or why it failed (`Err((outcome, reason))`).
 type Passed = Result<(CaseResult, Option<String>), (Outcome, String)>;
@@ -112,30 +117,75 @@ impl<'a> Executor<'a> {
 
     /// Runs `runs` in parallel (the current rayon pool); results in the order of `runs`.
     /// Once `stop` is set no further run starts (`None` for those). `done` is called with
-    /// every finished row.
+    /// every finished row. Passage mode runs the runs of each design together on the design's
+    /// crossing prepared once ([`SharedCrossing`]), at most [`MAX_SHARED_CROSSINGS`] designs
+    /// at a time: the same rows as [`Self::run_one`] gives run by run.
     pub fn run_all(
         &self,
         runs: &[Run],
         stop: &AtomicBool,
         done: &(dyn Fn(&Row) + Sync),
     ) -> Vec<Option<RunOutput>> {
-        if self.problem.is_none() {
-            self.prepare_references(runs, stop);
+        let one = |r: &Run, shared: Option<&SharedCrossing>| {
+            if stop.load(Ordering::Relaxed) {
+                return None;
+            }
+            let out = self.run_on(r, shared);
+            done(&out.row);
+            Some(out)
+        };
+        if self.problem.is_some() {
+            return runs.par_iter().map(|r| one(r, None)).collect();
         }
-        runs.par_iter()
-            .map(|r| {
-                if stop.load(Ordering::Relaxed) {
-                    return None;
-                }
-                let out = self.run_one(r);
-                done(&out.row);
-                Some(out)
-            })
-            .collect()
+        self.prepare_references(runs, stop);
+        let mut designs: Vec<usize> = runs.iter().map(Run::design).collect();
+        designs.sort_unstable();
+        designs.dedup();
+        let mut out: Vec<Option<RunOutput>> = vec![None; runs.len()];
+        for group in designs.chunks(MAX_SHARED_CROSSINGS) {
+            if stop.load(Ordering::Relaxed) {
+                break;
+            }
+            let shared: Vec<(usize, Option<SharedCrossing>)> =
+                group.par_iter().map(|&d| (d, self.shared(d))).collect();
+            let of = |d: usize| {
+                shared
+                    .iter()
+                    .find(|(k, _)| *k == d)
+                    .and_then(|(_, s)| s.as_ref())
+            };
+            let picked: Vec<usize> = (0..runs.len())
+                .filter(|&i| group.contains(&runs[i].design()))
+                .collect();
+            let results: Vec<(usize, Option<RunOutput>)> = picked
+                .par_iter()
+                .map(|&i| (i, one(&runs[i], of(runs[i].design()))))
+                .collect();
+            for (i, r) in results {
+                out[i] = r;
+            }
+        }
+        out
     }
 
-    /// Runs one run (its case's reference first if it is not known yet).
+    /// The crossing of design `d` prepared for every run over it; `None` when it cannot be
+    /// (each run then prepares its own and reports why it failed).
+    fn shared(&self, d: usize) -> Option<SharedCrossing> {
+        let DesignKind::Crossing(design) = &self.campaign.designs.get(d)?.kind else {
+            return None;
+        };
+        let c = self.campaign;
+        SharedCrossing::new(&c.session, &c.session_dir, design).ok()
+    }
+
+    /// Runs one run (its case's reference first if it is not known yet), preparing its
+    /// passage from scratch.
     pub fn run_one(&self, run: &Run) -> RunOutput {
+        self.run_on(run, None)
+    }
+
+    /// As [`Self::run_one`] on `shared`, the run's design's crossing prepared before.
+    fn run_on(&self, run: &Run, shared: Option<&SharedCrossing>) -> RunOutput {
         let inputs = RunInputs::of(self.campaign, run);
         if let Some(p) = &self.problem {
             let x = &p.points[run.design()];
@@ -150,7 +200,7 @@ impl<'a> Executor<'a> {
             (*reference).clone()
         } else {
             match reference.as_ref() {
-                Ok((r, _)) => self.passage(run, Some(&r.indices)),
+                Ok((r, _)) => self.passage(run, shared, Some(&r.indices)),
                 Err((_, why)) => Err((
                     Outcome::Failed,
                     format!("the reference design failed in this case: {why}"),
@@ -176,7 +226,8 @@ impl<'a> Executor<'a> {
         if let Some(r) = self.cached(case) {
             return r;
         }
-        let r = Arc::new(self.passage(&self.campaign.run(self.campaign.reference_of(run)), None));
+        let r = self.campaign.run(self.campaign.reference_of(run));
+        let r = Arc::new(self.passage(&r, None, None));
         let mut m = self.references.lock().unwrap_or_else(|e| e.into_inner());
         Arc::clone(m.entry(case).or_insert(r))
     }
@@ -192,11 +243,18 @@ impl<'a> Executor<'a> {
         let mut cases: Vec<usize> = runs.iter().map(|r| self.campaign.case_of(r)).collect();
         cases.dedup();
         cases.retain(|c| self.cached(*c).is_none());
+        if cases.is_empty() {
+            return;
+        }
         let d = self.campaign.designs.len();
+        let shared = self.shared(0);
         let computed: Vec<(usize, Passed)> = cases
             .par_iter()
             .filter(|_| !stop.load(Ordering::Relaxed))
-            .map(|&c| (c, self.passage(&self.campaign.run(c * d), None)))
+            .map(|&c| {
+                let run = self.campaign.run(c * d);
+                (c, self.passage(&run, shared.as_ref(), None))
+            })
             .collect();
         let mut m = self.references.lock().unwrap_or_else(|e| e.into_inner());
         for (c, r) in computed {
@@ -204,9 +262,15 @@ impl<'a> Executor<'a> {
         }
     }
 
-    /// One passage of `run`, normalised by `reference` (by itself when `None`); a panic is
-    /// caught and becomes an `error` outcome.
-    fn passage(&self, run: &Run, reference: Option<&Indices>) -> Passed {
+    /// One passage of `run` (on `shared`, its design's prepared crossing, when given),
+    /// normalised by `reference` (by itself when `None`); a panic is caught and becomes an
+    /// `error` outcome.
+    fn passage(
+        &self,
+        run: &Run,
+        shared: Option<&SharedCrossing>,
+        reference: Option<&Indices>,
+    ) -> Passed {
         let c = self.campaign;
         let Mode::Passage { weights } = c.mode else {
             return Err((Outcome::Error, "not a passage campaign".into()));
@@ -222,15 +286,10 @@ impl<'a> Executor<'a> {
         session.vehicle.static_wheel_load_kn = c.static_loads_kn[l];
         session.run.friction = c.friction[f];
         session.vehicle.model = c.vehicles[v].model;
-        let result = catch_unwind(AssertUnwindSafe(|| {
-            run_passage(
-                &session,
-                &c.session_dir,
-                &c.wheels[w].profile,
-                &c.vehicles[v].data,
-                reference,
-                weights,
-            )
+        let (base, wheel, vehicle) = (&c.session_dir, &c.wheels[w].profile, &c.vehicles[v].data);
+        let result = catch_unwind(AssertUnwindSafe(|| match shared {
+            Some(sh) => run_passage_on(sh, &session, base, wheel, vehicle, reference, weights),
+            None => run_passage(&session, base, wheel, vehicle, reference, weights),
         }));
         match result {
             Err(p) => Err((Outcome::Error, format!("panic: {}", panic_text(p)))),

@@ -507,3 +507,83 @@ fn series_are_written_per_run_and_outputs_select_the_row_fields() {
     assert_eq!(rows[1].objective, Some(1.0), "the reference against itself");
     assert_eq!(rows[1].inputs.alignment, "irr_1");
 }
+
+#[test]
+fn runs_grouped_by_design_give_the_rows_of_runs_prepared_one_by_one() {
+    // Three designs x two wheels x two speeds x two friction values: `run_all` prepares each
+    // design's crossing once for its eight runs; `run_one` prepares every run from scratch.
+    let d = dir("grouped");
+    short_session(&d);
+    let p = write(
+        &d,
+        "g.toml",
+        "base_session = \"short.toml\"\n[axes]\n\
+         designs = [{ problem = \"bspline\", values = [9, 2, 0.5] },\n\
+                    { problem = \"bspline\", values = [10, 2, 0.3333333333333333] }]\n\
+         wheels = [\"S1002\", \"HIT\"]\nspeeds_kmh = [100, 140]\nfriction = [0.3, 0.5]\n",
+    );
+    let c = Campaign::load(&p).unwrap();
+    let n = c.run_count();
+    assert_eq!(n, 24);
+    let runs: Vec<Run> = (0..n).map(|i| c.run(i)).collect();
+    let stop = AtomicBool::new(false);
+    let grouped: Vec<String> = Executor::new(&c)
+        .unwrap()
+        .run_all(&runs, &stop, &|_| {})
+        .into_iter()
+        .map(|o| json_line(&o.expect("every run ran").row))
+        .collect();
+    let one = Executor::new(&c).unwrap();
+    let single: Vec<String> = runs
+        .iter()
+        .map(|r| json_line(&one.run_one(r).row))
+        .collect();
+    assert!(
+        grouped.iter().all(|r| r.contains("\"outcome\":\"ok\"")),
+        "{grouped:?}"
+    );
+    assert_eq!(grouped, single, "bitwise the same rows");
+    // The designs' rows differ (the grouping did not hand one design's crossing to another).
+    assert_ne!(grouped[1], grouped[2]);
+}
+
+#[test]
+fn a_passage_on_another_designs_crossing_is_prepared_afresh() {
+    use crate::problems::passage::{run_passage, run_passage_on, SharedCrossing, WheelCase};
+    let d = dir("afresh");
+    short_session(&d);
+    let s = crate::session::Session::load(&d.join("short.toml"))
+        .unwrap()
+        .session;
+    let wheel = WheelCase::s1002().unwrap().profile;
+    let vehicle = crate::run::inputs::vehicle_data(&s, &d).unwrap();
+    let mut other = s.crossing.clone();
+    other.flangeway_mm += 1.0;
+    let shared = SharedCrossing::new(&s, &d, &other).unwrap();
+    let w = s.run.objective_weights;
+    let (a, pa) = run_passage_on(&shared, &s, &d, &wheel, &vehicle, None, w).unwrap();
+    let (b, pb) = run_passage(&s, &d, &wheel, &vehicle, None, w).unwrap();
+    assert_eq!(pa.series.x, pb.series.x);
+    assert_eq!(
+        pa.series.channels[0].normal_force,
+        pb.series.channels[0].normal_force
+    );
+    assert_eq!(
+        a.indices.ks_pressure.to_bits(),
+        b.indices.ks_pressure.to_bits()
+    );
+    // On its own design's crossing the passage is the same too, and differs from the other's.
+    let own = SharedCrossing::new(&s, &d, &s.crossing).unwrap();
+    let (c, _) = run_passage_on(&own, &s, &d, &wheel, &vehicle, None, w).unwrap();
+    assert_eq!(
+        c.indices.ks_pressure.to_bits(),
+        b.indices.ks_pressure.to_bits()
+    );
+    let mut t = s.clone();
+    t.crossing = other;
+    let (e, _) = run_passage_on(&shared, &t, &d, &wheel, &vehicle, None, w).unwrap();
+    assert_ne!(
+        e.indices.ks_pressure.to_bits(),
+        b.indices.ks_pressure.to_bits()
+    );
+}

@@ -10,9 +10,10 @@ use crate::damage::{evaluate, Indices};
 use crate::geometry::CrossingDesign;
 use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
-use crate::run::inputs::{self, damage_settings, impact_zone};
+use crate::run::inputs::{self, damage_settings, impact_zone, SimulatedCrossing};
+use crate::run::resolved::{resolve, resolve_sharing};
 use crate::session::Session;
-use crate::sim::{Passage, SimError};
+use crate::sim::{Passage, Prepared, PreparedCrossing, SimError};
 use crate::vehicle::VehicleData;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -183,10 +184,19 @@ impl CaseSet {
         design: &CrossingDesign,
         keep: &(dyn Fn(&Case) -> bool + Sync),
     ) -> Vec<Option<Result<CaseResult, SimError>>> {
+        let shared = self
+            .cases
+            .iter()
+            .any(keep)
+            .then(|| self.shared(design))
+            .flatten();
         self.cases
             .par_iter()
             .enumerate()
-            .map(|(k, c)| keep(c).then(|| self.run_case(design, k, Some(&self.references[k]))))
+            .map(|(k, c)| {
+                keep(c)
+                    .then(|| self.run_case(shared.as_ref(), design, k, Some(&self.references[k])))
+            })
             .collect()
     }
 
@@ -195,15 +205,24 @@ impl CaseSet {
         design: &CrossingDesign,
         reference: Option<&Indices>,
     ) -> Vec<Result<CaseResult, SimError>> {
+        let shared = self.shared(design);
         (0..self.cases.len())
             .into_par_iter()
-            .map(|k| self.run_case(design, k, reference))
+            .map(|k| self.run_case(shared.as_ref(), design, k, reference))
             .collect()
     }
 
-    /// One passage of `design` in case `k`, normalised by `reference` (by itself if `None`).
+    /// The crossing of `design` prepared once for all cases; `None` when it cannot be (each
+    /// case then prepares its own and reports why it failed).
+    fn shared(&self, design: &CrossingDesign) -> Option<SharedCrossing> {
+        SharedCrossing::new(&self.session, &self.base, design).ok()
+    }
+
+    /// One passage of `design` in case `k` (on `shared`, `design`'s prepared crossing, when
+    /// given), normalised by `reference` (by itself if `None`).
     fn run_case(
         &self,
+        shared: Option<&SharedCrossing>,
         design: &CrossingDesign,
         k: usize,
         reference: Option<&Indices>,
@@ -212,14 +231,26 @@ impl CaseSet {
         let mut s = self.session.clone();
         s.crossing = design.clone();
         s.run.alignment = c.alignment.clone();
-        run_passage(
-            &s,
-            &self.base,
-            &self.wheels[c.wheel].profile,
-            &self.vehicle,
-            reference,
-            self.weights,
-        )
+        let wheel = &self.wheels[c.wheel].profile;
+        match shared {
+            Some(sh) => run_passage_on(
+                sh,
+                &s,
+                &self.base,
+                wheel,
+                &self.vehicle,
+                reference,
+                self.weights,
+            ),
+            None => run_passage(
+                &s,
+                &self.base,
+                wheel,
+                &self.vehicle,
+                reference,
+                self.weights,
+            ),
+        }
         .map(|(r, _)| r)
     }
 }
@@ -237,6 +268,57 @@ pub fn run_passage(
     weights: [f64; 2],
 ) -> Result<(CaseResult, Passage), SimError> {
     let prepared = inputs::prepare_with(s, base, wheel, vehicle)?;
+    assess(s, &prepared, reference, weights)
+}
+
+/// What the passages over one parametric design share, prepared once: the design's crossing
+/// (its geometry) and its rail bodies tabulated along the track. A passage run on it
+/// ([`run_passage_on`]) is the passage [`run_passage`] prepares from scratch, bit for bit.
+#[derive(Clone)]
+pub struct SharedCrossing {
+    crossing: SimulatedCrossing,
+    tables: PreparedCrossing,
+}
+
+impl SharedCrossing {
+    /// The crossing of session `s` (files relative to `base`) with its design replaced by
+    /// `design`, tabulated with `s`'s numerics.
+    pub fn new(s: &Session, base: &Path, design: &CrossingDesign) -> Result<Self, SimError> {
+        let mut s = s.clone();
+        s.crossing = design.clone();
+        let r = resolve(&s, base)?;
+        Ok(Self {
+            tables: r.prepare_crossing()?,
+            crossing: r.crossing,
+        })
+    }
+}
+
+/// As [`run_passage`] on the crossing `shared` prepared before (for a session simulating the
+/// same design; another design is prepared afresh): the same result without building and
+/// tabulating the crossing again.
+pub fn run_passage_on(
+    shared: &SharedCrossing,
+    s: &Session,
+    base: &Path,
+    wheel: &Profile,
+    vehicle: &VehicleData,
+    reference: Option<&Indices>,
+    weights: [f64; 2],
+) -> Result<(CaseResult, Passage), SimError> {
+    let r = resolve_sharing(s, base, &shared.crossing)?;
+    let prepared = r.prepare_on(&shared.tables, wheel, vehicle)?;
+    assess(s, &prepared, reference, weights)
+}
+
+/// Runs `prepared` and assesses it: the damage indices of session `s`'s settings and the
+/// objectives with weights `[w1, w2]` against `reference` (against itself if `None`).
+fn assess(
+    s: &Session,
+    prepared: &Prepared,
+    reference: Option<&Indices>,
+    weights: [f64; 2],
+) -> Result<(CaseResult, Passage), SimError> {
     let passage = prepared.run()?;
     let (indices, _) = evaluate(&passage, &damage_settings(s));
     let objectives = objectives(

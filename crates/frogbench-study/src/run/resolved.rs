@@ -6,15 +6,15 @@
 //! a re-run on it).
 
 use super::inputs::{
-    damage_settings, impact_zone, rail_profile, simulated_crossing, static_wheel_load,
-    vehicle_data, vehicle_model, wheel_profile, SimulatedCrossing,
+    damage_settings, impact_zone, rail_profile, simulated_crossing, simulates_measured,
+    static_wheel_load, vehicle_data, vehicle_model, wheel_profile, SimulatedCrossing,
 };
 use crate::damage::DamageSettings;
 use crate::fsutil::resolve as in_folder;
 use crate::profile::Profile;
 use crate::session::{ProfileRef, Session};
 use crate::sim::alignment::Alignment;
-use crate::sim::{PassageInputs, PassageSettings, Prepared, SimError};
+use crate::sim::{PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::hash::{Hash, Hasher};
@@ -95,11 +95,37 @@ impl Resolved {
         wheel: &Profile,
         vehicle_data: &VehicleData,
     ) -> Result<Prepared, SimError> {
+        Prepared::new(self.passage_inputs(wheel, vehicle_data)?)
+    }
+
+    /// The crossing this input simulates, tabulated once for every passage over it
+    /// ([`Self::prepare_on`]).
+    pub fn prepare_crossing(&self) -> Result<PreparedCrossing, SimError> {
         let geometry = self.crossing.geometry().map_err(SimError::Input)?;
-        Prepared::new(PassageInputs {
+        Ok(PreparedCrossing::new(geometry, &self.passage.numerics))
+    }
+
+    /// As [`Self::prepare_with`] on `crossing` (from [`Self::prepare_crossing`] of an input
+    /// sharing this one's simulated crossing, [`resolve_sharing`]): the same prepared passage
+    /// without tabulating the crossing again.
+    pub fn prepare_on(
+        &self,
+        crossing: &PreparedCrossing,
+        wheel: &Profile,
+        vehicle_data: &VehicleData,
+    ) -> Result<Prepared, SimError> {
+        Prepared::on_crossing(self.passage_inputs(wheel, vehicle_data)?, crossing)
+    }
+
+    fn passage_inputs<'a>(
+        &'a self,
+        wheel: &'a Profile,
+        vehicle_data: &'a VehicleData,
+    ) -> Result<PassageInputs<'a>, SimError> {
+        Ok(PassageInputs {
             wheel,
             rail: &self.rail,
-            geometry,
+            geometry: self.crossing.geometry().map_err(SimError::Input)?,
             vehicle: self.vehicle,
             vehicle_data,
             track_data: &self.track_data,
@@ -222,6 +248,25 @@ struct Keyed<'a> {
 /// Resolves session `s` (relative files from `base`): reads every file it names once.
 pub fn resolve(s: &Session, base: &Path) -> Result<Resolved, SimError> {
     resolve_keyed(s, base, input_key(s, base))
+}
+
+/// As [`resolve`], with the simulated crossing `shared` (of an input resolved before) taken
+/// as it is when `s` simulates the same parametric design, so that its geometry is not built
+/// again; otherwise (another design, a measured crossing) resolved as [`resolve`] does.
+pub fn resolve_sharing(
+    s: &Session,
+    base: &Path,
+    shared: &SimulatedCrossing,
+) -> Result<Resolved, SimError> {
+    let crossing = match shared {
+        SimulatedCrossing::Parametric { design, .. }
+            if !simulates_measured(s) && **design == s.crossing =>
+        {
+            shared.clone()
+        }
+        _ => simulated_crossing(s, base).map_err(sim_input)?,
+    };
+    resolve_with(s, base, input_key(s, base), crossing)
 }
 
 /// As [`resolve`] with the key already computed (by [`input_key`] on the same session).
