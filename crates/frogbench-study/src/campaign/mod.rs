@@ -6,7 +6,7 @@
 //! - [`file`]: the campaign file, read and checked, every file it names read up front;
 //! - [`runs`]: the run list, run ids, shards (contiguous blocks of the run list);
 //! - [`execute`]: running runs, the reference design's passage per case cached in the
-//!   [`Executor`];
+//!   [`Executor`], the runs of one design on its crossing prepared once;
 //! - [`results`]: result rows and shard files (`shard-<i>-of-<k>.jsonl`), written atomically;
 //!   status from the result files;
 //! - [`status`]: runs done, failed, in error, missing;
