@@ -227,6 +227,13 @@ fn write_locked(
     plan: &mut Plan,
     state: &mut Progress,
 ) -> Result<WrittenSet, SetError> {
+    // A member at the top that a rename cannot replace (a device, a FIFO, a folder, a file
+    // with other names) is refused before anything is written, not after the switch.
+    for m in &set.members {
+        let p = dir.join(&m.name);
+        crate::fsutil::check_replaceable(std::fs::metadata(&p).ok().as_ref())
+            .map_err(|e| SetError::Refused(format!("{}: {e}; nothing changed", p.display())))?;
+    }
     plan.step(dir)?;
     let manifest_path = dir.join(format!("{}.{MANIFEST_EXT}", set.name));
     let previous = match std::fs::symlink_metadata(&manifest_path) {

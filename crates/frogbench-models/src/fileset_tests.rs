@@ -216,3 +216,30 @@ fn a_manifest_that_is_not_one_is_refused_and_kept() {
     assert_eq!(names(&dir), ["s.set"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_member_that_a_rename_cannot_replace_is_refused_before_anything_is_written() {
+    let dir = fresh("unreplaceable");
+    // A folder where member a.idx goes.
+    std::fs::create_dir(dir.join("a.idx")).unwrap();
+    let e = write_set(&set(&dir, "A"), &ok).unwrap_err();
+    assert!(matches!(e, SetError::Refused(_)), "{e}");
+    let msg = e.to_string();
+    assert!(
+        msg.contains("a.idx") && msg.contains("a directory"),
+        "{msg}"
+    );
+    assert_eq!(
+        names(&dir),
+        ["a.idx"],
+        "no manifest, version, temporary or lock"
+    );
+    // A member with a second name (hard link).
+    std::fs::remove_dir(dir.join("a.idx")).unwrap();
+    std::fs::write(dir.join("b.idx"), "mine").unwrap();
+    std::fs::hard_link(dir.join("b.idx"), dir.join("other")).unwrap();
+    let e = write_set(&set(&dir, "A"), &ok).unwrap_err().to_string();
+    assert!(e.contains("b.idx") && e.contains("hard links"), "{e}");
+    assert_eq!(names(&dir), ["b.idx", "other"]);
+    assert_eq!(std::fs::read_to_string(dir.join("other")).unwrap(), "mine");
+}

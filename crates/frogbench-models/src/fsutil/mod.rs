@@ -47,17 +47,11 @@ fn not_a_regular_file(m: &std::fs::Metadata) -> Option<&'static str> {
     Some("not a regular file")
 }
 
-/// As [`atomic_write`], the content written by `fill` into a buffered writer of the temporary
-/// file (for files too large to hold in memory: streamed result tables); an error of `fill`
-/// leaves `path` as it was.
-pub fn atomic_write_with(
-    path: &Path,
-    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
-) -> std::io::Result<()> {
-    let target = follow_links(path)?;
-    let path = target.as_path();
-    let meta = std::fs::metadata(path).ok();
-    if let Some(kind) = meta.as_ref().and_then(not_a_regular_file) {
+/// Whether the file of metadata `meta` (links followed; `None`: it does not exist) may be
+/// replaced by a rename: an error when it is a device, FIFO, socket or directory, or has other
+/// names (hard links). The check of [`atomic_write`], also made before a file set is written.
+pub(crate) fn check_replaceable(meta: Option<&std::fs::Metadata>) -> std::io::Result<()> {
+    if let Some(kind) = meta.and_then(not_a_regular_file) {
         // A rename would replace the device, FIFO or socket (as root, e.g. /dev/full) with a
         // regular file, or fail on a directory after the content was written.
         return Err(std::io::Error::new(
@@ -65,7 +59,7 @@ pub fn atomic_write_with(
             format!("it is {kind}, not a regular file: refused, write to a file path"),
         ));
     }
-    if let Some(others) = meta.as_ref().map(other_names).filter(|&n| n > 0) {
+    if let Some(others) = meta.map(other_names).filter(|&n| n > 0) {
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
             format!(
@@ -81,6 +75,20 @@ pub fn atomic_write_with(
             ),
         ));
     }
+    Ok(())
+}
+
+/// As [`atomic_write`], the content written by `fill` into a buffered writer of the temporary
+/// file (for files too large to hold in memory: streamed result tables); an error of `fill`
+/// leaves `path` as it was.
+pub fn atomic_write_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    let target = follow_links(path)?;
+    let path = target.as_path();
+    let meta = std::fs::metadata(path).ok();
+    check_replaceable(meta.as_ref())?;
     let keep = meta.map(|m| m.permissions());
     static COUNTER: AtomicU64 = AtomicU64::new(0);
     let name = path
@@ -211,22 +219,33 @@ pub fn checksum(bytes: &[u8]) -> String {
     h.finish()
 }
 
-/// The running state of an FNV-1a 64-bit hash.
-struct Fnv1a(u64);
+/// The running state of an FNV-1a 64-bit hash: [`checksum`] of bytes given piece by piece
+/// (`update` of `a` then of `b` is the checksum of `a` followed by `b`).
+#[derive(Debug, Clone)]
+pub struct Fnv1a(u64);
+
+impl Default for Fnv1a {
+    fn default() -> Fnv1a {
+        Fnv1a::new()
+    }
+}
 
 impl Fnv1a {
-    fn new() -> Fnv1a {
+    /// The state before any byte.
+    pub fn new() -> Fnv1a {
         Fnv1a(0xcbf2_9ce4_8422_2325)
     }
 
-    fn update(&mut self, bytes: &[u8]) {
+    /// Hashes `bytes` after those given so far.
+    pub fn update(&mut self, bytes: &[u8]) {
         for &b in bytes {
             self.0 ^= u64::from(b);
             self.0 = self.0.wrapping_mul(0x0000_0100_0000_01b3);
         }
     }
 
-    fn finish(&self) -> String {
+    /// The checksum of the bytes given so far, as [`checksum`] writes it.
+    pub fn finish(&self) -> String {
         format!("fnv1a64:{:016x}", self.0)
     }
 }

@@ -3,7 +3,7 @@
 //! vehicle files) read up front and hashed into the campaign's checksum.
 
 use super::CampaignError;
-use crate::fsutil::{checksum, resolve};
+use crate::fsutil::resolve;
 use crate::geometry::CrossingDesign;
 use crate::optim::DesignVariable;
 use crate::problems::elasticity::ElasticityVariant;
@@ -170,12 +170,13 @@ struct RawProblem {
     variant: Option<String>,
 }
 
-/// The reading context: the file, its text and folder, the bytes hashed so far.
+/// The reading context: the file, its text and folder, the checksum of the bytes hashed so
+/// far (streamed: no file's bytes are kept once hashed).
 pub(super) struct Ctx<'a> {
     file: String,
     text: &'a str,
     dir: PathBuf,
-    hashed: Vec<u8>,
+    hashed: crate::fsutil::Fnv1a,
 }
 
 impl Ctx<'_> {
@@ -201,11 +202,11 @@ impl Ctx<'_> {
         Ok((path, bytes))
     }
 
+    /// Hashes `name`, a zero byte, `bytes` and a zero byte after what was hashed so far.
     pub(super) fn hash(&mut self, name: &str, bytes: &[u8]) {
-        self.hashed.extend_from_slice(name.as_bytes());
-        self.hashed.push(0);
-        self.hashed.extend_from_slice(bytes);
-        self.hashed.push(0);
+        for part in [name.as_bytes(), &[0], bytes, &[0]] {
+            self.hashed.update(part);
+        }
     }
 
     pub(super) fn dir(&self) -> &Path {
@@ -296,7 +297,11 @@ impl Campaign {
             file,
             text: &text,
             dir,
-            hashed: text.as_bytes().to_vec(),
+            hashed: {
+                let mut h = crate::fsutil::Fnv1a::new();
+                h.update(text.as_bytes());
+                h
+            },
         };
         let raw = parse_raw(&ctx)?;
         let stem = path
@@ -368,7 +373,7 @@ impl Campaign {
                 .file_name()
                 .map(|s| s.to_string_lossy().into_owned())
                 .unwrap_or_default(),
-            checksum: checksum(&ctx.hashed),
+            checksum: ctx.hashed.finish(),
             session,
             session_dir,
             results_dir,

@@ -507,3 +507,34 @@ fn series_are_written_per_run_and_outputs_select_the_row_fields() {
     assert_eq!(rows[1].objective, Some(1.0), "the reference against itself");
     assert_eq!(rows[1].inputs.alignment, "irr_1");
 }
+
+#[test]
+fn the_streamed_checksum_is_that_of_every_name_and_file_in_one_buffer() {
+    // The checksum is FNV-1a over the campaign's text, then for every file it names that
+    // file's name, a zero byte, its bytes and a zero byte, in reading order: computed here
+    // over one buffer, as it was before it was streamed, and compared with the loader's.
+    let d = dir("sum-stream");
+    let whl = std::fs::read(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../profiles/measured/Car7813_0001r.whl"
+    ))
+    .unwrap();
+    std::fs::write(d.join("w.whl"), &whl).unwrap();
+    short_session(&d);
+    let text = "base_session = \"short.toml\"\n[axes]\nwheels = [\"w.whl\"]\n";
+    let p = write(&d, "c.toml", text);
+    let mut buffer = text.as_bytes().to_vec();
+    for (name, bytes) in [
+        ("short.toml", std::fs::read(d.join("short.toml")).unwrap()),
+        ("w.whl", whl),
+    ] {
+        buffer.extend_from_slice(name.as_bytes());
+        buffer.push(0);
+        buffer.extend_from_slice(&bytes);
+        buffer.push(0);
+    }
+    assert_eq!(
+        Campaign::load(&p).unwrap().checksum,
+        crate::fsutil::checksum(&buffer)
+    );
+}

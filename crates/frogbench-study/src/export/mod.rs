@@ -410,6 +410,8 @@ pub fn design_parameters(c: &Crossing) -> String {
 #[cfg(test)]
 mod tests;
 #[cfg(test)]
+mod tests_pages;
+#[cfg(test)]
 mod tests_session;
 #[cfg(test)]
 mod tests_slcs_set;

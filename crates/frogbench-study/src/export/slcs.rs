@@ -14,7 +14,7 @@ use super::{Written, MAX_SLICES, MIN_STEP, X_TOL};
 use crate::fileset::{FileSet, Member, SetFile};
 use crate::geometry::{BodyKind, CrossingGeometry, MeasuredCrossing, MeasuredSource};
 use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use crate::profile::io::slcs::index_text;
+use crate::profile::io::slcs::{index_text, slice_names};
 use crate::profile::io::write::plain_text;
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
 use std::path::{Path, PathBuf};
@@ -313,10 +313,4 @@ fn folder_words(d: &Path) -> String {
     } else {
         d.display().to_string()
     }
-}
-
-/// The slice file names of a set of `n` slices: `slice_001.txt`, ... (at least 3 digits).
-fn slice_names(n: usize) -> impl Iterator<Item = String> {
-    let width = n.to_string().len().max(3);
-    (1..=n).map(move |k| format!("slice_{k:0width$}.txt"))
 }

@@ -238,7 +238,15 @@ pub fn page_path(out: &Path, k: usize) -> PathBuf {
     super::sibling(out, &format!("_page{k}"), &ext)
 }
 
-/// Writes the pages of [`svg_pages`] to `out` ([`page_path`]), each atomically.
+/// Writes the pages of [`svg_pages`] to `out` ([`page_path`]) as one file set
+/// ([`crate::fileset`]) named after `out`'s file name: `frog.svg` -> the manifest
+/// `frog.svg.set` naming the current version folder `frog.svg.set.vN/`, which holds every page
+/// of the export; each page carries the set's marker in an XML comment. A symbolic link at
+/// `out` is followed (the pages go beside its target). The pages of an earlier, longer export
+/// of the same name are removed after the switch when they carry the set's marker (a page
+/// frogbench did not write, or wrote before the file set, is left). A page path that a rename
+/// cannot replace (a device, a folder, a hard-linked file) is refused before anything is
+/// written.
 pub(crate) fn write_pages(
     out: &Path,
     templates: &[Template],
@@ -246,18 +254,53 @@ pub(crate) fn write_pages(
     h: &Header,
 ) -> Result<Vec<Written>, ExportError> {
     let pages = layout(templates, reference, h);
-    let mut files = Vec::new();
-    for (k, (text, points)) in pages.into_iter().enumerate() {
-        let path = page_path(out, k + 1);
-        crate::profile::io::atomic_write(&path, text.as_bytes())?;
-        files.push(Written {
-            path,
+    let target = crate::fileset::follow_links(out)
+        .map_err(|e| ExportError::Options(format!("{}: {e}", out.display())))?;
+    let name = target
+        .file_name()
+        .and_then(|f| f.to_str())
+        .ok_or_else(|| ExportError::Options(format!("{}: no file name", out.display())))?
+        .to_string();
+    let dir = target.parent().map(Path::to_path_buf).unwrap_or_default();
+    let page_names: Vec<String> = (1..=pages.len())
+        .map(|k| {
+            page_path(Path::new(&name), k)
+                .to_string_lossy()
+                .into_owned()
+        })
+        .collect();
+    let members = pages
+        .iter()
+        .zip(&page_names)
+        .map(|((text, _), page)| crate::fileset::Member {
+            name: page.clone(),
+            text: Box::new(move |_: &str, mark: &str| with_marker(text, mark)),
+        })
+        .collect();
+    let set = crate::fileset::FileSet {
+        dir: dir.clone(),
+        name,
+        members,
+        files: Vec::new(),
+    };
+    crate::fileset::write_set(&set, &|_| Ok(()))?;
+    Ok(page_names
+        .iter()
+        .zip(&pages)
+        .map(|(page, (_, points))| Written {
+            path: dir.join(page),
             x: None,
             kind: None,
-            points,
-        });
-    }
-    Ok(files)
+            points: *points,
+        })
+        .collect())
+}
+
+/// `page` (an SVG document) with the comment `<!-- mark -->` after its opening `<svg ...>`
+/// tag, where a reader of its first kilobytes finds it.
+fn with_marker(page: &str, mark: &str) -> String {
+    let at = page.find('>').map_or(0, |i| i + 1);
+    format!("{}\n<!-- {mark} -->{}", &page[..at], &page[at..])
 }
 
 /// The pages' SVG texts and the number of profile points each holds.

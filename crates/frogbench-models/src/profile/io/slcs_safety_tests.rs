@@ -84,55 +84,86 @@ fn a_symlink_leaving_the_folder_is_refused_and_not_quoted() {
     assert_eq!(read(&path, false).unwrap().slices.len(), 3);
 }
 
+/// The names in `dir`, sorted.
+fn names_in(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    v.sort();
+    v
+}
+
 #[test]
-fn an_export_switches_atomically_and_leaves_nothing_stale() {
+fn an_export_switches_as_a_file_set_and_removes_only_what_it_wrote() {
     let set = read_slcs(measured("cross_nose.slcs"), &ReadOptions::default()).unwrap();
     let dir = temp_dir("slcs-switch");
     let path = dir.join("rt.slcs");
     write_slcs(&set, &path).unwrap();
-    // A slice folder of an older exporter, a temporary folder of an export killed midway.
+    assert_eq!(names_in(&dir), ["rt.set", "rt.set.v1", "rt.slcs"]);
+    assert!(dir.join("rt.set.v1/rt/slice_001.txt").is_file());
+    // A user's folder of slices under the stem's name, a folder that only looks like a
+    // version, and a write killed after its first slice (its temporary folder and lock left).
     std::fs::create_dir_all(dir.join("rt")).unwrap();
-    std::fs::write(dir.join("rt/slice_099.txt"), "stale").unwrap();
-    std::fs::create_dir_all(dir.join(".rt.v7.tmp")).unwrap();
-    std::fs::write(dir.join(".rt.v7.tmp/slice_001.txt"), "half").unwrap();
+    std::fs::write(dir.join("rt/slice_099.txt"), "the user's").unwrap();
+    std::fs::create_dir_all(dir.join("rt.set.v9x")).unwrap();
+    let mut kill = crate::fileset::Plan {
+        stop_after: Some(3),
+        ..Default::default()
+    };
+    assert!(slcs::write_slcs_planned(&set, &path, &mut kill).is_err());
+    std::fs::remove_file(dir.join("rt.set.lock")).unwrap();
+    assert!(names_in(&dir).iter().any(|n| n.ends_with(".tmp")));
     let mut fewer = set.clone();
     fewer.slices.truncate(5);
-    write_slcs(&fewer, &path).unwrap();
-    let names: Vec<String> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().into_string().unwrap())
-        .collect();
-    // Only the index and the new folder (numbered after the killed one) remain.
-    let mut sorted = names.clone();
-    sorted.sort();
-    assert_eq!(sorted, ["rt.slcs", "rt.v8"], "{names:?}");
-    assert_eq!(std::fs::read_dir(dir.join("rt.v8")).unwrap().count(), 5);
+    let files = write_slcs(&fewer, &path).unwrap();
+    assert_eq!(files.len(), 5);
     assert_eq!(
-        read_slcs(&path, &ReadOptions::default())
-            .unwrap()
-            .slices
-            .len(),
+        names_in(&dir),
+        ["rt", "rt.set", "rt.set.v3", "rt.set.v9x", "rt.slcs"],
+        "the earlier version and the killed write's folder go, nothing else"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("rt/slice_099.txt")).unwrap(),
+        "the user's"
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.join("rt.set.v3/rt")).unwrap().count(),
         5
     );
+    let back = read_slcs(&path, &ReadOptions::default()).unwrap();
+    assert_eq!(back.slices.len(), 5);
 }
 
 #[test]
-fn an_export_failing_midway_keeps_the_old_set() {
+fn an_export_failing_at_any_step_before_the_switch_keeps_the_old_set_and_no_temporary() {
     let set = read_slcs(measured("cross_nose.slcs"), &ReadOptions::default()).unwrap();
     let dir = temp_dir("slcs-fail");
     let path = dir.join("rt.slcs");
     write_slcs(&set, &path).unwrap();
     let before = std::fs::read_to_string(&path).unwrap();
-    // The new folder's name is taken by a file: the export fails after writing its slices.
-    std::fs::write(dir.join("rt.v2"), "in the way").unwrap();
     let mut other = set.clone();
     other.slices.truncate(4);
-    assert!(write_slcs(&other, &path).is_err());
-    assert_eq!(std::fs::read_to_string(&path).unwrap(), before);
-    let back = read_slcs(&path, &ReadOptions::default()).unwrap();
-    assert_eq!(back.slices.len(), set.slices.len());
-    for (a, b) in back.slices.iter().zip(&set.slices) {
-        assert!((a.x - b.x).abs() < 1e-12);
+    // The steps before the manifest's rename: the folder, the marker, 4 slices, the index
+    // copy, the version folder's rename.
+    for k in 1..=8 {
+        let mut full = crate::fileset::Plan {
+            fail_after: Some(k),
+            ..Default::default()
+        };
+        let e = slcs::write_slcs_planned(&other, &path, &mut full).unwrap_err();
+        assert!(e.to_string().contains("nothing changed"), "step {k}: {e}");
+        assert_eq!(std::fs::read_to_string(&path).unwrap(), before, "step {k}");
+        assert_eq!(
+            names_in(&dir),
+            ["rt.set", "rt.set.v1", "rt.slcs"],
+            "step {k}: no temporary or new folder, no lock"
+        );
+        let back = read_slcs(&path, &ReadOptions::default()).unwrap();
+        assert_eq!(back.slices.len(), set.slices.len());
+        for (a, b) in back.slices.iter().zip(&set.slices) {
+            assert!((a.x - b.x).abs() < 1e-12);
+        }
     }
 }
 

@@ -510,7 +510,7 @@ fn slice_line(s: &str) -> Option<(Option<f64>, String)> {
 
 mod write;
 pub use write::write_slcs;
-pub use write::{check_set, index_text};
+pub use write::{check_set, index_text, slice_names, write_slcs_planned};
 
 #[cfg(test)]
 mod tests;

@@ -72,8 +72,8 @@ fn write_and_read_back() {
     let dir = temp_dir("slcs-rt");
     let path = dir.join("rt.slcs");
     write_slcs(&set, &path).unwrap();
-    assert!(dir.join("rt.v1/slice_001.txt").is_file());
-    assert!(dir.join("rt.v1/slice_021.txt").is_file());
+    assert!(dir.join("rt.set.v1/rt/slice_001.txt").is_file());
+    assert!(dir.join("rt.set.v1/rt/slice_021.txt").is_file());
     let back = read_slcs(&path, &ReadOptions::default()).unwrap();
     assert_eq!(back.name, "rt");
     assert_eq!(back.interpolation, set.interpolation);

@@ -1,50 +1,89 @@
-//! Writing `.slcs` slice sets: one new numbered folder of slice files per export, switched in
-//! by the atomic write of the index (never an index beside another run's slices).
+//! Writing `.slcs` slice sets: the index and its slice files written as one file set
+//! ([`crate::fileset`]: a version folder, a manifest switched by one rename, a lock), so that a
+//! reader never sees an index beside another write's slices.
 
-use super::super::{atomic_write, write::plain_text, IoError, IoReason};
+use super::super::{write::plain_text, IoError, IoReason, ReadOptions};
 use super::MIN_SLICE_STEP;
+use crate::fileset::{FileSet, Member, Plan, SetFile};
 use crate::profile::slices::{SliceInterpolation, SliceSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-/// Writes `set` as a `.slcs` file at `path` and one plain-table slice file per slice in a new
-/// folder beside it named after the file's stem and the export's number
-/// (`<stem>.v1/slice_001.txt`, ...; the next export `<stem>.v2/`); positions and chord lengths
-/// in mm. The folder is filled under a temporary name and renamed when complete, then the
-/// `.slcs` file is replaced atomically: a reader sees the old set or the new one, never a mix.
-/// The folders of earlier exports (and temporary ones of exports killed midway) are removed
-/// after the switch. Returns the slice files written, in slice order. Features are
-/// written when the slices have more than one (NFEAT 0 or 1 means "whole profile").
+/// Writes `set` as a `.slcs` file at `path` and one plain-table slice file per slice, as the
+/// file set named after the file's stem (docs/export.md, "How a slice set is switched"):
+/// `rt.slcs` -> the manifest `rt.set` and the version folder `rt.set.v1/` holding the slices
+/// (`rt/slice_001.txt`, ...) and a copy of the index; positions and chord lengths in mm. A
+/// symbolic link at `path` is followed (the set goes to the target's folder). The set is read
+/// back from its version folder before the switch; a failure before the switch leaves the
+/// previous set and no temporary folder. Only earlier version folders carrying the set's marker
+/// are removed. Returns the slice files written, in slice order. Features are written when the
+/// slices have more than one (NFEAT 0 or 1 means "whole profile").
 pub fn write_slcs(set: &SliceSet, path: impl AsRef<Path>) -> Result<Vec<PathBuf>, IoError> {
-    let path = path.as_ref();
+    write_slcs_planned(set, path.as_ref(), &mut Plan::default())
+}
+
+/// As [`write_slcs`] with the file set's test hooks (a simulated kill or full disk).
+#[doc(hidden)]
+pub fn write_slcs_planned(
+    set: &SliceSet,
+    path: &Path,
+    plan: &mut Plan,
+) -> Result<Vec<PathBuf>, IoError> {
     check_set(set, path)?;
     let invalid = |msg: String| IoError::new(path, None, IoReason::Invalid(msg));
-    let stem = path
+    let target = crate::fileset::follow_links(path)
+        .map_err(|e| IoError::new(path, None, IoReason::Io(e)))?;
+    let file = target
+        .file_name()
+        .and_then(|s| s.to_str())
+        .map(str::to_string)
+        .ok_or_else(|| invalid("the .slcs path has no file name".into()))?;
+    let stem = target
         .file_stem()
         .and_then(|s| s.to_str())
         .filter(|s| !s.is_empty())
+        .map(str::to_string)
         .ok_or_else(|| invalid("the .slcs path has no file name".into()))?;
-    let dir = path.parent().unwrap_or(Path::new(""));
-    // A new folder per export, filled under a temporary name and renamed when complete; the
-    // index written last (atomically) is the one switch from the old set to the new.
-    let version = format!("{stem}.v{}", next_version(dir, stem));
-    let io = |p: &Path, e| IoError::new(p, None, IoReason::Io(e));
-    let tmp = dir.join(format!(".{version}.tmp"));
-    let _ = std::fs::remove_dir_all(&tmp);
-    std::fs::create_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
-    let width = set.slices.len().to_string().len().max(3);
-    let mut names = Vec::with_capacity(set.slices.len());
-    for (k, s) in set.slices.iter().enumerate() {
-        let file = format!("slice_{:0width$}.txt", k + 1);
-        atomic_write(tmp.join(&file), plain_text(&s.profile).as_bytes())?;
-        names.push(format!("{version}/{file}"));
-    }
-    let folder = dir.join(&version);
-    std::fs::rename(&tmp, &folder).map_err(|e| io(&folder, e))?;
-    let t = index_text(set, &names, None);
-    atomic_write(path, t.as_bytes())?;
-    remove_old_versions(dir, stem, &version);
-    Ok(names.iter().map(|n| dir.join(n)).collect())
+    let names: Vec<String> = slice_names(set.slices.len())
+        .map(|n| format!("{stem}/{n}"))
+        .collect();
+    let files = set
+        .slices
+        .iter()
+        .zip(&names)
+        .map(|(s, n)| SetFile {
+            path: n.clone(),
+            bytes: plain_text(&s.profile).into_bytes(),
+        })
+        .collect();
+    let member = Member {
+        name: file.clone(),
+        text: Box::new(|prefix: &str, mark: &str| {
+            let named: Vec<String> = names.iter().map(|n| format!("{prefix}{n}")).collect();
+            index_text(set, &named, Some(mark))
+        }),
+    };
+    let fs = FileSet {
+        dir: target.parent().map(Path::to_path_buf).unwrap_or_default(),
+        name: stem,
+        members: vec![member],
+        files,
+    };
+    let verify = |folder: &Path| {
+        super::read_slcs(folder.join(&file), &ReadOptions::default())
+            .map(|_| ())
+            .map_err(|e| format!("the written set would not read back: {e}; refused"))
+    };
+    crate::fileset::write_set_planned(&fs, &verify, plan)
+        .map(|w| w.files)
+        .map_err(|e| invalid(e.to_string()))
+}
+
+/// The slice file names of a set of `n` slices: `slice_001.txt`, ... (at least 3 digits, more
+/// when `n` needs them).
+pub fn slice_names(n: usize) -> impl Iterator<Item = String> {
+    let width = n.to_string().len().max(3);
+    (1..=n).map(move |k| format!("slice_{k:0width$}.txt"))
 }
 
 /// Checks that `set` can be written as a `.slcs` file at `path` (named in the errors): at least
@@ -132,60 +171,4 @@ pub fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> Str
         }
     }
     t
-}
-
-/// 1 + the largest `N` of the `<stem>.vN` folders (and their temporary `.<stem>.vN.tmp`) in
-/// `dir`.
-fn next_version(dir: &Path, stem: &str) -> u64 {
-    versions(dir, stem).map(|(n, _)| n).max().unwrap_or(0) + 1
-}
-
-/// The slice folders of earlier exports of `stem` in `dir` (`<stem>.vN`, `.<stem>.vN.tmp`):
-/// their number and path.
-fn versions<'a>(dir: &Path, stem: &'a str) -> impl Iterator<Item = (u64, PathBuf)> + 'a {
-    let base = if dir.as_os_str().is_empty() {
-        Path::new(".")
-    } else {
-        dir
-    };
-    std::fs::read_dir(base)
-        .into_iter()
-        .flatten()
-        .flatten()
-        .filter_map(move |e| {
-            let name = e.file_name().into_string().ok()?;
-            let inner = name.strip_prefix('.').and_then(|n| n.strip_suffix(".tmp"));
-            let n = inner
-                .unwrap_or(&name)
-                .strip_prefix(stem)?
-                .strip_prefix(".v")?
-                .parse::<u64>()
-                .ok()?;
-            e.file_type().ok()?.is_dir().then(|| (n, e.path()))
-        })
-}
-
-/// Removes the slice folders of `stem` other than `keep` (earlier exports, and the temporary
-/// folders of exports killed midway), and the `slice_*.txt` files of the `<stem>/` folder of
-/// exports before the versioned folders (the folder too when that empties it). Best effort.
-fn remove_old_versions(dir: &Path, stem: &str, keep: &str) {
-    // Compared by name: `read_dir(".")` yields `./<name>` where `dir.join(keep)` is `<name>`
-    // for a set written to a bare file name, and the folder just written must stay.
-    for (_, p) in versions(dir, stem).collect::<Vec<_>>() {
-        if p.file_name() != Some(std::ffi::OsStr::new(keep)) {
-            let _ = std::fs::remove_dir_all(&p);
-        }
-    }
-    let legacy = dir.join(stem);
-    let Ok(entries) = std::fs::read_dir(&legacy) else {
-        return;
-    };
-    for e in entries.flatten() {
-        let name = e.file_name();
-        let name = name.to_string_lossy();
-        if name.starts_with("slice_") && name.ends_with(".txt") {
-            let _ = std::fs::remove_file(e.path());
-        }
-    }
-    let _ = std::fs::remove_dir(&legacy);
 }
