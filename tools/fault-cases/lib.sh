@@ -15,7 +15,10 @@ set_key() {
     local f=$1 sec=$2 key=$3 val=$4
     awk -v sec="[$sec]" -v key="$key" -v val="$val" '
         BEGIN { inside = 0; done = 0 }
-        /^\[/ { if (inside && !done) { print key " = " val; done = 1 } inside = ($0 == sec) }
+        /^\[/ {
+            if (inside && !done) { print key " = " val; done = 1 }
+            h = $0; sub(/[ \t]*#.*/, "", h); inside = (h == sec)
+        }
         inside && !done && index($0, key " =") == 1 { print key " = " val; done = 1; next }
         { print }
         END { if (inside && !done) print key " = " val }
@@ -40,10 +43,11 @@ campaign() {
     printf 'base_session = "s.toml"\nresults = "res"\n[axes]\nwheels = ["S1002"]\n' >"${1:-c.toml}"
 }
 
-# A fake sbatch in ./bin that records that it ran (./SBATCH_RAN) and answers a job id.
+# A fake sbatch in ./bin that records that it ran (./SBATCH_RAN) and the job script it was
+# given (./SBATCH_SCRIPT), and answers a job id as `sbatch --parsable` does.
 fake_sbatch() {
     mkdir -p bin
-    printf '#!/bin/sh\ntouch "%s/SBATCH_RAN"\ncat "$@" > "%s/SBATCH_SCRIPT" 2>/dev/null\necho "Submitted batch job 42"\n' \
+    printf '#!/bin/sh\ntouch "%s/SBATCH_RAN"\nfor a; do [ -f "$a" ] && cp "$a" "%s/SBATCH_SCRIPT"; done\necho 42\n' \
         "$PWD" "$PWD" >bin/sbatch
     chmod +x bin/sbatch
 }
