@@ -435,6 +435,8 @@ impl App {
 #[cfg(test)]
 mod tests;
 #[cfg(test)]
+mod tests_export;
+#[cfg(test)]
 mod tests_files;
 #[cfg(test)]
 mod tests_grind;
