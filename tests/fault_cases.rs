@@ -20,7 +20,14 @@ fn the_quick_fault_cases_pass() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "fault cases failed:\n{text}\n{err}");
     // The summary names every class that has quick cases, each with no failure.
-    for class in ["output", "input", "injection", "ranges", "signals", "quoting"] {
+    for class in [
+        "output",
+        "input",
+        "injection",
+        "ranges",
+        "signals",
+        "quoting",
+    ] {
         let row = text
             .lines()
             .find(|l| l.split_whitespace().next() == Some(class))
