@@ -138,7 +138,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
         &[
             &["num", "linalg", "signal"],
             &["check", "plot"],
-            &["memory"],
+            &["memory", "ranges"],
             &["fsutil"],
             &["csvfile", "datafile", "fileset"],
             &["profile"],

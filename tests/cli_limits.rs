@@ -185,3 +185,126 @@ fn missing_data_files_name_their_key() {
         &["track.file", "nope.toml"],
     );
 }
+
+#[test]
+fn every_command_flag_has_a_range_named_in_its_own_unit() {
+    // `contact at`: 1e300 friction was accepted; -1 kN said `load = -1000 N`.
+    let at = |extra: &[&str]| {
+        let mut v = vec!["contact", "at", "--x-mm", "300", "--load-kn", "50"];
+        v.extend_from_slice(extra);
+        v.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let run = |args: Vec<String>, needles: &[&str]| {
+        bad_input(
+            &args.iter().map(String::as_str).collect::<Vec<_>>(),
+            needles,
+        )
+    };
+    run(at(&["--mu", "1e300"]), &["--mu", "0..=1", "found 1e300"]);
+    run(at(&["--xi", "nan"]), &["--xi", "-1..=1", "found NaN"]);
+    run(
+        at(&["--lateral-mm", "60"]),
+        &["--lateral-mm", "-50..=50", "found 60"],
+    );
+    run(
+        vec!["contact", "at", "--x-mm", "300", "--load-kn", "-1"]
+            .into_iter()
+            .map(String::from)
+            .collect(),
+        &["--load-kn", "(0, 2000]", "found -1"],
+    );
+    let (_, _, err) = common::frogbench(&["contact", "at", "--x-mm", "300", "--load-kn", "-1"]);
+    assert!(!err.contains(" N:") && !err.contains("-1000"), "{err}");
+    bad_input(
+        &["contact", "at", "--x-mm", "300", "--approach-mm", "5"],
+        &["--approach-mm", "(0, 2]", "found 5"],
+    );
+    bad_input(
+        &["contact", "at", "--x-mm", "1e300", "--load-kn", "50"],
+        &["--x-mm", "found 1e300"],
+    );
+    // `contact sweep`: a NaN shift printed an empty table with exit 0.
+    bad_input(
+        &[
+            "contact",
+            "sweep",
+            "--x-sweep",
+            "100:500:100",
+            "--fixed-shift-mm",
+            "NaN",
+        ],
+        &["--fixed-shift-mm", "-50..=50", "found NaN"],
+    );
+    bad_input(
+        &["contact", "sweep", "--amplitude-mm", "1e300"],
+        &["--amplitude-mm", "found 1e300"],
+    );
+    bad_input(&["contact", "sweep", "--at", "inf"], &["--at", "found inf"]);
+    // `track static`: the load in kN, the position on the rail.
+    bad_input(
+        &["track", "static", "--load-kn", "1e300"],
+        &["--load-kn", "(0, 1000]", "found 1e300"],
+    );
+    bad_input(
+        &["track", "static", "--load-kn", "100", "--x-m", "1e300"],
+        &["--x-m", "-1000..=1000", "found 1e300"],
+    );
+    // `profile show`: 1:1e-300 was accepted.
+    bad_input(
+        &["profile", "show", "60E1", "--inclination", "1e-300"],
+        &["--inclination", "5..=1000", "found 1e-300", "0 = upright"],
+    );
+    // `geometry --at` and `export --sections` print numbers short.
+    bad_input(&["geometry", "--at", "1e300"], &["--at", "found 1e300"]);
+    let d = temp_dir("export-sections");
+    let out = d.join("a.dxf").display().to_string();
+    bad_input(
+        &["export", "--out", &out, "--sections", "300,1e300"],
+        &["--sections", "found 1e300"],
+    );
+    // `grind`: positions and offsets before the session is read.
+    bad_input(
+        &["grind", "--from-mm", "1e300"],
+        &["--from-mm", "found 1e300"],
+    );
+}
+
+#[test]
+fn an_export_date_must_be_a_calendar_date() {
+    let d = temp_dir("export-date");
+    let out = d.join("a.dxf").display().to_string();
+    for (date, why) in [
+        ("2025-13-45", "month 13"),
+        ("2025-02-29", "day 29"),
+        ("2024-04-31", "day 31"),
+        ("2025-00-10", "month 0"),
+        ("0000-01-01", "year 0000"),
+        ("2025-1-01", "YYYY-MM-DD"),
+    ] {
+        bad_input(
+            &["export", "--out", &out, "--date", date],
+            &["--date", date, why],
+        );
+    }
+    assert!(!d.join("a.dxf").exists());
+    let (code, _, err) = common::frogbench(&["export", "--out", &out, "--date", "2024-02-29"]);
+    assert_eq!(code, 0, "{err}");
+}
+
+#[test]
+fn a_variant_is_refused_for_a_problem_that_takes_none() {
+    bad_input(
+        &["optimise", "--problem", "bspline", "--variant", "zones"],
+        &["--variant zones", "--problem elasticity", "bspline"],
+    );
+    bad_input(
+        &[
+            "evaluate",
+            "--problem",
+            "semi-ellipse",
+            "--variant",
+            "sleepers",
+        ],
+        &["--variant sleepers", "--problem elasticity"],
+    );
+}

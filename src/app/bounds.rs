@@ -1,8 +1,8 @@
-//! The bounds of the editable fields: the ranges the session loader accepts (its physical
-//! ranges, `session::PHYSICAL_RANGES`, taken from the engine; the nose design vector's side
-//! limits, the crossing's ranges, positive stiffnesses and loads). A stepped
-//! value is clamped to them, a typed value outside them is refused naming them, so that the
-//! workbench never holds (or saves) a value the loader refuses.
+//! The bounds of the editable fields: the ranges of the models' one range table
+//! (`frogbench_models::ranges`: the physical ranges the session loader checks, the nose
+//! design vector's side limits, the crossing's ranges). A stepped value is clamped to them, a
+//! typed value outside them is refused naming them, so that the workbench never holds (or
+//! saves) a value the loader refuses.
 
 use super::fields::Field;
 
@@ -25,12 +25,6 @@ impl Bounds {
             lower_open: false,
         }
     }
-
-    const POSITIVE: Bounds = Bounds {
-        lower: 0.0,
-        upper: f64::MAX,
-        lower_open: true,
-    };
 
     /// Whether `v` is inside.
     pub fn contains(&self, v: f64) -> bool {
@@ -55,27 +49,28 @@ impl Bounds {
     }
 }
 
-/// The bounds of the field with session key `key` (every key of [`super::FIELDS`]).
+/// The bounds of the field with session key `key` (every key of [`super::FIELDS`] has a
+/// range in the range table; a key without one takes any finite number, a positive one for a
+/// stiffness or a load).
 pub fn of_key(key: &str) -> Bounds {
-    if let Some((lo, hi)) = frogbench_study::session::physical_range(key) {
-        // The loader's own table: the same bounds by construction.
-        return Bounds::closed(lo, hi);
-    }
-    let last = key.rsplit('.').next().unwrap_or(key);
-    match key {
-        "crossing.nose.h_mm" => Bounds::closed(5.0, 14.0),
-        "crossing.nose.t_mm" => Bounds::closed(0.0, 6.0),
-        "crossing.nose.lambda" => Bounds::closed(-0.2, 1.0),
-        "crossing.nose.gamma_deg" => Bounds::closed(0.0, 10.0),
-        "crossing.nose.a1_mm" => Bounds::closed(2.0, 13.0),
-        "crossing.nose.a2_mm" => Bounds::closed(2.0, 18.0),
-        "crossing.nose.b1_mm" | "crossing.nose.b2_mm" => Bounds::closed(2.0, 14.0),
-        "crossing.nose_height_mm.i" => Bounds::closed(-20.0, 0.0),
-        "crossing.flangeway_mm" => Bounds::closed(20.0, 80.0),
-        _ if key.starts_with("crossing.nose_height_mm.") => Bounds::closed(-20.0, 20.0),
-        _ if key.starts_with("crossing.wing_raise_mm.") => Bounds::closed(-5.0, 5.0),
-        _ if last.contains("stiffness") || last.ends_with("_kn") => Bounds::POSITIVE,
-        _ => Bounds::closed(f64::MIN, f64::MAX),
+    use frogbench_models::ranges::{find, Scope};
+    match find(Scope::Session, key) {
+        Some(r) => Bounds {
+            lower: r.lower,
+            upper: if r.upper == f64::INFINITY {
+                f64::MAX
+            } else {
+                r.upper
+            },
+            lower_open: r.lower_open,
+        },
+        // A stiffness or a load without a range is still positive.
+        None if key.contains("stiffness") || key.ends_with("_kn") => Bounds {
+            lower: 0.0,
+            upper: f64::MAX,
+            lower_open: true,
+        },
+        None => Bounds::closed(f64::MIN, f64::MAX),
     }
 }
 

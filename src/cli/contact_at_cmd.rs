@@ -235,8 +235,34 @@ fn report(
     }
 }
 
+/// Checks every numeric flag against its range (the range table's `contact at` flags), naming
+/// the flag in its own unit.
+fn check_flags(a: &AtArgs) -> Result<(), CliError> {
+    let optional = [
+        ("--load-kn", a.load_kn),
+        ("--approach-mm", a.approach_mm),
+        ("--mu", a.mu),
+    ];
+    let given: Vec<(&str, f64)> = optional
+        .iter()
+        .filter_map(|&(f, v)| v.map(|v| (f, v)))
+        .collect();
+    super::flags(
+        "contact at",
+        &[
+            ("--x-mm", a.x_mm),
+            ("--lateral-mm", a.lateral_mm),
+            ("--xi", a.xi),
+            ("--eta", a.eta),
+            ("--phi-per-mm", a.phi_per_mm),
+        ],
+    )?;
+    super::flags("contact at", &given)
+}
+
 /// Runs `contact at`.
 pub fn run(a: &AtArgs) -> CmdResult {
+    check_flags(a)?;
     let (session, base) = load_session(a.session.as_deref())?;
     let loading = match (a.load_kn, a.approach_mm) {
         (Some(n), None) => Loading::Load(n * 1e3),
@@ -263,6 +289,7 @@ pub fn run(a: &AtArgs) -> CmdResult {
         crossing,
         super::geometry_cmd::sample(geo.as_ref(), q.x),
     );
+    super::finite::check("contact at", &r)?;
     if a.json {
         return to_json(&r);
     }

@@ -163,19 +163,26 @@ pub fn run(cmd: ContactCommand) -> CmdResult {
     }
 }
 
-/// A radius flag, mm: `inf` (flat or straight) or a finite magnitude in 1 mm..=100 m, with a
-/// sign only where `signed` (concave profiles).
+/// A radius flag, mm: `inf` (flat or straight) or a finite magnitude within the range table's
+/// `radius_mm` of `contact hertz`, with a sign only where `signed` (concave profiles).
 fn radius(flag: &str, r: f64, signed: bool) -> Result<(), CliError> {
     if r == f64::INFINITY || (signed && r == f64::NEG_INFINITY) {
         return Ok(());
     }
-    let lo = if signed { -1e5 } else { 1.0 };
-    super::flags(&[(flag, r, lo, 1e5)])?;
-    if r.abs() < 1.0 {
+    let range = frogbench_models::ranges::find(
+        frogbench_models::ranges::Scope::Flag("contact hertz"),
+        "radius_mm",
+    )
+    .ok_or_else(|| CliError::Internal("no range of contact hertz radii".into()))?;
+    let show = frogbench_models::check::show;
+    let (lo, hi) = (range.lower, range.upper);
+    if !(r.is_finite() && (signed || r > 0.0) && range.contains(r.abs())) {
         return Err(CliError::Input(format!(
-            "{flag}: expected a radius of at least 1 mm{} (or inf), found {}",
+            "{flag}: expected a radius of {} mm..={} mm{} (or inf), found {}",
+            show(lo),
+            show(hi),
             if signed { " in magnitude" } else { "" },
-            frogbench_models::check::show(r)
+            show(r)
         )));
     }
     Ok(())
@@ -190,11 +197,14 @@ fn hertz(a: &HertzArgs) -> CmdResult {
         a.rail_longitudinal_radius_mm,
         false,
     )?;
-    super::flags(&[
-        ("--load-kn", a.load_kn, 1e-3, 1e4),
-        ("--young-gpa", a.young_gpa, 1.0, 1e4),
-        ("--poisson", a.poisson, 0.0, 0.5),
-    ])?;
+    super::flags(
+        "contact hertz",
+        &[
+            ("--load-kn", a.load_kn),
+            ("--young-gpa", a.young_gpa),
+            ("--poisson", a.poisson),
+        ],
+    )?;
     let mat = Material::new(a.young_gpa * 1e9, a.poisson).map_err(CliError::input)?;
     let pair = MaterialPair::new(mat, mat).map_err(CliError::input)?;
     let curv = Curvatures::from_radii(
@@ -215,6 +225,7 @@ fn hertz(a: &HertzArgs) -> CmdResult {
         curvature_b_per_m: curv.b,
         conformal_fallback: p.conformal_fallback,
     };
+    super::finite::check("contact hertz", &r)?;
     if a.json {
         return to_json(&r);
     }
@@ -235,20 +246,27 @@ fn hertz(a: &HertzArgs) -> CmdResult {
 }
 
 fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
-    super::flags(&[
-        ("--a-mm", a.a_mm, 1e-3, 1e3),
-        ("--b-mm", a.b_mm, 1e-3, 1e3),
-        ("--load-kn", a.load_kn, 1e-3, 1e4),
-        ("--xi", a.xi, -1.0, 1.0),
-        ("--eta", a.eta, -1.0, 1.0),
-        ("--phi-per-mm", a.phi_per_mm, -1.0, 1.0),
-        ("--mu", a.mu, 0.0, 2.0),
-        ("--shear-gpa", a.shear_gpa, 1.0, 1e4),
-        ("--poisson", a.poisson, 0.0, 0.5),
-    ])?;
-    if !(1..=200).contains(&a.grid.0) || !(1..=200).contains(&a.grid.1) {
+    let cmd = "contact fastsim";
+    super::flags(
+        cmd,
+        &[
+            ("--a-mm", a.a_mm),
+            ("--b-mm", a.b_mm),
+            ("--load-kn", a.load_kn),
+            ("--xi", a.xi),
+            ("--eta", a.eta),
+            ("--phi-per-mm", a.phi_per_mm),
+            ("--mu", a.mu),
+            ("--shear-gpa", a.shear_gpa),
+            ("--poisson", a.poisson),
+        ],
+    )?;
+    let grid = frogbench_models::ranges::find(frogbench_models::ranges::Scope::Flag(cmd), "--grid");
+    let inside = |n: usize| grid.is_some_and(|r| r.contains(n as f64));
+    if !(inside(a.grid.0) && inside(a.grid.1)) {
+        let (lo, hi) = grid.map_or((1.0, 1.0), |r| (r.lower, r.upper));
         return Err(CliError::Input(format!(
-            "--grid: expected NX,NY each 1..=200, found {},{}",
+            "--grid: expected NX,NY each {lo}..={hi}, found {},{}",
             a.grid.0, a.grid.1
         )));
     }
@@ -280,6 +298,7 @@ fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
         slip_fraction: round(f.slip_fraction, 6),
         mu_n: a.mu * load,
     };
+    super::finite::check("contact fastsim", &r)?;
     if a.json {
         return to_json(&r);
     }

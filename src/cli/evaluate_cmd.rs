@@ -84,7 +84,7 @@ impl EvaluateReport {
 pub fn run(a: EvaluateArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
     let weights = a.which.weights()?;
-    let (kind, variant) = (a.which.problem, a.which.variant);
+    let (kind, variant) = (a.which.problem, a.which.variant()?);
     let report =
         evaluate_session(kind, variant, &session, &base, weights).map_err(problem_error)?;
     let mut out = EvaluateReport::of(&report);

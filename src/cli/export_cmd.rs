@@ -108,9 +108,11 @@ pub struct Report {
     pub templates: Vec<TemplateReport>,
 }
 
+/// `Ok` when `d` is a real calendar date YYYY-MM-DD (Gregorian, years 1-9999: month 1-12, the
+/// day within its month, 29 February only in a leap year).
 fn check_date(d: &str) -> Result<(), CliError> {
     let b = d.as_bytes();
-    let ok = b.len() == 10
+    let shape = b.len() == 10
         && b.iter().enumerate().all(|(i, c)| {
             if i == 4 || i == 7 {
                 *c == b'-'
@@ -118,13 +120,34 @@ fn check_date(d: &str) -> Result<(), CliError> {
                 c.is_ascii_digit()
             }
         });
-    if ok {
-        Ok(())
-    } else {
-        Err(CliError::Input(format!(
-            "--date: expected YYYY-MM-DD, found '{d}'"
-        )))
+    let num = |r: std::ops::Range<usize>| d.get(r).and_then(|t| t.parse::<u32>().ok());
+    let (y, m, day) = match (shape, num(0..4), num(5..7), num(8..10)) {
+        (true, Some(y), Some(m), Some(day)) => (y, m, day),
+        _ => {
+            return Err(CliError::Input(format!(
+                "--date: expected YYYY-MM-DD, found '{d}'"
+            )))
+        }
+    };
+    let leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    let days = match m {
+        1 | 3 | 5 | 7 | 8 | 10 | 12 => 31,
+        4 | 6 | 9 | 11 => 30,
+        2 if leap => 29,
+        2 => 28,
+        _ => 0,
+    };
+    if y == 0 || days == 0 || day == 0 || day > days {
+        let why = match days {
+            0 if y != 0 => format!("month {m} is not 01..12"),
+            _ if y == 0 => "year 0000 is not a calendar year".to_string(),
+            _ => format!("day {day} is not 01..{days} of month {m:02} of {y:04}"),
+        };
+        return Err(CliError::Input(format!(
+            "--date: expected a calendar date YYYY-MM-DD, found '{d}': {why}"
+        )));
     }
+    Ok(())
 }
 
 /// The format an output path names by its extension (case-insensitive), if any.
@@ -209,10 +232,8 @@ pub fn run(a: ExportArgs) -> CmdResult {
         opts.date = d.clone();
     }
     opts.wing = a.wing;
-    if let Some(x) = a.sections.iter().find(|x| !x.is_finite()) {
-        return Err(CliError::Input(format!(
-            "--sections: expected distances from TP in mm, found {x}"
-        )));
+    for &x in &a.sections {
+        super::flags("export", &[("--sections", x)])?;
     }
     opts.sections = a.sections.iter().map(|x| x * 1e-3).collect();
     match (a.step_mm, format) {

@@ -157,12 +157,17 @@ pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
     }
 }
 
-/// Parses FROM:TO:STEP (mm) given to `flag` into the list of positions (m).
-pub fn parse_sweep(flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
+/// Parses FROM:TO:STEP (mm) given to `flag` of `command` into the list of positions (m):
+/// FROM and TO within the flag's range in the range table.
+pub fn parse_sweep(command: &'static str, flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
+    use frogbench_models::ranges::{find, Scope};
+    let range = find(Scope::Flag(command), flag)
+        .ok_or_else(|| CliError::Internal(format!("{command} {flag}: no range")))?;
     let bad = || {
         CliError::Input(format!(
-            "{flag}: expected FROM:TO:STEP in mm with STEP > 0, |FROM|, |TO| <= 1000000 and at most \
-             100000 samples, found '{s}'"
+            "{flag}: expected FROM:TO:STEP in mm with STEP > 0, FROM <= TO each in {} and at \
+             most 100000 samples, found '{s}'",
+            range.expected()
         ))
     };
     let v: Vec<f64> = s
@@ -173,7 +178,7 @@ pub fn parse_sweep(flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
     let [from, to, step] = v[..] else {
         return Err(bad());
     };
-    let within = |v: f64| v.abs() <= 1e6;
+    let within = |v: f64| range.contains(v);
     if !(within(from) && within(to) && step.is_finite() && step > 0.0 && to >= from) {
         return Err(bad());
     }
@@ -233,6 +238,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
         let geo = frogbench_study::run::inputs::crossing_geometry(&session, &base)
             .map_err(CliError::input)?;
         let smooth = smoothness(geo.as_ref());
+        super::finite::check("geometry --check", &c)?;
         if a.json {
             return to_json(&serde_json::json!({
                 "crossing": crossing,
@@ -262,11 +268,7 @@ pub fn run(a: GeometryArgs) -> CmdResult {
     let geo = frogbench_study::run::inputs::crossing_geometry(&session, &base)
         .map_err(CliError::input)?;
     if let Some(x_mm) = a.at {
-        if !x_mm.is_finite() {
-            return Err(CliError::Input(format!(
-                "--at: expected a distance in mm, found {x_mm}"
-            )));
-        }
+        super::flags("geometry", &[("--at", x_mm)])?;
         let x = x_mm * 1e-3;
         let bodies = geo
             .bodies_at(x)
@@ -282,10 +284,16 @@ pub fn run(a: GeometryArgs) -> CmdResult {
             sample: sample(geo.as_ref(), x),
             bodies,
         };
+        super::finite::check("geometry --at", &r)?;
         return if a.json { to_json(&r) } else { Ok(at_text(&r)) };
     }
-    let xs = parse_sweep("--sweep", a.sweep.as_deref().unwrap_or_default())?;
+    let xs = parse_sweep(
+        "geometry",
+        "--sweep",
+        a.sweep.as_deref().unwrap_or_default(),
+    )?;
     let samples: Vec<Sample> = xs.iter().map(|&x| sample(geo.as_ref(), x)).collect();
+    super::finite::check("geometry --sweep", &samples)?;
     if let Some(path) = &a.vdbwn_csv {
         write_vdbwn(path, &session, &samples)?;
     }
@@ -407,7 +415,7 @@ mod tests {
 
     #[test]
     fn sweep_parsing() {
-        let v = parse_sweep("--sweep", "-100:100:50").unwrap();
+        let v = parse_sweep("geometry", "--sweep", "-100:100:50").unwrap();
         assert_eq!(v.len(), 5);
         assert!((v[0] + 0.1).abs() < 1e-12 && (v[4] - 0.1).abs() < 1e-12);
         for bad in [
@@ -418,7 +426,7 @@ mod tests {
             "0:1e9:0.001",
             "1e300:1e300:1",
         ] {
-            assert!(parse_sweep("--sweep", bad).is_err(), "{bad}");
+            assert!(parse_sweep("geometry", "--sweep", bad).is_err(), "{bad}");
         }
     }
 }

@@ -310,8 +310,25 @@ fn fit_error(e: FitError) -> CliError {
     }
 }
 
+/// Checks the positions and offsets given against their ranges (the range table's `grind`
+/// flags; the steps and depths are checked with the settings).
+fn check_flags(a: &GrindArgs) -> Result<(), CliError> {
+    let given = [
+        ("--from-mm", a.from_mm),
+        ("--to-mm", a.to_mm),
+        ("--x-tp-mm", a.x_tp_mm),
+        ("--datum-offset-mm", a.datum_offset_mm),
+    ];
+    let given: Vec<(&str, f64)> = given
+        .iter()
+        .filter_map(|&(f, v)| v.map(|v| (f, v)))
+        .collect();
+    super::flags("grind", &given)
+}
+
 /// Runs `grind`.
 pub fn run(a: GrindArgs) -> CmdResult {
+    check_flags(&a)?;
     let (s, base) = load_session(a.session.as_deref())?;
     let s = with_measured(s, &a)?;
     if let Some(save) = &a.save {
@@ -333,8 +350,13 @@ pub fn run(a: GrindArgs) -> CmdResult {
             (Some(interrupt), Some((goal, f)))
         }
     };
-    // Everything is computed before anything is written.
+    // Everything is computed, and checked to be numbers, before anything is written.
     let shown = fitted.as_ref().map_or(&plan, |(_, f)| &f.after);
+    let shown_mm: (Vec<TotalsMm>, Vec<SectionMm>) = (
+        shown.totals.iter().map(totals).collect(),
+        shown.sections.iter().map(section).collect(),
+    );
+    super::finite::check("grind", &shown_mm)?;
     let csv = a.csv.as_ref().map(|_| plan_csv(shown));
     let svg = a
         .svg
@@ -386,6 +408,7 @@ pub fn run(a: GrindArgs) -> CmdResult {
         sections: plan.sections.iter().map(section).collect(),
         fit: fitted.as_ref().map(|(goal, f)| fit_report(*goal, f)),
     };
+    super::finite::check("grind --fit", &report.fit)?;
     let out = if a.json {
         to_json(&report)
     } else {

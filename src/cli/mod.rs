@@ -11,6 +11,7 @@ mod doe_cmd;
 mod evaluate_cmd;
 mod executor;
 mod export_cmd;
+mod finite;
 mod geometry_cmd;
 mod grind_cmd;
 mod interrupt;
@@ -236,10 +237,13 @@ fn load_session(
     }
 }
 
-/// `Err` (bad input naming the flag and the range) for the first `(flag, value, lo, hi)`
-/// whose value is not finite in `lo..=hi`.
-fn flags(limits: &[(&str, f64, f64, f64)]) -> Result<(), CliError> {
-    frogbench_models::check::within(limits).map_err(CliError::input)
+/// `Err` (bad input naming the flag and its range, in the flag's unit) for the first
+/// `(flag, value)` of `command` outside its range in the models' range table.
+fn flags(command: &'static str, values: &[(&str, f64)]) -> Result<(), CliError> {
+    for &(flag, v) in values {
+        frogbench_models::ranges::check_flag(command, flag, v).map_err(CliError::input)?;
+    }
+    Ok(())
 }
 
 /// Pretty JSON of a serialisable value, newline-terminated.

@@ -55,10 +55,11 @@ pub struct ProblemArgs {
     /// Which problem: semi-ellipse (I), bspline (II), robust (III), elasticity (IV).
     #[arg(long)]
     pub problem: ProblemKind,
-    /// Variables of problem IV: `pads` (one homogeneous pad stiffness), `pads-usps`, `zones`
-    /// (front/middle/rear pads and USPs), `sleepers` (every crossing sleeper's pad and USP).
-    #[arg(long, default_value = "pads")]
-    pub variant: ElasticityVariant,
+    /// Variables of problem IV (elasticity; no other problem takes one): `pads` (one
+    /// homogeneous pad stiffness, the default), `pads-usps`, `zones` (front/middle/rear pads
+    /// and USPs), `sleepers` (every crossing sleeper's pad and USP).
+    #[arg(long = "variant", value_name = "VARIANT")]
+    pub variant_given: Option<ElasticityVariant>,
     /// Objective weights `w1,w2` of `w1 S/S* + w2 W/W*` (default: the session's for problem
     /// I; 1,0 for II and III, as Paper E; not used by problem IV, whose weights are Paper B's).
     #[arg(long, value_name = "W1,W2")]
@@ -69,6 +70,20 @@ impl ProblemArgs {
     /// The weights given, parsed.
     pub fn weights(&self) -> Result<Option<[f64; 2]>, CliError> {
         self.weights.as_deref().map(parse_weights).transpose()
+    }
+
+    /// The variant of problem IV (`pads` unless given); `Err` when one is given to a problem
+    /// that takes none.
+    pub fn variant(&self) -> Result<ElasticityVariant, CliError> {
+        match self.variant_given {
+            Some(v) if self.problem != ProblemKind::Elasticity => Err(CliError::Input(format!(
+                "--variant {}: only --problem elasticity (IV) takes a variant; --problem {} has \
+                 none",
+                v.name(),
+                self.problem
+            ))),
+            v => Ok(v.unwrap_or(ElasticityVariant::HomogeneousPads)),
+        }
     }
 }
 
@@ -466,7 +481,7 @@ fn batch_spec(
     };
     Ok(BatchSpec {
         kind: a.which.problem,
-        variant: a.which.variant,
+        variant: a.which.variant()?,
         weights,
         session: file,
         dir,
@@ -506,7 +521,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     let (session, base) = load_session(a.session.as_deref())?;
     let interrupt = Interrupt::install()?;
     let t0 = Instant::now();
-    let (kind, variant) = (a.which.problem, a.which.variant);
+    let (kind, variant) = (a.which.problem, a.which.variant()?);
     let starts = a.search.starts.unwrap_or(kind.default_starts());
     let cap = a.search.max_evaluations.unwrap_or(300);
     let bar = progress::bar(

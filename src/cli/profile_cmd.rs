@@ -29,7 +29,7 @@ pub struct ShowArgs {
     /// other rail, or with the other lateral convention).
     #[arg(long)]
     pub mirror_y: bool,
-    /// Rail inclination 1:N for library rails (0 = upright).
+    /// Rail inclination 1:N for library rails, N in 5..=1000 (0 = upright).
     #[arg(long, default_value_t = 0.0)]
     pub inclination: f64,
     /// Machine-readable output.
@@ -99,11 +99,10 @@ pub fn load(a: &ShowArgs) -> Result<Profile, CliError> {
     let p = if name.eq_ignore_ascii_case("s1002") {
         s1002::profile(0.25e-3).map_err(|e| CliError::Internal(e.to_string()))?
     } else if let Ok(head) = rail::head(name) {
-        if !a.inclination.is_finite() || a.inclination < 0.0 {
-            return Err(CliError::Input(format!(
-                "--inclination: expected N >= 0 for 1:N (0 = upright), found {}",
-                a.inclination
-            )));
+        // 0 is upright; else 1:N with N in the range table's range.
+        if a.inclination != 0.0 {
+            super::flags("profile show", &[("--inclination", a.inclination)])
+                .map_err(|e| CliError::Input(format!("{e} (1:N; 0 = upright)")))?;
         }
         head.track_profile(rail::inclination_one_in(a.inclination), rail::DEFAULT_STEP)
             .map_err(|e| CliError::Internal(e.to_string()))?
@@ -176,6 +175,7 @@ pub fn report(p: &Profile) -> ProfileReport {
 fn show(a: &ShowArgs) -> CmdResult {
     let p = load(a)?;
     let r = report(&p);
+    super::finite::check("profile show", &r)?;
     if a.json {
         return to_json(&r);
     }

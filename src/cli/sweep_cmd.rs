@@ -109,25 +109,29 @@ fn points(w: &WheelContact, kinds: &[BodyKind], wheel: &SurfaceTable, r0: f64) -
 
 /// Runs `contact sweep`.
 pub fn run(a: &SweepArgs) -> CmdResult {
-    if !(a.amplitude_mm.is_finite() && a.amplitude_mm > 0.0) {
-        return Err(CliError::Input(format!(
-            "--amplitude-mm: expected a positive amplitude, found {}",
-            a.amplitude_mm
-        )));
+    let cmd = "contact sweep";
+    super::flags(
+        cmd,
+        &[
+            ("--amplitude-mm", a.amplitude_mm),
+            ("--fixed-shift-mm", a.fixed_shift_mm),
+        ],
+    )?;
+    if let Some(x_mm) = a.at {
+        super::flags(cmd, &[("--at", x_mm)])?;
     }
     let st = setup(a)?;
     if let Some(xs) = &a.x_sweep {
-        return x_sweep(a, &st, &parse_sweep("--x-sweep", xs)?);
+        return x_sweep(a, &st, &parse_sweep(cmd, "--x-sweep", xs)?);
     }
     let (kinds, tables) = match a.at {
-        Some(x_mm) if x_mm.is_finite() => st.bodies_at(x_mm * 1e-3),
-        Some(x_mm) => return Err(CliError::Input(format!("--at: expected mm, found {x_mm}"))),
+        Some(x_mm) => st.bodies_at(x_mm * 1e-3),
         None => (vec![BodyKind::PlainRail], vec![st.plain.clone()]),
     };
     let refs: Vec<&SurfaceTable> = tables.iter().collect();
     let mut rows = Vec::new();
     let mut table = Vec::new();
-    for s in parse_sweep("--shift", &a.shift)? {
+    for s in parse_sweep(cmd, "--shift", &a.shift)? {
         let Some(p) = contact_at_shift(&st.wheelset, &st.wheel, &refs, &st.plain, s) else {
             continue;
         };
@@ -144,6 +148,8 @@ pub fn run(a: &SweepArgs) -> CmdResult {
     let covered = table.first().is_some_and(|t| t.0 <= -amp + 1e-12)
         && table.last().is_some_and(|t| t.0 >= amp - 1e-12);
     let conicity = covered.then(|| round(equivalent_conicity(amp, |y| interpolate(&table, y)), 6));
+    super::finite::check("contact sweep", &rows)?;
+    super::finite::check("contact sweep", &conicity)?;
     if a.json {
         return to_json(&serde_json::json!({
             "x_mm": a.at,
@@ -207,6 +213,7 @@ fn x_sweep(a: &SweepArgs, st: &KinematicSetup, xs: &[f64]) -> CmdResult {
             points: points(&p.contact, &p.kinds, &st.wheel, st.wheelset.r0),
         })
         .collect();
+    super::finite::check("contact sweep", &rows)?;
     if a.json {
         return to_json(&serde_json::json!({ "shift_mm": a.fixed_shift_mm, "samples": rows }));
     }

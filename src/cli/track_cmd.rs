@@ -88,16 +88,14 @@ fn middle_support(m: &TrackModel) -> f64 {
 }
 
 fn static_cmd(a: &StaticArgs) -> CmdResult {
-    // A wheel load of a railway vehicle: at most 1000 kN (eight times a 25 t axle's wheel).
-    if !(a.load_kn.is_finite() && a.load_kn > 0.0 && a.load_kn <= 1000.0) {
-        return Err(CliError::Input(format!(
-            "--load-kn: expected a positive load of at most 1000 kN, found {}",
-            frogbench_models::check::show(a.load_kn)
-        )));
+    super::flags("track static", &[("--load-kn", a.load_kn)])?;
+    if let Some(x) = a.x_m {
+        super::flags("track static", &[("--x-m", x)])?;
     }
     let case = session_case(a.case.session.as_deref())?;
     let x = a.x_m.unwrap_or_else(|| middle_support(&case.model));
     let r = static_response(&case.model, a.load_kn * 1e3, x).map_err(CliError::input)?;
+    super::finite::check("track static", &r)?;
     if a.case.json {
         return to_json(&r);
     }
@@ -149,6 +147,7 @@ fn receptance_cmd(a: &CaseArgs) -> CmdResult {
         .map_or(0.6, |w| w[1].x - w[0].x);
     let freqs: Vec<f64> = (1..=300).map(|k| k as f64 * 10.0).collect();
     let r = receptance(m, &freqs, &[x_sl, x_sl + 0.5 * spacing]).map_err(CliError::input)?;
+    super::finite::check("track receptance", &r)?;
     if a.json {
         return to_json(&serde_json::json!({
             "frequencies_hz": r.frequencies_hz,
@@ -321,6 +320,8 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
         run(&model, &settings)?
     };
     let reference = r.reference.unwrap_or_else(|| r.reference_forces());
+    super::finite::check("track simulate", &r)?;
+    super::finite::check("track simulate", &reference)?;
     if let Some(path) = &a.series {
         let text = series_csv(&r.series);
         frogbench_models::fsutil::atomic_write(path, text.as_bytes())

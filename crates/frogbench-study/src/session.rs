@@ -441,7 +441,7 @@ pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, R
 pub use crate::sim::Numerics;
 pub use crate::track::fe::SleeperEdit;
 pub use crate::vehicle::{FrameKind, VehicleKind};
-pub use validate::{physical_range, PHYSICAL_RANGES, X_LIMIT_M};
+pub use validate::{physical_range, PHYSICAL_KEYS, X_LIMIT_M};
 
 #[cfg(test)]
 mod tests;

@@ -183,29 +183,23 @@ fn invalid(variable: &str, value: f64, why: &str) -> GeometryError {
 impl GrindSettings {
     /// Checks the settings, naming the CLI flag (in mm) that is wrong.
     pub fn validate(&self) -> Result<(), GeometryError> {
-        // Upper limits (m): a section step within the crossing's length, a lateral grid finer
-        // than the rail head's radii, a depth tolerance and window of a grinding job; beyond
-        // them the volumes are nonsense (a 1e300 mm grid "finds" 2.5e299 mm3).
-        let positive = [
-            ("--step-mm", self.step, 1.0),
-            ("--dy-mm", self.dy, 2e-3),
-            ("--window-mm", self.window, 0.2),
+        // The ranges of the `grind` flags in the range table (with their reasons), in mm.
+        let mm = [
+            ("--step-mm", self.step),
+            ("--dy-mm", self.dy),
+            ("--window-mm", self.window),
+            ("--tolerance-mm", self.tolerance),
         ];
-        for (name, v, hi) in positive {
-            if !(v.is_finite() && v > 0.0 && v <= hi) {
-                return Err(invalid(
-                    name,
-                    v * 1e3,
-                    &format!("must be a positive number of at most {} mm", hi * 1e3),
-                ));
+        for (name, v) in mm {
+            let r = crate::ranges::find(crate::ranges::Scope::Flag("grind"), name);
+            if let Some(r) = r.filter(|r| !r.contains(v * 1e3)) {
+                let show = crate::check::show;
+                let why = match r.lower_open {
+                    true => format!("must be a positive number of at most {} mm", show(r.upper)),
+                    false => format!("must be between {} and {} mm", show(r.lower), show(r.upper)),
+                };
+                return Err(invalid(name, v * 1e3, &why));
             }
-        }
-        if !(self.tolerance.is_finite() && self.tolerance >= 0.0 && self.tolerance <= 5e-3) {
-            return Err(invalid(
-                "--tolerance-mm",
-                self.tolerance * 1e3,
-                "must be between 0 and 5 mm",
-            ));
         }
         for (name, v) in [("--from-mm", self.from), ("--to-mm", self.to)] {
             if let Some(v) = v.filter(|v| !v.is_finite()) {

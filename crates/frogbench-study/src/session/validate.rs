@@ -4,47 +4,44 @@
 use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
+use frogbench_models::ranges::{self, Scope};
 
 pub use crate::check::X_LIMIT_M;
 
-/// The physical range of every plain number of the vehicle, track and run settings: key,
-/// lowest and highest accepted (in the key's unit). Far wider than any real railway (gauges
-/// 600-1676 mm, wheel loads up to ~170 kN, speeds up to ~400 km/h), narrow enough that no value
-/// asks for unbounded memory or time or overflows a conversion. The loader refuses anything
-/// outside; the workbench's fields take their bounds from here.
-pub const PHYSICAL_RANGES: [(&str, f64, f64); 14] = [
-    ("vehicle.static_wheel_load_kn", 1.0, 500.0),
-    ("vehicle.wheel_radius_mm", 100.0, 1000.0),
-    ("vehicle.flange_back_distance_mm", 400.0, 2000.0),
-    ("track.rail_pad_stiffness_mn_per_m", 0.1, 1e5),
-    ("track.ballast_stiffness_mn_per_m", 0.1, 1e5),
-    ("track.rail_pad_damping_kns_per_m", 0.0, 1e5),
-    ("track.ballast_damping_kns_per_m", 0.0, 1e5),
-    ("track.gauge_mm", 500.0, 2000.0),
-    ("run.speed_kmh", 1.0, 600.0),
-    ("run.x_start_m", -X_LIMIT_M, X_LIMIT_M),
-    ("run.x_end_m", -X_LIMIT_M, X_LIMIT_M),
-    ("run.output_rate_hz", 10.0, 1e6),
-    ("run.lowpass_hz", 0.1, 5e5),
-    ("run.friction", 0.0, 1.0),
+/// The session keys of plain numbers of the vehicle, track and run settings that have a
+/// physical range in the models' range table (`frogbench_models::ranges::RANGES`, with the
+/// reasons). The loader refuses anything outside; the workbench's fields take their bounds
+/// from the same table.
+pub const PHYSICAL_KEYS: [&str; 14] = [
+    "vehicle.static_wheel_load_kn",
+    "vehicle.wheel_radius_mm",
+    "vehicle.flange_back_distance_mm",
+    "track.rail_pad_stiffness_mn_per_m",
+    "track.ballast_stiffness_mn_per_m",
+    "track.rail_pad_damping_kns_per_m",
+    "track.ballast_damping_kns_per_m",
+    "track.gauge_mm",
+    "run.speed_kmh",
+    "run.x_start_m",
+    "run.x_end_m",
+    "run.output_rate_hz",
+    "run.lowpass_hz",
+    "run.friction",
 ];
 
-/// The largest |amplitude| of a user irregularity, mm: EN 13848-5's immediate-action limits of
-/// the longitudinal level and alignment (D1, 3-25 m) are some 20-35 mm; beyond 50 mm a wheel
-/// leaves the rail rather than running over a track fault.
-pub const IRREGULARITY_AMPLITUDE_MM: f64 = 50.0;
-
-/// The range of a sine irregularity's wavelength, m: EN 13848-1's wavelength bands reach from
-/// D1 (3-25 m) to D3 (70-200 m); 0.01 m covers corrugation, 1000 m is the longest passage.
-pub const IRREGULARITY_WAVELENGTH_M: (f64, f64) = (0.01, 1000.0);
-
-/// The physical range `(lowest, highest)` of session key `key`, if it has one
-/// ([`PHYSICAL_RANGES`]).
+/// The physical range `(lowest, highest)` of session key `key`, if it has one (the models'
+/// range table).
 pub fn physical_range(key: &str) -> Option<(f64, f64)> {
-    PHYSICAL_RANGES
-        .iter()
-        .find(|(k, _, _)| *k == key)
-        .map(|&(_, lo, hi)| (lo, hi))
+    ranges::find(Scope::Session, key).map(|r| (r.lower, r.upper))
+}
+
+/// `value` of session key `key` checked against the range table (under the range of
+/// `table_key`, e.g. `run.irregularities.amplitude_mm` for `run.irregularities[2].amplitude_mm`).
+fn ranged(table_key: &str, key: &str, value: f64) -> Result<f64, RangeError> {
+    match ranges::find(Scope::Session, table_key) {
+        Some(r) => r.check_as(key, value),
+        None => ranges::check(Scope::Session, key, value),
+    }
 }
 
 impl Session {
@@ -77,7 +74,9 @@ impl Session {
             }
         }
         let r = &self.run;
-        check::within(&self.physical_ranges()).map_err(|e: RangeError| bad(&e.key, e.why()))?;
+        for (key, value) in self.physical_values() {
+            ranged(key, key, value).map_err(|e: RangeError| bad(&e.key, e.why()))?;
+        }
         if r.x_end_m.partial_cmp(&r.x_start_m) != Some(std::cmp::Ordering::Greater) {
             return Err(bad(
                 "run.x_end_m",
@@ -107,12 +106,12 @@ impl Session {
             .map_err(|e| bad("crossing", e.to_string()))
     }
 
-    /// Every key of [`PHYSICAL_RANGES`] with its value in this session.
-    fn physical_ranges(&self) -> Vec<(&'static str, f64, f64, f64)> {
+    /// Every key of [`PHYSICAL_KEYS`] with its value in this session.
+    fn physical_values(&self) -> Vec<(&'static str, f64)> {
         let (v, t, r) = (&self.vehicle, &self.track, &self.run);
-        PHYSICAL_RANGES
+        PHYSICAL_KEYS
             .iter()
-            .map(|&(key, lo, hi)| {
+            .map(|&key| {
                 let value = match key {
                     "vehicle.static_wheel_load_kn" => v.static_wheel_load_kn,
                     "vehicle.wheel_radius_mm" => v.wheel_radius_mm,
@@ -128,17 +127,17 @@ impl Session {
                     "run.output_rate_hz" => r.output_rate_hz,
                     "run.lowpass_hz" => r.lowpass_hz,
                     "run.friction" => r.friction,
-                    // A key added to the table without its value here fails every load.
+                    // A key added to the list without its value here fails every load.
                     _ => f64::NAN,
                 };
-                (key, value, lo, hi)
+                (key, value)
             })
             .collect()
     }
 
     /// Checks the user's irregularities (`[[run.irregularities]]`), naming the entry's key:
-    /// amplitudes within [`IRREGULARITY_AMPLITUDE_MM`], wavelengths within
-    /// [`IRREGULARITY_WAVELENGTH_M`], and a span `start_m < end_m` that meets the passage.
+    /// amplitudes and wavelengths within their ranges (the range table's
+    /// `run.irregularities.*`), and a span `start_m < end_m` that meets the passage.
     fn validate_irregularities(&self, origin: &str) -> Result<(), SessionError> {
         use crate::sim::alignment::IrregularityKind;
         let r = &self.run;
@@ -150,12 +149,11 @@ impl Session {
         };
         for (i, irr) in r.irregularities.iter().enumerate() {
             let key = |f: &str| format!("run.irregularities[{i}].{f}");
-            let a = IRREGULARITY_AMPLITUDE_MM;
-            check::in_range(&key("amplitude_mm"), irr.amplitude_mm, -a, a)
+            let amplitude = "run.irregularities.amplitude_mm";
+            ranged(amplitude, &key("amplitude_mm"), irr.amplitude_mm)
                 .map_err(|e| bad(e.key.clone(), e.why()))?;
             if let Some(w) = irr.wavelength_m {
-                let (lo, hi) = IRREGULARITY_WAVELENGTH_M;
-                check::in_range(&key("wavelength_m"), w, lo, hi)
+                ranged("run.irregularities.wavelength_m", &key("wavelength_m"), w)
                     .map_err(|e| bad(e.key.clone(), e.why()))?;
             }
             if irr.kind == IrregularityKind::Measured {
@@ -343,9 +341,10 @@ impl Session {
             }
         }
         let range = |e: check::RangeError| bad(&e.key, e.why());
-        check::in_range("run.numerics.table_step_mm", n.table_step_mm, 0.5, 50.0).map_err(range)?;
-        let grid = n.fastsim_grid as f64;
-        check::in_range("run.numerics.fastsim_grid", grid, 4.0, 100.0).map_err(range)?;
+        let step = "run.numerics.table_step_mm";
+        ranged(step, step, n.table_step_mm).map_err(range)?;
+        let grid = "run.numerics.fastsim_grid";
+        ranged(grid, grid, n.fastsim_grid as f64).map_err(range)?;
         Ok(())
     }
 }

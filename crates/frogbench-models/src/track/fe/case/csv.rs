@@ -39,29 +39,20 @@ pub fn parse_mm_table(
         })?;
     for r in &rows {
         let (x, v) = r.value;
-        crate::check::within(&[
-            (names[0], x, -X_LIMIT_MM, X_LIMIT_MM),
-            (names[1], v, -HEIGHT_LIMIT_MM, HEIGHT_LIMIT_MM),
-        ])
-        .map_err(|e| FeError::Csv {
-            path: path.to_path_buf(),
-            line: r.line,
-            message: e.to_string(),
-        })?;
+        let fe = crate::ranges::Scope::FeCase;
+        crate::ranges::check(fe, names[0], x)
+            .and_then(|_| crate::ranges::check(fe, names[1], v))
+            .map_err(|e| FeError::Csv {
+                path: path.to_path_buf(),
+                line: r.line,
+                message: e.to_string(),
+            })?;
     }
     Ok(rows
         .iter()
         .map(|r| (r.value.0 * 1e-3, r.value.1 * 1e-3))
         .unzip())
 }
-
-/// The largest |x| of a table's row, mm: the models' [`crate::check::X_LIMIT_M`].
-const X_LIMIT_MM: f64 = crate::check::X_LIMIT_M * 1e3;
-
-/// The largest |value| of a table's row, mm: a VDBWN or a wheel's height over a crossing
-/// stays within the flange height (some 30 mm; the reference tables reach 20 mm VDBWN and
-/// -2.9 mm of wheel height), so 100 mm is no crossing and would give forces of thousands of kN.
-const HEIGHT_LIMIT_MM: f64 = 100.0;
 
 #[cfg(test)]
 mod tests {

@@ -11,11 +11,13 @@ use super::FeError;
 pub use csv::{parse_mm_table, read_mm_table, PADS};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
-use track::build_track;
 pub use track::check as check_track_value;
+use track::{build_track, ranged};
 
 mod csv;
 mod spec;
+#[cfg(test)]
+mod tests_ranges;
 mod track;
 
 /// A loaded case: the track model and what else the file gives.
@@ -98,8 +100,7 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
         (None, _) => None,
         (Some(_), None) => return Err(FeError::invalid("limits", "[run] needs [limits]")),
         (Some(r), Some(l)) => Some({
-            // Speeds as a session's run.speed_kmh (1-600 km/h).
-            crate::check::in_range("run.speed_km_per_h", r.speed_km_per_h, 1.0, 600.0)?;
+            ranged("run.speed_km_per_h", r.speed_km_per_h)?;
             check_limits(l)?;
             SimSettings {
                 speed: r.speed_km_per_h / 3.6,
@@ -140,142 +141,87 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
     })
 }
 
-/// The physical ranges of the response limits of `[limits]` in their keys' units. The
-/// reference case's (Paper B Table B-5 as inferred there: Ur 2.0 mm, Usl 2.0 mm, Dp 1.4 mm,
-/// Mr 70 kN m, Shr 300 kN) sit a decade inside; beyond the upper bounds a limit constrains
-/// nothing a track can do (a rail deflecting 50 mm has left its fastenings; a rail's plastic
-/// moment is some 150 kN m for 54E1, a few hundred for a nose block; its web shears off near
-/// 1 500 kN), below the lower ones no track is feasible.
-const LIMIT_RANGES: [(&str, f64, f64); 5] = [
-    ("limits.ur_mm", 0.01, 50.0),
-    ("limits.usl_mm", 0.01, 50.0),
-    ("limits.dp_mm", 0.01, 20.0),
-    ("limits.mr_knm", 0.1, 5000.0),
-    ("limits.shr_kn", 1.0, 1e4),
-];
-
+/// The response limits of `[limits]` checked against their ranges (the range table).
 fn check_limits(l: &spec::LimitsSpec) -> Result<(), FeError> {
-    let values = [l.ur_mm, l.usl_mm, l.dp_mm, l.mr_knm, l.shr_kn];
-    for (&(key, lo, hi), v) in LIMIT_RANGES.iter().zip(values) {
-        crate::check::in_range(key, v, lo, hi)?;
+    let values = [
+        ("limits.ur_mm", l.ur_mm),
+        ("limits.usl_mm", l.usl_mm),
+        ("limits.dp_mm", l.dp_mm),
+        ("limits.mr_knm", l.mr_knm),
+        ("limits.shr_kn", l.shr_kn),
+    ];
+    for (key, v) in values {
+        ranged(key, v)?;
     }
     Ok(())
 }
 
-/// The objective's weights: each in (0, 1] (Paper B eq. 5 weighs the normalised forces by
-/// 0.80, 0.15 and 0.05, summing to 1; a weight of 0 or NaN makes the objective blind to a
-/// force or NaN).
+/// The objective's weights: each in (0, 1] (the range table's `objective.*`).
 fn check_weights(w: &ObjectiveWeights) -> Result<(), FeError> {
     for (key, v) in [
         ("objective.p1", w.p1),
         ("objective.fbl", w.fbl),
         ("objective.fsl", w.fsl),
     ] {
-        crate::check::positive_at_most(key, v, 1.0)?;
+        ranged(key, v)?;
     }
     Ok(())
 }
 
-/// The physical range of a Hertz constant, N/m^1.5: 9.3e10 for a 0.46 m wheel on a 0.3 m
-/// crown (parameters.md); wheels of 0.3-0.6 m on crowns of 0.01-1 m stay within a decade.
-const HERTZ: (f64, f64) = (1e9, 1e13);
-
-/// Checks the FE vehicle's values against physical ranges (the reasoning of the vehicle data
-/// files' ranges, `crate::vehicle`: masses of wheelsets 0.1-10 t, bogies up to 50 t, car bodies
-/// up to 500 t; suspensions up to 1e4 MN/m and 1e4 kN s/m; geometry of metres).
+/// Checks the FE vehicle's values against their ranges (the range table's `vehicle.*`).
 fn check_vehicle(v: &VehicleSpec) -> Result<(), FeError> {
-    let limits: Vec<(&str, f64, f64, f64)> = match v {
+    let values: Vec<(&str, f64)> = match v {
         VehicleSpec::Full(f) => vec![
-            (
-                "vehicle.full.car_body_mass_kg",
-                f.car_body_mass_kg,
-                1e3,
-                5e5,
-            ),
+            ("vehicle.full.car_body_mass_kg", f.car_body_mass_kg),
             (
                 "vehicle.full.car_body_pitch_inertia_kg_m2",
                 f.car_body_pitch_inertia_kg_m2,
-                1e2,
-                1e9,
             ),
-            ("vehicle.full.bogie_mass_kg", f.bogie_mass_kg, 1e2, 5e4),
+            ("vehicle.full.bogie_mass_kg", f.bogie_mass_kg),
             (
                 "vehicle.full.bogie_pitch_inertia_kg_m2",
                 f.bogie_pitch_inertia_kg_m2,
-                1.0,
-                1e6,
             ),
-            (
-                "vehicle.full.wheelset_mass_kg",
-                f.wheelset_mass_kg,
-                1e2,
-                1e4,
-            ),
+            ("vehicle.full.wheelset_mass_kg", f.wheelset_mass_kg),
             (
                 "vehicle.full.bogie_half_distance_m",
                 f.bogie_half_distance_m,
-                1.0,
-                15.0,
             ),
-            (
-                "vehicle.full.half_wheelbase_m",
-                f.half_wheelbase_m,
-                0.5,
-                2.5,
-            ),
+            ("vehicle.full.half_wheelbase_m", f.half_wheelbase_m),
             (
                 "vehicle.full.primary_stiffness_mn_per_m",
                 f.primary_stiffness_mn_per_m,
-                0.01,
-                1e4,
             ),
             (
                 "vehicle.full.primary_damping_kns_per_m",
                 f.primary_damping_kns_per_m,
-                0.0,
-                1e4,
             ),
             (
                 "vehicle.full.secondary_stiffness_mn_per_m",
                 f.secondary_stiffness_mn_per_m,
-                0.01,
-                1e4,
             ),
             (
                 "vehicle.full.secondary_damping_kns_per_m",
                 f.secondary_damping_kns_per_m,
-                0.0,
-                1e4,
             ),
             (
                 "vehicle.full.hertz_constant_n_per_m1p5",
                 f.hertz_constant_n_per_m1p5,
-                HERTZ.0,
-                HERTZ.1,
             ),
         ],
         VehicleSpec::OneWheel(w) => vec![
-            (
-                "vehicle.one_wheel.unsprung_mass_kg",
-                w.unsprung_mass_kg,
-                10.0,
-                1e4,
-            ),
-            (
-                "vehicle.one_wheel.static_load_kn",
-                w.static_load_kn,
-                1.0,
-                500.0,
-            ),
+            ("vehicle.one_wheel.unsprung_mass_kg", w.unsprung_mass_kg),
+            ("vehicle.one_wheel.static_load_kn", w.static_load_kn),
             (
                 "vehicle.one_wheel.hertz_constant_n_per_m1p5",
                 w.hertz_constant_n_per_m1p5,
-                HERTZ.0,
-                HERTZ.1,
             ),
         ],
     };
-    Ok(crate::check::within(&limits)?)
+    for (key, v) in values {
+        ranged(key, v)?;
+    }
+    Ok(())
 }
 
 fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
@@ -309,13 +255,50 @@ fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
     Ok(veh)
 }
 
+/// Checks irregularity `k` of the trajectory against the range table (`dip.*`, `sine.*`),
+/// naming its key `trajectory.irregularities[k].dip.depth_mm`.
+fn check_irregularity(k: usize, i: &IrregularitySpec) -> Result<(), FeError> {
+    let values: Vec<(&str, f64)> = match *i {
+        IrregularitySpec::Dip {
+            centre_x_m,
+            length_m,
+            depth_mm,
+        } => vec![
+            ("dip.centre_x_m", centre_x_m),
+            ("dip.length_m", length_m),
+            ("dip.depth_mm", depth_mm),
+        ],
+        IrregularitySpec::Sine {
+            start_x_m,
+            end_x_m,
+            wavelength_m,
+            amplitude_mm,
+        } => vec![
+            ("sine.start_x_m", start_x_m),
+            ("sine.end_x_m", end_x_m),
+            ("sine.wavelength_m", wavelength_m),
+            ("sine.amplitude_mm", amplitude_mm),
+        ],
+    };
+    for (name, v) in values {
+        let key = format!("trajectory.irregularities[{k}].{name}");
+        match crate::ranges::find(crate::ranges::Scope::FeCase, name) {
+            Some(r) => r.check_as(&key, v)?,
+            None => ranged(&key, v)?,
+        };
+    }
+    Ok(())
+}
+
 fn build_trajectory(
     t: &TrajectorySpec,
     dir: &Path,
     table: TableReader,
 ) -> Result<Trajectory, FeError> {
     let need = |name: &str, v: Option<f64>| {
-        v.ok_or_else(|| FeError::invalid(format!("trajectory.{name}"), "required for this kind"))
+        let key = format!("trajectory.{name}");
+        let v = v.ok_or_else(|| FeError::invalid(key.clone(), "required for this kind"))?;
+        ranged(&key, v)
     };
     let file = || -> Result<std::path::PathBuf, FeError> {
         t.file
@@ -328,7 +311,10 @@ fn build_trajectory(
         TrajectoryKind::Vdbwn => {
             let (x, vdbwn) = table(&file()?, ["x_mm", "vdbwn_mm"])?;
             let transition = match (t.transition_start_x_m, t.transition_end_x_m) {
-                (Some(a), Some(b)) => Some((a, b)),
+                (Some(a), Some(b)) => Some((
+                    ranged("trajectory.transition_start_x_m", a)?,
+                    ranged("trajectory.transition_end_x_m", b)?,
+                )),
                 (None, None) => None,
                 _ => {
                     return Err(FeError::invalid(
@@ -353,29 +339,32 @@ fn build_trajectory(
     let irregularities = t
         .irregularities
         .iter()
-        .map(|i| match *i {
-            IrregularitySpec::Dip {
-                centre_x_m,
-                length_m,
-                depth_mm,
-            } => Irregularity::Dip {
-                centre_x: centre_x_m,
-                length: length_m,
-                depth: depth_mm * 1e-3,
-            },
-            IrregularitySpec::Sine {
-                start_x_m,
-                end_x_m,
-                wavelength_m,
-                amplitude_mm,
-            } => Irregularity::Sine {
-                start_x: start_x_m,
-                end_x: end_x_m,
-                wavelength: wavelength_m,
-                amplitude: amplitude_mm * 1e-3,
-            },
+        .enumerate()
+        .map(|(k, i)| {
+            check_irregularity(k, i).map(|()| match *i {
+                IrregularitySpec::Dip {
+                    centre_x_m,
+                    length_m,
+                    depth_mm,
+                } => Irregularity::Dip {
+                    centre_x: centre_x_m,
+                    length: length_m,
+                    depth: depth_mm * 1e-3,
+                },
+                IrregularitySpec::Sine {
+                    start_x_m,
+                    end_x_m,
+                    wavelength_m,
+                    amplitude_mm,
+                } => Irregularity::Sine {
+                    start_x: start_x_m,
+                    end_x: end_x_m,
+                    wavelength: wavelength_m,
+                    amplitude: amplitude_mm * 1e-3,
+                },
+            })
         })
-        .collect();
+        .collect::<Result<Vec<_>, FeError>>()?;
     let tr = Trajectory {
         base,
         irregularities,

@@ -5,51 +5,29 @@ use super::super::model::{Kelvin, RailSection, RailZone, Support, TrackModel, MA
 use super::super::FeError;
 use super::spec::{SupportSpec, TrackSpec};
 
-/// Physical ranges of the case file's track values by data name (the last part of the key,
-/// without an index), in the name's unit. Far wider than any track (the reference case of
-/// Paper B sits well inside): rail steel E = 200-210 GPa, G = 80 GPa, 7 850 kg/m^3; rail
-/// sections of 50-80 cm^2 and 1 000-4 000 cm^4, crossing noses up to some 400 cm^2 and
-/// 1e4 cm^4 (Paper B Figure B-5: 383 cm^2, 9 227 cm^4); Timoshenko shear coefficients
-/// 0.3-0.5; sleepers 0.5-0.75 m apart of 100-300 kg per rail seat on 0.3-0.6 m^2; pads of
-/// 20-3 000 MN/m (Table 6.2: 3 032) and 0-200 kN s/m; ballast and under-sleeper pad moduli of
-/// 10-500 MN/m^3 (Esveld, Modern Railway Track, 2001, ch. 6; docs/parameters.md). A value
-/// outside would not be a track, and can overflow the model.
-const TRACK_RANGES: [(&str, f64, f64); 17] = [
-    ("youngs_modulus_gpa", 50.0, 400.0),
-    ("shear_modulus_gpa", 20.0, 200.0),
-    ("density_kg_per_m3", 1000.0, 20_000.0),
-    ("area_cm2", 1.0, 2000.0),
-    ("rail_area_cm2", 1.0, 2000.0),
-    ("inertia_cm4", 10.0, 1e5),
-    ("rail_inertia_cm4", 10.0, 1e5),
-    ("shear_coefficient", 0.05, 1.0),
-    ("spacing_m", 0.2, 2.0),
-    ("pad_stiffness_mn_per_m", 0.1, 1e5),
-    ("pad_damping_kns_per_m", 0.0, 1e5),
-    ("sleeper_mass_kg", 10.0, 5000.0),
-    ("support_area_m2", 0.01, 10.0),
-    ("ballast_modulus_mn_per_m3", 0.1, 1e5),
-    ("ballast_damping_kns_per_m3", 0.0, 1e6),
-    ("ballast_mass_kg", 0.0, 1e4),
-    ("usp_modulus_mn_per_m3", 0.0, 1e5),
-];
-
 /// The most crossing sleepers of a case (a whole turnout has some 100 bearers; Paper B's
 /// crossing 11).
 pub(super) const MAX_CROSSING_SLEEPERS: usize = 1000;
 
-/// `v` when it lies in the physical range of its data name ([`TRACK_RANGES`]; the name of
-/// `field` without the tables and index), else an error naming `field`. Names without a
-/// range (under-sleeper pad damping) must be finite and positive, or >= 0 with `allow_zero`.
+/// `v` when it lies in the physical range of its data name (the range table's FE case
+/// ranges, [`crate::ranges`]; the name of `field` without the tables and index), else an
+/// error naming `field`. Names without a range must be finite and positive, or >= 0 with
+/// `allow_zero`.
 pub fn check(field: &str, v: f64, allow_zero: bool) -> Result<f64, FeError> {
     let name = field.rsplit('.').next().unwrap_or(field);
     let name = name.split('[').next().unwrap_or(name);
-    let range = TRACK_RANGES.iter().find(|(n, _, _)| *n == name);
-    Ok(match range {
-        Some(&(_, lo, hi)) => crate::check::in_range(field, v, lo, hi).map(|()| v)?,
-        None if allow_zero => crate::check::non_negative(field, v).map(|()| v)?,
-        None => crate::check::positive(field, v).map(|()| v)?,
-    })
+    Ok(
+        match crate::ranges::find(crate::ranges::Scope::FeCase, name) {
+            Some(r) => r.check_as(field, v)?,
+            None if allow_zero => crate::check::non_negative(field, v).map(|()| v)?,
+            None => crate::check::positive(field, v).map(|()| v)?,
+        },
+    )
+}
+
+/// `v` of the case file's key `key` checked against its range in the range table.
+pub(super) fn ranged(key: &str, v: f64) -> Result<f64, FeError> {
+    Ok(crate::ranges::check(crate::ranges::Scope::FeCase, key, v)?)
 }
 
 /// A support at `x` from per-support values in data units: `get(name)` gives a per-sleeper
@@ -106,9 +84,8 @@ pub(super) fn build_track(t: &TrackSpec) -> Result<TrackModel, FeError> {
     };
     let ps = &t.plain_support;
     let a = check("track.plain_support.spacing_m", ps.spacing_m, false)?;
-    let x_limit = crate::check::X_LIMIT_M;
-    crate::check::in_range("track.x_start_m", t.x_start_m, -x_limit, x_limit)?;
-    crate::check::in_range("track.x_end_m", t.x_end_m, -x_limit, x_limit)?;
+    ranged("track.x_start_m", t.x_start_m)?;
+    ranged("track.x_end_m", t.x_end_m)?;
     let length = t.x_end_m - t.x_start_m;
     if !(length.is_finite() && length > 0.0) {
         return Err(FeError::invalid(
