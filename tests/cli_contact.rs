@@ -198,11 +198,11 @@ fn contact_at_reports_every_patch_and_its_model() {
 fn contact_at_refuses_bad_states() {
     bad_input(
         &["contact", "at", "--x-mm", "300", "--load-kn", "-5"],
-        &["load", "-5000"],
+        &["--load-kn", "(0, 2000]", "found -5"],
     );
     bad_input(
         &["contact", "at", "--x-mm", "300", "--approach-mm", "0"],
-        &["approach"],
+        &["--approach-mm", "(0, 2]", "found 0"],
     );
     bad_input(
         &[
@@ -215,7 +215,7 @@ fn contact_at_refuses_bad_states() {
             "--xi",
             "inf",
         ],
-        &["creepage"],
+        &["--xi", "-1..=1", "found inf"],
     );
     bad_input(
         &[
@@ -228,6 +228,6 @@ fn contact_at_refuses_bad_states() {
             "--lateral-mm",
             "500",
         ],
-        &["lateral shift"],
+        &["--lateral-mm", "-50..=50", "found 500"],
     );
 }

@@ -88,7 +88,7 @@ fn bad_track_inputs() {
     // A load beyond any wheel's is refused, printed short.
     bad_input(
         &["track", "static", "--load-kn", "1e300"],
-        &["--load-kn", "at most 1000 kN", "1e300"],
+        &["--load-kn", "(0, 1000]", "found 1e300"],
     );
     let d = temp_dir("badpads");
     let p = d.join("pads.csv");

@@ -54,7 +54,7 @@ impl Bounds {
 /// stiffness or a load).
 pub fn of_key(key: &str) -> Bounds {
     use frogbench_models::ranges::{find, Scope};
-    match find(Scope::Session, key) {
+    match find(Scope::Study, key) {
         Some(r) => Bounds {
             lower: r.lower,
             upper: if r.upper == f64::INFINITY {

@@ -14,8 +14,9 @@ use crate::check::{show, RangeError, X_LIMIT_M};
 /// Where a value comes from: the scope its key is named in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Scope {
-    /// A session file's key (`run.speed_kmh`), also a workbench field.
-    Session,
+    /// A key of the study's input files (the session format: `run.speed_kmh`), also a
+    /// workbench field.
+    Study,
     /// An FE case file's key (`limits.ur_mm`; track values by their data name, the last part
     /// of the key without its index: `pad_stiffness_mn_per_m`).
     FeCase,
@@ -162,11 +163,11 @@ pub fn check_flag(command: &'static str, flag: &str, value: f64) -> Result<f64, 
 /// The largest |x| of a table row of an FE case (VDBWN, a wheel's height), mm: [`X_LIMIT_M`].
 const X_LIMIT_MM: f64 = X_LIMIT_M * 1e3;
 
-use Scope::{FeCase as Fe, Flag, Session as Ses};
+use Scope::{FeCase as Fe, Flag, Study as Ses};
 
 /// Every range. Sources and reasons in the comments of each group.
 pub const RANGES: &[Range] = &[
-    // --- Session: vehicle, track and run. Gauges 600-1676 mm, wheel loads up to ~170 kN,
+    // --- Study keys: vehicle, track and run. Gauges 600-1676 mm, wheel loads up to ~170 kN,
     // speeds up to ~400 km/h; pads 20-3 000 MN/m (thesis Table 6.2).
     closed(Ses, "vehicle.static_wheel_load_kn", 1.0, 500.0, "kN"),
     closed(Ses, "vehicle.wheel_radius_mm", 100.0, 1000.0, "mm"),

@@ -32,15 +32,15 @@ pub const PHYSICAL_KEYS: [&str; 14] = [
 /// The physical range `(lowest, highest)` of session key `key`, if it has one (the models'
 /// range table).
 pub fn physical_range(key: &str) -> Option<(f64, f64)> {
-    ranges::find(Scope::Session, key).map(|r| (r.lower, r.upper))
+    ranges::find(Scope::Study, key).map(|r| (r.lower, r.upper))
 }
 
 /// `value` of session key `key` checked against the range table (under the range of
 /// `table_key`, e.g. `run.irregularities.amplitude_mm` for `run.irregularities[2].amplitude_mm`).
 fn ranged(table_key: &str, key: &str, value: f64) -> Result<f64, RangeError> {
-    match ranges::find(Scope::Session, table_key) {
+    match ranges::find(Scope::Study, table_key) {
         Some(r) => r.check_as(key, value),
-        None => ranges::check(Scope::Session, key, value),
+        None => ranges::check(Scope::Study, key, value),
     }
 }
 
