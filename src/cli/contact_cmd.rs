@@ -174,14 +174,16 @@ fn radius(flag: &str, r: f64, signed: bool) -> Result<(), CliError> {
         "radius_mm",
     )
     .ok_or_else(|| CliError::Internal("no range of contact hertz radii".into()))?;
+    if !signed {
+        return range.check_as(flag, r).map(|_| ()).map_err(CliError::input);
+    }
     let show = frogbench_models::check::show;
     let (lo, hi) = (range.lower, range.upper);
-    if !(r.is_finite() && (signed || r > 0.0) && range.contains(r.abs())) {
+    if !(r.is_finite() && range.contains(r.abs())) {
         return Err(CliError::Input(format!(
-            "{flag}: expected a radius of {} mm..={} mm{} (or inf), found {}",
+            "{flag}: expected a radius of {} mm..={} mm in magnitude (or inf), found {}",
             show(lo),
             show(hi),
-            if signed { " in magnitude" } else { "" },
             show(r)
         )));
     }

@@ -278,6 +278,7 @@ impl ser::SerializeStructVariant for &mut Walker {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde::Serialize;
 
     #[derive(Serialize)]
     struct Patch {
