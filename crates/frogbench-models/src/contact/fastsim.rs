@@ -313,7 +313,9 @@ pub(crate) fn bound_shape(nx: usize, elliptic: bool) -> &'static [f64] {
 }
 
 /// Strips marched together by [`march_all`]: independent dependency chains (the slip branch
-/// has a square root and a division on each chain's critical path).
+/// has a square root and a division on each chain's critical path). Eight lanes were
+/// measured slower (2026-12-24: 26 % more samples in `march`; the lanes' state no longer
+/// fits the registers).
 const LANES: usize = 4;
 
 /// FASTSIM on every strip `(y, h, w)` of `strips` (lateral position from the point where the

@@ -13,7 +13,7 @@ use super::gap::GapProfile;
 use super::kp::{Strip, STRIPS};
 use super::{
     fastsim, kalker_coefficients, ContactError, CreepForces, Creepage, FastsimOptions,
-    Flexibilities, HertzShape, MaterialPair,
+    Flexibilities, HertzShape, KalkerCoefficients, MaterialPair,
 };
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -221,6 +221,38 @@ impl NormalPatch {
         creep: &Creepage,
         opts: &FastsimOptions,
     ) -> Result<CreepForces, ContactError> {
+        self.creep_forces_by(mu, creep, opts, || {
+            let (ae, be) = self.equivalent_ellipse();
+            Flexibilities::new(ae, be, material)
+        })
+    }
+
+    /// As [`NormalPatch::creep_forces`], with Kalker's coefficients `kalker` of this patch's
+    /// equivalent ellipse already at hand ([`NormalPatch::kalker`]): the same forces without
+    /// looking the coefficients up again.
+    pub fn creep_forces_with(
+        &self,
+        material: &MaterialPair,
+        mu: f64,
+        creep: &Creepage,
+        opts: &FastsimOptions,
+        kalker: &KalkerCoefficients,
+    ) -> Result<CreepForces, ContactError> {
+        self.creep_forces_by(mu, creep, opts, || {
+            let (ae, be) = self.equivalent_ellipse();
+            Flexibilities::from_kalker(ae, be, material.shear_modulus(), kalker)
+        })
+    }
+
+    /// [`NormalPatch::creep_forces`] with the flexibilities from `flex` (called only for a
+    /// loaded patch, after the other inputs are checked).
+    fn creep_forces_by(
+        &self,
+        mu: f64,
+        creep: &Creepage,
+        opts: &FastsimOptions,
+        flex: impl FnOnce() -> Result<Flexibilities, ContactError>,
+    ) -> Result<CreepForces, ContactError> {
         if !(mu.is_finite() && mu >= 0.0) {
             return Err(ContactError::BadFriction { mu });
         }
@@ -229,8 +261,7 @@ impl NormalPatch {
         if self.load == 0.0 {
             return Ok(CreepForces::none());
         }
-        let (ae, be) = self.equivalent_ellipse();
-        let flex = Flexibilities::new(ae, be, material)?;
+        let flex = flex()?;
         match &self.shape {
             PatchShape::Ellipse => fastsim(self.a, self.b, self.load, mu, &flex, creep, opts),
             PatchShape::Strips { scale, strips } => {
@@ -273,10 +304,22 @@ impl NormalPatch {
     /// Kalker's linear creep coefficients of the equivalent ellipse `(f11, f22, f23)`: N, N,
     /// N m (`f11 = G a b C11`, `f22 = G a b C22`, `f23 = G (a b)^1.5 C23`).
     pub fn linear_coefficients(&self, material: &MaterialPair) -> Result<[f64; 3], ContactError> {
+        Ok(self.linear_from(material, &self.kalker(material)?))
+    }
+
+    /// Kalker's coefficients of the [`NormalPatch::equivalent_ellipse`] for the Poisson's
+    /// ratio of `material`.
+    pub fn kalker(&self, material: &MaterialPair) -> Result<KalkerCoefficients, ContactError> {
         let (a, b) = self.equivalent_ellipse();
-        let k = kalker_coefficients(a / b, material.poisson_ratio())?;
+        kalker_coefficients(a / b, material.poisson_ratio())
+    }
+
+    /// [`NormalPatch::linear_coefficients`] from this patch's Kalker coefficients `k`
+    /// ([`NormalPatch::kalker`]): N, N, N m.
+    pub fn linear_from(&self, material: &MaterialPair, k: &KalkerCoefficients) -> [f64; 3] {
+        let (a, b) = self.equivalent_ellipse();
         let c2 = a * b;
         let g = material.shear_modulus();
-        Ok([g * c2 * k.c11, g * c2 * k.c22, g * c2 * c2.sqrt() * k.c23])
+        [g * c2 * k.c11, g * c2 * k.c22, g * c2 * c2.sqrt() * k.c23]
     }
 }

@@ -238,17 +238,18 @@ impl Default for SearchSettings {
 }
 
 /// Finds every local minimum of the wheel-rail gap on every body (appended to `out`, which is
-/// cleared first). `wheel` is the wheel's surface table in its own frame.
-pub fn search(
+/// cleared first). `wheel` is the wheel's surface table in its own frame; `bodies` the rail
+/// tables or references to them.
+pub fn search<B: std::borrow::Borrow<SurfaceTable>>(
     wheel: &SurfaceTable,
     at: WheelPlacement,
-    bodies: &[&SurfaceTable],
+    bodies: &[B],
     settings: &SearchSettings,
     out: &mut Vec<GeometricContact>,
 ) {
     out.clear();
     for (bi, rail) in bodies.iter().enumerate() {
-        search_body(wheel, at, rail, bi, settings, out);
+        search_body(wheel, at, rail.borrow(), bi, settings, out);
     }
 }
 

@@ -128,12 +128,11 @@ impl WheelContact {
             (dy, dz, dr) = (at.y - p.y, at.z - p.z, at.roll - p.roll);
         } else {
             self.work.searches += 1;
-            let refs: Vec<&_> = view.tables.iter().collect();
             let st = SearchSettings {
                 max_gap: GAP_MARGIN,
                 ..SearchSettings::default()
             };
-            search(&self.model.wheel, at, &refs, &st, &mut self.scratch);
+            search(&self.model.wheel, at, &view.tables, &st, &mut self.scratch);
             self.cached.clear();
             let enabled = self.caching;
             self.cached.extend(self.scratch.iter().map(|g| Candidate {
@@ -187,7 +186,8 @@ impl WheelContact {
             creepage.eta,
             creepage.phi,
         ];
-        let [f11, f22, f23] = n.normal.linear_coefficients(&m.material)?;
+        let kalker = n.normal.kalker(&m.material)?;
+        let [f11, f22, f23] = n.normal.linear_from(&m.material, &kalker);
         let lin = Linear { f11, f22, f23 };
         let forces = match self.cached[i].creep {
             Some((last, f)) if self.caching && close(&last, &inputs) => {
@@ -210,9 +210,9 @@ impl WheelContact {
             }
             _ => {
                 self.work.fastsim += 1;
-                let f = n
-                    .normal
-                    .creep_forces(&m.material, m.mu, &creepage, &m.fastsim)?;
+                let f =
+                    n.normal
+                        .creep_forces_with(&m.material, m.mu, &creepage, &m.fastsim, &kalker)?;
                 self.cached[i].creep = Some((inputs, f));
                 f
             }
