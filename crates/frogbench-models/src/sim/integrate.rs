@@ -16,10 +16,14 @@
 //!
 //! Explicit, so the step must resolve the stiffest mode: the rail mass between the Hertz
 //! spring and the pad (about 0.75 kHz for the defaults; stable for `omega h < 2`). The step is
-//! `fine_step` while any wheelset is inside the crossing zone during an output interval and
-//! `far_step` otherwise; both divide the output period, so every output sample falls on a
-//! step. Derailment (flange climb, run-off, wheel lift, loss of contact) stops the run and is
-//! reported.
+//! `fine_step` while the leading wheelset - the one whose series is recorded and scored - is
+//! inside the crossing zone during an output interval and `far_step` otherwise; both divide
+//! the output period, so every output sample falls on a step. The trailing wheelsets of a
+//! bogie or vehicle cross the zone at the far step once the leading one has left it (with
+//! the 2.56 m wheelbase of the vehicle files they reach it 60 mm after): the leading
+//! wheelset's series in the zone is computed as before, and only what follows it changes,
+//! by the step refinement's amount (docs/simulation.md 5). Derailment (flange climb, run-off,
+//! wheel lift, loss of contact) stops the run and is reported.
 
 use super::assemble::NQ;
 use super::model::Model;
@@ -80,8 +84,8 @@ pub fn run(
     let mut airborne: Vec<Option<f64>> = vec![None; 2 * m.sets.len()];
     for k in 1..=st.intervals {
         let t0 = (k - 1) as f64 * st.period;
-        let fine = (0..m.sets.len())
-            .any(|i| m.x_of(i, t0 + st.period) >= st.zone.0 && m.x_of(i, t0) <= st.zone.1);
+        // The recorded (leading) wheelset in the zone during this interval (module docs).
+        let fine = m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1;
         let sub = if fine { st.fine_sub } else { st.far_sub };
         let h = st.period / sub as f64;
         for j in 0..sub {

@@ -210,9 +210,13 @@ impl WheelContact {
             }
             _ => {
                 self.work.fastsim += 1;
-                let f =
-                    n.normal
-                        .creep_forces_with(&m.material, m.mu, &creepage, &m.fastsim, &kalker)?;
+                let f = n.normal.creep_forces_with(
+                    &m.material,
+                    m.mu,
+                    &creepage,
+                    &m.fastsim,
+                    &kalker,
+                )?;
                 self.cached[i].creep = Some((inputs, f));
                 f
             }
