@@ -585,6 +585,8 @@ fn a_passage_on_another_designs_crossing_is_prepared_afresh() {
     assert_ne!(
         e.indices.ks_pressure.to_bits(),
         b.indices.ks_pressure.to_bits()
+    );
+}
 
 #[test]
 fn the_streamed_checksum_is_that_of_every_name_and_file_in_one_buffer() {
