@@ -5,8 +5,8 @@
 use super::{App, Effect, RunStatus};
 use frogbench_models::track::fe::FeRunResult;
 use frogbench_study::run::fe::{unedited, FePanel, FeRequest};
-use frogbench_study::run::wheel_input::design_key;
 use frogbench_study::run::key::{key_of, InputKey};
+use frogbench_study::run::wheel_input::design_key;
 use frogbench_study::session::{FeWheelInput, Session, SleeperEdit};
 use std::sync::Arc;
 

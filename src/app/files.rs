@@ -95,7 +95,10 @@ pub(super) fn saved(
             app.read_only = None;
             // Keep edits made while the save was in flight; take the checksums the save
             // wrote, so that "unsaved" compares with the session as saved.
-            take_checksums(&mut std::sync::Arc::make_mut(&mut app.session).profiles, &saved.profiles);
+            take_checksums(
+                &mut std::sync::Arc::make_mut(&mut app.session).profiles,
+                &saved.profiles,
+            );
             let same = *saved == *app.session;
             app.mark_saved(&saved);
             app.path = Some(path.clone());

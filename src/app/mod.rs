@@ -41,8 +41,8 @@ pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVE
 pub use views::choice_label;
 
 use frogbench_models::geometry::{check, Constraint, Crossing, CrossingDesign};
-use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_study::run::key::{design_run_key, session_key, InputKey};
+use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_study::session::Session;
 use std::path::PathBuf;
 use std::sync::Arc;

@@ -231,7 +231,8 @@ fn restore(app: &mut App, r: Recovered) -> Vec<Effect> {
         app.model,
         app.path.clone(),
     );
-    let (saved_key, disk, read_only) = (app.saved_key.take(), app.disk.take(), app.read_only.take());
+    let (saved_key, disk, read_only) =
+        (app.saved_key.take(), app.disk.take(), app.read_only.take());
     // The session before the restore is one undo step back (with the steps before it).
     let mut undo = std::mem::take(&mut app.undo);
     undo.push(app.session.clone());

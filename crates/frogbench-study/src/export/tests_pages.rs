@@ -20,6 +20,8 @@ fn header() -> Header {
         reference: None,
         reference_parameters: None,
         date: "2024-02-29".into(),
+        source: "parametric [crossing] named 'ref_1in15_bspline'".into(),
+        session_file: None,
     }
 }
 

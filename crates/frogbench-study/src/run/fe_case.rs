@@ -169,7 +169,10 @@ mod tests {
         assert_eq!(reader.edited(&s, &dir).unwrap(), fresh);
         // The built-in case is the one compiled in.
         s.track.fe_case.clear();
-        assert_eq!(*reader.unedited(&s, &dir).unwrap(), reference_case().unwrap());
+        assert_eq!(
+            *reader.unedited(&s, &dir).unwrap(),
+            reference_case().unwrap()
+        );
         let _ = std::fs::remove_dir_all(&dir);
     }
 }

@@ -262,7 +262,9 @@ mod tests {
     #[test]
     fn an_invalid_design_is_a_setup_error() {
         let mut req = request(XGrid::fast());
-        std::sync::Arc::make_mut(&mut req.session).crossing.flangeway_mm = 5.0;
+        std::sync::Arc::make_mut(&mut req.session)
+            .crossing
+            .flangeway_mm = 5.0;
         let e = QuasiStatic::default().run(&req).unwrap_err();
         assert!(e.to_string().contains("flangeway_mm"), "{e}");
     }

@@ -334,7 +334,8 @@ mod tests {
         let s = Session::default_session();
         let k = input_key(&s, top());
         assert_eq!(input_key(&s, top()), k, "a key is deterministic");
-        let text = toml::to_string(&ModelSections::of(&s)).expect("the model sections serialise as TOML");
+        let text =
+            toml::to_string(&ModelSections::of(&s)).expect("the model sections serialise as TOML");
         assert!(
             text.contains("[crossing") && text.contains("[run"),
             "{text}"
