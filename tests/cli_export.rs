@@ -423,10 +423,25 @@ fn an_out_without_a_known_extension_needs_format_and_a_contradiction_is_refused(
     assert!(d.join("frog.drawing").is_file());
     // Its two A4 pages keep the extension given.
     assert!(d.join("frog_page2.drawing").is_file());
-    // The refused runs wrote nothing, and made no folder: only the pages are there.
+    // The refused runs wrote nothing, and made no folder: only the pages are there, with
+    // the manifest and the version folder of their file set (docs/export.md, "SVG pages as
+    // one set").
     let pages = v["files"].as_array().unwrap().len();
     assert_eq!(pages, 2, "{v}");
-    assert_eq!(std::fs::read_dir(&d).unwrap().count(), pages);
+    let mut names: Vec<String> = std::fs::read_dir(&d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "frog.drawing",
+            "frog.drawing.set",
+            "frog.drawing.set.v1",
+            "frog_page2.drawing"
+        ]
+    );
 }
 
 #[test]
