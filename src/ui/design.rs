@@ -95,7 +95,7 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
         .iter()
         .map(|f: &&Field| {
             let v = (f.get)(&app.session).unwrap_or(f64::NAN);
-            let r = (f.get)(&reference).unwrap_or(f64::NAN);
+            let r = (f.get)(reference).unwrap_or(f64::NAN);
             let changed = (v - r).abs() > 1e-12;
             Row::new(vec![
                 Cell::from(f.label),

@@ -146,7 +146,7 @@ mod tests {
         // A changed trajectory table (not the case file itself) is read again.
         let table = dir.join("wheel_1in9_bspline_kinematic.csv");
         let mut text = std::fs::read_to_string(&table).unwrap();
-        text.push_str("\n");
+        text.push('\n');
         std::fs::write(&table, text).unwrap();
         reader.edited(&s, &dir).unwrap();
         assert_eq!(reader.reads, 2);
