@@ -96,14 +96,15 @@ pub fn run(cmd: ProfileCommand) -> CmdResult {
 /// Loads a profile by library name or file, as `profile show` does.
 pub fn load(a: &ShowArgs) -> Result<Profile, CliError> {
     let name = a.profile.trim();
+    // 0 is upright; else 1:N with N in the range table's range (for a wheel it is refused
+    // too: a wheel has no inclination, and a value out of range is nonsense for any profile).
+    if a.inclination != 0.0 {
+        super::flags("profile show", &[("--inclination", a.inclination)])
+            .map_err(|e| CliError::Input(format!("{e} (1:N; 0 = upright)")))?;
+    }
     let p = if name.eq_ignore_ascii_case("s1002") {
         s1002::profile(0.25e-3).map_err(|e| CliError::Internal(e.to_string()))?
     } else if let Ok(head) = rail::head(name) {
-        // 0 is upright; else 1:N with N in the range table's range.
-        if a.inclination != 0.0 {
-            super::flags("profile show", &[("--inclination", a.inclination)])
-                .map_err(|e| CliError::Input(format!("{e} (1:N; 0 = upright)")))?;
-        }
         head.track_profile(rail::inclination_one_in(a.inclination), rail::DEFAULT_STEP)
             .map_err(|e| CliError::Internal(e.to_string()))?
     } else {

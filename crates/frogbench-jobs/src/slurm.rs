@@ -70,7 +70,7 @@ pub fn array_spec(tasks: &[usize]) -> String {
 
 /// Refuses a value with a control character (a newline ends a `#SBATCH` comment line, so the
 /// rest would run as a command on the compute node; quoting does not help inside a comment).
-fn plain(what: &str, v: &str) -> Result<(), String> {
+pub fn plain(what: &str, v: &str) -> Result<(), String> {
     match v.chars().find(|c| c.is_control()) {
         Some(c) => Err(format!(
             "{what}: {:?} holds the control character {:?}, which a job script cannot carry",

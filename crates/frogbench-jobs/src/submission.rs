@@ -101,6 +101,23 @@ impl JobOptions {
                 self.cpus_per_task
             )));
         }
+        // Every value that reaches a job script, refused before anything is written or run.
+        let texts = [
+            ("--partition", self.partition.clone()),
+            ("--time", self.time.clone()),
+            ("--mem", self.mem.clone()),
+            (
+                "--frogbench",
+                self.frogbench
+                    .as_ref()
+                    .map(|p| p.to_string_lossy().into_owned()),
+            ),
+        ];
+        for (flag, v) in texts {
+            if let Some(v) = v {
+                crate::slurm::plain(flag, &v).map_err(JobError::Input)?;
+            }
+        }
         Ok(())
     }
 }

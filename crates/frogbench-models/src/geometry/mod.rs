@@ -103,7 +103,12 @@ pub struct Body {
 pub enum GeometryError {
     /// A design variable or parameter is outside its bounds. `variable` is the name used in the
     /// design file (with its unit, e.g. `nose.a1_mm`); `value`, `lower`, `upper` in that unit.
-    #[error("{variable} = {value} is outside its bounds [{lower}, {upper}]")]
+    #[error(
+        "{variable} = {} is outside its bounds [{}, {}]",
+        crate::check::show(*.value),
+        crate::check::show(*.lower),
+        crate::check::show(*.upper)
+    )]
     OutOfBounds {
         /// Field name as in the design file, with its unit suffix.
         variable: String,
@@ -115,7 +120,7 @@ pub enum GeometryError {
         upper: f64,
     },
     /// A parameter is not acceptable for another reason.
-    #[error("{variable} = {value}: {why}")]
+    #[error("{variable} = {}: {why}", crate::check::show(*.value))]
     Invalid {
         /// Field name as in the design file.
         variable: String,

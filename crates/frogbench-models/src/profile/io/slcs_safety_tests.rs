@@ -213,3 +213,26 @@ fn a_slice_of_another_rail_inside_a_set_is_refused() {
     );
     assert!(e.contains("another rail"), "{e}");
 }
+
+#[test]
+fn a_u_scale_that_puts_slices_beyond_a_kilometre_is_refused_naming_it() {
+    // U_SCALE = 1e300 used to be read as given: slices 1e299 m apart, a crossing of nonsense.
+    let (dir, path) = set_with("slcs-u-scale", ["sl/s1.txt", "sl/s2.txt", "sl/s3.txt"]);
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(
+        &path,
+        text.replace(" 0.0 1.0 U_OFFSET", " 0.0 1e300 U_OFFSET"),
+    )
+    .unwrap();
+    let e = read(&path, false).unwrap_err().to_string();
+    assert!(e.contains("U_SCALE = 1e300") && e.contains("1000 m"), "{e}");
+    assert!(e.len() < 300, "numbers are printed short: {e}");
+    // A small scale (u in hundredths of a millimetre) reads.
+    std::fs::write(
+        &path,
+        text.replace(" 0.0 1.0 U_OFFSET", " 0.0 0.01 U_OFFSET"),
+    )
+    .unwrap();
+    read(&path, false).expect("a set 2 mm long reads");
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -172,6 +172,21 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
         if !x.is_finite() {
             return Err(err(ln, IoReason::NotFinite));
         }
+        // A slice of a crossing lies within a kilometre of its datum (the bound of every
+        // position along the track): beyond it U_SCALE or U_OFFSET is wrong, not the track.
+        if x.abs() > crate::check::X_LIMIT_M {
+            return Err(invalid(
+                ln,
+                format!(
+                    "slice position {} m from U_SCALE = {} and U_OFFSET = {}: expected within \
+                     {} m of the datum",
+                    crate::check::show(x),
+                    crate::check::show(scale),
+                    crate::check::show(offset),
+                    crate::check::X_LIMIT_M
+                ),
+            ));
+        }
         if let Some(Entry { x: prev, .. }) = entries.last() {
             if x - prev < MIN_SLICE_STEP {
                 return Err(invalid(
