@@ -165,9 +165,18 @@ fn a_design_of_another_family_or_grind_fit_is_refused() {
     // Outside problem II's side limits (h 5-14 mm, Paper E eq. 5): refused (by the session's
     // loader, naming the line), not clamped into them and scored as another design.
     let high = session(&dir, "h16.toml", &[("h_mm = 9.0", "h_mm = 16.0")], "");
+    // The message gives the line of the key itself, not of its [crossing] table.
+    let text = std::fs::read_to_string(&high).unwrap();
+    let line = 1 + text
+        .lines()
+        .position(|l| l.trim_start().starts_with("h_mm = 16.0"))
+        .expect("the edited key");
     bad_input(
         &["evaluate", high.to_str().unwrap(), "--problem", "bspline"],
-        &["h16.toml:", "nose.h_mm = 16", "[5, 14]"],
+        &[
+            &format!("h16.toml:{line}: crossing.nose.h_mm: 16 is outside"),
+            "[5, 14]",
+        ],
     );
     bad_input(
         &["evaluate", s.to_str().unwrap(), "--problem", "grind-fit"],

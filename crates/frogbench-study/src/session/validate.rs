@@ -103,7 +103,7 @@ impl Session {
         self.crossing
             .resolve()
             .map(|_| ())
-            .map_err(|e| bad("crossing", e.to_string()))
+            .map_err(|e| crossing_error(origin, e))
     }
 
     /// Every key of [`PHYSICAL_KEYS`] with its value in this session.
@@ -346,5 +346,42 @@ impl Session {
         let grid = "run.numerics.fastsim_grid";
         ranged(grid, grid, n.fastsim_grid as f64).map_err(range)?;
         Ok(())
+    }
+}
+
+/// A crossing that does not resolve, named by its own key (`crossing.flangeway_mm`, whose line
+/// the message then gives) when the error names one, else by `crossing`.
+fn crossing_error(origin: &str, e: crate::geometry::GeometryError) -> SessionError {
+    use crate::geometry::GeometryError as G;
+    let (key, why) = match &e {
+        G::OutOfBounds {
+            variable,
+            value,
+            lower,
+            upper,
+        } => (
+            format!("crossing.{variable}"),
+            format!(
+                "{} is outside its bounds [{}, {}]",
+                check::show(*value),
+                check::show(*lower),
+                check::show(*upper)
+            ),
+        ),
+        G::Invalid {
+            variable,
+            value,
+            why,
+        } => (
+            format!("crossing.{variable}"),
+            format!("{}: {why}", check::show(*value)),
+        ),
+        e => ("crossing".to_string(), e.to_string()),
+    };
+    SessionError::Invalid {
+        line: 0,
+        path: origin.to_string(),
+        key,
+        why,
     }
 }
