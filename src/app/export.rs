@@ -60,6 +60,9 @@ pub struct ExportRequest {
     pub sections_mm: Vec<f64>,
     /// The design's name in the file headers: the session file's stem (or the session's name).
     pub design_name: String,
+    /// The session file, as the title block's provenance names it (`None`: the embedded
+    /// default, not saved yet).
+    pub session_file: Option<PathBuf>,
     /// The grinding plan to write beside the templates ([`grind_paths`]), when there is one.
     pub grind: Option<GrindExport>,
 }
@@ -119,6 +122,7 @@ pub(super) fn accept(app: &mut App, text: String) -> Vec<Effect> {
             out,
             sections_mm: app.sections_mm.to_vec(),
             design_name: design_name(app),
+            session_file: app.path.clone(),
             grind: app.grind.plan.clone().map(|plan| GrindExport {
                 plan,
                 design: app.session.crossing.name.clone(),

@@ -80,6 +80,7 @@ pub fn export(req: ExportRequest) -> Result<Box<ExportDone>, String> {
     let mut opts = ExportOptions::new(req.format, req.out);
     opts.wing = true;
     opts.design_name = Some(req.design_name);
+    opts.session_file = req.session_file.map(|p| p.display().to_string());
     if req.format != ExportFormat::Slcs {
         opts.sections = req.sections_mm.iter().map(|x| x * 1e-3).collect();
     }
@@ -157,6 +158,7 @@ mod tests {
             out,
             sections_mm: vec![150.0, 300.0, 600.0, 900.0],
             design_name: "my design".into(),
+            session_file: Some(PathBuf::from("sessions/mine.toml")),
             grind: None,
         }
     }
@@ -194,6 +196,8 @@ mod tests {
         assert_eq!(e.report.templates.len(), 8);
         let dxf = std::fs::read_to_string(&out).unwrap();
         assert!(dxf.contains("SECTION") && dxf.contains("EOF"));
+        // The title block names the session file the workbench exported from.
+        assert!(dxf.contains("session file: sessions/mine.toml"), "{dxf}");
         // A folder that cannot be made is an error naming it.
         let blocker = dir.join("file");
         std::fs::write(&blocker, "x").unwrap();
