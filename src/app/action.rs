@@ -31,6 +31,9 @@ pub struct Loaded {
 pub enum Action {
     /// Show or hide the help overlay.
     ToggleHelp,
+    /// Show or hide the problem panel: whose objective, weights and constraints the values
+    /// on screen are.
+    ToggleProblem,
     /// Quit (asks first when there are unsaved changes).
     Quit,
     /// Next view.

@@ -89,11 +89,28 @@ pub(super) fn apply(app: &mut App) -> Vec<super::Effect> {
     };
     app.view = View::Design;
     app.selected = 0;
+    remember(app, &problem, it);
     app.say(
         Level::Info,
-        format!("applied the best point of iteration {it} (u undoes)"),
+        format!("applied the best point of iteration {it} (u undoes; P: its problem)"),
     );
     fx
+}
+
+/// Keeps which history's point the session now holds, for the design view's caption and
+/// the problem panel.
+fn remember(app: &mut App, problem: &str, iteration: usize) {
+    let source = app
+        .optim
+        .entries
+        .get(app.optim.selected)
+        .map_or_else(String::new, |e| e.source.clone());
+    app.applied = Some(super::problem::Applied {
+        source,
+        iteration,
+        problem: problem.to_string(),
+        session: app.session.clone(),
+    });
 }
 
 /// Problem IV's point `x` (MN/m, MN/m3 per group of `variant`) to the FE sleepers.

@@ -108,6 +108,8 @@ pub enum Mode {
     Help,
     /// The message log overlay.
     Log,
+    /// The problem panel: whose objective, weights and constraints the values are.
+    Problem,
     /// The chart inspector of the design view.
     Inspect,
     /// A text prompt: a value, cross-sections, a file name or path.
@@ -132,9 +134,10 @@ pub enum Mode {
 
 impl Mode {
     /// Every mode, in the order the help lists them.
-    pub const ALL: [Mode; 12] = [
+    pub const ALL: [Mode; 13] = [
         Mode::Help,
         Mode::Log,
+        Mode::Problem,
         Mode::Inspect,
         Mode::Text,
         Mode::List,
@@ -152,6 +155,7 @@ impl Mode {
         match self {
             Mode::Help => "help",
             Mode::Log => "message log",
+            Mode::Problem => "problem panel",
             Mode::Inspect => "inspector",
             Mode::Text => "typing (values, names, paths)",
             Mode::List => "open list",
@@ -279,6 +283,8 @@ pub fn mode(app: &App) -> Option<Mode> {
         Some(Mode::of_prompt(p))
     } else if app.log_view.is_some() {
         Some(Mode::Log)
+    } else if app.problem_panel {
+        Some(Mode::Problem)
     } else if app.inspect.is_some() {
         Some(Mode::Inspect)
     } else {

@@ -232,6 +232,13 @@ pub const BINDINGS: &[Binding] = &[
         Some(("m", "model")),
         "model quasi-static/dynamic",
     ),
+    b(
+        D,
+        &[Key::ch('P')],
+        Action::ToggleProblem,
+        None,
+        "whose objective, constraints",
+    ),
     // The track view.
     b(
         T,
@@ -385,6 +392,13 @@ pub const BINDINGS: &[Binding] = &[
         Some(("f", "start from")),
         "start from design / reference",
     ),
+    b(
+        O,
+        &[Key::ch('P')],
+        Action::ToggleProblem,
+        None,
+        "the history's problem",
+    ),
     // The help overlay.
     b(
         m(Mode::Help),
@@ -452,6 +466,26 @@ pub const BINDINGS: &[Binding] = &[
         Action::LogScroll(i32::MIN),
         None,
         "the newest message",
+    ),
+    // The problem panel.
+    b(
+        m(Mode::Problem),
+        &[
+            Key::plain(K::Esc),
+            Key::ch('P'),
+            Key::ch('q'),
+            Key::plain(K::Enter),
+        ],
+        Action::ToggleProblem,
+        Some(("Esc", "close")),
+        "close the problem panel",
+    ),
+    b(
+        m(Mode::Problem),
+        &[Key::ch('!')],
+        Action::ToggleLog,
+        Some(("!", "log")),
+        "message log",
     ),
     // The inspector.
     b(

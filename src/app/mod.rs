@@ -20,6 +20,7 @@ pub mod line;
 pub mod log;
 pub mod num;
 pub mod optim;
+pub mod problem;
 mod prompt;
 pub mod recover;
 mod select;
@@ -295,6 +296,10 @@ pub struct App {
     pub design_key: Option<InputKey>,
     /// The session file to open once the save under way has succeeded (save, then open).
     pub pending_open: Option<PathBuf>,
+    /// The problem panel shown (`P`, [`problem::panel`]).
+    pub problem_panel: bool,
+    /// The history point the design was last set to, if any ([`problem::Applied`]).
+    pub applied: Option<problem::Applied>,
 }
 
 /// The reference design of a session, drawn dashed and run beside the design: the study
@@ -335,6 +340,8 @@ impl App {
             model: ModelKind::QuasiStatic,
             design_key: None,
             pending_open: None,
+            problem_panel: false,
+            applied: None,
             reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
             reference,
             reference_input: Arc::new(reference_input),
@@ -494,6 +501,8 @@ mod tests_grind;
 mod tests_inspect;
 #[cfg(test)]
 mod tests_labels;
+#[cfg(test)]
+mod tests_problem;
 #[cfg(test)]
 mod tests_prompt;
 #[cfg(test)]

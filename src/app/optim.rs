@@ -16,6 +16,8 @@ pub struct HistoryEntry {
     pub history: Result<History, String>,
     /// The weight sweep, when the entry is one.
     pub sweep: Option<SweepRecord>,
+    /// The objective weights `[w1, w2]` the problem ran with, when the entry records them.
+    pub weights: Option<[f64; 2]>,
 }
 
 /// The optimisation view's state.
@@ -66,11 +68,14 @@ pub struct Running {
     /// The current start's history so far (variables and constraint names once the problem
     /// is built; the iterations as they arrive).
     pub live: History,
+    /// The objective weights `[w1, w2]` the problem runs with (problems I-III).
+    pub weights: Option<[f64; 2]>,
 }
 
 impl Running {
-    /// A run of `problem` with `starts` starts that has not reported yet.
-    pub fn new(problem: ProblemKind, starts: usize) -> Running {
+    /// A run of `problem` with `starts` starts and objective weights `weights` that has not
+    /// reported yet.
+    pub fn new(problem: ProblemKind, starts: usize, weights: Option<[f64; 2]>) -> Running {
         Running {
             problem,
             start: 0,
@@ -85,6 +90,7 @@ impl Running {
                 problem: problem.name().into(),
                 ..History::default()
             },
+            weights,
         }
     }
 
@@ -166,6 +172,7 @@ impl OptimState {
                 source: format!("{LIVE} start {}/{}", r.start.max(1), r.starts),
                 history: Ok(r.live.clone()),
                 sweep: None,
+                weights: r.weights,
             }))
             .collect();
         if follow {
@@ -224,6 +231,7 @@ impl OptimState {
                 source: name.clone(),
                 history: Ok(*h),
                 sweep: None,
+                weights: None,
             }],
             FileHistories::Tables(tables) => tables
                 .iter()
@@ -333,6 +341,7 @@ fn table_entries(label: &str, k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
                 source: format!("{label} #{} weight sweep", k + 1),
                 history: Ok(sweep.as_history(&e.method, &e.problem)),
                 sweep: Some(sweep),
+                weights: None,
             }];
         }
         let n = e.runs.len();
@@ -349,6 +358,7 @@ fn table_entries(label: &str, k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
                 ),
                 history: Ok(h),
                 sweep: None,
+                weights: e.weights,
             })
             .collect();
     }
@@ -356,6 +366,7 @@ fn table_entries(label: &str, k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
         source: format!("{label} #{}", k + 1),
         history: t.clone().try_into::<History>().map_err(|e| e.to_string()),
         sweep: None,
+        weights: None,
     }]
 }
 
@@ -444,4 +455,30 @@ pub(crate) fn synthetic_history() -> History {
         ],
         termination: Some(Termination::Converged),
     }
+}
+
+/// The default session with one problem II entry of one start (Paper E's weights recorded):
+/// the synthetic history as `bspline` with the constraints `g_iml`, `g_drm`, for tests.
+#[cfg(test)]
+pub(crate) fn problem_ii_session() -> frogbench_study::session::Session {
+    let mut h = synthetic_history();
+    h.problem = "bspline".into();
+    h.constraint_names = vec!["g_iml".into(), "g_drm".into()];
+    let entry = frogbench_study::problems::HistoryEntry {
+        kind: "optimise".into(),
+        problem: "bspline".into(),
+        method: "mam".into(),
+        seed: 1,
+        starts: 1,
+        best_run: 0,
+        best_objective: 0.93,
+        feasible: true,
+        weights: Some([1.0, 0.0]),
+        best_x: vec![10.0, 2.5, 0.4],
+        runs: vec![h],
+        sweep: None,
+    };
+    let mut s = frogbench_study::session::Session::default_session();
+    s.history.push(entry.to_table().expect("a history table"));
+    s
 }

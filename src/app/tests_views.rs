@@ -478,6 +478,7 @@ fn session_file_with_histories() -> String {
         best_run: 1,
         best_objective: 0.93,
         feasible: true,
+        weights: None,
         best_x: vec![10.0, 2.5, 0.4],
         runs: vec![h.clone(), h],
         sweep: None,

@@ -51,6 +51,10 @@ fn apply_action(app: &mut App, action: Action) -> Vec<Effect> {
             app.help = !app.help;
             vec![]
         }
+        Action::ToggleProblem => {
+            super::problem::toggle(app);
+            vec![]
+        }
         Action::Quit if app.dirty => {
             app.prompt = Some(Prompt::ConfirmQuit);
             vec![]

@@ -95,7 +95,9 @@ fn toggle_optimisation(app: &mut App) -> Vec<Effect> {
     let (kind, variant) = (app.optim.problem, app.optim.variant);
     let mut req = OptimiseRequest::new(kind, variant, (*app.session).clone(), &app.base);
     req.start_from = app.optim.start_from;
-    app.optim.run_started(Running::new(kind, req.starts));
+    let weights = kind.default_weights(&req.session);
+    app.optim
+        .run_started(Running::new(kind, req.starts, weights));
     app.view = View::Optimisation;
     app.say(
         Level::Info,

@@ -619,7 +619,8 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
                 a.search.seed,
                 starts,
                 &ms,
-            );
+            )
+            .with_weights(problem.objective_weights());
             let table = entry.to_table().map_err(CliError::Internal)?;
             s.history.push(table);
             save_session(s, a.session.as_deref(), &base, path)?;

@@ -153,6 +153,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
             best_run: best,
             best_objective: b.map_or(f64::NAN, |p| p.objective),
             feasible: b.is_some_and(|p| p.feasible),
+            weights: None,
             best_x: b.map_or_else(Vec::new, |p| p.x.clone()),
             runs: Vec::new(),
             sweep: Some(SweepRecord {

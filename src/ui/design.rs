@@ -91,12 +91,24 @@ fn contact_charts(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
 pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, title: &str) {
     let reference = app.reference_session();
     let fs = app.fields();
-    let rows: Vec<Row> = fs
+    let refs: Vec<Option<String>> = fs
         .iter()
-        .map(|f: &&Field| {
+        .map(|f| {
             let v = (f.get)(&app.session).unwrap_or(f64::NAN);
             let r = (f.get)(reference).unwrap_or(f64::NAN);
-            let changed = (v - r).abs() > 1e-12;
+            ((v - r).abs() > 1e-12).then(|| format!("ref {}", fields::format_value(f, r)))
+        })
+        .collect();
+    // The reference column whole or not at all: a number cut short reads as another value.
+    // Room: borders 2, highlight 1, label 17, value 7, unit 5, three spaces.
+    let room = usize::from(area.width.saturating_sub(35));
+    let show_ref = refs.iter().flatten().all(|r| r.chars().count() <= room);
+    let rows: Vec<Row> = fs
+        .iter()
+        .zip(&refs)
+        .map(|(f, r): (&&Field, &Option<String>)| {
+            let v = (f.get)(&app.session).unwrap_or(f64::NAN);
+            let changed = r.is_some();
             Row::new(vec![
                 Cell::from(f.label),
                 Cell::from(fields::format_value(f, v)).style(if changed {
@@ -105,12 +117,8 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
                     Default::default()
                 }),
                 Cell::from(f.unit),
-                Cell::from(if changed {
-                    format!("ref {}", fields::format_value(f, r))
-                } else {
-                    String::new()
-                })
-                .style(theme.style(Role::Dim)),
+                Cell::from(r.clone().filter(|_| show_ref).unwrap_or_default())
+                    .style(theme.style(Role::Dim)),
             ])
         })
         .collect();
@@ -173,19 +181,36 @@ fn results_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     } else {
         ""
     };
-    title.push(Span::raw(super::fit::first_fitting(
-        &[
-            format!("Objectives ({model}) vs reference, constraints{of}"),
-            format!("Objectives ({model}) vs reference, constraints"),
-            "Objectives vs ref., constraints".into(),
-            "Objectives".into(),
-        ],
-        room,
-    )));
+    // Whose values: the session's own run, with its weights when the model has an objective.
+    let w = app
+        .objectives
+        .first()
+        .filter(|o| o.name == "objective" && o.value.is_some())
+        .map_or(String::new(), |_| {
+            let w = app.session.run.objective_weights;
+            format!(", w {:.2}/{:.2}", w[0], w[1])
+        });
+    let mut titles = vec![
+        format!("Session run ({model}{w}) vs reference, constraints{of}"),
+        format!("Session run ({model}{w}) vs reference, constraints"),
+        format!("Session run ({model}{w}) vs ref."),
+    ];
+    if !w.is_empty() {
+        titles.push(format!("Session run ({}) vs ref.", &w[2..]));
+    }
+    titles.extend(["Session run vs ref.".into(), "Session run".into()]);
+    title.push(Span::raw(super::fit::first_fitting(&titles, room)));
     let block = Block::bordered().title(Line::from(title));
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let mut area = inner;
+    if let Some(from) = crate::app::problem::applied_caption(app) {
+        let (text, h) = super::fit::wrapped(&from, usize::from(area.width.max(1)));
+        let [c, rest] =
+            Layout::vertical([Constraint::Length(h.min(3)), Constraint::Min(0)]).areas(area);
+        frame.render_widget(Paragraph::new(text).style(theme.style(Role::Dim)), c);
+        area = rest;
+    }
     if let Some(why) = &app.design_error {
         let lines = (why.len() as u16 + 9) / area.width.max(1) + 1;
         let [e, rest] =

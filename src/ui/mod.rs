@@ -13,6 +13,7 @@ mod inspect;
 mod keybar;
 mod optim;
 mod overlay;
+mod problem;
 mod sections;
 mod sweep;
 pub mod theme;
@@ -58,6 +59,9 @@ pub fn draw(frame: &mut Frame, app: &App, theme: &Theme) {
         overlay::prompt(frame, main, p, app, theme);
     }
     inspect::table(frame, body, app, theme);
+    if app.problem_panel {
+        problem::draw(frame, main, app, theme);
+    }
     if app.log_view.is_some() {
         overlay::log(frame, main, app, theme);
     }
@@ -194,3 +198,5 @@ mod tests_grind;
 mod tests_keys;
 #[cfg(test)]
 mod tests_more;
+#[cfg(test)]
+mod tests_problem;

@@ -118,15 +118,34 @@ fn run_status(app: &App, theme: &Theme, width: u16) -> Paragraph<'static> {
 
 /// The rows of the histories table at the view's width `width`, each with its height in
 /// lines (the problem and the source wrap, not cut, when narrow).
-fn history_rows(app: &App, theme: &Theme, width: u16) -> Vec<(Row<'static>, u16)> {
+/// Widths of the history table's columns before "from" (method, problem, iterations,
+/// evaluations, termination) in a table `width` wide: short headers when narrow.
+fn fixed_widths(width: u16) -> [u16; 5] {
     let narrow = width < 100;
+    [
+        7,
+        16,
+        if narrow { 5 } else { 10 },
+        if narrow { 6 } else { 11 },
+        14,
+    ]
+}
+
+/// Width of the "from" column in a table `width` wide: what the borders (2), the highlight
+/// symbol (1), the fixed columns and the spaces between the six columns (5) leave.
+fn from_width(width: u16) -> u16 {
+    let fixed: u16 = fixed_widths(width).iter().sum();
+    width.saturating_sub(fixed + 2 + 1 + 5).max(8)
+}
+
+fn history_rows(app: &App, theme: &Theme, width: u16) -> Vec<(Row<'static>, u16)> {
     app.optim
         .entries
         .iter()
         .map(|e| match &e.history {
             Ok(h) => {
-                // Wrapped, not cut, when narrow: "semi-ellipse sweep", "session #1 start 1/1".
-                let from_w = usize::from(width).saturating_sub(if narrow { 55 } else { 71 });
+                // Wrapped, not cut: "semi-ellipse sweep", "session #1 start 1/1".
+                let from_w = usize::from(from_width(width));
                 let (problem, a) = super::fit::wrapped(&h.problem, 16);
                 let (from, b) = super::fit::wrapped(&e.source, from_w.max(8));
                 let lines = a.max(b);
@@ -180,21 +199,15 @@ fn histories(
         .style(theme.style(Role::Dim));
     let heights: Vec<u16> = rows.iter().map(|r| r.1).collect();
     let rows = rows.into_iter().map(|r| r.0);
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Length(7),
-            Constraint::Length(16),
-            Constraint::Length(if narrow { 5 } else { 10 }),
-            Constraint::Length(if narrow { 6 } else { 11 }),
-            Constraint::Length(14),
-            Constraint::Min(8),
-        ],
-    )
-    .header(header)
-    .block(Block::bordered().title("Optimisation histories ([ ] choose, O open a file)"))
-    .row_highlight_style(theme.highlight())
-    .highlight_symbol(">");
+    let widths = fixed_widths(area.width)
+        .into_iter()
+        .map(Constraint::Length)
+        .chain([Constraint::Min(from_width(area.width))]);
+    let table = Table::new(rows, widths)
+        .header(header)
+        .block(Block::bordered().title("Optimisation histories ([ ] choose, O open a file)"))
+        .row_highlight_style(theme.highlight())
+        .highlight_symbol(">");
     let mut state = TableState::default().with_selected(Some(app.optim.selected));
     frame.render_stateful_widget(table, area, &mut state);
     super::hits::histories(area, state.offset(), &heights);
@@ -340,7 +353,7 @@ fn details(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &Theme)
         Line::from(format!("best x: {}", x.join(", "))),
         Line::styled(
             format!(
-                "max g {g}, violation {:.3}, decision {decision}; Enter/a: apply it",
+                "max g {g}, violation {:.3}, decision {decision}; a: apply it, P: its problem",
                 r.best_violation
             ),
             Style::default(),

@@ -160,6 +160,7 @@ fn one_optimisation_entry_shows_its_wrapped_history_row_at_80x24() {
         best_run: 0,
         best_objective: 0.93,
         feasible: true,
+        weights: None,
         best_x: vec![10.0, 2.5, 0.4],
         runs: vec![h],
         sweep: None,

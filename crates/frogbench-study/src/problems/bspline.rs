@@ -162,6 +162,10 @@ impl Problem for BsplineProblem {
 }
 
 impl ModelProblem for BsplineProblem {
+    fn objective_weights(&self) -> Option<[f64; 2]> {
+        Some(self.cases.weights())
+    }
+
     fn reference_point(&self) -> Vec<f64> {
         self.nose.reference_point()
     }

@@ -57,6 +57,17 @@ impl ProblemKind {
         }
     }
 
+    /// The objective weights `[w1, w2]` of `w1 S/S* + w2 W/W*` the problem runs with on
+    /// session `s` when none are given: the session's `run.objective_weights` for problem I,
+    /// Paper E's `[1, 0]` for II and III; `None` for the problems with other objectives.
+    pub fn default_weights(self, s: &Session) -> Option<[f64; 2]> {
+        match self {
+            ProblemKind::SemiEllipse => Some(s.run.objective_weights),
+            ProblemKind::Bspline | ProblemKind::Robust => Some(super::bspline::DEFAULT_WEIGHTS),
+            ProblemKind::Elasticity | ProblemKind::GrindFit => None,
+        }
+    }
+
     /// Start points a run uses by default: problem IV's reference lies on a local optimum at
     /// the stiff-pad bound, so it gets two random starts besides the reference.
     pub fn default_starts(self) -> usize {
@@ -99,12 +110,14 @@ pub fn build(
     base: &Path,
     weights: Option<[f64; 2]>,
 ) -> Result<Box<dyn ModelProblem>, ProblemError> {
+    let given = weights;
+    let weights = given.or(kind.default_weights(s));
     Ok(match kind {
         ProblemKind::SemiEllipse => Box::new(SemiEllipseProblem::new(s, base, weights)?),
         ProblemKind::Bspline => Box::new(BsplineProblem::new(s, base, weights)?),
         ProblemKind::Robust => Box::new(RobustBspline::new(s, base, weights)?),
         ProblemKind::Elasticity => {
-            if weights.is_some() {
+            if given.is_some() {
                 return Err(ProblemError::Input(
                     "weights: problem IV has Paper B's fixed weights 0.80 P1 + 0.15 Fbl + 0.05 Fsl"
                         .into(),
@@ -113,7 +126,7 @@ pub fn build(
             Box::new(ElasticityProblem::from_session(s, base, variant)?)
         }
         ProblemKind::GrindFit => {
-            if weights.is_some() {
+            if given.is_some() {
                 return Err(ProblemError::Input(
                     "weights: the grinding fit minimises the removed volume; it takes no weights"
                         .into(),
@@ -246,7 +259,8 @@ pub fn optimise(
             req.seed,
             req.starts,
             &ms,
-        ),
+        )
+        .with_weights(problem.objective_weights()),
         best_session,
     })
 }
@@ -270,6 +284,10 @@ pub struct HistoryEntry {
     pub best_objective: f64,
     /// Whether the best design is feasible.
     pub feasible: bool,
+    /// The objective weights `[w1, w2]` of `w1 S/S* + w2 W/W*` the problem ran with (problems
+    /// I-III); absent for other objectives and in entries written before they were kept.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weights: Option<[f64; 2]>,
     /// The best design, SI, in the order of each run's `variables`.
     pub best_x: Vec<f64>,
     /// Every start's complete history (empty for a weight sweep).
@@ -344,10 +362,16 @@ impl HistoryEntry {
             best_run: ms.best,
             best_objective: best.best.objective,
             feasible: best.feasible,
+            weights: None,
             best_x: best.best_x.clone(),
             runs: ms.runs.iter().map(|r| r.history.clone()).collect(),
             sweep: None,
         }
+    }
+
+    /// The entry with the objective weights its problem ran with.
+    pub fn with_weights(self, weights: Option<[f64; 2]>) -> HistoryEntry {
+        HistoryEntry { weights, ..self }
     }
 
     /// The entry as the TOML table the session keeps.
@@ -394,6 +418,7 @@ mod tests {
             best_run: 0,
             best_objective: r.best.objective,
             feasible: r.feasible,
+            weights: Some([0.25, 0.75]),
             best_x: r.best_x.clone(),
             runs: vec![r.history.clone()],
             sweep: None,
@@ -412,7 +437,9 @@ mod tests {
             }],
             pareto: vec![0],
         };
+        // An entry without weights (written before they were kept) reads back without.
         let s = HistoryEntry {
+            weights: None,
             runs: vec![],
             sweep: Some(SweepRecord {
                 objectives: ["f1".into(), "f2".into()],

@@ -16,6 +16,7 @@
 
 pub mod bspline;
 pub mod catalogue;
+pub mod definition;
 pub mod doe;
 pub mod elasticity;
 pub mod grind_fit;
@@ -48,6 +49,12 @@ use thiserror::Error;
 pub trait ModelProblem: Problem + Send {
     /// The reference design's (or track's) variables: where the thesis starts.
     fn reference_point(&self) -> Vec<f64>;
+    /// The weights `[w1, w2]` of the objective `w1 S/S* + w2 W/W*` this problem runs with;
+    /// `None` for a problem with another objective (IV: Paper B's forces; the grinding fit:
+    /// volumes).
+    fn objective_weights(&self) -> Option<[f64; 2]> {
+        None
+    }
     /// The session's own design as [`Self::session_point`] without clamping into the bounds
     /// (for scoring it); by default the clamped point.
     fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {

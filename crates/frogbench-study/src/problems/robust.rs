@@ -43,6 +43,8 @@ pub fn variance_set(tolerance_m: f64) -> VarianceSet {
 pub struct RobustBspline {
     nose: NoseDesign,
     inner: RobustProblem<BsplineProblem>,
+    /// Problem II's objective weights `[w1, w2]`.
+    weights: [f64; 2],
 }
 
 impl RobustBspline {
@@ -63,6 +65,7 @@ impl RobustBspline {
     /// Problem III over problem II `inner` with the variance set `set`.
     pub fn with_set(inner: BsplineProblem, set: &VarianceSet) -> Result<Self, ProblemError> {
         let nose = inner.nose().clone();
+        let weights = inner.cases().weights();
         let x_ref = nose.reference_point();
         let settings = RobustSettings {
             nominal_only: vec!["g_geo".into()],
@@ -70,7 +73,11 @@ impl RobustBspline {
         };
         let inner = RobustProblem::new(inner, set, settings, &x_ref)
             .map_err(|e| ProblemError::Reference(e.to_string()))?;
-        Ok(Self { nose, inner })
+        Ok(Self {
+            nose,
+            inner,
+            weights,
+        })
     }
 
     /// Everything about the robust evaluation of `x`: every variance, mean, SD, RSD.
@@ -103,6 +110,10 @@ impl Problem for RobustBspline {
 }
 
 impl ModelProblem for RobustBspline {
+    fn objective_weights(&self) -> Option<[f64; 2]> {
+        Some(self.weights)
+    }
+
     fn reference_point(&self) -> Vec<f64> {
         self.nose.reference_point()
     }

@@ -152,6 +152,10 @@ impl SemiEllipseProblem {
 }
 
 impl ModelProblem for SemiEllipseProblem {
+    fn objective_weights(&self) -> Option<[f64; 2]> {
+        Some(self.weights)
+    }
+
     fn reference_point(&self) -> Vec<f64> {
         self.nose.reference_point()
     }
