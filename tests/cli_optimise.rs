@@ -86,6 +86,12 @@ fn optimise_json_contract_history_save_and_plot() {
     assert_eq!(saved.history.len(), 1);
     assert_eq!(saved.history[0]["kind"].as_str(), Some("optimise"));
     assert_eq!(saved.history[0]["problem"].as_str(), Some("semi-ellipse"));
+    // Problem I ran with the session's weights (the default session's 0.5/0.5): recorded.
+    let w = saved.history[0]["weights"]
+        .as_array()
+        .expect("weights recorded");
+    let w: Vec<f64> = w.iter().map(|v| v.as_float().unwrap()).collect();
+    assert_eq!(w, [0.5, 0.5]);
     match saved.crossing.nose {
         frogbench_models::geometry::NoseSection::SemiEllipse { a1_mm, .. } => {
             assert!((a1_mm - x[0]["value"].as_f64().unwrap()).abs() < 1e-5)

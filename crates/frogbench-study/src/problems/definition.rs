@@ -360,6 +360,18 @@ mod tests {
     }
 
     #[test]
+    fn default_weights_are_the_sessions_for_i_and_paper_es_for_ii_and_iii() {
+        use super::super::ProblemKind as K;
+        let mut s = crate::session::Session::default_session();
+        s.run.objective_weights = [0.3, 0.7];
+        assert_eq!(K::SemiEllipse.default_weights(&s), Some([0.3, 0.7]));
+        assert_eq!(K::Bspline.default_weights(&s), Some(DEFAULT_WEIGHTS));
+        assert_eq!(K::Robust.default_weights(&s), Some([1.0, 0.0]));
+        assert_eq!(K::Elasticity.default_weights(&s), None);
+        assert_eq!(K::GrindFit.default_weights(&s), None);
+    }
+
+    #[test]
     fn the_legend_explains_only_the_abbreviations() {
         let l = constraint_legend(&["a1 <= a2", "g_geo", "g_iml", "g_drm"]);
         assert_eq!(l.len(), 3, "{l:?}");
