@@ -3,6 +3,7 @@
 //! watch...) -> actions -> redraw, only when something changed.
 
 mod fault;
+mod file_jobs;
 pub(crate) mod files;
 mod input;
 mod jobs;
@@ -72,6 +73,10 @@ pub enum Msg {
     OptimProgress(Box<IterationRecord>),
     /// The background optimisation finished or failed.
     OptimDone(Result<Box<Optimised>, String>),
+    /// A file read or export on its own thread finished: its action.
+    FileDone(Box<Action>),
+    /// A file read or export on its own thread failed unexpectedly (what it was doing).
+    FileFailed(String),
     /// A watched file changed.
     FileChanged(PathBuf),
     /// The input thread stopped (terminal gone).
@@ -158,6 +163,8 @@ struct Loop {
     recovery: recovery::Recovery,
     /// The signal that ended the workbench.
     signal: Option<i32>,
+    /// The file reads and exports under way.
+    files: file_jobs::FileJobs,
 }
 
 impl Loop {
@@ -179,23 +186,31 @@ impl Loop {
             Effect::RunFe(g, req) => self.fe_worker.submit(g, *req, jobs::slot(false)),
             Effect::RunFeReference(g, req) => self.fe_worker.submit(g, *req, jobs::slot(true)),
             Effect::ReadFeCase { session, base } => {
-                let fe_case = session.track.fe_case.clone();
-                let result = FePanel::of_session(&session, &base).map(Arc::new);
-                return Some(Action::FeCaseRead { fe_case, result });
+                return self.files.spawn("FE case", move || {
+                    let fe_case = session.track.fe_case.clone();
+                    let result = FePanel::of_session(&session, &base).map(Arc::new);
+                    Action::FeCaseRead { fe_case, result }
+                });
             }
             Effect::ReadGrindFrom { session, base } => {
-                return Some(crate::app::grind::read_action(&session, &base));
+                return self.files.spawn("grind source", move || {
+                    crate::app::grind::read_action(&session, &base)
+                });
             }
             Effect::ReadMeasuredCrossing { session, base } => {
-                return Some(crate::app::simulated::read_action(&session, &base));
+                return self.files.spawn("measured crossing", move || {
+                    crate::app::simulated::read_action(&session, &base)
+                });
             }
             Effect::ReadHistory(path) => {
-                let result = frogbench_models::fsutil::read::read_text(
-                    &path,
-                    frogbench_models::fsutil::read::DATA_FILE,
-                )
-                .map_err(|e| e.to_string());
-                return Some(Action::HistoryRead { path, result });
+                return self.files.spawn("history", move || {
+                    let result = frogbench_models::fsutil::read::read_text(
+                        &path,
+                        frogbench_models::fsutil::read::DATA_FILE,
+                    )
+                    .map_err(|e| e.to_string());
+                    Action::HistoryRead { path, result }
+                });
             }
             Effect::Save {
                 path,
@@ -213,7 +228,11 @@ impl Loop {
             Effect::Reload(p) => return Some(Action::Reloaded(files::load(&p))),
             Effect::FindRecovery => return self.find_recovery(),
             Effect::DeleteRecoveryFile(p) => self.recovery.delete_other(&p),
-            Effect::Export(req) => return Some(Action::Exported(files::export(*req))),
+            Effect::Export(req) => {
+                return self
+                    .files
+                    .spawn("export", move || Action::Exported(files::export(*req)));
+            }
             Effect::WriteRecovery(text) => {
                 if let Err(e) = self.recovery.write(self.app.path.as_deref(), &text) {
                     self.app
@@ -349,6 +368,7 @@ fn event_loop(
         lock,
         recovery: recovery::Recovery::new(&app_dir),
         signal: None,
+        files: file_jobs::FileJobs::new(tx.clone()),
     };
     let mut guard = TerminalGuard::enter(mouse)?;
     spawn_input(tx.clone());
@@ -447,6 +467,14 @@ fn event_loop(
                 lp.dispatch(Action::OptimisationFinished(result));
                 redraw = true;
             }
+            Msg::FileDone(a) => {
+                lp.dispatch(*a);
+                redraw = true;
+            }
+            Msg::FileFailed(why) => {
+                lp.app.say(Level::Error, why);
+                redraw = true;
+            }
             Msg::FileChanged(p) => {
                 lp.pending.insert(p, Instant::now());
             }
@@ -461,6 +489,8 @@ fn event_loop(
     if let Some(f) = &lp.optim_stop {
         f.store(true, Ordering::Relaxed);
     }
+    // An export under way finishes (its file set is switched whole or not at all).
+    lp.files.finish();
     drop(guard);
     Ok(lp.signal)
 }
