@@ -5,7 +5,7 @@
 use super::{Role, Theme};
 use crate::app::keys::{bindings_of, Mode, Scope};
 use crate::app::View;
-use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Modifier;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph};
@@ -123,12 +123,7 @@ pub fn draw(frame: &mut Frame, area: Rect, view: View, theme: &Theme) {
         .unwrap_or(0)
         .max(36);
     let w = ((col_w * cols) as u16 + 2).min(area.width);
-    let [v] = Layout::vertical([Constraint::Length((per as u16 + 2).min(area.height))])
-        .flex(Flex::Center)
-        .areas(area);
-    let [r] = Layout::horizontal([Constraint::Length(w)])
-        .flex(Flex::Center)
-        .areas(v);
+    let r = super::overlay::centered(area, w, per as u16 + 2);
     frame.render_widget(Clear, r);
     let block = Block::bordered()
         .title(format!("Keys: {} (? or Esc closes)", view_name(view)))

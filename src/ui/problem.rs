@@ -4,7 +4,7 @@
 use super::{Role, Theme};
 use crate::app::problem::panel;
 use crate::app::App;
-use ratatui::layout::{Constraint, Flex, Layout, Rect};
+use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph, Wrap};
 use ratatui::Frame;
@@ -57,13 +57,7 @@ pub fn draw(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     // Rows the wrapped lines take (an upper bound: word wrapping may take one more per line).
     let inner_w = usize::from(w.saturating_sub(2)).max(1);
     let rows: usize = lines.iter().map(|l| l.width() / inner_w + 1).sum();
-    let h = (rows as u16 + 2).min(area.height);
-    let [v] = Layout::vertical([Constraint::Length(h)])
-        .flex(Flex::Center)
-        .areas(area);
-    let [r] = Layout::horizontal([Constraint::Length(w)])
-        .flex(Flex::Center)
-        .areas(v);
+    let r = super::overlay::centered(area, w, rows as u16 + 2);
     frame.render_widget(Clear, r);
     let block = Block::bordered()
         .title("Problem: whose objective and constraints (P or Esc closes)")
