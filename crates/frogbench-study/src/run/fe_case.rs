@@ -3,6 +3,14 @@
 //! A [`FeCaseReader`] keeps the case it read and reads it again only when the case file or one
 //! of its data files changed (their bytes, [`InputKey`]); a run applies `track.fe_sleepers` to
 //! a copy of it, so an edit of a pad parses nothing.
+//!
+//! Whether a file changed is first asked of its metadata: a [`Stamp`] (size, modification and
+//! change times, device and inode) per file, taken before its bytes are keyed. While every
+//! stamp is the one kept the bytes are not read; a changed stamp reads them and compares their
+//! key, so a file touched with its content unchanged keeps the case and a changed one is read
+//! again. A stamp taken less than [`SETTLE`] after its file's modification is not trusted (a
+//! write in the same tick of the file system's clock would leave it unchanged): the bytes are
+//! keyed again until the file has settled.
 
 use super::key::{Fnv, InputKey};
 use crate::fsutil::resolve;
@@ -13,6 +21,11 @@ use crate::track::fe::{
 use std::hash::Hash;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
+use std::time::{Duration, SystemTime};
+
+/// How long after its modification a file's stamp is trusted to show its next change, s
+/// (far above the coarsest file-system clock tick, a few ms on Linux).
+pub const SETTLE: Duration = Duration::from_secs(1);
 
 /// Reads sessions' FE cases, keeping the last one read.
 #[derive(Debug, Default)]
@@ -20,6 +33,9 @@ pub struct FeCaseReader {
     last: Option<CaseRead>,
     /// Cases read from their files (not found as the last one).
     pub reads: usize,
+    /// Times the bytes of a case's files were read to key them (on a read, and on a check
+    /// whose stamps changed or had not settled).
+    pub key_reads: usize,
 }
 
 /// A case as read, with what it was read from.
@@ -31,8 +47,62 @@ struct CaseRead {
     tables: Vec<PathBuf>,
     /// The key of the case file's and the tables' bytes.
     key: InputKey,
+    /// The files' stamps when their bytes were last keyed, in the order of [`files`].
+    stamps: Vec<Option<Stamp>>,
+    /// Whether every stamp settled before it was taken ([`SETTLE`]).
+    settled: bool,
     /// The case without the session's edits.
     case: Arc<FeCase>,
+}
+
+/// What a file's metadata says of its content without reading it; equal stamps of a settled
+/// file, the same bytes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Stamp {
+    /// Size, bytes.
+    len: u64,
+    /// Modification time.
+    modified: Option<SystemTime>,
+    /// Device, inode and change time (s, ns) where the platform has them: a file replaced by
+    /// another, or written and its modification time set back, has another.
+    #[cfg(unix)]
+    place: (u64, u64, i64, i64),
+}
+
+impl Stamp {
+    /// The stamp of `path`, `None` when its metadata cannot be read.
+    fn of(path: &Path) -> Option<Stamp> {
+        let m = std::fs::metadata(path).ok()?;
+        #[cfg(unix)]
+        let place = {
+            use std::os::unix::fs::MetadataExt;
+            (m.dev(), m.ino(), m.ctime(), m.ctime_nsec())
+        };
+        Some(Stamp {
+            len: m.len(),
+            modified: m.modified().ok(),
+            #[cfg(unix)]
+            place,
+        })
+    }
+
+    /// Whether the file was last modified at least [`SETTLE`] before `now`.
+    fn settled(&self, now: SystemTime) -> bool {
+        self.modified
+            .and_then(|t| now.duration_since(t).ok())
+            .is_some_and(|d| d >= SETTLE)
+    }
+}
+
+/// The stamps of a case file and its tables ([`files`]) and whether all of them settled (a
+/// file without a stamp never does).
+fn stamps(file: &Path, tables: &[PathBuf]) -> (Vec<Option<Stamp>>, bool) {
+    let now = SystemTime::now();
+    let stamps: Vec<Option<Stamp>> = files(file, tables).map(Stamp::of).collect();
+    let settled = stamps
+        .iter()
+        .all(|s| s.as_ref().is_some_and(|s| s.settled(now)));
+    (stamps, settled)
 }
 
 impl FeCaseReader {
@@ -44,12 +114,8 @@ impl FeCaseReader {
         } else {
             resolve(base, &s.track.fe_case)
         };
-        if let Some(r) = self
-            .last
-            .as_ref()
-            .filter(|r| r.file == file && files_key(&r.file, &r.tables) == r.key)
-        {
-            return Ok(r.case.clone());
+        if let Some(case) = self.kept(&file) {
+            return Ok(case);
         }
         let (case, tables) = if file.as_os_str().is_empty() {
             (reference_case()?, Vec::new())
@@ -63,15 +129,38 @@ impl FeCaseReader {
             })?
         };
         self.reads += 1;
+        // The stamps before the bytes: a write between them changes the stamp.
+        let (stamps, settled) = stamps(&file, &tables);
+        if files(&file, &tables).next().is_some() {
+            self.key_reads += 1;
+        }
         let key = files_key(&file, &tables);
         let case = Arc::new(case);
         self.last = Some(CaseRead {
             file,
             tables,
             key,
+            stamps,
+            settled,
             case: case.clone(),
         });
         Ok(case)
+    }
+
+    /// The case kept when it was read from `file` and its files' content is unchanged: by
+    /// their stamps, or by their bytes' key when a stamp changed or had not settled.
+    fn kept(&mut self, file: &Path) -> Option<Arc<FeCase>> {
+        let r = self.last.as_mut().filter(|r| r.file == file)?;
+        let (now, settled) = stamps(&r.file, &r.tables);
+        if !(r.settled && now == r.stamps) {
+            self.key_reads += 1;
+            if files_key(&r.file, &r.tables) != r.key {
+                return None;
+            }
+            r.stamps = now;
+            r.settled = settled;
+        }
+        Some(r.case.clone())
     }
 
     /// The session's case with `track.fe_sleepers` applied (its own trajectory kept: no
@@ -83,13 +172,17 @@ impl FeCaseReader {
     }
 }
 
+/// The files of a case: its case file (none for the built-in case) and its tables.
+fn files<'a>(file: &'a Path, tables: &'a [PathBuf]) -> impl Iterator<Item = &'a Path> {
+    std::iter::once(file)
+        .filter(|f| !f.as_os_str().is_empty())
+        .chain(tables.iter().map(PathBuf::as_path))
+}
+
 /// The key of the bytes of a case file and its tables (the built-in case: of nothing).
 fn files_key(file: &Path, tables: &[PathBuf]) -> InputKey {
     let mut h = Fnv::new();
-    let files = std::iter::once(file)
-        .filter(|f| !f.as_os_str().is_empty())
-        .chain(tables.iter().map(PathBuf::as_path));
-    for f in files {
+    for f in files(file, tables) {
         f.hash(&mut h);
         // Through the input primitive: a device or FIFO is refused, never waited on.
         match crate::fsutil::read::read_bytes(f, crate::fsutil::read::DATA_FILE) {
@@ -150,6 +243,49 @@ mod tests {
         std::fs::write(&table, text).unwrap();
         reader.edited(&s, &dir).unwrap();
         assert_eq!(reader.reads, 2);
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    /// Sets the modification time of every file in `dir` to `t` (their bytes unchanged).
+    fn set_times(dir: &Path, t: SystemTime) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let f = std::fs::File::options()
+                .write(true)
+                .open(e.unwrap().path())
+                .unwrap();
+            f.set_modified(t).unwrap();
+        }
+    }
+
+    #[test]
+    fn an_unchanged_stamp_reads_no_bytes_and_a_touched_file_keeps_its_case() {
+        let dir = case_folder("stamp");
+        let mut s = Session::default_session();
+        s.track.fe_case = "fe_1in9_paper_b.toml".into();
+        let mut reader = FeCaseReader::default();
+        let first = reader.edited(&s, &dir).unwrap();
+        assert_eq!((reader.reads, reader.key_reads), (1, 1));
+        // Touched (settled an hour ago), their content unchanged: the stamps changed, the
+        // bytes are keyed once and the case is kept.
+        set_times(&dir, SystemTime::now() - Duration::from_secs(3600));
+        reader.edited(&s, &dir).unwrap();
+        assert_eq!((reader.reads, reader.key_reads), (1, 2));
+        // Then nothing changes: no byte is read, and the case is the one read.
+        for _ in 0..3 {
+            assert_eq!(reader.edited(&s, &dir).unwrap(), first);
+        }
+        assert_eq!(
+            (reader.reads, reader.key_reads),
+            (1, 2),
+            "an unchanged, settled stamp reads no bytes"
+        );
+        // The case file written again (its size changed) is read again.
+        let case = dir.join("fe_1in9_paper_b.toml");
+        let mut text = std::fs::read_to_string(&case).unwrap();
+        text.push('\n');
+        std::fs::write(&case, text).unwrap();
+        reader.edited(&s, &dir).unwrap();
+        assert_eq!((reader.reads, reader.key_reads), (2, 4));
         let _ = std::fs::remove_dir_all(&dir);
     }
 
