@@ -6,7 +6,7 @@
 //! keys it instead. Equal keys, equal values; the keys of the session's model inputs
 //! ([`super::resolved::input_key`]) add the bytes of the files they name.
 
-use crate::session::Session;
+use crate::session::{FeWheelInput, Session, TrackSettings};
 use serde::Serialize;
 use std::fmt::Debug;
 use std::hash::{Hash, Hasher};
@@ -72,26 +72,57 @@ pub fn session_key(s: &Session) -> InputKey {
 /// optimisation histories. (The files it names are not read: a file changed on disk re-runs
 /// by its own event.)
 pub fn design_run_key(s: &Session) -> InputKey {
-    let t = &s.track;
-    let track = crate::session::TrackSettings {
-        fe_case: String::new(),
-        fe_sleepers: Vec::new(),
-        ..t.clone()
-    };
+    // Every field named: a new track setting is keyed (or left out) by a decision here.
+    let TrackSettings {
+        file,
+        rail_pad_stiffness_mn_per_m,
+        rail_pad_damping_kns_per_m,
+        ballast_stiffness_mn_per_m,
+        ballast_damping_kns_per_m,
+        gauge_mm,
+        fe_case: _,
+        fe_sleepers: _,
+        fe_wheel_input,
+    } = &s.track;
     key_of(&ModelSections {
-        track: &track,
-        ..ModelSections::of(s)
+        crossing: &s.crossing,
+        profiles: &s.profiles,
+        vehicle: &s.vehicle,
+        run: &s.run,
+        track: &DesignTrack {
+            file,
+            rail_pad_stiffness_mn_per_m,
+            rail_pad_damping_kns_per_m,
+            ballast_stiffness_mn_per_m,
+            ballast_damping_kns_per_m,
+            gauge_mm,
+            fe_wheel_input,
+        },
     })
 }
 
-/// The model sections of a session (`[crossing]`, `[profiles]`, `[vehicle]`, `[track]`,
-/// `[run]`), serialised together for a key.
+/// The `[track]` settings a design run depends on (borrowed): all but the FE track model's
+/// case and sleeper edits.
 #[derive(Debug, Serialize)]
-pub(crate) struct ModelSections<'a> {
+struct DesignTrack<'a> {
+    file: &'a str,
+    rail_pad_stiffness_mn_per_m: &'a f64,
+    rail_pad_damping_kns_per_m: &'a f64,
+    ballast_stiffness_mn_per_m: &'a f64,
+    ballast_damping_kns_per_m: &'a f64,
+    gauge_mm: &'a f64,
+    fe_wheel_input: &'a FeWheelInput,
+}
+
+/// The model sections of a session (`[crossing]`, `[profiles]`, `[vehicle]`, `[track]`,
+/// `[run]`), serialised together for a key; `T` is the track section as keyed (the whole
+/// [`TrackSettings`], or a design run's part of it).
+#[derive(Debug, Serialize)]
+pub(crate) struct ModelSections<'a, T: Serialize = TrackSettings> {
     crossing: &'a crate::geometry::CrossingDesign,
     profiles: &'a crate::session::ProfileRefs,
     vehicle: &'a crate::session::VehicleSettings,
-    track: &'a crate::session::TrackSettings,
+    track: &'a T,
     run: &'a crate::session::RunSettings,
 }
 
@@ -137,6 +168,21 @@ mod tests {
         let mut pads = s.clone();
         pads.track.rail_pad_stiffness_mn_per_m *= 2.0;
         assert_ne!(design_run_key(&pads), design, "the moving track's pads are");
+
+        // Every other section, and the track's other settings, are followed too.
+        let edits: [fn(&mut Session); 6] = [
+            |s| s.track.file = "track.toml".into(),
+            |s| s.track.gauge_mm += 1.0,
+            |s| s.track.fe_wheel_input = crate::session::FeWheelInput::Design,
+            |s| s.vehicle.wheel_radius_mm += 1.0,
+            |s| s.profiles.wheel.path = Some("w.whl".into()),
+            |s| s.run.speed_kmh += 1.0,
+        ];
+        for (i, edit) in edits.iter().enumerate() {
+            let mut t = s.clone();
+            edit(&mut t);
+            assert_ne!(design_run_key(&t), design, "edit {i}");
+        }
     }
 
     #[test]
