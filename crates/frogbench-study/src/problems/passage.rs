@@ -11,7 +11,7 @@ use crate::geometry::CrossingDesign;
 use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
 use crate::run::inputs::{self, damage_settings, impact_zone, SimulatedCrossing};
-use crate::run::resolved::{resolve, resolve_sharing};
+use crate::run::resolved::{prepare_design, resolve_sharing};
 use crate::session::Session;
 use crate::sim::{Passage, Prepared, PreparedCrossing, SimError};
 use crate::vehicle::VehicleData;
@@ -282,15 +282,10 @@ pub struct SharedCrossing {
 
 impl SharedCrossing {
     /// The crossing of session `s` (files relative to `base`) with its design replaced by
-    /// `design`, tabulated with `s`'s numerics.
+    /// `design`, tabulated with `s`'s numerics ([`prepare_design`]).
     pub fn new(s: &Session, base: &Path, design: &CrossingDesign) -> Result<Self, SimError> {
-        let mut s = s.clone();
-        s.crossing = design.clone();
-        let r = resolve(&s, base)?;
-        Ok(Self {
-            tables: r.prepare_crossing()?,
-            crossing: r.crossing,
-        })
+        let (crossing, tables) = prepare_design(s, base, design)?;
+        Ok(Self { crossing, tables })
     }
 }
 

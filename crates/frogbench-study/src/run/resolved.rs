@@ -11,10 +11,11 @@ use super::inputs::{
 };
 use crate::damage::DamageSettings;
 use crate::fsutil::resolve as in_folder;
+use crate::geometry::CrossingDesign;
 use crate::profile::Profile;
 use crate::session::{ProfileRef, Session};
 use crate::sim::alignment::Alignment;
-use crate::sim::{PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
+use crate::sim::{Numerics, PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::hash::Hash;
@@ -98,8 +99,7 @@ impl Resolved {
     /// The crossing this input simulates, tabulated once for every passage over it
     /// ([`Self::prepare_on`]).
     pub fn prepare_crossing(&self) -> Result<PreparedCrossing, SimError> {
-        let geometry = self.crossing.geometry().map_err(SimError::Input)?;
-        Ok(PreparedCrossing::new(geometry, &self.passage.numerics))
+        tabulate(&self.crossing, &self.passage.numerics)
     }
 
     /// As [`Self::prepare_with`] on `crossing` (from [`Self::prepare_crossing`] of an input
@@ -130,6 +130,41 @@ impl Resolved {
             alignment: self.alignment.clone(),
         })
     }
+}
+
+/// The crossing tabulated once for every passage over it with `numerics`.
+fn tabulate(
+    crossing: &SimulatedCrossing,
+    numerics: &Numerics,
+) -> Result<PreparedCrossing, SimError> {
+    let geometry = crossing.geometry().map_err(SimError::Input)?;
+    Ok(PreparedCrossing::new(geometry, numerics))
+}
+
+/// The crossing session `s` simulates with `design` as its `[crossing]`, and its tables for
+/// every passage over it with `s`'s numerics ([`Resolved::prepare_on`] of an input resolved by
+/// [`resolve_sharing`]), as [`Resolved::prepare_crossing`] of `s` with its design replaced
+/// gives them: `design`'s parametric crossing (no file read), or the measured crossing `s`
+/// names. A measured crossing takes of the design only its rail inclination (that of a
+/// library rail it is placed by): one read for another inclination than `s`'s is refused (an
+/// input error; each passage then prepares its own).
+pub fn prepare_design(
+    s: &Session,
+    base: &Path,
+    design: &CrossingDesign,
+) -> Result<(SimulatedCrossing, PreparedCrossing), SimError> {
+    let crossing = if !simulates_measured(s) {
+        SimulatedCrossing::parametric(design)
+    } else if design.inclination_one_in == s.crossing.inclination_one_in {
+        simulated_crossing(s, base).map_err(sim_input)?
+    } else {
+        return Err(SimError::Input(format!(
+            "the measured crossing is placed by a rail of inclination 1:{}, not 1:{}",
+            s.crossing.inclination_one_in, design.inclination_one_in
+        )));
+    };
+    let tables = tabulate(&crossing, &s.run.numerics)?;
+    Ok((crossing, tables))
 }
 
 /// Hashes the content of the file `path` (relative to `base`), or that it cannot be read.
@@ -387,6 +422,48 @@ mod tests {
         assert_eq!(
             a.series.channels[0].normal_force,
             b.series.channels[0].normal_force
+        );
+    }
+
+    #[test]
+    fn a_designs_crossing_is_prepared_from_the_design_and_a_measured_one_at_its_inclination() {
+        let s = Session::default_session();
+        let mut design = s.crossing.clone();
+        design.flangeway_mm += 1.0;
+        let (c, tables) = prepare_design(&s, top(), &design).unwrap();
+        let SimulatedCrossing::Parametric { design: d, .. } = &c else {
+            panic!("the default session simulates its parametric design");
+        };
+        assert_eq!(**d, design);
+        // The passage on it is the one of the session with the design in its [crossing].
+        let mut t = s.clone();
+        t.crossing = design;
+        t.run.x_start_m = -0.5;
+        t.run.x_end_m = 1.0;
+        let r = resolve_sharing(&t, top(), &c).unwrap();
+        let a = r
+            .prepare_on(&tables, &r.wheel, &r.vehicle_data)
+            .unwrap()
+            .run()
+            .unwrap();
+        let b = resolve(&t, top())
+            .unwrap()
+            .prepare()
+            .unwrap()
+            .run()
+            .unwrap();
+        assert_eq!(a.series.wheel_z, b.series.wheel_z);
+
+        let path = Path::new(crate::REPO_ROOT).join("sessions/uk_crossing.toml");
+        let m = Session::load(&path).unwrap().session;
+        let mut other = m.crossing.clone();
+        other.inclination_one_in += 20.0;
+        let Err(e) = prepare_design(&m, path.parent().unwrap(), &other) else {
+            panic!("a measured crossing was shared at another inclination");
+        };
+        assert!(
+            matches!(&e, SimError::Input(w) if w.contains("inclination")),
+            "{e}"
         );
     }
 
