@@ -3,7 +3,7 @@
 //! so that an optimiser or the workbench computes each reference once.
 
 use super::inputs::simulates_measured;
-use super::resolved::{input_key, InputKey, Resolver};
+use super::resolved::{input_key, InputKey, PassageCut, Resolver};
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Filtered, Indices};
 use crate::geometry::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
@@ -94,47 +94,59 @@ pub struct Assessment {
 }
 
 /// Reference indices computed so far, keyed by the reference's resolved input
-/// ([`InputKey`]), and the resolver of the designs assessed (so that a measured crossing is
+/// ([`InputKey`]) and the cut of its passage ([`PassageCut`]), and the resolver of the designs assessed (so that a measured crossing is
 /// read once across edits of other settings).
 #[derive(Debug, Default)]
 pub struct ReferenceCache {
-    entries: Vec<(InputKey, Indices)>,
+    entries: Vec<(InputKey, Option<PassageCut>, Indices)>,
     /// Reference passages simulated (not found in the cache).
     pub runs: usize,
     resolver: Resolver,
 }
 
 impl ReferenceCache {
-    /// The reference indices of `s` (running the reference when not cached); `own` are the
-    /// session's own indices, used when the design is its own reference.
+    /// The reference indices of `s` (running the reference when not cached), its passage cut
+    /// by `cut`; `own` are the session's own indices, used when the design is its own
+    /// reference.
     pub fn reference(
         &mut self,
         s: &Session,
         base: &Path,
+        cut: Option<PassageCut>,
         own: &Indices,
     ) -> Result<Indices, SimError> {
         let Some(r) = reference_session(s)? else {
             return Ok(own.clone());
         };
         let key = input_key(&r, base);
-        if let Some((_, i)) = self.entries.iter().find(|(k, _)| *k == key) {
+        if let Some((.., i)) = self.entries.iter().find(|(k, c, _)| *k == key && *c == cut) {
             return Ok(i.clone());
         }
         let resolved = super::resolved::resolve_keyed(&r, base, key)?;
-        let p = resolved.prepare()?.run()?;
+        let p = resolved.prepare_cut(cut)?.run()?;
         let (i, _) = evaluate(&p, &resolved.damage);
         self.runs += 1;
-        self.entries.push((key, i.clone()));
+        self.entries.push((key, cut, i.clone()));
         Ok(i)
     }
 
     /// Simulates and assesses the session's design.
     pub fn assess(&mut self, s: &Session, base: &Path) -> Result<Assessment, SimError> {
+        self.assess_cut(s, base, None)
+    }
+
+    /// As [`Self::assess`] with the passages (the design's and its reference's) cut by `cut`.
+    pub fn assess_cut(
+        &mut self,
+        s: &Session,
+        base: &Path,
+        cut: Option<PassageCut>,
+    ) -> Result<Assessment, SimError> {
         let input = self.resolver.resolve(s, base)?;
-        let prepared = input.prepare()?;
+        let prepared = input.prepare_cut(cut)?;
         let passage = prepared.run()?;
         let (indices, filtered) = evaluate(&passage, &input.damage);
-        let reference = self.reference(s, base, &indices)?;
+        let reference = self.reference(s, base, cut, &indices)?;
         let objectives = objectives(
             &indices,
             &reference,

@@ -11,15 +11,16 @@
 //! W and F summed over the crossing-side bodies, inside the crossing zone).
 //!
 //! Fast configuration ([`MovingTrack::fast`]): the passage is shortened to start 3 m before
-//! the crossing zone (`run.numerics.fine_zone_m`) and to end 1.5 m after it; the static
+//! the crossing zone (`run.numerics.fine_zone_m`) and to end 1.5 m after it ([`FAST`], a
+//! [`PassageCut`] of the resolved input's passage, the session untouched); the static
 //! equilibrium the run starts from is computed at its first position, so this changes only
 //! the run-in length. The session's own range is used when it is shorter.
 
 use super::assess::{Assessment, ReferenceCache};
+use super::resolved::PassageCut;
 use super::{BodySeries, Impact, RunError, RunModel, RunRequest, RunResult};
 use crate::damage::CONTACT_FRACTION;
 use crate::geometry::BodyKind;
-use crate::session::Session;
 use crate::sim::series::Channel;
 use crate::sim::SimError;
 use std::sync::Mutex;
@@ -28,6 +29,11 @@ use std::sync::Mutex;
 pub const FAST_RUN_IN: f64 = 3.0;
 /// Run-out after the crossing zone in the fast configuration, m.
 pub const FAST_RUN_OUT: f64 = 1.5;
+/// The cut of the fast configuration's passages.
+pub const FAST: PassageCut = PassageCut {
+    run_in: FAST_RUN_IN,
+    run_out: FAST_RUN_OUT,
+};
 
 /// The moving-track passage as a [`RunModel`] (see the module docs).
 #[derive(Debug, Default)]
@@ -46,15 +52,10 @@ impl MovingTrack {
         }
     }
 
-    /// The session as this model runs it (the passage shortened in the fast configuration).
-    pub fn configured(&self, s: &Session) -> Session {
-        let mut s = s.clone();
-        if self.fast {
-            let z = s.run.numerics.fine_zone_m;
-            s.run.x_start_m = s.run.x_start_m.max(z[0] - FAST_RUN_IN);
-            s.run.x_end_m = s.run.x_end_m.min(z[1] + FAST_RUN_OUT);
-        }
-        s
+    /// The cut of this model's passages: [`FAST`] in the fast configuration, else none (the
+    /// session's range).
+    pub fn cut(&self) -> Option<PassageCut> {
+        self.fast.then_some(FAST)
     }
 
     /// Reference passages run so far (not found in the cache).
@@ -145,7 +146,6 @@ impl RunModel for MovingTrack {
     }
 
     fn run(&self, req: &RunRequest) -> Result<RunResult, RunError> {
-        let s = self.configured(&req.session);
         // A run that panicked while holding the cache may have left it half-updated: start
         // the next one from an empty cache instead of failing every run after it.
         let mut cache = self.cache.lock().unwrap_or_else(|poisoned| {
@@ -154,7 +154,9 @@ impl RunModel for MovingTrack {
             c
         });
         self.cache.clear_poison();
-        let a = cache.assess(&s, &req.base).map_err(run_error)?;
+        let a = cache
+            .assess_cut(&req.session, &req.base, self.cut())
+            .map_err(run_error)?;
         Ok(result_of(&a, req, self.label()))
     }
 }
@@ -163,6 +165,7 @@ impl RunModel for MovingTrack {
 mod tests {
     use super::*;
     use crate::run::XGrid;
+    use crate::session::Session;
 
     fn request(s: Session) -> RunRequest {
         RunRequest {
@@ -203,14 +206,34 @@ mod tests {
     #[test]
     fn fast_shortens_only_the_run_in_and_run_out() {
         let s = Session::default_session();
-        let f = MovingTrack::new(true).configured(&s);
-        assert_eq!((f.run.x_start_m, f.run.x_end_m), (-4.0, 3.0));
-        assert_eq!(MovingTrack::new(false).configured(&s), s);
+        let cut = |s: &Session| {
+            let mut p = crate::run::resolved::passage_settings(s);
+            FAST.apply(&mut p);
+            (p.x_start, p.x_end)
+        };
+        assert_eq!(cut(&s), (-4.0, 3.0));
+        assert_eq!(MovingTrack::new(true).cut(), Some(FAST));
+        assert_eq!(MovingTrack::new(false).cut(), None);
         let mut short = s.clone();
         short.run.x_start_m = -2.0;
+        assert_eq!(cut(&short).0, -2.0);
+    }
+
+    #[test]
+    fn the_fast_run_is_the_full_run_of_the_session_over_the_cut_range() {
+        // The cut is a setting of the run: the same passage, to the bit, as a session whose
+        // own range is the cut one (reference included).
+        let s = Session::default_session();
+        let fast = MovingTrack::new(true).run(&request(s.clone())).unwrap();
+        let mut short = s;
+        (short.run.x_start_m, short.run.x_end_m) = (-4.0, 3.0);
+        let full = MovingTrack::new(false).run(&request(short)).unwrap();
+        assert_eq!(fast.x, full.x);
+        assert_eq!(fast.wheel_z, full.wheel_z);
+        assert_eq!(fast.max_force.to_bits(), full.max_force.to_bits());
         assert_eq!(
-            MovingTrack::new(true).configured(&short).run.x_start_m,
-            -2.0
+            fast.objective.map(f64::to_bits),
+            full.objective.map(f64::to_bits)
         );
     }
 

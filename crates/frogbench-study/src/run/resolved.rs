@@ -51,6 +51,28 @@ pub fn passage_settings(s: &Session) -> PassageSettings {
     }
 }
 
+/// A passage cut short around the crossing zone (`run.numerics.fine_zone_m`): a setting of the
+/// run, not of the session. It starts at most `run_in` before the zone and ends at most
+/// `run_out` after it (the session's own range kept where shorter); the static equilibrium a
+/// passage starts from is computed at its first position, so a cut changes only the run-in
+/// and run-out lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PassageCut {
+    /// Longest run-in before the crossing zone, m.
+    pub run_in: f64,
+    /// Longest run-out after the crossing zone, m.
+    pub run_out: f64,
+}
+
+impl PassageCut {
+    /// Cuts the range of `settings` (`x_start`, `x_end`, m from TP).
+    pub fn apply(&self, settings: &mut PassageSettings) {
+        let z = settings.numerics.fine_zone_m;
+        settings.x_start = settings.x_start.max(z[0] - self.run_in);
+        settings.x_end = settings.x_end.min(z[1] + self.run_out);
+    }
+}
+
 /// Everything a passage of a session needs, read and converted (module docs).
 #[derive(Debug, Clone)]
 pub struct Resolved {
@@ -83,7 +105,16 @@ pub struct Resolved {
 impl Resolved {
     /// The prepared passage (nothing is read).
     pub fn prepare(&self) -> Result<Prepared, SimError> {
-        self.prepare_with(&self.wheel, &self.vehicle_data)
+        self.prepare_cut(None)
+    }
+
+    /// As [`Self::prepare`] with the passage cut by `cut` (`None`: the session's range).
+    pub fn prepare_cut(&self, cut: Option<PassageCut>) -> Result<Prepared, SimError> {
+        let mut inputs = self.passage_inputs(&self.wheel, &self.vehicle_data)?;
+        if let Some(c) = cut {
+            c.apply(&mut inputs.settings);
+        }
+        Prepared::new(inputs)
     }
 
     /// As [`Self::prepare`] with another wheel profile and vehicle data (the wheel-profile
