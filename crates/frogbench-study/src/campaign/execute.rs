@@ -13,7 +13,7 @@ use super::runs::Run;
 use super::CampaignError;
 use crate::damage::Indices;
 use crate::optim::{evaluate_checked, Evaluation};
-use crate::problems::passage::{run_passage, run_passage_on, CaseResult, SharedCrossing};
+use crate::problems::passage::{run_passage, CaseResult, SharedCrossing};
 use crate::problems::{build, ModelProblem, ProblemError};
 use rayon::prelude::*;
 use std::collections::HashMap;
@@ -287,9 +287,8 @@ impl<'a> Executor<'a> {
         session.run.friction = c.friction[f];
         session.vehicle.model = c.vehicles[v].model;
         let (base, wheel, vehicle) = (&c.session_dir, &c.wheels[w].profile, &c.vehicles[v].data);
-        let result = catch_unwind(AssertUnwindSafe(|| match shared {
-            Some(sh) => run_passage_on(sh, &session, base, wheel, vehicle, reference, weights),
-            None => run_passage(&session, base, wheel, vehicle, reference, weights),
+        let result = catch_unwind(AssertUnwindSafe(|| {
+            run_passage(shared, &session, base, wheel, vehicle, reference, weights)
         }));
         match result {
             Err(p) => Err((Outcome::Error, format!("panic: {}", panic_text(p)))),

@@ -549,7 +549,7 @@ fn runs_grouped_by_design_give_the_rows_of_runs_prepared_one_by_one() {
 
 #[test]
 fn a_passage_on_another_designs_crossing_is_prepared_afresh() {
-    use crate::problems::passage::{run_passage, run_passage_on, SharedCrossing, WheelCase};
+    use crate::problems::passage::{run_passage, SharedCrossing, WheelCase};
     let d = dir("afresh");
     short_session(&d);
     let s = crate::session::Session::load(&d.join("short.toml"))
@@ -561,8 +561,8 @@ fn a_passage_on_another_designs_crossing_is_prepared_afresh() {
     other.flangeway_mm += 1.0;
     let shared = SharedCrossing::new(&s, &d, &other).unwrap();
     let w = s.run.objective_weights;
-    let (a, pa) = run_passage_on(&shared, &s, &d, &wheel, &vehicle, None, w).unwrap();
-    let (b, pb) = run_passage(&s, &d, &wheel, &vehicle, None, w).unwrap();
+    let (a, pa) = run_passage(Some(&shared), &s, &d, &wheel, &vehicle, None, w).unwrap();
+    let (b, pb) = run_passage(None, &s, &d, &wheel, &vehicle, None, w).unwrap();
     assert_eq!(pa.series.x, pb.series.x);
     assert_eq!(
         pa.series.channels[0].normal_force,
@@ -574,14 +574,14 @@ fn a_passage_on_another_designs_crossing_is_prepared_afresh() {
     );
     // On its own design's crossing the passage is the same too, and differs from the other's.
     let own = SharedCrossing::new(&s, &d, &s.crossing).unwrap();
-    let (c, _) = run_passage_on(&own, &s, &d, &wheel, &vehicle, None, w).unwrap();
+    let (c, _) = run_passage(Some(&own), &s, &d, &wheel, &vehicle, None, w).unwrap();
     assert_eq!(
         c.indices.ks_pressure.to_bits(),
         b.indices.ks_pressure.to_bits()
     );
     let mut t = s.clone();
     t.crossing = other;
-    let (e, _) = run_passage_on(&shared, &t, &d, &wheel, &vehicle, None, w).unwrap();
+    let (e, _) = run_passage(Some(&shared), &t, &d, &wheel, &vehicle, None, w).unwrap();
     assert_ne!(
         e.indices.ks_pressure.to_bits(),
         b.indices.ks_pressure.to_bits()

@@ -13,10 +13,10 @@
 //! As a [`ScenarioProblem`], a scenario may restrict the passages: `wheel = "S1002"|"HIT"`
 //! and/or `alignment = "ideal"|"irr_1"|"irr_2"` (the objective is then taken on that alignment).
 
-use super::nose::{geometric, NoseDesign, NoseFamily};
+use super::nose::{geometric, NoseDesign, NoseFamily, NoseProblem};
 use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
 use super::report::Detailed;
-use super::{ModelProblem, ProblemError};
+use super::ProblemError;
 use crate::optim::{DesignVariable, Evaluation, Problem, Scenario, ScenarioProblem};
 use crate::session::Session;
 use std::path::Path;
@@ -161,24 +161,12 @@ impl Problem for BsplineProblem {
     }
 }
 
-impl ModelProblem for BsplineProblem {
-    fn reference_point(&self) -> Vec<f64> {
-        self.nose.reference_point()
+impl NoseProblem for BsplineProblem {
+    fn nose(&self) -> &NoseDesign {
+        &self.nose
     }
 
-    fn session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.session_point(session)
-    }
-
-    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.exact_session_point(session)
-    }
-
-    fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
-        self.nose.apply(session, x)
-    }
-
-    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+    fn detailed(&self, x: &[f64]) -> Detailed {
         let mut details = Vec::new();
         let evaluation = self.judge(x, &Scenario::default(), &mut |k, r| {
             details.push(self.cases.detail(k, r));

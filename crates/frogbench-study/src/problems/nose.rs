@@ -2,9 +2,10 @@
 //! design variables (SI: lengths in m) with the side limits of the papers, the crossing
 //! design at a point, and the geometric constraints.
 
-use super::ProblemError;
+use super::report::Detailed;
+use super::{ModelProblem, ProblemError};
 use crate::geometry::{check, reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
-use crate::optim::DesignVariable;
+use crate::optim::{DesignVariable, Problem};
 use crate::run::inputs::simulates_measured;
 use crate::session::Session;
 
@@ -202,6 +203,38 @@ impl NoseDesign {
         s.profiles.measured_crossing.clear();
         s.results = toml::Table::new();
         Ok(s)
+    }
+}
+
+/// A problem whose design variables are a nose's ([`NoseDesign`]: problems I-III): its
+/// reference point, the session's point and a point written back into a session are the
+/// nose's. Every such problem is a [`ModelProblem`].
+pub trait NoseProblem: Problem + Send {
+    /// The nose the variables describe.
+    fn nose(&self) -> &NoseDesign;
+    /// The evaluation of `x` with the values behind it ([`ModelProblem::evaluate_detailed`]).
+    fn detailed(&self, x: &[f64]) -> Detailed;
+}
+
+impl<P: NoseProblem> ModelProblem for P {
+    fn reference_point(&self) -> Vec<f64> {
+        self.nose().reference_point()
+    }
+
+    fn session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose().session_point(session)
+    }
+
+    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
+        self.nose().exact_session_point(session)
+    }
+
+    fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
+        self.nose().apply(session, x)
+    }
+
+    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+        self.detailed(x)
     }
 }
 

@@ -13,7 +13,7 @@ use crate::profile::{Profile, ProfileKind};
 use crate::run::inputs::{self, damage_settings, impact_zone, SimulatedCrossing};
 use crate::run::resolved::{prepare_design, resolve_sharing};
 use crate::session::Session;
-use crate::sim::{Passage, Prepared, PreparedCrossing, SimError};
+use crate::sim::{Passage, PreparedCrossing, SimError};
 use crate::vehicle::VehicleData;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -232,34 +232,28 @@ impl CaseSet {
         s.crossing = design.clone();
         s.run.alignment = c.alignment.clone();
         let wheel = &self.wheels[c.wheel].profile;
-        match shared {
-            Some(sh) => run_passage_on(
-                sh,
-                &s,
-                &self.base,
-                wheel,
-                &self.vehicle,
-                reference,
-                self.weights,
-            ),
-            None => run_passage(
-                &s,
-                &self.base,
-                wheel,
-                &self.vehicle,
-                reference,
-                self.weights,
-            ),
-        }
+        run_passage(
+            shared,
+            &s,
+            &self.base,
+            wheel,
+            &self.vehicle,
+            reference,
+            self.weights,
+        )
         .map(|(r, _)| r)
     }
 }
 
 /// One moving-track passage of session `s` (files relative to `base`) with the wheel profile
-/// `wheel` and the vehicle data `vehicle` given, its damage indices and its objectives with
-/// weights `[w1, w2]` against `reference` (against itself if `None`); the passage itself is
-/// returned too (its time series). The one passage of a case set and of a campaign run.
+/// `wheel` and the vehicle data `vehicle` given, on `shared` when given (the crossing prepared
+/// before for a session simulating the same design: the same passage without building and
+/// tabulating the crossing again; another design is prepared afresh); its damage indices and
+/// its objectives with weights `[w1, w2]` against `reference` (against itself if `None`); the
+/// passage itself is returned too (its time series). The one passage of a case set and of a
+/// campaign run.
 pub fn run_passage(
+    shared: Option<&SharedCrossing>,
     s: &Session,
     base: &Path,
     wheel: &Profile,
@@ -267,53 +261,12 @@ pub fn run_passage(
     reference: Option<&Indices>,
     weights: [f64; 2],
 ) -> Result<(CaseResult, Passage), SimError> {
-    let prepared = inputs::prepare_with(s, base, wheel, vehicle)?;
-    assess(s, &prepared, reference, weights)
-}
-
-/// What the passages over one parametric design share, prepared once: the design's crossing
-/// (its geometry) and its rail bodies tabulated along the track. A passage run on it
-/// ([`run_passage_on`]) is the passage [`run_passage`] prepares from scratch, bit for bit.
-#[derive(Clone)]
-pub struct SharedCrossing {
-    crossing: SimulatedCrossing,
-    tables: PreparedCrossing,
-}
-
-impl SharedCrossing {
-    /// The crossing of session `s` (files relative to `base`) with its design replaced by
-    /// `design`, tabulated with `s`'s numerics ([`prepare_design`]).
-    pub fn new(s: &Session, base: &Path, design: &CrossingDesign) -> Result<Self, SimError> {
-        let (crossing, tables) = prepare_design(s, base, design)?;
-        Ok(Self { crossing, tables })
-    }
-}
-
-/// As [`run_passage`] on the crossing `shared` prepared before (for a session simulating the
-/// same design; another design is prepared afresh): the same result without building and
-/// tabulating the crossing again.
-pub fn run_passage_on(
-    shared: &SharedCrossing,
-    s: &Session,
-    base: &Path,
-    wheel: &Profile,
-    vehicle: &VehicleData,
-    reference: Option<&Indices>,
-    weights: [f64; 2],
-) -> Result<(CaseResult, Passage), SimError> {
-    let r = resolve_sharing(s, base, &shared.crossing)?;
-    let prepared = r.prepare_on(&shared.tables, wheel, vehicle)?;
-    assess(s, &prepared, reference, weights)
-}
-
-/// Runs `prepared` and assesses it: the damage indices of session `s`'s settings and the
-/// objectives with weights `[w1, w2]` against `reference` (against itself if `None`).
-fn assess(
-    s: &Session,
-    prepared: &Prepared,
-    reference: Option<&Indices>,
-    weights: [f64; 2],
-) -> Result<(CaseResult, Passage), SimError> {
+    let prepared = match shared {
+        Some(sh) => {
+            resolve_sharing(s, base, &sh.crossing)?.prepare_on(&sh.tables, wheel, vehicle)?
+        }
+        None => inputs::prepare_with(s, base, wheel, vehicle)?,
+    };
     let passage = prepared.run()?;
     let (indices, _) = evaluate(&passage, &damage_settings(s));
     let objectives = objectives(
@@ -330,6 +283,24 @@ fn assess(
         },
         passage,
     ))
+}
+
+/// What the passages over one parametric design share, prepared once: the design's crossing
+/// (its geometry) and its rail bodies tabulated along the track. A passage run on it
+/// ([`run_passage`]) is the passage it prepares from scratch, bit for bit.
+#[derive(Clone)]
+pub struct SharedCrossing {
+    crossing: SimulatedCrossing,
+    tables: PreparedCrossing,
+}
+
+impl SharedCrossing {
+    /// The crossing of session `s` (files relative to `base`) with its design replaced by
+    /// `design`, tabulated with `s`'s numerics ([`prepare_design`]).
+    pub fn new(s: &Session, base: &Path, design: &CrossingDesign) -> Result<Self, SimError> {
+        let (crossing, tables) = prepare_design(s, base, design)?;
+        Ok(Self { crossing, tables })
+    }
 }
 
 /// The value of the dynamic constraint `name` of `Objectives` (see `damage::objective`).

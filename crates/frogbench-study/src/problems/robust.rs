@@ -12,9 +12,9 @@
 //! tolerance of the nose height), full factorial, h slowest.
 
 use super::bspline::BsplineProblem;
-use super::nose::NoseDesign;
+use super::nose::{NoseDesign, NoseProblem};
 use super::report::{Detail, Detailed, IndexValue};
-use super::{ModelProblem, ProblemError};
+use super::ProblemError;
 use crate::optim::{
     DesignVariable, Evaluation, Problem, RobustEvaluation, RobustProblem, RobustSettings,
     VarianceFactor, VarianceSet,
@@ -102,26 +102,14 @@ impl Problem for RobustBspline {
     }
 }
 
-impl ModelProblem for RobustBspline {
-    fn reference_point(&self) -> Vec<f64> {
-        self.nose.reference_point()
-    }
-
-    fn session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.session_point(session)
-    }
-
-    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.exact_session_point(session)
-    }
-
-    fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
-        self.nose.apply(session, x)
+impl NoseProblem for RobustBspline {
+    fn nose(&self) -> &NoseDesign {
+        &self.nose
     }
 
     /// Every variance's objective and constraints (each over both wheels and the three
     /// alignments), then the statistics the robust objective is made of.
-    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+    fn detailed(&self, x: &[f64]) -> Detailed {
         let r = self.evaluate_detail(x);
         let vars = self.inner.variables();
         let names = self.inner.constraint_names();

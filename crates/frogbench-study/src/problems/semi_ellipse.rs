@@ -7,10 +7,10 @@
 //! alignment (Paper C ran irr_1 in its optimisation, Paper E 5.2 notes; the default session
 //! runs "ideal").
 
-use super::nose::{geometric, NoseDesign, NoseFamily};
+use super::nose::{geometric, NoseDesign, NoseFamily, NoseProblem};
 use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
 use super::report::Detailed;
-use super::{ModelProblem, ProblemError};
+use super::ProblemError;
 use crate::optim::{BiEvaluation, BiObjectiveProblem, DesignVariable, Evaluation, Problem};
 use crate::session::Session;
 use std::path::Path;
@@ -151,24 +151,12 @@ impl SemiEllipseProblem {
     }
 }
 
-impl ModelProblem for SemiEllipseProblem {
-    fn reference_point(&self) -> Vec<f64> {
-        self.nose.reference_point()
+impl NoseProblem for SemiEllipseProblem {
+    fn nose(&self) -> &NoseDesign {
+        &self.nose
     }
 
-    fn session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.session_point(session)
-    }
-
-    fn exact_session_point(&self, session: &Session) -> Option<Vec<f64>> {
-        self.nose.exact_session_point(session)
-    }
-
-    fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError> {
-        self.nose.apply(session, x)
-    }
-
-    fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
+    fn detailed(&self, x: &[f64]) -> Detailed {
         let mut details = Vec::new();
         let e = self.judge(x, &mut |r| details.push(self.cases.detail(0, r)));
         Detailed {
