@@ -46,38 +46,59 @@ pub(crate) fn agm_ks(kp: f64, k2: f64) -> (f64, f64) {
 /// [`agm_ks`] of `L` independent arguments at once (independent dependency chains), each
 /// lane frozen once it has converged. The sum behind `S / k^2` is kept as `k^2 S / k^2 =
 /// k^2/2 + sum 2^(n-1) c_n^2` and divided by `k^2` once at the end (one division fewer per
-/// step): the results equal [`agm_ks`]'s to round-off.
+/// step): the results equal [`agm_ks`]'s to round-off. Every lane does every step and a
+/// converged lane keeps its state by a bit mask ([`select`]), so that the step has no
+/// branch per lane and the compiler can pair the lanes in vector registers; a lane's
+/// result is the same whatever its neighbours.
 pub(crate) fn agm_ks_lanes<const L: usize>(kp: [f64; L], k2: [f64; L]) -> ([f64; L], [f64; L]) {
     let mut a = [1.0_f64; L];
     let mut b = kp;
     let mut sum = k2.map(|k| 0.5 * k);
     let mut c2 = k2;
     let mut weight = [1.0; L];
-    let mut active = k2.map(|k| k > 0.0);
+    // All ones while the lane iterates.
+    let mut active = k2.map(|k| mask(k > 0.0));
     for _ in 0..64 {
-        if !active.iter().any(|&x| x) {
+        if active.iter().fold(0, |m, &x| m | x) == 0 {
             break;
         }
         for l in 0..L {
             let a1 = 0.5 * (a[l] + b[l]);
             let cn = c2[l] / (4.0 * a1);
             let b1 = (a[l] * b[l]).sqrt();
-            let term = weight[l] * (cn * cn);
+            let c2n = cn * cn;
+            let term = weight[l] * c2n;
             let s1 = sum[l] + term;
-            if active[l] {
-                (a[l], b[l], c2[l], sum[l]) = (a1, b1, cn * cn, s1);
-                weight[l] *= 2.0;
-                // Converged when term <= 1e-17 s1 (a NaN keeps iterating, as agm_ks).
-                active[l] = !matches!(
-                    term.partial_cmp(&(1e-17 * s1)),
-                    Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
-                );
-            }
+            let m = active[l];
+            a[l] = select(m, a1, a[l]);
+            b[l] = select(m, b1, b[l]);
+            c2[l] = select(m, c2n, c2[l]);
+            sum[l] = select(m, s1, sum[l]);
+            // Unused once the lane has converged.
+            weight[l] += weight[l];
+            // Converged when term <= 1e-17 s1 (a NaN keeps iterating, as agm_ks).
+            active[l] = m & !mask(term <= 1e-17 * s1);
         }
     }
     let k = std::array::from_fn(|l| std::f64::consts::PI / (a[l] + b[l]));
     let s_rel = std::array::from_fn(|l| if k2[l] > 0.0 { sum[l] / k2[l] } else { 0.5 });
     (k, s_rel)
+}
+
+/// All ones if `c`, else zero: a lane mask for [`select`].
+#[inline(always)]
+fn mask(c: bool) -> u64 {
+    if c {
+        u64::MAX
+    } else {
+        0
+    }
+}
+
+/// `x` where `m` is all ones, `y` where it is zero (bit for bit).
+#[inline(always)]
+fn select(m: u64, x: f64, y: f64) -> f64 {
+    f64::from_bits((x.to_bits() & m) | (y.to_bits() & !m))
 }
 
 fn check_unit(value: f64) -> Result<(), ContactError> {
@@ -131,6 +152,27 @@ mod tests {
                 let (k0, s0) = agm_ks(kp[l], k2[l]);
                 assert!(
                     rel(k[l], k0) < 2e-15 && rel(s[l], s0) < 2e-15,
+                    "k' {}",
+                    kp[l]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_lane_does_not_depend_on_its_neighbours() {
+        // Converged lanes are held by masks while the others iterate: each lane of a call
+        // must equal, bit for bit, the same argument alone (k' from 1e-12 to 1, k^2 = 0).
+        let kps = [1e-12, 4e-7, 0.003, 0.1, 0.45, 0.9, 0.999_999, 1.0];
+        let k2_of = |x: f64| if x == 1.0 { 0.0 } else { (1.0 - x) * (1.0 + x) };
+        for shift in 0..kps.len() {
+            let kp: [f64; 4] = std::array::from_fn(|l| kps[(3 * l + shift) % kps.len()]);
+            let (k, s) = agm_ks_lanes(kp, kp.map(k2_of));
+            for l in 0..4 {
+                let (k1, s1) = agm_ks_lanes([kp[l]], [k2_of(kp[l])]);
+                assert_eq!(
+                    (k[l].to_bits(), s[l].to_bits()),
+                    (k1[0].to_bits(), s1[0].to_bits()),
                     "k' {}",
                     kp[l]
                 );

@@ -74,11 +74,7 @@ impl GapProfile {
         }
         // The gap at rail node i and the wheel's height there (its rolling radius r0 - z).
         let reader = NodeReader::new(wheel, rail, at.y);
-        let gap_and_wheel = |i: usize| {
-            let yw = reader.y_wheel(i);
-            let zw = reader.z(i);
-            (zw + at.z + at.roll * yw - rail.z[i], zw)
-        };
+        let gap_and_wheel = |i: usize| reader.gap_and_z(rail, i, at.z, at.roll);
         let gap_at = |i: usize| gap_and_wheel(i).0;
         let u = (c.y - rail.y0) / dy;
         if !(u >= 0.0 && u < rail.z.len() as f64) {

@@ -172,15 +172,40 @@ const MAX_POINTS: usize = 12 * STRIPS;
 /// Points evaluated together.
 const POINT_LANES: usize = 4;
 
+/// The evaluation points `(h, s)` (m) of [`strip_integrals`] and their values (m), kept by
+/// each thread between patches: a patch neither allocates nor clears buffers of the largest
+/// size ([`MAX_POINTS`]).
+struct Points {
+    h: Vec<f64>,
+    s: Vec<f64>,
+    v: Vec<f64>,
+}
+
+thread_local! {
+    static POINTS: std::cell::RefCell<Points> = const {
+        std::cell::RefCell::new(Points { h: Vec::new(), s: Vec::new(), v: Vec::new() })
+    };
+}
+
 /// `int_{a_j}^{b_j} inner(h_j, s) ds` (m^2) for every strip `(h_j, a_j, b_j)`, `a_j < b_j`:
-/// the evaluation points of all strips first, then [`inner_lanes`] over them.
+/// the evaluation points of all strips first (at most [`MAX_POINTS`]), then [`inner_lanes`]
+/// over them.
 fn strip_integrals(strips: &[(f64, f64, f64); STRIPS]) -> [f64; STRIPS] {
+    POINTS.with_borrow_mut(|p| strip_integrals_in(strips, p))
+}
+
+/// [`strip_integrals`] with the buffers `p`.
+fn strip_integrals_in(strips: &[(f64, f64, f64); STRIPS], p: &mut Points) -> [f64; STRIPS] {
     let mut rules = [Rule::Empty; STRIPS];
-    let (mut ph, mut ps) = ([1.0; MAX_POINTS], [1.0; MAX_POINTS]);
-    let mut n = 0;
+    let (ph, ps) = (&mut p.h, &mut p.s);
+    ph.clear();
+    ps.clear();
+    // The first patch of a thread sizes the buffers for every later one.
+    ph.reserve(MAX_POINTS);
+    ps.reserve(MAX_POINTS);
     let mut push = |h: f64, s: f64| {
-        (ph[n], ps[n]) = (h, s);
-        n += 1;
+        ph.push(h);
+        ps.push(s);
     };
     for (rule, &(h, a, b)) in rules.iter_mut().zip(strips) {
         if h <= 0.0 {
@@ -203,16 +228,19 @@ fn strip_integrals(strips: &[(f64, f64, f64); STRIPS]) -> [f64; STRIPS] {
             }
         }
     }
-    let mut v = [0.0; MAX_POINTS];
-    for ((vc, hc), sc) in v
-        .chunks_exact_mut(POINT_LANES)
-        .zip(ph.chunks_exact(POINT_LANES))
+    // Whole lanes: the padding points (h = s = 1 m) are evaluated and not used.
+    let pad = ph.len().next_multiple_of(POINT_LANES) - ph.len();
+    ph.extend(std::iter::repeat_n(1.0, pad));
+    ps.extend(std::iter::repeat_n(1.0, pad));
+    let v = &mut p.v;
+    v.clear();
+    for (hc, sc) in ph
+        .chunks_exact(POINT_LANES)
         .zip(ps.chunks_exact(POINT_LANES))
-        .take(n.div_ceil(POINT_LANES))
     {
         let h: [f64; POINT_LANES] = hc.try_into().expect("lane-sized chunk");
         let s: [f64; POINT_LANES] = sc.try_into().expect("lane-sized chunk");
-        vc.copy_from_slice(&inner_lanes(h, s));
+        v.extend_from_slice(&inner_lanes(h, s));
     }
     // Combine in the order the points were pushed.
     let mut k = 0;

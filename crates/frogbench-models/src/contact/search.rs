@@ -14,7 +14,7 @@
 //! side) is the curvature of the surfaces as the contact patch "sees" them, and varies
 //! continuously with the contact position (tested in this module).
 
-use crate::num::{ceil_index, clamp_i64, floor_index};
+use crate::num::{ceil_index, clamp_i64, clamp_index, floor_index};
 use crate::profile::{Profile, ProfileKind};
 
 /// Default grid step of surface tables, m.
@@ -63,7 +63,8 @@ impl SurfaceTable {
         if !(u >= 0.0 && u <= last as f64) {
             return f64::NAN;
         }
-        let i = floor_index(u, last);
+        // 0 <= u <= last: the integer part is the floor (without a libm call).
+        let i = clamp_index(u, last);
         if i == last {
             return self.z[i];
         }
@@ -161,11 +162,26 @@ impl<'a> NodeReader<'a> {
         }
     }
 
+    /// The gap `z_wheel + z_shift + roll y_wheel - z_rail` (m) at rail node `i` and the
+    /// wheel height there (m): one node of [`NodeReader::gaps_into`].
+    #[inline(always)]
+    pub(crate) fn gap_and_z(
+        &self,
+        rail: &SurfaceTable,
+        i: usize,
+        z_shift: f64,
+        roll: f64,
+    ) -> (f64, f64) {
+        let yw = self.y_wheel(i);
+        let zw = self.z(i);
+        (zw + z_shift + roll * yw - rail.z[i], zw)
+    }
+
     /// Wheel height at rail node `i`, m (NaN outside the wheel table or where undefined).
-    #[inline]
+    #[inline(always)]
     pub(crate) fn z(&self, i: usize) -> f64 {
         let Some((j0, f)) = self.shift else {
-            return self.table.z_at(self.y_wheel(i));
+            return self.z_interpolated(i);
         };
         let z = &self.table.z;
         let Some(j) = i.checked_add_signed(j0) else {
@@ -178,6 +194,13 @@ impl<'a> NodeReader<'a> {
         } else {
             f64::NAN
         }
+    }
+
+    /// [`NodeReader::z`] for grids of different steps (kept out of line: the shared step is
+    /// the common case).
+    #[inline(never)]
+    fn z_interpolated(&self, i: usize) -> f64 {
+        self.table.z_at(self.y_wheel(i))
     }
 }
 
