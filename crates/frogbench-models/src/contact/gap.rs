@@ -97,49 +97,30 @@ impl GapProfile {
         // A fall of the gap by more than this below its running peak is a saddle (ripples of
         // a measured profile are smaller), m.
         let saddle = (0.05 * approach / cos).max(0.5e-6);
-        // The separation and the rolling radius of a node, into f and r.
-        let sep = |g: f64| ((g - g_min) * cos).max(0.0);
         let (mut f, mut r) = (
             Vec::with_capacity(2 * MAX_SIDE + 1),
             Vec::with_capacity(2 * MAX_SIDE + 1),
         );
-        // Walks one side, appending its nodes to f and r; whether it stopped early.
-        let side = |step: isize, f: &mut Vec<f64>, r: &mut Vec<f64>| {
-            let start = f.len();
-            let (mut peak, mut at_peak) = (g_c, start);
-            let mut i = i_c;
-            loop {
-                i = match i.checked_add_signed(step) {
-                    Some(j) if j < rail.z.len() && f.len() - start < MAX_SIDE => j,
-                    _ => return true,
-                };
-                let (g, zw) = gap_and_wheel(i);
-                if !g.is_finite() {
-                    return true;
-                }
-                if g < peak - saddle {
-                    // A saddle inside the overlap: the next minimum is another candidate.
-                    f.truncate(at_peak);
-                    r.truncate(at_peak);
-                    return true;
-                }
-                f.push(sep(g));
-                r.push(r0 - zw);
-                if g >= peak {
-                    (peak, at_peak) = (g, f.len());
-                }
-                if (g - g_min) * cos > reach {
-                    return false;
-                }
-            }
+        let walk = Walk {
+            reader,
+            rail,
+            z_shift: at.z,
+            roll: at.roll,
+            i_c,
+            g_c,
+            g_min,
+            cos,
+            reach,
+            saddle,
+            r0,
         };
-        let t_lo = side(-1, &mut f, &mut r);
+        let t_lo = walk.side(-1, &mut f, &mut r);
         let first = i_c - f.len();
         f.reverse();
         r.reverse();
-        f.push(sep(g_c));
+        f.push(normal_separation(g_c, g_min, cos));
         r.push(r0 - zw_c);
-        let t_hi = side(1, &mut f, &mut r);
+        let t_hi = walk.side(1, &mut f, &mut r);
         let ds = dy / cos;
         let y_first = rail.y0 + first as f64 * dy;
         Some(GapProfile {
@@ -200,7 +181,14 @@ impl GapProfile {
     /// `cos(angle) / (2 r(s))` in the inclined normal plane plus the rail's
     /// `1 / (2 rail_long_radius)` (`rail_long_radius` m, infinite for straight rails).
     pub fn longitudinal_curvature(&self, s: f64, rail_long_radius: f64) -> f64 {
-        0.5 * self.cos_angle / self.radius(s) + 0.5 / rail_long_radius
+        self.curvature_at_radius(self.radius(s), rail_long_radius)
+    }
+
+    /// [`GapProfile::longitudinal_curvature`] where the wheel's rolling radius is `radius`
+    /// (m), 1/m.
+    #[inline]
+    fn curvature_at_radius(&self, radius: f64, rail_long_radius: f64) -> f64 {
+        0.5 * self.cos_angle / radius + 0.5 / rail_long_radius
     }
 
     /// Lateral range of the samples, m.
@@ -222,6 +210,16 @@ impl GapProfile {
     /// Separation at `s` (m): the parabola through the three nearest samples, m.
     pub fn separation(&self, s: f64) -> f64 {
         quad(&self.f, self.locate(s))
+    }
+
+    /// [`GapProfile::separation`] and [`GapProfile::longitudinal_curvature`] at one `s` (m),
+    /// the sample interval located once: (m, 1/m).
+    pub fn separation_and_curvature(&self, s: f64, rail_long_radius: f64) -> (f64, f64) {
+        let at = self.locate(s);
+        (
+            quad(&self.f, at),
+            self.curvature_at_radius(quad(&self.r, at), rail_long_radius),
+        )
     }
 
     /// Wheel rolling radius at `s`, m.
@@ -364,7 +362,83 @@ fn quadratic_root(a: f64, b: f64, c: f64, t0: f64, t1: f64) -> f64 {
     }
 }
 
+/// The outward walk of [`GapProfile::sample_to`] from the node `i_c` nearest the deepest
+/// point (gap `g_c`, refined minimum `g_min`, m), with the wheel raised by `z_shift` (m) and
+/// rolled by `roll` (rad); `cos` the cosine of the contact angle, `reach` and `saddle` (m)
+/// where a side ends, `r0` the nominal wheel radius (m).
+#[derive(Clone, Copy)]
+struct Walk<'a> {
+    reader: NodeReader<'a>,
+    rail: &'a SurfaceTable,
+    z_shift: f64,
+    roll: f64,
+    i_c: usize,
+    g_c: f64,
+    g_min: f64,
+    cos: f64,
+    reach: f64,
+    saddle: f64,
+    r0: f64,
+}
+
+impl Walk<'_> {
+    /// Walks the side `step` (-1 or 1), appending its nodes' separation to `f` and rolling
+    /// radius to `r` (m); whether it stopped early (saddle, undefined gap, table end or
+    /// [`MAX_SIDE`] samples).
+    fn side(&self, step: isize, f: &mut Vec<f64>, r: &mut Vec<f64>) -> bool {
+        // Local copies: the loop keeps them in registers while it writes to f and r.
+        let Walk {
+            reader,
+            rail,
+            z_shift,
+            roll,
+            i_c,
+            g_c,
+            g_min,
+            cos,
+            reach,
+            saddle,
+            r0,
+        } = *self;
+        let start = f.len();
+        let (mut peak, mut at_peak) = (g_c, start);
+        let mut i = i_c;
+        loop {
+            i = match i.checked_add_signed(step) {
+                Some(j) if j < rail.z.len() && f.len() - start < MAX_SIDE => j,
+                _ => return true,
+            };
+            let (g, zw) = reader.gap_and_z(rail, i, z_shift, roll);
+            if !g.is_finite() {
+                return true;
+            }
+            if g < peak - saddle {
+                // A saddle inside the overlap: the next minimum is another candidate.
+                f.truncate(at_peak);
+                r.truncate(at_peak);
+                return true;
+            }
+            f.push(normal_separation(g, g_min, cos));
+            r.push(r0 - zw);
+            if g >= peak {
+                (peak, at_peak) = (g, f.len());
+            }
+            if (g - g_min) * cos > reach {
+                return false;
+            }
+        }
+    }
+}
+
+/// The normal separation (m) of a node of gap `g` (m) from the minimum `g_min` (m) in the
+/// contact plane of cosine `cos`.
+#[inline(always)]
+fn normal_separation(g: f64, g_min: f64, cos: f64) -> f64 {
+    ((g - g_min) * cos).max(0.0)
+}
+
 /// The parabola through samples `k - 1, k, k + 1` at offset `t` (in samples) from `k`.
+#[inline]
 fn quad(v: &[f64], (k, t): (usize, f64)) -> f64 {
     match v.len() {
         0 => f64::NAN,

@@ -324,8 +324,9 @@ pub fn solve(
     for (j, (st, span)) in strips.iter_mut().zip(&mut spans).enumerate() {
         let (ea, eb) = (edge(j), edge(j + 1));
         let s = c - r * cosines[2 * j + 1];
-        let depth = (cut - gap.separation(s)).max(0.0);
-        let h = (ratio * depth / long_curv(s)).sqrt();
+        let (sep, curv) = gap.separation_and_curvature(s, rail_long_radius);
+        let depth = (cut - sep).max(0.0);
+        let h = (ratio * depth / curv).sqrt();
         *st = Strip {
             s,
             width: eb - ea,

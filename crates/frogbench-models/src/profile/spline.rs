@@ -65,6 +65,7 @@ impl Cubic {
     }
 
     /// As [`Cubic::eval`], on interval `k` (between nodes `k` and `k + 1`).
+    #[inline]
     pub fn eval_in(&self, k: usize, t: f64) -> (f64, f64, f64) {
         let h = self.t[k + 1] - self.t[k];
         let a = (self.t[k + 1] - t) / h;
