@@ -384,9 +384,9 @@ struct Walk<'a> {
 impl Walk<'_> {
     /// Walks the side `step` (-1 or 1), appending its nodes' separation to `f` and rolling
     /// radius to `r` (m); whether it stopped early (saddle, undefined gap, table end or
-    /// [`MAX_SIDE`] samples).
+    /// [`MAX_SIDE`] samples). The nodes go to arrays on the stack first: the loop has no
+    /// call that could grow a `Vec`, and keeps its scalars in registers.
     fn side(&self, step: isize, f: &mut Vec<f64>, r: &mut Vec<f64>) -> bool {
-        // Local copies: the loop keeps them in registers while it writes to f and r.
         let Walk {
             reader,
             rail,
@@ -400,33 +400,37 @@ impl Walk<'_> {
             saddle,
             r0,
         } = *self;
-        let start = f.len();
-        let (mut peak, mut at_peak) = (g_c, start);
+        let (mut fs, mut rs) = ([0.0; MAX_SIDE], [0.0; MAX_SIDE]);
+        let mut n = 0;
+        let (mut peak, mut at_peak) = (g_c, 0);
         let mut i = i_c;
-        loop {
+        let early = loop {
             i = match i.checked_add_signed(step) {
-                Some(j) if j < rail.z.len() && f.len() - start < MAX_SIDE => j,
-                _ => return true,
+                Some(j) if j < rail.z.len() && n < MAX_SIDE => j,
+                _ => break true,
             };
             let (g, zw) = reader.gap_and_z(rail, i, z_shift, roll);
             if !g.is_finite() {
-                return true;
+                break true;
             }
             if g < peak - saddle {
                 // A saddle inside the overlap: the next minimum is another candidate.
-                f.truncate(at_peak);
-                r.truncate(at_peak);
-                return true;
+                n = at_peak;
+                break true;
             }
-            f.push(normal_separation(g, g_min, cos));
-            r.push(r0 - zw);
+            fs[n] = normal_separation(g, g_min, cos);
+            rs[n] = r0 - zw;
+            n += 1;
             if g >= peak {
-                (peak, at_peak) = (g, f.len());
+                (peak, at_peak) = (g, n);
             }
             if (g - g_min) * cos > reach {
-                return false;
+                break false;
             }
-        }
+        };
+        f.extend_from_slice(&fs[..n]);
+        r.extend_from_slice(&rs[..n]);
+        early
     }
 }
 
