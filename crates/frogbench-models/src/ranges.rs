@@ -160,6 +160,18 @@ pub fn check_flag(command: &'static str, flag: &str, value: f64) -> Result<f64, 
     }
 }
 
+/// The range of crossing design key `key` as the design file names it (`nose.h_mm`,
+/// `nose_height_mm.i`; the table's key is `crossing.` and `key`).
+pub fn crossing(key: &str) -> Option<&'static Range> {
+    find(Scope::Study, &format!("crossing.{key}"))
+}
+
+/// The bounds `(lower, upper)` of crossing design key `key` ([`crossing`]); a key without a
+/// row accepts nothing (`NaN` bounds refuse every value).
+pub fn crossing_bounds(key: &str) -> (f64, f64) {
+    crossing(key).map_or((f64::NAN, f64::NAN), |r| (r.lower, r.upper))
+}
+
 /// The largest |x| of a table row of an FE case (VDBWN, a wheel's height), mm: [`X_LIMIT_M`].
 const X_LIMIT_MM: f64 = X_LIMIT_M * 1e3;
 
@@ -207,9 +219,23 @@ pub const RANGES: &[Range] = &[
     closed(Ses, "crossing.nose.b1_mm", 2.0, 14.0, "mm"),
     closed(Ses, "crossing.nose.b2_mm", 2.0, 14.0, "mm"),
     closed(Ses, "crossing.nose_height_mm.i", -20.0, 0.0, "mm"),
+    // Section IV is where the nose reaches the rail's full height: 14 mm above the gauge line
+    // (thesis Figure 4.3), a fixed value.
+    closed(Ses, "crossing.nose_height_mm.iv", 14.0, 14.0, "mm"),
     closed(Ses, "crossing.nose_height_mm.*", -20.0, 20.0, "mm"),
     closed(Ses, "crossing.wing_raise_mm.*", -5.0, 5.0, "mm"),
     closed(Ses, "crossing.flangeway_mm", 20.0, 80.0, "mm"),
+    // The crossing's construction: angles 1:5 to 1:30 (the common 1:9 to 1:15 and the
+    // high-speed 1:18 to 1:29), rail inclinations 1:10 to 1:100 (0 = upright, unchecked),
+    // a knuckle 0.1-5 m before TP, control sections 1 mm-5 m after it, profiles every
+    // 5-100 mm (Paper D Table D-1: 15 mm). A B-spline's inclination of P0-P2 beyond 45 deg
+    // is no nose at all: the bound of a buildable design, wider than the side limit above.
+    closed(Ses, "crossing.alpha", 5.0, 30.0, ""),
+    closed(Ses, "crossing.inclination_one_in", 10.0, 100.0, "1:n"),
+    closed(Ses, "crossing.knuckle_mm", -5000.0, -100.0, "mm"),
+    closed(Ses, "crossing.control_x_mm.*", 1.0, 5000.0, "mm"),
+    closed(Ses, "crossing.profile_spacing_mm", 5.0, 100.0, "mm"),
+    closed(Ses, "crossing.buildable.nose.gamma_deg", -45.0, 45.0, "deg"),
     // --- FE case file, track values by data name. Rail steel E = 200-210 GPa, G = 80 GPa,
     // 7 850 kg/m^3; rail sections of 50-80 cm^2 and 1 000-4 000 cm^4, crossing noses up to
     // some 400 cm^2 and 1e4 cm^4 (Paper B Figure B-5: 383 cm^2, 9 227 cm^4); Timoshenko shear
@@ -468,7 +494,9 @@ mod tests {
     #[test]
     fn every_range_is_a_non_empty_interval_with_a_unique_key() {
         for (i, r) in RANGES.iter().enumerate() {
-            assert!(r.lower < r.upper && r.lower.is_finite(), "{r:?}");
+            // A fixed value (a closed range of one point) is the only empty-width row.
+            let fixed = r.lower == r.upper && !r.lower_open;
+            assert!((r.lower < r.upper || fixed) && r.lower.is_finite(), "{r:?}");
             let twin = RANGES[..i]
                 .iter()
                 .any(|q| q.scope == r.scope && q.key == r.key);

@@ -253,6 +253,11 @@ impl NoseSection {
     /// The design vector with its side limits: `(field name, value, lower, upper)`, in the
     /// field's unit (Paper C eq. 7; Paper E eq. 5).
     pub fn design_vector(&self) -> Vec<(&'static str, f64, f64, f64)> {
+        // The side limits are the crossing's rows of the range table.
+        let bounded = |name: &'static str, v: f64| {
+            let (lo, hi) = crate::ranges::crossing_bounds(name);
+            (name, v, lo, hi)
+        };
         match *self {
             NoseSection::SemiEllipse {
                 a1_mm,
@@ -260,10 +265,10 @@ impl NoseSection {
                 a2_mm,
                 b2_mm,
             } => vec![
-                ("nose.a1_mm", a1_mm, 2.0, 13.0),
-                ("nose.b1_mm", b1_mm, 2.0, 14.0),
-                ("nose.a2_mm", a2_mm, 2.0, 18.0),
-                ("nose.b2_mm", b2_mm, 2.0, 14.0),
+                bounded("nose.a1_mm", a1_mm),
+                bounded("nose.b1_mm", b1_mm),
+                bounded("nose.a2_mm", a2_mm),
+                bounded("nose.b2_mm", b2_mm),
             ],
             NoseSection::BSpline {
                 h_mm,
@@ -272,12 +277,12 @@ impl NoseSection {
                 gamma_deg,
             } => {
                 let mut v = vec![
-                    ("nose.h_mm", h_mm, 5.0, 14.0),
-                    ("nose.t_mm", t_mm, 0.0, 6.0),
-                    ("nose.lambda", lambda, -0.2, 1.0),
+                    bounded("nose.h_mm", h_mm),
+                    bounded("nose.t_mm", t_mm),
+                    bounded("nose.lambda", lambda),
                 ];
                 if let Some(g) = gamma_deg {
-                    v.push(("nose.gamma_deg", g, 0.0, 10.0));
+                    v.push(bounded("nose.gamma_deg", g));
                 }
                 v
             }

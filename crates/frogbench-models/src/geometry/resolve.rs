@@ -61,17 +61,21 @@ pub const DEFAULT_PROFILE_SPACING_MM: f64 = 15.0;
 /// Names of the control sections in x order.
 pub const SECTION_NAMES: [&str; 5] = ["I", "II", "III", "V", "IV"];
 
-pub(crate) fn in_bounds(
-    variable: &str,
-    value: f64,
-    lower: f64,
-    upper: f64,
-) -> Result<f64, GeometryError> {
+/// `Ok(value)` when it lies within the bounds the range table gives design key `key`
+/// (`nose.h_mm`, `control_x_mm.ii`), else the error naming the key, the value and the bounds.
+pub(crate) fn in_bounds(key: &str, value: f64) -> Result<f64, GeometryError> {
+    in_row(key, key, value)
+}
+
+/// As [`in_bounds`] with the bounds of table row `crossing.<row>` (a bound wider than the
+/// key's own side limit), the error naming `key`.
+fn in_row(row: &str, key: &str, value: f64) -> Result<f64, GeometryError> {
+    let (lower, upper) = crate::ranges::crossing_bounds(row);
     if lower <= value && value <= upper {
         Ok(value)
     } else {
         Err(GeometryError::OutOfBounds {
-            variable: variable.to_string(),
+            variable: key.to_string(),
             value,
             lower,
             upper,
@@ -82,8 +86,8 @@ pub(crate) fn in_bounds(
 impl CrossingDesign {
     /// Checks every parameter against its bounds and fills in the defaults, in SI units.
     pub fn resolve(&self) -> Result<ResolvedDesign, GeometryError> {
-        for (name, v, lo, hi) in self.nose.design_vector() {
-            in_bounds(name, v, lo, hi)?;
+        for (name, v, _, _) in self.nose.design_vector() {
+            in_bounds(name, v)?;
         }
         self.resolve_unbounded()
     }
@@ -91,14 +95,14 @@ impl CrossingDesign {
     /// As [`CrossingDesign::resolve`] but without the side limits of the nose design vector
     /// (used to evaluate constraints of infeasible designs); the structural checks remain.
     pub fn resolve_unbounded(&self) -> Result<ResolvedDesign, GeometryError> {
-        let alpha = in_bounds("alpha", self.alpha, 5.0, 30.0)?;
+        let alpha = in_bounds("alpha", self.alpha)?;
         let n = self.inclination_one_in;
         if n != 0.0 {
-            in_bounds("inclination_one_in", n, 10.0, 100.0)?;
+            in_bounds("inclination_one_in", n)?;
         }
-        let f = in_bounds("flangeway_mm", self.flangeway_mm, 20.0, 80.0)?;
+        let f = in_bounds("flangeway_mm", self.flangeway_mm)?;
         let knuckle = match self.knuckle_mm {
-            Some(k) => in_bounds("knuckle_mm", k, -5000.0, -100.0)?,
+            Some(k) => in_bounds("knuckle_mm", k)?,
             None => -alpha * f,
         };
         let c = &self.control_x_mm;
@@ -112,7 +116,7 @@ impl CrossingDesign {
         let keys = ["", "control_x_mm.ii", "control_x_mm.iii", "control_x_mm.v"];
         for k in 1..5 {
             let key = if k == 4 { "control_x_mm.iv" } else { keys[k] };
-            in_bounds(key, xs_mm[k], 1.0, 5000.0)?;
+            in_bounds(key, xs_mm[k])?;
             if xs_mm[k] <= xs_mm[k - 1] {
                 return Err(GeometryError::Invalid {
                     variable: key.to_string(),
@@ -132,13 +136,8 @@ impl CrossingDesign {
         let mut heights: [Option<f64>; 5] = [None; 5];
         for (k, t) in table.iter().enumerate() {
             if let Some(v) = *t {
-                let (lo, hi) = match k {
-                    0 => (-20.0, 0.0),
-                    4 => (14.0, 14.0),
-                    _ => (-20.0, 20.0),
-                };
                 let key = format!("nose_height_mm.{}", hkeys[k]);
-                heights[k] = Some(in_bounds(&key, v, lo, hi)?);
+                heights[k] = Some(in_bounds(&key, v)?);
             }
         }
         for (k, v, by) in self.nose.heights_set() {
@@ -170,7 +169,7 @@ impl CrossingDesign {
         let mut raise = [0.0; 5];
         for (k, r) in [w.i, w.ii, w.iii, w.v, w.iv].iter().enumerate() {
             let key = format!("wing_raise_mm.{}", hkeys[k]);
-            raise[k] = in_bounds(&key, r.unwrap_or(0.0), -5.0, 5.0)? * 1e-3;
+            raise[k] = in_bounds(&key, r.unwrap_or(0.0))? * 1e-3;
         }
         let section = match self.nose {
             NoseSection::SemiEllipse { a1_mm, a2_mm, .. } => {
@@ -199,7 +198,7 @@ impl CrossingDesign {
                     });
                 }
                 let tan_gamma = match gamma_deg {
-                    Some(g) => in_bounds("nose.gamma_deg", g, -45.0, 45.0)?
+                    Some(g) => in_row("buildable.nose.gamma_deg", "nose.gamma_deg", g)?
                         .to_radians()
                         .tan(),
                     None => 1.0 / 25.0,
@@ -228,8 +227,6 @@ impl CrossingDesign {
                 "profile_spacing_mm",
                 self.profile_spacing_mm
                     .unwrap_or(DEFAULT_PROFILE_SPACING_MM),
-                5.0,
-                100.0,
             )? * 1e-3,
             x_sections: xs_mm.map(|v| v * 1e-3),
             heights: hm.map(|v| v * 1e-3),
@@ -267,6 +264,48 @@ mod tests {
             .unwrap();
         let h = r.heights.map(|v| (v * 1e6).round() / 1e3);
         assert_eq!(h, [-14.0, 4.0, 9.0, 11.0, 14.0]);
+    }
+
+    #[test]
+    fn every_bound_of_the_resolver_is_a_row_of_the_range_table() {
+        let keys = [
+            "alpha",
+            "inclination_one_in",
+            "flangeway_mm",
+            "knuckle_mm",
+            "control_x_mm.ii",
+            "control_x_mm.iv",
+            "nose_height_mm.i",
+            "nose_height_mm.iii",
+            "nose_height_mm.iv",
+            "wing_raise_mm.v",
+            "profile_spacing_mm",
+            "buildable.nose.gamma_deg",
+            "nose.a1_mm",
+            "nose.b2_mm",
+            "nose.h_mm",
+            "nose.t_mm",
+            "nose.lambda",
+            "nose.gamma_deg",
+        ];
+        for k in keys {
+            assert!(crate::ranges::crossing(k).is_some(), "{k}");
+        }
+        // The table's row decides: its bounds are the ones the resolver reports.
+        let mut d = reference_design("ref_1in15_bspline").unwrap();
+        d.alpha = 31.0;
+        let r = crate::ranges::crossing("alpha").unwrap();
+        assert_eq!(
+            d.resolve().unwrap_err(),
+            GeometryError::OutOfBounds {
+                variable: "alpha".into(),
+                value: 31.0,
+                lower: r.lower,
+                upper: r.upper
+            }
+        );
+        let e = in_bounds("no.such.key", 1.0).unwrap_err().to_string();
+        assert_eq!(e, "no.such.key = 1 is outside its bounds [NaN, NaN]");
     }
 
     #[test]
