@@ -19,7 +19,7 @@ pub struct BenchArgs {
     /// Session file (default: the embedded default session: 45 m at 140 km/h, 5 kHz output).
     pub session: Option<PathBuf>,
     /// Timed passages per configuration (the median is reported).
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..=1000))]
+    #[arg(long, default_value_t = 5)]
     pub runs: u32,
     /// Configurations to time.
     #[arg(long, value_delimiter = ',', default_value = "wheelset,bogie,vehicle",
@@ -139,6 +139,7 @@ fn sim_error(e: SimError) -> CliError {
 
 /// Runs `bench`.
 pub fn run(a: BenchArgs) -> CmdResult {
+    super::counts("bench", &[("--runs", Some(a.runs as usize))])?;
     let (session, base) = load_session(a.session.as_deref())?;
     let load_start = load_now();
     let mut out = BTreeMap::new();

@@ -130,10 +130,13 @@ pub(super) fn load_campaign(path: &Path) -> Result<(Campaign, usize, String), Cl
     Ok((c, n, sum))
 }
 
+/// `Err` naming `-j/--jobs` and its range when the thread count is outside the range table's.
+fn jobs_in_range(jobs: Option<usize>) -> Result<(), CliError> {
+    super::counts("campaign run", &[("--jobs", jobs)])
+}
+
+/// A pool of `jobs` threads (checked by [`jobs_in_range`] before anything is loaded).
 fn pool(jobs: Option<usize>) -> Result<rayon::ThreadPool, CliError> {
-    if jobs == Some(0) {
-        return Err(CliError::Input("-j: expected at least 1 thread".into()));
-    }
     rayon::ThreadPoolBuilder::new()
         .num_threads(jobs.unwrap_or(0))
         .build()
@@ -243,6 +246,7 @@ fn execute(a: &RunArgs, c: &Campaign, n: usize, shards: &[(usize, usize)]) -> Cm
 }
 
 fn run_local(a: RunArgs) -> CmdResult {
+    jobs_in_range(a.jobs)?;
     let (c, n, _) = load_campaign(&a.file.file)?;
     let k = local_shards(n, RUNS_PER_SHARD);
     let shards: Vec<(usize, usize)> = (0..k).map(|i| (i, k)).collect();
@@ -250,6 +254,7 @@ fn run_local(a: RunArgs) -> CmdResult {
 }
 
 fn run_one_shard(a: RunShardArgs) -> CmdResult {
+    jobs_in_range(a.run.jobs)?;
     if a.of == 0 {
         return Err(CliError::Input(
             "--of 0: expected at least one shard".into(),
@@ -416,6 +421,7 @@ fn calibrate(c: &Campaign, n: usize, count: usize) -> Result<Calibration, CliErr
 }
 
 fn plan(a: PlanArgs) -> CmdResult {
+    super::counts("campaign plan", &[("--calibrate", Some(a.calibrate))])?;
     let (c, n, sum) = load_campaign(&a.file.file)?;
     let calibration = (a.calibrate > 0)
         .then(|| calibrate(&c, n, a.calibrate))

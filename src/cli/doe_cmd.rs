@@ -78,6 +78,7 @@ fn interrupted(
             .map(|v| [round(v[0] * 1e-6, 6), round(v[1], 6), round(v[2] * 1e3, 6)])
             .collect(),
     };
+    super::finite::check("doe", &r)?;
     if json {
         return to_json(&r);
     }
@@ -166,6 +167,7 @@ pub fn run(a: DoeArgs) -> CmdResult {
         runs: doe.runs.clone(),
         responses,
     };
+    super::finite::check("doe", &report)?;
     let out = if a.json {
         to_json(&report)
     } else {

@@ -91,6 +91,7 @@ pub fn run(a: EvaluateArgs) -> CmdResult {
     if kind != ProblemKind::Elasticity {
         out.reference_construction = Some(session.crossing.construction());
     }
+    super::finite::check("evaluate", &out)?;
     if a.json {
         return to_json(&out);
     }

@@ -246,6 +246,18 @@ fn flags(command: &'static str, values: &[(&str, f64)]) -> Result<(), CliError> 
     Ok(())
 }
 
+/// `Err` (bad input naming the flag and its range) for the first count `(flag, value)` of
+/// `command` given (`Some`) and outside its range in the models' range table.
+fn counts(command: &'static str, values: &[(&str, Option<usize>)]) -> Result<(), CliError> {
+    for &(flag, v) in values {
+        if let Some(v) = v {
+            frogbench_models::ranges::check_count(command, flag, v as u64)
+                .map_err(CliError::input)?;
+        }
+    }
+    Ok(())
+}
+
 /// Pretty JSON of a serialisable value, newline-terminated.
 fn to_json<T: serde::Serialize>(v: &T) -> CmdResult {
     serde_json::to_string_pretty(v)

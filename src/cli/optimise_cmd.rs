@@ -158,27 +158,15 @@ pub(super) fn parse_weights(text: &str) -> Result<[f64; 2], CliError> {
     }
 }
 
-/// The most start points of a multi-start (`--starts`).
-pub(super) const MAX_STARTS: usize = 100;
-/// The most evaluations of one start (`--max-evaluations`); a passage takes about a second.
-pub(super) const MAX_EVALUATIONS: usize = 100_000;
-
 /// The method with its evaluation cap.
 pub(super) fn optimiser(a: &SearchArgs) -> Result<Box<dyn Optimiser>, CliError> {
-    if a.starts.is_some_and(|n| !(1..=MAX_STARTS).contains(&n)) {
-        return Err(CliError::Input(format!(
-            "--starts: expected 1..={MAX_STARTS}, found {}",
-            a.starts.unwrap_or(0)
-        )));
-    }
-    if a.max_evaluations
-        .is_some_and(|n| !(2..=MAX_EVALUATIONS).contains(&n))
-    {
-        return Err(CliError::Input(format!(
-            "--max-evaluations: expected 2..={MAX_EVALUATIONS}, found {}",
-            a.max_evaluations.unwrap_or(0)
-        )));
-    }
+    super::counts(
+        "optimise",
+        &[
+            ("--starts", a.starts),
+            ("--max-evaluations", a.max_evaluations),
+        ],
+    )?;
     Ok(match a.method {
         Method::Mam => {
             let mut s = MamSettings::default();
@@ -596,6 +584,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
         runs: run_summary(&vars, &ms),
         history: history_report(&best.history),
     };
+    super::finite::check("optimise", &report)?;
     if let Some(path) = &a.plot {
         let svg = plots::history_svg(&best.history, &format!("Problem {}", p.name()));
         frogbench_models::fsutil::atomic_write(path, svg.as_bytes())

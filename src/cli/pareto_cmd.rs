@@ -18,9 +18,6 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
 
-/// The most weight pairs of a sweep (`--steps`; 0.01 apart).
-const MAX_STEPS: usize = 101;
-
 /// Arguments of `pareto`.
 #[derive(Debug, Args)]
 pub struct ParetoArgs {
@@ -78,12 +75,7 @@ pub struct ParetoReport {
 
 /// Runs `pareto`.
 pub fn run(a: ParetoArgs) -> CmdResult {
-    if !(2..=MAX_STEPS).contains(&a.steps) {
-        return Err(CliError::Input(format!(
-            "--steps: expected 2..={MAX_STEPS} weight pairs, found {}",
-            a.steps
-        )));
-    }
+    super::counts("pareto", &[("--steps", Some(a.steps))])?;
     let method = optimiser(&a.search)?;
     check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
@@ -136,6 +128,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         evaluations: sweep.points.iter().map(|p| p.evaluations).sum(),
         termination: interrupt.termination("complete"),
     };
+    super::finite::check("pareto", &report)?;
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
         frogbench_models::fsutil::atomic_write(path, svg.as_bytes())

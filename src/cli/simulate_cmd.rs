@@ -298,6 +298,7 @@ pub fn run(a: SimulateArgs) -> CmdResult {
         write_series(path, &assessment)?;
     }
     let r = report(&s, &base, &assessment)?;
+    super::finite::check("simulate", &r)?;
     if a.json {
         to_json(&r)
     } else {

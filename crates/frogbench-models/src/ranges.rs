@@ -172,6 +172,13 @@ pub fn crossing_bounds(key: &str) -> (f64, f64) {
     crossing(key).map_or((f64::NAN, f64::NAN), |r| (r.lower, r.upper))
 }
 
+/// Checks count `value` of integer flag `flag` of `command` (`campaign run`, `--jobs`),
+/// naming the flag and its range; the count is compared exactly (every bound of a count is
+/// a whole number well below 2^53).
+pub fn check_count(command: &'static str, flag: &str, value: u64) -> Result<u64, RangeError> {
+    check_flag(command, flag, value as f64).map(|_| value)
+}
+
 /// The largest |x| of a table row of an FE case (VDBWN, a wheel's height), mm: [`X_LIMIT_M`].
 const X_LIMIT_MM: f64 = X_LIMIT_M * 1e3;
 
@@ -457,6 +464,18 @@ pub const RANGES: &[Range] = &[
     open(Flag("grind"), "--dy-mm", 0.0, 2.0, "mm"),
     open(Flag("grind"), "--window-mm", 0.0, 200.0, "mm"),
     closed(Flag("grind"), "--tolerance-mm", 0.0, 5.0, "mm"),
+    // Counts of work, each bounded so that no accepted count asks for unbounded time,
+    // threads or memory. `optimise` (and `pareto`, which shares the search flags): up to 100
+    // start points of up to 100 000 evaluations each (a passage takes about a second);
+    // `pareto`: 2 to 101 weight pairs (0.01 apart); `campaign run`: 1 to 1 024 threads (the
+    // most cores of one node; each thread costs a stack before any work); `campaign plan`:
+    // up to 100 calibration runs; `bench`: 1 to 1 000 timed passages per configuration.
+    closed(Flag("optimise"), "--starts", 1.0, 100.0, ""),
+    closed(Flag("optimise"), "--max-evaluations", 2.0, 1e5, ""),
+    closed(Flag("pareto"), "--steps", 2.0, 101.0, ""),
+    closed(Flag("campaign run"), "--jobs", 1.0, 1024.0, ""),
+    closed(Flag("campaign plan"), "--calibrate", 0.0, 100.0, ""),
+    closed(Flag("bench"), "--runs", 1.0, 1000.0, ""),
     // `export`: template sections on the crossing; a slcs slice step of 1-20 mm (a reader of
     // the set refuses gaps wider than its slices can bridge).
     closed(Flag("export"), "--sections", -X_LIMIT_MM, X_LIMIT_MM, "mm"),
@@ -484,6 +503,10 @@ mod tests {
             e.to_string(),
             "--load-kn: expected a number in (0, 2000], found -1"
         );
+        let e = check_count("campaign run", "--jobs", 100_000).unwrap_err();
+        assert_eq!(e.to_string(), "--jobs: expected 1..=1024, found 100000");
+        assert_eq!(check_count("campaign run", "--jobs", 1024), Ok(1024));
+        assert!(check_count("campaign plan", "--calibrate", 0).is_ok());
         // `prefix.*` covers the keys under it; an exact key wins.
         assert_eq!(find(Ses, "crossing.nose_height_mm.i").unwrap().upper, 0.0);
         assert_eq!(find(Ses, "crossing.nose_height_mm.ii").unwrap().upper, 20.0);

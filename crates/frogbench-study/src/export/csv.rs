@@ -7,9 +7,10 @@
 //! `# kind:`, `# units:` and `# breaks:` lines are the ones that reader understands.
 
 use super::{
-    kind_tag, one_line, template_path, ExportError, Header, Template, Written, DATUM, VERSION,
+    kind_tag, one_line, set_place, template_path, ExportError, Header, Template, Written, DATUM,
+    VERSION,
 };
-use crate::profile::io::atomic_write;
+use crate::fileset::{FileSet, Member};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -56,22 +57,57 @@ pub(crate) fn header_lines(s: &mut String, h: &Header, prefix: &str) {
     let _ = writeln!(s, "{prefix}frogbench_version: {VERSION}");
 }
 
-/// Writes one CSV file per template ([`template_path`] beside `out`), atomically.
+/// Writes one CSV file per template ([`template_path`] beside `out`) as one file set
+/// ([`crate::fileset`]) named after `out`'s file name: `frog.csv` -> the manifest
+/// `frog.csv.set` naming the version folder `frog.csv.set.vN/` that holds every template of
+/// the export; each file carries the set's marker in a `#` line. A kill leaves the whole
+/// previous export or the whole new one in the version folder the manifest names; the
+/// templates of an earlier export that this one no longer has are removed when they carry the
+/// set's marker (a CSV file frogbench did not write is left). A symbolic link at `out` is
+/// followed (the files go beside its target); a template path that a rename cannot replace (a
+/// device, a folder, a hard-linked file) is refused before anything is written.
 pub fn write(
     templates: &[Template],
     header: &Header,
     out: &Path,
 ) -> Result<Vec<Written>, ExportError> {
-    let mut files = Vec::with_capacity(templates.len());
-    for t in templates {
-        let path = template_path(out, t);
-        atomic_write(&path, csv_text(t, header).as_bytes())?;
-        files.push(Written {
-            path,
+    let (dir, name) = set_place(out)?;
+    let texts: Vec<(String, String)> = templates
+        .iter()
+        .map(|t| {
+            let file = template_path(Path::new(&name), t);
+            (file.to_string_lossy().into_owned(), csv_text(t, header))
+        })
+        .collect();
+    let members = texts
+        .iter()
+        .map(|(file, text)| Member {
+            name: file.clone(),
+            text: Box::new(move |_: &str, mark: &str| with_marker(text, mark)),
+        })
+        .collect();
+    let set = FileSet {
+        dir: dir.clone(),
+        name,
+        members,
+        files: Vec::new(),
+    };
+    crate::fileset::write_set(&set, &|_| Ok(()))?;
+    Ok(templates
+        .iter()
+        .zip(&texts)
+        .map(|(t, (file, _))| Written {
+            path: dir.join(file),
             x: Some(t.x),
             kind: Some(t.kind),
             points: t.profile.points().len(),
-        });
-    }
-    Ok(files)
+        })
+        .collect())
+}
+
+/// `text` (a template, its first line the title) with the comment line `# mark` after its
+/// first line, where a reader of its first kilobytes finds it.
+fn with_marker(text: &str, mark: &str) -> String {
+    let at = text.find('\n').map_or(text.len(), |i| i + 1);
+    format!("{}# {mark}\n{}", &text[..at], &text[at..])
 }

@@ -27,7 +27,7 @@ pub use template::{
     default_sections, fmt_mm, kind_tag, kind_words, template_path, templates, Template,
 };
 pub(crate) use template::{
-    fmt_num, one_line, reference_templates, round_mm, sibling, sorted_sections,
+    fmt_num, one_line, reference_templates, round_mm, set_place, sibling, sorted_sections,
 };
 
 use crate::geometry::{BodyKind, Crossing, CrossingGeometry, ResolvedSection};

@@ -254,14 +254,7 @@ pub(crate) fn write_pages(
     h: &Header,
 ) -> Result<Vec<Written>, ExportError> {
     let pages = layout(templates, reference, h);
-    let target = crate::fileset::follow_links(out)
-        .map_err(|e| ExportError::Options(format!("{}: {e}", out.display())))?;
-    let name = target
-        .file_name()
-        .and_then(|f| f.to_str())
-        .ok_or_else(|| ExportError::Options(format!("{}: no file name", out.display())))?
-        .to_string();
-    let dir = target.parent().map(Path::to_path_buf).unwrap_or_default();
+    let (dir, name) = super::set_place(out)?;
     let page_names: Vec<String> = (1..=pages.len())
         .map(|k| {
             page_path(Path::new(&name), k)

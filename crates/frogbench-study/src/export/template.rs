@@ -197,6 +197,20 @@ pub fn template_path(out: &Path, t: &Template) -> PathBuf {
     )
 }
 
+/// Where the file set named after `out` goes: `out`'s links followed, its folder and its file
+/// name (`frog.csv` -> the set `frog.csv`, manifest `frog.csv.set`).
+pub(crate) fn set_place(out: &Path) -> Result<(PathBuf, String), ExportError> {
+    let target = crate::fileset::follow_links(out)
+        .map_err(|e| ExportError::Options(format!("{}: {e}", out.display())))?;
+    let name = target
+        .file_name()
+        .and_then(|f| f.to_str())
+        .ok_or_else(|| ExportError::Options(format!("{}: no file name", out.display())))?
+        .to_string();
+    let dir = target.parent().map(Path::to_path_buf).unwrap_or_default();
+    Ok((dir, name))
+}
+
 /// `out` with `suffix` added to its stem and the extension `ext`.
 pub(crate) fn sibling(out: &Path, suffix: &str, ext: &str) -> PathBuf {
     let stem = out
