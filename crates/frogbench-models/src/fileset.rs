@@ -301,8 +301,18 @@ fn write_locked(
         plan.step(&p).map_err(committed)?;
         members.push(p);
     }
-    // Members of the previous write that this one no longer has, where they are frogbench's.
-    for old in previous.iter().flat_map(|p| p.members.iter()) {
+    // Members of earlier writes that this one no longer has, where they are frogbench's: the
+    // previous manifest's, and those of every earlier version folder still here (a write
+    // killed after its switch left its predecessor's folder, whose members the manifest it
+    // switched to no longer names).
+    let folders = own_folders(dir, &set.name);
+    let mut stale: Vec<String> = previous.iter().flat_map(|p| p.members.clone()).collect();
+    for f in folders.iter().filter(|f| **f != final_dir) {
+        stale.extend(top_files(f).into_iter().filter(|n| n != MARKER_FILE));
+    }
+    stale.sort();
+    stale.dedup();
+    for old in &stale {
         if !manifest.members.contains(old) {
             let p = dir.join(old);
             if read_head(&p)
@@ -313,7 +323,7 @@ fn write_locked(
             plan.step(&p).map_err(committed)?;
         }
     }
-    for old in own_folders(dir, &set.name) {
+    for old in folders {
         if old != final_dir {
             let _ = std::fs::remove_dir_all(&old);
             plan.step(&old).map_err(committed)?;
@@ -325,6 +335,18 @@ fn write_locked(
         members,
         files: set.files.iter().map(|f| final_dir.join(&f.path)).collect(),
     })
+}
+
+/// The names of the regular files at the top of folder `dir` (a version folder's members and
+/// marker).
+fn top_files(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter(|e| e.file_type().is_ok_and(|t| t.is_file()))
+        .filter_map(|e| e.file_name().into_string().ok())
+        .collect()
 }
 
 /// Writes `bytes` to the new file `p` (created exclusively) and flushes it to disk.

@@ -10,7 +10,7 @@ use super::{
     kind_tag, one_line, set_place, template_path, ExportError, Header, Template, Written, DATUM,
     VERSION,
 };
-use crate::fileset::{FileSet, Member};
+use crate::fileset::{FileSet, Member, Plan};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -71,6 +71,17 @@ pub fn write(
     header: &Header,
     out: &Path,
 ) -> Result<Vec<Written>, ExportError> {
+    write_planned(templates, header, out, &mut Plan::default())
+}
+
+/// As [`write`] with the file set's test hooks (a simulated kill or full disk after a step).
+#[doc(hidden)]
+pub fn write_planned(
+    templates: &[Template],
+    header: &Header,
+    out: &Path,
+    plan: &mut Plan,
+) -> Result<Vec<Written>, ExportError> {
     let (dir, name) = set_place(out)?;
     let texts: Vec<(String, String)> = templates
         .iter()
@@ -92,7 +103,7 @@ pub fn write(
         members,
         files: Vec::new(),
     };
-    crate::fileset::write_set(&set, &|_| Ok(()))?;
+    crate::fileset::write_set_planned(&set, &|_| Ok(()), plan)?;
     Ok(templates
         .iter()
         .zip(&texts)

@@ -518,3 +518,85 @@ fn a_design_against_its_own_slice_export_is_zero_at_the_slices() {
     assert!(worst.0 < 0.05e-3, "{worst:?}");
     eprintln!("largest |depth| against the slice export: {worst:?}");
 }
+
+/// The design each current member of the CSV set `frog.csv` in `dir` holds, read as a
+/// frogbench reader does (through the manifest), with the manifest's version.
+fn csv_set_designs(dir: &std::path::Path) -> (u64, Vec<String>) {
+    let m = crate::fileset::Manifest::read(&dir.join("frog.csv.set")).unwrap();
+    let designs = m
+        .members
+        .iter()
+        .map(|f| {
+            let p = crate::fileset::member_to_read(&dir.join(f));
+            let text = std::fs::read_to_string(&p).unwrap();
+            let line = text.lines().find(|l| l.starts_with("# design: ")).unwrap();
+            line["# design: ".len()..].to_string()
+        })
+        .collect();
+    (m.version, designs)
+}
+
+#[test]
+fn a_csv_template_export_is_switched_as_one_set_at_every_kill_and_removes_only_its_own_files() {
+    let c = crossing("ref_1in15_bspline");
+    let a = templates(&c, &[0.3, 0.9], true).unwrap();
+    let b = templates(&c, &[0.3, 0.6], true).unwrap();
+    let named = |d: &str| Header {
+        design: d.into(),
+        ..header()
+    };
+    let mut kills = 0;
+    for k in 1.. {
+        let dir = scratch("csv-set");
+        let out = dir.join("frog.csv");
+        csv::write(&a, &named("A"), &out).unwrap();
+        // A CSV file of the user's under a template's name pattern: never removed.
+        std::fs::write(dir.join("frog_nose_x999.csv"), "y_mm,z_mm\n0,0\n").unwrap();
+        let mut plan = crate::fileset::Plan {
+            stop_after: Some(k),
+            ..Default::default()
+        };
+        match csv::write_planned(&b, &named("B"), &out, &mut plan) {
+            Err(_) => {
+                kills += 1;
+                // Killed after step k: every member reads as one whole export.
+                let (v, designs) = csv_set_designs(&dir);
+                let want = if v == 1 { "A" } else { "B" };
+                assert_eq!(designs.len(), 4, "kill after step {k}");
+                assert!(
+                    designs.iter().all(|d| d == want),
+                    "kill after step {k}: {designs:?}"
+                );
+                // The killed export's lock, as a process that is gone leaves it.
+                std::fs::write(dir.join("frog.csv.set.lock"), "pid 999999999 start 1\n").unwrap();
+                // The next export completes the set and clears what the killed one left.
+                csv::write(&b, &named("B"), &out).unwrap();
+            }
+            Ok(_) => {
+                assert!(kills > 5, "only {kills} steps");
+                break;
+            }
+        }
+        let (_, designs) = csv_set_designs(&dir);
+        assert!(designs.iter().all(|d| d == "B"), "{designs:?}");
+        let mut left: Vec<String> = std::fs::read_dir(&dir)
+            .unwrap()
+            .flatten()
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|f| f.ends_with(".csv"))
+            .collect();
+        left.sort();
+        assert_eq!(
+            left,
+            [
+                "frog_nose_x300.csv",
+                "frog_nose_x600.csv",
+                "frog_nose_x999.csv",
+                "frog_wing_x300.csv",
+                "frog_wing_x600.csv"
+            ],
+            "the x900 templates of export A removed, the user's file left (kill after {k})"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+}
