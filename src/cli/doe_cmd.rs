@@ -230,6 +230,36 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_report_with_a_response_of_mean_zero_is_refused_naming_the_effect() {
+        // A response that is 0 in every run has no normalised effect (its mean divides): the
+        // analysis gives NaN, the report is refused before printing, naming the field.
+        let f = |n: &str| DoeFactor {
+            name: n.into(),
+            low: "-".into(),
+            high: "+".into(),
+        };
+        let design = frogbench_optim::FullFactorial::new(vec![f("x1"), f("x2")]).unwrap();
+        let report = |values: Vec<f64>| DoeReport {
+            factors: design.factors.clone(),
+            runs: design.runs(),
+            responses: vec![ResponseReport {
+                name: "impact_x_mm".into(),
+                analysis: design.analyse(&values).unwrap(),
+                values,
+            }],
+        };
+        assert!(crate::cli::finite::check("doe", &report(vec![1.0, 2.0, 3.0, 4.0])).is_ok());
+        let e = crate::cli::finite::check("doe", &report(vec![0.0; 4]))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("doe: ")
+                && e.contains("responses[0].analysis.main[0].normalised_effect = NaN"),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn responses_are_rounded_to_what_they_mean() {
         assert_eq!(shown("ks_pressure_mpa", 1843.4567), "1843");
         assert_eq!(shown("ks_t_gamma_n", 152.345), "152.3");

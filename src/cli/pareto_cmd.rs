@@ -207,3 +207,36 @@ fn text(report: &ParetoReport, steps: usize) -> String {
     );
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_report_with_a_ratio_that_is_not_a_number_is_refused_naming_it() {
+        let point = |pressure_ratio: f64| SweepReport {
+            weights: [0.5, 0.5],
+            x: Vec::new(),
+            pressure_ratio,
+            t_gamma_ratio: 1.0,
+            objective: 1.0,
+            feasible: true,
+            evaluations: 3,
+        };
+        let mut r = ParetoReport {
+            points: vec![point(0.9), point(0.8)],
+            pareto: vec![1, 0],
+            evaluations: 6,
+            termination: "complete".into(),
+        };
+        assert!(crate::cli::finite::check("pareto", &r).is_ok());
+        r.points[1].pressure_ratio = f64::NAN;
+        let e = crate::cli::finite::check("pareto", &r).unwrap_err();
+        // Bad input (exit 2): these inputs give no result.
+        assert!(matches!(e, CliError::Input(_)), "{e}");
+        assert!(
+            e.to_string().contains("points[1].pressure_ratio = NaN"),
+            "{e}"
+        );
+    }
+}
