@@ -548,6 +548,11 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
             let out = nothing_evaluated(a.json, &p.name(), a.save.as_deref())?;
             return Err(CliError::Interrupted(out));
         }
+        // No evaluation succeeded: the first one's reason is the user's answer.
+        Err(e @ OptimError::NoSuccessfulEvaluation(_)) => match counted.first_failure() {
+            Some(why) => return Err(CliError::Input(format!("{e}: the first failed: {why}"))),
+            None => return Err(optim_error(e)),
+        },
         Err(e) => return Err(optim_error(e)),
     };
     let best = ms.best_run();

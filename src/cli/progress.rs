@@ -108,6 +108,7 @@ pub(super) struct Counted<'a> {
     bar: ProgressBar,
     done: AtomicUsize,
     stop: &'a AtomicBool,
+    first_failure: std::sync::Mutex<Option<String>>,
 }
 
 impl<'a> Counted<'a> {
@@ -118,6 +119,22 @@ impl<'a> Counted<'a> {
             bar: bar.clone(),
             done: AtomicUsize::new(0),
             stop,
+            first_failure: std::sync::Mutex::new(None),
+        }
+    }
+
+    /// Why the first evaluation that failed (not one skipped after an interrupt) failed: what
+    /// a run none of whose evaluations succeeded tells the user (a Slurm job refused by
+    /// `sbatch`, a passage that derails).
+    pub(super) fn first_failure(&self) -> Option<String> {
+        self.first_failure.lock().ok().and_then(|f| f.clone())
+    }
+
+    fn note(&self, e: &Evaluation) {
+        if let (Some(why), Ok(mut first)) = (&e.failed, self.first_failure.lock()) {
+            if first.is_none() && why != SKIPPED {
+                *first = Some(why.clone());
+            }
         }
     }
 
@@ -139,6 +156,7 @@ impl Problem for Counted<'_> {
             return Evaluation::failure(SKIPPED);
         }
         let e = self.inner.evaluate(x);
+        self.note(&e);
         self.count(1);
         e
     }
@@ -147,6 +165,7 @@ impl Problem for Counted<'_> {
     }
     fn evaluate_elsewhere(&self, points: &[Vec<f64>]) -> Option<Vec<Evaluation>> {
         let evals = self.inner.evaluate_elsewhere(points)?;
+        evals.iter().for_each(|e| self.note(e));
         self.count(evals.len());
         Some(evals)
     }

@@ -5,6 +5,7 @@ use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
 use frogbench_models::ranges::{self, Scope};
+use std::path::Path;
 
 pub use crate::check::X_LIMIT_M;
 
@@ -271,6 +272,10 @@ impl Session {
             why,
         };
         let r = &self.run;
+        // The named alignment, checked here so that its error names the file and line (the
+        // user components are checked with the irregularities).
+        frogbench_models::sim::alignment::Alignment::new(&r.alignment, &[], Path::new("."))
+            .map_err(|e| bad("run.alignment", e))?;
         let w = r.objective_weights;
         if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && (w[0] + w[1] - 1.0).abs() <= 1e-6) {
             return Err(bad(
