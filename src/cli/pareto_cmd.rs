@@ -18,9 +18,6 @@ use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
 
-/// The most weight pairs of a sweep (`--steps`; 0.01 apart).
-const MAX_STEPS: usize = 101;
-
 /// Arguments of `pareto`.
 #[derive(Debug, Args)]
 pub struct ParetoArgs {
@@ -78,12 +75,7 @@ pub struct ParetoReport {
 
 /// Runs `pareto`.
 pub fn run(a: ParetoArgs) -> CmdResult {
-    if !(2..=MAX_STEPS).contains(&a.steps) {
-        return Err(CliError::Input(format!(
-            "--steps: expected 2..={MAX_STEPS} weight pairs, found {}",
-            a.steps
-        )));
-    }
+    super::counts("pareto", &[("--steps", Some(a.steps))])?;
     let method = optimiser(&a.search)?;
     check_save(a.session.as_deref(), a.save.as_deref())?;
     let (session, base) = load_session(a.session.as_deref())?;
@@ -136,6 +128,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         evaluations: sweep.points.iter().map(|p| p.evaluations).sum(),
         termination: interrupt.termination("complete"),
     };
+    super::finite::check("pareto", &report)?;
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
         frogbench_models::fsutil::atomic_write(path, svg.as_bytes())
@@ -214,4 +207,37 @@ fn text(report: &ParetoReport, steps: usize) -> String {
         "  S/S*: maximum contact pressure, W/W*: T-gamma wear number, each against the reference"
     );
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_report_with_a_ratio_that_is_not_a_number_is_refused_naming_it() {
+        let point = |pressure_ratio: f64| SweepReport {
+            weights: [0.5, 0.5],
+            x: Vec::new(),
+            pressure_ratio,
+            t_gamma_ratio: 1.0,
+            objective: 1.0,
+            feasible: true,
+            evaluations: 3,
+        };
+        let mut r = ParetoReport {
+            points: vec![point(0.9), point(0.8)],
+            pareto: vec![1, 0],
+            evaluations: 6,
+            termination: "complete".into(),
+        };
+        assert!(crate::cli::finite::check("pareto", &r).is_ok());
+        r.points[1].pressure_ratio = f64::NAN;
+        let e = crate::cli::finite::check("pareto", &r).unwrap_err();
+        // Bad input (exit 2): these inputs give no result.
+        assert!(matches!(e, CliError::Input(_)), "{e}");
+        assert!(
+            e.to_string().contains("points[1].pressure_ratio = NaN"),
+            "{e}"
+        );
+    }
 }

@@ -160,6 +160,25 @@ pub fn check_flag(command: &'static str, flag: &str, value: f64) -> Result<f64, 
     }
 }
 
+/// The range of crossing design key `key` as the design file names it (`nose.h_mm`,
+/// `nose_height_mm.i`; the table's key is `crossing.` and `key`).
+pub fn crossing(key: &str) -> Option<&'static Range> {
+    find(Scope::Study, &format!("crossing.{key}"))
+}
+
+/// The bounds `(lower, upper)` of crossing design key `key` ([`crossing`]); a key without a
+/// row accepts nothing (`NaN` bounds refuse every value).
+pub fn crossing_bounds(key: &str) -> (f64, f64) {
+    crossing(key).map_or((f64::NAN, f64::NAN), |r| (r.lower, r.upper))
+}
+
+/// Checks count `value` of integer flag `flag` of `command` (`campaign run`, `--jobs`),
+/// naming the flag and its range; the count is compared exactly (every bound of a count is
+/// a whole number well below 2^53).
+pub fn check_count(command: &'static str, flag: &str, value: u64) -> Result<u64, RangeError> {
+    check_flag(command, flag, value as f64).map(|_| value)
+}
+
 /// The largest |x| of a table row of an FE case (VDBWN, a wheel's height), mm: [`X_LIMIT_M`].
 const X_LIMIT_MM: f64 = X_LIMIT_M * 1e3;
 
@@ -207,9 +226,23 @@ pub const RANGES: &[Range] = &[
     closed(Ses, "crossing.nose.b1_mm", 2.0, 14.0, "mm"),
     closed(Ses, "crossing.nose.b2_mm", 2.0, 14.0, "mm"),
     closed(Ses, "crossing.nose_height_mm.i", -20.0, 0.0, "mm"),
+    // Section IV is where the nose reaches the rail's full height: 14 mm above the gauge line
+    // (thesis Figure 4.3), a fixed value.
+    closed(Ses, "crossing.nose_height_mm.iv", 14.0, 14.0, "mm"),
     closed(Ses, "crossing.nose_height_mm.*", -20.0, 20.0, "mm"),
     closed(Ses, "crossing.wing_raise_mm.*", -5.0, 5.0, "mm"),
     closed(Ses, "crossing.flangeway_mm", 20.0, 80.0, "mm"),
+    // The crossing's construction: angles 1:5 to 1:30 (the common 1:9 to 1:15 and the
+    // high-speed 1:18 to 1:29), rail inclinations 1:10 to 1:100 (0 = upright, unchecked),
+    // a knuckle 0.1-5 m before TP, control sections 1 mm-5 m after it, profiles every
+    // 5-100 mm (Paper D Table D-1: 15 mm). A B-spline's inclination of P0-P2 beyond 45 deg
+    // is no nose at all: the bound of a buildable design, wider than the side limit above.
+    closed(Ses, "crossing.alpha", 5.0, 30.0, ""),
+    closed(Ses, "crossing.inclination_one_in", 10.0, 100.0, "1:n"),
+    closed(Ses, "crossing.knuckle_mm", -5000.0, -100.0, "mm"),
+    closed(Ses, "crossing.control_x_mm.*", 1.0, 5000.0, "mm"),
+    closed(Ses, "crossing.profile_spacing_mm", 5.0, 100.0, "mm"),
+    closed(Ses, "crossing.buildable.nose.gamma_deg", -45.0, 45.0, "deg"),
     // --- FE case file, track values by data name. Rail steel E = 200-210 GPa, G = 80 GPa,
     // 7 850 kg/m^3; rail sections of 50-80 cm^2 and 1 000-4 000 cm^4, crossing noses up to
     // some 400 cm^2 and 1e4 cm^4 (Paper B Figure B-5: 383 cm^2, 9 227 cm^4); Timoshenko shear
@@ -431,6 +464,18 @@ pub const RANGES: &[Range] = &[
     open(Flag("grind"), "--dy-mm", 0.0, 2.0, "mm"),
     open(Flag("grind"), "--window-mm", 0.0, 200.0, "mm"),
     closed(Flag("grind"), "--tolerance-mm", 0.0, 5.0, "mm"),
+    // Counts of work, each bounded so that no accepted count asks for unbounded time,
+    // threads or memory. `optimise` (and `pareto`, which shares the search flags): up to 100
+    // start points of up to 100 000 evaluations each (a passage takes about a second);
+    // `pareto`: 2 to 101 weight pairs (0.01 apart); `campaign run`: 1 to 1 024 threads (the
+    // most cores of one node; each thread costs a stack before any work); `campaign plan`:
+    // up to 100 calibration runs; `bench`: 1 to 1 000 timed passages per configuration.
+    closed(Flag("optimise"), "--starts", 1.0, 100.0, ""),
+    closed(Flag("optimise"), "--max-evaluations", 2.0, 1e5, ""),
+    closed(Flag("pareto"), "--steps", 2.0, 101.0, ""),
+    closed(Flag("campaign run"), "--jobs", 1.0, 1024.0, ""),
+    closed(Flag("campaign plan"), "--calibrate", 0.0, 100.0, ""),
+    closed(Flag("bench"), "--runs", 1.0, 1000.0, ""),
     // `export`: template sections on the crossing; a slcs slice step of 1-20 mm (a reader of
     // the set refuses gaps wider than its slices can bridge).
     closed(Flag("export"), "--sections", -X_LIMIT_MM, X_LIMIT_MM, "mm"),
@@ -458,6 +503,10 @@ mod tests {
             e.to_string(),
             "--load-kn: expected a number in (0, 2000], found -1"
         );
+        let e = check_count("campaign run", "--jobs", 100_000).unwrap_err();
+        assert_eq!(e.to_string(), "--jobs: expected 1..=1024, found 100000");
+        assert_eq!(check_count("campaign run", "--jobs", 1024), Ok(1024));
+        assert!(check_count("campaign plan", "--calibrate", 0).is_ok());
         // `prefix.*` covers the keys under it; an exact key wins.
         assert_eq!(find(Ses, "crossing.nose_height_mm.i").unwrap().upper, 0.0);
         assert_eq!(find(Ses, "crossing.nose_height_mm.ii").unwrap().upper, 20.0);
@@ -468,7 +517,9 @@ mod tests {
     #[test]
     fn every_range_is_a_non_empty_interval_with_a_unique_key() {
         for (i, r) in RANGES.iter().enumerate() {
-            assert!(r.lower < r.upper && r.lower.is_finite(), "{r:?}");
+            // A fixed value (a closed range of one point) is the only empty-width row.
+            let fixed = r.lower == r.upper && !r.lower_open;
+            assert!((r.lower < r.upper || fixed) && r.lower.is_finite(), "{r:?}");
             let twin = RANGES[..i]
                 .iter()
                 .any(|q| q.scope == r.scope && q.key == r.key);
