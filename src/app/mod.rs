@@ -42,7 +42,7 @@ pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVE
 pub use views::choice_label;
 
 use frogbench_models::geometry::{check, Constraint, Crossing, CrossingDesign};
-use frogbench_study::run::key::{design_run_key, session_key, InputKey};
+use frogbench_study::run::key::{design_run_key, session_key, text_key, InputKey};
 use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_study::session::Session;
 use std::path::PathBuf;
@@ -394,8 +394,15 @@ impl App {
     }
 
     /// Recomputes [`App::dirty`]: the session differs from the one in its file.
-    pub(crate) fn refresh_dirty(&mut self) {
-        self.dirty = self.saved_key != Some(session_key(&self.session));
+    /// Returns the session's text (`Session::to_toml`) the key was taken of, for the recovery
+    /// file: the session is serialised once per change.
+    pub(crate) fn refresh_dirty(&mut self) -> Option<String> {
+        let text = self.session.to_toml().ok();
+        let key = text
+            .as_deref()
+            .map_or_else(|| session_key(&self.session), text_key);
+        self.dirty = self.saved_key != Some(key);
+        text
     }
 
     /// Whether the design run's inputs differ from those of the last run asked.

@@ -16,12 +16,16 @@ pub const RECOVERY_HEADER: &str = "# frogbench recovery file of: ";
 
 /// The recovery file text for `app`: a header naming the session file, then the session.
 pub fn recovery_text(app: &App) -> Option<String> {
-    let body = app.session.to_toml().ok()?;
+    Some(recovery_text_of(app, &app.session.to_toml().ok()?))
+}
+
+/// [`recovery_text`] with the session's text `body` already made.
+fn recovery_text_of(app: &App, body: &str) -> String {
     let of = app
         .path
         .as_ref()
         .map_or(String::new(), |p| p.display().to_string());
-    Some(format!("{RECOVERY_HEADER}{of}\n{body}"))
+    format!("{RECOVERY_HEADER}{of}\n{body}")
 }
 
 /// Applies `action` to `app` and returns what the outside world must do. A text prompt that
@@ -375,10 +379,10 @@ pub(super) fn changed(app: &mut App) -> Vec<Effect> {
 /// [`changed`]; `force`: re-run the design even if the session's design inputs are the same
 /// (a profile file changed on disk).
 fn changed_with(app: &mut App, force: bool) -> Vec<Effect> {
-    app.refresh_dirty();
+    let text = app.refresh_dirty();
     let mut fx = Vec::new();
     if app.dirty {
-        fx.extend(recovery_text(app).map(Effect::WriteRecovery));
+        fx.extend(text.map(|t| Effect::WriteRecovery(recovery_text_of(app, &t))));
     } else {
         fx.push(Effect::DeleteRecovery);
     }

@@ -745,54 +745,15 @@ fn human(r: &OptimiseReport) -> String {
         let _ = writeln!(s, "  {:<32} {:10.4}  {flag}", c.name, c.value);
     }
     let names: Vec<&str> = r.constraints.iter().map(|c| c.name.as_str()).collect();
-    for line in constraint_legend(&names) {
+    for line in frogbench_study::problems::definition::constraint_legend(&names) {
         let _ = writeln!(s, "  {line}");
     }
     s
 }
 
-/// What each named constraint `g <= 1` measures, for the constraints of the problems.
-const CONSTRAINT_MEANINGS: [(&str, &str); 10] = [
-    (
-        "g_geo",
-        "the design's geometric checks (monotone heights, convex sections, flangeway >= 34 mm)",
-    ),
-    (
-        "g_iml",
-        "impact location 250-650 mm from the theoretical point (worst wheel and alignment)",
-    ),
-    (
-        "g_drm",
-        "no danger-zone contact and no derailment (worst wheel and alignment)",
-    ),
-    (
-        "rsd",
-        "relative standard deviation of the objective over the variances / 0.05",
-    ),
-    (
-        "g_missing",
-        "deepest missing material against the grinding tolerance",
-    ),
-    ("Ur", "rail deflection / its limit"),
-    ("Usl", "sleeper displacement / its limit"),
-    ("Dp", "rail-pad compression / its limit"),
-    ("Mr", "rail bending moment / its limit"),
-    ("Shr", "rail shear force / its limit"),
-];
-
-/// One line per abbreviated constraint among `names`: `g_iml: impact location ...`; every
-/// value is feasible at `<= 1`.
-pub(super) fn constraint_legend(names: &[&str]) -> Vec<String> {
-    CONSTRAINT_MEANINGS
-        .iter()
-        .filter(|(n, _)| names.contains(n))
-        .map(|(n, what)| format!("{n}: {what} (met when <= 1)"))
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
-    use super::{constraint_legend, save_verdict};
+    use super::save_verdict;
 
     #[test]
     fn an_interrupted_run_saves_only_a_feasible_point_better_than_the_reference() {
@@ -807,16 +768,5 @@ mod tests {
         assert!(save_verdict(true, true, 1.0, Some(1.0)).is_err());
         assert!(save_verdict(true, true, 0.9, None).is_err());
         assert!(save_verdict(true, true, 0.9, Some(1.0)).is_ok());
-    }
-
-    #[test]
-    fn abbreviated_constraints_are_explained() {
-        let l = constraint_legend(&["a1 <= a2", "g_geo", "g_iml", "g_drm"]);
-        assert_eq!(l.len(), 3, "{l:?}");
-        assert!(
-            l[1].starts_with("g_iml: impact location 250-650 mm"),
-            "{l:?}"
-        );
-        assert!(constraint_legend(&["no derailment"]).is_empty());
     }
 }

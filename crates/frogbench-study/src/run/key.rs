@@ -62,9 +62,18 @@ pub fn key_of<T: Serialize + Debug + ?Sized>(value: &T) -> InputKey {
 }
 
 /// The key of a whole session as it would be saved (every section, its histories too): what
-/// "no unsaved changes" compares.
+/// "no unsaved changes" compares. It is the key of the session's text ([`text_key`] of
+/// [`Session::to_toml`]), so that a caller holding that text (the workbench writes it to its
+/// recovery file) keys it without serialising the session again.
 pub fn session_key(s: &Session) -> InputKey {
-    key_of(s)
+    s.to_toml().map_or_else(|_| key_of(s), |t| text_key(&t))
+}
+
+/// The key of a session's text as [`Session::to_toml`] writes it ([`session_key`]).
+pub fn text_key(text: &str) -> InputKey {
+    let mut h = Fnv::new();
+    text.hash(&mut h);
+    h.key()
 }
 
 /// The key of what a design run (quasi-static or dynamic passage) of session `s` depends on
@@ -183,6 +192,15 @@ mod tests {
             edit(&mut t);
             assert_ne!(design_run_key(&t), design, "edit {i}");
         }
+    }
+
+    #[test]
+    fn the_session_key_is_the_key_of_its_saved_text() {
+        let mut s = Session::default_session();
+        assert_eq!(session_key(&s), text_key(&s.to_toml().unwrap()));
+        s.history.push(toml::Table::new());
+        assert_eq!(session_key(&s), text_key(&s.to_toml().unwrap()));
+        assert_ne!(text_key("a = 1\n"), text_key("a = 2\n"));
     }
 
     #[test]
