@@ -216,3 +216,35 @@ fn a_passage_must_cross_the_impact_zone() {
         .to_string();
     assert!(e.contains("must cross the impact zone"), "{e}");
 }
+
+#[test]
+fn sleeper_edits_out_of_range_are_refused_even_without_an_fe_case() {
+    // Kept unused before: a session without an FE case applied its edits nowhere, so a pad of
+    // 1e300 MN/m was read and ignored.
+    let edit = |body: &str| format!("{DEFAULT_TOML}\n[[track.fe_sleepers]]\n{body}\n");
+    let e = Session::parse(
+        &edit("sleeper = 3\npad_stiffness_mn_per_m = 1e300"),
+        "s.toml",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("track.fe_sleepers[0].pad_stiffness_mn_per_m") && e.contains("1e300"),
+        "{e}"
+    );
+    assert!(e.len() < 300, "{e}");
+    let e = Session::parse(&edit("sleeper = 3\nusp_modulus_mn_per_m3 = -1"), "s.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("usp_modulus_mn_per_m3"), "{e}");
+    let e = Session::parse(&edit("sleeper = 0"), "s.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("track.fe_sleepers[0].sleeper"), "{e}");
+    // In range: read.
+    Session::parse(
+        &edit("sleeper = 3\npad_stiffness_mn_per_m = 300.0\nusp_modulus_mn_per_m3 = 0"),
+        "s.toml",
+    )
+    .unwrap();
+}

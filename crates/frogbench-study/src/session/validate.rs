@@ -100,6 +100,7 @@ impl Session {
         }
         self.validate_simulation(origin)?;
         self.validate_irregularities(origin)?;
+        self.validate_sleeper_edits(origin)?;
         self.validate_measured(origin)?;
         self.crossing
             .resolve()
@@ -173,6 +174,39 @@ impl Session {
                         check::show(e)
                     ),
                 ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the FE sleeper edits (`[[track.fe_sleepers]]`) against the FE case's ranges of
+    /// pads and USPs, whether or not the session names a case: an edit out of range is
+    /// refused when the session is read, never kept unused.
+    fn validate_sleeper_edits(&self, origin: &str) -> Result<(), SessionError> {
+        let bad = |key: String, why: String| SessionError::Invalid {
+            line: 0,
+            path: origin.to_string(),
+            key,
+            why,
+        };
+        for (k, e) in self.track.fe_sleepers.iter().enumerate() {
+            let key = |f: &str| format!("track.fe_sleepers[{k}].{f}");
+            if e.sleeper == 0 {
+                return Err(bad(
+                    key("sleeper"),
+                    "expected a crossing sleeper number from 1, found 0".into(),
+                ));
+            }
+            for (f, v) in [
+                ("pad_stiffness_mn_per_m", e.pad_stiffness_mn_per_m),
+                ("usp_modulus_mn_per_m3", e.usp_modulus_mn_per_m3),
+            ] {
+                let Some(v) = v else { continue };
+                let range = ranges::find(Scope::FeCase, f)
+                    .ok_or_else(|| bad(key(f), "has no range in the range table".into()))?;
+                range
+                    .check_as(&key(f), v)
+                    .map_err(|e| bad(key(f), e.why()))?;
             }
         }
         Ok(())
