@@ -6,6 +6,9 @@
 //! - `key_to_objectives/dynamic_fast`: the moving-track passage in the workbench's fast
 //!   configuration (`run::dynamic`: the wheelset from 3 m before the crossing zone to 1.5 m
 //!   after it), with its damage indices and dynamic constraints. Target: < 150 ms.
+//! - `key_to_objectives/dynamic_fast_vehicle`: the same with the full vehicle (two bogies,
+//!   four wheelsets; `vehicle.model = "vehicle"`). Target (speed issue of the live re-run):
+//!   <= 50 ms.
 //! - `key_to_objectives/dynamic_full`: the same over the session's whole passage (-15 m to
 //!   +30 m), for comparison.
 //! - `key_to_objectives/fe_sleeper`: a pad edit of one FE sleeper and the FE track passage
@@ -74,11 +77,11 @@ fn fe_done(
 }
 
 fn ready(model: &dyn RunModel, fe: &mut FeRunner, dynamic: bool) -> App {
-    let mut app = App::new(
-        Session::default_session(),
-        None,
-        PathBuf::from("target/bench"),
-    );
+    ready_on(Session::default_session(), model, fe, dynamic)
+}
+
+fn ready_on(session: Session, model: &dyn RunModel, fe: &mut FeRunner, dynamic: bool) -> App {
+    let mut app = App::new(session, None, PathBuf::from("target/bench"));
     press(&mut app, model, fe, Action::Start);
     if dynamic {
         press(&mut app, model, fe, Action::ToggleModel);
@@ -113,6 +116,16 @@ fn bench(c: &mut Criterion) {
     let mut app = ready(&models, &mut fe, true);
     let mut up = true;
     g.bench_function("dynamic_fast", |b| {
+        b.iter(|| {
+            step(&mut app, &models, &mut fe, &mut up);
+            assert!(!app.result_is_stale());
+            assert_eq!(app.result.as_ref().map(|r| r.model), Some("dynamic"));
+        })
+    });
+    let mut vehicle = Session::default_session();
+    vehicle.vehicle.model = frogbench_models::vehicle::VehicleKind::Vehicle;
+    let mut app = ready_on(vehicle, &models, &mut fe, true);
+    g.bench_function("dynamic_fast_vehicle", |b| {
         b.iter(|| {
             step(&mut app, &models, &mut fe, &mut up);
             assert!(!app.result_is_stale());
