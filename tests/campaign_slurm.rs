@@ -166,7 +166,7 @@ fn a_missing_or_failing_sbatch_is_named_and_nothing_is_recorded() {
     bad_input(&["campaign", "submit", &fa], &["--slurm"]);
     bad_input(
         &["campaign", "submit", &fa, "--slurm", "--tasks", "0"],
-        &["--tasks 0"],
+        &["--tasks: expected 1..=1000, found 0"],
     );
 }
 

@@ -12,8 +12,9 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
-/// The most array tasks of one submission (Slurm's default `MaxArraySize` is 1001).
-pub const MAX_TASKS: usize = 1000;
+/// The most array tasks of one submission: the range table's
+/// [`frogbench_models::ranges::SLURM_MAX_TASKS`].
+pub const MAX_TASKS: usize = frogbench_models::ranges::SLURM_MAX_TASKS;
 
 /// Runs per shard: of `campaign run`'s shard files, and of an array task when the number of
 /// tasks is not given (a kill loses at most this many runs' work).
@@ -89,18 +90,15 @@ pub struct JobOptions {
 impl JobOptions {
     /// Checks the options' ranges (bad input names the flag).
     pub fn check(&self) -> Result<(), JobError> {
-        if self.tasks == Some(0) || self.tasks.is_some_and(|k| k > MAX_TASKS) {
-            return Err(JobError::Input(format!(
-                "--tasks {}: expected 1..={MAX_TASKS} array tasks",
-                self.tasks.unwrap_or(0)
-            )));
+        // The counts' ranges are the range table's (`slurm` flags).
+        let count = |flag: &str, v: usize| {
+            frogbench_models::ranges::check_count("slurm", flag, v as u64)
+                .map_err(|e| JobError::Input(e.to_string()))
+        };
+        if let Some(k) = self.tasks {
+            count("--tasks", k)?;
         }
-        if self.cpus_per_task == 0 || self.cpus_per_task > 1024 {
-            return Err(JobError::Input(format!(
-                "--cpus-per-task {}: expected 1..=1024",
-                self.cpus_per_task
-            )));
-        }
+        count("--cpus-per-task", self.cpus_per_task)?;
         // Every value that reaches a job script, refused before anything is written or run.
         let texts = [
             ("--partition", self.partition.clone()),
@@ -356,21 +354,21 @@ mod tests {
                     tasks: Some(0),
                     ..ok.clone()
                 },
-                "--tasks 0",
+                "--tasks: expected 1..=1000, found 0",
             ),
             (
                 JobOptions {
                     tasks: Some(MAX_TASKS + 1),
                     ..ok.clone()
                 },
-                "--tasks 1001",
+                "--tasks: expected 1..=1000, found 1001",
             ),
             (
                 JobOptions {
                     cpus_per_task: 0,
                     ..ok.clone()
                 },
-                "--cpus-per-task 0",
+                "--cpus-per-task: expected 1..=1024, found 0",
             ),
         ] {
             let e = opts.check().unwrap_err();

@@ -179,6 +179,9 @@ pub fn check_count(command: &'static str, flag: &str, value: u64) -> Result<u64,
     check_flag(command, flag, value as f64).map(|_| value)
 }
 
+/// The most array tasks of one Slurm submission (Slurm's default `MaxArraySize` is 1001).
+pub const SLURM_MAX_TASKS: usize = 1000;
+
 /// The largest |x| of a table row of an FE case (VDBWN, a wheel's height), mm: [`X_LIMIT_M`].
 const X_LIMIT_MM: f64 = X_LIMIT_M * 1e3;
 
@@ -476,6 +479,11 @@ pub const RANGES: &[Range] = &[
     closed(Flag("campaign run"), "--jobs", 1.0, 1024.0, ""),
     closed(Flag("campaign plan"), "--calibrate", 0.0, 100.0, ""),
     closed(Flag("bench"), "--runs", 1.0, 1000.0, ""),
+    // Slurm job arrays (`campaign submit`, `optimise --executor slurm`): at most
+    // [`SLURM_MAX_TASKS`] array tasks (Slurm's default `MaxArraySize` is 1001) of 1 to 1 024
+    // CPUs each (the most cores of one node).
+    closed(Flag("slurm"), "--tasks", 1.0, SLURM_MAX_TASKS as f64, ""),
+    closed(Flag("slurm"), "--cpus-per-task", 1.0, 1024.0, ""),
     // `export`: template sections on the crossing; a slcs slice step of 1-20 mm (a reader of
     // the set refuses gaps wider than its slices can bridge).
     closed(Flag("export"), "--sections", -X_LIMIT_MM, X_LIMIT_MM, "mm"),
