@@ -10,7 +10,7 @@ use super::optimise_cmd::{
 use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_optim::{weight_sweep, BiObjectiveProblem};
+use frogbench_optim::{weight_sweep, BiObjectiveProblem, DesignVariable};
 use frogbench_study::problems::{
     plots, HistoryEntry, ModelProblem, Observed, SemiEllipseProblem, SweepRecord,
 };
@@ -47,12 +47,12 @@ pub struct SweepReport {
     pub weights: [f64; 2],
     /// The best design.
     pub x: Vec<NamedValue>,
-    /// `S/S*`.
-    pub pressure_ratio: f64,
-    /// `W/W*`.
-    pub t_gamma_ratio: f64,
-    /// `w1 S/S* + w2 W/W*`.
-    pub objective: f64,
+    /// `S/S*`; `None` when the pair's best point could not be evaluated.
+    pub pressure_ratio: Option<f64>,
+    /// `W/W*`; `None` as `pressure_ratio`.
+    pub t_gamma_ratio: Option<f64>,
+    /// `w1 S/S* + w2 W/W*`; `None` when no evaluation of the pair succeeded.
+    pub objective: Option<f64>,
     /// Whether it is feasible.
     pub feasible: bool,
     /// Evaluations spent on this pair.
@@ -114,15 +114,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
         points: sweep
             .points
             .iter()
-            .map(|p| SweepReport {
-                weights: p.weights,
-                x: named(&vars, &p.x),
-                pressure_ratio: round(p.objectives[0], 6),
-                t_gamma_ratio: round(p.objectives[1], 6),
-                objective: round(p.objective, 6),
-                feasible: p.feasible,
-                evaluations: p.evaluations,
-            })
+            .map(|p| point_report(p, &vars))
             .collect(),
         pareto: sweep.pareto.clone(),
         evaluations: sweep.points.iter().map(|p| p.evaluations).sum(),
@@ -188,13 +180,17 @@ fn text(report: &ParetoReport, steps: usize) -> String {
     for (i, p) in report.points.iter().enumerate() {
         let _ = writeln!(
             s,
-            "  [{:.2}, {:.2}] S/S* {:.4} W/W* {:.4}  {}{}{}",
+            "  [{:.2}, {:.2}] S/S* {} W/W* {}  {}{}{}",
             p.weights[0],
             p.weights[1],
-            p.pressure_ratio,
-            p.t_gamma_ratio,
+            shown(p.pressure_ratio),
+            shown(p.t_gamma_ratio),
             named_text(&p.x),
-            if p.feasible { "" } else { " INFEASIBLE" },
+            match (p.feasible, p.objective) {
+                (_, None) => " EVALUATION FAILED",
+                (false, _) => " INFEASIBLE",
+                (true, _) => "",
+            },
             if report.pareto.contains(&i) {
                 " (compromise set)"
             } else {
@@ -209,35 +205,69 @@ fn text(report: &ParetoReport, steps: usize) -> String {
     s
 }
 
+/// Value `v` rounded to 6 decimals, `None` when it is not a number (a failed evaluation: the
+/// pair is kept in the report, its values empty, never `NaN`).
+fn ratio(v: f64) -> Option<f64> {
+    v.is_finite().then(|| round(v, 6))
+}
+
+/// One weight pair's optimum `p` as reported, its design named by `vars`.
+fn point_report(p: &frogbench_optim::SweepPoint, vars: &[DesignVariable]) -> SweepReport {
+    SweepReport {
+        weights: p.weights,
+        x: named(vars, &p.x),
+        pressure_ratio: ratio(p.objectives[0]),
+        t_gamma_ratio: ratio(p.objectives[1]),
+        objective: ratio(p.objective),
+        feasible: p.feasible,
+        evaluations: p.evaluations,
+    }
+}
+
+/// A ratio for the text report: 4 decimals, or `-` when the evaluation failed.
+fn shown(v: Option<f64>) -> String {
+    v.map_or("-".into(), |v| format!("{v:.4}"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn a_report_with_a_ratio_that_is_not_a_number_is_refused_naming_it() {
-        let point = |pressure_ratio: f64| SweepReport {
+    fn a_pair_whose_evaluation_failed_keeps_its_row_with_empty_values() {
+        let vars = vec![DesignVariable::new("h", 0.005, 0.014, "m")];
+        let point = |objectives: [f64; 2], objective: f64| frogbench_optim::SweepPoint {
             weights: [0.5, 0.5],
-            x: Vec::new(),
-            pressure_ratio,
-            t_gamma_ratio: 1.0,
-            objective: 1.0,
-            feasible: true,
+            x: vec![0.009],
+            objectives,
+            objective,
+            feasible: objective.is_finite(),
             evaluations: 3,
         };
-        let mut r = ParetoReport {
-            points: vec![point(0.9), point(0.8)],
-            pareto: vec![1, 0],
+        let ok = point_report(&point([0.9, 1.1], 1.0), &vars);
+        assert_eq!(ok.pressure_ratio, Some(0.9));
+        let failed = point_report(&point([f64::NAN, f64::NAN], f64::NAN), &vars);
+        assert_eq!(
+            (
+                failed.pressure_ratio,
+                failed.t_gamma_ratio,
+                failed.objective
+            ),
+            (None, None, None)
+        );
+        let r = ParetoReport {
+            points: vec![ok, failed],
+            pareto: vec![0],
             evaluations: 6,
             termination: "complete".into(),
         };
+        // No NaN reaches the report: it passes the check, the other pair kept.
         assert!(crate::cli::finite::check("pareto", &r).is_ok());
-        r.points[1].pressure_ratio = f64::NAN;
-        let e = crate::cli::finite::check("pareto", &r).unwrap_err();
-        // Bad input (exit 2): these inputs give no result.
-        assert!(matches!(e, CliError::Input(_)), "{e}");
+        let text = text(&r, 2);
         assert!(
-            e.to_string().contains("points[1].pressure_ratio = NaN"),
-            "{e}"
+            text.contains("S/S* - W/W* -") && text.contains("EVALUATION FAILED"),
+            "{text}"
         );
+        assert!(text.contains("S/S* 0.9000"), "{text}");
     }
 }
