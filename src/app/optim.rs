@@ -373,17 +373,22 @@ fn table_entries(label: &str, k: usize, t: &toml::Table) -> Vec<HistoryEntry> {
 /// Largest constraint value `g` of the best point known after `rec` (the evaluated point whose
 /// x is the record's best x), `None` when it is not among the points or has no constraints.
 pub fn best_max_constraint(h: &History, upto: usize) -> Option<f64> {
+    best_point(h, upto).map(|p| {
+        p.constraints
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max)
+    })
+}
+
+/// The evaluated point whose x is the best x of iteration `upto`, among the points known by
+/// then and with its constraints; `None` when it is not among them.
+pub fn best_point(h: &History, upto: usize) -> Option<&frogbench_optim::PointRecord> {
     let rec = h.iterations.get(upto)?;
     h.iterations[..=upto]
         .iter()
         .flat_map(|r| r.points.iter())
         .find(|p| p.x == rec.best_x && !p.constraints.is_empty())
-        .map(|p| {
-            p.constraints
-                .iter()
-                .copied()
-                .fold(f64::NEG_INFINITY, f64::max)
-        })
 }
 
 /// Evaluations of a history (those of its last iteration record).

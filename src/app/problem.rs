@@ -5,7 +5,9 @@
 //! so that an optimum is never read against the wrong definition.
 
 use super::{App, View};
-use frogbench_study::problems::definition::{of_problem, of_session_run, ProblemDefinition};
+use frogbench_study::problems::definition::{
+    of_problem, of_session_run, weighted, ProblemDefinition,
+};
 use frogbench_study::run::ModelKind;
 use frogbench_study::session::Session;
 use std::sync::Arc;
@@ -93,24 +95,18 @@ fn history_panel(app: &App, entry: usize, iteration: usize) -> Option<ProblemPan
     let e = app.optim.entries.get(entry)?;
     let h = e.history.as_ref().ok()?;
     let definition = of_problem(&h.problem, e.weights, &h.constraint_names);
-    let rec = h
-        .iterations
-        .get(iteration.min(h.iterations.len().saturating_sub(1)));
-    let best = rec.and_then(|rec| {
-        h.points()
-            .find(|p| p.x == rec.best_x && p.constraints.len() == h.constraint_names.len())
-    });
+    let it = iteration.min(h.iterations.len().saturating_sub(1));
+    let rec = h.iterations.get(it);
+    let best = super::optim::best_point(h, it);
     let values = (0..h.constraint_names.len())
-        .map(|k| best.map(|p| p.constraints[k]))
+        .map(|k| best.and_then(|p| p.constraints.get(k).copied()))
         .collect();
     let s = &app.session;
-    let weights = s.run.objective_weights;
     let note = format!(
-        "the design view's table is the session's own run ({} model, {:.2} S/S* + {:.2} W/W*, \
-         wheel {} on {}), not this problem's",
+        "the design view's table is the session's own run ({} model, {}, wheel {} on {}), not \
+         this problem's",
         app.model.label(),
-        weights[0],
-        weights[1],
+        weighted(s.run.objective_weights),
         wheel_name(s),
         s.run.alignment
     );

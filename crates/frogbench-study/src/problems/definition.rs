@@ -133,7 +133,9 @@ fn with_meanings(names: &[String]) -> Vec<(String, String)> {
         .collect()
 }
 
-fn weighted(w: [f64; 2]) -> String {
+/// The weighted objective `w1 S/S* + w2 W/W*` with weights `w` as text (`0.50 S/S* + 0.50
+/// W/W*`).
+pub fn weighted(w: [f64; 2]) -> String {
     format!("{:.2} S/S* + {:.2} W/W*", w[0], w[1])
 }
 
