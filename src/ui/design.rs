@@ -87,6 +87,10 @@ fn contact_charts(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     }
 }
 
+/// Widths of the fields table's label, value and unit columns (the reference column takes
+/// the rest).
+const FIELD_WIDTHS: [u16; 3] = [17, 7, 5];
+
 /// The editable fields of the view with their values and the reference values.
 pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, title: &str) {
     let reference = app.reference_session();
@@ -100,8 +104,10 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
         })
         .collect();
     // The reference column whole or not at all: a number cut short reads as another value.
-    // Room: borders 2, highlight 1, label 17, value 7, unit 5, three spaces.
-    let room = usize::from(area.width.saturating_sub(35));
+    // Room: what the borders (2), the highlight (1), the label, value and unit columns and the
+    // three spaces between the four columns leave.
+    let fixed: u16 = FIELD_WIDTHS.iter().sum();
+    let room = usize::from(area.width.saturating_sub(fixed + 2 + 1 + 3));
     let show_ref = refs.iter().flatten().all(|r| r.chars().count() <= room);
     let rows: Vec<Row> = fs
         .iter()
@@ -122,26 +128,22 @@ pub fn fields_table(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tit
             ])
         })
         .collect();
-    let table = Table::new(
-        rows,
-        [
-            Constraint::Length(17),
-            Constraint::Length(7),
-            Constraint::Length(5),
-            Constraint::Min(0),
-        ],
-    )
-    .block(Block::bordered().title(super::fit::first_fitting(
-        &[
-            title.to_string(),
-            title.replace(" (+/- fine, H/L coarse, Enter type)", " (+/- H/L Enter)"),
-            title.split(" (").next().unwrap_or(title).to_string(),
-        ],
-        area.width.saturating_sub(2),
-    )))
-    .row_highlight_style(theme.highlight())
-    .highlight_symbol(">")
-    .highlight_spacing(ratatui::widgets::HighlightSpacing::Always);
+    let widths = FIELD_WIDTHS
+        .into_iter()
+        .map(Constraint::Length)
+        .chain([Constraint::Min(0)]);
+    let table = Table::new(rows, widths)
+        .block(Block::bordered().title(super::fit::first_fitting(
+            &[
+                title.to_string(),
+                title.replace(" (+/- fine, H/L coarse, Enter type)", " (+/- H/L Enter)"),
+                title.split(" (").next().unwrap_or(title).to_string(),
+            ],
+            area.width.saturating_sub(2),
+        )))
+        .row_highlight_style(theme.highlight())
+        .highlight_symbol(">")
+        .highlight_spacing(ratatui::widgets::HighlightSpacing::Always);
     // Marked only when the selection is one of these fields (in the track view it may be a
     // sleeper of the other table).
     let mut state =
