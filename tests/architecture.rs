@@ -136,7 +136,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-models/src",
         &[
-            &["num", "linalg", "signal"],
+            &["num", "linalg", "signal", "units"],
             &["check", "plot"],
             &["memory", "ranges"],
             &["fsutil"],

@@ -3,6 +3,7 @@
 //! FE track's per-sleeper pads and USPs of problem IV.
 
 use super::{fields, App, Level, View};
+use frogbench_models::units;
 use frogbench_study::problems::elasticity::{apply_groups, ElasticityVariant};
 use frogbench_study::problems::nose::{NoseDesign, NoseFamily};
 
@@ -145,9 +146,12 @@ fn apply_pads(
 
 /// Factor from a variable's unit to the unit of the field `key` (`_mm`, `_deg` keys).
 fn edge_factor(unit: &str, key: &str) -> f64 {
-    match unit {
-        "m" if key.ends_with("_mm") => 1e3,
-        "rad" if key.ends_with("_deg") => 180.0 / std::f64::consts::PI,
-        _ => 1.0,
+    let (k, edge) = units::edge_unit(unit);
+    if key.ends_with(&format!("_{}", edge.to_lowercase())) {
+        k
+    } else if unit == "rad" && key.ends_with("_deg") {
+        units::to_deg(1.0)
+    } else {
+        1.0
     }
 }

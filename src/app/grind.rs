@@ -8,6 +8,7 @@
 use super::{Action, App, Effect};
 use frogbench_models::geometry::grind::{section, GrindSection};
 use frogbench_models::geometry::{grinding_plan, GrindPlan, GrindSettings, MeasuredCrossing};
+use frogbench_models::units::from_mm;
 use frogbench_study::session::{ProfileRef, Session};
 use std::sync::Arc;
 
@@ -117,7 +118,7 @@ pub(crate) fn replan(app: &mut App) {
     g.at_sections = app
         .sections_mm
         .iter()
-        .map(|&x| section(design, measured, x * 1e-3, &settings).ok())
+        .map(|&x| section(design, measured, from_mm(x), &settings).ok())
         .collect();
 }
 

@@ -4,6 +4,7 @@
 
 use super::App;
 use frogbench_models::geometry::{BodyKind, CrossingGeometry};
+use frogbench_models::units::{to_kn, to_mm, to_mpa};
 
 /// The inspector's state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -58,39 +59,20 @@ pub fn sample(app: &App, i: usize) -> Option<Sample> {
         .filter(|b| b.in_contact(i))
         .map(|b| BodyValues {
             kind: b.kind,
-            s_mpa: b
-                .pressure
-                .get(i)
-                .copied()
-                .and_then(finite)
-                .map(|p| p * 1e-6),
+            s_mpa: b.pressure.get(i).copied().and_then(finite).map(to_mpa),
             w_n: b
                 .t_gamma
                 .as_ref()
                 .and_then(|w| w.get(i).copied())
                 .and_then(finite),
-            force_kn: b
-                .normal_force
-                .get(i)
-                .copied()
-                .and_then(finite)
-                .map(|f| f * 1e-3),
-            y_mm: b
-                .contact_y
-                .get(i)
-                .copied()
-                .and_then(finite)
-                .map(|y| y * 1e3),
+            force_kn: b.normal_force.get(i).copied().and_then(finite).map(to_kn),
+            y_mm: b.contact_y.get(i).copied().and_then(finite).map(to_mm),
         })
         .collect();
     let ws: Vec<f64> = bodies.iter().filter_map(|b| b.w_n).collect();
-    let vdbwn_mm = app
-        .crossing
-        .as_deref()
-        .and_then(|c| c.vdbwn(x))
-        .map(|v| v * 1e3);
+    let vdbwn_mm = app.crossing.as_deref().and_then(|c| c.vdbwn(x)).map(to_mm);
     Some(Sample {
-        x_mm: x * 1e3,
+        x_mm: to_mm(x),
         w_sum_n: (!ws.is_empty()).then(|| ws.iter().sum()),
         bodies,
         vdbwn_mm,

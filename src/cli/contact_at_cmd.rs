@@ -7,6 +7,7 @@ use clap::{Args, ValueEnum};
 use frogbench_models::contact::model::{ContactModel, PatchShape};
 use frogbench_models::contact::Creepage;
 use frogbench_models::geometry::BodyKind;
+use frogbench_models::units::{from_kn, from_mm, from_per_mm, to_kn, to_mm, to_mm2, to_mpa};
 use frogbench_study::run::contact_at::{contact_at, ContactQuery, ContactState, Loading};
 use serde::Serialize;
 use std::fmt::Write;
@@ -194,10 +195,10 @@ fn report(
                     strips
                         .iter()
                         .map(|s| StripReport {
-                            s_mm: round(s.s * 1e3, 4),
-                            width_mm: round(s.width * 1e3, 4),
-                            half_length_mm: round(s.half_length * 1e3, 4),
-                            pressure_mpa: round(scale * s.half_length * 1e-6, 2),
+                            s_mm: round(to_mm(s.s), 4),
+                            width_mm: round(to_mm(s.width), 4),
+                            half_length_mm: round(to_mm(s.half_length), 4),
+                            pressure_mpa: round(to_mpa(scale * s.half_length), 2),
                         })
                         .collect(),
                 ),
@@ -205,16 +206,16 @@ fn report(
             };
             PatchReport {
                 body: p.body,
-                normal_force_kn: round(n.load * 1e-3, 4),
-                max_pressure_mpa: round(n.p_max * 1e-6, 2),
-                width_mm: round(2.0 * n.b * 1e3, 4),
-                length_mm: round(2.0 * n.a * 1e3, 4),
-                area_mm2: round(n.area * 1e6, 4),
-                approach_mm: round(n.approach * 1e3, 6),
-                y_rail_mm: round(p.y_rail * 1e3, 4),
-                s_wheel_mm: round(p.s_wheel * 1e3, 4),
+                normal_force_kn: round(to_kn(n.load), 4),
+                max_pressure_mpa: round(to_mpa(n.p_max), 2),
+                width_mm: round(to_mm(2.0 * n.b), 4),
+                length_mm: round(to_mm(2.0 * n.a), 4),
+                area_mm2: round(to_mm2(n.area), 4),
+                approach_mm: round(to_mm(n.approach), 6),
+                y_rail_mm: round(to_mm(p.y_rail), 4),
+                s_wheel_mm: round(to_mm(p.s_wheel), 4),
                 contact_angle_deg: round(p.contact_angle.to_degrees(), 4),
-                rolling_radius_mm: round(p.normal.rolling_radius * 1e3, 4),
+                rolling_radius_mm: round(to_mm(p.normal.rolling_radius), 4),
                 fx_n: round(p.forces.fx, 2),
                 fy_n: round(p.forces.fy, 2),
                 mz_nm: round(p.forces.mz, 4),
@@ -229,8 +230,8 @@ fn report(
         model: st.model.name(),
         x_mm: a.x_mm,
         lateral_mm: a.lateral_mm,
-        approach_mm: round(st.approach * 1e3, 6),
-        vertical_force_kn: round(st.vertical_force * 1e-3, 4),
+        approach_mm: round(to_mm(st.approach), 6),
+        vertical_force_kn: round(to_kn(st.vertical_force), 4),
         patches,
     }
 }
@@ -265,14 +266,15 @@ pub fn run(a: &AtArgs) -> CmdResult {
     check_flags(a)?;
     let (session, base) = load_session(a.session.as_deref())?;
     let loading = match (a.load_kn, a.approach_mm) {
-        (Some(n), None) => Loading::Load(n * 1e3),
-        (None, Some(d)) => Loading::Approach(d * 1e-3),
+        (Some(n), None) => Loading::Load(from_kn(n)),
+        (None, Some(d)) => Loading::Approach(from_mm(d)),
         _ => return Err(CliError::input("give one of --load-kn and --approach-mm")),
     };
-    let creepage = Creepage::new(a.xi, a.eta, a.phi_per_mm * 1e3).map_err(CliError::input)?;
+    let creepage =
+        Creepage::new(a.xi, a.eta, from_per_mm(a.phi_per_mm)).map_err(CliError::input)?;
     let q = ContactQuery {
-        x: a.x_mm * 1e-3,
-        lateral_shift: a.lateral_mm * 1e-3,
+        x: from_mm(a.x_mm),
+        lateral_shift: from_mm(a.lateral_mm),
         loading,
         model: a.model.map(Into::into),
         creepage,

@@ -6,6 +6,7 @@ use frogbench_models::contact::{
     fastsim, kalker_coefficients, Creepage, Curvatures, FastsimOptions, Flexibilities, HertzPatch,
     Material, MaterialPair, TractionBound,
 };
+use frogbench_models::units::{from_gpa, from_kn, from_mm, from_per_mm, to_mm, to_mpa, to_nmm};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -207,21 +208,21 @@ fn hertz(a: &HertzArgs) -> CmdResult {
             ("--poisson", a.poisson),
         ],
     )?;
-    let mat = Material::new(a.young_gpa * 1e9, a.poisson).map_err(CliError::input)?;
+    let mat = Material::new(from_gpa(a.young_gpa), a.poisson).map_err(CliError::input)?;
     let pair = MaterialPair::new(mat, mat).map_err(CliError::input)?;
     let curv = Curvatures::from_radii(
-        a.wheel_radius_mm * 1e-3,
-        a.wheel_lateral_radius_mm * 1e-3,
-        a.rail_lateral_radius_mm * 1e-3,
-        a.rail_longitudinal_radius_mm * 1e-3,
+        from_mm(a.wheel_radius_mm),
+        from_mm(a.wheel_lateral_radius_mm),
+        from_mm(a.rail_lateral_radius_mm),
+        from_mm(a.rail_longitudinal_radius_mm),
     )
     .map_err(CliError::input)?;
-    let p = HertzPatch::new(curv, &pair, a.load_kn * 1e3).map_err(CliError::input)?;
+    let p = HertzPatch::new(curv, &pair, from_kn(a.load_kn)).map_err(CliError::input)?;
     let r = HertzReport {
-        a_mm: round(p.a * 1e3, 6),
-        b_mm: round(p.b * 1e3, 6),
-        p0_mpa: round(p.p0 * 1e-6, 4),
-        delta_mm: round(p.delta * 1e3, 7),
+        a_mm: round(to_mm(p.a), 6),
+        b_mm: round(to_mm(p.b), 6),
+        p0_mpa: round(to_mpa(p.p0), 4),
+        delta_mm: round(to_mm(p.delta), 7),
         c_h_n_per_m1_5: p.c_h,
         curvature_a_per_m: curv.a,
         curvature_b_per_m: curv.b,
@@ -273,18 +274,19 @@ fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
         )));
     }
     let c = kalker_coefficients(a.a_mm / a.b_mm, a.poisson).map_err(CliError::input)?;
-    let flex = Flexibilities::from_kalker(a.a_mm * 1e-3, a.b_mm * 1e-3, a.shear_gpa * 1e9, &c)
-        .map_err(CliError::input)?;
+    let flex =
+        Flexibilities::from_kalker(from_mm(a.a_mm), from_mm(a.b_mm), from_gpa(a.shear_gpa), &c)
+            .map_err(CliError::input)?;
     let bound = match a.bound {
         BoundArg::Parabolic => TractionBound::Parabolic,
         BoundArg::Elliptic => TractionBound::Elliptic,
     };
     let opts = FastsimOptions::new(a.grid.0, a.grid.1, bound).map_err(CliError::input)?;
-    let creep = Creepage::new(a.xi, a.eta, a.phi_per_mm * 1e3).map_err(CliError::input)?;
-    let load = a.load_kn * 1e3;
+    let creep = Creepage::new(a.xi, a.eta, from_per_mm(a.phi_per_mm)).map_err(CliError::input)?;
+    let load = from_kn(a.load_kn);
     let f = fastsim(
-        a.a_mm * 1e-3,
-        a.b_mm * 1e-3,
+        from_mm(a.a_mm),
+        from_mm(a.b_mm),
         load,
         a.mu,
         &flex,
@@ -295,7 +297,7 @@ fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
     let r = FastsimReport {
         fx_n: round(f.fx, 4),
         fy_n: round(f.fy, 4),
-        mz_nmm: round(f.mz * 1e3, 4),
+        mz_nmm: round(to_nmm(f.mz), 4),
         adhesion_fraction: round(f.adhesion_fraction, 6),
         slip_fraction: round(f.slip_fraction, 6),
         mu_n: a.mu * load,

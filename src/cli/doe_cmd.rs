@@ -7,6 +7,7 @@ use super::optimise_cmd::problem_error;
 use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
+use frogbench_models::units::{self, to_mm, to_mpa};
 use frogbench_optim::{DoeAnalysis, DoeFactor};
 use frogbench_study::problems::doe::{paper_d_doe_until, DoeOutcome, DoeResponse};
 use frogbench_study::problems::plots::{self, grid_svg};
@@ -75,7 +76,13 @@ fn interrupted(
         runs,
         values: values
             .iter()
-            .map(|v| [round(v[0] * 1e-6, 6), round(v[1], 6), round(v[2] * 1e3, 6)])
+            .map(|v| {
+                [
+                    round(to_mpa(v[0]), 6),
+                    round(v[1], 6),
+                    round(to_mm(v[2]), 6),
+                ]
+            })
             .collect(),
     };
     super::finite::check("doe", &r)?;
@@ -112,12 +119,11 @@ fn scaled(a: &DoeAnalysis, k: f64) -> DoeAnalysis {
     a
 }
 
+/// The response's name with its edge unit (`ks_pressure_mpa`) and the factor from SI to it.
 fn edge(r: &DoeResponse) -> (String, f64) {
-    match r.unit.as_str() {
-        "Pa" => (format!("{}_mpa", r.name), 1e-6),
-        "m" => (format!("{}_mm", r.name), 1e3),
-        "N" => (format!("{}_n", r.name), 1.0),
-        _ => (r.name.clone(), 1.0),
+    match units::edge_unit(&r.unit) {
+        (k, "") => (r.name.clone(), k),
+        (k, unit) => (format!("{}_{}", r.name, unit.to_lowercase()), k),
     }
 }
 

@@ -4,6 +4,7 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_models::geometry::BodyKind;
+use frogbench_models::units::{from_mm, to_mm};
 use frogbench_study::export::{
     export_session, ExportFormat, ExportOptions, ReferenceChoice, SessionExport,
 };
@@ -236,9 +237,9 @@ pub fn run(a: ExportArgs) -> CmdResult {
     for &x in &a.sections {
         super::flags("export", &[("--sections", x)])?;
     }
-    opts.sections = a.sections.iter().map(|x| x * 1e-3).collect();
+    opts.sections = a.sections.iter().map(|&x| from_mm(x)).collect();
     match (a.step_mm, format) {
-        (Some(s), ExportFormat::Slcs) => opts.step = s * 1e-3,
+        (Some(s), ExportFormat::Slcs) => opts.step = from_mm(s),
         (Some(_), _) => {
             return Err(CliError::Input(
                 "--step-mm applies to --format slcs only".into(),
@@ -273,7 +274,7 @@ pub fn run(a: ExportArgs) -> CmdResult {
 
 fn report(format: ExportFormat, e: &SessionExport) -> Report {
     let r = &e.report;
-    let mm = |x: f64| round(x * 1e3, 6);
+    let mm = |x: f64| round(to_mm(x), 6);
     Report {
         format,
         design: e.design.clone(),

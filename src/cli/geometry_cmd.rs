@@ -4,6 +4,7 @@
 use super::{load_session, points_mm, round, to_json, CliError, CmdResult};
 use clap::{ArgGroup, Args};
 use frogbench_models::geometry::{BodyKind, CrossingGeometry};
+use frogbench_models::units::{from_mm, to_mm};
 use frogbench_study::run::inputs::{geometric_constraints, measured_crossing, simulates_measured};
 use frogbench_study::session::Session;
 use serde::Serialize;
@@ -133,19 +134,19 @@ fn smoothness(g: &dyn CrossingGeometry) -> Smoothness {
     let s = frogbench_models::geometry::sharpest_section(g);
     let threshold = frogbench_models::geometry::MIN_SECTION_RADIUS;
     Smoothness {
-        min_radius_mm: s.map(|(_, s)| round(s.radius * 1e3, 4)),
-        x_mm: s.map(|(x, _)| round(x * 1e3, 3)),
-        threshold_mm: threshold * 1e3,
+        min_radius_mm: s.map(|(_, s)| round(to_mm(s.radius), 4)),
+        x_mm: s.map(|(x, _)| round(to_mm(x), 3)),
+        threshold_mm: to_mm(threshold),
         sharp: s.is_some_and(|(_, s)| s.radius < threshold),
     }
 }
 
 /// Samples the derived quantities at `x` (m) of any geometry.
 pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
-    let mm = |v: Option<f64>| v.map(|v| round(v * 1e3, 4));
+    let mm = |v: Option<f64>| v.map(|v| round(to_mm(v), 4));
     let sharp = g.nose_sharpness(x);
     Sample {
-        x_mm: round(x * 1e3, 6),
+        x_mm: round(to_mm(x), 6),
         nose_width_mm: mm(g.nose_width(x)),
         nose_top_mm: mm(g.nose_top(x)),
         wing_top_mm: mm(g.wing_top(x)),
@@ -184,7 +185,7 @@ pub fn parse_sweep(command: &'static str, flag: &str, s: &str) -> Result<Vec<f64
     }
     let n = frogbench_models::num::count(((to - from) / step + 1e-9).floor() + 1.0, 100_000)
         .ok_or_else(bad)?;
-    Ok((0..n).map(|i| (from + i as f64 * step) * 1e-3).collect())
+    Ok((0..n).map(|i| from_mm(from + i as f64 * step)).collect())
 }
 
 /// What crossing a session simulates ([`simulates_measured`]), one line per item: the
@@ -269,13 +270,13 @@ pub fn run(a: GeometryArgs) -> CmdResult {
         .map_err(CliError::input)?;
     if let Some(x_mm) = a.at {
         super::flags("geometry", &[("--at", x_mm)])?;
-        let x = x_mm * 1e-3;
+        let x = from_mm(x_mm);
         let bodies = geo
             .bodies_at(x)
             .into_iter()
             .map(|b| BodyReport {
                 name: b.kind,
-                top_mm: round(b.profile.bbox().z_max * 1e3, 4),
+                top_mm: round(to_mm(b.profile.bbox().z_max), 4),
                 points_mm: points_mm(&b.profile),
             })
             .collect();

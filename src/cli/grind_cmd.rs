@@ -12,6 +12,7 @@ use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
 use frogbench_models::geometry::grind::{BodyTotals, Extreme, GrindSection};
 use frogbench_models::geometry::{BodyKind, GrindSettings};
+use frogbench_models::units::{from_mm, to_mm, to_mm2, to_mm3};
 use frogbench_optim::MamSettings;
 use frogbench_study::problems::grind_fit::{fit, FitError, FitGoal, Fitted};
 use frogbench_study::run::grind::{plan_csv, plan_svg_text, GrindError, GrindInputs};
@@ -107,9 +108,9 @@ pub struct ExtremeMm {
 
 fn extreme(e: &Extreme) -> ExtremeMm {
     ExtremeMm {
-        depth_mm: round(e.depth * 1e3, 4),
-        x_mm: round(e.x * 1e3, 3),
-        y_mm: round(e.y * 1e3, 3),
+        depth_mm: round(to_mm(e.depth), 4),
+        x_mm: round(to_mm(e.x), 3),
+        y_mm: round(to_mm(e.y), 3),
     }
 }
 
@@ -135,8 +136,8 @@ pub struct TotalsMm {
 fn totals(t: &BodyTotals) -> TotalsMm {
     TotalsMm {
         body: t.kind,
-        removed_volume_mm3: round(t.removed_volume * 1e9, 3),
-        missing_volume_mm3: round(t.missing_volume * 1e9, 3),
+        removed_volume_mm3: round(to_mm3(t.removed_volume), 3),
+        missing_volume_mm3: round(to_mm3(t.missing_volume), 3),
         max_removal: extreme(&t.max_removal),
         max_missing: extreme(&t.max_missing),
         sections: t.sections,
@@ -185,23 +186,23 @@ pub struct SectionMm {
 
 fn section(s: &GrindSection) -> SectionMm {
     SectionMm {
-        x_mm: round(s.x * 1e3, 3),
+        x_mm: round(to_mm(s.x), 3),
         bodies: s
             .bodies
             .iter()
             .map(|b| SectionBodyMm {
                 body: b.kind,
-                removed_area_mm2: round(b.removed_area * 1e6, 4),
-                missing_area_mm2: round(b.missing_area * 1e6, 4),
-                max_removal_mm: round(b.max_removal.depth * 1e3, 4),
-                max_missing_mm: round(b.max_missing.depth * 1e3, 4),
+                removed_area_mm2: round(to_mm2(b.removed_area), 4),
+                missing_area_mm2: round(to_mm2(b.missing_area), 4),
+                max_removal_mm: round(to_mm(b.max_removal.depth), 4),
+                max_missing_mm: round(to_mm(b.max_missing.depth), 4),
                 missing: b
                     .missing
                     .iter()
                     .map(|m| SpanMm {
-                        y_from_mm: round(m.y_from * 1e3, 3),
-                        y_to_mm: round(m.y_to * 1e3, 3),
-                        depth_mm: round(m.depth * 1e3, 4),
+                        y_from_mm: round(to_mm(m.y_from), 3),
+                        y_to_mm: round(to_mm(m.y_to), 3),
+                        depth_mm: round(to_mm(m.depth), 4),
                     })
                     .collect(),
             })
@@ -290,12 +291,12 @@ fn with_measured(
 
 fn settings(a: &GrindArgs) -> GrindSettings {
     GrindSettings {
-        from: a.from_mm.map(|v| v * 1e-3),
-        to: a.to_mm.map(|v| v * 1e-3),
-        step: a.step_mm * 1e-3,
-        dy: a.dy_mm * 1e-3,
-        window: a.window_mm * 1e-3,
-        tolerance: a.tolerance_mm * 1e-3,
+        from: a.from_mm.map(from_mm),
+        to: a.to_mm.map(from_mm),
+        step: from_mm(a.step_mm),
+        dy: from_mm(a.dy_mm),
+        window: from_mm(a.window_mm),
+        tolerance: from_mm(a.tolerance_mm),
     }
 }
 
@@ -397,8 +398,8 @@ pub fn run(a: GrindArgs) -> CmdResult {
             .collect(),
         warnings: inputs.measured.warnings().to_vec(),
         settings_mm: [
-            plan.sections.first().map_or(0.0, |s| s.x * 1e3),
-            plan.sections.last().map_or(0.0, |s| s.x * 1e3),
+            plan.sections.first().map_or(0.0, |s| to_mm(s.x)),
+            plan.sections.last().map_or(0.0, |s| to_mm(s.x)),
             a.step_mm,
             a.dy_mm,
             a.window_mm,

@@ -9,6 +9,7 @@ use super::interrupt::{say, Interrupt};
 use super::progress;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, ValueEnum};
+use frogbench_models::units;
 use frogbench_optim::{
     multi_start, Cobyla, CobylaSettings, DesignVariable, History, Mam, MamSettings,
     MultiStartResult, OptimError, Optimiser, PointRecord, Problem,
@@ -194,10 +195,8 @@ pub struct NamedValue {
 
 /// The factor to the edge unit and the unit's name.
 fn edge_unit(v: &DesignVariable) -> (f64, String) {
-    match v.unit.as_str() {
-        "m" => (1e3, "mm".into()),
-        u => (1.0, u.into()),
-    }
+    let (k, unit) = units::edge_unit(&v.unit);
+    (k, unit.to_string())
 }
 
 /// `x` (SI) in edge units.

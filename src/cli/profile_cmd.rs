@@ -3,6 +3,7 @@
 use super::{points_mm, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand, ValueEnum};
 use frogbench_models::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
+use frogbench_models::units::to_mm;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -133,13 +134,13 @@ pub fn report(p: &Profile) -> ProfileReport {
         ProfileKind::Rail => {
             head = p
                 .width_at_height(b.z_max - rail::GAUGE_POINT_DEPTH)
-                .map(|w| round(w * 1e3, 4));
+                .map(|w| round(to_mm(w), 4));
         }
         ProfileKind::Wheel => {
             if let Some(m) = wheel::measures(p) {
-                sh = Some(round(m.flange_height * 1e3, 4));
-                sd = Some(round(m.flange_thickness * 1e3, 4));
-                qr = Some(round(m.qr * 1e3, 4));
+                sh = Some(round(to_mm(m.flange_height), 4));
+                sd = Some(round(to_mm(m.flange_thickness), 4));
+                qr = Some(round(to_mm(m.qr), 4));
             }
         }
     }
@@ -152,14 +153,14 @@ pub fn report(p: &Profile) -> ProfileReport {
         flange_height_mm: sh,
         flange_thickness_mm: sd,
         qr_mm: qr,
-        bbox_mm: [b.y_min, b.y_max, b.z_min, b.z_max].map(|v| round(v * 1e3, 6)),
+        bbox_mm: [b.y_min, b.y_max, b.z_min, b.z_max].map(|v| round(to_mm(v), 6)),
         kinks: p
             .kinks()
             .into_iter()
             .map(|k| {
                 [
-                    round(k[0] * 1e3, 4),
-                    round(k[1] * 1e3, 4),
+                    round(to_mm(k[0]), 4),
+                    round(to_mm(k[1]), 4),
                     round(k[2].to_degrees(), 3),
                 ]
             })
@@ -167,7 +168,7 @@ pub fn report(p: &Profile) -> ProfileReport {
         breaks_mm: p
             .breaks()
             .iter()
-            .map(|&i| [round(pts[i][0] * 1e3, 4), round(pts[i][1] * 1e3, 4)])
+            .map(|&i| [round(to_mm(pts[i][0]), 4), round(to_mm(pts[i][1]), 4)])
             .collect(),
         points_mm: points_mm(p),
     }

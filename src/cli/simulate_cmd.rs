@@ -5,6 +5,7 @@ use super::geometry_cmd::ConstraintReport;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_models::sim::SimError;
+use frogbench_models::units::{to_kn, to_mm, to_mpa};
 use frogbench_study::run::assess::{reference_of, Assessment, ReferenceCache};
 use frogbench_study::session::{ProfileRef, Session};
 use serde::Serialize;
@@ -151,7 +152,7 @@ fn overridden(a: &SimulateArgs) -> Result<(Session, PathBuf), CliError> {
 
 fn report(s: &Session, base: &Path, a: &Assessment) -> Result<SimulateReport, CliError> {
     let i = &a.indices;
-    let mm = |v: Option<f64>| v.map(|x| round(x * 1e3, 2));
+    let mm = |v: Option<f64>| v.map(|x| round(to_mm(x), 2));
     // The measured crossing's own constraints when the session has one, not its unused design's.
     let geometric =
         frogbench_study::run::inputs::geometric_constraints(s, base).map_err(CliError::input)?;
@@ -172,24 +173,24 @@ fn report(s: &Session, base: &Path, a: &Assessment) -> Result<SimulateReport, Cl
         crossing: super::geometry_cmd::crossing_lines(s, base)?,
         model: a.passage.model.name(),
         alignment: s.run.alignment.clone(),
-        static_wheel_load_kn: round(i.static_wheel_load * 1e-3, 3),
-        max_normal_force_kn: round(i.max_normal_force.0 * 1e-3, 3),
-        max_normal_force_x_mm: round(i.max_normal_force.1 * 1e3, 2),
-        max_pressure_mpa: round(i.max_pressure.0 * 1e-6, 2),
-        max_pressure_x_mm: round(i.max_pressure.1 * 1e3, 2),
+        static_wheel_load_kn: round(to_kn(i.static_wheel_load), 3),
+        max_normal_force_kn: round(to_kn(i.max_normal_force.0), 3),
+        max_normal_force_x_mm: round(to_mm(i.max_normal_force.1), 2),
+        max_pressure_mpa: round(to_mpa(i.max_pressure.0), 2),
+        max_pressure_x_mm: round(to_mm(i.max_pressure.1), 2),
         max_t_gamma_n: round(i.max_t_gamma.0, 3),
         impact_x_mm: mm(i.impact.map(|p| p.0)),
         transition_start_mm: mm(i.transition_start),
         transition_end_mm: mm(i.transition_end),
-        ks_pressure_mpa: round(i.ks_pressure * 1e-6, 3),
+        ks_pressure_mpa: round(to_mpa(i.ks_pressure), 3),
         ks_t_gamma_n: round(i.ks_t_gamma, 3),
-        ks_normal_force_kn: round(i.ks_normal_force * 1e-3, 3),
-        s_wheel_min_mm: round(i.s_wheel_min * 1e3, 3),
+        ks_normal_force_kn: round(to_kn(i.ks_normal_force), 3),
+        s_wheel_min_mm: round(to_mm(i.s_wheel_min), 3),
         danger_zone_contact: i.danger_zone_contact,
-        max_check_rail_force_kn: round(i.max_check_force * 1e-3, 3),
+        max_check_rail_force_kn: round(to_kn(i.max_check_force), 3),
         derailed: i.derailment.is_some(),
         derailment: i.derailment.map(|d| DerailmentReport {
-            x_mm: round(d.x * 1e3, 1),
+            x_mm: round(to_mm(d.x), 1),
             wheelset: d.wheelset + 1,
             wheel: if d.crossing_side {
                 "crossing"
@@ -200,7 +201,7 @@ fn report(s: &Session, base: &Path, a: &Assessment) -> Result<SimulateReport, Cl
         }),
         reference_construction: reference.as_ref().map(|d| d.construction()),
         reference_design: reference.map_or("self".into(), |d| d.name),
-        reference_ks_pressure_mpa: round(a.reference.ks_pressure * 1e-6, 3),
+        reference_ks_pressure_mpa: round(to_mpa(a.reference.ks_pressure), 3),
         reference_ks_t_gamma_n: round(a.reference.ks_t_gamma, 3),
         objective: round(a.objectives.objective, 6),
         pressure_ratio: round(a.objectives.pressure_ratio, 6),

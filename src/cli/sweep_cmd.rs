@@ -9,6 +9,7 @@ use frogbench_models::contact::sweep::{
     contact_at_shift, equivalent_conicity, interpolate, WheelContact,
 };
 use frogbench_models::geometry::BodyKind;
+use frogbench_models::units::{from_mm, to_mm, to_mrad};
 use frogbench_study::run::wheel_input::KinematicSetup;
 use serde::Serialize;
 use std::fmt::Write;
@@ -98,10 +99,10 @@ fn points(w: &WheelContact, kinds: &[BodyKind], wheel: &SurfaceTable, r0: f64) -
         .iter()
         .map(|c| PointReport {
             body: kinds.get(c.body).copied().unwrap_or(BodyKind::PlainRail),
-            y_mm: round(c.y * 1e3, 4),
-            z_mm: round(c.z * 1e3, 4),
-            s_wheel_mm: round(c.s_wheel * 1e3, 4),
-            rolling_radius_mm: round((r0 - wheel.z_at(c.s_wheel)) * 1e3, 4),
+            y_mm: round(to_mm(c.y), 4),
+            z_mm: round(to_mm(c.z), 4),
+            s_wheel_mm: round(to_mm(c.s_wheel), 4),
+            rolling_radius_mm: round(to_mm(r0 - wheel.z_at(c.s_wheel)), 4),
             contact_angle_deg: round(c.contact_angle.to_degrees(), 4),
         })
         .collect()
@@ -125,7 +126,7 @@ pub fn run(a: &SweepArgs) -> CmdResult {
         return x_sweep(a, &st, &parse_sweep(cmd, "--x-sweep", xs)?);
     }
     let (kinds, tables) = match a.at {
-        Some(x_mm) => st.bodies_at(x_mm * 1e-3),
+        Some(x_mm) => st.bodies_at(from_mm(x_mm)),
         None => (vec![BodyKind::PlainRail], vec![st.plain.clone()]),
     };
     let refs: Vec<&SurfaceTable> = tables.iter().collect();
@@ -137,14 +138,14 @@ pub fn run(a: &SweepArgs) -> CmdResult {
         };
         table.push((s, p.delta_r));
         rows.push(ShiftReport {
-            shift_mm: round(s * 1e3, 6),
-            delta_r_mm: round(p.delta_r * 1e3, 6),
-            roll_mrad: round(p.roll * 1e3, 6),
+            shift_mm: round(to_mm(s), 6),
+            delta_r_mm: round(to_mm(p.delta_r), 6),
+            roll_mrad: round(to_mrad(p.roll), 6),
             crossing_wheel: points(&p.crossing_wheel, &kinds, &st.wheel, st.wheelset.r0),
             other_wheel: points(&p.other_wheel, &[], &st.wheel, st.wheelset.r0),
         });
     }
-    let amp = a.amplitude_mm * 1e-3;
+    let amp = from_mm(a.amplitude_mm);
     let covered = table.first().is_some_and(|t| t.0 <= -amp + 1e-12)
         && table.last().is_some_and(|t| t.0 >= amp - 1e-12);
     let conicity = covered.then(|| round(equivalent_conicity(amp, |y| interpolate(&table, y)), 6));
@@ -203,13 +204,13 @@ pub fn run(a: &SweepArgs) -> CmdResult {
 }
 
 fn x_sweep(a: &SweepArgs, st: &KinematicSetup, xs: &[f64]) -> CmdResult {
-    let shift = a.fixed_shift_mm * 1e-3;
+    let shift = from_mm(a.fixed_shift_mm);
     let rows: Vec<XReport> = xs
         .iter()
         .filter_map(|&x| st.sample(x, shift))
         .map(|p| XReport {
-            x_mm: round(p.x * 1e3, 6),
-            wheel_z_mm: round(p.wheel_z * 1e3, 5),
+            x_mm: round(to_mm(p.x), 6),
+            wheel_z_mm: round(to_mm(p.wheel_z), 5),
             points: points(&p.contact, &p.kinds, &st.wheel, st.wheelset.r0),
         })
         .collect();

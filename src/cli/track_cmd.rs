@@ -10,6 +10,7 @@ use frogbench_models::track::fe::{
     receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
     SimSettings, TrackModel, Trajectory,
 };
+use frogbench_models::units::{from_kn, from_mn_per_m, from_mn_per_m3, to_ms};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -94,7 +95,7 @@ fn static_cmd(a: &StaticArgs) -> CmdResult {
     }
     let case = session_case(a.case.session.as_deref())?;
     let x = a.x_m.unwrap_or_else(|| middle_support(&case.model));
-    let r = static_response(&case.model, a.load_kn * 1e3, x).map_err(CliError::input)?;
+    let r = static_response(&case.model, from_kn(a.load_kn), x).map_err(CliError::input)?;
     super::finite::check("track static", &r)?;
     if a.case.json {
         return to_json(&r);
@@ -211,14 +212,14 @@ pub fn apply_pads(model: &mut TrackModel, path: &Path) -> Result<usize, CliError
             })
             .filter(|&j| (model.supports[j].x - x).abs() <= 0.05)
             .ok_or_else(|| bad(line, &format!("no sleeper within 50 mm of x = {x} m")))?;
-        model.set_pad_stiffness(j, k * 1e6);
+        model.set_pad_stiffness(j, from_mn_per_m(k));
         if let Some(u) = usp {
             // A USP given in a pads file is one: zero (no USP) is an empty cell there.
             frogbench_models::check::positive("usp_modulus_mn_per_m3", u)
                 .map_err(|e| bad(line, &e.to_string()))?;
             check_track_value("usp_modulus_mn_per_m3", u, false)
                 .map_err(|e| bad(line, &e.to_string()))?;
-            model.set_usp_modulus(j, Some(u * 1e6));
+            model.set_usp_modulus(j, Some(from_mn_per_m3(u)));
         }
     }
     Ok(rows.len())
@@ -353,7 +354,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     let _ = writeln!(
         s,
         "  contact loss {:.1} ms (all wheels)",
-        r.contact_loss_s * 1e3
+        to_ms(r.contact_loss_s)
     );
     if let Some(o) = r.objective {
         let _ = writeln!(

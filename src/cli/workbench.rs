@@ -3,6 +3,7 @@
 //! open on (crossing at its control sections, constraint values) and the CLI help.
 
 use super::geometry_cmd::sample;
+use frogbench_models::units::from_mm;
 use frogbench_study::session::Session;
 use std::fmt::Write;
 use std::io::IsTerminal;
@@ -53,7 +54,7 @@ pub fn summary(session: &Session, base: &std::path::Path) -> String {
             );
             let f = |v: Option<f64>| v.map_or("-".to_string(), |v| format!("{v:.2}"));
             for x_mm in [0.0, 150.0, 300.0, 600.0, 900.0, 1050.0] {
-                let p = sample(geo.as_ref(), x_mm * 1e-3);
+                let p = sample(geo.as_ref(), from_mm(x_mm));
                 let _ = writeln!(
                     s,
                     "  {:>8.0} {:>10} {:>10} {:>10} {:>9}",

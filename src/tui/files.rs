@@ -4,6 +4,7 @@
 use crate::app::export::{grind_paths, ExportDone, ExportRequest};
 use crate::app::{Action, FileStamp, Loaded};
 use frogbench_models::fsutil::{atomic_write, checksum};
+use frogbench_models::units::from_mm;
 use frogbench_study::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
 use frogbench_study::run::grind::{plan_csv, plan_svg_text};
 use frogbench_study::session::Session;
@@ -82,7 +83,7 @@ pub fn export(req: ExportRequest) -> Result<Box<ExportDone>, String> {
     opts.design_name = Some(req.design_name);
     opts.session_file = req.session_file.map(|p| p.display().to_string());
     if req.format != ExportFormat::Slcs {
-        opts.sections = req.sections_mm.iter().map(|x| x * 1e-3).collect();
+        opts.sections = req.sections_mm.iter().map(|&x| from_mm(x)).collect();
     }
     let templates = export_session(&req.session, &req.base, &ReferenceChoice::Session, &opts)
         .map_err(|e| e.to_string())?;

@@ -6,6 +6,7 @@
 use super::{Role, Theme};
 use crate::app::App;
 use frogbench_models::geometry::{BodyKind, CrossingGeometry};
+use frogbench_models::units::{from_mm, to_mm, to_mpa};
 use frogbench_study::run::RunResult;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -18,14 +19,14 @@ use ratatui::Frame;
 fn along(xs_mm: &[f64], f: impl Fn(f64) -> Option<f64>) -> Vec<(f64, f64)> {
     xs_mm
         .iter()
-        .filter_map(|&x| f(x * 1e-3).map(|v| (x, v * 1e3)))
+        .filter_map(|&x| f(from_mm(x)).map(|v| (x, to_mm(v))))
         .collect()
 }
 
 /// The x axis over the run's grid, mm from TP: its ends and its middle (ratatui spaces the
 /// labels evenly, so the middle label is the true middle, not TP).
 fn x_axis(app: &App, show_labels: bool, width: u16) -> Axis<'static> {
-    let (a, b) = (app.grid.start * 1e3, app.grid.end * 1e3);
+    let (a, b) = (to_mm(app.grid.start), to_mm(app.grid.end));
     let unit = if width < 60 { "mm" } else { "mm from TP" };
     let labels = if show_labels && width < 30 {
         vec![format!("{a:.0}"), format!("{b:.0}")]
@@ -45,7 +46,7 @@ fn x_axis(app: &App, show_labels: bool, width: u16) -> Axis<'static> {
 /// reference nose dim; VDBWN at the chosen sections in the title.
 pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     let xs: Vec<f64> = (0..=150)
-        .map(|i| app.grid.start * 1e3 + i as f64 * 10.0)
+        .map(|i| to_mm(app.grid.start) + i as f64 * 10.0)
         .collect();
     let Some(c) = app
         .crossing
@@ -66,8 +67,8 @@ pub fn heights(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         .sections_mm
         .iter()
         .map(|&x| {
-            c.vdbwn(x * 1e-3)
-                .map_or("-".into(), |v| format!("{:.1}", v * 1e3))
+            c.vdbwn(from_mm(x))
+                .map_or("-".into(), |v| format!("{:.1}", to_mm(v)))
         })
         .collect();
     // The parametric design is drawn; a session may simulate its measured crossing instead.
@@ -143,7 +144,7 @@ fn series(r: &RunResult, kinds: &[BodyKind], scale: f64, tg: bool) -> Vec<Vec<(f
         let mut run: Vec<(f64, f64)> = Vec::new();
         for (x, v) in r.x.iter().zip(v.into_iter().flatten()) {
             if v.is_finite() {
-                run.push((x * 1e3, v * scale));
+                run.push((to_mm(*x), v * scale));
             } else if !run.is_empty() {
                 runs.push(std::mem::take(&mut run));
             }
@@ -166,7 +167,7 @@ fn t_gamma_total(r: &RunResult) -> Vec<(f64, f64)> {
                 .filter_map(|b| b.t_gamma.as_ref().map(|w| w[i]))
                 .filter(|w| w.is_finite())
                 .collect();
-            (!w.is_empty()).then(|| (r.x[i] * 1e3, w.iter().sum()))
+            (!w.is_empty()).then(|| (to_mm(r.x[i]), w.iter().sum()))
         })
         .collect()
 }
@@ -217,7 +218,7 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
         return;
     };
     let stale = app.result_is_stale();
-    let (scale, q) = if tg { (1.0, "W") } else { (1e-6, "S") };
+    let (scale, q) = if tg { (1.0, "W") } else { (to_mpa(1.0), "S") };
     let nose = series(r, &[BodyKind::NoseRail], scale, tg);
     let wing = series(r, &[BodyKind::WingRail], scale, tg);
     let rail = series(r, &[BodyKind::ClosureRail, BodyKind::PlainRail], scale, tg);
@@ -238,13 +239,13 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
     };
     let mut marks = Vec::new();
     if let Some((a, b)) = r.transition_zone {
-        marks.push(vec![(a * 1e3, 0.0), (a * 1e3, top)]);
-        marks.push(vec![(b * 1e3, 0.0), (b * 1e3, top)]);
+        marks.push(vec![(to_mm(a), 0.0), (to_mm(a), top)]);
+        marks.push(vec![(to_mm(b), 0.0), (to_mm(b), top)]);
     }
     let impact = r
         .impact
         .filter(|_| !tg)
-        .map(|i| vec![(i.x * 1e3, i.pressure * 1e-6)])
+        .map(|i| vec![(to_mm(i.x), to_mpa(i.pressure))])
         .unwrap_or_default();
     let role = |r: Role| {
         if stale {
@@ -293,11 +294,11 @@ pub fn contact(frame: &mut Frame, area: Rect, app: &App, theme: &Theme, tg: bool
             .data(&impact),
     );
     let tz = r.transition_zone.map_or("no transition".into(), |(a, b)| {
-        format!("transition {:.0}..{:.0} mm", a * 1e3, b * 1e3)
+        format!("transition {:.0}..{:.0} mm", to_mm(a), to_mm(b))
     });
     let imp = r
         .impact
-        .map_or(String::new(), |i| format!(", impact {:.0} mm", i.x * 1e3));
+        .map_or(String::new(), |i| format!(", impact {:.0} mm", to_mm(i.x)));
     let unit = if tg { "N" } else { "MPa" };
     let no_w = if !tg && r.max_t_gamma.is_none() {
         ", W needs the dynamic model"

@@ -8,6 +8,7 @@ use super::{Role, Theme};
 use crate::app::App;
 use frogbench_models::geometry::grind::GrindSection;
 use frogbench_models::geometry::BodyKind;
+use frogbench_models::units::{from_mm, to_mm, to_mm2, to_mm3};
 use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};
@@ -48,13 +49,14 @@ pub fn strip_scale<'a>(shown: impl Iterator<Item = &'a GrindSection>) -> StripSc
         deepest = deepest.max(b.max_removal.depth).max(b.max_missing.depth);
         missing |= b.max_missing.depth > tol;
     }
-    let need = deepest.max(MIN_SCALE) * 1e3;
-    let full = SCALES_MM
-        .iter()
-        .copied()
-        .find(|&s| s >= need - 1e-9)
-        .unwrap_or(need)
-        * 1e-3;
+    let need = to_mm(deepest.max(MIN_SCALE));
+    let full = from_mm(
+        SCALES_MM
+            .iter()
+            .copied()
+            .find(|&s| s >= need - 1e-9)
+            .unwrap_or(need),
+    );
     StripScale {
         full,
         missing,
@@ -64,7 +66,7 @@ pub fn strip_scale<'a>(shown: impl Iterator<Item = &'a GrindSection>) -> StripSc
 
 /// A length in mm without trailing zeros (`1.25`, `0.5`, `2`).
 fn short_mm(v_m: f64) -> String {
-    let s = format!("{:.2}", v_m * 1e3);
+    let s = format!("{:.2}", to_mm(v_m));
     s.trim_end_matches('0').trim_end_matches('.').to_string()
 }
 
@@ -138,12 +140,12 @@ pub fn areas_title(g: &GrindSection, width: u16) -> String {
             .iter()
             .filter(|b| b.kind == k)
             .fold((0.0, 0.0), |a, b| {
-                (a.0 + b.removed_area * 1e6, a.1 + b.missing_area * 1e6)
+                (a.0 + to_mm2(b.removed_area), a.1 + to_mm2(b.missing_area))
             })
     };
     let (n, w) = (of(BodyKind::NoseRail), of(BodyKind::WingRail));
     let all = g.bodies.iter().fold((0.0, 0.0), |a, b| {
-        (a.0 + b.removed_area * 1e6, a.1 + b.missing_area * 1e6)
+        (a.0 + to_mm2(b.removed_area), a.1 + to_mm2(b.missing_area))
     });
     super::fit::first_fitting(
         &[
@@ -169,7 +171,7 @@ pub fn strip(
     s: &StripScale,
     theme: &Theme,
 ) {
-    let full = s.full * 1e3;
+    let full = to_mm(s.full);
     let top = if s.missing { full } else { 0.0 };
     let canvas = Canvas::default()
         .marker(theme.marker)
@@ -197,8 +199,8 @@ fn bars(ctx: &mut Context, g: &GrindSection, tol: f64, theme: &Theme) {
             } else {
                 Role::Missing
             };
-            let y = b.y(i) * 1e3;
-            ctx.draw(&CLine::new(y, 0.0, y, -d * 1e3, theme.color(role)));
+            let y = to_mm(b.y(i));
+            ctx.draw(&CLine::new(y, 0.0, y, -to_mm(d), theme.color(role)));
         }
     }
 }
@@ -210,7 +212,7 @@ fn bars(ctx: &mut Context, g: &GrindSection, tol: f64, theme: &Theme) {
 pub fn overlay(ctx: &mut Context, g: &GrindSection, theme: &Theme) {
     let tol = tolerance();
     for b in &g.bodies {
-        let mm = |i: usize, z: &[f64]| [b.y(i) * 1e3, z[i] * 1e3];
+        let mm = |i: usize, z: &[f64]| [to_mm(b.y(i)), to_mm(z[i])];
         let every = ((0.5e-3 / b.dy).round() as usize).max(1);
         for i in (0..b.depth.len()).step_by(every) {
             if b.depth[i].abs() <= tol {
@@ -322,10 +324,10 @@ pub fn totals(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
         let num = |v: String| Cell::from(Line::from(v).right_aligned());
         rows.push(Row::new(vec![
             Cell::from(body),
-            num(format!("{:.0}", t.removed_volume * 1e9)),
-            num(format!("{:.2}", t.max_removal.depth * 1e3)),
-            num(format!("{:.0}", t.missing_volume * 1e9)).style(bad),
-            num(format!("{:.2}", t.max_missing.depth * 1e3)).style(bad),
+            num(format!("{:.0}", to_mm3(t.removed_volume))),
+            num(format!("{:.2}", to_mm(t.max_removal.depth))),
+            num(format!("{:.0}", to_mm3(t.missing_volume))).style(bad),
+            num(format!("{:.2}", to_mm(t.max_missing.depth))).style(bad),
         ]));
     }
     let w: [u16; 5] = if wide {

@@ -7,6 +7,7 @@ use crate::app::inspect::{body_name, sample, samples, Sample};
 use crate::app::num::eng;
 use crate::app::App;
 use frogbench_models::geometry::BodyKind;
+use frogbench_models::units::to_mm;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::widgets::{Block, Clear, Paragraph, Row, Table, TableState, Wrap};
 use ratatui::Frame;
@@ -14,7 +15,7 @@ use ratatui::Frame;
 /// The cursor's position, mm from TP, when the inspector is on.
 pub fn cursor_x_mm(app: &App) -> Option<f64> {
     let i = app.inspect?;
-    app.result.as_ref()?.x.get(i.index).map(|x| x * 1e3)
+    app.result.as_ref()?.x.get(i.index).map(|&x| to_mm(x))
 }
 
 /// Rows the inspector line needs at `width` (0 when the inspector is off).

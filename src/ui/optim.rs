@@ -5,6 +5,7 @@
 use super::{Role, Theme};
 use crate::app::optim::{best_max_constraint, evaluations, termination, LIVE};
 use crate::app::App;
+use frogbench_models::units;
 use frogbench_optim::History;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
@@ -340,11 +341,10 @@ fn details(frame: &mut Frame, area: Rect, app: &App, h: &History, theme: &Theme)
         .variables
         .iter()
         .zip(&r.best_x)
-        .map(|(v, x)| match v.unit.as_str() {
+        .map(|(v, x)| match units::edge_unit(&v.unit) {
+            (_, "") => format!("{} {x:.3}", v.name),
             // Lengths are kept in m; engineers read them in mm.
-            "m" => format!("{} {:.3} mm", v.name, x * 1e3),
-            "" => format!("{} {x:.3}", v.name),
-            u => format!("{} {x:.3} {u}", v.name),
+            (k, u) => format!("{} {:.3} {u}", v.name, x * k),
         })
         .collect();
     let g = best_max_constraint(h, app.optim.iteration).map_or("-".into(), |g| format!("{g:.3}"));

@@ -13,6 +13,7 @@ use frogbench_models::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
     GAUGE_LINE_DEPTH, MIN_SECTION_RADIUS,
 };
+use frogbench_models::units::{from_mm, to_mm};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};
@@ -93,17 +94,19 @@ fn control_points(c: &Crossing, x: f64) -> Option<Vec<[f64; 2]>> {
     if h <= 0.0 || rf <= 0.0 {
         return None;
     }
-    let to_mm = |p: [f64; 2]| [(yc + p[0]) * 1e3, (p[1] - GAUGE_LINE_DEPTH) * 1e3];
+    let point_mm = |p: [f64; 2]| [to_mm(yc + p[0]), to_mm(p[1] - GAUGE_LINE_DEPTH)];
     match c.design().section {
         ResolvedSection::BSpline { lambda, tan_gamma } => Some(
             bspline_control_points(h, rf, lambda, tan_gamma)
                 .into_iter()
-                .map(to_mm)
+                .map(point_mm)
                 .collect(),
         ),
-        ResolvedSection::SemiEllipse { .. } => {
-            Some(vec![to_mm([0.0, 0.0]), to_mm([0.0, h]), to_mm([rf, 0.0])])
-        }
+        ResolvedSection::SemiEllipse { .. } => Some(vec![
+            point_mm([0.0, 0.0]),
+            point_mm([0.0, h]),
+            point_mm([rf, 0.0]),
+        ]),
     }
 }
 
@@ -126,7 +129,7 @@ fn ticks(yb: [f64; 2], zb: [f64; 2], cell: (f64, f64)) -> Vec<(f64, f64, String)
     if yb[0] + 4.0 * cell.0 < 0.0 && 0.0 < yb[1] - 8.0 * cell.0 {
         v.push((0.0, zb[0], "0".into()));
     }
-    let gauge = -GAUGE_LINE_DEPTH * 1e3;
+    let gauge = -to_mm(GAUGE_LINE_DEPTH);
     for (z, t) in [(0.0, "0"), (gauge, "-14")] {
         if zb[0] + cell.1 < z && z <= zb[1] {
             v.push((yb[0], z, t.to_string()));
@@ -146,7 +149,7 @@ fn section(
     grind: Option<(&GrindSection, &grind::StripScale)>,
 ) {
     let (x_mm, of) = at;
-    let x = x_mm * 1e-3;
+    let x = from_mm(x_mm);
     let Some(c) = app
         .crossing
         .as_deref()
@@ -189,7 +192,7 @@ fn section(
     }
     let vdbwn = c
         .vdbwn(x)
-        .map_or(String::new(), |v| format!(" VDBWN {:.1}", v * 1e3));
+        .map_or(String::new(), |v| format!(" VDBWN {:.1}", to_mm(v)));
     // The nose's smallest radius of curvature in the contact band, flagged below the
     // threshold of docs/geometry.md section 4.
     let radius = c
@@ -201,7 +204,7 @@ fn section(
             } else {
                 ""
             };
-            format!(" R {:.1}{sharp}", s.radius * 1e3)
+            format!(" R {:.1}{sharp}", to_mm(s.radius))
         });
     let keys = of.unwrap_or_default();
     let measured = if app.session.profiles.measured_crossing.is_empty() {

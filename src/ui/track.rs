@@ -5,6 +5,7 @@
 use super::design::fields_table;
 use super::{Role, Theme};
 use crate::app::{fe, App, RunStatus, SleeperCell, SleeperColumn, View};
+use frogbench_models::units::to_ms;
 use frogbench_study::run::fe::{fe_constraints, FePanel};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
@@ -331,10 +332,10 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     rows.extend(loss_row.then(|| {
         Row::new(vec![
             "loss ms".to_string(),
-            format!("{:.1}", r.contact_loss_s * 1e3),
-            reference.map_or("-".into(), |x| format!("{:.1}", x.contact_loss_s * 1e3)),
+            format!("{:.1}", to_ms(r.contact_loss_s)),
+            reference.map_or("-".into(), |x| format!("{:.1}", to_ms(x.contact_loss_s))),
             reference.map_or("-".into(), |x| {
-                format!("{:+.1}", (r.contact_loss_s - x.contact_loss_s) * 1e3)
+                format!("{:+.1}", to_ms(r.contact_loss_s - x.contact_loss_s))
             }),
         ])
         .style(dim(Style::default()))

@@ -29,6 +29,7 @@ pub mod ranges;
 pub mod signal;
 pub mod sim;
 pub mod track;
+pub mod units;
 pub mod vehicle;
 
 #[cfg(test)]
