@@ -302,7 +302,12 @@ pub fn active_scopes(app: &App) -> Vec<Scope> {
 
 /// The bindings of these scopes, in the table's order.
 pub fn bindings_of(scopes: &[Scope]) -> impl Iterator<Item = &'static Binding> + '_ {
-    BINDINGS.iter().filter(move |b| scopes.contains(&b.scope))
+    all_bindings().filter(move |b| scopes.contains(&b.scope))
+}
+
+/// Every binding of the table, in its order.
+pub fn all_bindings() -> impl Iterator<Item = &'static Binding> {
+    BINDINGS.iter().flat_map(|block| block.iter())
 }
 
 /// The binding and action for `key` among the bindings of `scopes`: a listed key first, then

@@ -50,9 +50,64 @@ const COARSE_DOWN: &[Key] = &[Key::ch('H'), Key::ch('<'), Key::plain(K::PageDown
 const TYPE: &[Key] = &[Key::plain(K::Enter), Key::ch('=')];
 const CANCEL: &[Key] = &[Key::plain(K::Esc), Key::ctrl('c')];
 
-/// Every key binding. Within the scopes that apply at a time no key is bound twice (tested).
-pub const BINDINGS: &[Binding] = &[
-    // Everywhere (not in a prompt, dialog or overlay).
+/// `j`/`k` (and the arrows) select the next and the previous row of a view's table; `bar`
+/// names the row on the key bar.
+const fn select_rows(
+    scope: Scope,
+    bar: &'static str,
+    next: &'static str,
+    previous: &'static str,
+) -> [Binding; 2] {
+    [
+        b(scope, DOWN, Action::Select(1), Some(("j/k", bar)), next),
+        b(scope, UP, Action::Select(-1), None, previous),
+    ]
+}
+
+/// The keys that change the selected value, alike in the views that edit values (design and
+/// track): a fine and a coarse step up and down, and typing the value.
+const fn value_rows(scope: Scope) -> [Binding; 5] {
+    [
+        b(
+            scope,
+            FINE_UP,
+            step(true, false),
+            Some(("h/l", "value")),
+            "value up, fine step",
+        ),
+        b(
+            scope,
+            FINE_DOWN,
+            step(false, false),
+            None,
+            "value down, fine step",
+        ),
+        b(
+            scope,
+            COARSE_UP,
+            step(true, true),
+            Some(("H/L", "coarse")),
+            "value up, coarse step",
+        ),
+        b(
+            scope,
+            COARSE_DOWN,
+            step(false, true),
+            None,
+            "value down, coarse step",
+        ),
+        b(
+            scope,
+            TYPE,
+            Action::StartTyping,
+            Some(("Enter", "type")),
+            "type the value",
+        ),
+    ]
+}
+
+/// Everywhere (not in a prompt, dialog or overlay).
+const EVERY_VIEW: &[Binding] = &[
     b(
         G,
         &[Key::ch('?')],
@@ -139,50 +194,10 @@ pub const BINDINGS: &[Binding] = &[
         Some(("x", "export")),
         "export (csv dxf svg slcs)",
     ),
-    // The design view.
-    b(
-        D,
-        DOWN,
-        Action::Select(1),
-        Some(("j/k", "field")),
-        "next field",
-    ),
-    b(D, UP, Action::Select(-1), None, "previous field"),
-    b(
-        D,
-        FINE_UP,
-        step(true, false),
-        Some(("h/l", "value")),
-        "value up, fine step",
-    ),
-    b(
-        D,
-        FINE_DOWN,
-        step(false, false),
-        None,
-        "value down, fine step",
-    ),
-    b(
-        D,
-        COARSE_UP,
-        step(true, true),
-        Some(("H/L", "coarse")),
-        "value up, coarse step",
-    ),
-    b(
-        D,
-        COARSE_DOWN,
-        step(false, true),
-        None,
-        "value down, coarse step",
-    ),
-    b(
-        D,
-        TYPE,
-        Action::StartTyping,
-        Some(("Enter", "type")),
-        "type the value",
-    ),
+];
+
+/// The design view, after its row and value keys.
+const DESIGN_VIEW: &[Binding] = &[
     b(
         D,
         &[Key::ch('r')],
@@ -239,50 +254,10 @@ pub const BINDINGS: &[Binding] = &[
         None,
         "whose objective, constraints",
     ),
-    // The track view.
-    b(
-        T,
-        DOWN,
-        Action::Select(1),
-        Some(("j/k", "row")),
-        "next field or sleeper",
-    ),
-    b(T, UP, Action::Select(-1), None, "previous field or sleeper"),
-    b(
-        T,
-        FINE_UP,
-        step(true, false),
-        Some(("h/l", "value")),
-        "value up, fine step",
-    ),
-    b(
-        T,
-        FINE_DOWN,
-        step(false, false),
-        None,
-        "value down, fine step",
-    ),
-    b(
-        T,
-        COARSE_UP,
-        step(true, true),
-        Some(("H/L", "coarse")),
-        "value up, coarse step",
-    ),
-    b(
-        T,
-        COARSE_DOWN,
-        step(false, true),
-        None,
-        "value down, coarse step",
-    ),
-    b(
-        T,
-        TYPE,
-        Action::StartTyping,
-        Some(("Enter", "type")),
-        "type the value",
-    ),
+];
+
+/// The track view, after its row and value keys.
+const TRACK_VIEW: &[Binding] = &[
     b(
         T,
         &[Key::ch('r')],
@@ -318,15 +293,10 @@ pub const BINDINGS: &[Binding] = &[
         Some(("w", "wheel")),
         "FE wheel: case / design",
     ),
-    // The optimisation view.
-    b(
-        O,
-        DOWN,
-        Action::Select(1),
-        Some(("j/k", "iteration")),
-        "next iteration",
-    ),
-    b(O, UP, Action::Select(-1), None, "previous iteration"),
+];
+
+/// The optimisation view, after its row keys.
+const OPTIMISATION_VIEW: &[Binding] = &[
     b(O, FINE_UP, step(true, false), None, "next iteration"),
     b(O, FINE_DOWN, step(false, false), None, "previous iteration"),
     b(
@@ -399,6 +369,10 @@ pub const BINDINGS: &[Binding] = &[
         None,
         "the history's problem",
     ),
+];
+
+/// The overlays, prompts and dialogs, each in its mode.
+const MODES: &[Binding] = &[
     // The help overlay.
     b(
         m(Mode::Help),
@@ -809,4 +783,24 @@ pub const BINDINGS: &[Binding] = &[
         Some(("Esc", "cancel")),
         "stay (nothing lost)",
     ),
+];
+
+/// Every key binding, block by block; the table's order is the order of the help and of the
+/// key bar. Within the scopes that apply at a time no key is bound twice (tested).
+pub const BINDINGS: &[&[Binding]] = &[
+    EVERY_VIEW,
+    &select_rows(D, "field", "next field", "previous field"),
+    &value_rows(D),
+    DESIGN_VIEW,
+    &select_rows(
+        T,
+        "row",
+        "next field or sleeper",
+        "previous field or sleeper",
+    ),
+    &value_rows(T),
+    TRACK_VIEW,
+    &select_rows(O, "iteration", "next iteration", "previous iteration"),
+    OPTIMISATION_VIEW,
+    MODES,
 ];

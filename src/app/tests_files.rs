@@ -104,7 +104,7 @@ fn external_edits_reload_or_are_rejected() {
 #[test]
 fn the_readme_lists_every_binding() {
     let readme = include_str!("../../README.md");
-    for b in BINDINGS {
+    for b in keys::all_bindings() {
         let keys = match b.keys {
             keys::Keys::List(ks) => ks
                 .iter()

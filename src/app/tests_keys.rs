@@ -110,8 +110,7 @@ fn states() -> Vec<(String, App, Vec<Scope>)> {
 /// through the handler's lookup): a listed key (either case for dialog answers), else
 /// typing, else "any other key".
 fn table_says(scopes: &[Scope], key: Key) -> Option<String> {
-    let bs: Vec<&Binding> = BINDINGS
-        .iter()
+    let bs: Vec<&Binding> = keys::all_bindings()
         .filter(|b| scopes.contains(&b.scope))
         .collect();
     let any_case = scopes
