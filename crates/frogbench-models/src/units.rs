@@ -44,6 +44,18 @@ pub fn from_kn(kn: f64) -> f64 {
     kn * 1e3
 }
 
+/// Moment: newton metres to kilonewton metres.
+#[inline]
+pub fn to_knm(nm: f64) -> f64 {
+    nm * 1e-3
+}
+
+/// Damping: kilonewton seconds per metre to newton seconds per metre.
+#[inline]
+pub fn from_kn_s_per_m(kn_s_per_m: f64) -> f64 {
+    kn_s_per_m * 1e3
+}
+
 /// Moment: newton metres to newton millimetres.
 #[inline]
 pub fn to_nmm(nm: f64) -> f64 {

@@ -22,6 +22,7 @@ use super::interp::pchip_slopes;
 use super::{Body, BodyKind, CrossingGeometry, GeometryError};
 use crate::profile::slices::SliceSet;
 use crate::profile::{rail, Profile, ProfileKind};
+use crate::units::to_mm;
 
 /// Largest spacing of the resampled points along a part, m.
 const RESAMPLE_STEP: f64 = 0.5e-3;
@@ -220,7 +221,7 @@ impl SetModel {
             if let Err(why) = self.try_bodies_at(x, &mut Vec::new()) {
                 return Err(GeometryError::Slices {
                     name: self.name.clone(),
-                    why: format!("slice {} (x = {:.3} mm): {why}", i + 1, x * 1e3),
+                    why: format!("slice {} (x = {:.3} mm): {why}", i + 1, to_mm(x)),
                 });
             }
         }

@@ -26,6 +26,7 @@
 
 use crate::check::X_LIMIT_M;
 use crate::datafile;
+use crate::units::{from_gpa, from_kn_s_per_m, from_mn_per_m};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -340,7 +341,7 @@ pub struct MovingTrack {
 impl MovingTrack {
     /// The moving track of `data` with the vertical pad and ballast of the session (SI).
     pub fn new(data: &TrackData, pad: Kelvin, ballast: Kelvin) -> MovingTrack {
-        let e = data.rail.youngs_modulus_gpa * 1e9;
+        let e = from_gpa(data.rail.youngs_modulus_gpa);
         let beam = |inertia_cm4: f64, pad: Kelvin, ballast: Kelvin| BeamOnSupports {
             ei: e * inertia_cm4 * 1e-8,
             rail_mass_per_m: data.rail.mass_kg_per_m,
@@ -354,12 +355,12 @@ impl MovingTrack {
         let lateral_beam = beam(
             data.rail.lateral_inertia_cm4,
             Kelvin {
-                stiffness: l.pad_stiffness_mn_per_m * 1e6,
-                damping: l.pad_damping_kns_per_m * 1e3,
+                stiffness: from_mn_per_m(l.pad_stiffness_mn_per_m),
+                damping: from_kn_s_per_m(l.pad_damping_kns_per_m),
             },
             Kelvin {
-                stiffness: l.ballast_stiffness_mn_per_m * 1e6,
-                damping: l.ballast_damping_kns_per_m * 1e3,
+                stiffness: from_mn_per_m(l.ballast_stiffness_mn_per_m),
+                damping: from_kn_s_per_m(l.ballast_damping_kns_per_m),
             },
         );
         MovingTrack {

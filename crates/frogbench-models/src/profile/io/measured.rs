@@ -30,6 +30,7 @@ use crate::csvfile;
 use crate::memory::MAX_SLICES;
 use crate::profile::slices::{SliceInterpolation, SliceSet};
 use crate::profile::{rail, Profile};
+use crate::units::{from_mm, to_mm};
 use std::path::Path;
 
 /// Extent (largest of width and height) that a rail slice may have, m: from a 20 mm nose tip
@@ -159,7 +160,7 @@ impl SliceReadReport {
             LateralDatum::AsInFile => "as in the file".to_string(),
             LateralDatum::GaugePoint => "gauge point of the last slice".to_string(),
             LateralDatum::RailCentre { .. } => "rail centre".to_string(),
-            LateralDatum::Offset { y } => format!("offset {:.3} mm", y * 1e3),
+            LateralDatum::Offset { y } => format!("offset {:.3} mm", to_mm(y)),
             LateralDatum::Detect => "detected".to_string(),
         };
         format!(
@@ -315,7 +316,7 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
     let mut entries: Vec<Entry> = Vec::with_capacity(rows.len());
     for r in rows {
         let (x_mm, name) = r.value;
-        let x = x_mm * 1e-3;
+        let x = from_mm(x_mm);
         if !x.is_finite() {
             return Err(IoError::new(file, Some(r.line), IoReason::NotFinite));
         }

@@ -3,6 +3,7 @@
 use super::assemble::Assembly;
 use super::model::TrackModel;
 use super::outputs::{Constraints, Limits, SleeperPeaks};
+use crate::units::{to_kn, to_mm};
 
 /// A running maximum with where and when.
 #[derive(Debug, Clone, Copy)]
@@ -145,12 +146,12 @@ impl ZoneMonitor {
             .zip(low)
             .map(|((&s, p), l)| SleeperPeaks {
                 x_m: model.supports[s].x,
-                fsl_kn: l[0] * 1e-3,
-                fbl_kn: l[1] * 1e-3,
-                fsl_raw_kn: p[0] * 1e-3,
-                fbl_raw_kn: p[1] * 1e-3,
-                usl_mm: p[2] * 1e3,
-                dp_mm: p[3] * 1e3,
+                fsl_kn: to_kn(l[0]),
+                fbl_kn: to_kn(l[1]),
+                fsl_raw_kn: to_kn(p[0]),
+                fbl_raw_kn: to_kn(p[1]),
+                usl_mm: to_mm(p[2]),
+                dp_mm: to_mm(p[3]),
             })
             .collect()
     }

@@ -8,6 +8,7 @@ use super::model::TrackModel;
 use super::monitor::{Peak, ZoneMonitor};
 use super::settings::SimSettings;
 use crate::signal::filter::lowpass_zero_phase;
+use crate::units::{to_kn, to_knm, to_mm};
 use serde::{Deserialize, Serialize};
 
 /// Limits of the track responses for the constraints `g = value / limit <= 1` (Paper B
@@ -287,27 +288,27 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
         })
         .collect();
     let mut r = FeRunResult {
-        p1_kn: p1.get() * 1e-3,
+        p1_kn: to_kn(p1.get()),
         p1_x_m: p1.x,
         p1_wheel,
         p1_time_s: p1.t,
-        p2_kn: p2.get() * 1e-3,
+        p2_kn: to_kn(p2.get()),
         p2_x_m: p2.x,
-        fbl_kn: fbl.get() * 1e-3,
+        fbl_kn: to_kn(fbl.get()),
         fbl_x_m: fbl.x,
-        fsl_kn: fsl.get() * 1e-3,
+        fsl_kn: to_kn(fsl.get()),
         fsl_x_m: fsl.x,
-        fbl_raw_kn: m.fbl.get() * 1e-3,
-        fsl_raw_kn: m.fsl.get() * 1e-3,
-        ur_mm: m.ur.get() * 1e3,
+        fbl_raw_kn: to_kn(m.fbl.get()),
+        fsl_raw_kn: to_kn(m.fsl.get()),
+        ur_mm: to_mm(m.ur.get()),
         ur_x_m: m.ur.x,
-        usl_mm: m.usl.get() * 1e3,
+        usl_mm: to_mm(m.usl.get()),
         usl_x_m: m.usl.x,
-        dp_mm: m.dp.get() * 1e3,
+        dp_mm: to_mm(m.dp.get()),
         dp_x_m: m.dp.x,
-        mr_knm: m.mr.get() * 1e-3,
+        mr_knm: to_knm(m.mr.get()),
         mr_x_m: m.mr.x,
-        shr_kn: m.shr.get() * 1e-3,
+        shr_kn: to_kn(m.shr.get()),
         shr_x_m: m.shr.x,
         rail_accel_max_m_per_s2: acc.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
         rail_accel_min_m_per_s2: acc.iter().cloned().fold(f64::INFINITY, f64::min),

@@ -5,6 +5,7 @@ use super::assemble::Assembly;
 use super::factor::SpdFactor;
 use super::model::{finite, TrackModel};
 use super::FeError;
+use crate::units::{to_kn, to_mn_per_m};
 use serde::Serialize;
 
 /// Static response to one point load (downward positive in every output).
@@ -84,7 +85,7 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
     let k = ks / a;
     let beta = (k / (4.0 * ei)).powf(0.25);
     Ok(StaticResult {
-        load_kn: load_n * 1e-3,
+        load_kn: to_kn(load_n),
         load_x_m: x,
         max_deflection_mm: deflection_mm[imax],
         max_deflection_x_m: asm.nodes_x[imax],
@@ -96,7 +97,7 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
         support_forces_kn,
         rail_ei_nm2: ei,
         rail_mass_kg_per_m: sec.mass_per_length(),
-        support_stiffness_mn_per_m: ks * 1e-6,
+        support_stiffness_mn_per_m: to_mn_per_m(ks),
         sleeper_spacing_m: a,
         winkler_beta_per_m: beta,
         winkler_deflection_mm: load_n * beta / (2.0 * k) * 1e3,
