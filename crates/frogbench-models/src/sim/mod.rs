@@ -18,6 +18,7 @@
 pub mod alignment;
 pub mod assemble;
 pub mod budget;
+pub mod hold;
 pub mod integrate;
 pub mod model;
 mod numerics;
@@ -27,7 +28,7 @@ mod statics;
 pub mod wheel;
 
 pub use budget::{MAX_OUTPUT_SAMPLES, MAX_TIME_STEPS};
-pub use numerics::Numerics;
+pub use numerics::{Numerics, HOLD_TOLERANCE_UM};
 
 use crate::contact::search::{SurfaceTable, DEFAULT_GRID};
 use crate::contact::sweep::WheelsetGeometry;
@@ -118,6 +119,8 @@ pub struct Prepared {
     q0: Vec<f64>,
     v0: Vec<f64>,
     stepping: integrate::Stepping,
+    /// Tolerance of the steady hold, m (0 = off).
+    hold: f64,
     static_wheel_load: f64,
     vehicle: VehicleModel,
 }
@@ -336,6 +339,7 @@ impl Prepared {
             q0,
             v0,
             stepping,
+            hold: n.hold_tolerance_um * 1e-6,
             static_wheel_load: q,
             vehicle,
         })
@@ -365,6 +369,7 @@ impl Prepared {
             self.q0.clone(),
             self.v0.clone(),
             &self.stepping,
+            self.hold,
             &mut series,
         )?;
         let mut work = wheel::WorkCounts::default();
