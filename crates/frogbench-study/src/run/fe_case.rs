@@ -1,31 +1,21 @@
 //! The FE track case of a session, read once: `track.fe_case` (relative to the session's
 //! folder) or the built-in Paper B reference case, with the data files the case's tables name.
 //! A [`FeCaseReader`] keeps the case it read and reads it again only when the case file or one
-//! of its data files changed (their bytes, [`InputKey`]); a run applies `track.fe_sleepers` to
+//! of its data files changed (the key of their bytes); a run applies `track.fe_sleepers` to
 //! a copy of it, so an edit of a pad parses nothing.
 //!
-//! Whether a file changed is first asked of its metadata: a [`Stamp`] (size, modification and
-//! change times, device and inode) per file, taken before its bytes are keyed. While every
-//! stamp is the one kept the bytes are not read; a changed stamp reads them and compares their
-//! key, so a file touched with its content unchanged keeps the case and a changed one is read
-//! again. A stamp taken less than [`SETTLE`] after its file's modification is not trusted (a
-//! write in the same tick of the file system's clock would leave it unchanged): the bytes are
-//! keyed again until the file has settled.
+//! Whether a file changed is asked of its metadata first, its bytes only when a stamp changed
+//! (module `files`).
 
-use super::key::{Fnv, InputKey};
+use super::files::{files_key, stamps, Keyed};
+use crate::fsutil::read::DATA_FILE;
 use crate::fsutil::resolve;
 use crate::session::Session;
 use crate::track::fe::{
     apply_sleeper_edits, load_case_with_files, reference_case, FeCase, FeError,
 };
-use std::hash::Hash;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use std::time::{Duration, SystemTime};
-
-/// How long after its modification a file's stamp is trusted to show its next change, s
-/// (far above the coarsest file-system clock tick, a few ms on Linux).
-pub const SETTLE: Duration = Duration::from_secs(1);
 
 /// Reads sessions' FE cases, keeping the last one read.
 #[derive(Debug, Default)]
@@ -43,66 +33,10 @@ pub struct FeCaseReader {
 struct CaseRead {
     /// The case file (empty: the built-in case).
     file: PathBuf,
-    /// The data files its tables were read from.
-    tables: Vec<PathBuf>,
-    /// The key of the case file's and the tables' bytes.
-    key: InputKey,
-    /// The files' stamps when their bytes were last keyed, in the order of [`files`].
-    stamps: Vec<Option<Stamp>>,
-    /// Whether every stamp settled before it was taken ([`SETTLE`]).
-    settled: bool,
+    /// The case file and the data files its tables were read from ([`files`]), keyed.
+    keyed: Keyed,
     /// The case without the session's edits.
     case: Arc<FeCase>,
-}
-
-/// What a file's metadata says of its content without reading it; equal stamps of a settled
-/// file, the same bytes.
-#[derive(Debug, Clone, PartialEq, Eq)]
-struct Stamp {
-    /// Size, bytes.
-    len: u64,
-    /// Modification time.
-    modified: Option<SystemTime>,
-    /// Device, inode and change time (s, ns) where the platform has them: a file replaced by
-    /// another, or written and its modification time set back, has another.
-    #[cfg(unix)]
-    place: (u64, u64, i64, i64),
-}
-
-impl Stamp {
-    /// The stamp of `path`, `None` when its metadata cannot be read.
-    fn of(path: &Path) -> Option<Stamp> {
-        let m = std::fs::metadata(path).ok()?;
-        #[cfg(unix)]
-        let place = {
-            use std::os::unix::fs::MetadataExt;
-            (m.dev(), m.ino(), m.ctime(), m.ctime_nsec())
-        };
-        Some(Stamp {
-            len: m.len(),
-            modified: m.modified().ok(),
-            #[cfg(unix)]
-            place,
-        })
-    }
-
-    /// Whether the file was last modified at least [`SETTLE`] before `now`.
-    fn settled(&self, now: SystemTime) -> bool {
-        self.modified
-            .and_then(|t| now.duration_since(t).ok())
-            .is_some_and(|d| d >= SETTLE)
-    }
-}
-
-/// The stamps of a case file and its tables ([`files`]) and whether all of them settled (a
-/// file without a stamp never does).
-fn stamps(file: &Path, tables: &[PathBuf]) -> (Vec<Option<Stamp>>, bool) {
-    let now = SystemTime::now();
-    let stamps: Vec<Option<Stamp>> = files(file, tables).map(Stamp::of).collect();
-    let settled = stamps
-        .iter()
-        .all(|s| s.as_ref().is_some_and(|s| s.settled(now)));
-    (stamps, settled)
 }
 
 impl FeCaseReader {
@@ -129,19 +63,17 @@ impl FeCaseReader {
             })?
         };
         self.reads += 1;
+        let files: Vec<PathBuf> = files(&file, &tables).map(Path::to_path_buf).collect();
         // The stamps before the bytes: a write between them changes the stamp.
-        let (stamps, settled) = stamps(&file, &tables);
-        if files(&file, &tables).next().is_some() {
+        let stamped = stamps(files.iter().map(PathBuf::as_path));
+        if !files.is_empty() {
             self.key_reads += 1;
         }
-        let key = files_key(&file, &tables);
+        let key = files_key(files.iter().map(PathBuf::as_path), DATA_FILE);
         let case = Arc::new(case);
         self.last = Some(CaseRead {
             file,
-            tables,
-            key,
-            stamps,
-            settled,
+            keyed: Keyed::new(files, key, stamped),
             case: case.clone(),
         });
         Ok(case)
@@ -151,16 +83,9 @@ impl FeCaseReader {
     /// their stamps, or by their bytes' key when a stamp changed or had not settled.
     fn kept(&mut self, file: &Path) -> Option<Arc<FeCase>> {
         let r = self.last.as_mut().filter(|r| r.file == file)?;
-        let (now, settled) = stamps(&r.file, &r.tables);
-        if !(r.settled && now == r.stamps) {
-            self.key_reads += 1;
-            if files_key(&r.file, &r.tables) != r.key {
-                return None;
-            }
-            r.stamps = now;
-            r.settled = settled;
-        }
-        Some(r.case.clone())
+        r.keyed
+            .unchanged(DATA_FILE, &mut self.key_reads)
+            .then(|| r.case.clone())
     }
 
     /// The session's case with `track.fe_sleepers` applied (its own trajectory kept: no
@@ -179,24 +104,11 @@ fn files<'a>(file: &'a Path, tables: &'a [PathBuf]) -> impl Iterator<Item = &'a 
         .chain(tables.iter().map(PathBuf::as_path))
 }
 
-/// The key of the bytes of a case file and its tables (the built-in case: of nothing).
-fn files_key(file: &Path, tables: &[PathBuf]) -> InputKey {
-    let mut h = Fnv::new();
-    for f in files(file, tables) {
-        f.hash(&mut h);
-        // Through the input primitive: a device or FIFO is refused, never waited on.
-        match crate::fsutil::read::read_bytes(f, crate::fsutil::read::DATA_FILE) {
-            Ok(bytes) => bytes.hash(&mut h),
-            Err(e) => e.kind().to_string().hash(&mut h),
-        }
-    }
-    h.key()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::session::SleeperEdit;
+    use std::time::{Duration, SystemTime};
 
     /// A case file beside its trajectory and VDBWN tables, copied from the repository's
     /// Paper B case into a fresh folder.

@@ -14,6 +14,7 @@ pub mod contact_at;
 pub mod dynamic;
 pub mod fe;
 pub mod fe_case;
+mod files;
 pub mod grind;
 pub mod inputs;
 pub mod key;
@@ -21,6 +22,7 @@ mod objectives;
 pub mod plot;
 pub mod quasi_static;
 pub mod resolved;
+mod slice_keys;
 pub mod wheel_input;
 
 pub use objectives::{constraints, objectives, Objective};

@@ -21,8 +21,11 @@ use crate::vehicle::{VehicleData, VehicleModel};
 use std::hash::Hash;
 use std::path::Path;
 
+use super::files::hash_bytes;
 pub use super::key::InputKey;
 use super::key::{Fnv, ModelSections};
+use super::slice_keys::SliceKeys;
+use crate::fsutil::read::DATA_FILE;
 
 /// The passage settings of session `s` in SI: the one place the session's edge units of a
 /// passage (mm, kN, km/h, MN/m, kNs/m) become SI.
@@ -198,57 +201,25 @@ pub fn prepare_design(
     Ok((crossing, tables))
 }
 
-/// Hashes the content of the file `path` (relative to `base`), or that it cannot be read.
+/// Hashes the name and the content of the file `path` (relative to `base`), or that it cannot
+/// be read.
 fn hash_file(h: &mut Fnv, base: &Path, path: &str) {
     path.hash(h);
-    // Through the input primitive: a device or a FIFO named by the session is refused by the
-    // reader that follows, never waited on here.
-    match crate::fsutil::read::read_bytes(&in_folder(base, path), crate::fsutil::read::DATA_FILE) {
-        Ok(bytes) => bytes.hash(h),
-        Err(e) => e.kind().to_string().hash(h),
-    }
-}
-
-/// Hashes the size and modification time of every file in the folder of a slice set's index
-/// and in the folders beside it (where its slice files are), two levels deep.
-fn hash_slice_set(h: &mut Fnv, base: &Path, r: &ProfileRef) {
-    let Some(path) = r.path.as_deref() else {
-        return;
-    };
-    hash_file(h, base, path);
-    let index = in_folder(base, path);
-    let mut todo = vec![(index.with_extension(""), 0u8)];
-    if index.is_dir() {
-        todo.push((index.clone(), 0));
-    }
-    while let Some((dir, depth)) = todo.pop() {
-        let Ok(entries) = std::fs::read_dir(&dir) else {
-            continue;
-        };
-        let mut entries: Vec<_> = entries.filter_map(Result::ok).collect();
-        entries.sort_by_key(|e| e.file_name());
-        for e in entries {
-            let Ok(m) = e.metadata() else { continue };
-            e.file_name().hash(h);
-            if m.is_dir() && depth < 1 {
-                todo.push((e.path(), depth + 1));
-            } else {
-                m.len().hash(h);
-                if let Ok(t) = m
-                    .modified()
-                    .map(|t| t.duration_since(std::time::UNIX_EPOCH))
-                {
-                    t.map(|d| d.as_nanos()).unwrap_or_default().hash(h);
-                }
-            }
-        }
-    }
+    hash_bytes(h, &in_folder(base, path), DATA_FILE);
 }
 
 /// The content key of session `s` with its files in `base` ([`InputKey`]): the TOML of its
 /// model sections (`[crossing]`, `[profiles]`, `[vehicle]`, `[track]`, `[run]`), the bytes of
-/// the profile, vehicle, track and irregularity files, and the stamps of measured slice sets.
+/// the profile, vehicle, track and irregularity files, and of the measured slice sets (each
+/// index and the slice files it names).
 pub fn input_key(s: &Session, base: &Path) -> InputKey {
+    let sets = SliceKeys::default().keys(base, &s.profiles.measured_crossing);
+    key_with(s, base, &sets)
+}
+
+/// [`input_key`] with the content keys of the measured slice sets already taken (by
+/// [`SliceKeys::keys`] on `s.profiles.measured_crossing`).
+fn key_with(s: &Session, base: &Path, sets: &[Option<InputKey>]) -> InputKey {
     let mut h = Fnv::new();
     h.add(&ModelSections::of(s));
     for r in [&s.profiles.wheel, &s.profiles.rail] {
@@ -266,10 +237,16 @@ pub fn input_key(s: &Session, base: &Path) -> InputKey {
             hash_file(&mut h, base, f);
         }
     }
-    for r in &s.profiles.measured_crossing {
-        hash_slice_set(&mut h, base, r);
-    }
+    hash_sets(&mut h, &s.profiles.measured_crossing, sets);
     h.key()
+}
+
+/// Adds the session entries of slice sets and their content keys.
+fn hash_sets(h: &mut Fnv, refs: &[ProfileRef], sets: &[Option<InputKey>]) {
+    for (r, k) in refs.iter().zip(sets) {
+        r.path.hash(h);
+        k.map(|k| k.0).hash(h);
+    }
 }
 
 /// Resolves session `s` (relative files from `base`): reads every file it names once.
@@ -330,11 +307,13 @@ fn resolve_with(
 
 /// Keeps the last resolved input and the last measured crossing read, so that a run whose
 /// key is unchanged reads nothing and an edit of a measured session's settings does not read
-/// its slice sets again.
+/// its slice sets again. The slice sets are keyed by their content, asked of their files'
+/// stamps first: a slice file touched with its bytes unchanged changes nothing.
 #[derive(Debug, Default)]
 pub struct Resolver {
     last: Option<std::sync::Arc<Resolved>>,
     measured: Option<(InputKey, SimulatedCrossing)>,
+    slice_keys: SliceKeys,
     /// Inputs resolved (not found as the last one).
     pub resolved: usize,
 }
@@ -346,28 +325,40 @@ impl Resolver {
         s: &Session,
         base: &Path,
     ) -> Result<std::sync::Arc<Resolved>, SimError> {
-        let key = input_key(s, base);
+        let sets = self.slice_keys.keys(base, &s.profiles.measured_crossing);
+        let key = key_with(s, base, &sets);
         if let Some(r) = self.last.as_ref().filter(|r| r.key == key) {
             return Ok(r.clone());
         }
-        let crossing = self.crossing(s, base)?;
+        let crossing = self.crossing(s, base, &sets)?;
         let r = std::sync::Arc::new(resolve_with(s, base, key, crossing)?);
         self.resolved += 1;
         self.last = Some(r.clone());
         Ok(r)
     }
 
+    /// Times the bytes of a measured slice set were read to key it (a set first keyed, or one
+    /// whose files' stamps changed or had not settled).
+    pub fn slice_set_reads(&self) -> usize {
+        self.slice_keys.bytes_read
+    }
+
     /// The simulated crossing of `s`: a measured one is read again only when its slice sets
-    /// (their session entries or their files) changed.
-    fn crossing(&mut self, s: &Session, base: &Path) -> Result<SimulatedCrossing, SimError> {
+    /// (their session entries or the content keys `sets` of their files) changed.
+    fn crossing(
+        &mut self,
+        s: &Session,
+        base: &Path,
+        sets: &[Option<InputKey>],
+    ) -> Result<SimulatedCrossing, SimError> {
         if s.profiles.measured_crossing.is_empty() {
             return simulated_crossing(s, base).map_err(sim_input);
         }
         let mut h = Fnv::new();
         for r in &s.profiles.measured_crossing {
             h.add(r);
-            hash_slice_set(&mut h, base, r);
         }
+        hash_sets(&mut h, &s.profiles.measured_crossing, sets);
         // The rail is the datum of a set given relative to the rail centre.
         h.add(&s.profiles.rail);
         s.crossing.inclination_one_in.to_bits().hash(&mut h);
@@ -390,6 +381,7 @@ fn sim_input(e: impl std::fmt::Display) -> SimError {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::PathBuf;
 
     fn top() -> &'static Path {
         Path::new(crate::REPO_ROOT)
@@ -524,5 +516,89 @@ mod tests {
             std::sync::Arc::ptr_eq(ma, mb),
             "the slice sets were read again"
         );
+    }
+
+    /// The benchmark session with its measured slice set copied into a fresh folder (named
+    /// by its absolute path; every file settled, modified an hour ago), and that folder.
+    fn measured_copy(name: &str) -> (Session, PathBuf, PathBuf) {
+        let path = Path::new(crate::REPO_ROOT).join("sessions/uk_crossing.toml");
+        let mut s = Session::load(&path).unwrap().session;
+        let dir = std::env::temp_dir().join(format!("fb-slices-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(dir.join("uk_crossing")).unwrap();
+        let from = Path::new(crate::REPO_ROOT).join("profiles/measured");
+        std::fs::copy(from.join("uk_crossing.slcs"), dir.join("uk_crossing.slcs")).unwrap();
+        for e in std::fs::read_dir(from.join("uk_crossing")).unwrap() {
+            let e = e.unwrap();
+            let to = dir.join("uk_crossing").join(e.file_name());
+            std::fs::copy(e.path(), &to).unwrap();
+            touch(&to, hour_ago());
+        }
+        touch(&dir.join("uk_crossing.slcs"), hour_ago());
+        let index = dir.join("uk_crossing.slcs");
+        s.profiles.measured_crossing[0].path = Some(index.to_string_lossy().into_owned());
+        (s, path.parent().unwrap().to_path_buf(), dir)
+    }
+
+    fn hour_ago() -> std::time::SystemTime {
+        std::time::SystemTime::now() - std::time::Duration::from_secs(3600)
+    }
+
+    /// Sets the modification time of `file` to `t`, its bytes unchanged.
+    fn touch(file: &Path, t: std::time::SystemTime) {
+        let f = std::fs::File::options().write(true).open(file).unwrap();
+        f.set_modified(t).unwrap();
+    }
+
+    #[test]
+    fn a_touched_slice_file_prepares_nothing_again_and_a_changed_byte_does() {
+        let (s, base, dir) = measured_copy("touch");
+        let slice = dir.join("uk_crossing/Crossing_40.txt");
+        let hour_ago = hour_ago();
+        let mut r = Resolver::default();
+        let a = r.resolve(&s, &base).unwrap();
+        assert_eq!((r.resolved, r.slice_set_reads()), (1, 1));
+        // Touched (its modification time moved, settled), its bytes unchanged: the stamp
+        // changed, the bytes are keyed once, and the input is the one resolved.
+        touch(&slice, hour_ago + std::time::Duration::from_secs(60));
+        let b = r.resolve(&s, &base).unwrap();
+        assert!(
+            std::sync::Arc::ptr_eq(&a, &b),
+            "a touched slice file re-prepared"
+        );
+        assert_eq!((r.resolved, r.slice_set_reads()), (1, 2));
+        // Then nothing changes: the stamps alone say so, no byte is read.
+        r.resolve(&s, &base).unwrap();
+        assert_eq!(
+            r.slice_set_reads(),
+            2,
+            "an unchanged, settled stamp reads no bytes"
+        );
+        assert_eq!(
+            input_key(&s, &base),
+            a.key,
+            "the stateless key is the resolver's"
+        );
+
+        // One byte of one slice file changed, its size kept (the last digit of its first
+        // number, 1e-13 mm): another key, read again.
+        let mut bytes = std::fs::read(&slice).unwrap();
+        let k = bytes.iter().position(|b| *b == b'E').unwrap() - 1;
+        bytes[k] = if bytes[k] == b'1' { b'2' } else { b'1' };
+        std::fs::write(&slice, &bytes).unwrap();
+        touch(&slice, hour_ago + std::time::Duration::from_secs(60));
+        let c = r.resolve(&s, &base).unwrap();
+        assert_ne!(c.key, a.key, "a changed slice file kept the key");
+        assert_eq!(r.resolved, 2);
+        let (SimulatedCrossing::Measured(ma), SimulatedCrossing::Measured(mc)) =
+            (&a.crossing, &c.crossing)
+        else {
+            panic!("the benchmark session simulates its measured crossing");
+        };
+        assert!(
+            !std::sync::Arc::ptr_eq(ma, mc),
+            "the slice sets were not read again"
+        );
+        let _ = std::fs::remove_dir_all(&dir);
     }
 }

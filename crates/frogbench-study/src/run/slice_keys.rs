@@ -1,0 +1,132 @@
+//! The content key of a measured crossing's slice sets: the bytes of each set's index (its
+//! `.slcs` file, or a folder's positions table) and of every slice file the index names, read
+//! once; kept with the files' stamps, so that while no stamp changed nothing is read again
+//! (module `files`).
+
+use super::files::{hash_bytes, stamps, Keyed};
+use super::key::{Fnv, InputKey};
+use crate::fileset::member_to_read;
+use crate::fsutil::read::PROFILE;
+use crate::fsutil::resolve as in_folder;
+use crate::profile::io::measured::POSITIONS_FILE;
+use crate::session::ProfileRef;
+use std::hash::Hash;
+use std::path::{Path, PathBuf};
+
+/// The content keys of slice sets, kept with their files' stamps.
+#[derive(Debug, Default)]
+pub(crate) struct SliceKeys {
+    /// The sets keyed last: the path a session names (from its folder) and its files' key.
+    kept: Vec<(PathBuf, Keyed)>,
+    /// Times the bytes of a slice set were read to key them (a set first keyed, or one whose
+    /// stamps changed or had not settled).
+    pub(crate) bytes_read: usize,
+}
+
+impl SliceKeys {
+    /// The content key of each slice set of `refs` (paths relative to `base`; `None` for an
+    /// entry without a path). A set whose files' stamps are all the ones kept and settled is
+    /// not read; any other is read once and keyed again.
+    pub(crate) fn keys(&mut self, base: &Path, refs: &[ProfileRef]) -> Vec<Option<InputKey>> {
+        let mut kept = Vec::with_capacity(refs.len());
+        let mut out = Vec::with_capacity(refs.len());
+        for r in refs {
+            let Some(p) = r.path.as_deref() else {
+                out.push(None);
+                continue;
+            };
+            let path = in_folder(base, p);
+            let index = index_of(&path);
+            let same = self.kept.iter().find(|(q, k)| {
+                *q == path && k.files.first() == Some(&index) && k.stamps_unchanged()
+            });
+            let keyed = match same {
+                Some((_, k)) => k.clone(),
+                None => {
+                    self.bytes_read += 1;
+                    key_set(&index)
+                }
+            };
+            out.push(Some(keyed.key));
+            kept.push((path, keyed));
+        }
+        self.kept = kept;
+        out
+    }
+}
+
+/// The index file of the slice set at `path`: the `.slcs` file (a file set's member as its
+/// manifest says, docs/export.md), or a folder's positions table.
+fn index_of(path: &Path) -> PathBuf {
+    let p = member_to_read(path);
+    if p.is_dir() {
+        p.join(POSITIONS_FILE)
+    } else {
+        p
+    }
+}
+
+/// The key of the slice set indexed by `index`: its bytes and those of every slice file it
+/// names (relative to its folder), each read once, with the stamps taken before the bytes.
+fn key_set(index: &Path) -> Keyed {
+    let mut h = Fnv::new();
+    let (mut stamped, mut settled) = stamps(std::iter::once(index));
+    let text = hash_bytes(&mut h, index, PROFILE)
+        .map(|b| String::from_utf8_lossy(&b).into_owned())
+        .unwrap_or_default();
+    let dir = index.parent().unwrap_or(Path::new(""));
+    let table = index.file_name().is_some_and(|n| n == POSITIONS_FILE);
+    let names = slice_names(&text, table);
+    let files: Vec<PathBuf> = names.iter().map(|n| dir.join(n)).collect();
+    let (more, more_settled) = stamps(files.iter().map(PathBuf::as_path));
+    stamped.extend(more);
+    settled &= more_settled;
+    for (n, f) in names.iter().zip(&files) {
+        n.hash(&mut h);
+        hash_bytes(&mut h, f, PROFILE);
+    }
+    let all = std::iter::once(index.to_path_buf()).chain(files).collect();
+    Keyed::new(all, h.key(), (stamped, settled))
+}
+
+/// The slice file names of an index's text: the quoted name of each slice line of a `.slcs`
+/// file (`U_SLC 'file'`, comment lines `% ...` left out), or the second column of each row
+/// of a positions table (`x_mm,file`, its header left out). Every name the reader can take is
+/// here; a name that is not a slice's only adds a file to the key.
+fn slice_names(text: &str, table: bool) -> Vec<String> {
+    let unquote = |s: &str| s.trim().trim_matches(['\'', '"']).trim().to_string();
+    let names = text.lines().filter_map(|l| {
+        if table {
+            return l.split(',').nth(1).map(unquote);
+        }
+        if l.trim_start().starts_with('%') {
+            return None;
+        }
+        let q = l.find(['\'', '"'])?;
+        let quote = l[q..].chars().next()?;
+        let rest = &l[q + 1..];
+        Some(unquote(&rest[..rest.find(quote)?]))
+    });
+    let mut names: Vec<String> = names.filter(|n| !n.is_empty()).collect();
+    if table && !names.is_empty() {
+        names.remove(0);
+    }
+    names
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_names_of_a_slcs_file_and_of_a_positions_table_are_found() {
+        let slcs = "% a comment 'not/a/slice.txt'\n 1000.0 S_SCALE\n 2 NSLC\n\
+                    -75.0 'a/Crossing_1.txt'\n 10.0, \"a/Crossing 2.txt\" % second\n";
+        assert_eq!(
+            slice_names(slcs, false),
+            vec!["a/Crossing_1.txt", "a/Crossing 2.txt"]
+        );
+        let table = "x_mm,file\n0,s0.prr\n15.0, 's1.prr'\n";
+        assert_eq!(slice_names(table, true), vec!["s0.prr", "s1.prr"]);
+    }
+}
