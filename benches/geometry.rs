@@ -1,14 +1,14 @@
-//! Cost of the crossing geometry: building a crossing from its design, and `bodies_at` in
+//! Cost of the crossing geometry: building a crossing from its design (resolved and built), and `bodies_at` in
 //! each zone (it is called for every time step of a simulation); loading a 150-slice measured
 //! crossing (target <= 200 ms) and `bodies_at` on it.
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use frogbench_models::geometry::{
-    nose_and_wing, reference_design, BodyKind, Crossing, CrossingGeometry, MeasuredCrossing,
-    MeasuredSource,
+    nose_and_wing, BodyKind, CrossingGeometry, MeasuredCrossing, MeasuredSource,
 };
 use frogbench_models::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
 use frogbench_models::profile::io::{read_slcs, ReadOptions};
+use frogbench_study::design::reference_design;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -16,14 +16,14 @@ fn build(c: &mut Criterion) {
     for name in ["ref_1in15_bspline", "ref_1in15_semi_ellipse"] {
         let d = reference_design(name).unwrap();
         c.bench_function(&format!("Crossing::new {name}"), |b| {
-            b.iter(|| Crossing::new(black_box(&d)).unwrap())
+            b.iter(|| black_box(&d).crossing().unwrap())
         });
     }
 }
 
 fn bodies(c: &mut Criterion) {
     for name in ["ref_1in15_bspline", "ref_1in15_semi_ellipse"] {
-        let cr = Crossing::new(&reference_design(name).unwrap()).unwrap();
+        let cr = reference_design(name).unwrap().crossing().unwrap();
         for (zone, x) in [
             ("closure", -1.0),
             ("throat", -0.3),
@@ -129,7 +129,7 @@ fn grind(c: &mut Criterion) {
     use frogbench_models::geometry::{grinding_plan, GrindSettings};
     use frogbench_study::export::slcs::as_measured;
     let d = reference_design("ref_1in15_bspline").unwrap();
-    let cr = Crossing::new(&d).unwrap();
+    let cr = d.crossing().unwrap();
     let xs: Vec<f64> = (-31..=60).map(|k| k as f64 * 0.02).collect();
     let m = as_measured(&cr, &xs).unwrap();
     let s = GrindSettings::default();
@@ -138,7 +138,7 @@ fn grind(c: &mut Criterion) {
     });
     c.bench_function("grinding_plan after a design edit", |b| {
         b.iter(|| {
-            let c2 = Crossing::new(black_box(&d)).unwrap();
+            let c2 = black_box(&d).crossing().unwrap();
             grinding_plan(&c2, &m, &s).unwrap()
         })
     });

@@ -151,6 +151,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
+            &["design"],
             &["session"],
             &["session_layout", "run"],
             &["export", "problems"],

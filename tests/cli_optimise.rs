@@ -93,7 +93,7 @@ fn optimise_json_contract_history_save_and_plot() {
     let w: Vec<f64> = w.iter().map(|v| v.as_float().unwrap()).collect();
     assert_eq!(w, [0.5, 0.5]);
     match saved.crossing.nose {
-        frogbench_models::geometry::NoseSection::SemiEllipse { a1_mm, .. } => {
+        frogbench_study::design::NoseSection::SemiEllipse { a1_mm, .. } => {
             assert!((a1_mm - x[0]["value"].as_f64().unwrap()).abs() < 1e-5)
         }
         other => panic!("{other:?}"),

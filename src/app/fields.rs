@@ -2,7 +2,7 @@
 //! write them on a session. Views list their fields from here; the help and the status line
 //! name them by their session key.
 
-use frogbench_models::geometry::NoseSection;
+use frogbench_study::design::NoseSection;
 use frogbench_study::session::Session;
 
 /// Which view a field belongs to.

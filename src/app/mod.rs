@@ -41,7 +41,8 @@ pub use simulated::SimulatedState;
 pub use update::{recovery_text, update, Action, Effect, Loaded, MAX_UNDO, RECOVERY_HEADER};
 pub use views::choice_label;
 
-use frogbench_models::geometry::{check, Constraint, Crossing, CrossingDesign};
+use frogbench_models::geometry::{Constraint, Crossing};
+use frogbench_study::design::{constraints as design_constraints, CrossingDesign};
 use frogbench_study::run::key::{design_run_key, session_key, text_key, InputKey};
 use frogbench_study::run::{constraints, objectives, ModelKind, Objective, RunResult, XGrid};
 use frogbench_study::session::Session;
@@ -342,7 +343,7 @@ impl App {
             pending_open: None,
             problem_panel: false,
             applied: None,
-            reference_crossing: Crossing::new(&reference).ok().map(Arc::new),
+            reference_crossing: reference.crossing().ok().map(Arc::new),
             reference,
             reference_input: Arc::new(reference_input),
             reference_is_other,
@@ -445,12 +446,7 @@ impl App {
 
     /// Recomputes what derives from the design: validity, geometry, constraints, objectives.
     pub(crate) fn refresh_design(&mut self) {
-        match self
-            .session
-            .crossing
-            .resolve()
-            .and_then(Crossing::from_resolved)
-        {
+        match self.session.crossing.crossing() {
             Ok(c) => {
                 self.crossing = Some(Arc::new(c));
                 self.design_error = None;
@@ -472,7 +468,7 @@ impl App {
             .as_deref()
             .map(|c| c as &dyn frogbench_models::geometry::CrossingGeometry);
         let r = self.reference_result.as_deref();
-        self.reference_constraints = constraints(check(&self.reference), geo, r);
+        self.reference_constraints = constraints(design_constraints(&self.reference), geo, r);
     }
 
     /// Recomputes objectives and constraints from the results held.

@@ -2,7 +2,7 @@
 
 use super::*;
 use frogbench_models::geometry::BodyKind;
-use frogbench_models::geometry::NoseSection;
+use frogbench_study::design::NoseSection;
 use frogbench_study::run::{BodySeries, RunResult};
 
 pub(super) fn app() -> App {
@@ -304,7 +304,7 @@ fn views_selection_sections_and_help() {
 #[test]
 fn the_semi_ellipse_nose_offers_its_semi_axes() {
     let mut s = Session::default_session();
-    s.crossing = frogbench_models::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+    s.crossing = frogbench_study::design::reference_design("ref_1in15_semi_ellipse").unwrap();
     let a = App::new(s, None, PathBuf::from("."));
     let keys: Vec<&str> = a.fields().iter().map(|f| f.key).collect();
     assert_eq!(
@@ -325,8 +325,7 @@ fn extreme_typed_values_never_panic() {
     use ratatui::backend::TestBackend;
     let semi = {
         let mut s = Session::default_session();
-        s.crossing =
-            frogbench_models::geometry::reference_design("ref_1in15_semi_ellipse").unwrap();
+        s.crossing = frogbench_study::design::reference_design("ref_1in15_semi_ellipse").unwrap();
         s
     };
     for session in [Session::default_session(), semi] {

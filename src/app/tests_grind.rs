@@ -5,7 +5,8 @@
 
 use super::tests::key;
 use super::*;
-use frogbench_models::geometry::{BodyKind, MeasuredCrossing, NoseSection};
+use frogbench_models::geometry::{BodyKind, MeasuredCrossing};
+use frogbench_study::design::NoseSection;
 use frogbench_study::export::slcs::as_measured;
 use frogbench_study::session::ProfileRef;
 
@@ -15,7 +16,7 @@ fn measured_with_h(h: f64) -> Arc<MeasuredCrossing> {
     if let NoseSection::BSpline { h_mm, .. } = &mut d.nose {
         *h_mm = h;
     }
-    let c = Crossing::new(&d).unwrap();
+    let c = d.crossing().unwrap();
     let xs: Vec<f64> = (0..=60).map(|k| k as f64 * 0.02).collect();
     Arc::new(as_measured(&c, &xs).unwrap())
 }

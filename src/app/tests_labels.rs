@@ -3,7 +3,7 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_models::geometry::NoseSection;
+use frogbench_study::design::NoseSection;
 use frogbench_study::problems::{ProblemKind, StartFrom};
 
 fn set_h_t(a: &mut App, h: f64, t: f64) {

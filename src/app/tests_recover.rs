@@ -3,7 +3,7 @@
 
 use super::tests::{app, key, runs};
 use super::*;
-use frogbench_models::geometry::{reference_design, NoseSection};
+use frogbench_study::design::{reference_design, NoseSection};
 use frogbench_study::session_layout::text_keeping_layout;
 use std::path::Path;
 

@@ -194,7 +194,7 @@ fn a_finished_run_becomes_a_session_history_whose_best_applies_in_mm() {
     key(&mut a, Key::ch('k'));
     key(&mut a, Key::ch('a'));
     match a.session.crossing.nose {
-        frogbench_models::geometry::NoseSection::BSpline {
+        frogbench_study::design::NoseSection::BSpline {
             h_mm, t_mm, lambda, ..
         } => {
             assert!((h_mm - 10.0).abs() < 1e-9 && (t_mm - 2.5).abs() < 1e-9);
@@ -345,12 +345,12 @@ fn a_weight_sweep_is_one_entry_whose_pairs_step_and_apply_to_a_semi_ellipse_nose
     // The default session's nose is a B-spline: the semi-ellipse pair replaces the section.
     assert!(matches!(
         a.session.crossing.nose,
-        frogbench_models::geometry::NoseSection::BSpline { .. }
+        frogbench_study::design::NoseSection::BSpline { .. }
     ));
     key(&mut a, Key::ch('a'));
     assert_eq!(a.view, View::Design);
     match a.session.crossing.nose {
-        frogbench_models::geometry::NoseSection::SemiEllipse {
+        frogbench_study::design::NoseSection::SemiEllipse {
             a1_mm,
             b1_mm,
             a2_mm,
@@ -365,6 +365,6 @@ fn a_weight_sweep_is_one_entry_whose_pairs_step_and_apply_to_a_semi_ellipse_nose
     key(&mut a, Key::ch('u'));
     assert!(matches!(
         a.session.crossing.nose,
-        frogbench_models::geometry::NoseSection::BSpline { .. }
+        frogbench_study::design::NoseSection::BSpline { .. }
     ));
 }

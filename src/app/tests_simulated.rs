@@ -136,17 +136,17 @@ fn a_parametric_session_shows_its_designs_constraints() {
         .any(|e| matches!(e, Effect::ReadMeasuredCrossing { .. })));
     assert_eq!(
         values(&a.constraints),
-        values(&frogbench_models::geometry::check(&s.crossing))
+        values(&frogbench_study::design::constraints(&s.crossing))
     );
     // A design edit changes the constraints shown, and says nothing about a measured crossing.
     super::tests::key(&mut a, Key::ch('+'));
     assert_eq!(
         values(&a.constraints),
-        values(&frogbench_models::geometry::check(&a.session.crossing))
+        values(&frogbench_study::design::constraints(&a.session.crossing))
     );
     assert_ne!(
         values(&a.constraints),
-        values(&frogbench_models::geometry::check(&s.crossing))
+        values(&frogbench_study::design::constraints(&s.crossing))
     );
     let said = a.message.as_ref().map(|m| m.1.clone()).unwrap_or_default();
     assert!(!said.contains("measured"), "{said}");

@@ -341,7 +341,7 @@ fn apply_to_design_sets_the_design_fields_and_can_be_undone() {
     assert_eq!(super::tests::runs(&fx).len(), 1);
     assert_eq!(a.view, View::Design);
     match a.session.crossing.nose {
-        frogbench_models::geometry::NoseSection::BSpline {
+        frogbench_study::design::NoseSection::BSpline {
             h_mm, t_mm, lambda, ..
         } => assert_eq!((h_mm, t_mm, lambda), (10.0, 2.5, 0.4)),
         _ => panic!("B-spline nose expected"),

@@ -122,7 +122,7 @@ fn invalid_design_is_explained_and_the_result_marked_stale() {
     let mut app = ready();
     // Typing 2 is refused at the field now; an invalid design arrives otherwise (an applied
     // optimisation point): set it and re-run as a changed file does.
-    if let frogbench_models::geometry::NoseSection::BSpline { h_mm, .. } =
+    if let frogbench_study::design::NoseSection::BSpline { h_mm, .. } =
         &mut app.session_mut().crossing.nose
     {
         *h_mm = 2.0;

@@ -5,7 +5,7 @@
 
 use super::tests::{press, settle, snap};
 use crate::app::{update, Action, App, Key, KeyCode};
-use frogbench_models::geometry::{Crossing, NoseSection};
+use frogbench_study::design::NoseSection;
 use frogbench_study::export::slcs::as_measured;
 use frogbench_study::session::{ProfileRef, Session};
 use std::path::PathBuf;
@@ -17,7 +17,7 @@ fn sliced_with_h(h: f64) -> Arc<frogbench_models::geometry::MeasuredCrossing> {
     if let NoseSection::BSpline { h_mm, .. } = &mut d.nose {
         *h_mm = h;
     }
-    let c = Crossing::new(&d).unwrap();
+    let c = d.crossing().unwrap();
     let xs: Vec<f64> = (0..=120).map(|k| k as f64 * 0.01).collect();
     Arc::new(as_measured(&c, &xs).unwrap())
 }

@@ -169,7 +169,7 @@ pub fn workspace(tag: &str) -> (PathBuf, PathBuf) {
 /// The B-spline nose's h of `s`, mm (NaN for another nose).
 pub fn h_mm(s: &Session) -> f64 {
     match s.crossing.nose {
-        frogbench_models::geometry::NoseSection::BSpline { h_mm, .. } => h_mm,
+        frogbench_study::design::NoseSection::BSpline { h_mm, .. } => h_mm,
         _ => f64::NAN,
     }
 }

@@ -1,5 +1,5 @@
 //! frogbench-study: the study layer of frogbench. The session format and the data files it
-//! names, the runs of the models a session describes (`run`), the thesis' optimisation
+//! names (the crossing design's schema and its resolution into SI: `design`), the runs of the models a session describes (`run`), the thesis' optimisation
 //! problems I-IV on the models (`problems`), campaigns over designs, wheels, alignments,
 //! speeds, loads and friction (`campaign`), and the exports (grinding templates, slice sets).
 //!
@@ -13,11 +13,12 @@
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
     check, contact, damage, datafile, fileset, fsutil, geometry, memory, num, plot, profile,
-    signal, sim, track, vehicle,
+    ranges, signal, sim, track, vehicle,
 };
 pub(crate) use frogbench_optim as optim;
 
 pub mod campaign;
+pub mod design;
 pub mod export;
 pub mod problems;
 pub mod run;

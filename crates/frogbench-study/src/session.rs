@@ -6,8 +6,9 @@
 //! their key path and line; saving is atomic. The embedded default session is
 //! `sessions/default.toml`, compiled in.
 
+use crate::design::CrossingDesign;
 use crate::fsutil::{atomic_write, resolve};
-use crate::geometry::{BodyKind, CrossingDesign};
+use crate::geometry::BodyKind;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;

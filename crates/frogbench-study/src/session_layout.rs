@@ -261,7 +261,7 @@ fn unplaced_table(t: Table) -> Table {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::NoseSection;
+    use crate::design::NoseSection;
     use crate::session::DEFAULT_TOML;
 
     fn comments(text: &str) -> Vec<&str> {

@@ -1,15 +1,15 @@
 //! Geometric constraints of a crossing design, written `g <= 1` (Paper C 5.1
-//! and 5.4, Paper E 5.1.3): side limits, convex nose cross-sections (no zig-zag), a monotone
-//! non-decreasing height profile, `a1 <= a2` and `b1 <= b2` for the semi-ellipse, and a
-//! flangeway of at least 34 mm. They need no simulation.
+//! and 5.4, Paper E 5.1.3): convex nose cross-sections (no zig-zag), a monotone
+//! non-decreasing height profile and a flangeway of at least 34 mm, on the design in SI. They
+//! need no simulation. (The constraints on the design vector itself, its side limits and the
+//! semi-ellipse's `a1 <= a2` and `b1 <= b2`, are the study layer's, where the vector is.)
 //!
 //! Convexity (the formula of Paper E 5.1.3 is not legible in the thesis text) is measured as
 //! the depth of the deepest dent of a half-section below its upper convex hull, divided by
 //! [`DENT_TOL`]: 0 for a convex section, above 1 for a visible zig-zag.
 
 use super::crossing::Crossing;
-use super::design::{CrossingDesign, NoseSection};
-use super::resolve::SECTION_NAMES;
+use super::resolve::{ResolvedDesign, SECTION_NAMES};
 use super::{BodyKind, CrossingGeometry};
 
 /// Tolerance on `g <= 1` for round-off, dimensionless.
@@ -100,34 +100,15 @@ impl Constraint {
     }
 }
 
-/// All geometric constraints of `design`. Designs outside their side limits are still
-/// evaluated (the side-limit constraints say by how much); a design whose geometry cannot be
-/// built at all gives one infeasible constraint `geometry` with the reason in its name.
-pub fn check(design: &CrossingDesign) -> Vec<Constraint> {
+/// The geometric constraints of `design` (SI; resolved without its side limits, so that a
+/// design outside them is evaluated too): "height profile monotone" (`1 + largest drop of the
+/// nose top between control sections / 1 mm`), "convex section II", "III", "V" and "convex
+/// sections II-IV" (the deepest dent below the convex hull / [`DENT_TOL`]) and "flangeway >=
+/// 34 mm". A design whose geometry cannot be built gives one infeasible constraint
+/// `geometry` with the reason in its name.
+pub fn check(design: &ResolvedDesign) -> Vec<Constraint> {
     let mut out = Vec::new();
-    for (name, v, lo, hi) in design.nose.design_vector() {
-        let span = hi - lo;
-        out.push(Constraint::new(
-            format!("{name} <= {hi}"),
-            1.0 + (v - hi) / span,
-        ));
-        out.push(Constraint::new(
-            format!("{name} >= {lo}"),
-            1.0 + (lo - v) / span,
-        ));
-    }
-    if let NoseSection::SemiEllipse {
-        a1_mm,
-        b1_mm,
-        a2_mm,
-        b2_mm,
-    } = design.nose
-    {
-        out.push(Constraint::new("a1 <= a2", a1_mm / a2_mm));
-        out.push(Constraint::new("b1 <= b2", b1_mm / b2_mm));
-    }
-    let crossing = design.resolve_unbounded().and_then(Crossing::from_resolved);
-    let c = match crossing {
+    let c = match Crossing::new(design) {
         Ok(c) => c,
         Err(e) => {
             out.push(Constraint {
@@ -231,8 +212,7 @@ pub(crate) fn dent_depth(half: &[[f64; 2]]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::design::reference_design;
-    use crate::geometry::Crossing;
+    use crate::geometry::{reference_design, with_bspline, with_semi_ellipse, Crossing};
 
     #[test]
     fn reference_designs_are_feasible() {
@@ -240,78 +220,69 @@ mod tests {
             "ref_1in15_semi_ellipse",
             "ref_1in15_bspline",
             "ref_1in9_bspline",
+            "ref_1in12_60e1_bspline",
+            "ref_1in9_25_56e1_bspline",
         ] {
-            let d = reference_design(name).unwrap();
-            let cs = check(&d);
+            let cs = check(&reference_design(name).unwrap());
             for c in &cs {
                 assert!(c.feasible, "{name}: {} = {}", c.name, c.value);
             }
             assert!(cs.iter().any(|c| c.name == "flangeway >= 34 mm"));
-        }
-        for name in ["ref_1in12_60e1_bspline", "ref_1in9_25_56e1_bspline"] {
-            let d = reference_design(name).unwrap();
-            for c in check(&d) {
-                assert!(c.feasible, "{name}: {} = {}", c.name, c.value);
-            }
+            assert_eq!(cs.len(), 6, "{name}: {cs:?}");
         }
     }
 
     #[test]
     fn a_bad_semi_ellipse_design_is_infeasible() {
-        let mut d = reference_design("ref_1in15_semi_ellipse").unwrap();
-        // Wider and higher at B than at C, and too wide at C: b1 > b2, a1 > a2, a2 beyond its
-        // side limit (flangeway 42 - 10 - 19 = 13 mm... at C: 62 - 10 - 19 = 33 mm < 34).
-        d.nose = NoseSection::SemiEllipse {
-            a1_mm: 12.0,
-            b1_mm: 12.0,
-            a2_mm: 19.0,
-            b2_mm: 6.0,
-        };
+        // Higher at B than at C and wide at C: the height falls from II to III, and at C the
+        // flangeway is 62 - 10 - 19 = 33 mm < 34 (Paper C 5.1).
+        let d = with_semi_ellipse(
+            reference_design("ref_1in15_semi_ellipse").unwrap(),
+            [12.0, 12.0, 19.0, 6.0],
+        );
         let cs = check(&d);
         let bad: Vec<&str> = cs
             .iter()
             .filter(|c| !c.feasible)
             .map(|c| c.name.as_str())
             .collect();
-        for n in [
-            "nose.a2_mm <= 18",
-            "b1 <= b2",
-            "height profile monotone",
-            "flangeway >= 34 mm",
-        ] {
+        for n in ["height profile monotone", "flangeway >= 34 mm"] {
             assert!(bad.contains(&n), "{n} not in {bad:?}");
         }
-        assert!(!bad.contains(&"a1 <= a2"));
-        let a1a2 = cs.iter().find(|c| c.name == "a1 <= a2").unwrap();
-        assert!((a1a2.value - 12.0 / 19.0).abs() < 1e-12);
+        // 12 mm at II above 6 mm at III: a drop of 6 mm, g = 1 + 6 mm / 1 mm.
+        let m = cs
+            .iter()
+            .find(|c| c.name == "height profile monotone")
+            .unwrap();
+        assert!((m.value - 7.0).abs() < 1e-9, "{}", m.value);
     }
 
     #[test]
     fn a_zig_zag_bspline_section_is_infeasible() {
-        let mut d = reference_design("ref_1in15_bspline").unwrap();
+        let r = reference_design("ref_1in15_bspline").unwrap();
         // lambda = 1 pulls P3 onto the chord P0-P5: the section gets a dent.
-        d.nose = NoseSection::BSpline {
-            h_mm: 9.0,
-            t_mm: 2.0,
-            lambda: 1.0,
-            gamma_deg: None,
-        };
-        let cs = check(&d);
+        let cs = check(&with_bspline(r.clone(), 9.0, 2.0, 1.0));
         let convex = cs.iter().find(|c| c.name == "convex section V").unwrap();
         assert!(!convex.feasible, "{}", convex.value);
         // t = 6 and h = 14: V at 20 mm above IV's 14: the height profile falls.
-        d.nose = NoseSection::BSpline {
-            h_mm: 14.0,
-            t_mm: 6.0,
-            lambda: 0.3,
-            gamma_deg: None,
-        };
-        let cs = check(&d);
+        let cs = check(&with_bspline(r, 14.0, 6.0, 0.3));
         let m = cs
             .iter()
             .find(|c| c.name == "height profile monotone")
             .unwrap();
         assert!(!m.feasible && (m.value - 7.0).abs() < 1e-9, "{}", m.value);
+    }
+
+    #[test]
+    fn a_design_that_cannot_be_built_is_one_infeasible_constraint() {
+        let mut d = reference_design("ref_1in15_bspline").unwrap();
+        d.heights[2] = f64::NAN;
+        let cs = check(&d);
+        assert_eq!(cs.len(), 1, "{cs:?}");
+        assert!(
+            cs[0].name.starts_with("geometry (") && !cs[0].feasible,
+            "{cs:?}"
+        );
     }
 
     #[test]

@@ -1,7 +1,6 @@
-//! The parametric crossing: rail bodies at any `x` from a [`CrossingDesign`], and the derived
+//! The parametric crossing: rail bodies at any `x` from a [`ResolvedDesign`], and the derived
 //! quantities of the design (nose width, nose and wing tops, flangeway, gauge change, VDBWN).
 
-use super::design::CrossingDesign;
 use super::head::HeadShape;
 use super::height::Longitudinal;
 use super::resolve::{ResolvedDesign, ResolvedSection};
@@ -61,7 +60,7 @@ impl Tilt {
     }
 }
 
-/// A parametric fixed common crossing built from a [`CrossingDesign`]. Building precomputes the
+/// A parametric fixed common crossing built from a [`ResolvedDesign`]. Building precomputes the
 /// rail heads and checks the nose section every 5 mm; [`CrossingGeometry::bodies_at`] then
 /// evaluates the nose section at `x` directly (no table along the track).
 #[derive(Debug, Clone)]
@@ -153,12 +152,12 @@ impl Surface {
 }
 
 impl Crossing {
-    /// Validates `design` (side limits included) and builds the crossing.
-    pub fn new(design: &CrossingDesign) -> Result<Crossing, GeometryError> {
-        Crossing::from_resolved(design.resolve()?)
+    /// Builds the crossing of `design` (SI; its side limits are checked where it is resolved).
+    pub fn new(design: &ResolvedDesign) -> Result<Crossing, GeometryError> {
+        Crossing::from_resolved(design.clone())
     }
 
-    /// Builds the crossing from an already resolved design (no side-limit check).
+    /// As [`Crossing::new`], taking the design.
     pub fn from_resolved(design: ResolvedDesign) -> Result<Crossing, GeometryError> {
         let head = rail::head(design.rail.as_str())?;
         let shape = match design.section {

@@ -3,8 +3,8 @@
 //!
 //! Conventions (`docs/geometry.md` explains every choice):
 //!
-//! - SI inside (m). Millimetres only in the serde design struct ([`CrossingDesign`]), whose
-//!   fields say so in their names.
+//! - SI inside and out (m). The design a crossing is built from is [`ResolvedDesign`]; the
+//!   design files in millimetres are the study layer's.
 //! - `x` along the through route from TP (`x = 0`), main-facing move; `x < 0` is the throat and
 //!   wing zone. `y` lateral, positive towards the field side of the crossing-side rail, `y = 0`
 //!   the running edge (gauge point) of the through route. `z` up, `z = 0` the nominal rail top.
@@ -14,7 +14,7 @@
 //!   `0 <= x <= x_end` nose rail and wing rail; `x > x_end` plain rail.
 //!
 //! Two implementations of [`CrossingGeometry`]: the parametric [`Crossing`] built from a
-//! [`CrossingDesign`], and the [`MeasuredCrossing`] built from slice sets.
+//! [`ResolvedDesign`], and the [`MeasuredCrossing`] built from slice sets.
 
 mod constraints;
 mod crossing;
@@ -31,15 +31,16 @@ mod resolve;
 mod section;
 mod smooth;
 mod spline;
+#[cfg(test)]
+mod test_designs;
+#[cfg(test)]
+pub(crate) use test_designs::{reference_design, with_bspline, with_semi_ellipse};
 
 pub use constraints::{
     check, check_geometry, impact_width, Constraint, DENT_TOL, MIN_FLANGEWAY, MIN_IMPACT_WIDTH,
 };
 pub use crossing::{Crossing, Zone, RAIL_STEP};
-pub use design::{
-    reference_design, ControlPositionsMm, CrossingDesign, Interpolation, NoseHeightsMm,
-    NoseSection, RailName, WingRaiseMm, REFERENCE_DESIGNS,
-};
+pub use design::{Interpolation, RailName};
 pub use grind::{grinding_plan, GrindPlan, GrindSettings};
 pub use grind_plot::plan_svg;
 pub use interp::Interp1;
@@ -101,58 +102,16 @@ pub struct Body {
 /// Why a crossing could not be built or read.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum GeometryError {
-    /// A design variable or parameter is outside its bounds. `variable` is the name used in the
-    /// design file (with its unit, e.g. `nose.a1_mm`); `value`, `lower`, `upper` in that unit.
-    #[error(
-        "{variable} = {} is outside its bounds [{}, {}]",
-        crate::check::show(*.value),
-        crate::check::show(*.lower),
-        crate::check::show(*.upper)
-    )]
-    OutOfBounds {
-        /// Field name as in the design file, with its unit suffix.
-        variable: String,
-        /// The value given.
-        value: f64,
-        /// Lower bound (same unit).
-        lower: f64,
-        /// Upper bound (same unit).
-        upper: f64,
-    },
-    /// A parameter is not acceptable for another reason.
+    /// A value is not acceptable (a generated profile, a grinding setting).
     #[error("{variable} = {}: {why}", crate::check::show(*.value))]
     Invalid {
-        /// Field name as in the design file.
+        /// What the value is.
         variable: String,
         /// The value given.
         value: f64,
         /// What is wrong.
         why: String,
     },
-    /// The nose height at a control section is given twice with different values: in the
-    /// height table and by the nose design vector.
-    #[error(
-        "the nose height at section {section} is set twice: nose_height_mm.{key} = {table} and \
-         {by} = {design}; remove nose_height_mm.{key}"
-    )]
-    HeightConflict {
-        /// Control section (I, II, III, V, IV).
-        section: &'static str,
-        /// Key in the `nose_height_mm` table.
-        key: &'static str,
-        /// Value in the table, mm.
-        table: f64,
-        /// The design-vector field that sets it.
-        by: &'static str,
-        /// Value set by the design vector, mm.
-        design: f64,
-    },
-    /// The design file could not be parsed.
-    #[error("cannot read the crossing design: {0}")]
-    Toml(String),
-    /// A reference design name that does not exist.
-    #[error("unknown reference design '{0}'")]
-    UnknownReference(String),
     /// The rail library failed.
     #[error(transparent)]
     Rail(#[from] RailError),

@@ -206,13 +206,12 @@ mod tests {
             &[0.15, 0.3, 0.6, 0.9],
         );
         std::fs::write(dir.join("ref_1in15_sections.svg"), s).unwrap();
-        let mut d = reference_design("ref_1in15_bspline").unwrap();
-        d.nose = crate::geometry::NoseSection::BSpline {
-            h_mm: 7.030,
-            t_mm: 3.186,
-            lambda: 0.155,
-            gamma_deg: None,
-        };
+        let d = crate::geometry::with_bspline(
+            reference_design("ref_1in15_bspline").unwrap(),
+            7.030,
+            3.186,
+            0.155,
+        );
         let opt = Crossing::new(&d).unwrap();
         let s = half_sections_svg(
             "Nose half-sections at 300, 600, 900 mm from TP (cf. thesis Figure 5.12)",

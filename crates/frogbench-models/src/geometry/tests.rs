@@ -9,13 +9,7 @@ fn crossing(name: &str) -> Crossing {
 }
 
 fn bspline(h: f64, t: f64, lambda: f64, interp: Interpolation) -> Crossing {
-    let mut d = reference_design("ref_1in15_bspline").unwrap();
-    d.nose = NoseSection::BSpline {
-        h_mm: h,
-        t_mm: t,
-        lambda,
-        gamma_deg: None,
-    };
+    let mut d = with_bspline(reference_design("ref_1in15_bspline").unwrap(), h, t, lambda);
     d.interpolation = interp;
     Crossing::new(&d).unwrap()
 }
@@ -175,13 +169,10 @@ fn vdbwn_of_the_thesis_designs() {
     assert!((v - 4.846).abs() < 1e-3, "{v}");
     // Paper C optimum of problem I: b1 "around 9", b2 "around 10" mm, impact at about 205 mm
     // with a VDBWN of 4.63 mm (thesis 5.5.4): 14 - (9 + 55/150) = 4.633 mm.
-    let mut d = reference_design("ref_1in15_semi_ellipse").unwrap();
-    d.nose = NoseSection::SemiEllipse {
-        a1_mm: 7.0,
-        b1_mm: 9.0,
-        a2_mm: 9.0,
-        b2_mm: 10.0,
-    };
+    let mut d = with_semi_ellipse(
+        reference_design("ref_1in15_semi_ellipse").unwrap(),
+        [7.0, 9.0, 9.0, 10.0],
+    );
     d.interpolation = Interpolation::Linear;
     let c = Crossing::new(&d).unwrap();
     let v = c.vdbwn(0.205).unwrap() * 1e3;
@@ -281,8 +272,8 @@ fn derived_quantities_of_the_bspline_reference() {
 #[test]
 fn wing_raise_shifts_the_wing_and_the_vdbwn() {
     let mut d = reference_design("ref_1in15_bspline").unwrap();
-    d.wing_raise_mm.iii = Some(1.0);
-    d.wing_raise_mm.v = Some(1.0);
+    d.wing_raise[2] = 1.0 * 1e-3;
+    d.wing_raise[3] = 1.0 * 1e-3;
     let c = Crossing::new(&d).unwrap();
     let r = crossing("ref_1in15_bspline");
     for x in [0.3, 0.6] {
@@ -352,11 +343,13 @@ fn every_design_in_bounds_builds() {
     // 2 mm): the thesis' surface builds them without a self-intersecting section.
     for ii in [2.0, 4.5, 5.0, 6.0, 8.0] {
         for h in [5.0, 9.0, 11.0, 14.0] {
-            let mut d = reference_design("ref_1in15_bspline").unwrap();
-            d.nose_height_mm.ii = Some(ii);
-            if let NoseSection::BSpline { ref mut h_mm, .. } = d.nose {
-                *h_mm = h;
-            }
+            let mut d = with_bspline(
+                reference_design("ref_1in15_bspline").unwrap(),
+                h,
+                2.0,
+                1.0 / 3.0,
+            );
+            d.heights[1] = ii * 1e-3;
             Crossing::new(&d).unwrap_or_else(|e| panic!("II {ii} h {h}: {e}"));
         }
     }
@@ -364,13 +357,10 @@ fn every_design_in_bounds_builds() {
         for b1 in [2.0, 14.0] {
             for a2 in [2.0, 18.0] {
                 for b2 in [2.0, 14.0] {
-                    let mut d = reference_design("ref_1in15_semi_ellipse").unwrap();
-                    d.nose = NoseSection::SemiEllipse {
-                        a1_mm: a1,
-                        b1_mm: b1,
-                        a2_mm: a2,
-                        b2_mm: b2,
-                    };
+                    let d = with_semi_ellipse(
+                        reference_design("ref_1in15_semi_ellipse").unwrap(),
+                        [a1, b1, a2, b2],
+                    );
                     Crossing::new(&d).unwrap_or_else(|e| panic!("{a1} {b1} {a2} {b2}: {e}"));
                 }
             }

@@ -3,8 +3,8 @@
 //! vehicle files) read up front and hashed into the campaign's checksum.
 
 use super::CampaignError;
+use crate::design::CrossingDesign;
 use crate::fsutil::resolve;
-use crate::geometry::CrossingDesign;
 use crate::optim::DesignVariable;
 use crate::problems::elasticity::ElasticityVariant;
 use crate::problems::nose::{NoseDesign, NoseFamily};

@@ -721,8 +721,8 @@ pub fn read_dxf(text: &str) -> Result<DxfDrawing, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::design::reference_design;
     use crate::export::{reference_templates, templates, Header};
-    use crate::geometry::{reference_design, Crossing};
 
     fn header(session_file: Option<&str>) -> Header {
         Header {
@@ -746,8 +746,14 @@ mod tests {
 
     #[test]
     fn the_title_block_names_the_provenance_below_the_sections_inside_the_extents() {
-        let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
-        let e = Crossing::new(&reference_design("ref_1in15_semi_ellipse").unwrap()).unwrap();
+        let c = reference_design("ref_1in15_bspline")
+            .unwrap()
+            .crossing()
+            .unwrap();
+        let e = reference_design("ref_1in15_semi_ellipse")
+            .unwrap()
+            .crossing()
+            .unwrap();
         let xs = [0.3, 0.45, 0.6];
         let t = templates(&c, &xs, true).unwrap();
         let r = reference_templates(&e, &xs, true);

@@ -3,7 +3,7 @@
 //! workbench's export key both do it.
 
 use super::{export_design, ExportDesign, ExportError, ExportOptions, ExportReport};
-use crate::geometry::{reference_design, Crossing};
+use crate::design::reference_design;
 use crate::session::Session;
 use std::path::Path;
 
@@ -44,7 +44,10 @@ pub fn export_session(
     let parametric;
     let measured;
     let mut design = if !crate::run::inputs::simulates_measured(session) {
-        parametric = Crossing::new(&session.crossing).map_err(|e| bad("crossing", &e))?;
+        parametric = session
+            .crossing
+            .crossing()
+            .map_err(|e| bad("crossing", &e))?;
         ExportDesign::parametric(&parametric)
     } else {
         measured = crate::run::inputs::crossing_geometry(session, base)
@@ -70,7 +73,7 @@ pub fn export_session(
             .map_err(|e| bad("run.reference_design", &e))?,
     };
     let reference_crossing = match &reference_design_of {
-        Some(d) => Some(Crossing::new(d).map_err(|e| bad("reference design", &e))?),
+        Some(d) => Some(d.crossing().map_err(|e| bad("reference design", &e))?),
         None => None,
     };
     let reference = reference_crossing.as_ref().map(ExportDesign::parametric);

@@ -3,8 +3,9 @@
 
 use super::dxf::{dxf_text, read_dxf};
 use super::*;
+use crate::design::reference_design;
 use crate::geometry::grind::GrindSettings;
-use crate::geometry::{grinding_plan, reference_design, MeasuredCrossing, MeasuredSource};
+use crate::geometry::{grinding_plan, MeasuredCrossing, MeasuredSource};
 use crate::profile::io::{read_profile, read_slcs, Placement, ReadOptions};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -12,7 +13,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 const RT_TOL: f64 = 1e-6;
 
 fn crossing(name: &str) -> Crossing {
-    Crossing::new(&reference_design(name).unwrap()).unwrap()
+    reference_design(name).unwrap().crossing().unwrap()
 }
 
 fn scratch(tag: &str) -> PathBuf {
@@ -497,7 +498,10 @@ fn measured_crossing_templates_and_errors() {
 /// chord sag is largest at the narrow tip near TP; the bound is the 0.05 mm of a round trip.
 #[test]
 fn a_design_against_its_own_slice_export_is_zero_at_the_slices() {
-    let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
+    let c = reference_design("ref_1in15_bspline")
+        .unwrap()
+        .crossing()
+        .unwrap();
     let xs: Vec<f64> = (0..=12).map(|k| k as f64 * 0.05).collect();
     let m = slcs::as_measured(&c, &xs).unwrap();
     let s = GrindSettings {

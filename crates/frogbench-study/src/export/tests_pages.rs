@@ -2,7 +2,7 @@
 //! of a longer earlier export removed when frogbench wrote them, other files left.
 
 use super::*;
-use crate::geometry::reference_design;
+use crate::design::reference_design;
 use std::path::Path;
 
 fn scratch(tag: &str) -> PathBuf {
@@ -27,7 +27,10 @@ fn header() -> Header {
 
 /// The pages of the nose and wing rail at `xs` (m), written to `out`.
 fn pages_at(out: &Path, xs: &[f64]) -> Vec<PathBuf> {
-    let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
+    let c = reference_design("ref_1in15_bspline")
+        .unwrap()
+        .crossing()
+        .unwrap();
     let t = templates(&c, xs, true).unwrap();
     svg::write_pages(out, &t, &[], &header())
         .unwrap()
@@ -94,7 +97,10 @@ fn a_page_that_cannot_be_replaced_is_refused_before_any_page_is_written() {
     let before = std::fs::read_to_string(&first[0]).unwrap();
     // A folder where page 2 of the next, longer export goes.
     std::fs::create_dir(dir.join("frog_page2.svg")).unwrap();
-    let c = Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap();
+    let c = reference_design("ref_1in15_bspline")
+        .unwrap()
+        .crossing()
+        .unwrap();
     let t = templates(&c, &[0.2, 0.3, 0.45, 0.6, 0.75, 0.9], true).unwrap();
     let e = svg::write_pages(&out, &t, &[], &header())
         .unwrap_err()

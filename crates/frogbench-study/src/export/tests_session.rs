@@ -9,7 +9,7 @@ use std::path::Path;
 fn a_session_export_names_the_design_and_the_reference_apart_with_their_parameters() {
     let mut s = crate::session::Session::default_session();
     // Edited from the reference: the crossing keeps the reference's name.
-    if let crate::geometry::NoseSection::BSpline { h_mm, t_mm, .. } = &mut s.crossing.nose {
+    if let crate::design::NoseSection::BSpline { h_mm, t_mm, .. } = &mut s.crossing.nose {
         (*h_mm, *t_mm) = (8.5, 1.5);
     }
     let dir = std::env::temp_dir().join(format!("frogbench-export-named-{}", std::process::id()));

@@ -4,14 +4,14 @@
 
 use super::slcs::SetPlan;
 use super::*;
+use crate::design::reference_design;
 use crate::fileset::{Plan, SetError};
-use crate::geometry::reference_design;
 use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
 use crate::profile::slices::SliceSet;
 use std::path::Path;
 
 fn crossing(name: &str) -> Crossing {
-    Crossing::new(&reference_design(name).unwrap()).unwrap()
+    reference_design(name).unwrap().crossing().unwrap()
 }
 
 fn scratch(tag: &str) -> PathBuf {

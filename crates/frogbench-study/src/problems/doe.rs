@@ -15,7 +15,7 @@
 use super::nose::{NoseDesign, NoseFamily};
 use super::passage::{Case, CaseSet, WheelCase};
 use super::ProblemError;
-use crate::geometry::{CrossingDesign, NoseSection};
+use crate::design::{CrossingDesign, NoseSection};
 use crate::optim::{combined_response, DoeAnalysis, DoeFactor, FullFactorial};
 use crate::session::Session;
 use rayon::prelude::*;

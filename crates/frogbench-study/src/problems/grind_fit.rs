@@ -103,7 +103,9 @@ impl GrindFit {
         let family = NoseFamily::of(&session.crossing.nose);
         let nose = NoseDesign::from_session(&own, family)?;
         let pairs = geometric(&nose.reference).0.len();
-        let start = Crossing::new(&nose.reference)
+        let start = nose
+            .reference
+            .crossing()
             .map_err(|e| ProblemError::Input(format!("crossing: {e}")))?;
         let (r, m, _) = nose_figures(&start, &measured, &settings).map_err(ProblemError::Input)?;
         Ok(Self {
@@ -153,7 +155,7 @@ impl Problem for GrindFit {
         };
         let (mut g, g_geo) = geometric(&design);
         g.push(g_geo);
-        let crossing = match Crossing::new(&design) {
+        let crossing = match design.crossing() {
             Ok(c) => c,
             Err(e) => return Evaluation::failure(e.to_string()),
         };

@@ -4,7 +4,8 @@
 
 use super::report::Detailed;
 use super::{ModelProblem, ProblemError};
-use crate::geometry::{check, reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
+use crate::design::constraints;
+use crate::design::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
 use crate::optim::{DesignVariable, Problem};
 use crate::run::inputs::simulates_measured;
 use crate::session::Session;
@@ -244,7 +245,7 @@ impl<P: NoseProblem> ModelProblem for P {
     }
 }
 
-/// The geometric constraints of a design (`geometry::check`) without the side limits (the
+/// The geometric constraints of a design ([`constraints`]) without the side limits (the
 /// optimiser keeps those as bounds): `pairs` are `a1 <= a2` and `b1 <= b2` (semi-ellipse only,
 /// kept apart: they are monomials that MAM fits exactly), `g_geo` the largest of the others
 /// (monotone height profile, convex sections, flangeway >= 34 mm; 2 when the geometry cannot
@@ -252,7 +253,7 @@ impl<P: NoseProblem> ModelProblem for P {
 pub fn geometric(design: &CrossingDesign) -> (Vec<f64>, f64) {
     let mut pairs = Vec::new();
     let mut g_geo = f64::NEG_INFINITY;
-    for c in check(design) {
+    for c in constraints(design) {
         if c.name.starts_with("nose.") {
             continue;
         }

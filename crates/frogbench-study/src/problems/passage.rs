@@ -7,7 +7,7 @@ use super::report::{Detail, IndexValue};
 use super::ProblemError;
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Indices};
-use crate::geometry::CrossingDesign;
+use crate::design::CrossingDesign;
 use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
 use crate::run::inputs::{self, damage_settings, impact_zone, SimulatedCrossing};

@@ -20,7 +20,7 @@ pub enum StartFrom {
 /// the grinding fit always (it starts from the design); problem IV never (it starts from the
 /// unedited FE case).
 pub fn has_session_point(kind: ProblemKind, session: &Session) -> bool {
-    use crate::geometry::NoseSection;
+    use crate::design::NoseSection;
     let parametric = !crate::run::inputs::simulates_measured(session);
     match (kind, &session.crossing.nose) {
         (ProblemKind::SemiEllipse, NoseSection::SemiEllipse { .. }) => parametric,

@@ -56,7 +56,7 @@ fn problem_i_reference_is_one_and_the_optimum_improves_it_reproducibly() {
     // apply() writes the design back.
     let saved = p.apply(&s, &best.best_x).unwrap();
     match saved.crossing.nose {
-        crate::geometry::NoseSection::SemiEllipse { a1_mm, b2_mm, .. } => {
+        crate::design::NoseSection::SemiEllipse { a1_mm, b2_mm, .. } => {
             assert!((a1_mm - best.best_x[0] * 1e3).abs() < 1e-12);
             assert!((b2_mm - best.best_x[3] * 1e3).abs() < 1e-12);
         }
@@ -141,7 +141,7 @@ fn problem_iii_mean_and_rsd_equal_a_direct_computation() {
 
 #[test]
 fn the_session_point_is_the_sessions_own_design_not_the_reference() {
-    use crate::geometry::NoseSection;
+    use crate::design::NoseSection;
     let mut s = fast_session();
     if let NoseSection::BSpline { h_mm, t_mm, .. } = &mut s.crossing.nose {
         (*h_mm, *t_mm) = (8.5, 1.5);
@@ -177,7 +177,7 @@ fn scoring_a_session_is_the_optimisers_evaluation_of_its_point() {
     use super::report::evaluate_session;
     use super::{build, ProblemKind};
     let mut s = fast_session();
-    if let crate::geometry::NoseSection::BSpline { h_mm, .. } = &mut s.crossing.nose {
+    if let crate::design::NoseSection::BSpline { h_mm, .. } = &mut s.crossing.nose {
         *h_mm = 10.0;
     }
     let base = std::path::Path::new(".");

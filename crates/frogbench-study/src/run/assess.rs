@@ -6,7 +6,7 @@ use super::inputs::simulates_measured;
 use super::resolved::{input_key, InputKey, PassageCut, Resolver};
 use crate::damage::objective::{objectives, Objectives};
 use crate::damage::{evaluate, Filtered, Indices};
-use crate::geometry::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
+use crate::design::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
 use crate::session::Session;
 use crate::sim::{Passage, SimError};
 use std::path::Path;

@@ -9,10 +9,11 @@ use crate::contact::search::{SurfaceTable, WheelPlacement, DEFAULT_GRID};
 use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
+use crate::design::{constraints, CrossingDesign};
 use crate::fsutil::resolve;
 use crate::geometry::{
-    check, check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingDesign,
-    CrossingGeometry, MeasuredCrossing, MeasuredSource, Split,
+    check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
+    MeasuredCrossing, MeasuredSource, Split,
 };
 use crate::profile::io::measured::{
     read_slice_set, DatumKind, LateralDatum, SliceReadOptions, SliceReadReport, VerticalAxis,
@@ -118,9 +119,7 @@ impl SimulatedCrossing {
     pub fn parametric(design: &CrossingDesign) -> SimulatedCrossing {
         SimulatedCrossing::Parametric {
             design: Box::new(design.clone()),
-            crossing: Crossing::new(design)
-                .map(Arc::new)
-                .map_err(|e| e.to_string()),
+            crossing: design.crossing().map(Arc::new).map_err(|e| e.to_string()),
         }
     }
 
@@ -140,12 +139,12 @@ impl SimulatedCrossing {
     }
 
     /// The geometric constraints (`g <= 1`): of the parametric design
-    /// ([`crate::geometry::check`]: side limits, semi-axis pairs, monotone heights, convex
+    /// ([`crate::design::constraints`]: side limits, semi-axis pairs, monotone heights, convex
     /// sections, flangeway; one infeasible `geometry (why)` when it cannot be built) or of the
     /// measured geometry ([`crate::geometry::check_geometry`]).
     pub fn constraints(&self) -> Vec<Constraint> {
         match self {
-            SimulatedCrossing::Parametric { design, .. } => check(design),
+            SimulatedCrossing::Parametric { design, .. } => constraints(design),
             SimulatedCrossing::Measured(m) => check_geometry(m.as_ref()),
         }
     }
@@ -343,7 +342,7 @@ fn measured_sets(
 /// The session's parametric crossing (`[crossing]`), whatever measured crossing it names: the
 /// design of a grinding plan (the crossing it simulates is [`simulated_crossing`]).
 pub fn design_crossing(s: &Session) -> Result<Crossing, SessionError> {
-    Crossing::new(&s.crossing).map_err(|e| invalid(s, "crossing", e))
+    s.crossing.crossing().map_err(|e| invalid(s, "crossing", e))
 }
 
 /// The reading options of one measured slice set from its session keys.

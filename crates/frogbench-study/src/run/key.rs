@@ -128,7 +128,7 @@ struct DesignTrack<'a> {
 /// [`TrackSettings`], or a design run's part of it).
 #[derive(Debug, Serialize)]
 pub(crate) struct ModelSections<'a, T: Serialize = TrackSettings> {
-    crossing: &'a crate::geometry::CrossingDesign,
+    crossing: &'a crate::design::CrossingDesign,
     profiles: &'a crate::session::ProfileRefs,
     vehicle: &'a crate::session::VehicleSettings,
     track: &'a T,

@@ -4,7 +4,8 @@
 use super::inputs::{damage_settings, prepare, prepare_with, simulate};
 use crate::contact::model::ContactModel;
 use crate::damage::{evaluate, Indices};
-use crate::geometry::{reference_design, BodyKind, NoseSection};
+use crate::design::{reference_design, NoseSection};
+use crate::geometry::BodyKind;
 use crate::profile::{Profile, ProfileKind};
 use crate::session::{
     Direction, FrameKind, IrregularityKind, IrregularitySpec, RailSide, Session, VehicleKind,

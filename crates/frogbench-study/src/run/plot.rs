@@ -155,7 +155,7 @@ pub fn passage_svg(title: &str, series: &[(&str, &Assessment)], x_range: (f64, f
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::NoseSection;
+    use crate::design::NoseSection;
     use crate::run::assess::ReferenceCache;
     use crate::session::Session;
     use std::path::Path;

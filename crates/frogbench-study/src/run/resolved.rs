@@ -10,8 +10,8 @@ use super::inputs::{
     static_wheel_load, vehicle_data, vehicle_model, wheel_profile, SimulatedCrossing,
 };
 use crate::damage::DamageSettings;
+use crate::design::CrossingDesign;
 use crate::fsutil::resolve as in_folder;
-use crate::geometry::CrossingDesign;
 use crate::profile::Profile;
 use crate::session::{ProfileRef, Session};
 use crate::sim::alignment::Alignment;

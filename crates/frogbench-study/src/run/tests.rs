@@ -84,8 +84,12 @@ fn objectives_compare_with_the_reference() {
     let w = o.iter().find(|o| o.name == "W max").unwrap();
     assert_eq!(w.value, None);
     let design = crate::session::Session::default_session().crossing;
-    let geo = crate::geometry::Crossing::new(&design).unwrap();
-    let c = constraints(crate::geometry::check(&design), Some(&geo), Some(&better));
+    let geo = design.crossing().unwrap();
+    let c = constraints(
+        crate::design::constraints(&design),
+        Some(&geo),
+        Some(&better),
+    );
     // Impact at 200 mm on the nose, 200/15 = 13.3 mm wide: too narrow.
     let g = c
         .iter()
@@ -96,7 +100,7 @@ fn objectives_compare_with_the_reference() {
         "{g:?}"
     );
     assert_eq!(
-        constraints(crate::geometry::check(&design), None, Some(&better)).len(),
+        constraints(crate::design::constraints(&design), None, Some(&better)).len(),
         c.len() - 1
     );
 }

@@ -260,7 +260,7 @@ pub fn design_base(s: &Session, base: &Path) -> Result<TrajectoryBase, String> {
 pub fn design_key(s: &Session) -> super::key::InputKey {
     #[derive(Debug, serde::Serialize)]
     struct TrajectoryInputs<'a> {
-        crossing: &'a crate::geometry::CrossingDesign,
+        crossing: &'a crate::design::CrossingDesign,
         profiles: &'a crate::session::ProfileRefs,
         gauge_mm: f64,
         flange_back_distance_mm: f64,

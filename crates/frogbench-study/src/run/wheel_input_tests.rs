@@ -1,7 +1,7 @@
 //! Tests of the FE track's wheel input from the crossing model (`track.fe_wheel_input`).
 
 use super::wheel_input::{describe, design_base, KinematicSetup, STEP_M};
-use crate::geometry::{reference_design, NoseSection};
+use crate::design::{reference_design, NoseSection};
 use crate::run::fe::{FeRequest, FeRunner};
 use crate::run::inputs::fe_case;
 use crate::session::{FeWheelInput, Session};

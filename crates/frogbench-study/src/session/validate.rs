@@ -390,8 +390,8 @@ impl Session {
 
 /// A crossing that does not resolve, named by its own key (`crossing.flangeway_mm`, whose line
 /// the message then gives) when the error names one, else by `crossing`.
-fn crossing_error(origin: &str, e: crate::geometry::GeometryError) -> SessionError {
-    use crate::geometry::GeometryError as G;
+fn crossing_error(origin: &str, e: crate::design::DesignError) -> SessionError {
+    use crate::design::DesignError as G;
     let (key, why) = match &e {
         G::OutOfBounds {
             variable,
