@@ -208,7 +208,7 @@ impl Crossing {
         let n = crate::num::ceil_index(c.long.x_end / CHECK_STEP, crate::num::MAX_GRID);
         for i in 0..=n {
             let x = (i as f64 * CHECK_STEP).min(c.long.x_end);
-            c.nose_profile(x)?;
+            c.check_nose(x)?;
         }
         Ok(c)
     }
@@ -284,22 +284,30 @@ impl Crossing {
     /// thesis' construction the spline through the generated profiles, else the section built
     /// at `x`.
     pub fn nose_profile(&self, x: f64) -> Result<Profile, GeometryError> {
-        // The surface's profiles share one point structure, so their breaks are kept once.
-        let built;
-        let (pts, breaks) = match self.surface.as_ref().and_then(|s| Some((s.at(x)?, s))) {
-            Some((pts, s)) => (pts, s.breaks.as_slice()),
-            None => {
-                built = self.nose_points(x);
-                (built.0, built.1.as_slice())
-            }
-        };
-        Profile::new("nose", ProfileKind::Rail, pts, breaks).map_err(|source| {
-            GeometryError::Profile {
-                what: "nose",
-                x_mm: x * 1e3,
-                source,
-            }
+        self.with_nose_points(x, |pts, breaks| {
+            Profile::new("nose", ProfileKind::Rail, pts, breaks)
         })
+        .map_err(|source| nose_error(x, source))
+    }
+
+    /// The check of [`Crossing::nose_profile`] at `x` (m) and its error, without building the
+    /// profile's splines.
+    fn check_nose(&self, x: f64) -> Result<(), GeometryError> {
+        self.with_nose_points(x, |pts, breaks| Profile::check_rail(&pts, breaks))
+            .map_err(|source| nose_error(x, source))
+    }
+
+    /// `f` of the points and breaks of the nose cross-section at `x` (m): in the thesis'
+    /// construction the spline through the generated profiles, else the section built at `x`.
+    fn with_nose_points<T>(&self, x: f64, f: impl FnOnce(Vec<[f64; 2]>, &[usize]) -> T) -> T {
+        // The surface's profiles share one point structure, so their breaks are kept once.
+        match self.surface.as_ref().and_then(|s| Some((s.at(x)?, s))) {
+            Some((pts, s)) => f(pts, &s.breaks),
+            None => {
+                let (pts, breaks) = self.nose_points(x);
+                f(pts, &breaks)
+            }
+        }
     }
 
     /// The points and break indices of the nose cross-section built at `x` (m), in track
@@ -371,6 +379,15 @@ impl Crossing {
         self.rail
             .translated(self.long.wing_edge(x), self.long.wing_raise(x))
             .renamed("wing")
+    }
+}
+
+/// The error of a nose cross-section at `x` (m) that is no valid profile.
+fn nose_error(x: f64, source: crate::profile::ProfileError) -> GeometryError {
+    GeometryError::Profile {
+        what: "nose",
+        x_mm: x * 1e3,
+        source,
     }
 }
 

@@ -104,6 +104,13 @@ pub fn control_points_with(
 /// The point at parameter `t` (0..1) of the cubic B-spline with control points `ctrl` and the
 /// knots [`BSPLINE_KNOTS`] (de Boor's algorithm); units those of `ctrl`.
 pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
+    de_boor(ctrl, t)
+}
+
+/// de Boor's algorithm for [`bspline_point`] on control points of `N` coordinates: every
+/// coordinate is computed alone, so a single coordinate has the bits of the point's.
+#[inline]
+fn de_boor<const N: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
     let u = &BSPLINE_KNOTS;
     let t = t.clamp(0.0, 1.0);
     // Span k with u[k] <= t < u[k+1], k in 3..=5.
@@ -118,10 +125,9 @@ pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
             let lo = u[j + k - 3];
             let hi = u[j + 1 + k - r];
             let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-            d[j] = [
-                (1.0 - a) * d[j - 1][0] + a * d[j][0],
-                (1.0 - a) * d[j - 1][1] + a * d[j][1],
-            ];
+            for c in 0..N {
+                d[j][c] = (1.0 - a) * d[j - 1][c] + a * d[j][c];
+            }
         }
     }
     d[3]
@@ -129,19 +135,20 @@ pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
 
 /// The point of the B-spline half-section `ctrl` (m) at lateral position `r` (m, between P0's
 /// and P5's): the control polygon is monotone in `r`, so the curve is a graph over `r`. Solved
-/// for the spline parameter by regula falsi (Illinois), to 1e-13 m.
+/// for the spline parameter by regula falsi (Illinois), to 1e-13 m, on the lateral coordinate
+/// alone; the point is evaluated once, at the solution.
 fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
+    let lateral = ctrl.map(|p| [p[0]]);
     let (mut a, mut b) = (0.0, 1.0);
     let (mut fa, mut fb) = (ctrl[0][0] - r, ctrl[5][0] - r);
-    let mut p = bspline_point(ctrl, 0.5);
+    let mut t = 0.5;
     for _ in 0..60 {
-        let t = if fb != fa {
+        t = if fb != fa {
             (a * fb - b * fa) / (fb - fa)
         } else {
             0.5 * (a + b)
         };
-        p = bspline_point(ctrl, t);
-        let f = p[0] - r;
+        let f = de_boor(&lateral, t)[0] - r;
         if f.abs() < 1e-13 {
             break;
         }
@@ -153,7 +160,7 @@ fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
             fa *= 0.5;
         }
     }
-    p
+    bspline_point(ctrl, t)
 }
 
 /// The shape family of the nose above the gauge line.

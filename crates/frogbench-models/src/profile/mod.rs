@@ -140,44 +140,7 @@ impl Profile {
         pts: Vec<[f64; 2]>,
         breaks: &[usize],
     ) -> Result<Profile, ProfileError> {
-        for (index, p) in pts.iter().enumerate() {
-            if !p[0].is_finite() || !p[1].is_finite() {
-                return Err(ProfileError::NotFinite { index });
-            }
-        }
-        for &b in breaks {
-            if b >= pts.len() {
-                return Err(ProfileError::BadBreak {
-                    index: b,
-                    len: pts.len(),
-                });
-            }
-        }
-        // Drop consecutive duplicates, remapping break indices.
-        let mut keep: Vec<[f64; 2]> = Vec::with_capacity(pts.len());
-        let mut map = vec![0usize; pts.len()];
-        for (i, p) in pts.iter().enumerate() {
-            let dup = keep
-                .last()
-                .is_some_and(|q| (q[0] - p[0]).hypot(q[1] - p[1]) < 1e-12);
-            if !dup {
-                keep.push(*p);
-            }
-            map[i] = keep.len() - 1;
-        }
-        if keep.len() < 3 {
-            return Err(ProfileError::TooFewPoints { found: keep.len() });
-        }
-        let mut brk: Vec<usize> = breaks.iter().map(|&b| map[b]).collect();
-        if keep[0][0] > keep[keep.len() - 1][0] {
-            keep.reverse();
-            let n = keep.len();
-            brk = brk.into_iter().map(|b| n - 1 - b).collect();
-        }
-        brk.retain(|&b| b > 0 && b + 1 < keep.len());
-        brk.sort_unstable();
-        brk.dedup();
-        check_self_intersection(&keep)?;
+        let (keep, brk) = normalised(&pts, breaks)?;
         let pieces = build_pieces(&keep, &brk);
         let prof = Profile {
             name: name.into(),
@@ -190,6 +153,12 @@ impl Profile {
             prof.check_wheel_single_valued()?;
         }
         Ok(prof)
+    }
+
+    /// Whether `pts` (m) and `breaks` make a rail profile: the checks of [`Profile::new`] and
+    /// its error, without building the profile's splines.
+    pub fn check_rail(pts: &[[f64; 2]], breaks: &[usize]) -> Result<(), ProfileError> {
+        normalised(pts, breaks).map(|_| ())
     }
 
     /// Builds a profile from points in millimetres (see [`Profile::new`]).
@@ -327,7 +296,7 @@ impl Profile {
             n,
             |piece, k, ends, y| {
                 let t = solve_between(&piece.y, k, ends, y);
-                piece.z.eval_in(k, t).0
+                piece.z.value_in(k, t)
             },
             |z| *z,
         )
@@ -374,8 +343,10 @@ impl Profile {
                     continue;
                 }
                 let (lo, hi) = (ya.min(yb), ya.max(yb));
-                let i0 = crate::num::ceil_index((lo - y0) / dy, n);
-                let i1 = ((hi - y0) / dy).floor();
+                let i0 = ceil_index((lo - y0) / dy, n);
+                // Below 0 exactly where its floor is; from 0 on the index's truncation is the
+                // floor.
+                let i1 = (hi - y0) / dy;
                 if i1 < 0.0 {
                     continue;
                 }
@@ -419,7 +390,7 @@ impl Profile {
                 }
                 let k = i - piece.first;
                 let t = solve_between(&piece.z, k, IntervalEnds::of(&piece.z, k), z);
-                out.push(piece.y.eval_in(k, t).0);
+                out.push(piece.y.value_in(k, t));
             }
         }
         out.sort_by(f64::total_cmp);
@@ -578,6 +549,57 @@ impl Profile {
     }
 }
 
+/// The points of [`Profile::new`] checked (finite, breaks in range, three distinct points, no
+/// self-intersection) and normalised (consecutive duplicates dropped, gauge-side end first),
+/// with their interior breaks sorted: the points and breaks its pieces are built from.
+fn normalised(
+    pts: &[[f64; 2]],
+    breaks: &[usize],
+) -> Result<(Vec<[f64; 2]>, Vec<usize>), ProfileError> {
+    for (index, p) in pts.iter().enumerate() {
+        if !p[0].is_finite() || !p[1].is_finite() {
+            return Err(ProfileError::NotFinite { index });
+        }
+    }
+    for &b in breaks {
+        if b >= pts.len() {
+            return Err(ProfileError::BadBreak {
+                index: b,
+                len: pts.len(),
+            });
+        }
+    }
+    // Drop consecutive duplicates, remapping break indices.
+    let mut keep: Vec<[f64; 2]> = Vec::with_capacity(pts.len());
+    let mut map = vec![0usize; pts.len()];
+    for (i, p) in pts.iter().enumerate() {
+        // The distance is at least either coordinate difference, so points apart by 1e-12 m
+        // in one coordinate need no distance.
+        let dup = keep.last().is_some_and(|q| {
+            let (dy, dz) = (q[0] - p[0], q[1] - p[1]);
+            dy.abs() < 1e-12 && dz.abs() < 1e-12 && dy.hypot(dz) < 1e-12
+        });
+        if !dup {
+            keep.push(*p);
+        }
+        map[i] = keep.len() - 1;
+    }
+    if keep.len() < 3 {
+        return Err(ProfileError::TooFewPoints { found: keep.len() });
+    }
+    let mut brk: Vec<usize> = breaks.iter().map(|&b| map[b]).collect();
+    if keep[0][0] > keep[keep.len() - 1][0] {
+        keep.reverse();
+        let n = keep.len();
+        brk = brk.into_iter().map(|b| n - 1 - b).collect();
+    }
+    brk.retain(|&b| b > 0 && b + 1 < keep.len());
+    brk.sort_unstable();
+    brk.dedup();
+    check_self_intersection(&keep)?;
+    Ok((keep, brk))
+}
+
 /// The end nodes `ta`, `tb` of interval `k` of a spline `s` and its values `fa`, `fb` there.
 #[derive(Debug, Clone, Copy)]
 struct IntervalEnds {
@@ -593,14 +615,15 @@ impl IntervalEnds {
         IntervalEnds {
             ta,
             tb,
-            fa: s.eval_in(k, ta).0,
-            fb: s.eval_in(k, tb).0,
+            fa: s.value_in(k, ta),
+            fb: s.value_in(k, tb),
         }
     }
 }
 
 /// Finds `t` in `[ends.ta, ends.tb]` with `s(t) = target` (s monotone across the interval
 /// ends) by safeguarded Newton iteration.
+#[inline]
 fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
     let IntervalEnds { ta, tb, fa, fb } = ends;
     let (mut lo, mut hi) = (ta, tb);
@@ -611,7 +634,7 @@ fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
         0.5 * (ta + tb)
     };
     for _ in 0..30 {
-        let (f, d, _) = s.eval_in(k, t);
+        let (f, d) = s.value_slope_in(k, t);
         let r = f - target;
         if r.abs() < 1e-13 {
             break;
@@ -656,6 +679,20 @@ fn build_pieces(pts: &[[f64; 2]], breaks: &[usize]) -> Vec<Piece> {
         .collect()
 }
 
+/// [`crate::num::ceil_index`] without the library call: `x.ceil()` as an index in `0..=max`.
+#[inline]
+fn ceil_index(x: f64, max: usize) -> usize {
+    // The truncation is the ceiling unless a fraction is left above it (x > 0).
+    let i = crate::num::clamp_index(x, max);
+    #[allow(clippy::cast_precision_loss)]
+    let below = (i as f64) < x;
+    if i < max && below {
+        i + 1
+    } else {
+        i
+    }
+}
+
 fn wrap_angle(a: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     (a + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI
@@ -697,23 +734,32 @@ fn check_self_intersection(pts: &[[f64; 2]]) -> Result<(), ProfileError> {
     let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
     let h = (2.0 * total / (n - 1) as f64).max(extent / 256.0).max(1e-9);
     let (y0, z0) = (lo[0], lo[1]);
-    let cell = |v: f64, o: f64| crate::num::clamp_i64(((v - o) / h).floor());
-    // (cell, segment) for every cell a segment's bounding box covers, sorted: each cell's
+    // `v >= o` (the extent's low corner): the cast's truncation is the floor.
+    let cell = |v: f64, o: f64| crate::num::unsigned(crate::num::clamp_i64((v - o) / h));
+    // (cell, segment) packed in one key, `(cy * nz + cz) << shift | segment` (at most 257
+    // cells a side), for every cell a segment's bounding box covers, sorted: each cell's
     // segments are then one run, in increasing segment order.
-    let mut entries: Vec<((i64, i64), usize)> = Vec::with_capacity(2 * n);
+    let nz = cell(hi[1], z0) + 1;
+    let shift = usize::BITS - (n - 1).leading_zeros();
+    let segment_mask = (1usize << shift) - 1;
+    let mut entries: Vec<usize> = Vec::with_capacity(2 * n);
     for i in 0..n - 1 {
         let (a, b) = (pts[i], pts[i + 1]);
         for cy in cell(a[0].min(b[0]), y0)..=cell(a[0].max(b[0]), y0) {
             for cz in cell(a[1].min(b[1]), z0)..=cell(a[1].max(b[1]), z0) {
-                entries.push(((cy, cz), i));
+                entries.push(((cy * nz + cz) << shift) | i);
             }
         }
     }
-    entries.sort_unstable();
+    // The keys are unique, so the stable sort's order is the unstable one's; it takes the
+    // runs the walk along the curve leaves in order as they are.
+    entries.sort();
     let mut first: Option<(usize, usize)> = None;
-    for run in entries.chunk_by(|p, q| p.0 == q.0) {
-        for (k, &(_, i)) in run.iter().enumerate() {
-            for &(_, j) in &run[k + 1..] {
+    for run in entries.chunk_by(|p, q| p >> shift == q >> shift) {
+        for (k, &ki) in run.iter().enumerate() {
+            let i = ki & segment_mask;
+            for &kj in &run[k + 1..] {
+                let j = kj & segment_mask;
                 if j == i + 1 || first.is_some_and(|f| f <= (i, j)) {
                     continue;
                 }

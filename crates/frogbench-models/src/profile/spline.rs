@@ -10,6 +10,36 @@ pub struct Cubic {
     m: Vec<f64>,
 }
 
+/// A parameter on one interval: its width `h`, the weights `a = (t1 - t) / h` and
+/// `b = (t - t0) / h`, and the second derivatives `m` and values `v` at the interval's ends.
+#[derive(Clone, Copy)]
+struct Local {
+    h: f64,
+    a: f64,
+    b: f64,
+    m: [f64; 2],
+    v: [f64; 2],
+}
+
+impl Local {
+    #[inline(always)]
+    fn value(&self) -> f64 {
+        let Local { h, a, b, m, v } = *self;
+        a * v[0] + b * v[1] + ((a * a * a - a) * m[0] + (b * b * b - b) * m[1]) * h * h / 6.0
+    }
+
+    #[inline(always)]
+    fn slope(&self) -> f64 {
+        let Local { h, a, b, m, v } = *self;
+        (v[1] - v[0]) / h + (-(3.0 * a * a - 1.0) * m[0] + (3.0 * b * b - 1.0) * m[1]) * h / 6.0
+    }
+
+    #[inline(always)]
+    fn second(&self) -> f64 {
+        self.a * self.m[0] + self.b * self.m[1]
+    }
+}
+
 impl Cubic {
     /// Builds the natural spline; `t` must be strictly increasing and as long as `v` (>= 2).
     pub fn new(t: &[f64], v: &[f64]) -> Cubic {
@@ -67,15 +97,34 @@ impl Cubic {
     /// As [`Cubic::eval`], on interval `k` (between nodes `k` and `k + 1`).
     #[inline]
     pub fn eval_in(&self, k: usize, t: f64) -> (f64, f64, f64) {
+        let p = self.at(k, t);
+        (p.value(), p.slope(), p.second())
+    }
+
+    /// The value of [`Cubic::eval_in`] alone (the same bits, without the derivatives).
+    #[inline(always)]
+    pub fn value_in(&self, k: usize, t: f64) -> f64 {
+        self.at(k, t).value()
+    }
+
+    /// The value and first derivative of [`Cubic::eval_in`] (the same bits).
+    #[inline(always)]
+    pub fn value_slope_in(&self, k: usize, t: f64) -> (f64, f64) {
+        let p = self.at(k, t);
+        (p.value(), p.slope())
+    }
+
+    /// The local coordinates of `t` on interval `k` and the interval's node data.
+    #[inline(always)]
+    fn at(&self, k: usize, t: f64) -> Local {
         let h = self.t[k + 1] - self.t[k];
-        let a = (self.t[k + 1] - t) / h;
-        let b = (t - self.t[k]) / h;
-        let (m0, m1) = (self.m[k], self.m[k + 1]);
-        let (v0, v1) = (self.v[k], self.v[k + 1]);
-        let val = a * v0 + b * v1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-        let d1 = (v1 - v0) / h + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-        let d2 = a * m0 + b * m1;
-        (val, d1, d2)
+        Local {
+            h,
+            a: (self.t[k + 1] - t) / h,
+            b: (t - self.t[k]) / h,
+            m: [self.m[k], self.m[k + 1]],
+            v: [self.v[k], self.v[k + 1]],
+        }
     }
 
     /// The same spline with every value moved by `dv` (the second derivatives are unchanged).
