@@ -113,17 +113,26 @@ pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
 fn de_boor<const N: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
     let u = &BSPLINE_KNOTS;
     let t = t.clamp(0.0, 1.0);
-    // Span k with u[k] <= t < u[k+1], k in 3..=5.
-    let k = if t >= u[6] {
-        5
+    // Span k with u[k] <= t < u[k+1], k in 3..=5 (3 also for NaN).
+    if t >= u[6] || u[5] <= t {
+        de_boor_on::<N, 5>(ctrl, t)
+    } else if u[4] <= t {
+        de_boor_on::<N, 4>(ctrl, t)
     } else {
-        (3..=5).rev().find(|&k| u[k] <= t).unwrap_or(3)
-    };
-    let mut d = [ctrl[k - 3], ctrl[k - 2], ctrl[k - 1], ctrl[k]];
+        de_boor_on::<N, 3>(ctrl, t)
+    }
+}
+
+/// [`de_boor`] on the knot span `K`: the knots are constants there, so their differences
+/// are folded at compile time (the same values).
+#[inline(always)]
+fn de_boor_on<const N: usize, const K: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
+    let u = &BSPLINE_KNOTS;
+    let mut d = [ctrl[K - 3], ctrl[K - 2], ctrl[K - 1], ctrl[K]];
     for r in 1..=3 {
         for j in (r..=3).rev() {
-            let lo = u[j + k - 3];
-            let hi = u[j + 1 + k - r];
+            let lo = u[j + K - 3];
+            let hi = u[j + 1 + K - r];
             let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
             for c in 0..N {
                 d[j][c] = (1.0 - a) * d[j - 1][c] + a * d[j][c];

@@ -22,7 +22,7 @@ mod spline;
 pub mod wheel;
 
 use serde::Serialize;
-use spline::Cubic;
+use spline::{Cubic, Span};
 use thiserror::Error;
 
 /// What a profile describes; decides which side of the curve is the running surface.
@@ -295,7 +295,7 @@ impl Profile {
             dy,
             n,
             |piece, k, ends, y| {
-                let t = solve_between(&piece.y, k, ends, y);
+                let t = solve_between(ends, y);
                 piece.z.value_in(k, t)
             },
             |z| *z,
@@ -313,7 +313,7 @@ impl Profile {
             y0,
             dy,
             n,
-            |piece, k, ends, y| self.surface_from(piece, k, solve_between(&piece.y, k, ends, y), y),
+            |piece, k, ends, y| self.surface_from(piece, k, solve_between(ends, y), y),
             |sp| sp.z,
         )
     }
@@ -389,7 +389,7 @@ impl Profile {
                     continue;
                 }
                 let k = i - piece.first;
-                let t = solve_between(&piece.z, k, IntervalEnds::of(&piece.z, k), z);
+                let t = solve_between(IntervalEnds::of(&piece.z, k), z);
                 out.push(piece.y.value_in(k, t));
             }
         }
@@ -513,7 +513,7 @@ impl Profile {
 
     /// Solves `y(t) = y` on interval `k` of a piece and evaluates the surface there.
     fn solve_y(&self, piece: &Piece, k: usize, y: f64) -> SurfacePoint {
-        let t = solve_between(&piece.y, k, IntervalEnds::of(&piece.y, k), y);
+        let t = solve_between(IntervalEnds::of(&piece.y, k), y);
         self.surface_from(piece, k, t, y)
     }
 
@@ -600,9 +600,10 @@ fn normalised(
     Ok((keep, brk))
 }
 
-/// The end nodes `ta`, `tb` of interval `k` of a spline `s` and its values `fa`, `fb` there.
+/// Interval `k` of a spline `s`, its end nodes `ta`, `tb` and its values `fa`, `fb` there.
 #[derive(Debug, Clone, Copy)]
 struct IntervalEnds {
+    span: Span,
     ta: f64,
     tb: f64,
     fa: f64,
@@ -611,12 +612,14 @@ struct IntervalEnds {
 
 impl IntervalEnds {
     fn of(s: &Cubic, k: usize) -> IntervalEnds {
-        let (ta, tb) = (s.nodes()[k], s.nodes()[k + 1]);
+        let span = s.span(k);
+        let [ta, tb] = span.nodes();
         IntervalEnds {
+            span,
             ta,
             tb,
-            fa: s.value_in(k, ta),
-            fb: s.value_in(k, tb),
+            fa: span.value(ta),
+            fb: span.value(tb),
         }
     }
 }
@@ -624,8 +627,14 @@ impl IntervalEnds {
 /// Finds `t` in `[ends.ta, ends.tb]` with `s(t) = target` (s monotone across the interval
 /// ends) by safeguarded Newton iteration.
 #[inline]
-fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
-    let IntervalEnds { ta, tb, fa, fb } = ends;
+fn solve_between(ends: IntervalEnds, target: f64) -> f64 {
+    let IntervalEnds {
+        span,
+        ta,
+        tb,
+        fa,
+        fb,
+    } = ends;
     let (mut lo, mut hi) = (ta, tb);
     let increasing = fb >= fa;
     let mut t = if fb != fa {
@@ -634,7 +643,7 @@ fn solve_between(s: &Cubic, k: usize, ends: IntervalEnds, target: f64) -> f64 {
         0.5 * (ta + tb)
     };
     for _ in 0..30 {
-        let (f, d) = s.value_slope_in(k, t);
+        let (f, d) = span.value_slope(t);
         let r = f - target;
         if r.abs() < 1e-13 {
             break;

@@ -10,33 +10,72 @@ pub struct Cubic {
     m: Vec<f64>,
 }
 
-/// A parameter on one interval: its width `h`, the weights `a = (t1 - t) / h` and
-/// `b = (t - t0) / h`, and the second derivatives `m` and values `v` at the interval's ends.
-#[derive(Clone, Copy)]
-struct Local {
+/// One interval of a [`Cubic`]: its end nodes `t`, width `h`, second derivatives `m` and
+/// values `v` at the ends, read once for several evaluations on it.
+#[derive(Debug, Clone, Copy)]
+pub struct Span {
+    t: [f64; 2],
     h: f64,
-    a: f64,
-    b: f64,
     m: [f64; 2],
     v: [f64; 2],
 }
 
-impl Local {
+/// The weights `a = (t1 - t) / h` and `b = (t - t0) / h` of a parameter on a [`Span`].
+#[derive(Clone, Copy)]
+struct Weights {
+    a: f64,
+    b: f64,
+}
+
+impl Span {
+    /// The node parameters at the span's ends.
+    pub fn nodes(&self) -> [f64; 2] {
+        self.t
+    }
+
     #[inline(always)]
-    fn value(&self) -> f64 {
-        let Local { h, a, b, m, v } = *self;
+    fn weights(&self, t: f64) -> Weights {
+        Weights {
+            a: (self.t[1] - t) / self.h,
+            b: (t - self.t[0]) / self.h,
+        }
+    }
+
+    #[inline(always)]
+    fn value_of(&self, w: Weights) -> f64 {
+        let (Span { h, m, v, .. }, Weights { a, b }) = (*self, w);
         a * v[0] + b * v[1] + ((a * a * a - a) * m[0] + (b * b * b - b) * m[1]) * h * h / 6.0
     }
 
     #[inline(always)]
-    fn slope(&self) -> f64 {
-        let Local { h, a, b, m, v } = *self;
+    fn slope_of(&self, w: Weights) -> f64 {
+        let (Span { h, m, v, .. }, Weights { a, b }) = (*self, w);
         (v[1] - v[0]) / h + (-(3.0 * a * a - 1.0) * m[0] + (3.0 * b * b - 1.0) * m[1]) * h / 6.0
     }
 
+    /// Value, first and second derivative with respect to the parameter at `t` (the cubic of
+    /// this interval, extended beyond its ends).
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let w = self.weights(t);
+        (
+            self.value_of(w),
+            self.slope_of(w),
+            w.a * self.m[0] + w.b * self.m[1],
+        )
+    }
+
+    /// The value of [`Span::eval`] alone (the same bits, without the derivatives).
     #[inline(always)]
-    fn second(&self) -> f64 {
-        self.a * self.m[0] + self.b * self.m[1]
+    pub fn value(&self, t: f64) -> f64 {
+        self.value_of(self.weights(t))
+    }
+
+    /// The value and first derivative of [`Span::eval`] (the same bits).
+    #[inline(always)]
+    pub fn value_slope(&self, t: f64) -> (f64, f64) {
+        let w = self.weights(t);
+        (self.value_of(w), self.slope_of(w))
     }
 }
 
@@ -97,31 +136,21 @@ impl Cubic {
     /// As [`Cubic::eval`], on interval `k` (between nodes `k` and `k + 1`).
     #[inline]
     pub fn eval_in(&self, k: usize, t: f64) -> (f64, f64, f64) {
-        let p = self.at(k, t);
-        (p.value(), p.slope(), p.second())
+        self.span(k).eval(t)
     }
 
     /// The value of [`Cubic::eval_in`] alone (the same bits, without the derivatives).
     #[inline(always)]
     pub fn value_in(&self, k: usize, t: f64) -> f64 {
-        self.at(k, t).value()
+        self.span(k).value(t)
     }
 
-    /// The value and first derivative of [`Cubic::eval_in`] (the same bits).
+    /// Interval `k` (between nodes `k` and `k + 1`).
     #[inline(always)]
-    pub fn value_slope_in(&self, k: usize, t: f64) -> (f64, f64) {
-        let p = self.at(k, t);
-        (p.value(), p.slope())
-    }
-
-    /// The local coordinates of `t` on interval `k` and the interval's node data.
-    #[inline(always)]
-    fn at(&self, k: usize, t: f64) -> Local {
-        let h = self.t[k + 1] - self.t[k];
-        Local {
-            h,
-            a: (self.t[k + 1] - t) / h,
-            b: (t - self.t[k]) / h,
+    pub fn span(&self, k: usize) -> Span {
+        Span {
+            t: [self.t[k], self.t[k + 1]],
+            h: self.t[k + 1] - self.t[k],
             m: [self.m[k], self.m[k + 1]],
             v: [self.v[k], self.v[k + 1]],
         }
@@ -134,11 +163,6 @@ impl Cubic {
             v: self.v.iter().map(|v| v + dv).collect(),
             m: self.m.clone(),
         }
-    }
-
-    /// Node parameters.
-    pub fn nodes(&self) -> &[f64] {
-        &self.t
     }
 }
 
