@@ -134,8 +134,9 @@ fn de_boor_on<const N: usize, const K: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [
             let lo = u[j + K - 3];
             let hi = u[j + 1 + K - r];
             let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-            for c in 0..N {
-                d[j][c] = (1.0 - a) * d[j - 1][c] + a * d[j][c];
+            let prev = d[j - 1];
+            for (x, p) in d[j].iter_mut().zip(prev) {
+                *x = (1.0 - a) * p + a * *x;
             }
         }
     }
