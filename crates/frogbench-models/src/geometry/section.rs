@@ -238,6 +238,19 @@ mod tests {
     }
 
     #[test]
+    fn one_coordinate_of_de_boor_has_the_bits_of_the_point() {
+        // The regula falsi of bspline_at_r iterates on the lateral coordinate alone: it must
+        // be the point's to the bit on every knot span and at the knots.
+        let c = ctrl_ref();
+        let lateral = c.map(|p| [p[0]]);
+        for i in 0..=200 {
+            let t = f64::from(i) / 200.0;
+            let p = bspline_point(&c, t);
+            assert_eq!(de_boor(&lateral, t)[0].to_bits(), p[0].to_bits(), "t = {t}");
+        }
+    }
+
+    #[test]
     fn bspline_interpolates_its_end_points_with_the_end_tangents() {
         let c = ctrl_ref();
         let a = bspline_point(&c, 0.0);

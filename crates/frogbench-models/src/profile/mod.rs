@@ -865,6 +865,29 @@ mod tests {
     }
 
     #[test]
+    fn the_rail_check_gives_the_result_of_a_build() {
+        // Profile::check_rail must accept and refuse exactly what Profile::new does for a
+        // rail, with the same error.
+        let bow = vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0], [2.0, 2.0]];
+        let cases: Vec<(Vec<[f64; 2]>, Vec<usize>)> = vec![
+            (arc(0.3, 200), vec![]),
+            (arc(0.3, 60), vec![25]),
+            (vec![[0.0, 0.0], [1.0, 0.0]], vec![]),
+            (vec![[0.0, 0.0], [1.0, f64::NAN], [2.0, 0.0]], vec![]),
+            (arc(0.3, 20), vec![20]),
+            (
+                vec![[0.0, 0.0], [0.0, 0.0], [1.0, 0.0], [1.0, 1e-13], [2.0, 1.0]],
+                vec![1],
+            ),
+            (bow, vec![]),
+        ];
+        for (pts, breaks) in cases {
+            let built = Profile::new("x", ProfileKind::Rail, pts.clone(), &breaks).map(|_| ());
+            assert_eq!(Profile::check_rail(&pts, &breaks), built, "{pts:?}");
+        }
+    }
+
+    #[test]
     fn translation_equals_a_rebuild() {
         let p = Profile::new("arc", ProfileKind::Rail, arc(0.3, 60), &[25]).unwrap();
         let t = p.translated(0.01, -0.002);

@@ -184,6 +184,24 @@ mod tests {
     }
 
     #[test]
+    fn partial_evaluations_have_the_bits_of_the_full_one() {
+        // value_in and Span::value_slope feed the profiles' grid walk: they must give the
+        // very bits of eval_in, also outside the interval.
+        let t = [0.0, 0.7, 1.1, 2.5, 4.0];
+        let v = [0.3, -1.2, 0.4, 2.9, 1.0];
+        let s = Cubic::new(&t, &v);
+        for k in 0..t.len() - 1 {
+            for i in -3..=23 {
+                let x = t[k] + f64::from(i) * 0.05 * (t[k + 1] - t[k]);
+                let (val, d1, _) = s.eval_in(k, x);
+                assert_eq!(s.value_in(k, x).to_bits(), val.to_bits());
+                let (w, d) = s.span(k).value_slope(x);
+                assert_eq!((w.to_bits(), d.to_bits()), (val.to_bits(), d1.to_bits()));
+            }
+        }
+    }
+
+    #[test]
     fn interpolates_a_circle_with_small_curvature_error() {
         // Unit circle sampled every 1 degree: curvature 1 to 1e-3 in the interior.
         let n = 91;
