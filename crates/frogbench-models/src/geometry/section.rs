@@ -104,24 +104,40 @@ pub fn control_points_with(
 /// The point at parameter `t` (0..1) of the cubic B-spline with control points `ctrl` and the
 /// knots [`BSPLINE_KNOTS`] (de Boor's algorithm); units those of `ctrl`.
 pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
+    de_boor(ctrl, t)
+}
+
+/// de Boor's algorithm for [`bspline_point`] on control points of `N` coordinates: every
+/// coordinate is computed alone, so a single coordinate has the bits of the point's.
+#[inline]
+fn de_boor<const N: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
     let u = &BSPLINE_KNOTS;
     let t = t.clamp(0.0, 1.0);
-    // Span k with u[k] <= t < u[k+1], k in 3..=5.
-    let k = if t >= u[6] {
-        5
+    // Span k with u[k] <= t < u[k+1], k in 3..=5 (3 also for NaN).
+    if t >= u[6] || u[5] <= t {
+        de_boor_on::<N, 5>(ctrl, t)
+    } else if u[4] <= t {
+        de_boor_on::<N, 4>(ctrl, t)
     } else {
-        (3..=5).rev().find(|&k| u[k] <= t).unwrap_or(3)
-    };
-    let mut d = [ctrl[k - 3], ctrl[k - 2], ctrl[k - 1], ctrl[k]];
+        de_boor_on::<N, 3>(ctrl, t)
+    }
+}
+
+/// [`de_boor`] on the knot span `K`: the knots are constants there, so their differences
+/// are folded at compile time (the same values).
+#[inline(always)]
+fn de_boor_on<const N: usize, const K: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
+    let u = &BSPLINE_KNOTS;
+    let mut d = [ctrl[K - 3], ctrl[K - 2], ctrl[K - 1], ctrl[K]];
     for r in 1..=3 {
         for j in (r..=3).rev() {
-            let lo = u[j + k - 3];
-            let hi = u[j + 1 + k - r];
+            let lo = u[j + K - 3];
+            let hi = u[j + 1 + K - r];
             let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-            d[j] = [
-                (1.0 - a) * d[j - 1][0] + a * d[j][0],
-                (1.0 - a) * d[j - 1][1] + a * d[j][1],
-            ];
+            let prev = d[j - 1];
+            for (x, p) in d[j].iter_mut().zip(prev) {
+                *x = (1.0 - a) * p + a * *x;
+            }
         }
     }
     d[3]
@@ -129,19 +145,20 @@ pub fn bspline_point(ctrl: &[[f64; 2]; 6], t: f64) -> [f64; 2] {
 
 /// The point of the B-spline half-section `ctrl` (m) at lateral position `r` (m, between P0's
 /// and P5's): the control polygon is monotone in `r`, so the curve is a graph over `r`. Solved
-/// for the spline parameter by regula falsi (Illinois), to 1e-13 m.
+/// for the spline parameter by regula falsi (Illinois), to 1e-13 m, on the lateral coordinate
+/// alone; the point is evaluated once, at the solution.
 fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
+    let lateral = ctrl.map(|p| [p[0]]);
     let (mut a, mut b) = (0.0, 1.0);
     let (mut fa, mut fb) = (ctrl[0][0] - r, ctrl[5][0] - r);
-    let mut p = bspline_point(ctrl, 0.5);
+    let mut t = 0.5;
     for _ in 0..60 {
-        let t = if fb != fa {
+        t = if fb != fa {
             (a * fb - b * fa) / (fb - fa)
         } else {
             0.5 * (a + b)
         };
-        p = bspline_point(ctrl, t);
-        let f = p[0] - r;
+        let f = de_boor(&lateral, t)[0] - r;
         if f.abs() < 1e-13 {
             break;
         }
@@ -153,7 +170,7 @@ fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
             fa *= 0.5;
         }
     }
-    p
+    bspline_point(ctrl, t)
 }
 
 /// The shape family of the nose above the gauge line.
@@ -218,6 +235,19 @@ mod tests {
     fn ctrl_ref() -> [[f64; 2]; 6] {
         // Section V of the reference: h + t = 11 mm, nose 40 mm wide.
         bspline_control_points(11e-3, 20e-3, 1.0 / 3.0, 1.0 / 25.0)
+    }
+
+    #[test]
+    fn one_coordinate_of_de_boor_has_the_bits_of_the_point() {
+        // The regula falsi of bspline_at_r iterates on the lateral coordinate alone: it must
+        // be the point's to the bit on every knot span and at the knots.
+        let c = ctrl_ref();
+        let lateral = c.map(|p| [p[0]]);
+        for i in 0..=200 {
+            let t = f64::from(i) / 200.0;
+            let p = bspline_point(&c, t);
+            assert_eq!(de_boor(&lateral, t)[0].to_bits(), p[0].to_bits(), "t = {t}");
+        }
     }
 
     #[test]

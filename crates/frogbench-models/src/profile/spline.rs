@@ -10,6 +10,75 @@ pub struct Cubic {
     m: Vec<f64>,
 }
 
+/// One interval of a [`Cubic`]: its end nodes `t`, width `h`, second derivatives `m` and
+/// values `v` at the ends, read once for several evaluations on it.
+#[derive(Debug, Clone, Copy)]
+pub struct Span {
+    t: [f64; 2],
+    h: f64,
+    m: [f64; 2],
+    v: [f64; 2],
+}
+
+/// The weights `a = (t1 - t) / h` and `b = (t - t0) / h` of a parameter on a [`Span`].
+#[derive(Clone, Copy)]
+struct Weights {
+    a: f64,
+    b: f64,
+}
+
+impl Span {
+    /// The node parameters at the span's ends.
+    pub fn nodes(&self) -> [f64; 2] {
+        self.t
+    }
+
+    #[inline(always)]
+    fn weights(&self, t: f64) -> Weights {
+        Weights {
+            a: (self.t[1] - t) / self.h,
+            b: (t - self.t[0]) / self.h,
+        }
+    }
+
+    #[inline(always)]
+    fn value_of(&self, w: Weights) -> f64 {
+        let (Span { h, m, v, .. }, Weights { a, b }) = (*self, w);
+        a * v[0] + b * v[1] + ((a * a * a - a) * m[0] + (b * b * b - b) * m[1]) * h * h / 6.0
+    }
+
+    #[inline(always)]
+    fn slope_of(&self, w: Weights) -> f64 {
+        let (Span { h, m, v, .. }, Weights { a, b }) = (*self, w);
+        (v[1] - v[0]) / h + (-(3.0 * a * a - 1.0) * m[0] + (3.0 * b * b - 1.0) * m[1]) * h / 6.0
+    }
+
+    /// Value, first and second derivative with respect to the parameter at `t` (the cubic of
+    /// this interval, extended beyond its ends).
+    #[inline]
+    pub fn eval(&self, t: f64) -> (f64, f64, f64) {
+        let w = self.weights(t);
+        (
+            self.value_of(w),
+            self.slope_of(w),
+            w.a * self.m[0] + w.b * self.m[1],
+        )
+    }
+
+    /// The value of [`Span::eval`] alone (the same bits, without the derivatives).
+    #[inline(always)]
+    pub fn value(&self, t: f64) -> f64 {
+        self.value_of(self.weights(t))
+    }
+
+    /// The value and first derivative of [`Span::eval`] (the same bits).
+    #[inline(always)]
+    pub fn value_slope(&self, t: f64) -> (f64, f64) {
+        let w = self.weights(t);
+        (self.value_of(w), self.slope_of(w))
+    }
+}
+
 impl Cubic {
     /// Builds the natural spline; `t` must be strictly increasing and as long as `v` (>= 2).
     pub fn new(t: &[f64], v: &[f64]) -> Cubic {
@@ -67,15 +136,24 @@ impl Cubic {
     /// As [`Cubic::eval`], on interval `k` (between nodes `k` and `k + 1`).
     #[inline]
     pub fn eval_in(&self, k: usize, t: f64) -> (f64, f64, f64) {
-        let h = self.t[k + 1] - self.t[k];
-        let a = (self.t[k + 1] - t) / h;
-        let b = (t - self.t[k]) / h;
-        let (m0, m1) = (self.m[k], self.m[k + 1]);
-        let (v0, v1) = (self.v[k], self.v[k + 1]);
-        let val = a * v0 + b * v1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h * h / 6.0;
-        let d1 = (v1 - v0) / h + (-(3.0 * a * a - 1.0) * m0 + (3.0 * b * b - 1.0) * m1) * h / 6.0;
-        let d2 = a * m0 + b * m1;
-        (val, d1, d2)
+        self.span(k).eval(t)
+    }
+
+    /// The value of [`Cubic::eval_in`] alone (the same bits, without the derivatives).
+    #[inline(always)]
+    pub fn value_in(&self, k: usize, t: f64) -> f64 {
+        self.span(k).value(t)
+    }
+
+    /// Interval `k` (between nodes `k` and `k + 1`).
+    #[inline(always)]
+    pub fn span(&self, k: usize) -> Span {
+        Span {
+            t: [self.t[k], self.t[k + 1]],
+            h: self.t[k + 1] - self.t[k],
+            m: [self.m[k], self.m[k + 1]],
+            v: [self.v[k], self.v[k + 1]],
+        }
     }
 
     /// The same spline with every value moved by `dv` (the second derivatives are unchanged).
@@ -85,11 +163,6 @@ impl Cubic {
             v: self.v.iter().map(|v| v + dv).collect(),
             m: self.m.clone(),
         }
-    }
-
-    /// Node parameters.
-    pub fn nodes(&self) -> &[f64] {
-        &self.t
     }
 }
 
@@ -107,6 +180,24 @@ mod tests {
             assert!((val - (2.0 * x - 1.0)).abs() < 1e-12);
             assert!((d1 - 2.0).abs() < 1e-12);
             assert!(d2.abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn partial_evaluations_have_the_bits_of_the_full_one() {
+        // value_in and Span::value_slope feed the profiles' grid walk: they must give the
+        // very bits of eval_in, also outside the interval.
+        let t = [0.0, 0.7, 1.1, 2.5, 4.0];
+        let v = [0.3, -1.2, 0.4, 2.9, 1.0];
+        let s = Cubic::new(&t, &v);
+        for k in 0..t.len() - 1 {
+            for i in -3..=23 {
+                let x = t[k] + f64::from(i) * 0.05 * (t[k + 1] - t[k]);
+                let (val, d1, _) = s.eval_in(k, x);
+                assert_eq!(s.value_in(k, x).to_bits(), val.to_bits());
+                let (w, d) = s.span(k).value_slope(x);
+                assert_eq!((w.to_bits(), d.to_bits()), (val.to_bits(), d1.to_bits()));
+            }
         }
     }
 
