@@ -120,8 +120,6 @@ pub struct BenchReport {
     pub steps: u64,
     /// Of which in the crossing zone.
     pub fine_steps: u64,
-    /// Steps skipped by the steady hold (not in `steps`).
-    pub held_steps: u64,
     /// Wheelsets.
     pub wheelsets: usize,
     /// Simulated time, s.
@@ -170,7 +168,6 @@ pub fn run(a: BenchArgs) -> CmdResult {
                 prepare_ms: round(prepare_ms, 3),
                 steps: first.stats.steps,
                 fine_steps: first.stats.fine_steps,
-                held_steps: first.stats.held,
                 wheelsets: match s.vehicle.model {
                     VehicleKind::Wheelset => 1,
                     VehicleKind::Bogie => 2,
@@ -193,14 +190,14 @@ pub fn run(a: BenchArgs) -> CmdResult {
     s.push_str("Standard passage (session run settings), one core, median of the timed runs:\n");
     let _ = writeln!(
         s,
-        "  {:<9} {:>11} {:>11} {:>8} {:>8} {:>8} {:>10}",
-        "model", "passage ms", "prepare ms", "steps", "fine", "held", "real-time"
+        "  {:<9} {:>11} {:>11} {:>8} {:>8} {:>10}",
+        "model", "passage ms", "prepare ms", "steps", "fine", "real-time"
     );
     for (m, r) in &out {
         let _ = writeln!(
             s,
-            "  {:<9} {:>11.1} {:>11.1} {:>8} {:>8} {:>8} {:>9.1}x",
-            m, r.passage_ms, r.prepare_ms, r.steps, r.fine_steps, r.held_steps, r.real_time_factor
+            "  {:<9} {:>11.1} {:>11.1} {:>8} {:>8} {:>9.1}x",
+            m, r.passage_ms, r.prepare_ms, r.steps, r.fine_steps, r.real_time_factor
         );
     }
     Ok(s)

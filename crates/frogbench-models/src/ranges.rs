@@ -216,10 +216,6 @@ pub const RANGES: &[Range] = &[
     // minutes.
     closed(Ses, "run.numerics.table_step_mm", 0.5, 50.0, "mm"),
     closed(Ses, "run.numerics.fastsim_grid", 4.0, 100.0, ""),
-    // The steady hold's tolerance: 0 turns the hold off; 100 um keeps what a held state may
-    // differ from the integrated one to a tenth of a millimetre, far below a wheel's lateral
-    // play (some 8 mm).
-    closed(Ses, "run.numerics.hold_tolerance_um", 0.0, 100.0, "um"),
     // The crossing's fields in the workbench: the nose design vector's side limits (thesis
     // Table 4.1 / Paper E Table 2 for h, t, lambda; Paper C for the semi-ellipse's axes), the
     // flangeway of real crossings (35-45 mm, within 20-80 mm), the nose height and wing raise

@@ -139,33 +139,6 @@ impl Component {
     }
 }
 
-impl Component {
-    /// The end of the stretch from `x` (m from TP) over which this component's value stays
-    /// the value at `x`: the first position ahead where it starts to vary (`f64::INFINITY`
-    /// when it never does), `None` when it varies at `x` itself. A dip or sine varies inside
-    /// (start, end) and is zero outside; a ramp varies inside (start, end) and is constant
-    /// before `start` and from `end` on; a measured series varies over its samples (from the
-    /// first to the last x, where it may also jump to zero) and is zero outside them.
-    fn constant_until(&self, x: f64) -> Option<f64> {
-        let (from, to) = match &self.shape {
-            _ if self.amplitude == 0.0 => return Some(f64::INFINITY),
-            Shape::Measured { x: xs, .. } => match (xs.first(), xs.last()) {
-                (Some(&a), _) if x < a => return Some(a),
-                (_, Some(&b)) if x <= b => return None,
-                _ => return Some(f64::INFINITY),
-            },
-            _ => (self.start, self.end),
-        };
-        if x <= from {
-            Some(from)
-        } else if x >= to {
-            Some(f64::INFINITY)
-        } else {
-            None
-        }
-    }
-}
-
 /// Offsets of both rails at one `x`, m (each in its own frame).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct RailOffsets {
@@ -224,16 +197,6 @@ impl Alignment {
             components.push(component(s, base).map_err(|e| format!("irregularities[{i}]: {e}"))?);
         }
         Ok(Alignment { components })
-    }
-
-    /// The end of the stretch from `x` (m from TP) over which every offset stays the one at
-    /// `x` ([`Alignment::at`] gives the same value on `[x, end)`): the first position ahead
-    /// where a component starts to vary, `f64::INFINITY` when none does, `None` when one
-    /// varies at `x` itself.
-    pub fn constant_until(&self, x: f64) -> Option<f64> {
-        self.components
-            .iter()
-            .try_fold(f64::INFINITY, |end, c| Some(end.min(c.constant_until(x)?)))
     }
 
     /// Offsets at `x` (m from TP).

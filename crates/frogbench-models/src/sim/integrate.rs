@@ -24,12 +24,8 @@
 //! wheelset's series in the zone is computed as before, and only what follows it changes,
 //! by the step refinement's amount (docs/simulation.md 5). Derailment (flange climb, run-off,
 //! wheel lift, loss of contact) stops the run and is reported.
-//!
-//! Where nothing along the track changes and the state is at rest, output intervals are held
-//! instead of integrated (`super::hold`: the steady hold, with its margins and criterion).
 
 use super::assemble::NQ;
-use super::hold::Hold;
 use super::model::Model;
 use super::series::{Channel, Series};
 use super::wheel::patch_forces;
@@ -64,18 +60,14 @@ pub struct RunStats {
     pub steps: u64,
     /// Steps taken with the fine step.
     pub fine_steps: u64,
-    /// Steps not taken: those of the output intervals the steady hold held (not in `steps`).
-    pub held: u64,
 }
 
-/// Integrates from `(q, v)` at t = 0, recording the leading wheelset into `series`, with
-/// the steady hold at tolerance `hold_tol` (m; 0 = off).
+/// Integrates from `(q, v)` at t = 0, recording the leading wheelset into `series`.
 pub fn run(
     m: &mut Model,
     mut q: Vec<f64>,
     mut v: Vec<f64>,
     st: &Stepping,
-    hold_tol: f64,
     series: &mut Series,
 ) -> Result<(RunStats, Option<Derailment>), SimError> {
     let n = m.n;
@@ -90,25 +82,10 @@ pub fn run(
     record(m, 0.0, &q, series);
     let mut stats = RunStats::default();
     let mut airborne: Vec<Option<f64>> = vec![None; 2 * m.sets.len()];
-    let mut hold = Hold::new(hold_tol, n);
-    let mut k = 0;
-    while k < st.intervals {
-        let held = hold.intervals(m, st, k, &v, &a);
-        for _ in 0..held {
-            k += 1;
-            let t = k as f64 * st.period;
-            stats.held += sub_of(m, st, k) as u64;
-            record(m, t, &q, series);
-            if let Some(d) = derailment(m, t, &mut airborne) {
-                return Ok((stats, Some(d)));
-            }
-        }
-        if k == st.intervals {
-            break;
-        }
-        k += 1;
+    for k in 1..=st.intervals {
         let t0 = (k - 1) as f64 * st.period;
-        let fine = fine_interval(m, st, k);
+        // The recorded (leading) wheelset in the zone during this interval (module docs).
+        let fine = m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1;
         let sub = if fine { st.fine_sub } else { st.far_sub };
         let h = st.period / sub as f64;
         for j in 0..sub {
@@ -141,22 +118,6 @@ pub fn run(
         }
     }
     Ok((stats, None))
-}
-
-/// Whether the recorded (leading) wheelset is in the crossing zone during output interval
-/// `k` (from sample `k - 1` to `k`; module docs).
-fn fine_interval(m: &Model, st: &Stepping, k: usize) -> bool {
-    let t0 = (k - 1) as f64 * st.period;
-    m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1
-}
-
-/// The steps of output interval `k`.
-fn sub_of(m: &Model, st: &Stepping, k: usize) -> usize {
-    if fine_interval(m, st, k) {
-        st.fine_sub
-    } else {
-        st.far_sub
-    }
 }
 
 /// Records the leading wheelset's state and patches at time `t`.

@@ -18,7 +18,6 @@
 pub mod alignment;
 pub mod assemble;
 pub mod budget;
-pub mod hold;
 pub mod integrate;
 pub mod model;
 mod numerics;
@@ -28,7 +27,7 @@ mod statics;
 pub mod wheel;
 
 pub use budget::{MAX_OUTPUT_SAMPLES, MAX_TIME_STEPS};
-pub use numerics::{Numerics, HOLD_TOLERANCE_UM};
+pub use numerics::Numerics;
 
 use crate::contact::search::{SurfaceTable, DEFAULT_GRID};
 use crate::contact::sweep::WheelsetGeometry;
@@ -119,8 +118,6 @@ pub struct Prepared {
     q0: Vec<f64>,
     v0: Vec<f64>,
     stepping: integrate::Stepping,
-    /// Tolerance of the steady hold, m (0 = off).
-    hold: f64,
     static_wheel_load: f64,
     vehicle: VehicleModel,
 }
@@ -339,7 +336,6 @@ impl Prepared {
             q0,
             v0,
             stepping,
-            hold: n.hold_tolerance_um * 1e-6,
             static_wheel_load: q,
             vehicle,
         })
@@ -369,7 +365,6 @@ impl Prepared {
             self.q0.clone(),
             self.v0.clone(),
             &self.stepping,
-            self.hold,
             &mut series,
         )?;
         let mut work = wheel::WorkCounts::default();

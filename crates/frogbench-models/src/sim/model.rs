@@ -48,12 +48,6 @@ impl CheckRail {
         }
     }
 
-    /// Where the check rail is along the track, `(start, end)`, m from TP (the flangeway is
-    /// absent before `start` and after `end`).
-    pub fn extent(&self) -> (f64, f64) {
-        (self.start, self.end)
-    }
-
     /// The check flangeway at `x` (m), `None` where there is no check rail.
     pub fn flangeway_at(&self, x: f64) -> Option<f64> {
         if x < self.start || x > self.end {

@@ -1,6 +1,5 @@
 //! Numerical settings of the moving-track simulation, as a session stores them
-//! (`[run.numerics]`): time steps, the crossing zone, the rail tabulation, the FASTSIM grid,
-//! the normal contact model and the steady hold.
+//! (`[run.numerics]`): time steps, the crossing zone, the rail tabulation, the FASTSIM grid and the normal contact model.
 
 use crate::contact::model::ContactModel;
 use serde::{Deserialize, Serialize};
@@ -23,14 +22,7 @@ pub struct Numerics {
     /// Normal contact model of the wheel-rail patches (`hertz`, `kp`, `virail`;
     /// docs/contact.md). The FE track keeps its Hertz spring.
     pub contact_model: ContactModel,
-    /// Tolerance of the steady hold, micrometres: on a stretch where nothing along the track
-    /// changes, a state whose motion extrapolated over the hold stays below it is held
-    /// instead of integrated (`sim::hold`, docs/simulation.md 2); 0 turns the hold off.
-    pub hold_tolerance_um: f64,
 }
-
-/// The default tolerance of the steady hold, micrometres (docs/simulation.md 2).
-pub const HOLD_TOLERANCE_UM: f64 = 0.01;
 
 impl Default for Numerics {
     fn default() -> Self {
@@ -41,7 +33,6 @@ impl Default for Numerics {
             table_step_mm: 5.0,
             fastsim_grid: 20,
             contact_model: ContactModel::default(),
-            hold_tolerance_um: HOLD_TOLERANCE_UM,
         }
     }
 }

@@ -384,8 +384,6 @@ impl Session {
         ranged(step, step, n.table_step_mm).map_err(range)?;
         let grid = "run.numerics.fastsim_grid";
         ranged(grid, grid, n.fastsim_grid as f64).map_err(range)?;
-        let hold = "run.numerics.hold_tolerance_um";
-        ranged(hold, hold, n.hold_tolerance_um).map_err(range)?;
         Ok(())
     }
 }
