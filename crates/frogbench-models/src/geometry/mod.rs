@@ -31,8 +31,9 @@ mod resolve;
 mod section;
 mod smooth;
 mod spline;
-#[cfg(test)]
-mod test_designs;
+#[cfg(any(test, feature = "test-designs"))]
+#[doc(hidden)]
+pub mod test_designs;
 #[cfg(test)]
 pub(crate) use test_designs::{reference_design, with_bspline, with_semi_ellipse};
 

@@ -1,6 +1,7 @@
 //! The reference designs of `profiles/crossings/` in SI, for the models' own tests (the study
 //! layer reads and resolves those files). Each value is the file's millimetre value times
-//! `1e-3`, as the study layer converts it, and every default the one it fills in.
+//! `1e-3`, as the study layer converts it, and every default the one it fills in. The study
+//! layer's tests (feature `test-designs`) check that each equals its file's resolution.
 
 use super::design::{Interpolation, RailName};
 use super::resolve::{ResolvedDesign, ResolvedSection};
@@ -46,7 +47,7 @@ fn design(
 }
 
 /// The reference design `name` of `profiles/crossings/` in SI.
-pub(crate) fn reference_design(name: &str) -> Result<ResolvedDesign, GeometryError> {
+pub fn reference_design(name: &str) -> Result<ResolvedDesign, GeometryError> {
     let flat = [0.0; 5];
     let heights = [-14.0, 4.0, 9.0, 11.0, 14.0];
     Ok(match name {
@@ -125,6 +126,7 @@ pub(crate) fn reference_design(name: &str) -> Result<ResolvedDesign, GeometryErr
 
 /// `d` with the B-spline section `[h, t, lambda]` (mm, mm, -): the heights at III and V are
 /// `h` and `h + t`, gamma its default.
+#[cfg(test)]
 pub(crate) fn with_bspline(
     mut d: ResolvedDesign,
     h_mm: f64,
@@ -142,6 +144,7 @@ pub(crate) fn with_bspline(
 
 /// `d` with the semi-ellipse section `[a1, b1, a2, b2]` (mm): the heights at II and III are
 /// `b1` and `b2`, the one at V on the straight line from III to IV.
+#[cfg(test)]
 pub(crate) fn with_semi_ellipse(
     mut d: ResolvedDesign,
     [a1, b1, a2, b2]: [f64; 4],

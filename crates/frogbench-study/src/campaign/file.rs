@@ -221,11 +221,7 @@ fn text_of(ctx: &Ctx, key: &str, path: &Path, bytes: Vec<u8>) -> Result<String, 
 
 /// The factor from a design variable's SI value to the edge unit (mm for lengths).
 pub fn edge_factor(v: &DesignVariable) -> f64 {
-    if v.unit == "m" {
-        1e3
-    } else {
-        1.0
-    }
+    frogbench_models::units::edge_unit(&v.unit).0
 }
 
 /// `values` (edge units) as SI values of `vars`, checked against their count and bounds;
@@ -248,7 +244,7 @@ pub fn point_of(vars: &[DesignVariable], values: &[f64]) -> Result<Vec<f64>, Str
             if x.is_finite() && x >= v.lower && x <= v.upper {
                 Ok(x)
             } else {
-                let unit = if v.unit == "m" { "mm" } else { v.unit.as_str() };
+                let unit = frogbench_models::units::edge_unit(&v.unit).1;
                 Err(format!(
                     "{} = {}: expected {}..={} {unit}",
                     v.name,

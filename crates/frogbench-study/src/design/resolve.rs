@@ -4,6 +4,7 @@
 use super::{head_width_mm, CrossingDesign, DesignError, NoseSection};
 use crate::geometry::{ResolvedDesign, ResolvedSection, SECTION_NAMES};
 use crate::profile::rail::inclination_one_in;
+use frogbench_models::units::from_mm;
 
 /// Default spacing of the generated profiles of the thesis' construction, mm: Paper D
 /// Table D-1 ("-225 ~ 1050: 15 mm, parameterised nose rail (changing profile) + wing rail").
@@ -131,8 +132,8 @@ impl CrossingDesign {
                     }
                 }
                 ResolvedSection::SemiEllipse {
-                    a1: a1_mm * 1e-3,
-                    a2: a2_mm * 1e-3,
+                    a1: from_mm(a1_mm),
+                    a2: from_mm(a2_mm),
                 }
             }
             NoseSection::BSpline {

@@ -3,6 +3,18 @@
 use super::*;
 use crate::geometry::ResolvedSection;
 
+/// The models' tests build the reference designs in SI by hand (the models read no design
+/// file): each must equal the resolution of its file here, so that a changed reference file
+/// fails this test until the models' copy follows it.
+#[test]
+fn the_models_test_designs_are_the_reference_files_resolved() {
+    for (name, _) in REFERENCE_DESIGNS {
+        let models = frogbench_models::geometry::test_designs::reference_design(name).unwrap();
+        let file = reference_design(name).unwrap().resolve().unwrap();
+        assert_eq!(models, file, "{name}");
+    }
+}
+
 #[test]
 fn the_reference_files_resolve_to_their_values_in_si() {
     // profiles/crossings/ref_1in9_25_56e1_bspline.toml, every default filled in.

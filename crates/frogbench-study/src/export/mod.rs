@@ -32,6 +32,7 @@ pub(crate) use template::{
 
 use crate::geometry::{BodyKind, Crossing, CrossingGeometry, ResolvedSection};
 use crate::profile::io::IoError;
+use frogbench_models::units::to_mm;
 use std::path::PathBuf;
 use thiserror::Error;
 
@@ -306,7 +307,7 @@ pub fn export_design(
             .filter(|&x| x >= lo - X_TOL && x <= hi + X_TOL)
             .collect();
         if inside.is_empty() {
-            let mm: Vec<String> = all.iter().map(|x| format!("{:.0}", x * 1e3)).collect();
+            let mm: Vec<String> = all.iter().map(|x| format!("{:.0}", to_mm(*x))).collect();
             return Err(ExportError::Options(format!(
                 "none of the default sections ({} mm) lies on the crossing, which runs from \
                  {:.0} to {:.0} mm: give the sections",

@@ -9,6 +9,7 @@ use crate::design::{reference_design, CrossingDesign, NoseSection, REFERENCE_DES
 use crate::optim::{DesignVariable, Problem};
 use crate::run::inputs::simulates_measured;
 use crate::session::Session;
+use frogbench_models::units::to_mm;
 
 /// The nose parametrisation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -172,20 +173,20 @@ impl NoseDesign {
         let mut d = self.template.clone();
         d.nose = match (self.family, d.nose) {
             (NoseFamily::SemiEllipse, _) => NoseSection::SemiEllipse {
-                a1_mm: x[0] * 1e3,
-                b1_mm: x[1] * 1e3,
-                a2_mm: x[2] * 1e3,
-                b2_mm: x[3] * 1e3,
+                a1_mm: to_mm(x[0]),
+                b1_mm: to_mm(x[1]),
+                a2_mm: to_mm(x[2]),
+                b2_mm: to_mm(x[3]),
             },
             (NoseFamily::BSpline, NoseSection::BSpline { gamma_deg, .. }) => NoseSection::BSpline {
-                h_mm: x[0] * 1e3,
-                t_mm: x[1] * 1e3,
+                h_mm: to_mm(x[0]),
+                t_mm: to_mm(x[1]),
                 lambda: x[2],
                 gamma_deg,
             },
             (NoseFamily::BSpline, _) => NoseSection::BSpline {
-                h_mm: x[0] * 1e3,
-                t_mm: x[1] * 1e3,
+                h_mm: to_mm(x[0]),
+                t_mm: to_mm(x[1]),
                 lambda: x[2],
                 gamma_deg: None,
             },

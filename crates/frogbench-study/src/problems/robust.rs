@@ -20,6 +20,7 @@ use crate::optim::{
     VarianceFactor, VarianceSet,
 };
 use crate::session::Session;
+use frogbench_models::units::{self, from_mm};
 use std::path::Path;
 
 /// The design tolerance of h and t, mm (engineering choice, module docs).
@@ -58,7 +59,7 @@ impl RobustBspline {
     ) -> Result<Self, ProblemError> {
         Self::with_set(
             BsplineProblem::new(session, base, weights)?,
-            &variance_set(TOLERANCE_MM * 1e-3),
+            &variance_set(from_mm(TOLERANCE_MM)),
         )
     }
 
@@ -134,9 +135,9 @@ impl NoseProblem for RobustBspline {
                     .iter()
                     .zip(&v.offsets)
                     .filter(|(_, o)| **o != 0.0)
-                    .map(|(d, o)| match d.unit.as_str() {
-                        "m" => format!("{} {:+} mm", d.name, o * 1e3),
-                        u => format!("{} {o:+} {u}", d.name),
+                    .map(|(d, o)| {
+                        let (k, unit) = units::edge_unit(&d.unit);
+                        format!("{} {:+} {unit}", d.name, o * k)
                     })
                     .collect();
                 let mut values = vec![IndexValue::new("objective", "", e.objective, None)];

@@ -23,6 +23,7 @@ use crate::damage::CONTACT_FRACTION;
 use crate::geometry::BodyKind;
 use crate::sim::series::Channel;
 use crate::sim::SimError;
+use frogbench_models::units::to_mm;
 use std::sync::Mutex;
 
 /// Run-in before the crossing zone in the fast configuration, m.
@@ -68,11 +69,11 @@ fn run_error(e: SimError) -> RunError {
     match e {
         SimError::Input(m) => RunError::Setup(m),
         SimError::Contact { x_m, source } => RunError::At {
-            x_mm: x_m * 1e3,
+            x_mm: to_mm(x_m),
             why: source.to_string(),
         },
         SimError::Diverged { x_m } => RunError::At {
-            x_mm: x_m * 1e3,
+            x_mm: to_mm(x_m),
             why: "the simulation diverged (time step too large?)".into(),
         },
     }

@@ -17,6 +17,7 @@ use crate::contact::search::{
     search, GeometricContact, SurfaceTable, WheelPlacement, DEFAULT_GRID,
 };
 use crate::geometry::BodyKind;
+use frogbench_models::units::to_mm;
 
 /// The order in which body series are reported.
 const BODY_ORDER: [BodyKind; 4] = [
@@ -72,7 +73,7 @@ impl QuasiStatic {
         scratch: &mut Vec<GeometricContact>,
     ) -> Result<Sample, RunError> {
         let fail = |e: crate::contact::ContactError| RunError::At {
-            x_mm: x * 1e3,
+            x_mm: to_mm(x),
             why: e.to_string(),
         };
         let bodies = st.geometry.bodies_at(x);

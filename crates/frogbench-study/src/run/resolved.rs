@@ -18,6 +18,7 @@ use crate::sim::alignment::Alignment;
 use crate::sim::{Numerics, PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
+use frogbench_models::units::{from_kn_s_per_m, from_mm, from_mn_per_m};
 use std::hash::Hash;
 use std::path::Path;
 
@@ -34,16 +35,16 @@ pub fn passage_settings(s: &Session) -> PassageSettings {
     let r = &s.run;
     PassageSettings {
         rail_pad: Kelvin {
-            stiffness: t.rail_pad_stiffness_mn_per_m * 1e6,
-            damping: t.rail_pad_damping_kns_per_m * 1e3,
+            stiffness: from_mn_per_m(t.rail_pad_stiffness_mn_per_m),
+            damping: from_kn_s_per_m(t.rail_pad_damping_kns_per_m),
         },
         ballast: Kelvin {
-            stiffness: t.ballast_stiffness_mn_per_m * 1e6,
-            damping: t.ballast_damping_kns_per_m * 1e3,
+            stiffness: from_mn_per_m(t.ballast_stiffness_mn_per_m),
+            damping: from_kn_s_per_m(t.ballast_damping_kns_per_m),
         },
-        gauge: t.gauge_mm * 1e-3,
-        flange_back_distance: s.vehicle.flange_back_distance_mm * 1e-3,
-        wheel_radius: s.vehicle.wheel_radius_mm * 1e-3,
+        gauge: from_mm(t.gauge_mm),
+        flange_back_distance: from_mm(s.vehicle.flange_back_distance_mm),
+        wheel_radius: from_mm(s.vehicle.wheel_radius_mm),
         static_wheel_load: static_wheel_load(s),
         friction: r.friction,
         speed: r.speed_kmh / 3.6,
