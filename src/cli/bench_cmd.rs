@@ -6,6 +6,7 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_models::sim::SimError;
+use frogbench_models::units;
 use frogbench_study::session::VehicleKind;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -26,9 +27,18 @@ pub struct BenchArgs {
           value_parser = ["wheelset", "bogie", "vehicle"])]
     pub models: Vec<String>,
     /// Machine-readable output.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "markdown")]
     pub json: bool,
+    /// The speed table of docs/simulation.md section 5 (dated, with the load and cores), to
+    /// paste there as its newest table.
+    #[arg(long)]
+    pub markdown: bool,
 }
+
+/// The passage targets of the speed table, by configuration: the wall time of one passage on
+/// one core of a quiet machine, ms.
+pub const PASSAGE_TARGET_MS: [(&str, f64); 3] =
+    [("wheelset", 8.0), ("bogie", 25.0), ("vehicle", 50.0)];
 
 /// The 1-minute load average at or above which the machine is not quiet.
 pub const QUIET_LOAD: f64 = 1.5;
@@ -130,6 +140,59 @@ pub struct BenchReport {
     pub runs: u32,
 }
 
+/// `secs` seconds after 1970-01-01 00:00 UTC as `YYYY-MM-DD HH:MM` (UTC; the civil calendar
+/// of H. Hinnant's `civil_from_days`).
+pub fn utc_minute(secs: u64) -> String {
+    let days = secs / 86_400;
+    let (hour, minute) = (secs % 86_400 / 3600, secs % 3600 / 60);
+    // Days from 0000-03-01, in 400-year eras of 146097 days.
+    let z = days + 719_468;
+    let (era, doe) = (z / 146_097, z % 146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + u64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02} {hour:02}:{minute:02}")
+}
+
+/// The timings as the speed table of docs/simulation.md section 5: a dated heading with the
+/// load and the cores, then one row per configuration in the order asked for.
+fn markdown(
+    machine: &Machine,
+    runs: u32,
+    now_secs: u64,
+    models: &[String],
+    out: &BTreeMap<String, BenchReport>,
+) -> String {
+    let show = |l: Option<f64>| l.map_or_else(|| "unknown".to_string(), |l| format!("{l:.2}"));
+    let quiet = if machine.quiet { "" } else { ", not quiet" };
+    let mut s = format!(
+        "### Measured {} UTC (load average {} at start, {} at end; {} cores{quiet}; \
+         `frogbench bench --runs {runs}`)\n\n",
+        utc_minute(now_secs),
+        show(machine.load_1min),
+        show(machine.load_1min_end),
+        machine.cores
+    );
+    s.push_str("| configuration | passage | prepare | steps (fine) | real-time factor | target (passage) |\n");
+    s.push_str("|---|---|---|---|---|---|\n");
+    for m in models {
+        let Some(r) = out.get(m) else { continue };
+        let target = PASSAGE_TARGET_MS
+            .iter()
+            .find(|(n, _)| n == m)
+            .map_or("-".to_string(), |(_, t)| format!("{t} ms"));
+        let _ = writeln!(
+            s,
+            "| {m} | {:.1} ms | {:.1} ms | {} ({}) | {:.1}x | {target} |",
+            r.passage_ms, r.prepare_ms, r.steps, r.fine_steps, r.real_time_factor
+        );
+    }
+    s
+}
+
 fn sim_error(e: SimError) -> CliError {
     match e {
         SimError::Input(m) => CliError::Input(m),
@@ -148,14 +211,14 @@ pub fn run(a: BenchArgs) -> CmdResult {
         s.vehicle.model = model.parse().map_err(CliError::Input)?;
         let t = Instant::now();
         let p = frogbench_study::run::inputs::prepare(&s, &base).map_err(sim_error)?;
-        let prepare_ms = t.elapsed().as_secs_f64() * 1e3;
+        let prepare_ms = units::to_ms(t.elapsed().as_secs_f64());
         // One untimed warm-up passage.
         let first = p.run().map_err(sim_error)?;
         let mut times = Vec::new();
         for _ in 0..a.runs {
             let t = Instant::now();
             let r = p.run().map_err(sim_error)?;
-            times.push(t.elapsed().as_secs_f64() * 1e3);
+            times.push(units::to_ms(t.elapsed().as_secs_f64()));
             std::hint::black_box(r);
         }
         times.sort_by(f64::total_cmp);
@@ -185,6 +248,12 @@ pub fn run(a: BenchArgs) -> CmdResult {
             machine,
             models: out,
         });
+    }
+    if a.markdown {
+        let now = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs());
+        return Ok(markdown(&machine, a.runs, now, &a.models, &out));
     }
     let mut s = machine.describe();
     s.push_str("Standard passage (session run settings), one core, median of the timed runs:\n");
@@ -229,5 +298,56 @@ mod tests {
         assert!(!Machine::new(Some(0.4), Some(0.5))
             .describe()
             .contains("warning"));
+    }
+
+    /// Unix times of known UTC minutes (Python's `datetime(...).timestamp()`), a leap day
+    /// and the epoch included.
+    #[test]
+    fn utc_minutes_of_known_times() {
+        assert_eq!(utc_minute(0), "1970-01-01 00:00");
+        assert_eq!(utc_minute(951_868_740), "2000-02-29 23:59");
+        assert_eq!(utc_minute(1_798_177_200), "2026-12-25 05:40");
+    }
+
+    /// The markdown table has the docs' columns, one row per configuration in the order
+    /// asked for, the target beside each, and says when the machine was not quiet.
+    #[test]
+    fn the_markdown_table_has_the_docs_columns() {
+        let report = |ms: f64| BenchReport {
+            passage_ms: ms,
+            passage_min_ms: ms,
+            prepare_ms: 19.46,
+            steps: 6751,
+            fine_steps: 1288,
+            wheelsets: 1,
+            simulated_s: 1.157,
+            real_time_factor: 1.157 / (ms * 1e-3),
+            runs: 9,
+        };
+        let out = BTreeMap::from([
+            ("bogie".to_string(), report(69.7)),
+            ("wheelset".to_string(), report(22.5)),
+        ]);
+        let models = ["wheelset".to_string(), "bogie".to_string()];
+        let quiet = Machine::new(Some(0.79), Some(0.86));
+        let s = markdown(&quiet, 9, 1_798_177_200, &models, &out);
+        let lines: Vec<&str> = s.lines().collect();
+        assert_eq!(
+            lines[0],
+            "### Measured 2026-12-25 05:40 UTC (load average 0.79 at start, 0.86 at end; \
+             {} cores; `frogbench bench --runs 9`)"
+                .replace("{}", &quiet.cores.to_string())
+        );
+        assert_eq!(lines[2], "| configuration | passage | prepare | steps (fine) | real-time factor | target (passage) |");
+        assert_eq!(
+            lines[4],
+            "| wheelset | 22.5 ms | 19.5 ms | 6751 (1288) | 51.4x | 8 ms |"
+        );
+        assert_eq!(
+            lines[5],
+            "| bogie | 69.7 ms | 19.5 ms | 6751 (1288) | 16.6x | 25 ms |"
+        );
+        let busy = markdown(&Machine::new(Some(3.0), Some(3.1)), 9, 0, &models, &out);
+        assert!(busy.lines().next().unwrap().contains("not quiet"), "{busy}");
     }
 }
