@@ -140,21 +140,11 @@ pub struct BenchReport {
     pub runs: u32,
 }
 
-/// `secs` seconds after 1970-01-01 00:00 UTC as `YYYY-MM-DD HH:MM` (UTC; the civil calendar
-/// of H. Hinnant's `civil_from_days`).
+/// `secs` seconds after 1970-01-01 00:00 UTC as `YYYY-MM-DD HH:MM` (UTC; the date as the
+/// export headers write it).
 pub fn utc_minute(secs: u64) -> String {
-    let days = secs / 86_400;
-    let (hour, minute) = (secs % 86_400 / 3600, secs % 3600 / 60);
-    // Days from 0000-03-01, in 400-year eras of 146097 days.
-    let z = days + 719_468;
-    let (era, doe) = (z / 146_097, z % 146_097);
-    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
-    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-    let mp = (5 * doy + 2) / 153;
-    let day = doy - (153 * mp + 2) / 5 + 1;
-    let month = if mp < 10 { mp + 3 } else { mp - 9 };
-    let year = yoe + era * 400 + u64::from(month <= 2);
-    format!("{year:04}-{month:02}-{day:02} {hour:02}:{minute:02}")
+    let date = frogbench_study::export::utc_date(i64::try_from(secs).unwrap_or(i64::MAX));
+    format!("{date} {:02}:{:02}", secs % 86_400 / 3600, secs % 3600 / 60)
 }
 
 /// The timings as the speed table of docs/simulation.md section 5: a dated heading with the
