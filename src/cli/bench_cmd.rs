@@ -66,6 +66,11 @@ pub fn parse_loadavg(text: &str) -> Option<f64> {
         .filter(|l| l.is_finite() && *l >= 0.0)
 }
 
+/// A load average as the figures print it (two decimals, `unknown` where none was read).
+fn show_load(l: Option<f64>) -> String {
+    l.map_or_else(|| "unknown".to_string(), |l| format!("{l:.2}"))
+}
+
 /// The machine's 1-minute load average now (`None` without `/proc/loadavg`).
 fn load_now() -> Option<f64> {
     std::fs::read_to_string("/proc/loadavg")
@@ -89,11 +94,10 @@ impl Machine {
 
     /// One line of text: the loads, the cores and, when not quiet, the warning.
     fn describe(&self) -> String {
-        let show = |l: Option<f64>| l.map_or_else(|| "unknown".to_string(), |l| format!("{l:.2}"));
         let mut s = format!(
             "Machine: load average (1 min) {} at start, {} at end; {} cores\n",
-            show(self.load_1min),
-            show(self.load_1min_end),
+            show_load(self.load_1min),
+            show_load(self.load_1min_end),
             self.cores
         );
         if !self.quiet {
@@ -156,14 +160,13 @@ fn markdown(
     models: &[String],
     out: &BTreeMap<String, BenchReport>,
 ) -> String {
-    let show = |l: Option<f64>| l.map_or_else(|| "unknown".to_string(), |l| format!("{l:.2}"));
     let quiet = if machine.quiet { "" } else { ", not quiet" };
     let mut s = format!(
         "### Measured {} UTC (load average {} at start, {} at end; {} cores{quiet}; \
          `frogbench bench --runs {runs}`)\n\n",
         utc_minute(now_secs),
-        show(machine.load_1min),
-        show(machine.load_1min_end),
+        show_load(machine.load_1min),
+        show_load(machine.load_1min_end),
         machine.cores
     );
     s.push_str("| configuration | passage | prepare | steps (fine) | real-time factor | target (passage) |\n");
