@@ -7,6 +7,7 @@ use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_models::sim::SimError;
 use frogbench_models::units;
+use frogbench_models::units::from_ms;
 use frogbench_study::session::VehicleKind;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -230,7 +231,7 @@ pub fn run(a: BenchArgs) -> CmdResult {
                     VehicleKind::Vehicle => 4,
                 },
                 simulated_s: round(first.duration, 6),
-                real_time_factor: round(first.duration / (median * 1e-3), 2),
+                real_time_factor: round(first.duration / from_ms(median), 2),
                 runs: a.runs,
             },
         );

@@ -99,6 +99,19 @@ pub fn from_mn_per_m3(mn_per_m3: f64) -> f64 {
     mn_per_m3 * 1e6
 }
 
+/// Foundation modulus: newtons per cubic metre to meganewtons per cubic metre.
+#[inline]
+pub fn to_mn_per_m3(n_per_m3: f64) -> f64 {
+    n_per_m3 * 1e-6
+}
+
+/// Foundation damping: kilonewton seconds per cubic metre to newton seconds per cubic metre
+/// (under-sleeper pads, ballast, per unit of support area).
+#[inline]
+pub fn from_kn_s_per_m3(kn_s_per_m3: f64) -> f64 {
+    kn_s_per_m3 * 1e3
+}
+
 /// Angle: radians to milliradians.
 #[inline]
 pub fn to_mrad(rad: f64) -> f64 {
@@ -115,6 +128,12 @@ pub fn to_deg(rad: f64) -> f64 {
 #[inline]
 pub fn to_ms(s: f64) -> f64 {
     s * 1e3
+}
+
+/// Time: milliseconds to seconds.
+#[inline]
+pub fn from_ms(ms: f64) -> f64 {
+    ms * 1e-3
 }
 
 /// Spin creepage: per millimetre to per metre.
@@ -149,6 +168,8 @@ mod tests {
             assert!(close(from_kn(to_kn(v))));
             assert!(close(from_mpa(to_mpa(v))));
             assert!(close(from_mn_per_m(to_mn_per_m(v))));
+            assert!(close(from_mn_per_m3(to_mn_per_m3(v))));
+            assert!(close(from_ms(to_ms(v))));
         }
     }
 
@@ -164,6 +185,8 @@ mod tests {
         assert_eq!(from_gpa(210.0), 2.1e11);
         assert_eq!(to_mm2(1e-6), 1.0);
         assert_eq!(to_mm3(2e-9), 2.0);
+        assert_eq!(from_kn_s_per_m3(40.0), 40_000.0);
+        assert_eq!(from_ms(250.0), 0.25);
         assert_eq!(to_deg(std::f64::consts::PI), 180.0);
         assert_eq!(edge_unit("m"), (1e3, "mm"));
         assert_eq!(edge_unit("Pa"), (1e-6, "MPa"));

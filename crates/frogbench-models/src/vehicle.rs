@@ -11,6 +11,7 @@
 //! `M_body = 8 Q / g - 2 M_bogie - 4 M_wheelset`.
 
 use crate::datafile::{self, DataFileError};
+use crate::units::{from_kn_s_per_m, from_mn_per_m};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use thiserror::Error;
@@ -138,18 +139,18 @@ impl SuspensionData {
     /// Stiffness `[kx, ky, kz]`, N/m.
     pub fn stiffness(&self) -> [f64; 3] {
         [
-            self.longitudinal_stiffness_mn_per_m * 1e6,
-            self.lateral_stiffness_mn_per_m * 1e6,
-            self.vertical_stiffness_mn_per_m * 1e6,
+            from_mn_per_m(self.longitudinal_stiffness_mn_per_m),
+            from_mn_per_m(self.lateral_stiffness_mn_per_m),
+            from_mn_per_m(self.vertical_stiffness_mn_per_m),
         ]
     }
 
     /// Damping `[cx, cy, cz]`, N s/m.
     pub fn damping(&self) -> [f64; 3] {
         [
-            self.longitudinal_damping_kns_per_m * 1e3,
-            self.lateral_damping_kns_per_m * 1e3,
-            self.vertical_damping_kns_per_m * 1e3,
+            from_kn_s_per_m(self.longitudinal_damping_kns_per_m),
+            from_kn_s_per_m(self.lateral_damping_kns_per_m),
+            from_kn_s_per_m(self.vertical_damping_kns_per_m),
         ]
     }
 }

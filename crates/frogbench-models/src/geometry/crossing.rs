@@ -9,6 +9,7 @@ use super::spline::SplineKnots;
 use super::{Body, BodyKind, CrossingGeometry, GeometryError, GAUGE_LINE_DEPTH};
 use crate::profile::rail;
 use crate::profile::{Profile, ProfileKind};
+use crate::units::to_mm;
 
 /// Longitudinal zone of the crossing (docs/geometry.md section 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -103,7 +104,7 @@ impl Surface {
             {
                 return Err(GeometryError::Invalid {
                     variable: "x_mm".into(),
-                    value: x * 1e3,
+                    value: to_mm(x),
                     why: "the generated nose profile here has another point structure than \
                           the first one; choose another profile_spacing_mm"
                         .into(),
@@ -385,7 +386,7 @@ impl Crossing {
 fn nose_error(x: f64, source: crate::profile::ProfileError) -> GeometryError {
     GeometryError::Profile {
         what: "nose",
-        x_mm: x * 1e3,
+        x_mm: to_mm(x),
         source,
     }
 }

@@ -16,6 +16,7 @@
 //! explains the choices.
 
 use super::{Body, BodyKind, CrossingGeometry, GeometryError};
+use crate::units::to_mm;
 
 /// How a grinding plan is taken. Lengths in m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -192,13 +193,13 @@ impl GrindSettings {
         ];
         for (name, v) in mm {
             let r = crate::ranges::find(crate::ranges::Scope::Flag("grind"), name);
-            if let Some(r) = r.filter(|r| !r.contains(v * 1e3)) {
+            if let Some(r) = r.filter(|r| !r.contains(to_mm(v))) {
                 let show = crate::check::show;
                 let why = match r.lower_open {
                     true => format!("must be a positive number of at most {} mm", show(r.upper)),
                     false => format!("must be between {} and {} mm", show(r.lower), show(r.upper)),
                 };
-                return Err(invalid(name, v * 1e3, &why));
+                return Err(invalid(name, to_mm(v), &why));
             }
         }
         for (name, v) in [("--from-mm", self.from), ("--to-mm", self.to)] {
@@ -223,12 +224,12 @@ impl GrindSettings {
                 why: format!(
                     "no sections: from {:.1} mm to {:.1} mm (the design covers {:.1}..{:.1} mm, \
                      the measured crossing {:.1}..{:.1} mm)",
-                    lo * 1e3,
-                    hi * 1e3,
-                    design.0 * 1e3,
-                    design.1 * 1e3,
-                    measured.0 * 1e3,
-                    measured.1 * 1e3
+                    to_mm(lo),
+                    to_mm(hi),
+                    to_mm(design.0),
+                    to_mm(design.1),
+                    to_mm(measured.0),
+                    to_mm(measured.1)
                 ),
             });
         }
@@ -236,11 +237,11 @@ impl GrindSettings {
         let Some(n) = crate::num::count(n, MAX_SAMPLES) else {
             return Err(invalid(
                 "--step-mm",
-                self.step * 1e3,
+                to_mm(self.step),
                 &format!(
                     "gives {} sections over {:.0} mm: too many",
                     crate::check::show(n),
-                    (hi - lo) * 1e3
+                    to_mm(hi - lo)
                 ),
             ));
         };
@@ -372,7 +373,7 @@ fn compare(
     {
         return Err(invalid(
             "grinding plan section (x, mm)",
-            x * 1e3,
+            to_mm(x),
             "a body has no finite points",
         ));
     }
@@ -384,11 +385,11 @@ fn compare(
     let Some(n) = crate::num::count(n, MAX_SAMPLES) else {
         return Err(invalid(
             "--dy-mm",
-            s.dy * 1e3,
+            to_mm(s.dy),
             &format!(
                 "gives {} lateral points over {:.0} mm",
                 crate::check::show(n),
-                (hi - lo) * 1e3
+                to_mm(hi - lo)
             ),
         ));
     };

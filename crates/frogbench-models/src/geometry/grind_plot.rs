@@ -5,6 +5,7 @@
 use super::grind::{GrindPlan, SectionBody};
 use super::BodyKind;
 use crate::plot::{colour, document, text, Axis, Frame, Stroke};
+use crate::units::{to_mm, to_mm2, to_mm3};
 
 /// Fill of the removal.
 const REMOVAL: &str = "#d62728";
@@ -26,7 +27,7 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
     let width = 980.0;
     let fw = width - 90.0;
     let mut body = String::new();
-    let xs: Vec<f64> = plan.sections.iter().map(|s| s.x * 1e3).collect();
+    let xs: Vec<f64> = plan.sections.iter().map(|s| to_mm(s.x)).collect();
     let xr = (
         xs.first().copied().unwrap_or(0.0),
         xs.last()
@@ -38,7 +39,7 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
         .sections
         .iter()
         .flat_map(|s| &s.bodies)
-        .map(|b| b.removed_area.max(b.missing_area) * 1e6)
+        .map(|b| to_mm2(b.removed_area.max(b.missing_area)))
         .fold(0.0f64, f64::max)
         .max(0.1);
     let f = Frame::new(70.0, 40.0, (fw, 220.0), xr, (0.0, 1.05 * amax)).clipped(0);
@@ -60,7 +61,7 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
                     } else {
                         b.removed_area
                     };
-                    Some([s.x * 1e3, a * 1e6])
+                    Some([to_mm(s.x), to_mm2(a)])
                 })
                 .collect();
             let dash = if t.kind == BodyKind::NoseRail {
@@ -77,11 +78,11 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
                 &format!(
                     "{} {what}: {:.1} mm3",
                     label(t.kind),
-                    if missing {
+                    to_mm3(if missing {
                         t.missing_volume
                     } else {
                         t.removed_volume
-                    } * 1e9
+                    })
                 ),
                 &stroke,
             );
@@ -103,14 +104,14 @@ pub fn plan_svg(plan: &GrindPlan, title: &str, at: &[f64]) -> String {
 /// One body's cross-section at `x` (m) at `top` px; returns its height in px.
 fn section_panel(out: &mut String, b: &SectionBody, x: f64, top: f64, fw: f64, clip: usize) -> f64 {
     let n = b.depth.len();
-    let y = |i: usize| b.y(i) * 1e3;
-    let zmax = b
-        .z_design
-        .iter()
-        .chain(&b.z_measured)
-        .fold(f64::NEG_INFINITY, |a, z| a.max(*z))
-        * 1e3;
-    let zr = (b.floor * 1e3 - 1.0, zmax + 1.0);
+    let y = |i: usize| to_mm(b.y(i));
+    let zmax = to_mm(
+        b.z_design
+            .iter()
+            .chain(&b.z_measured)
+            .fold(f64::NEG_INFINITY, |a, z| a.max(*z)),
+    );
+    let zr = (to_mm(b.floor) - 1.0, zmax + 1.0);
     let yr = (y(0) - 1.0, y(n.saturating_sub(1)) + 1.0);
     let fh = (fw * (zr.1 - zr.0) / (yr.1 - yr.0)).clamp(120.0, 320.0);
     let f = Frame::new(70.0, top, (fw, fh), yr, zr).clipped(clip);
@@ -129,12 +130,12 @@ fn section_panel(out: &mut String, b: &SectionBody, x: f64, top: f64, fw: f64, c
         {
             j += 1;
         }
-        let mut poly: Vec<[f64; 2]> = (i..j).map(|k| [y(k), b.z_measured[k] * 1e3]).collect();
-        poly.extend((i..j).rev().map(|k| [y(k), b.z_design[k] * 1e3]));
+        let mut poly: Vec<[f64; 2]> = (i..j).map(|k| [y(k), to_mm(b.z_measured[k])]).collect();
+        poly.extend((i..j).rev().map(|k| [y(k), to_mm(b.z_design[k])]));
         f.area(out, &poly, if sign { REMOVAL } else { MISSING }, 0.45);
         i = j;
     }
-    let line = |z: &[f64]| -> Vec<[f64; 2]> { (0..n).map(|k| [y(k), z[k] * 1e3]).collect() };
+    let line = |z: &[f64]| -> Vec<[f64; 2]> { (0..n).map(|k| [y(k), to_mm(z[k])]).collect() };
     let design = Stroke::new(colour(0), 1.4, "");
     let measured = Stroke::new(colour(1), 1.4, Stroke::DASHED);
     f.line(out, &line(&b.z_design), &design);
@@ -148,11 +149,11 @@ fn section_panel(out: &mut String, b: &SectionBody, x: f64, top: f64, fw: f64, c
         &format!(
             "{} at x = {:.0} mm: removed {:.2} mm2 (deepest {:.3} mm), missing {:.2} mm2 (deepest {:.3} mm)",
             label(b.kind),
-            x * 1e3,
-            b.removed_area * 1e6,
-            b.max_removal.depth * 1e3,
-            b.missing_area * 1e6,
-            b.max_missing.depth * 1e3
+            to_mm(x),
+            to_mm2(b.removed_area),
+            to_mm(b.max_removal.depth),
+            to_mm2(b.missing_area),
+            to_mm(b.max_missing.depth)
         ),
         12.0,
         "end",

@@ -233,9 +233,9 @@ impl SetModel {
                      the interpolated profile is not valid ({why}); the nearer slice is used there",
                     self.name,
                     i + 1,
-                    w[0] * 1e3,
+                    to_mm(w[0]),
                     i + 2,
-                    w[1] * 1e3
+                    to_mm(w[1])
                 ));
             }
         }

@@ -20,6 +20,7 @@
 use super::measured::{chord_lengths as chord, MeasuredSource};
 use super::{BodyKind, GeometryError};
 use crate::profile::slices::{Slice, SliceSet};
+use crate::units::to_mm;
 
 /// Smallest depth of the groove below both tops, m (a flangeway is about 40 mm deep; a nose
 /// rail's own crown has no valley at all).
@@ -107,8 +108,8 @@ impl Split {
                     "slices {}-{} ({:.1} to {:.1} mm): {}",
                     a + 1,
                     b + 1,
-                    xa * 1e3,
-                    xb * 1e3,
+                    to_mm(xa),
+                    to_mm(xb),
                     what.describe()
                 )
             })
@@ -122,7 +123,7 @@ fn named(k: usize, s: &Slice) -> String {
     format!(
         "slice {} (x = {:.3} mm, '{}')",
         k + 1,
-        s.x * 1e3,
+        to_mm(s.x),
         s.profile.name()
     )
 }
@@ -157,7 +158,7 @@ fn with_features(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryE
                 format!(
                     "the groove bottom (chord {:.3} mm) lies in no part bounded by the slice's \
                      features",
-                    cum[g] * 1e3
+                    to_mm(cum[g])
                 ),
             ));
         };
@@ -212,8 +213,8 @@ fn no_groove(depth: f64) -> String {
         "no groove to split nose and wing rail at: the deepest valley between two tops is \
          {:.1} mm deep, at least {:.0} mm expected (a slice of the nose or wing rail alone? give \
          the set's `body`)",
-        depth * 1e3,
-        MIN_GROOVE_DEPTH * 1e3
+        to_mm(depth),
+        to_mm(MIN_GROOVE_DEPTH)
     )
 }
 
@@ -298,8 +299,8 @@ fn field(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryError> {
                  tops of any slice is {:.1} mm deep, at least {:.0} mm expected), so the \
                  slices cannot be told apart: a set of one rail (a nose or wing rail alone, a \
                  check rail, a stock rail)? give the set's `body`",
-                deepest * 1e3,
-                MIN_GROOVE_DEPTH * 1e3
+                to_mm(deepest),
+                to_mm(MIN_GROOVE_DEPTH)
             ),
         });
     };
@@ -330,8 +331,8 @@ fn field(mut set: SliceSet) -> Result<(MeasuredSource, Split), GeometryError> {
                 format!(
                     "its rail head (y = {:.1} to {:.1} mm) lies beside every body of its \
                      neighbour, {}: a slice of another rail, or a misplaced slice?",
-                    y.0 * 1e3,
-                    y.1 * 1e3,
+                    to_mm(y.0),
+                    to_mm(y.1),
                     named(from, &set.slices[from])
                 ),
             ));

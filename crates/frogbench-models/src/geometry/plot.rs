@@ -7,10 +7,11 @@
 use super::{Crossing, CrossingGeometry, GAUGE_LINE_DEPTH};
 use crate::plot::colour::DATUM;
 use crate::plot::{colour, document, text, Axis, Frame, Stroke, COLOURS};
+use crate::units::to_mm;
 
 /// Points in m to points in mm.
 fn mm(pts: &[[f64; 2]]) -> Vec<[f64; 2]> {
-    pts.iter().map(|p| [p[0] * 1e3, p[1] * 1e3]).collect()
+    pts.iter().map(|p| [to_mm(p[0]), to_mm(p[1])]).collect()
 }
 
 /// The dash pattern of crossing number `k` of a plot: the first solid, the others dashed.
@@ -48,11 +49,11 @@ pub fn sections_svg(title: &str, series: &[(&str, &Crossing)], xs: &[f64]) -> St
             &mut body,
             f.left + f.width - 8.0,
             f.top + 16.0,
-            &format!("x = {:.0} mm from TP", x * 1e3),
+            &format!("x = {:.0} mm from TP", to_mm(x)),
             12.0,
             "end",
         );
-        let gz = -GAUGE_LINE_DEPTH * 1e3;
+        let gz = to_mm(-GAUGE_LINE_DEPTH);
         f.line(&mut body, &[[yr.0, gz], [yr.1, gz]], &gauge);
         for (k, (label, c)) in series.iter().enumerate() {
             for b in c.bodies_at(x) {
@@ -91,9 +92,9 @@ pub fn half_sections_svg(title: &str, series: &[(&str, &Crossing)], xs: &[f64]) 
         for &x in xs {
             if let Some(h) = c.nose_half_section(x) {
                 f.line(&mut body, &mm(&h), &series_stroke(k));
-                let (px, py) = f.px(1.0, h[0][1] * 1e3);
+                let (px, py) = f.px(1.0, to_mm(h[0][1]));
                 if k == 0 {
-                    let label = format!("{:.0}", x * 1e3);
+                    let label = format!("{:.0}", to_mm(x));
                     text(&mut body, px, py - 4.0, &label, 10.0, "start");
                 }
             }
@@ -107,7 +108,7 @@ pub fn half_sections_svg(title: &str, series: &[(&str, &Crossing)], xs: &[f64]) 
 /// and VDBWN (mm) along the crossing, for each of `series`, with the control sections of the
 /// first marked.
 pub fn height_svg(title: &str, series: &[(&str, &Crossing)], x_range: (f64, f64)) -> String {
-    let xr = (x_range.0 * 1e3, x_range.1 * 1e3);
+    let xr = (to_mm(x_range.0), to_mm(x_range.1));
     let f = Frame::new(70.0, 40.0, (820.0, 420.0), xr, (-16.0, 30.0))
         .clipped(0)
         .with_legend_at(0.48, 0.6);
@@ -123,11 +124,15 @@ pub fn height_svg(title: &str, series: &[(&str, &Crossing)], x_range: (f64, f64)
         let mut marks: Vec<(f64, &str)> =
             c.design().x_sections.iter().copied().zip(names).collect();
         for &(xs, _) in &marks {
-            f.line(&mut body, &[[xs * 1e3, f.y.0], [xs * 1e3, f.y.1]], &section);
+            f.line(
+                &mut body,
+                &[[to_mm(xs), f.y.0], [to_mm(xs), f.y.1]],
+                &section,
+            );
         }
         marks.push((c.x_knuckle(), "knuckle"));
         for (xs, name) in marks {
-            let (px, py) = f.px(xs * 1e3, f.y.1);
+            let (px, py) = f.px(to_mm(xs), f.y.1);
             text(&mut body, px + 3.0, py + 12.0, name, 11.0, "start");
         }
     }
@@ -143,7 +148,7 @@ pub fn height_svg(title: &str, series: &[(&str, &Crossing)], x_range: (f64, f64)
         let g = GAUGE_LINE_DEPTH;
         let curve = |q: &dyn Fn(f64) -> Option<f64>| -> Vec<[f64; 2]> {
             xs.iter()
-                .filter_map(|&x| Some([x * 1e3, q(x)? * 1e3]))
+                .filter_map(|&x| Some([to_mm(x), to_mm(q(x)?)]))
                 .collect()
         };
         let nose = curve(&|x| Some(c.nose_top(x)? + g));

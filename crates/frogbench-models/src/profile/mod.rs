@@ -21,6 +21,7 @@ mod smooth;
 mod spline;
 pub mod wheel;
 
+use crate::units::{from_mm, to_mm};
 use serde::Serialize;
 use spline::{Cubic, Span};
 use thiserror::Error;
@@ -168,7 +169,10 @@ impl Profile {
         pts_mm: &[[f64; 2]],
         breaks: &[usize],
     ) -> Result<Profile, ProfileError> {
-        let pts = pts_mm.iter().map(|p| [p[0] * 1e-3, p[1] * 1e-3]).collect();
+        let pts = pts_mm
+            .iter()
+            .map(|p| [from_mm(p[0]), from_mm(p[1])])
+            .collect();
         Profile::new(name, kind, pts, breaks)
     }
 
@@ -208,7 +212,10 @@ impl Profile {
 
     /// The points in millimetres.
     pub fn points_mm(&self) -> Vec<[f64; 2]> {
-        self.pts.iter().map(|p| [p[0] * 1e3, p[1] * 1e3]).collect()
+        self.pts
+            .iter()
+            .map(|p| [to_mm(p[0]), to_mm(p[1])])
+            .collect()
     }
 
     /// Interior break indices (piece boundaries).
@@ -541,7 +548,7 @@ impl Profile {
         for w in self.pts.windows(2) {
             if w[1][0] < w[0][0] - 1e-9 && w[0][0] > lo && w[0][0] < hi {
                 return Err(ProfileError::WheelNotSingleValued {
-                    y_mm: w[0][0] * 1e3,
+                    y_mm: to_mm(w[0][0]),
                 });
             }
         }

@@ -3,6 +3,7 @@
 //! coordinates with a rail inclination.
 
 use super::{Profile, ProfileError, ProfileKind};
+use crate::units::from_mm;
 use std::sync::OnceLock;
 use thiserror::Error;
 
@@ -117,7 +118,7 @@ fn parse_arcs(text: &str) -> Result<Vec<RailHead>, RailError> {
             let h = heads
                 .last_mut()
                 .ok_or_else(|| err("element before a rail name"))?;
-            let v: Vec<f64> = numbers(line).into_iter().map(|x| x * 1e-3).collect();
+            let v: Vec<f64> = numbers(line).into_iter().map(from_mm).collect();
             let e = if line.starts_with("ARC") {
                 if v.len() != 7 {
                     return Err(err("ARC needs R, centre, from and to"));

@@ -6,6 +6,7 @@
 //! `S = -70`), `F(S)` the radial height above the tape circle in mm (flange tip `F(-55) = 28`).
 
 use super::{Profile, ProfileError, ProfileKind};
+use crate::units::to_mm;
 
 /// Section joints, mm: `[-70, H|G, G|F, F|E, E|D, D|C, C|B, B|A, 60]`.
 pub const JOINTS_MM: [f64; 9] = [
@@ -86,7 +87,7 @@ fn poly(c: &[f64], s: f64) -> (f64, f64) {
 /// The S1002 wheel as a profile in the tape-circle convention (`y = S`, `z = -F(S)`, m),
 /// sampled every `ds` m of arc length, with the eight section joints as break points.
 pub fn profile(ds: f64) -> Result<Profile, ProfileError> {
-    let ds_mm = ds * 1e3;
+    let ds_mm = to_mm(ds);
     let mut pts_mm: Vec<[f64; 2]> = Vec::new();
     let mut breaks = Vec::new();
     for w in JOINTS_MM.windows(2) {

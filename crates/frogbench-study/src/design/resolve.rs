@@ -118,7 +118,7 @@ impl CrossingDesign {
         let mut raise = [0.0; 5];
         for (k, r) in [w.i, w.ii, w.iii, w.v, w.iv].iter().enumerate() {
             let key = format!("wing_raise_mm.{}", hkeys[k]);
-            raise[k] = in_bounds(&key, r.unwrap_or(0.0))? * 1e-3;
+            raise[k] = from_mm(in_bounds(&key, r.unwrap_or(0.0))?);
         }
         let section = match self.nose {
             NoseSection::SemiEllipse { a1_mm, a2_mm, .. } => {
@@ -169,16 +169,16 @@ impl CrossingDesign {
             alpha,
             rail: self.rail,
             inclination: inclination_one_in(n),
-            flangeway: f * 1e-3,
-            knuckle: knuckle * 1e-3,
+            flangeway: from_mm(f),
+            knuckle: from_mm(knuckle),
             interpolation: self.interpolation,
-            profile_spacing: in_bounds(
+            profile_spacing: from_mm(in_bounds(
                 "profile_spacing_mm",
                 self.profile_spacing_mm
                     .unwrap_or(DEFAULT_PROFILE_SPACING_MM),
-            )? * 1e-3,
-            x_sections: xs_mm.map(|v| v * 1e-3),
-            heights: hm.map(|v| v * 1e-3),
+            )?),
+            x_sections: xs_mm.map(from_mm),
+            heights: hm.map(from_mm),
             wing_raise: raise,
             section,
         })

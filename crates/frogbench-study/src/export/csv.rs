@@ -11,6 +11,7 @@ use super::{
     VERSION,
 };
 use crate::fileset::{FileSet, Member, Plan};
+use frogbench_models::units::to_mm;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -32,7 +33,7 @@ pub fn csv_text(t: &Template, h: &Header) -> String {
     }
     let _ = writeln!(s, "y_mm,z_mm");
     for p in t.profile.points() {
-        let _ = writeln!(s, "{:.6},{:.6}", p[0] * 1e3, p[1] * 1e3);
+        let _ = writeln!(s, "{:.6},{:.6}", to_mm(p[0]), to_mm(p[1]));
     }
     s
 }

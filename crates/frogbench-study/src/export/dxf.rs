@@ -30,6 +30,7 @@
 //! points.
 
 use super::{kind_tag, one_line, Header, Template, VERSION};
+use frogbench_models::units::to_mm;
 use std::fmt::Write as _;
 
 /// Text height of the section labels and datum texts, mm (drawing practice: at least 2.5).
@@ -141,8 +142,8 @@ impl Writer {
         self.group(90, t.profile.points().len());
         self.group(70, 0);
         for p in t.profile.points() {
-            self.group(10, format!("{:.6}", p[0] * 1e3));
-            self.group(20, format!("{:.6}", p[1] * 1e3));
+            self.group(10, format!("{:.6}", to_mm(p[0])));
+            self.group(20, format!("{:.6}", to_mm(p[1])));
         }
     }
 
@@ -173,8 +174,8 @@ fn extent<'a>(ts: impl Iterator<Item = &'a Template>) -> ([f64; 2], [f64; 2]) {
     let (mut lo, mut hi) = ([f64::INFINITY, -14.0f64], [f64::NEG_INFINITY, 0.0f64]);
     for t in ts {
         for p in t.profile.points() {
-            lo = [lo[0].min(p[0] * 1e3), lo[1].min(p[1] * 1e3)];
-            hi = [hi[0].max(p[0] * 1e3), hi[1].max(p[1] * 1e3)];
+            lo = [lo[0].min(to_mm(p[0])), lo[1].min(to_mm(p[1]))];
+            hi = [hi[0].max(to_mm(p[0])), hi[1].max(to_mm(p[1]))];
         }
     }
     if !lo[0].is_finite() {
@@ -501,7 +502,7 @@ fn section_block(
             .profile
             .points()
             .iter()
-            .map(|p| [p[0] * 1e3, p[1] * 1e3])
+            .map(|p| [to_mm(p[0]), to_mm(p[1])])
             .fold(
                 [0.0, f64::NEG_INFINITY],
                 |a, p| if p[1] > a[1] { p } else { a },

@@ -312,8 +312,8 @@ pub fn export_design(
                 "none of the default sections ({} mm) lies on the crossing, which runs from \
                  {:.0} to {:.0} mm: give the sections",
                 mm.join(", "),
-                lo * 1e3,
-                hi * 1e3
+                to_mm(lo),
+                to_mm(hi)
             )));
         }
         inside
@@ -393,7 +393,7 @@ pub(crate) fn write_drawing(
 /// III to V (Paper E 4, eq. 4); semi-ellipse: `a1, b1` at II, `a2, b2` at III (Paper C 3).
 pub fn design_parameters(c: &Crossing) -> String {
     let d = c.design();
-    let mm = |v: f64| fmt_num(v * 1e3, 3);
+    let mm = |v: f64| fmt_num(to_mm(v), 3);
     let vars = match d.section {
         ResolvedSection::SemiEllipse { a1, a2 } => format!(
             "semi-ellipse a1 {} mm, b1 {} mm, a2 {} mm, b2 {} mm",

@@ -17,6 +17,7 @@ use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOption
 use crate::profile::io::slcs::{index_text, slice_names};
 use crate::profile::io::write::plain_text;
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
+use frogbench_models::units::to_mm;
 use std::path::{Path, PathBuf};
 
 /// The `.slcs` file of rail `kind` for the export into `out`: `<stem>_<rail>.slcs`.
@@ -29,8 +30,8 @@ pub fn slice_positions(range: (f64, f64), step: f64) -> Result<Vec<f64>, ExportE
     if !(step.is_finite() && step >= MIN_STEP) {
         return Err(ExportError::Options(format!(
             "the slice step must be at least {} mm, found {} mm",
-            MIN_STEP * 1e3,
-            step * 1e3
+            to_mm(MIN_STEP),
+            to_mm(step)
         )));
     }
     let (lo, hi) = range;
@@ -38,7 +39,7 @@ pub fn slice_positions(range: (f64, f64), step: f64) -> Result<Vec<f64>, ExportE
     if crate::num::count(n, MAX_SLICES).is_none() {
         return Err(ExportError::Options(format!(
             "a slice step of {} mm gives {} slices over the crossing; at most {MAX_SLICES}",
-            crate::check::show(step * 1e3),
+            crate::check::show(to_mm(step)),
             crate::check::show(n)
         )));
     }
@@ -271,7 +272,7 @@ impl SetPlan {
                      measured crossing: {}; refused, the previous set is kept: give a smaller \
                      slice step",
                     kind_words(*kind),
-                    crate::check::show(step * 1e3),
+                    crate::check::show(to_mm(step)),
                     e.reason
                 ));
             }

@@ -16,6 +16,7 @@ use super::{one_line, ExportError, Header, Template, Written, VERSION};
 use crate::geometry::BodyKind;
 use crate::plot::colour::DATUM;
 use crate::plot::{document_true_scale, legend_entry, text, Axis, Frame, Stroke, COLOURS};
+use frogbench_models::units::to_mm;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -56,8 +57,8 @@ fn panel_range(ts: &[&Template]) -> ((f64, f64), (f64, f64)) {
     let (mut y, mut z) = ((f64::INFINITY, f64::NEG_INFINITY), (-14.0f64, 0.0f64));
     for t in ts {
         let b = t.profile.bbox();
-        y = (y.0.min(b.y_min * 1e3), y.1.max(b.y_max * 1e3));
-        z = (z.0.min(b.z_min * 1e3), z.1.max(b.z_max * 1e3));
+        y = (y.0.min(to_mm(b.y_min)), y.1.max(to_mm(b.y_max)));
+        z = (z.0.min(to_mm(b.z_min)), z.1.max(to_mm(b.z_max)));
     }
     if !y.0.is_finite() {
         y = (0.0, 0.0);

@@ -4,6 +4,7 @@
 use super::{ExportError, DEFAULT_SECTIONS, X_TOL};
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::profile::Profile;
+use frogbench_models::units::to_mm;
 use std::path::{Path, PathBuf};
 
 /// One rail cross-section of a template.
@@ -164,7 +165,7 @@ pub(crate) fn round_mm(x: f64) -> f64 {
 
 /// `x` (m) as mm with at most 3 decimals and no trailing zeros (`300`, `312.5`, `-100`).
 pub fn fmt_mm(x: f64) -> String {
-    fmt_num(x * 1e3, 3)
+    fmt_num(to_mm(x), 3)
 }
 
 /// `v` with at most `digits` decimals and no trailing zeros.

@@ -10,6 +10,7 @@ use crate::contact::wheel_rail::NormalSolution;
 use crate::contact::{ContactError, CreepForces, Creepage};
 use crate::geometry::BodyKind;
 use crate::session::Session;
+use frogbench_models::units::to_mm;
 use std::path::Path;
 use thiserror::Error;
 
@@ -144,7 +145,7 @@ pub fn contact_at(
         if bodies.is_empty() {
             return Err(ContactAtError::Setup(format!(
                 "no {kind:?} body at x = {:.1} mm",
-                q.x * 1e3
+                to_mm(q.x)
             )));
         }
     }

@@ -14,7 +14,7 @@ use crate::track::fe::{
     FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator, Trajectory,
     TrajectoryBase,
 };
-use frogbench_models::units::{to_mm, to_mn_per_m};
+use frogbench_models::units::{to_mm, to_mn_per_m, to_mn_per_m3};
 use std::path::{Path, PathBuf};
 
 /// One crossing sleeper of the case, before the session's edits (data units at the edge).
@@ -66,7 +66,7 @@ impl FePanel {
                     number: k + 1,
                     x_mm: to_mm(s.x),
                     pad_mn_per_m: to_mn_per_m(s.pad.stiffness),
-                    usp_mn_per_m3: m.usp_modulus(i).map(|u| u * 1e-6),
+                    usp_mn_per_m3: m.usp_modulus(i).map(to_mn_per_m3),
                     rail_area_cm2: rail.area * 1e4,
                     rail_inertia_cm4: rail.inertia * 1e8,
                 }

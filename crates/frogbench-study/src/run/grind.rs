@@ -8,6 +8,7 @@ use super::inputs::{self, MeasuredSetReport};
 use crate::geometry::MeasuredCrossing;
 use crate::geometry::{grinding_plan, plan_svg, Crossing, GeometryError, GrindPlan, GrindSettings};
 use crate::session::{Session, SessionError};
+use frogbench_models::units::to_mm;
 use std::fmt::Write;
 use std::path::Path;
 use thiserror::Error;
@@ -69,11 +70,11 @@ pub fn plan_csv(plan: &GrindPlan) -> String {
                 let _ = writeln!(
                     out,
                     "{:.3},{tag},{:.3},{:.4},{:.4},{:.4}",
-                    s.x * 1e3,
-                    b.y(i) * 1e3,
-                    b.z_design[i] * 1e3,
-                    b.z_measured[i] * 1e3,
-                    b.depth[i] * 1e3
+                    to_mm(s.x),
+                    to_mm(b.y(i)),
+                    to_mm(b.z_design[i]),
+                    to_mm(b.z_measured[i]),
+                    to_mm(b.depth[i])
                 );
             }
         }

@@ -24,6 +24,7 @@ use crate::session::{ProfileRef, Session, SessionError};
 use crate::sim::{Passage, Prepared, SimError};
 use crate::track::fe::{FeCase, FeError};
 use crate::vehicle::{VehicleData, VehicleModel};
+use frogbench_models::units::{from_kn, from_mm, to_mm};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -207,7 +208,7 @@ impl MeasuredSetReport {
         let tp = if self.x_tp != 0.0 {
             format!(
                 "TP at the files' x = {:.1} mm, x from TP; ",
-                self.x_tp * 1e3
+                to_mm(self.x_tp)
             )
         } else {
             String::new()
@@ -306,7 +307,7 @@ fn measured_sets(
         let opts = slice_read_options(s, r, &key, base)?;
         let (mut set, read) =
             read_slice_set(resolve(base, p), &opts).map_err(|e| invalid(s, &key, e))?;
-        let x_tp = r.x_tp_mm.unwrap_or(0.0) * 1e-3;
+        let x_tp = from_mm(r.x_tp_mm.unwrap_or(0.0));
         set.slices.iter_mut().for_each(|sl| sl.x -= x_tp);
         let slices = set.slices.len();
         let (source, split) = match r.body {
@@ -366,7 +367,7 @@ fn slice_read_options(
         Some(DatumKind::File) => LateralDatum::AsInFile,
         Some(DatumKind::GaugePoint) => LateralDatum::GaugePoint,
         Some(DatumKind::Offset) => LateralDatum::Offset {
-            y: r.datum_offset_mm.unwrap_or(0.0) * 1e-3,
+            y: from_mm(r.datum_offset_mm.unwrap_or(0.0)),
         },
         Some(DatumKind::RailCentre) => {
             let rail = rail_profile(s, base)?;
@@ -404,7 +405,7 @@ pub fn wheelset_geometry(s: &Session) -> WheelsetGeometry {
 
 /// The static wheel load `vehicle.static_wheel_load_kn`, N.
 pub fn static_wheel_load(s: &Session) -> f64 {
-    s.vehicle.static_wheel_load_kn * 1e3
+    from_kn(s.vehicle.static_wheel_load_kn)
 }
 
 /// The crossing-side wheel's contact inputs of a quasi-static evaluation or a contact sweep:
@@ -527,5 +528,5 @@ pub fn damage_settings(s: &Session) -> DamageSettings {
 /// The allowed zone of the impact location `run.impact_zone_mm`, m from TP.
 pub fn impact_zone(s: &Session) -> (f64, f64) {
     let z = s.run.impact_zone_mm;
-    (z[0] * 1e-3, z[1] * 1e-3)
+    (from_mm(z[0]), from_mm(z[1]))
 }

@@ -8,6 +8,7 @@
 use super::assess::Assessment;
 use crate::plot::{colour, document, text, Axis, Frame, Stroke};
 use crate::sim::series::Channel;
+use frogbench_models::units::{to_kn, to_mm, to_mpa};
 
 /// One panel: y label, y range and step, and how to read a channel (`None`: the wheel
 /// trajectory, drawn once per passage).
@@ -29,14 +30,14 @@ fn panels() -> [Panel; 5] {
             label: "normal force [kN]",
             y: (0.0, 250.0),
             step: 50.0,
-            read: |a, ci, i| filtered(a, ci, i, 0) * 1e-3,
+            read: |a, ci, i| to_kn(filtered(a, ci, i, 0)),
             per_channel: true,
         },
         Panel {
             label: "max. elastic contact pressure S [MPa]",
             y: (0.0, 20000.0),
             step: 4000.0,
-            read: |a, ci, i| filtered(a, ci, i, 1) * 1e-6,
+            read: |a, ci, i| to_mpa(filtered(a, ci, i, 1)),
             per_channel: true,
         },
         Panel {
@@ -50,14 +51,14 @@ fn panels() -> [Panel; 5] {
             label: "contact on wheel S [mm]",
             y: (-40.0, 70.0),
             step: 20.0,
-            read: |a, ci, i| a.passage.series.channels[ci].s_wheel[i] * 1e3,
+            read: |a, ci, i| to_mm(a.passage.series.channels[ci].s_wheel[i]),
             per_channel: true,
         },
         Panel {
             label: "wheel height [mm]",
             y: (-5.0, 1.0),
             step: 1.0,
-            read: |a, _, i| a.passage.series.wheel_z[i] * 1e3,
+            read: |a, _, i| to_mm(a.passage.series.wheel_z[i]),
             per_channel: false,
         },
     ]
@@ -119,8 +120,8 @@ pub fn passage_svg(title: &str, series: &[(&str, &Assessment)], x_range: (f64, f
             };
             for (ci, name, dash) in curves {
                 let pts: Vec<[f64; 2]> = (0..ser.len())
-                    .filter(|&i| inside(ser.x[i] * 1e3))
-                    .map(|i| [ser.x[i] * 1e3, (p.read)(a, ci.unwrap_or(0), i)])
+                    .filter(|&i| inside(to_mm(ser.x[i])))
+                    .map(|i| [to_mm(ser.x[i]), (p.read)(a, ci.unwrap_or(0), i)])
                     .collect();
                 let stroke = Stroke::new(colour, 1.4, dash);
                 for r in runs(pts) {

@@ -19,6 +19,7 @@ use crate::contact::sweep::{contact_at_shift, WheelContact, WheelsetGeometry};
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::session::{FeWheelInput, Session, SessionError};
 use crate::track::fe::{FeCase, FeError, Trajectory, TrajectoryBase};
+use frogbench_models::units::to_mm;
 use std::path::Path;
 use std::sync::Arc;
 
@@ -127,7 +128,7 @@ impl KinematicSetup {
             return Err(format!(
                 "the crossing's range {a:.3}..{b:.3} m needs {samples} samples of {} mm, more \
                  than {}",
-                STEP_M * 1e3,
+                to_mm(STEP_M),
                 crate::num::MAX_GRID
             ));
         }
@@ -215,7 +216,7 @@ fn smoothing(t: Option<&Trajectory>) -> String {
 
 /// The trajectory's smoothing length, mm, when it has one.
 fn smoothing_mm(t: Option<&Trajectory>) -> Option<f64> {
-    t.map(|t| t.smoothing_length * 1e3).filter(|&mm| mm > 0.0)
+    t.map(|t| to_mm(t.smoothing_length)).filter(|&mm| mm > 0.0)
 }
 
 /// Puts the session's wheel input into `case`: with `track.fe_wheel_input = "design"` the

@@ -5,6 +5,7 @@ use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
 use frogbench_models::ranges::{self, Scope};
+use frogbench_models::units::to_mm;
 use std::path::Path;
 
 pub use crate::check::X_LIMIT_M;
@@ -334,7 +335,7 @@ impl Session {
         }
         // The passage must cross the impact zone, the part of the crossing its results are
         // taken from: a passage starting beyond it reports a force of 0 kN at NaN mm.
-        if !(r.x_start_m * 1e3 < z[0] && r.x_end_m * 1e3 > z[1]) {
+        if !(to_mm(r.x_start_m) < z[0] && to_mm(r.x_end_m) > z[1]) {
             return Err(bad(
                 "run.x_start_m",
                 format!(

@@ -171,9 +171,9 @@ impl SliceReadReport {
             if self.z_down { "down" } else { "up" },
             how(self.z_detected),
             how(self.datum_detected),
-            self.y_shift * 1e3,
-            self.spacing.0 * 1e3,
-            self.spacing.1 * 1e3
+            to_mm(self.y_shift),
+            to_mm(self.spacing.0),
+            to_mm(self.spacing.1)
         )
     }
 }
@@ -265,7 +265,7 @@ pub fn read_slice_set(
                     format!(
                         "no gauge point: the slice does not reach {:.0} mm below its highest \
                          point on the gauge side",
-                        rail::GAUGE_POINT_DEPTH * 1e3
+                        to_mm(rail::GAUGE_POINT_DEPTH)
                     ),
                 )
             })?
@@ -326,7 +326,7 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
                     Some(r.line),
                     format!(
                         "slice positions must increase: {x_mm:.4} mm after {:.4} mm",
-                        prev.x * 1e3
+                        to_mm(prev.x)
                     ),
                 ));
             }
@@ -378,7 +378,7 @@ fn detect_unit(
             ..ReadOptions::default()
         };
         let pts = parse_points(&text, &slice_file, &as_mm).map_err(slice_err)?;
-        numbers = numbers.max(extent(&pts) * 1e3);
+        numbers = numbers.max(to_mm(extent(&pts)));
         declared = match (
             declared,
             parse_points(&text, &slice_file, &ReadOptions::default()),
@@ -480,8 +480,8 @@ fn check_along_x(
             format!(
                 "{:.1} mm {what}, its neighbours about {:.1} mm: a slice of another rail or body \
                  in the set?",
-                v * 1e3,
-                t * 1e3
+                to_mm(v),
+                to_mm(t)
             ),
         ));
     }
@@ -588,7 +588,7 @@ fn entry_name(entries: &[Entry], k: usize) -> String {
     format!(
         "slice {} (x = {:.3} mm, '{}')",
         k + 1,
-        entries[k].x * 1e3,
+        to_mm(entries[k].x),
         entries[k].name
     )
 }
@@ -609,9 +609,9 @@ fn datum_warning(
                  that of {} at {:.1} mm (in the file); the set is not straight, or one end is \
                  another rail",
                 name(*a),
-                ga * 1e3,
+                to_mm(*ga),
                 name(*b),
-                gb * 1e3
+                to_mm(*gb)
             ));
         }
     }
@@ -622,7 +622,7 @@ fn datum_warning(
             "with the datum given, the gauge point of {} (a plain rail head) lies at y = {:.1} \
              mm instead of 0 (omit `datum` to detect it)",
             name(k),
-            at * 1e3
+            to_mm(at)
         )
     })
 }

@@ -61,6 +61,7 @@ pub use slcs::{read_slcs, write_slcs};
 pub use write::{atomic_write, write_plain};
 
 use super::{rail, wheel, Profile, ProfileError, ProfileKind};
+use crate::units::to_mm;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -587,7 +588,7 @@ fn finish(
         return Err(invalid(format!(
             "the profile is {:.4} mm across, not the size of a rail or wheel profile: wrong \
              length unit?",
-            extent * 1e3
+            to_mm(extent)
         )));
     }
     if let Some((a, b)) = repeated_point(&kp) {
@@ -778,7 +779,7 @@ fn place_rail(p: Profile) -> Result<Profile, String> {
             "the highest point of the rail is at an end of the curve, not on a running surface \
              falling away on both sides by {:.1} mm: is the file upside down (its z growing \
              downwards; a measured crossing takes z_axis = \"down\")?",
-            TOP_DROP * 1e3
+            to_mm(TOP_DROP)
         ));
     }
     let gauge = p
@@ -790,7 +791,7 @@ fn place_rail(p: Profile) -> Result<Profile, String> {
                 "no gauge point: the gauge (small-y) side of the rail does not reach {:.0} mm \
                  below the top: is the gauge side on the large-y side (mirror the file: \
                  profile show --mirror-y), or is this not a whole rail head?",
-                rail::GAUGE_POINT_DEPTH * 1e3
+                to_mm(rail::GAUGE_POINT_DEPTH)
             )
         })?;
     Ok(p.translated(-gauge, -top))
@@ -828,7 +829,7 @@ fn place_wheel(p: Profile, use_back_face: bool) -> Result<Profile, String> {
             format!(
                 "the wheel profile does not reach the tape circle (y = {:.1} mm in the file's \
                  axes)",
-                -dy * 1e3
+                to_mm(-dy)
             )
         })?;
         p.translated(dy, -z0)
@@ -843,8 +844,8 @@ fn place_wheel(p: Profile, use_back_face: bool) -> Result<Profile, String> {
         return Err(format!(
             "no flange below the tread at y < 0 (lowest point {:.2} mm at y = {:.2} mm): is the \
              file upside down (its z growing downwards) or mirrored (profile show --mirror-y)?",
-            tz * 1e3,
-            ty * 1e3
+            to_mm(tz),
+            to_mm(ty)
         ));
     }
     Ok(placed)

@@ -2,6 +2,7 @@
 
 use super::{IoError, IoReason};
 use crate::profile::{Profile, ProfileKind};
+use crate::units::to_mm;
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -36,7 +37,7 @@ pub fn plain_text(profile: &Profile) -> String {
     }
     let _ = writeln!(t, "# y_mm z_mm");
     for p in profile.points() {
-        let _ = writeln!(t, "{:.6} {:.6}", p[0] * 1e3, p[1] * 1e3);
+        let _ = writeln!(t, "{:.6} {:.6}", to_mm(p[0]), to_mm(p[1]));
     }
     t
 }

@@ -8,6 +8,7 @@
 use super::case::check_track_value;
 use super::model::{Kelvin, TrackModel};
 use super::FeError;
+use crate::units::{from_mn_per_m, from_mn_per_m3};
 use serde::{Deserialize, Serialize};
 
 /// An edit of one crossing sleeper of the FE track model (Paper B 6.2 optimises each sleeper's
@@ -86,12 +87,12 @@ pub fn apply_sleeper_edits(model: &mut TrackModel, edits: &[SleeperEdit]) -> Res
         if let Some(kp) = e.pad_stiffness_mn_per_m {
             // The case file's physical range of pads (0.1-1e5 MN/m).
             check_track_value(&field("pad_stiffness_mn_per_m"), kp, false)?;
-            model.set_pad_stiffness(i, kp * 1e6);
+            model.set_pad_stiffness(i, from_mn_per_m(kp));
         }
         if let Some(u) = e.usp_modulus_mn_per_m3 {
             // The case file's range of USP moduli (0-1e5 MN/m3; 0 removes the USP).
             check_track_value(&field("usp_modulus_mn_per_m3"), u, true)?;
-            model.set_usp_modulus(i, (u > 0.0).then_some(u * 1e6));
+            model.set_usp_modulus(i, (u > 0.0).then_some(from_mn_per_m3(u)));
         }
     }
     Ok(())

@@ -313,7 +313,7 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
         rail_accel_max_m_per_s2: acc.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
         rail_accel_min_m_per_s2: acc.iter().cloned().fold(f64::INFINITY, f64::min),
         contact_loss_s: f.loss_time,
-        static_wheel_loads_kn: f.q_static.iter().map(|q| q * 1e-3).collect(),
+        static_wheel_loads_kn: f.q_static.iter().map(|&q| to_kn(q)).collect(),
         objective: None,
         reference: s.reference,
         constraints: m.constraints(&s.limits),

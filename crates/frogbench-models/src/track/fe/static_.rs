@@ -5,7 +5,7 @@ use super::assemble::Assembly;
 use super::factor::SpdFactor;
 use super::model::{finite, TrackModel};
 use super::FeError;
-use crate::units::{to_kn, to_mn_per_m};
+use crate::units::{to_kn, to_knm, to_mm, to_mn_per_m};
 use serde::Serialize;
 
 /// Static response to one point load (downward positive in every output).
@@ -63,20 +63,20 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
     let u = static_solve(&asm, &mut fac, &[(x, load_n)])
         .ok_or_else(|| FeError::invalid("x", "outside the rail"))?;
     let nn = asm.nodes_x.len();
-    let deflection_mm: Vec<f64> = (0..nn).map(|i| -u[asm.w_dof[i]] * 1e3).collect();
-    let moment_knm: Vec<f64> = node_moments(&asm, &u).iter().map(|m| m * 1e-3).collect();
+    let deflection_mm: Vec<f64> = (0..nn).map(|i| to_mm(-u[asm.w_dof[i]])).collect();
+    let moment_knm: Vec<f64> = node_moments(&asm, &u).iter().map(|&m| to_knm(m)).collect();
     let imax = argmax(&deflection_mm, |v| v);
     let mmax = argmax(&moment_knm, f64::abs);
     let support_forces_kn: Vec<f64> = asm
         .supports
         .iter()
         .zip(&model.supports)
-        .map(|(sd, s)| s.pad.stiffness * (u[sd.sleeper] - u[asm.w_dof[sd.node]]) * 1e-3)
+        .map(|(sd, s)| to_kn(s.pad.stiffness * (u[sd.sleeper] - u[asm.w_dof[sd.node]])))
         .collect();
     let (d, w) = asm
         .point(x)
         .ok_or_else(|| FeError::invalid("x", "outside the rail"))?;
-    let under: f64 = -(0..4).map(|k| w[k] * u[d[k]]).sum::<f64>() * 1e3;
+    let under: f64 = to_mm(-(0..4).map(|k| w[k] * u[d[k]]).sum::<f64>());
     let sec = model.section_at(x);
     let ei = sec.bending_stiffness();
     let js = model.nearest_support(x).unwrap_or(0);
@@ -100,8 +100,8 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
         support_stiffness_mn_per_m: to_mn_per_m(ks),
         sleeper_spacing_m: a,
         winkler_beta_per_m: beta,
-        winkler_deflection_mm: load_n * beta / (2.0 * k) * 1e3,
-        winkler_moment_knm: load_n / (4.0 * beta) * 1e-3,
+        winkler_deflection_mm: to_mm(load_n * beta / (2.0 * k)),
+        winkler_moment_knm: to_knm(load_n / (4.0 * beta)),
         x_m: asm.nodes_x.clone(),
         deflection_mm,
         moment_knm,

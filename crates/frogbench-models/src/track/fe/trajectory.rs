@@ -6,6 +6,7 @@ use super::model::{finite, positive};
 use super::FeError;
 use crate::check::show;
 use crate::num::{ceil_index, count, floor_index, MAX_GRID};
+use crate::units::to_mm;
 
 /// Paper A Figure A-4: the trajectory from the measured vertical distance between the top of
 /// the wing rail and the top of the nose (VDBWN). Zone a: the wheel follows the wing rail,
@@ -104,8 +105,8 @@ impl Trajectory {
                 format!(
                     "must be a length in 0..={} mm (0: no smoothing; a wheel's contact is some \
                      10-20 mm long), got {} mm",
-                    show(MAX_SMOOTHING_LENGTH * 1e3),
-                    show(l * 1e3)
+                    show(to_mm(MAX_SMOOTHING_LENGTH)),
+                    show(to_mm(l))
                 ),
             ));
         }
@@ -198,7 +199,7 @@ impl Trajectory {
                          tabulated over (every {} mm): shorten run.duration_s",
                     show(hi - lo),
                     show(MAX_GRID as f64 * SAMPLE_STEP),
-                    show(SAMPLE_STEP * 1e3)
+                    show(to_mm(SAMPLE_STEP))
                 ),
             )
         })? + 1;

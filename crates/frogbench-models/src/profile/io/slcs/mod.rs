@@ -23,6 +23,7 @@ use super::{leading_numbers, read_text, split_fields, IoError, IoReason, Placeme
 use crate::memory::{MAX_POINTS_PER_SLICE, MAX_SET_POINTS, MAX_SLICES};
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
 use crate::profile::ProfileKind;
+use crate::units::{from_mm, to_mm};
 use std::path::{Path, PathBuf};
 
 /// Smallest step between slice positions, m (CONTACT: 0.001 mm).
@@ -168,7 +169,7 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
             let f = s.split_whitespace().next().unwrap_or("").to_string();
             err(ln, IoReason::BadNumber(f))
         })?;
-        let x = scale * (u + offset) * 1e-3;
+        let x = from_mm(scale * (u + offset));
         if !x.is_finite() {
             return Err(err(ln, IoReason::NotFinite));
         }
@@ -193,15 +194,15 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
                     ln,
                     format!(
                         "slice positions must increase: {:.4} mm after {:.4} mm",
-                        x * 1e3,
-                        prev * 1e3
+                        to_mm(x),
+                        to_mm(*prev)
                     ),
                 ));
             }
         }
         entries.push(Entry { line: ln, x, name });
     }
-    let u_of = |x: f64| x * 1e3 / scale - offset;
+    let u_of = |x: f64| to_mm(x) / scale - offset;
 
     // Kink and acceleration part numbers.
     let nparts = nfeat.saturating_sub(1);
@@ -292,7 +293,7 @@ pub(crate) fn parse_layout(text: &str, path: &Path) -> Result<Layout, IoError> {
                     format!("features of the slice at U_SLC = {} given twice", v[0]),
                 ));
             }
-            features[j] = Some(v[1..].iter().map(|f| f * 1e-3).collect());
+            features[j] = Some(v[1..].iter().map(|&f| from_mm(f)).collect());
         }
     }
     if let Some((ln, s)) = rows.next() {

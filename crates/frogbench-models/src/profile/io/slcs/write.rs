@@ -6,6 +6,7 @@ use super::super::{write::plain_text, IoError, IoReason, ReadOptions};
 use super::MIN_SLICE_STEP;
 use crate::fileset::{FileSet, Member, Plan, SetFile};
 use crate::profile::slices::{SliceInterpolation, SliceSet};
+use crate::units::to_mm;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -99,8 +100,8 @@ pub fn check_set(set: &SliceSet, path: &Path) -> Result<(), IoError> {
         if step.is_nan() || step < MIN_SLICE_STEP {
             return Err(invalid(format!(
                 "slice positions must increase: {:.4} mm after {:.4} mm",
-                w[1].x * 1e3,
-                w[0].x * 1e3
+                to_mm(w[1].x),
+                to_mm(w[0].x)
             )));
         }
     }
@@ -152,7 +153,7 @@ pub fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> Str
     let _ = writeln!(t, "   {code:<16} U_INTPOL (1=intpol, 2=approx)");
     let _ = writeln!(t, "\n%  - slice positions U_SLC [mm] and file names\n");
     for (s, name) in set.slices.iter().zip(names) {
-        let _ = writeln!(t, "   {:14.6}   '{name}'", s.x * 1e3);
+        let _ = writeln!(t, "   {:14.6}   '{name}'", to_mm(s.x));
     }
     for (list, what) in [(&set.kinks, "P_KINK"), (&set.accelerations, "P_ACCEL")] {
         if !list.is_empty() {
@@ -163,9 +164,9 @@ pub fn index_text(set: &SliceSet, names: &[String], marker: Option<&str>) -> Str
     if nfeat_written > 0 {
         let _ = writeln!(t, "\n%  - S_F summed chord lengths at the features [mm]\n");
         for s in &set.slices {
-            let _ = write!(t, "   {:14.6}", s.x * 1e3);
+            let _ = write!(t, "   {:14.6}", to_mm(s.x));
             for f in &s.features {
-                let _ = write!(t, " {:12.6}", f * 1e3);
+                let _ = write!(t, " {:12.6}", to_mm(*f));
             }
             let _ = writeln!(t);
         }

@@ -2,6 +2,7 @@
 
 use super::super::FeError;
 use crate::csvfile::{self, Row, Table};
+use crate::units::from_mm;
 use std::path::Path;
 
 /// The layout of a pads file (`track simulate --pads`): per-sleeper pad stiffness (MN/m) and
@@ -50,7 +51,7 @@ pub fn parse_mm_table(
     }
     Ok(rows
         .iter()
-        .map(|r| (r.value.0 * 1e-3, r.value.1 * 1e-3))
+        .map(|r| (from_mm(r.value.0), from_mm(r.value.1)))
         .unzip())
 }
 

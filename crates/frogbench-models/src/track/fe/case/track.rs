@@ -4,6 +4,7 @@
 use super::super::model::{Kelvin, RailSection, RailZone, Support, TrackModel, MAX_ELEMENTS};
 use super::super::FeError;
 use super::spec::{SupportSpec, TrackSpec};
+use crate::units::{from_gpa, from_kn_s_per_m, from_kn_s_per_m3, from_mn_per_m, from_mn_per_m3};
 
 /// The most crossing sleepers of a case (a whole turnout has some 100 bearers; Paper B's
 /// crossing 11).
@@ -45,27 +46,33 @@ fn support(get: Lookup<'_>, base: &SupportSpec, x: f64) -> Result<Support, FeErr
     Ok(Support {
         x,
         pad: Kelvin {
-            stiffness: val("pad_stiffness_mn_per_m", base.pad_stiffness_mn_per_m, false)? * 1e6,
-            damping: val("pad_damping_kns_per_m", base.pad_damping_kns_per_m, true)? * 1e3,
+            stiffness: from_mn_per_m(val(
+                "pad_stiffness_mn_per_m",
+                base.pad_stiffness_mn_per_m,
+                false,
+            )?),
+            damping: from_kn_s_per_m(val(
+                "pad_damping_kns_per_m",
+                base.pad_damping_kns_per_m,
+                true,
+            )?),
         },
         sleeper_mass: val("sleeper_mass_kg", base.sleeper_mass_kg, false)?,
         usp: (usp_mod > 0.0).then_some(Kelvin {
-            stiffness: usp_mod * 1e6 * area,
-            damping: usp_damp * 1e3 * area,
+            stiffness: from_mn_per_m3(usp_mod) * area,
+            damping: from_kn_s_per_m3(usp_damp) * area,
         }),
         ballast: Kelvin {
-            stiffness: val(
+            stiffness: from_mn_per_m3(val(
                 "ballast_modulus_mn_per_m3",
                 base.ballast_modulus_mn_per_m3,
                 false,
-            )? * 1e6
-                * area,
-            damping: val(
+            )?) * area,
+            damping: from_kn_s_per_m3(val(
                 "ballast_damping_kns_per_m3",
                 base.ballast_damping_kns_per_m3,
                 true,
-            )? * 1e3
-                * area,
+            )?) * area,
         },
         ballast_mass: val("ballast_mass_kg", base.ballast_mass_kg, true)?,
         area,
@@ -75,8 +82,16 @@ fn support(get: Lookup<'_>, base: &SupportSpec, x: f64) -> Result<Support, FeErr
 pub(super) fn build_track(t: &TrackSpec) -> Result<TrackModel, FeError> {
     let r = &t.rail;
     let rail = RailSection {
-        youngs_modulus: check("track.rail.youngs_modulus_gpa", r.youngs_modulus_gpa, false)? * 1e9,
-        shear_modulus: check("track.rail.shear_modulus_gpa", r.shear_modulus_gpa, false)? * 1e9,
+        youngs_modulus: from_gpa(check(
+            "track.rail.youngs_modulus_gpa",
+            r.youngs_modulus_gpa,
+            false,
+        )?),
+        shear_modulus: from_gpa(check(
+            "track.rail.shear_modulus_gpa",
+            r.shear_modulus_gpa,
+            false,
+        )?),
         density: check("track.rail.density_kg_per_m3", r.density_kg_per_m3, false)?,
         area: check("track.rail.area_cm2", r.area_cm2, false)? * 1e-4,
         inertia: check("track.rail.inertia_cm4", r.inertia_cm4, false)? * 1e-8,
