@@ -1,13 +1,14 @@
 //! Key handling as a pure function: a [`Key`] and the state give an [`Action`]. Every key
-//! binding is data ([`BINDINGS`], in `keytable.rs`): where it applies (everywhere, in one
-//! view, or in a mode such as a prompt or a dialog), its keys, its action, its label on the
-//! key bar and its help text. The handler looks keys up in that table only, and the key bar
-//! and the help overlay are drawn from it, so that what is shown is what is handled.
+//! binding is data ([`all_bindings`], the table in `keytable.rs`): where it applies
+//! (everywhere, in one view, or in a mode such as a prompt or a dialog), its keys, its action,
+//! its label on the key bar and its help text. The handler looks keys up in that table only,
+//! and the key bar and the help overlay are drawn from it, so that what is shown is what is
+//! handled.
 
 use super::update::Action;
 use super::{App, Prompt, View};
 
-pub use super::keytable::BINDINGS;
+use super::keytable::BINDINGS;
 
 /// A key, independent of the terminal library.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

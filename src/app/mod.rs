@@ -31,7 +31,7 @@ pub mod views;
 pub use fe::{FeState, SleeperCell, SleeperColumn};
 pub use fields::{Field, FieldGroup, FIELDS};
 pub use grind::GrindState;
-pub use keys::{action_for_key, Binding, Key, KeyCode, BINDINGS};
+pub use keys::{action_for_key, Binding, Key, KeyCode};
 pub use line::{Edit, LineEdit};
 pub use log::LogEntry;
 pub use optim::{HistoryEntry, OptimState, Running};
