@@ -8,7 +8,7 @@ use super::key::{Fnv, InputKey};
 use crate::fileset::member_to_read;
 use crate::fsutil::read::PROFILE;
 use crate::fsutil::resolve as in_folder;
-use crate::profile::io::measured::POSITIONS_FILE;
+use crate::profile::io::measured::{slice_files, POSITIONS_FILE};
 use crate::session::ProfileRef;
 use std::hash::Hash;
 use std::path::{Path, PathBuf};
@@ -36,7 +36,7 @@ impl SliceKeys {
                 continue;
             };
             let path = in_folder(base, p);
-            let index = index_of(&path);
+            let (index, table) = index_of(&path);
             let same = self.kept.iter().find(|(q, k)| {
                 *q == path && k.files.first() == Some(&index) && k.stamps_unchanged()
             });
@@ -44,7 +44,7 @@ impl SliceKeys {
                 Some((_, k)) => k.clone(),
                 None => {
                     self.bytes_read += 1;
-                    key_set(&index)
+                    key_set(&index, table)
                 }
             };
             out.push(Some(keyed.key));
@@ -56,27 +56,29 @@ impl SliceKeys {
 }
 
 /// The index file of the slice set at `path`: the `.slcs` file (a file set's member as its
-/// manifest says, docs/export.md), or a folder's positions table.
-fn index_of(path: &Path) -> PathBuf {
+/// manifest says, docs/export.md), or a folder's positions table (then `true`).
+fn index_of(path: &Path) -> (PathBuf, bool) {
     let p = member_to_read(path);
     if p.is_dir() {
-        p.join(POSITIONS_FILE)
+        (p.join(POSITIONS_FILE), true)
     } else {
-        p
+        (p, false)
     }
 }
 
 /// The key of the slice set indexed by `index`: its bytes and those of every slice file it
-/// names (relative to its folder), each read once, with the stamps taken before the bytes.
-fn key_set(index: &Path) -> Keyed {
+/// names (relative to its folder), each read once, with the stamps taken before the bytes;
+/// `table`: the index is a folder's positions table.
+fn key_set(index: &Path, table: bool) -> Keyed {
     let mut h = Fnv::new();
     let (mut stamped, mut settled) = stamps(std::iter::once(index));
     let text = hash_bytes(&mut h, index, PROFILE)
         .map(|b| String::from_utf8_lossy(&b).into_owned())
         .unwrap_or_default();
     let dir = index.parent().unwrap_or(Path::new(""));
-    let table = index.file_name().is_some_and(|n| n == POSITIONS_FILE);
-    let names = slice_names(&text, table);
+    // The reader's own list; an index that does not parse keys by its own bytes (the set
+    // cannot be read until it changes).
+    let names = slice_files(index, &text, table).unwrap_or_default();
     let files: Vec<PathBuf> = names.iter().map(|n| dir.join(n)).collect();
     let (more, more_settled) = stamps(files.iter().map(PathBuf::as_path));
     stamped.extend(more);
@@ -87,46 +89,4 @@ fn key_set(index: &Path) -> Keyed {
     }
     let all = std::iter::once(index.to_path_buf()).chain(files).collect();
     Keyed::new(all, h.key(), (stamped, settled))
-}
-
-/// The slice file names of an index's text: the quoted name of each slice line of a `.slcs`
-/// file (`U_SLC 'file'`, comment lines `% ...` left out), or the second column of each row
-/// of a positions table (`x_mm,file`, its header left out). Every name the reader can take is
-/// here; a name that is not a slice's only adds a file to the key.
-fn slice_names(text: &str, table: bool) -> Vec<String> {
-    let unquote = |s: &str| s.trim().trim_matches(['\'', '"']).trim().to_string();
-    let names = text.lines().filter_map(|l| {
-        if table {
-            return l.split(',').nth(1).map(unquote);
-        }
-        if l.trim_start().starts_with('%') {
-            return None;
-        }
-        let q = l.find(['\'', '"'])?;
-        let quote = l[q..].chars().next()?;
-        let rest = &l[q + 1..];
-        Some(unquote(&rest[..rest.find(quote)?]))
-    });
-    let mut names: Vec<String> = names.filter(|n| !n.is_empty()).collect();
-    if table && !names.is_empty() {
-        names.remove(0);
-    }
-    names
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_names_of_a_slcs_file_and_of_a_positions_table_are_found() {
-        let slcs = "% a comment 'not/a/slice.txt'\n 1000.0 S_SCALE\n 2 NSLC\n\
-                    -75.0 'a/Crossing_1.txt'\n 10.0, \"a/Crossing 2.txt\" % second\n";
-        assert_eq!(
-            slice_names(slcs, false),
-            vec!["a/Crossing_1.txt", "a/Crossing 2.txt"]
-        );
-        let table = "x_mm,file\n0,s0.prr\n15.0, 's1.prr'\n";
-        assert_eq!(slice_names(table, true), vec!["s0.prr", "s1.prr"]);
-    }
 }

@@ -294,6 +294,19 @@ pub fn read_slice_set(
     Ok((set, report))
 }
 
+/// The slice files that the index of a slice set names, relative to the index's folder, as
+/// [`read_slice_set`] takes them; `text` is the content of the index `index` (named in
+/// nothing but the parse): a `.slcs` file, or a folder's positions table if `positions_table`.
+/// `None` when the index does not parse (such a set cannot be read either).
+pub fn slice_files(index: &Path, text: &str, positions_table: bool) -> Option<Vec<String>> {
+    let layout = if positions_table {
+        parse_positions(text, index)
+    } else {
+        parse_layout(text, index)
+    };
+    Some(layout.ok()?.entries.into_iter().map(|e| e.name).collect())
+}
+
 /// The layout of a folder's positions table: `x_mm,file` rows, positions increasing.
 fn positions_layout(file: &Path) -> Result<Layout, IoError> {
     let invalid =
@@ -307,9 +320,19 @@ fn positions_layout(file: &Path) -> Result<Layout, IoError> {
             ),
         ));
     }
+    let text = crate::fsutil::read::read_text(file, crate::fsutil::read::TABLE)
+        .map_err(|e| invalid(None, e.to_string()))?;
+    parse_positions(&text, file)
+}
+
+/// The layout of the positions table `file` whose text is `text`.
+fn parse_positions(text: &str, file: &Path) -> Result<Layout, IoError> {
+    let invalid =
+        |line: Option<usize>, why: String| IoError::new(file, line, IoReason::Invalid(why));
     let table = csvfile::Table::with_header(&["x_mm", "file"], 2, 1);
     let rows: Vec<csvfile::Row<(f64, String)>> =
-        csvfile::read(file, &table).map_err(|e| invalid(Some(e.line).filter(|&l| l > 0), e.why))?;
+        csvfile::parse(text, &file.display().to_string(), &table)
+            .map_err(|e| invalid(Some(e.line).filter(|&l| l > 0), e.why))?;
     if let Some(r) = rows.get(MAX_SLICES) {
         return Err(invalid(Some(r.line), too_many_slices(rows.len())));
     }

@@ -248,3 +248,28 @@ pub(crate) fn uk_slice(name: &str) -> crate::profile::Profile {
     };
     crate::profile::io::read_profile(path, &opts).unwrap_or_else(|e| panic!("{e}"))
 }
+
+/// The slice files of an index are the ones its reader takes: the quoted names of a `.slcs`
+/// file's slice lines (not a name in a comment), the second column of a positions table, and
+/// nothing for an index that does not parse.
+#[test]
+fn the_slice_files_of_an_index_are_the_readers() {
+    let slcs = "% 'not/a/slice.txt'\n 0.0 1.0 U_OFFSET, U_SCALE\n 2 NSLC\n 1 0 0 NFEAT\n\
+                1 U_INTPOL\n-75.0 'a/Crossing_1.txt'\n 10.0 \"a/Crossing 2.txt\" % second\n";
+    let path = Path::new("set.slcs");
+    let layout = parse_layout(slcs, path).expect("the test's .slcs text parses");
+    let names: Vec<&str> = layout.entries.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(
+        slice_files(path, slcs, false),
+        Some(names.iter().map(|n| n.to_string()).collect())
+    );
+    assert_eq!(names, ["a/Crossing_1.txt", "a/Crossing 2.txt"]);
+    let table = "x_mm,file\n0,s0.prr\n15.0,s1.prr\n";
+    let file = Path::new("positions.csv");
+    assert_eq!(
+        slice_files(file, table, true),
+        Some(vec!["s0.prr".to_string(), "s1.prr".to_string()])
+    );
+    assert_eq!(slice_files(file, "x_mm,file\n15.0,a\n0,b\n", true), None);
+    assert_eq!(slice_files(path, "not a slice set", false), None);
+}
