@@ -15,9 +15,11 @@ use std::hash::Hash;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
-/// How long after its modification a file's stamp is trusted to show its next change, s
-/// (far above the coarsest file-system clock tick, a few ms on Linux).
-pub(crate) const SETTLE: Duration = Duration::from_secs(1);
+/// How long after its modification a file's stamp is trusted to show its next change, s.
+/// A file system keeps modification times to a tick `g` (nanoseconds on ext4, XFS and btrfs,
+/// 1 s on ext3 and some NFS servers, 2 s on FAT): a write after a stamp taken `SETTLE >= g`
+/// after the kept modification time gets a later one, so the stamp changes. 2 s covers FAT.
+pub(crate) const SETTLE: Duration = Duration::from_secs(2);
 
 /// What a file's metadata says of its content without reading it; equal stamps of a settled
 /// file, the same bytes.
@@ -144,5 +146,29 @@ impl Keyed {
         self.stamps = now;
         self.settled = settled;
         true
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A stamp is trusted only [`SETTLE`] (2 s, FAT's tick) after its file's modification.
+    #[test]
+    fn a_stamp_settles_two_seconds_after_the_modification() {
+        let at = |ago_ms: u64| Stamp {
+            len: 0,
+            modified: SystemTime::now().checked_sub(Duration::from_millis(ago_ms)),
+            #[cfg(unix)]
+            place: (0, 0, 0, 0),
+        };
+        let now = SystemTime::now();
+        assert!(!at(1500).settled(now), "1.5 s: within FAT's 2 s tick");
+        assert!(at(2500).settled(now));
+        let unknown = Stamp {
+            modified: None,
+            ..at(0)
+        };
+        assert!(!unknown.settled(now), "no modification time: never settled");
     }
 }
