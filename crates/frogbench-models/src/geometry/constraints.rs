@@ -63,11 +63,15 @@ pub fn check_geometry(g: &dyn CrossingGeometry) -> Vec<Constraint> {
         .filter_map(|&x| g.flangeway(x))
         .fold(f64::INFINITY, f64::min);
     vec![
-        Constraint::new("height profile monotone", 1.0 + drop / 1e-3),
+        Constraint::new("height profile monotone", 1.0 + drop / DROP_SCALE),
         Constraint::new("convex sections", dent / DENT_TOL),
         Constraint::new("flangeway >= 34 mm", MIN_FLANGEWAY / fmin),
     ]
 }
+
+/// The scale of the monotone-height constraint, m: a drop of the height profile between
+/// consecutive control sections of this size makes the constraint 2 (1 mm).
+const DROP_SCALE: f64 = 1e-3;
 
 /// Minimum nose width at the impact location (Paper C 5.4), m.
 pub const MIN_IMPACT_WIDTH: f64 = 0.015;
@@ -129,7 +133,7 @@ pub fn check(design: &ResolvedDesign) -> Vec<Constraint> {
         .fold(f64::NEG_INFINITY, f64::max);
     out.push(Constraint::new(
         "height profile monotone",
-        1.0 + drop / 1e-3,
+        1.0 + drop / DROP_SCALE,
     ));
     // Convexity of the cross-sections: the deepest dent below the convex hull, per 0.01 mm.
     for (k, &x) in d.x_sections.iter().enumerate().take(4).skip(1) {

@@ -364,7 +364,7 @@ pub fn crossing_type(c: &Crossing) -> String {
         ResolvedSection::SemiEllipse { .. } => "semi-ellipse nose",
         ResolvedSection::BSpline { .. } => "B-spline nose",
     };
-    let interp = crate::design::describe(d.interpolation, (d.profile_spacing * 1e6).round() / 1e3);
+    let interp = crate::design::describe(d.interpolation, round_mm(d.profile_spacing));
     format!(
         "fixed common crossing 1:{}, {} rail, {incl}, {nose} ({interp} along x)",
         fmt_num(d.alpha, 3),
