@@ -434,13 +434,27 @@ impl Session {
     }
 }
 
+/// An edit of one crossing sleeper of the FE track model (Paper B 6.2 optimises each sleeper's
+/// pad and USP): absent values keep the case's.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SleeperEdit {
+    /// Crossing sleeper number, from 1 at the start of the case's crossing panel.
+    pub sleeper: usize,
+    /// Rail-pad stiffness, MN/m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pad_stiffness_mn_per_m: Option<f64>,
+    /// Under-sleeper-pad bedding modulus, MN/m3 (0 removes the USP).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub usp_modulus_mn_per_m3: Option<f64>,
+}
+
 mod lines;
 pub(crate) use lines::{key_line, line_at, line_suffix};
 mod validate;
 pub use crate::profile::io::measured::{DatumKind, VerticalAxis};
 pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};
 pub use crate::sim::Numerics;
-pub use crate::track::fe::SleeperEdit;
 pub use crate::vehicle::{FrameKind, VehicleKind};
 pub use validate::{physical_range, PHYSICAL_KEYS, X_LIMIT_M};
 

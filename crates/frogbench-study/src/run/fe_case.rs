@@ -7,13 +7,12 @@
 //! Whether a file changed is asked of its metadata first, its bytes only when a stamp changed
 //! (module `files`).
 
+use super::fe_sleepers::apply_sleeper_edits;
 use super::files::{files_key, stamps, Keyed};
 use crate::fsutil::read::DATA_FILE;
 use crate::fsutil::resolve;
 use crate::session::Session;
-use crate::track::fe::{
-    apply_sleeper_edits, load_case_with_files, reference_case, FeCase, FeError,
-};
+use crate::track::fe::{load_case_with_files, reference_case, FeCase, FeError};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 

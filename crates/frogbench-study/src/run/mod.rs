@@ -14,6 +14,7 @@ pub mod contact_at;
 pub mod dynamic;
 pub mod fe;
 pub mod fe_case;
+pub mod fe_sleepers;
 mod files;
 pub mod grind;
 pub mod inputs;

@@ -20,13 +20,13 @@ mod assemble;
 pub mod beam;
 pub mod case;
 mod contact;
-pub mod edits;
 mod factor;
 mod massdamping;
 pub mod model;
 mod monitor;
 pub mod newmark;
 pub mod outputs;
+pub mod panel;
 pub mod receptance;
 pub mod settings;
 pub mod static_;
@@ -38,14 +38,15 @@ pub mod vehicle;
 mod limits_tests;
 
 pub use case::{
-    load_case, load_case_with_files, load_model, parse_case, read_mm_table, reference_case, FeCase,
+    check_track_value, load_case, load_case_with_files, load_model, parse_case, read_mm_table,
+    reference_case, FeCase,
 };
-pub use edits::{apply_sleeper_edits, SleeperEdit, USP_DAMPING_PER_AREA};
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};
 pub use newmark::{simulate, Newmark, SimSettings, Simulator};
 pub use outputs::{
     Constraints, FeRunResult, FeSeries, Limits, ObjectiveWeights, ReferenceForces, SleeperPeaks,
 };
+pub use panel::USP_DAMPING_PER_AREA;
 pub use receptance::{receptance, ReceptanceCurve, ReceptanceResult};
 pub use trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
 pub use vehicle::{FeVehicle, FullVehicle, OneWheel};
