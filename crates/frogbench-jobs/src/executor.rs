@@ -7,9 +7,11 @@ use crate::slurm;
 use crate::submission::{absolute, slurm_dir, submit_campaign, JobError, JobOptions, Submitted};
 use frogbench_models::fsutil::atomic_write;
 use frogbench_optim::{DesignVariable, Evaluation, Problem};
-use frogbench_study::campaign::{results, status, Campaign};
+use frogbench_study::campaign::{problem_table, results, status, Campaign};
 use frogbench_study::problems::elasticity::ElasticityVariant;
-use frogbench_study::problems::{ModelProblem, ProblemKind};
+use frogbench_study::problems::passage::ReferenceValues;
+use frogbench_study::problems::{reference_key, ModelProblem, ProblemKind};
+use frogbench_study::run::resolved::InputKey;
 use std::fmt::Write;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -39,15 +41,19 @@ pub struct SlurmProblem<'a> {
     poll: Duration,
     stop: &'a AtomicBool,
     batches: AtomicUsize,
+    /// `inner`'s reference values with their key ([`reference_key`]), carried by every batch.
+    carried: Option<(InputKey, ReferenceValues)>,
 }
 
 /// The most optimisations one folder of batches holds (`run-001` ...).
 const MAX_RUNS: usize = 100_000;
 
 impl<'a> SlurmProblem<'a> {
-    /// `inner` (the problem `spec` describes, built here too; `spec.job` is checked by every
-    /// submission) with its batches as campaigns in a new folder `run-NNN` of `spec.dir`
-    /// (created); `stop` (a signal) cancels the job of the batch under way.
+    /// `inner` (the problem `spec` describes, built from `spec.session`; `spec.job` is checked
+    /// by every submission) with its batches as campaigns in a new folder `run-NNN` of
+    /// `spec.dir` (created); `stop` (a signal) cancels the job of the batch under way. Every
+    /// batch carries `inner`'s reference values (`[problem.reference]`, when it has them), so
+    /// that the array tasks build the problem without running its reference.
     pub fn new(
         inner: &'a dyn ModelProblem,
         mut spec: BatchSpec,
@@ -66,12 +72,17 @@ impl<'a> SlurmProblem<'a> {
             })?;
         std::fs::create_dir(&run).map_err(|e| JobError::io(&run, e))?;
         spec.dir = run;
+        let carried = inner.reference_values().map(|(inputs, values)| {
+            let key = reference_key(spec.kind, spec.variant, spec.weights, inputs);
+            (key, values)
+        });
         Ok(Self {
             inner,
             spec,
             poll: Duration::from_millis(500),
             stop,
             batches: AtomicUsize::new(0),
+            carried,
         })
     }
 
@@ -80,39 +91,12 @@ impl<'a> SlurmProblem<'a> {
         &self.spec.dir
     }
 
-    /// The campaign file of batch `n` over `points` (SI, written exactly).
-    fn campaign_text(&self, n: usize, points: &[Vec<f64>]) -> String {
-        let mut s = String::new();
-        let _ = writeln!(
-            s,
-            "# Batch {n} of `frogbench optimise --problem {} --executor slurm`.",
-            self.spec.kind
-        );
-        let session = toml::Value::String(self.spec.session.display().to_string());
-        let _ = writeln!(s, "base_session = {session}");
-        let _ = writeln!(s, "results = \"batch-{n:04}.results\"");
-        let _ = writeln!(s, "[problem]\nname = \"{}\"", self.spec.kind);
-        if self.spec.kind == ProblemKind::Elasticity {
-            let _ = writeln!(s, "variant = \"{}\"", self.spec.variant);
-        }
-        if let Some([a, b]) = self.spec.weights {
-            let _ = writeln!(s, "weights = [{a:?}, {b:?}]");
-        }
-        s.push_str("[axes]\ndesigns = [\n");
-        for x in points {
-            let xs: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
-            let _ = writeln!(s, "    {{ x = [{}] }},", xs.join(", "));
-        }
-        s.push_str("]\n");
-        s
-    }
-
     /// Evaluates `points` as one job array; an error when the batch could not be run.
     fn batch(&self, points: &[Vec<f64>]) -> Result<Vec<Evaluation>, String> {
         let n = self.batches.fetch_add(1, Ordering::Relaxed) + 1;
         let file = self.spec.dir.join(format!("batch-{n:04}.toml"));
-        atomic_write(&file, self.campaign_text(n, points).as_bytes())
-            .map_err(|e| format!("{}: {e}", file.display()))?;
+        let text = batch_text(&self.spec, n, self.carried.as_ref(), points)?;
+        atomic_write(&file, text.as_bytes()).map_err(|e| format!("{}: {e}", file.display()))?;
         let c = Campaign::load(&file).map_err(|e| e.to_string())?;
         let job = match submit_campaign(&c, &self.spec.job, false).map_err(|e| e.to_string())? {
             (_, Submitted::Job(sub)) => Some(sub.job),
@@ -150,6 +134,39 @@ impl<'a> SlurmProblem<'a> {
         }
         read(&c, points.len())
     }
+}
+
+/// The campaign file of batch `n` of `spec` over `points` (SI, written exactly), carrying the
+/// reference values `carried` with their key when given.
+fn batch_text(
+    spec: &BatchSpec,
+    n: usize,
+    carried: Option<&(InputKey, ReferenceValues)>,
+    points: &[Vec<f64>],
+) -> Result<String, String> {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "# Batch {n} of `frogbench optimise --problem {} --executor slurm`.",
+        spec.kind
+    );
+    let session = toml::Value::String(spec.session.display().to_string());
+    let _ = writeln!(s, "base_session = {session}");
+    let _ = writeln!(s, "results = \"batch-{n:04}.results\"");
+    let reference = carried.map(|(key, values)| (*key, values));
+    s.push_str(&problem_table(
+        spec.kind,
+        spec.variant,
+        spec.weights,
+        reference,
+    )?);
+    s.push_str("[axes]\ndesigns = [\n");
+    for x in points {
+        let xs: Vec<String> = x.iter().map(|v| format!("{v:?}")).collect();
+        let _ = writeln!(s, "    {{ x = [{}] }},", xs.join(", "));
+    }
+    s.push_str("]\n");
+    Ok(s)
 }
 
 /// The evaluations of designs 1..=count of batch campaign `c` (design 0 is the campaign's
@@ -194,3 +211,6 @@ impl Problem for SlurmProblem<'_> {
         }))
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -22,7 +22,7 @@ use crate::signal::filter::lowpass_zero_phase;
 use crate::signal::ks;
 use crate::sim::series::{Channel, Series};
 use crate::sim::{Derailment, Passage};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Order of the Butterworth low-pass applied to the series (Paper D 2).
 pub const LOWPASS_ORDER: usize = 2;
@@ -55,8 +55,10 @@ pub struct Filtered {
     pub channels: Vec<[Vec<f64>; 3]>,
 }
 
-/// The damage indices of one passage (SI).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// The damage indices of one passage (SI). Read back from a file (a problem's reference values
+/// carried by a campaign), every field but the derailment is read: a file never holds one,
+/// and indices with a derailment are not written to be read back.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Indices {
     /// Static wheel load, N.
     pub static_wheel_load: f64,
@@ -85,7 +87,8 @@ pub struct Indices {
     pub danger_zone_contact: bool,
     /// Largest check-rail force, N.
     pub max_check_force: f64,
-    /// The derailment, if any.
+    /// The derailment, if any (never read from a file: `None` there).
+    #[serde(skip_deserializing)]
     pub derailment: Option<Derailment>,
 }
 

@@ -7,14 +7,17 @@
 //! [`evaluate_checked`]. Every result depends on its run alone, never on which runs share a
 //! shard or a thread.
 
+use super::file::CarriedReference;
 use super::file::{point_of, Campaign, DesignKind, Mode};
 use super::results::{Named, Outcome, Row, RunInputs};
 use super::runs::Run;
 use super::CampaignError;
 use crate::damage::Indices;
 use crate::optim::{evaluate_checked, Evaluation};
+use crate::problems::passage::ReferenceValues;
 use crate::problems::passage::{run_passage, CaseResult, SharedCrossing};
-use crate::problems::{build, ModelProblem, ProblemError};
+use crate::problems::{build_carrying, reference_key, ModelProblem, ProblemError};
+use crate::run::resolved::input_key;
 use rayon::prelude::*;
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -58,9 +61,48 @@ fn panic_text(p: Box<dyn std::any::Any + Send>) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
+/// The values `r` carries when its key is that of `campaign`'s problem on its base session and
+/// files now; else an input error naming the campaign file and `problem.reference.key`. A
+/// changed input is refused rather than the reference run again: the process that wrote the
+/// campaign normalises by the carried values, and rows normalised by another reference must
+/// not be read back as its evaluations.
+fn checked_reference<'c>(
+    campaign: &Campaign,
+    r: &'c CarriedReference,
+) -> Result<&'c ReferenceValues, CampaignError> {
+    let Mode::Problem {
+        kind,
+        variant,
+        weights,
+        ..
+    } = &campaign.mode
+    else {
+        return Ok(&r.values);
+    };
+    let inputs = input_key(&campaign.session, &campaign.session_dir);
+    let now = reference_key(*kind, *variant, *weights, inputs);
+    if now == r.key {
+        return Ok(&r.values);
+    }
+    Err(CampaignError::Input {
+        file: campaign.file.display().to_string(),
+        line: r.line,
+        key: "problem.reference.key".into(),
+        why: format!(
+            "the carried reference values were computed from inputs keyed {:016x}, and the \
+             base session and its files now key {:016x}: the session or a data file changed \
+             since the campaign was written; write it again (rerun the optimisation), or \
+             delete [problem.reference] to run the reference design here",
+            r.key.0, now.0
+        ),
+    })
+}
+
 impl<'a> Executor<'a> {
     /// The executor of `campaign`; in problem mode this builds the problem (running its
-    /// reference) and checks every design's values against the problem's variables.
+    /// reference, unless the campaign carries the reference values and their key is that of
+    /// its inputs now: an input error when it is not) and checks every design's values
+    /// against the problem's variables.
     pub fn new(campaign: &'a Campaign) -> Result<Self, CampaignError> {
         let bad = |key: &str, why: String| CampaignError::Input {
             file: campaign.file.display().to_string(),
@@ -74,13 +116,19 @@ impl<'a> Executor<'a> {
                 kind,
                 variant,
                 weights,
+                reference,
             } => {
-                let problem = build(
+                let carried = match reference {
+                    Some(r) => Some(checked_reference(campaign, r)?),
+                    None => None,
+                };
+                let problem = build_carrying(
                     *kind,
                     *variant,
                     &campaign.session,
                     &campaign.session_dir,
                     *weights,
+                    carried,
                 )
                 .map_err(|e| match e {
                     ProblemError::Input(m) => bad("problem", m),

@@ -8,8 +8,9 @@ use crate::fsutil::resolve;
 use crate::optim::DesignVariable;
 use crate::problems::elasticity::ElasticityVariant;
 use crate::problems::nose::{NoseDesign, NoseFamily};
-use crate::problems::passage::WheelCase;
+use crate::problems::passage::{ReferenceValues, WheelCase};
 use crate::problems::ProblemKind;
+use crate::run::resolved::InputKey;
 use crate::session::{key_line, line_at, physical_range, Session};
 use crate::vehicle::{VehicleData, VehicleKind};
 use serde::{Deserialize, Serialize};
@@ -32,7 +33,69 @@ pub enum Mode {
         variant: ElasticityVariant,
         /// `[w1, w2]`, or the problem's default.
         weights: Option<[f64; 2]>,
+        /// The reference values computed by the process that wrote the campaign
+        /// (`[problem.reference]`), if it carries them.
+        reference: Option<Box<CarriedReference>>,
     },
+}
+
+/// The reference values a problem campaign carries (`[problem.reference]`: what the
+/// optimiser's batches on Slurm are written with), so that its runs build the problem without
+/// running the reference design; used only while `key` is the key of the campaign's problem
+/// on its base session and files now ([`crate::problems::reference_key`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CarriedReference {
+    /// The key of what the values were computed from.
+    pub key: InputKey,
+    /// The values.
+    pub values: ReferenceValues,
+    /// 1-based line of `problem.reference.key` in the campaign file.
+    pub line: usize,
+}
+
+/// The `[problem]` table of a campaign file as TOML text: problem `kind` (with `variant` for
+/// problem IV), the `weights` when given, and the reference values `reference` with their key
+/// when given (`[problem.reference]`; floats written so that they read back bit for bit).
+pub fn problem_table(
+    kind: ProblemKind,
+    variant: ElasticityVariant,
+    weights: Option<[f64; 2]>,
+    reference: Option<(InputKey, &ReferenceValues)>,
+) -> Result<String, String> {
+    #[derive(Serialize)]
+    struct Table<'a> {
+        problem: Section<'a>,
+    }
+    #[derive(Serialize)]
+    struct Section<'a> {
+        name: &'static str,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        variant: Option<String>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        weights: Option<[f64; 2]>,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        reference: Option<RefSection<'a>>,
+    }
+    #[derive(Serialize)]
+    struct RefSection<'a> {
+        key: String,
+        #[serde(skip_serializing_if = "Option::is_none")]
+        robust_mean: Option<f64>,
+        cases: &'a [crate::damage::Indices],
+    }
+    let t = Table {
+        problem: Section {
+            name: kind.name(),
+            variant: (kind == ProblemKind::Elasticity).then(|| variant.to_string()),
+            weights,
+            reference: reference.map(|(key, r)| RefSection {
+                key: format!("{:016x}", key.0),
+                robust_mean: r.robust_mean,
+                cases: &r.cases,
+            }),
+        },
+    };
+    toml::to_string(&t).map_err(|e| format!("[problem]: {e}"))
 }
 
 /// What a design of the designs axis is.
@@ -168,6 +231,15 @@ struct RawProblem {
     name: String,
     weights: Option<Vec<f64>>,
     variant: Option<String>,
+    reference: Option<RawReference>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawReference {
+    key: String,
+    robust_mean: Option<f64>,
+    cases: Vec<crate::damage::Indices>,
 }
 
 /// The reading context: the file, its text and folder, the checksum of the bytes hashed so
@@ -470,10 +542,43 @@ fn mode_of(ctx: &Ctx, p: Option<&RawProblem>, s: &Session) -> Result<Mode, Campa
             ))
         }
     };
+    let reference = match &p.reference {
+        None => None,
+        Some(r) => Some(Box::new(carried(ctx, kind, r)?)),
+    };
     Ok(Mode::Problem {
         kind,
         variant,
         weights,
+        reference,
+    })
+}
+
+/// `[problem.reference]` read: its key of 16 hex digits, the values as written.
+fn carried(
+    ctx: &Ctx,
+    kind: ProblemKind,
+    r: &RawReference,
+) -> Result<CarriedReference, CampaignError> {
+    if family_of(kind).is_none() {
+        return Err(ctx.bad(
+            "problem.reference",
+            format!("problem {kind} has no passage reference to carry"),
+        ));
+    }
+    let key = "problem.reference.key";
+    let hex = r.key.len() == 16 && r.key.bytes().all(|b| b.is_ascii_hexdigit());
+    let k = u64::from_str_radix(&r.key, 16)
+        .ok()
+        .filter(|_| hex)
+        .ok_or_else(|| ctx.bad(key, format!("{:?}: expected 16 hex digits", r.key)))?;
+    Ok(CarriedReference {
+        key: InputKey(k),
+        values: ReferenceValues {
+            robust_mean: r.robust_mean,
+            cases: r.cases.clone(),
+        },
+        line: key_line(ctx.text, key),
     })
 }
 

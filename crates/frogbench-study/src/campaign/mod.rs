@@ -29,7 +29,9 @@ mod tests;
 
 pub use collect::{collect, Collected, DesignSummary, Stat};
 pub use execute::{Executor, RunOutput};
-pub use file::{Campaign, Design, DesignKind, Mode, Outputs, VehicleAxis};
+pub use file::{
+    problem_table, Campaign, CarriedReference, Design, DesignKind, Mode, Outputs, VehicleAxis,
+};
 pub use results::{
     run_shard, scan, Outcome, ResultFile, Row, RunInputs, ShardHeader, ShardOutcome,
 };

@@ -618,3 +618,137 @@ fn the_streamed_checksum_is_that_of_every_name_and_file_in_one_buffer() {
         crate::fsutil::checksum(&buffer)
     );
 }
+
+/// Every float of `v` (a serialised value, read in memory: no text in between) as its bits, in
+/// order; `None` where an option is absent.
+fn float_bits<T: serde::Serialize>(v: &T) -> Vec<Option<u64>> {
+    fn walk(v: &toml::Value, out: &mut Vec<Option<u64>>) {
+        match v {
+            toml::Value::Float(f) => out.push(Some(f.to_bits())),
+            toml::Value::Integer(i) => out.push(Some(*i as u64)),
+            toml::Value::Boolean(b) => out.push(Some(u64::from(*b))),
+            toml::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
+            toml::Value::Table(t) => t.iter().for_each(|(k, x)| {
+                out.push(Some(k.len() as u64));
+                walk(x, out)
+            }),
+            _ => out.push(None),
+        }
+    }
+    let mut out = Vec::new();
+    walk(&toml::Value::try_from(v).unwrap(), &mut out);
+    out
+}
+
+/// Reference indices whose floats are hard to write: a subnormal, -0, the largest finite
+/// value, NaN where a passage leaves one (no maximum found), shortest-digit and full-digit
+/// fractions, and pseudo-random bit patterns.
+fn awkward_indices(seed: u64) -> crate::damage::Indices {
+    let mut x = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    let mut next = || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        // A finite value of any exponent.
+        let f = f64::from_bits(x & !(0x7ff << 52) | ((x % 2046 + 1) << 52));
+        if f.is_finite() {
+            f
+        } else {
+            1.0 / 3.0
+        }
+    };
+    crate::damage::Indices {
+        static_wheel_load: 89_000.0,
+        max_normal_force: (next(), next()),
+        max_pressure: (f64::MIN_POSITIVE / 3.0, f64::NAN),
+        max_t_gamma: (-0.0, f64::MAX),
+        impact: (seed % 2 == 0).then(|| (next(), 0.1 + 0.2)),
+        transition_start: Some(next()),
+        transition_end: None,
+        ks_pressure: next(),
+        ks_t_gamma: 1.0 / 3.0,
+        ks_normal_force: next(),
+        s_wheel_min: -next(),
+        danger_zone_contact: seed % 3 == 0,
+        max_check_force: 0.0,
+        derailment: None,
+    }
+}
+
+#[test]
+fn carried_reference_values_read_back_bit_for_bit() {
+    use crate::problems::elasticity::ElasticityVariant;
+    use crate::problems::passage::ReferenceValues;
+    use crate::problems::ProblemKind;
+    use crate::run::resolved::InputKey;
+    let d = dir("carried");
+    short_session(&d);
+    let values = ReferenceValues {
+        robust_mean: Some(0.1 + 0.7),
+        cases: (0..6).map(awkward_indices).collect(),
+    };
+    let key = InputKey(0xfedc_ba98_7654_3210);
+    let table = problem_table(
+        ProblemKind::Robust,
+        ElasticityVariant::HomogeneousPads,
+        Some([0.25, 1.0 / 3.0]),
+        Some((key, &values)),
+    )
+    .unwrap();
+    let text = format!(
+        "base_session = \"short.toml\"\n{table}[axes]\ndesigns = [{{ values = [10, 2.5, 0.5] }}]\n"
+    );
+    let c = Campaign::load(&write(&d, "c.toml", &text)).unwrap();
+    let Mode::Problem {
+        kind,
+        weights,
+        reference: Some(r),
+        ..
+    } = &c.mode
+    else {
+        panic!("no carried reference: {:?}", c.mode);
+    };
+    assert_eq!(
+        (*kind, *weights),
+        (ProblemKind::Robust, Some([0.25, 1.0 / 3.0]))
+    );
+    assert_eq!(r.key, key);
+    assert_eq!(float_bits(&r.values), float_bits(&values), "{text}");
+    assert!(r.values.cases[0].max_pressure.1.is_nan());
+    assert_eq!(r.line, key_line_of(&text, "key = "), "{text}");
+    // Without the section, a campaign carries nothing (the files written before it).
+    let plain = problem_table(
+        ProblemKind::Robust,
+        ElasticityVariant::HomogeneousPads,
+        None,
+        None,
+    )
+    .unwrap();
+    assert_eq!(plain, "[problem]\nname = \"robust\"\n");
+}
+
+fn key_line_of(text: &str, start: &str) -> usize {
+    text.lines().position(|l| l.starts_with(start)).unwrap() + 1
+}
+
+#[test]
+fn a_carried_reference_of_the_wrong_shape_names_its_field() {
+    let d = dir("carried-bad");
+    let head = "[problem]\nname = \"bspline\"\n[problem.reference]\n";
+    let (line, key, why) = load_err(&d, &format!("{head}key = \"12\"\ncases = []\n"));
+    assert_eq!((line, key.as_str()), (4, "problem.reference.key"), "{why}");
+    assert!(why.contains("16 hex digits"), "{why}");
+    let (_, key, why) = load_err(
+        &d,
+        &format!(
+            "{head}key = \"0123456789abcdef\"\n[[problem.reference.cases]]\nks_pressure = 1.0\n"
+        ),
+    );
+    assert!(key.starts_with("problem.reference.cases"), "{key}: {why}");
+    let (_, key, why) = load_err(
+        &d,
+        "[problem]\nname = \"elasticity\"\n[problem.reference]\nkey = \"0123456789abcdef\"\ncases = []\n",
+    );
+    assert_eq!(key, "problem.reference", "{why}");
+    assert!(why.contains("no passage reference"), "{why}");
+}

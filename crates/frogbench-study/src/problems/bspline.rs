@@ -14,10 +14,12 @@
 //! and/or `alignment = "ideal"|"irr_1"|"irr_2"` (the objective is then taken on that alignment).
 
 use super::nose::{geometric, NoseDesign, NoseFamily, NoseProblem};
-use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
+use super::passage::{dynamic, CaseResult, CaseSet, ReferenceValues, WheelCase};
 use super::report::Detailed;
 use super::ProblemError;
+use crate::damage::Indices;
 use crate::optim::{DesignVariable, Evaluation, Problem, Scenario, ScenarioProblem};
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use std::path::Path;
 
@@ -46,16 +48,28 @@ impl BsplineProblem {
         base: &Path,
         weights: Option<[f64; 2]>,
     ) -> Result<Self, ProblemError> {
+        Self::with_references(session, base, weights, None)
+    }
+
+    /// As [`Self::new`], with the reference design's indices `carried` (as
+    /// [`CaseSet::carried`] gave them for the same inputs) taken instead of its six passages.
+    pub fn with_references(
+        session: &Session,
+        base: &Path,
+        weights: Option<[f64; 2]>,
+        carried: Option<Vec<Indices>>,
+    ) -> Result<Self, ProblemError> {
         let nose = NoseDesign::from_session(session, NoseFamily::BSpline)?;
         let wheels = vec![WheelCase::s1002()?, WheelCase::hit()?];
         let alignments: Vec<String> = ALIGNMENTS.iter().map(|s| s.to_string()).collect();
-        let cases = CaseSet::new(
+        let cases = CaseSet::new_or_carried(
             session,
             base,
             wheels,
             &alignments,
             weights.unwrap_or(DEFAULT_WEIGHTS),
             &nose.design(&nose.reference_point())?,
+            carried,
         )?;
         Ok(Self { nose, cases })
     }
@@ -179,5 +193,9 @@ impl NoseProblem for BsplineProblem {
             evaluation,
             details,
         }
+    }
+
+    fn reference_values(&self) -> Option<(InputKey, ReferenceValues)> {
+        Some((self.cases.inputs(), self.cases.carried()?))
     }
 }

@@ -4,6 +4,7 @@
 
 use super::elasticity::{ElasticityProblem, ElasticityVariant};
 use super::grind_fit::{FitGoal, GrindFit};
+use super::passage::ReferenceValues;
 use super::start::{has_session_point, StartFrom};
 use super::{
     BsplineProblem, ModelProblem, Observed, ProblemError, RobustBspline, SemiEllipseProblem,
@@ -12,6 +13,8 @@ use crate::optim::{
     multi_start, DesignVariable, History, IterationRecord, Mam, MamSettings, MultiStartResult,
     Optimiser, WeightSweep,
 };
+use crate::run::key::key_of;
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -110,12 +113,51 @@ pub fn build(
     base: &Path,
     weights: Option<[f64; 2]>,
 ) -> Result<Box<dyn ModelProblem>, ProblemError> {
+    build_carrying(kind, variant, s, base, weights, None)
+}
+
+/// As [`build`], with the reference values `carried` (what
+/// [`ModelProblem::reference_values`] of the same problem on the same inputs gave; the caller
+/// checks that with [`reference_key`]) taken instead of running the reference design: the same
+/// problem, no passage run. An input error when `carried` does not fit the problem (a problem
+/// with no passage reference, another number of cases, problem III without its mean).
+pub fn build_carrying(
+    kind: ProblemKind,
+    variant: ElasticityVariant,
+    s: &Session,
+    base: &Path,
+    weights: Option<[f64; 2]>,
+    carried: Option<&ReferenceValues>,
+) -> Result<Box<dyn ModelProblem>, ProblemError> {
     let given = weights;
     let weights = given.or(kind.default_weights(s));
+    let cases = || carried.map(|r| r.cases.clone());
+    if carried.is_some_and(|r| r.robust_mean.is_some()) && kind != ProblemKind::Robust {
+        return Err(ProblemError::Input(format!(
+            "reference.robust_mean: only problem robust has one, not problem {kind}"
+        )));
+    }
     Ok(match kind {
-        ProblemKind::SemiEllipse => Box::new(SemiEllipseProblem::new(s, base, weights)?),
-        ProblemKind::Bspline => Box::new(BsplineProblem::new(s, base, weights)?),
-        ProblemKind::Robust => Box::new(RobustBspline::new(s, base, weights)?),
+        ProblemKind::SemiEllipse => Box::new(SemiEllipseProblem::with_references(
+            s,
+            base,
+            weights,
+            cases(),
+        )?),
+        ProblemKind::Bspline => {
+            Box::new(BsplineProblem::with_references(s, base, weights, cases())?)
+        }
+        ProblemKind::Robust => Box::new(RobustBspline::with_reference(
+            s,
+            base,
+            weights,
+            carried.cloned(),
+        )?),
+        _ if carried.is_some() => {
+            return Err(ProblemError::Input(format!(
+                "reference: problem {kind} has no passage reference to carry"
+            )))
+        }
         ProblemKind::Elasticity => {
             if given.is_some() {
                 return Err(ProblemError::Input(
@@ -141,6 +183,34 @@ pub fn build(
                 FitGoal::Removal,
             )?)
         }
+    })
+}
+
+/// The content key of a problem's reference values: the program's version, the problem
+/// `kind`, its variant (problem IV only: the others have none), the objective `weights` as
+/// given (`None`: the problem's default, itself keyed by the session), and `inputs`, the key
+/// of the session and the files it names ([`crate::run::resolved::input_key`]). Equal keys,
+/// the same reference values (docs/campaigns.md, "The optimiser on Slurm").
+pub fn reference_key(
+    kind: ProblemKind,
+    variant: ElasticityVariant,
+    weights: Option<[f64; 2]>,
+    inputs: InputKey,
+) -> InputKey {
+    #[derive(Debug, Serialize)]
+    struct Keyed {
+        program: &'static str,
+        problem: &'static str,
+        variant: Option<String>,
+        weights: Option<[f64; 2]>,
+        inputs: String,
+    }
+    key_of(&Keyed {
+        program: env!("CARGO_PKG_VERSION"),
+        problem: kind.name(),
+        variant: (kind == ProblemKind::Elasticity).then(|| variant.to_string()),
+        weights,
+        inputs: format!("{:016x}", inputs.0),
     })
 }
 

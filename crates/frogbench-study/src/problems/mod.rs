@@ -32,7 +32,8 @@ mod tests;
 
 pub use bspline::BsplineProblem;
 pub use catalogue::{
-    build, optimise, HistoryEntry, OptimiseRequest, Optimised, ProblemKind, Progress, SweepRecord,
+    build, build_carrying, optimise, reference_key, HistoryEntry, OptimiseRequest, Optimised,
+    ProblemKind, Progress, SweepRecord,
 };
 pub use robust::RobustBspline;
 pub use semi_ellipse::SemiEllipseProblem;
@@ -41,6 +42,7 @@ pub use start::{has_session_point, StartFrom};
 pub use crate::optim::{Observed, SharedObserver};
 
 use crate::optim::Problem;
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use thiserror::Error;
 
@@ -99,6 +101,14 @@ pub trait ModelProblem: Problem + Send {
     /// The session with the design variables set to `x` (so the workbench can show any
     /// iteration's design, and the CLI can save the best design).
     fn apply(&self, session: &Session, x: &[f64]) -> Result<Session, ProblemError>;
+    /// The values this problem normalises by, with the content key of the session and files
+    /// they were computed from ([`passage::CaseSet::inputs`]), so that the same problem can
+    /// be built elsewhere without running its reference ([`build_carrying`]); `None` for a
+    /// problem whose reference is no passage's (IV, the grinding fit) or cannot be carried
+    /// (a reference that derailed).
+    fn reference_values(&self) -> Option<(InputKey, passage::ReferenceValues)> {
+        None
+    }
 }
 
 /// Why a problem could not be built from a session.

@@ -2,12 +2,14 @@
 //! design variables (SI: lengths in m) with the side limits of the papers, the crossing
 //! design at a point, and the geometric constraints.
 
+use super::passage::ReferenceValues;
 use super::report::Detailed;
 use super::{ModelProblem, ProblemError};
 use crate::design::constraints;
 use crate::design::{reference_design, CrossingDesign, NoseSection, REFERENCE_DESIGNS};
 use crate::optim::{DesignVariable, Problem};
 use crate::run::inputs::simulates_measured;
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use frogbench_models::units::to_mm;
 
@@ -218,6 +220,8 @@ pub trait NoseProblem: Problem + Send {
     fn run_weights(&self) -> [f64; 2];
     /// The evaluation of `x` with the values behind it ([`ModelProblem::evaluate_detailed`]).
     fn detailed(&self, x: &[f64]) -> Detailed;
+    /// [`ModelProblem::reference_values`].
+    fn reference_values(&self) -> Option<(InputKey, ReferenceValues)>;
 }
 
 impl<P: NoseProblem> ModelProblem for P {
@@ -243,6 +247,10 @@ impl<P: NoseProblem> ModelProblem for P {
 
     fn evaluate_detailed(&self, x: &[f64]) -> Detailed {
         self.detailed(x)
+    }
+
+    fn reference_values(&self) -> Option<(InputKey, ReferenceValues)> {
+        NoseProblem::reference_values(self)
     }
 }
 

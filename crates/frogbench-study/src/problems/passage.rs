@@ -11,12 +11,15 @@ use crate::design::CrossingDesign;
 use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
 use crate::run::inputs::{self, damage_settings, impact_zone, SimulatedCrossing};
-use crate::run::resolved::{prepare_design, resolve_sharing};
+use crate::run::resolved::{input_key, prepare_design, resolve_sharing, InputKey};
 use crate::session::Session;
 use crate::sim::{Passage, PreparedCrossing, SimError};
 use crate::vehicle::VehicleData;
 use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 /// The measured wheel that stands in for the HIT re-profiled wheel of Papers D and E (the
 /// thesis' HIT profile is not published). Of the measured wheels in `profiles/measured/`,
@@ -92,6 +95,36 @@ pub struct CaseResult {
     pub objectives: Objectives,
 }
 
+/// The values a problem normalises by, computed once from its reference design: the
+/// reference's indices per case and, for problem III, its mean objective over the variances.
+/// What a batch campaign carries to the array tasks that build the same problem again
+/// (docs/campaigns.md, "The optimiser on Slurm"), so that they do not run the reference.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceValues {
+    /// Problem III: the reference design's mean objective over the design variances.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robust_mean: Option<f64>,
+    /// The reference design's indices per case, in the case set's order.
+    pub cases: Vec<Indices>,
+}
+
+/// How many passages a case set has run, its reference's included; shared by its clones (the
+/// case set of a problem and of the problems built over it).
+#[derive(Debug, Clone, Default)]
+pub struct PassageCount(Arc<AtomicUsize>);
+
+impl PassageCount {
+    /// The passages run so far.
+    pub fn get(&self) -> usize {
+        self.0.load(Ordering::Relaxed)
+    }
+
+    fn add_one(&self) {
+        self.0.fetch_add(1, Ordering::Relaxed);
+    }
+}
+
 /// Cases with their reference indices.
 #[derive(Debug, Clone)]
 pub struct CaseSet {
@@ -104,6 +137,8 @@ pub struct CaseSet {
     pub cases: Vec<Case>,
     references: Vec<Indices>,
     weights: [f64; 2],
+    inputs: InputKey,
+    passages: PassageCount,
 }
 
 impl CaseSet {
@@ -118,37 +153,7 @@ impl CaseSet {
         weights: [f64; 2],
         reference: &CrossingDesign,
     ) -> Result<Self, ProblemError> {
-        if !(weights.iter().all(|w| w.is_finite() && *w >= 0.0) && weights[0] + weights[1] > 0.0) {
-            return Err(ProblemError::Input(format!(
-                "weights {weights:?}: expected two numbers >= 0, not both 0"
-            )));
-        }
-        if wheels.is_empty() || alignments.is_empty() {
-            return Err(ProblemError::Input("no wheel or no alignment".into()));
-        }
-        let vehicle = inputs::vehicle_data(session, base)
-            .map_err(|e| ProblemError::Input(format!("vehicle.file: {e}")))?;
-        let mut s = session.clone();
-        s.profiles.measured_crossing.clear();
-        s.results = toml::Table::new();
-        s.history.clear();
-        let cases = (0..wheels.len())
-            .flat_map(|w| {
-                alignments.iter().map(move |a| Case {
-                    wheel: w,
-                    alignment: a.clone(),
-                })
-            })
-            .collect();
-        let mut set = Self {
-            session: s,
-            base: base.to_path_buf(),
-            vehicle,
-            wheels,
-            cases,
-            references: Vec::new(),
-            weights,
-        };
+        let mut set = Self::without_references(session, base, wheels, alignments, weights)?;
         let refs = set.run_all(reference, None);
         let mut references = Vec::with_capacity(refs.len());
         for (c, r) in set.cases.iter().zip(refs) {
@@ -165,6 +170,114 @@ impl CaseSet {
         }
         set.references = references;
         Ok(set)
+    }
+
+    /// [`Self::with_references`] when `carried` is given, else [`Self::new`] (the reference
+    /// design `reference` run once per case).
+    pub fn new_or_carried(
+        session: &Session,
+        base: &Path,
+        wheels: Vec<WheelCase>,
+        alignments: &[String],
+        weights: [f64; 2],
+        reference: &CrossingDesign,
+        carried: Option<Vec<Indices>>,
+    ) -> Result<Self, ProblemError> {
+        match carried {
+            Some(r) => Self::with_references(session, base, wheels, alignments, weights, r),
+            None => Self::new(session, base, wheels, alignments, weights, reference),
+        }
+    }
+
+    /// As [`Self::new`] with the reference design's indices per case given (`references`, in
+    /// case order, as [`Self::references`] of the same cases gave them): no passage runs. An
+    /// input error when their number is not the number of cases.
+    pub fn with_references(
+        session: &Session,
+        base: &Path,
+        wheels: Vec<WheelCase>,
+        alignments: &[String],
+        weights: [f64; 2],
+        references: Vec<Indices>,
+    ) -> Result<Self, ProblemError> {
+        let mut set = Self::without_references(session, base, wheels, alignments, weights)?;
+        if references.len() != set.cases.len() {
+            return Err(ProblemError::Input(format!(
+                "reference.cases: expected the reference's indices of {} cases, found {}",
+                set.cases.len(),
+                references.len()
+            )));
+        }
+        set.references = references;
+        Ok(set)
+    }
+
+    /// The cases checked and the session cleaned for them; no reference yet.
+    fn without_references(
+        session: &Session,
+        base: &Path,
+        wheels: Vec<WheelCase>,
+        alignments: &[String],
+        weights: [f64; 2],
+    ) -> Result<Self, ProblemError> {
+        if !(weights.iter().all(|w| w.is_finite() && *w >= 0.0) && weights[0] + weights[1] > 0.0) {
+            return Err(ProblemError::Input(format!(
+                "weights {weights:?}: expected two numbers >= 0, not both 0"
+            )));
+        }
+        if wheels.is_empty() || alignments.is_empty() {
+            return Err(ProblemError::Input("no wheel or no alignment".into()));
+        }
+        // The key of the session as given, before any file is read for a passage.
+        let inputs = input_key(session, base);
+        let vehicle = inputs::vehicle_data(session, base)
+            .map_err(|e| ProblemError::Input(format!("vehicle.file: {e}")))?;
+        let mut s = session.clone();
+        s.profiles.measured_crossing.clear();
+        s.results = toml::Table::new();
+        s.history.clear();
+        let cases = (0..wheels.len())
+            .flat_map(|w| {
+                alignments.iter().map(move |a| Case {
+                    wheel: w,
+                    alignment: a.clone(),
+                })
+            })
+            .collect();
+        Ok(Self {
+            session: s,
+            base: base.to_path_buf(),
+            vehicle,
+            wheels,
+            cases,
+            references: Vec::new(),
+            weights,
+            inputs,
+            passages: PassageCount::default(),
+        })
+    }
+
+    /// The content key of the session and the files it names the case set was built from
+    /// ([`input_key`]), taken before its reference ran.
+    pub fn inputs(&self) -> InputKey {
+        self.inputs
+    }
+
+    /// The reference's indices as values to carry (no robust mean); `None` when a case's
+    /// reference derailed (a derailment is not carried, [`Indices`]).
+    pub fn carried(&self) -> Option<ReferenceValues> {
+        self.references
+            .iter()
+            .all(|r| r.derailment.is_none())
+            .then(|| ReferenceValues {
+                robust_mean: None,
+                cases: self.references.clone(),
+            })
+    }
+
+    /// The passages this case set (and its clones) ran so far, the reference's included.
+    pub fn passage_count(&self) -> &PassageCount {
+        &self.passages
     }
 
     /// The reference design's indices per case.
@@ -232,6 +345,7 @@ impl CaseSet {
         s.crossing = design.clone();
         s.run.alignment = c.alignment.clone();
         let wheel = &self.wheels[c.wheel].profile;
+        self.passages.add_one();
         run_passage(
             shared,
             &s,

@@ -13,12 +13,14 @@
 
 use super::bspline::BsplineProblem;
 use super::nose::{NoseDesign, NoseProblem};
+use super::passage::{PassageCount, ReferenceValues};
 use super::report::{Detail, Detailed, IndexValue};
 use super::ProblemError;
 use crate::optim::{
     DesignVariable, Evaluation, Problem, RobustEvaluation, RobustProblem, RobustSettings,
     VarianceFactor, VarianceSet,
 };
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use frogbench_models::units::{self, from_mm};
 use std::path::Path;
@@ -46,6 +48,10 @@ pub struct RobustBspline {
     inner: RobustProblem<BsplineProblem>,
     /// Problem II's objective weights `[w1, w2]`.
     weights: [f64; 2],
+    /// Problem II's reference values (no robust mean) and their inputs' key, taken before
+    /// problem II became the robust problem's.
+    cases: Option<(InputKey, ReferenceValues)>,
+    passages: PassageCount,
 }
 
 impl RobustBspline {
@@ -57,28 +63,76 @@ impl RobustBspline {
         base: &Path,
         weights: Option<[f64; 2]>,
     ) -> Result<Self, ProblemError> {
-        Self::with_set(
-            BsplineProblem::new(session, base, weights)?,
-            &variance_set(from_mm(TOLERANCE_MM)),
-        )
+        Self::with_reference(session, base, weights, None)
+    }
+
+    /// As [`Self::new`], with the reference values `carried` (as
+    /// [`ModelProblem::reference_values`](super::ModelProblem::reference_values) gave them for
+    /// the same inputs: problem II's indices per case and the mean objective over the
+    /// variances) taken instead of the reference's passages; an input error when the mean is
+    /// not given or not > 0.
+    pub fn with_reference(
+        session: &Session,
+        base: &Path,
+        weights: Option<[f64; 2]>,
+        carried: Option<ReferenceValues>,
+    ) -> Result<Self, ProblemError> {
+        let set = variance_set(from_mm(TOLERANCE_MM));
+        let Some(r) = carried else {
+            return Self::with_set(BsplineProblem::new(session, base, weights)?, &set);
+        };
+        let mean = r
+            .robust_mean
+            .filter(|m| m.is_finite() && *m > 0.0)
+            .ok_or_else(|| {
+                ProblemError::Input(format!(
+                    "reference.robust_mean: expected the reference's mean objective over the \
+                 variances (> 0), found {:?}",
+                    r.robust_mean
+                ))
+            })?;
+        let inner = BsplineProblem::with_references(session, base, weights, Some(r.cases))?;
+        Self::over(inner, &set, Some(mean))
     }
 
     /// Problem III over problem II `inner` with the variance set `set`.
     pub fn with_set(inner: BsplineProblem, set: &VarianceSet) -> Result<Self, ProblemError> {
+        Self::over(inner, set, None)
+    }
+
+    /// Problem III over `inner` and `set`, normalised by `mean` when given (else by the
+    /// reference's mean, evaluated here).
+    fn over(
+        inner: BsplineProblem,
+        set: &VarianceSet,
+        mean: Option<f64>,
+    ) -> Result<Self, ProblemError> {
         let nose = inner.nose().clone();
         let weights = inner.cases().weights();
+        let cases = NoseProblem::reference_values(&inner);
+        let passages = inner.cases().passage_count().clone();
         let x_ref = nose.reference_point();
         let settings = RobustSettings {
             nominal_only: vec!["g_geo".into()],
             ..RobustSettings::default()
         };
-        let inner = RobustProblem::new(inner, set, settings, &x_ref)
-            .map_err(|e| ProblemError::Reference(e.to_string()))?;
+        let inner = match mean {
+            Some(m) => RobustProblem::with_reference_mean(inner, set, settings, m),
+            None => RobustProblem::new(inner, set, settings, &x_ref),
+        }
+        .map_err(|e| ProblemError::Reference(e.to_string()))?;
         Ok(Self {
             nose,
             inner,
             weights,
+            cases,
+            passages,
         })
+    }
+
+    /// The passages run so far by problem II under every variance, the reference's included.
+    pub fn passage_count(&self) -> &PassageCount {
+        &self.passages
     }
 
     /// Everything about the robust evaluation of `x`: every variance, mean, SD, RSD.
@@ -182,5 +236,16 @@ impl NoseProblem for RobustBspline {
             evaluation: r.evaluation,
             details,
         }
+    }
+
+    fn reference_values(&self) -> Option<(InputKey, ReferenceValues)> {
+        let (inputs, cases) = self.cases.clone()?;
+        Some((
+            inputs,
+            ReferenceValues {
+                robust_mean: Some(self.inner.reference_mean()),
+                ..cases
+            },
+        ))
     }
 }

@@ -8,10 +8,12 @@
 //! runs "ideal").
 
 use super::nose::{geometric, NoseDesign, NoseFamily, NoseProblem};
-use super::passage::{dynamic, CaseResult, CaseSet, WheelCase};
+use super::passage::{dynamic, CaseResult, CaseSet, ReferenceValues, WheelCase};
 use super::report::Detailed;
 use super::ProblemError;
+use crate::damage::Indices;
 use crate::optim::{BiEvaluation, BiObjectiveProblem, DesignVariable, Evaluation, Problem};
+use crate::run::resolved::InputKey;
 use crate::session::Session;
 use std::path::Path;
 
@@ -42,16 +44,28 @@ impl SemiEllipseProblem {
         base: &Path,
         weights: Option<[f64; 2]>,
     ) -> Result<Self, ProblemError> {
+        Self::with_references(session, base, weights, None)
+    }
+
+    /// As [`Self::new`], with the reference design's indices `carried` (as
+    /// [`CaseSet::carried`] gave them for the same inputs) taken instead of its passage.
+    pub fn with_references(
+        session: &Session,
+        base: &Path,
+        weights: Option<[f64; 2]>,
+        carried: Option<Vec<Indices>>,
+    ) -> Result<Self, ProblemError> {
         let nose = NoseDesign::from_session(session, NoseFamily::SemiEllipse)?;
         let weights = weights.unwrap_or(session.run.objective_weights);
         let wheel = WheelCase::of_session(session, base, "session")?;
-        let cases = CaseSet::new(
+        let cases = CaseSet::new_or_carried(
             session,
             base,
             vec![wheel],
             std::slice::from_ref(&session.run.alignment),
             weights,
             &nose.design(&nose.reference_point())?,
+            carried,
         )?;
         Ok(Self {
             nose,
@@ -167,5 +181,9 @@ impl NoseProblem for SemiEllipseProblem {
             evaluation: self.weighted(e),
             details,
         }
+    }
+
+    fn reference_values(&self) -> Option<(InputKey, ReferenceValues)> {
+        Some((self.cases.inputs(), self.cases.carried()?))
     }
 }
