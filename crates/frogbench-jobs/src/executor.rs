@@ -1,7 +1,9 @@
 //! The optimiser on Slurm: every batch of design points an optimiser asks for (MAM's plan,
 //! each iteration's points) evaluated as a problem-mode campaign submitted as a Slurm job
 //! array, polled until every shard has reported; the results come back as the problem's own
-//! evaluations (docs/campaigns.md, "The optimiser on Slurm").
+//! evaluations (docs/campaigns.md, "The optimiser on Slurm"). Every batch carries the
+//! reference values of the problem this process built, keyed by what they were computed from,
+//! so that its array tasks build the problem without running the reference design.
 
 use crate::slurm;
 use crate::submission::{absolute, slurm_dir, submit_campaign, JobError, JobOptions, Submitted};
@@ -26,7 +28,8 @@ pub struct BatchSpec {
     pub variant: ElasticityVariant,
     /// The objective weights given to the optimiser, if any.
     pub weights: Option<[f64; 2]>,
-    /// The session file the problem is built from (each array task builds it again).
+    /// The session file the problem is built from (each array task builds it again, from the
+    /// reference values its batch carries).
     pub session: PathBuf,
     /// The folder of the batch campaigns and their results.
     pub dir: PathBuf,

@@ -625,7 +625,7 @@ fn float_bits<T: serde::Serialize>(v: &T) -> Vec<Option<u64>> {
     fn walk(v: &toml::Value, out: &mut Vec<Option<u64>>) {
         match v {
             toml::Value::Float(f) => out.push(Some(f.to_bits())),
-            toml::Value::Integer(i) => out.push(Some(*i as u64)),
+            toml::Value::Integer(i) => out.push(Some(i.cast_unsigned())),
             toml::Value::Boolean(b) => out.push(Some(u64::from(*b))),
             toml::Value::Array(a) => a.iter().for_each(|x| walk(x, out)),
             toml::Value::Table(t) => t.iter().for_each(|(k, x)| {
@@ -662,14 +662,14 @@ fn awkward_indices(seed: u64) -> crate::damage::Indices {
         max_normal_force: (next(), next()),
         max_pressure: (f64::MIN_POSITIVE / 3.0, f64::NAN),
         max_t_gamma: (-0.0, f64::MAX),
-        impact: (seed % 2 == 0).then(|| (next(), 0.1 + 0.2)),
+        impact: seed.is_multiple_of(2).then(|| (next(), 0.1 + 0.2)),
         transition_start: Some(next()),
         transition_end: None,
         ks_pressure: next(),
         ks_t_gamma: 1.0 / 3.0,
         ks_normal_force: next(),
         s_wheel_min: -next(),
-        danger_zone_contact: seed % 3 == 0,
+        danger_zone_contact: seed.is_multiple_of(3),
         max_check_force: 0.0,
         derailment: None,
     }

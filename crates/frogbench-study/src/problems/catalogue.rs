@@ -464,6 +464,33 @@ mod tests {
     use crate::optim::{Mam, NoObserver, Optimiser};
 
     #[test]
+    fn the_reference_key_follows_problem_weights_and_inputs_and_ignores_other_variants() {
+        use ElasticityVariant::{HomogeneousPads, ThreeZones as Zones};
+        let k = |kind, variant, weights, inputs| {
+            reference_key(kind, variant, weights, InputKey(inputs))
+        };
+        let base = k(ProblemKind::Robust, HomogeneousPads, None, 7);
+        assert_eq!(base, k(ProblemKind::Robust, HomogeneousPads, None, 7));
+        assert_eq!(
+            base,
+            k(ProblemKind::Robust, Zones, None, 7),
+            "no variant of III"
+        );
+        for other in [
+            k(ProblemKind::Bspline, HomogeneousPads, None, 7),
+            k(ProblemKind::Robust, HomogeneousPads, Some([1.0, 0.0]), 7),
+            k(ProblemKind::Robust, HomogeneousPads, None, 8),
+            k(ProblemKind::Robust, HomogeneousPads, None, u64::MAX),
+        ] {
+            assert_ne!(other, base);
+        }
+        assert_ne!(
+            k(ProblemKind::Elasticity, HomogeneousPads, None, 7),
+            k(ProblemKind::Elasticity, Zones, None, 7)
+        );
+    }
+
+    #[test]
     fn names_round_trip_and_bad_names_list_the_choices() {
         for k in ProblemKind::ALL {
             assert_eq!(k.name().parse::<ProblemKind>(), Ok(k));
