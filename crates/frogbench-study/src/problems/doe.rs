@@ -18,6 +18,7 @@ use super::ProblemError;
 use crate::design::{CrossingDesign, NoseSection};
 use crate::optim::{combined_response, DoeAnalysis, DoeFactor, FullFactorial};
 use crate::session::Session;
+use frogbench_models::units::to_mm;
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -68,9 +69,9 @@ fn run_design(base: &CrossingDesign, levels: &[i8]) -> CrossingDesign {
     {
         *lambda = if levels[0] > 0 { 0.5 } else { 1.0 / 3.0 };
         if levels[1] > 0 {
-            *h_mm += RAISE * 1e3;
+            *h_mm += to_mm(RAISE);
             let ii = d.nose_height_mm.ii.unwrap_or(4.0);
-            d.nose_height_mm.ii = Some(ii + RAISE * 1e3);
+            d.nose_height_mm.ii = Some(ii + to_mm(RAISE));
         }
     }
     d

@@ -15,6 +15,7 @@ use crate::run::resolved::{input_key, prepare_design, resolve_sharing, InputKey}
 use crate::session::Session;
 use crate::sim::{Passage, PreparedCrossing, SimError};
 use crate::vehicle::VehicleData;
+use frogbench_models::units::{to_kn, to_mm, to_mpa};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
@@ -436,33 +437,33 @@ impl CaseSet {
             IndexValue::new(
                 "KS S",
                 "MPa",
-                i.ks_pressure * 1e-6,
-                Some(re.ks_pressure * 1e-6),
+                to_mpa(i.ks_pressure),
+                Some(to_mpa(re.ks_pressure)),
             ),
             IndexValue::new("KS W", "N", i.ks_t_gamma, Some(re.ks_t_gamma)),
             IndexValue::new(
                 "KS F",
                 "kN",
-                i.ks_normal_force * 1e-3,
-                Some(re.ks_normal_force * 1e-3),
+                to_kn(i.ks_normal_force),
+                Some(to_kn(re.ks_normal_force)),
             ),
             IndexValue::new(
                 "max S",
                 "MPa",
-                i.max_pressure.0 * 1e-6,
-                Some(re.max_pressure.0 * 1e-6),
+                to_mpa(i.max_pressure.0),
+                Some(to_mpa(re.max_pressure.0)),
             ),
             IndexValue::new(
                 "max F",
                 "kN",
-                i.max_normal_force.0 * 1e-3,
-                Some(re.max_normal_force.0 * 1e-3),
+                to_kn(i.max_normal_force.0),
+                Some(to_kn(re.max_normal_force.0)),
             ),
             IndexValue::new(
                 "impact x",
                 "mm",
-                i.impact.map_or(f64::NAN, |p| p.0 * 1e3),
-                Some(re.impact.map_or(f64::NAN, |p| p.0 * 1e3)),
+                i.impact.map_or(f64::NAN, |p| to_mm(p.0)),
+                Some(re.impact.map_or(f64::NAN, |p| to_mm(p.0))),
             ),
             IndexValue::new("S/S*", "", r.objectives.pressure_ratio, None),
             IndexValue::new("W/W*", "", r.objectives.t_gamma_ratio, None),

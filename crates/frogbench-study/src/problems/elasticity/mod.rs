@@ -21,6 +21,7 @@ use crate::track::fe::{
     self, FeError, FeRunResult, FeVehicle, ObjectiveWeights, ReferenceForces, SimSettings,
     TrackModel, Trajectory,
 };
+use frogbench_models::units::{from_mn_per_m, from_mn_per_m3, to_mn_per_m, to_mn_per_m3, to_ms};
 use std::path::{Path, PathBuf};
 
 /// Names of the constraints, in the order of [`Evaluation::constraints`].
@@ -176,8 +177,8 @@ impl ElasticityProblem {
             for &j in &g.sleepers {
                 let i = self.panel[j - 1];
                 match g.property {
-                    Property::PadStiffness => m.set_pad_stiffness(i, v * 1e6),
-                    Property::UspModulus => m.set_usp_modulus(i, Some(v * 1e6)),
+                    Property::PadStiffness => m.set_pad_stiffness(i, from_mn_per_m(v)),
+                    Property::UspModulus => m.set_usp_modulus(i, Some(from_mn_per_m3(v))),
                 }
             }
         }
@@ -256,8 +257,8 @@ fn reference_value(model: &TrackModel, panel: &[usize], g: &Group) -> f64 {
         .map(|&j| {
             let i = panel[j - 1];
             match g.property {
-                Property::PadStiffness => Some(model.supports[i].pad.stiffness * 1e-6),
-                Property::UspModulus => model.usp_modulus(i).map(|u| u * 1e-6),
+                Property::PadStiffness => Some(to_mn_per_m(model.supports[i].pad.stiffness)),
+                Property::UspModulus => model.usp_modulus(i).map(to_mn_per_m3),
             }
         })
         .collect();
@@ -312,10 +313,11 @@ impl ModelProblem for ElasticityProblem {
                 let mut vals = g.sleepers.iter().map(|&j| {
                     let i = self.panel[j - 1];
                     match g.property {
-                        Property::PadStiffness => Some(self.base.supports[i].pad.stiffness),
-                        Property::UspModulus => self.base.usp_modulus(i),
+                        Property::PadStiffness => {
+                            Some(to_mn_per_m(self.base.supports[i].pad.stiffness))
+                        }
+                        Property::UspModulus => self.base.usp_modulus(i).map(to_mn_per_m3),
                     }
-                    .map(|v| v * 1e-6)
                 });
                 let first = vals.next().flatten()?;
                 vals.all(|v| v == Some(first)).then_some(first)
@@ -358,8 +360,8 @@ impl ElasticityProblem {
             v(
                 "contact loss",
                 "ms",
-                run.contact_loss_s * 1e3,
-                Some(rf.contact_loss_s * 1e3),
+                to_ms(run.contact_loss_s),
+                Some(to_ms(rf.contact_loss_s)),
             ),
             v("g Ur", "", c.ur, None),
             v("g Usl", "", c.usl, None),
