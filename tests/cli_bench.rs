@@ -31,6 +31,33 @@ fn bench_json_names_the_machine_it_ran_on() {
     assert_eq!(quiet, below, "{m}");
     // The configuration's figures stay where they were.
     assert!(v["wheelset"]["steps"].as_u64().unwrap() > 1000, "{v}");
+    // The contact work: one evaluation per wheel and step (and one at the start), each
+    // loaded patch solved once
+    // (fresh or rescaled) and its creep forces once (FASTSIM or carried).
+    let w = &v["wheelset"]["work"];
+    let n = |k: &str| w[k].as_u64().unwrap_or_else(|| panic!("{k} missing: {w}"));
+    let steps = v["wheelset"]["steps"].as_u64().unwrap();
+    assert_eq!(n("evaluations"), 2 * (steps + 1), "{w}");
+    assert_eq!(n("patches"), n("normal_solutions") + n("rescaled"), "{w}");
+    assert_eq!(n("patches"), n("fastsim") + n("carried"), "{w}");
+    assert!(n("searches") < n("evaluations") && n("samplings") <= n("normal_solutions"));
+    // By zone: all but the evaluation at the start, the fine zone's at the fine steps.
+    let z = &v["wheelset"]["work_by_zone"];
+    let e = |k: &str| {
+        z[k]["evaluations"]
+            .as_u64()
+            .unwrap_or_else(|| panic!("{k}: {z}"))
+    };
+    assert_eq!(
+        e("before") + e("fine") + e("after"),
+        n("evaluations") - 2,
+        "{z}"
+    );
+    assert_eq!(
+        e("fine"),
+        2 * v["wheelset"]["fine_steps"].as_u64().unwrap(),
+        "{z}"
+    );
 }
 
 #[test]

@@ -5,6 +5,8 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
+use frogbench_models::sim::integrate::ZoneWork;
+use frogbench_models::sim::wheel::WorkCounts;
 use frogbench_models::sim::SimError;
 use frogbench_models::units;
 use frogbench_study::session::VehicleKind;
@@ -142,6 +144,11 @@ pub struct BenchReport {
     pub real_time_factor: f64,
     /// Timed passages.
     pub runs: u32,
+    /// The contact work of one passage, summed over the wheels (searches, normal solutions,
+    /// FASTSIM runs and what the caches reused instead).
+    pub work: WorkCounts,
+    /// The same by where the leading wheelset is: before, in and after the crossing zone.
+    pub work_by_zone: ZoneWork,
 }
 
 /// `secs` seconds after 1970-01-01 00:00 UTC as `YYYY-MM-DD HH:MM` (UTC; the date as the
@@ -232,6 +239,8 @@ pub fn run(a: BenchArgs) -> CmdResult {
                 simulated_s: round(first.duration, 6),
                 real_time_factor: round(first.duration / (median * 1e-3), 2),
                 runs: a.runs,
+                work: first.work,
+                work_by_zone: first.stats.work_by_zone,
             },
         );
     }
@@ -316,6 +325,8 @@ mod tests {
             simulated_s: 1.157,
             real_time_factor: 1.157 / (ms * 1e-3),
             runs: 9,
+            work: WorkCounts::default(),
+            work_by_zone: ZoneWork::default(),
         };
         let out = BTreeMap::from([
             ("bogie".to_string(), report(69.7)),

@@ -152,11 +152,13 @@ impl WheelRailContact {
                     Some(s) => s,
                     None => *cache.shape.insert(self.hertz_shape(c, r)?),
                 };
+                cache.outcome = PatchOutcome::Hertz;
                 NormalPatch::hertz(&s, c.penetration * cos)?
             }
             m => {
                 let delta_new = c.penetration * cos;
                 if let Some(p) = cache.scaled(delta_new) {
+                    cache.outcome = PatchOutcome::Rescaled;
                     p
                 } else {
                     // The cached separation, moved in place to this approach, or a fresh
@@ -166,6 +168,7 @@ impl WheelRailContact {
                         *pen = c.penetration;
                         ok
                     });
+                    cache.outcome = PatchOutcome::Solved { sampled: !moved };
                     if !moved {
                         let reach = if cache.enabled { GAP_REACH } else { 0.0 };
                         let Some(g) =
@@ -358,10 +361,30 @@ pub const TOL_APPROACH_REL: f64 = 2e-3;
 pub struct PatchCache {
     /// Keep the separation and the solutions (the Hertz shape is always kept).
     pub enabled: bool,
+    /// What the last normal solution through this cache did (for work counts).
+    pub outcome: PatchOutcome,
     shape: Option<HertzShape>,
     gap: Option<(GapProfile, f64)>,
     last: Option<(f64, NormalPatch)>,
     prev: Option<(f64, NormalPatch)>,
+}
+
+/// How [`WheelRailContact::normal_patch_with`] found its last solution.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PatchOutcome {
+    /// No solution yet (or the candidate had no overlap).
+    #[default]
+    None,
+    /// A Hertz solution from the (kept) shape.
+    Hertz,
+    /// The last non-Hertzian solution scaled to the new approach.
+    Rescaled,
+    /// A fresh non-Hertzian solution, on a freshly sampled separation (`sampled`) or on the
+    /// kept one moved to the new approach.
+    Solved {
+        /// Whether the separation was sampled afresh.
+        sampled: bool,
+    },
 }
 
 impl PatchCache {
@@ -382,8 +405,9 @@ impl PatchCache {
 
     /// Exponents `(load, pressure, size)` of the local power laws.
     fn exponents(&self) -> (f64, f64, f64) {
-        match (self.prev, self.last) {
-            (Some((d0, p0)), Some((d1, p1))) if (d1 / d0).ln().abs() > 1e-5 => {
+        // By reference: a solution is some 650 bytes (its strips), not copied to be read.
+        match (&self.prev, &self.last) {
+            (&Some((d0, ref p0)), &Some((d1, ref p1))) if (d1 / d0).ln().abs() > 1e-5 => {
                 let l = (d1 / d0).ln();
                 let e = |a: f64, b: f64, lo: f64, hi: f64, dflt: f64| {
                     let v = (b / a).ln() / l;
@@ -405,7 +429,7 @@ impl PatchCache {
 
     /// The cached solution scaled to the approach `delta` (m), if within tolerance.
     fn scaled(&self, delta: f64) -> Option<NormalPatch> {
-        let (d1, p) = self.last?;
+        let (d1, p) = self.last.as_ref()?;
         let t = delta / d1;
         if !(self.enabled && (t - 1.0).abs() <= TOL_APPROACH_REL) {
             return None;

@@ -28,7 +28,7 @@
 use super::assemble::NQ;
 use super::model::Model;
 use super::series::{Channel, Series};
-use super::wheel::patch_forces;
+use super::wheel::{patch_forces, WorkCounts};
 use super::{Derailment, DerailmentReason, SimError};
 
 /// Lateral move of a wheel relative to its rail beyond which it has climbed over, m.
@@ -60,6 +60,29 @@ pub struct RunStats {
     pub steps: u64,
     /// Steps taken with the fine step.
     pub fine_steps: u64,
+    /// The contact work of all wheels in the output intervals before the leading wheelset
+    /// reaches the crossing zone, while it is in it (the fine steps) and after it (the
+    /// evaluation at the start, before the first step, is in none).
+    pub work_by_zone: ZoneWork,
+}
+
+/// Contact work by where the leading wheelset is ([`RunStats::work_by_zone`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+pub struct ZoneWork {
+    /// Before the crossing zone.
+    pub before: WorkCounts,
+    /// In the crossing zone (the fine steps).
+    pub fine: WorkCounts,
+    /// After the crossing zone.
+    pub after: WorkCounts,
+}
+
+/// The contact work of every wheel of `m` so far.
+fn work_so_far(m: &Model) -> WorkCounts {
+    m.sets
+        .iter()
+        .flat_map(|s| s.wheels.iter())
+        .fold(WorkCounts::default(), |w, wheel| w.plus(wheel.contact.work))
 }
 
 /// Integrates from `(q, v)` at t = 0, recording the leading wheelset into `series`.
@@ -88,6 +111,7 @@ pub fn run(
         let fine = m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1;
         let sub = if fine { st.fine_sub } else { st.far_sub };
         let h = st.period / sub as f64;
+        let work_before = work_so_far(m);
         for j in 0..sub {
             let t = t0 + j as f64 * h;
             for i in 0..n {
@@ -105,9 +129,17 @@ pub fn run(
             std::mem::swap(&mut q, &mut qn);
         }
         stats.steps += sub as u64;
-        if fine {
+        let done = work_so_far(m).since(work_before);
+        let zw = &mut stats.work_by_zone;
+        let bucket = if fine {
             stats.fine_steps += sub as u64;
-        }
+            &mut zw.fine
+        } else if m.x_of(0, t0) < st.zone.0 {
+            &mut zw.before
+        } else {
+            &mut zw.after
+        };
+        *bucket = bucket.plus(done);
         let t = k as f64 * st.period;
         if !q.iter().chain(v.iter()).all(|x| x.is_finite()) {
             return Err(SimError::Diverged { x_m: m.x_of(0, t) });

@@ -370,9 +370,7 @@ impl Prepared {
         let mut work = wheel::WorkCounts::default();
         for s in &m.sets {
             for w in &s.wheels {
-                work.searches += w.contact.work.searches;
-                work.fastsim += w.contact.work.fastsim;
-                work.evaluations += w.contact.work.evaluations;
+                work = work.plus(w.contact.work);
             }
         }
         Ok(Passage {

@@ -139,8 +139,31 @@ impl Series {
             channels: vec![ChannelSeries::default(); Channel::ALL.len()],
             ..Series::default()
         };
-        s.t.reserve(n);
-        s.x.reserve(n);
+        // Room for every sample: no vector grows (and copies itself) during a passage.
+        for v in [
+            &mut s.t,
+            &mut s.x,
+            &mut s.wheel_z,
+            &mut s.wheel_y,
+            &mut s.yaw,
+            &mut s.rail_z,
+            &mut s.wheel_load,
+            &mut s.opposite_load,
+        ] {
+            v.reserve(n);
+        }
+        for c in &mut s.channels {
+            for v in [
+                &mut c.normal_force,
+                &mut c.pressure,
+                &mut c.t_gamma,
+                &mut c.y_rail,
+                &mut c.s_wheel,
+                &mut c.s_wheel_min,
+            ] {
+                v.reserve(n);
+            }
+        }
         s
     }
 

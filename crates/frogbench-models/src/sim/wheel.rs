@@ -26,7 +26,7 @@ use super::rails::RailView;
 use crate::contact::search::{
     search, GeometricContact, SearchSettings, SurfaceTable, WheelPlacement,
 };
-use crate::contact::wheel_rail::{ContactPatch, PatchCache, WheelRailContact};
+use crate::contact::wheel_rail::{ContactPatch, PatchCache, PatchOutcome, WheelRailContact};
 use crate::contact::{ContactError, CreepForces, WheelsetKinematics};
 
 /// Candidates within this gap of touching are kept by the search, m.
@@ -60,8 +60,8 @@ pub struct Linear {
     pub f23: f64,
 }
 
-/// Counters of the work done, for the bench.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+/// Counters of the work done, for the bench (`frogbench bench --json`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct WorkCounts {
     /// Searches run.
     pub searches: u64,
@@ -69,6 +69,42 @@ pub struct WorkCounts {
     pub fastsim: u64,
     /// Contact evaluations.
     pub evaluations: u64,
+    /// Loaded patches solved (each by one of the normal solutions below).
+    pub patches: u64,
+    /// Fresh non-Hertzian normal solutions (Kik-Piotrowski or the thesis-like index).
+    pub normal_solutions: u64,
+    /// Of those, on a freshly sampled separation (the others on the kept one, moved).
+    pub samplings: u64,
+    /// Non-Hertzian solutions scaled from the last one (`PatchCache`).
+    pub rescaled: u64,
+    /// FASTSIM forces carried forward by Kalker's linear coefficients instead of a run.
+    pub carried: u64,
+}
+
+impl WorkCounts {
+    /// `f` applied to each counter of `self` and `o`.
+    fn each(self, o: WorkCounts, f: impl Fn(u64, u64) -> u64) -> WorkCounts {
+        WorkCounts {
+            searches: f(self.searches, o.searches),
+            fastsim: f(self.fastsim, o.fastsim),
+            evaluations: f(self.evaluations, o.evaluations),
+            patches: f(self.patches, o.patches),
+            normal_solutions: f(self.normal_solutions, o.normal_solutions),
+            samplings: f(self.samplings, o.samplings),
+            rescaled: f(self.rescaled, o.rescaled),
+            carried: f(self.carried, o.carried),
+        }
+    }
+
+    /// The sum of two counts.
+    pub fn plus(self, o: WorkCounts) -> WorkCounts {
+        self.each(o, u64::saturating_add)
+    }
+
+    /// The counts done since `earlier` (an earlier reading of the same counters).
+    pub fn since(self, earlier: WorkCounts) -> WorkCounts {
+        self.each(earlier, u64::saturating_sub)
+    }
 }
 
 /// One wheel's contact state between steps.
@@ -176,6 +212,15 @@ impl WheelContact {
         let Some(n) = m.normal_patch_with(g, at, rail, &mut self.cached[i].normal)? else {
             return Ok(None);
         };
+        self.work.patches += 1;
+        match self.cached[i].normal.outcome {
+            PatchOutcome::Rescaled => self.work.rescaled += 1,
+            PatchOutcome::Solved { sampled } => {
+                self.work.normal_solutions += 1;
+                self.work.samplings += u64::from(sampled);
+            }
+            PatchOutcome::Hertz | PatchOutcome::None => {}
+        }
         let creepage = m.creepage(g, &n, kin)?;
         let (ae, be) = n.normal.equivalent_ellipse();
         let inputs = [
@@ -191,6 +236,7 @@ impl WheelContact {
         let lin = Linear { f11, f22, f23 };
         let forces = match self.cached[i].creep {
             Some((last, f)) if self.caching && close(&last, &inputs) => {
+                self.work.carried += 1;
                 let scale = if last[2] > 0.0 {
                     inputs[2] / last[2]
                 } else {
@@ -287,6 +333,42 @@ mod tests {
             let (mut s, mut p) = (Vec::new(), Vec::new());
             c.model.evaluate(at, &refs, &kin, &mut s, &mut p).unwrap();
             assert_eq!(c.patches, p, "at {at:?}");
+        }
+    }
+
+    #[test]
+    fn work_counts_add_up() {
+        // Every loaded patch is solved once, fresh or rescaled, and has its creep forces once,
+        // from FASTSIM or carried; without the caches everything is fresh.
+        let (mut c, view) = setup();
+        let kin = WheelsetKinematics::straight(38.9, 0.46);
+        for caching in [true, false] {
+            c.caching = caching;
+            c.work = WorkCounts::default();
+            for k in 0..20 {
+                // Four placements 0.4 um apart, each evaluated five times.
+                let at = WheelPlacement {
+                    y: 0.0335 + 0.4e-6 * (k / 5) as f64,
+                    z: -9e-5,
+                    roll: 0.0,
+                };
+                c.evaluate(at, &view, &kin).unwrap();
+            }
+            let w = c.work;
+            assert_eq!(w.evaluations, 20);
+            assert!(w.patches >= 20, "{w:?}");
+            assert_eq!(w.patches, w.normal_solutions + w.rescaled, "{w:?}");
+            assert_eq!(w.patches, w.fastsim + w.carried, "{w:?}");
+            if caching {
+                // 1.2 um in all: two searches; the repeated placements rescale and carry.
+                assert_eq!(w.searches, 2, "{w:?}");
+                assert!(w.rescaled >= 15 && w.carried >= 15, "{w:?}");
+                assert!(w.samplings <= w.normal_solutions, "{w:?}");
+            } else {
+                assert_eq!(w.searches, 20);
+                assert_eq!((w.rescaled, w.carried), (0, 0), "{w:?}");
+                assert_eq!(w.samplings, w.normal_solutions, "{w:?}");
+            }
         }
     }
 
