@@ -22,8 +22,9 @@
 //! bogie or vehicle cross the zone at the far step once the leading one has left it (with
 //! the 2.56 m wheelbase of the vehicle files they reach it 60 mm after): the leading
 //! wheelset's series in the zone is computed as before, and only what follows it changes,
-//! by the step refinement's amount (docs/simulation.md 5). Derailment (flange climb, run-off,
-//! wheel lift, loss of contact) stops the run and is reported.
+//! by the step refinement's amount (docs/simulation.md 5). From [`SETTLE_AFTER_ZONE`] past the
+//! zone every wheel reuses its search within the settling tolerances (`wheel.rs`). Derailment
+//! (flange climb, run-off, wheel lift, loss of contact) stops the run and is reported.
 
 use super::assemble::NQ;
 use super::model::Model;
@@ -37,6 +38,10 @@ pub const CLIMB_LATERAL: f64 = 0.020;
 pub const CLIMB_LIFT: f64 = 0.015;
 /// Travel without any contact on a wheel after which it has left the track, m.
 pub const FLIGHT_LIMIT: f64 = 1.0;
+/// Distance of the leading wheelset past the crossing zone from which the wheels' searches
+/// are reused within the settling tolerances, m: the zero-phase filter of the damage indices
+/// has forgotten the series there (docs/simulation.md 2).
+pub const SETTLE_AFTER_ZONE: f64 = 0.5;
 
 /// Time-stepping settings (SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,6 +54,10 @@ pub struct Stepping {
     pub far_sub: usize,
     /// Crossing zone, m from TP.
     pub zone: (f64, f64),
+    /// Position of the leading wheelset, m from TP, from which every wheel's search is reused
+    /// within the settling tolerances ([`super::wheel::WheelContact::settling`]);
+    /// `f64::INFINITY`: never. [`SETTLE_AFTER_ZONE`] after the zone by default.
+    pub settling_from: f64,
     /// Number of output intervals.
     pub intervals: usize,
 }
@@ -110,6 +119,7 @@ pub fn run(
         // The recorded (leading) wheelset in the zone during this interval (module docs).
         let fine = m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1;
         let sub = if fine { st.fine_sub } else { st.far_sub };
+        set_settling(m, m.x_of(0, t0) >= st.settling_from);
         let h = st.period / sub as f64;
         let work_before = work_so_far(m);
         for j in 0..sub {
@@ -150,6 +160,15 @@ pub fn run(
         }
     }
     Ok((stats, None))
+}
+
+/// Sets whether every wheel's search is reused within the settling tolerances.
+fn set_settling(m: &mut Model, on: bool) {
+    for s in &mut m.sets {
+        for w in &mut s.wheels {
+            w.contact.settling = on;
+        }
+    }
 }
 
 /// Records the leading wheelset's state and patches at time `t`.

@@ -355,6 +355,16 @@ impl Prepared {
         }
     }
 
+    /// Turns the looser reuse of the searches after the crossing zone on (the default) or off
+    /// (for tests: [`integrate::Stepping::settling_from`]).
+    pub fn set_settling(&mut self, on: bool) {
+        self.stepping.settling_from = if on {
+            self.stepping.zone.1 + integrate::SETTLE_AFTER_ZONE
+        } else {
+            f64::INFINITY
+        };
+    }
+
     /// Runs the passage.
     pub fn run(&self) -> Result<Passage, SimError> {
         let mut m = self.model.clone();

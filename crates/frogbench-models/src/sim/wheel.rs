@@ -10,7 +10,9 @@
 //!   first order (envelope theorem on the gap minimum): `d pen = tan(delta) dy - dz - s droll`.
 //!   The first-order error is below `g'' TOL_Y^2`, about 1e-9 m even at a 10 mm flange-root
 //!   radius; a vertical move alone is exact. The Hertz shape (relative curvatures) of a reused
-//!   candidate is reused with it.
+//!   candidate is reused with it. After the crossing zone, where the damage indices no longer
+//!   read the series, the integrator sets [`WheelContact::settling`] and the tolerances are
+//!   [`SETTLING_TOL_Y`] and [`SETTLING_TOL_ROLL`] (docs/simulation.md 2).
 //! - **Creep forces.** FASTSIM is rerun only when its inputs (semi-axes, load, creepages)
 //!   changed by more than [`TOL_CREEP_REL`] (relative) or [`TOL_CREEPAGE`] (absolute) since it
 //!   last ran for that candidate. In between, the last FASTSIM forces are carried forward
@@ -39,6 +41,13 @@ pub const TOL_ROLL: f64 = 1e-5;
 pub const TOL_CREEP_REL: f64 = 1e-5;
 /// Absolute change of a creepage (xi, eta dimensionless; phi in 1/m) that reruns FASTSIM.
 pub const TOL_CREEPAGE: f64 = 1e-7;
+/// Lateral move after which the search is redone while the wheel is settling
+/// ([`WheelContact::settling`]: after the crossing zone, where no index is scored), m. The
+/// first-order penetration update's error stays below `g'' TOL^2`, about 2.5e-9 m at a 10 mm
+/// flange-root radius (against some 1e-4 m of penetration).
+pub const SETTLING_TOL_Y: f64 = 5e-6;
+/// Roll change after which the search is redone while the wheel is settling, rad.
+pub const SETTLING_TOL_ROLL: f64 = 5e-5;
 
 #[derive(Debug, Clone)]
 struct Candidate {
@@ -114,6 +123,10 @@ pub struct WheelContact {
     pub model: WheelRailContact,
     /// Whether the caches of the module docs are used.
     pub caching: bool,
+    /// Whether the search is reused within the looser [`SETTLING_TOL_Y`] and
+    /// [`SETTLING_TOL_ROLL`] instead of [`TOL_Y`] and [`TOL_ROLL`] (set by the integrator after
+    /// the crossing zone, docs/simulation.md 2).
+    pub settling: bool,
     cached: Vec<Candidate>,
     key: Option<(u64, WheelPlacement)>,
     scratch: Vec<GeometricContact>,
@@ -131,6 +144,7 @@ impl WheelContact {
         WheelContact {
             model,
             caching: true,
+            settling: false,
             cached: Vec::new(),
             key: None,
             scratch: Vec::new(),
@@ -149,11 +163,16 @@ impl WheelContact {
         kin: &WheelsetKinematics,
     ) -> Result<(), ContactError> {
         self.work.evaluations += 1;
+        let (tol_y, tol_roll) = if self.settling {
+            (SETTLING_TOL_Y, SETTLING_TOL_ROLL)
+        } else {
+            (TOL_Y, TOL_ROLL)
+        };
         let reuse = self.caching
             && self.key.is_some_and(|(v, p)| {
                 v == view.version
-                    && (at.y - p.y).abs() <= TOL_Y
-                    && (at.roll - p.roll).abs() <= TOL_ROLL
+                    && (at.y - p.y).abs() <= tol_y
+                    && (at.roll - p.roll).abs() <= tol_roll
                     && p.z - at.z <= 0.5 * GAP_MARGIN
             });
         let mut dy = 0.0;

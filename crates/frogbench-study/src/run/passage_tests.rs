@@ -396,3 +396,51 @@ fn table_step_refinement() {
     assert!(rel(a.ks_pressure, b.ks_pressure) < 5e-3);
     assert!(rel(a.ks_t_gamma, b.ks_t_gamma) < 5e-3);
 }
+
+#[test]
+fn the_settling_reuse_after_the_zone_leaves_the_indices_and_stays_below_the_step_error() {
+    // After the crossing zone (0.5 m past it, where the damage indices no longer read the
+    // series) the wheels reuse their search within 5 um and 5e-5 rad instead of 1 um and
+    // 1e-5 rad (wheel.rs, docs/simulation.md 2). Every index, the zone's and the whole
+    // passage's (smallest contact position on the wheel, check-rail force), stays the same bit
+    // for bit for every vehicle model; the leading wheel's load after the zone moves by less
+    // than halving the far step moves it (the discretisation error the series has anyway),
+    // and the searches fall.
+    for model in [
+        VehicleKind::Wheelset,
+        VehicleKind::Bogie,
+        VehicleKind::Vehicle,
+    ] {
+        let mut s = Session::default_session();
+        s.vehicle.model = model;
+        let mut p = prepare(&s, base()).unwrap();
+        let settling = p.run().unwrap();
+        p.set_settling(false);
+        let tight = p.run().unwrap();
+        s.run.numerics.far_step_us /= 2.0;
+        let mut p = prepare(&s, base()).unwrap();
+        p.set_settling(false);
+        let finer = p.run().unwrap();
+        let st = damage_settings(&s);
+        let (a, _) = evaluate(&settling, &st);
+        let (b, _) = evaluate(&tight, &st);
+        assert_eq!(
+            serde_json::to_string(&a).unwrap(),
+            serde_json::to_string(&b).unwrap(),
+            "{model:?}"
+        );
+        // Where the settling begins: the zone ends 1.5 m past TP.
+        let after = |u: &Passage, w: &Passage| {
+            (0..u.series.x.len())
+                .filter(|&i| u.series.x[i] > 2.0)
+                .map(|i| (u.series.wheel_load[i] - w.series.wheel_load[i]).abs())
+                .fold(0.0, f64::max)
+        };
+        let (moved, step_error) = (after(&settling, &tight), after(&finer, &tight));
+        assert!(
+            moved > 0.0 && moved < step_error,
+            "{model:?}: {moved} N against {step_error} N"
+        );
+        assert!(settling.work.searches < tight.work.searches);
+    }
+}
