@@ -112,6 +112,12 @@ pub fn from_kn_s_per_m3(kn_s_per_m3: f64) -> f64 {
     kn_s_per_m3 * 1e3
 }
 
+/// Hertz contact constant: GN/m^1.5 to N/m^1.5 (the check rail's penalty spring).
+#[inline]
+pub fn from_gn_per_m1_5(gn: f64) -> f64 {
+    gn * 1e9
+}
+
 /// Angle: radians to milliradians.
 #[inline]
 pub fn to_mrad(rad: f64) -> f64 {
@@ -128,6 +134,12 @@ pub fn to_deg(rad: f64) -> f64 {
 #[inline]
 pub fn to_ms(s: f64) -> f64 {
     s * 1e3
+}
+
+/// Time: seconds to microseconds (integration steps).
+#[inline]
+pub fn to_us(s: f64) -> f64 {
+    s * 1e6
 }
 
 /// Time: milliseconds to seconds.
@@ -187,6 +199,8 @@ mod tests {
         assert_eq!(to_mm3(2e-9), 2.0);
         assert_eq!(from_kn_s_per_m3(40.0), 40_000.0);
         assert_eq!(from_ms(250.0), 0.25);
+        assert_eq!(to_us(2e-4), 200.0);
+        assert_eq!(from_gn_per_m1_5(0.5), 5e8);
         assert_eq!(to_deg(std::f64::consts::PI), 180.0);
         assert_eq!(edge_unit("m"), (1e3, "mm"));
         assert_eq!(edge_unit("Pa"), (1e-6, "MPa"));

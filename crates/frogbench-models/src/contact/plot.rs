@@ -5,17 +5,18 @@
 
 use super::model::NormalPatch;
 use crate::plot::{colour, document, Axis, Frame, Stroke};
+use crate::units::{to_mm, to_mpa};
 
 /// The pressure along the lateral line through the patch, `(s_mm, p_mpa)` from the deepest
 /// point, sampled at `n` points across the lateral extent (plus zero at both ends).
 pub fn lateral_profile(p: &NormalPatch, n: usize) -> Vec<[f64; 2]> {
     let (lo, hi) = (p.centre - p.b, p.centre + p.b);
-    let mut v = vec![[lo * 1e3, 0.0]];
+    let mut v = vec![[to_mm(lo), 0.0]];
     for k in 0..n {
         let s = lo + (k as f64 + 0.5) / n as f64 * (hi - lo);
-        v.push([s * 1e3, p.pressure(0.0, s) * 1e-6]);
+        v.push([to_mm(s), to_mpa(p.pressure(0.0, s))]);
     }
-    v.push([hi * 1e3, 0.0]);
+    v.push([to_mm(hi), 0.0]);
     v
 }
 

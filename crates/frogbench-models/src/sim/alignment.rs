@@ -18,6 +18,7 @@
 //! two-column text file `x_m value_mm`, linear, zero outside).
 
 use crate::csvfile::{self, Row, Table};
+use crate::units::from_mm;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use std::path::Path;
@@ -253,7 +254,7 @@ fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
     let amplitude = if measured {
         1e-3
     } else {
-        s.amplitude_mm * 1e-3
+        from_mm(s.amplitude_mm)
     };
     Ok(comp(
         s.rail,

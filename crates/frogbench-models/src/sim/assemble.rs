@@ -11,6 +11,7 @@
 //! coincide in the nominal position, with a vertical preload: the static force of the stage,
 //! so that the nominal position is in equilibrium under gravity and the static wheel loads.
 
+use crate::units::to_kn;
 use crate::vehicle::{VehicleData, VehicleModel, GRAVITY};
 
 /// Number of coordinates per body.
@@ -108,7 +109,7 @@ pub fn assemble(
     if primary_load <= 0.0 {
         return Err(AssemblyError(format!(
             "static wheel load {:.1} kN is below half the wheelset weight",
-            q * 1e-3
+            to_kn(q)
         )));
     }
     let (p, s) = (&d.primary, &d.secondary);
@@ -182,7 +183,7 @@ pub fn assemble(
             if load <= 0.0 {
                 return Err(AssemblyError(format!(
                     "static wheel load {:.1} kN cannot carry the bogie",
-                    q * 1e-3
+                    to_kn(q)
                 )));
             }
             out.bodies.push(bogie(0, -a));
@@ -198,7 +199,7 @@ pub fn assemble(
             if m_body <= 0.0 {
                 return Err(AssemblyError(format!(
                     "static wheel load {:.1} kN cannot carry the bogies",
-                    q * 1e-3
+                    to_kn(q)
                 )));
             }
             out.car_body_mass = m_body;

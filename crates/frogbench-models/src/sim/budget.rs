@@ -8,6 +8,7 @@ use super::integrate::Stepping;
 use super::SimError;
 use crate::check::show;
 use crate::num::count;
+use crate::units::to_us;
 
 /// The most output samples of one passage (about 1 GB of series at the most).
 pub const MAX_OUTPUT_SAMPLES: usize = 1_000_000;
@@ -63,11 +64,11 @@ pub fn stepping(
         )));
     }
     let sub = |us: f64, key: &str| {
-        count((period * 1e6 / us).round().max(1.0), 10_000).ok_or_else(|| {
+        count((to_us(period) / us).round().max(1.0), 10_000).ok_or_else(|| {
             SimError::Input(format!(
                 "{key} = {} us divides the output period ({} us) into more than 10000 steps",
                 show(us),
-                show(period * 1e6)
+                show(to_us(period))
             ))
         })
     };

@@ -39,8 +39,9 @@ pub const CLIMB_LIFT: f64 = 0.015;
 /// Travel without any contact on a wheel after which it has left the track, m.
 pub const FLIGHT_LIMIT: f64 = 1.0;
 /// Distance of the leading wheelset past the crossing zone from which the wheels' searches
-/// are reused within the settling tolerances, m: the zero-phase filter of the damage indices
-/// has forgotten the series there (docs/simulation.md 2).
+/// are reused within the settling tolerances, m: at the default 500 Hz low-pass of the damage
+/// indices, the backward pass of the zero-phase filter brings a change there back into the
+/// zone attenuated by e^-13 or more up to 300 km/h (docs/simulation.md 2).
 pub const SETTLE_AFTER_ZONE: f64 = 0.5;
 
 /// Time-stepping settings (SI).

@@ -36,6 +36,7 @@ use crate::contact::{ContactError, FastsimOptions, TractionBound};
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::profile::Profile;
 use crate::track::moving::{Kelvin, MovingTrack, TrackData};
+use crate::units::from_mm;
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::sync::Arc;
 use thiserror::Error;
@@ -193,7 +194,7 @@ pub struct PreparedCrossing {
 impl PreparedCrossing {
     /// Tabulates `geometry` every `numerics.table_step_mm` along the track.
     pub fn new(geometry: Arc<dyn CrossingGeometry>, numerics: &Numerics) -> PreparedCrossing {
-        let table_step = numerics.table_step_mm * 1e-3;
+        let table_step = from_mm(numerics.table_step_mm);
         let tables = Arc::new(rails::RailTables::new(
             geometry.as_ref(),
             table_step,
@@ -268,7 +269,7 @@ impl Prepared {
         contact.model = n.contact_model;
         let asm =
             assemble::assemble(vehicle, inputs.vehicle_data, q, r0).map_err(|e| input(e.0))?;
-        let step = n.table_step_mm * 1e-3;
+        let step = from_mm(n.table_step_mm);
         let tables = match crossing.filter(|c| c.fits(&geo, step)) {
             Some(c) => Arc::clone(&c.tables),
             None => Arc::new(rails::RailTables::new(geo.as_ref(), step, DEFAULT_GRID)),

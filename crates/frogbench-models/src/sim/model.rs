@@ -19,6 +19,7 @@ use crate::contact::search::WheelPlacement;
 use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::WheelsetKinematics;
 use crate::track::moving::{CheckRailData, MovingTrack};
+use crate::units::{from_gn_per_m1_5, from_mm};
 use crate::vehicle::GRAVITY;
 
 /// Coordinates of the moving track under one wheel: rail z, sleeper z, rail y, sleeper y.
@@ -41,10 +42,10 @@ impl CheckRail {
         CheckRail {
             start: d.start_m,
             end: d.end_m,
-            flangeway: d.flangeway_mm * 1e-3,
+            flangeway: from_mm(d.flangeway_mm),
             flare_length: d.flare_length_m,
-            flare: d.flare_mm * 1e-3,
-            constant: d.contact_constant_gn_per_m1_5 * 1e9,
+            flare: from_mm(d.flare_mm),
+            constant: from_gn_per_m1_5(d.contact_constant_gn_per_m1_5),
         }
     }
 

@@ -4,6 +4,7 @@
 //! damage indices filter them (`damage`).
 
 use crate::geometry::BodyKind;
+use crate::units::{to_kn, to_mm, to_mpa, to_mrad};
 use std::fmt::Write;
 
 /// A rail body channel of the series.
@@ -219,11 +220,11 @@ impl Series {
             );
         }
         out.push('\n');
-        let cell = |v: f64, f: f64| {
+        let cell = |v: f64| {
             if v.is_nan() {
                 String::new()
             } else {
-                format!("{:.4}", v * f)
+                format!("{v:.4}")
             }
         };
         for i in 0..self.len() {
@@ -231,23 +232,23 @@ impl Series {
                 out,
                 "{:.6},{:.3},{:.5},{:.5},{:.5},{:.5},{:.4},{:.4}",
                 self.t[i],
-                self.x[i] * 1e3,
-                self.wheel_z[i] * 1e3,
-                self.wheel_y[i] * 1e3,
-                self.yaw[i] * 1e3,
-                self.rail_z[i] * 1e3,
-                self.wheel_load[i] * 1e-3,
-                self.opposite_load[i] * 1e-3
+                to_mm(self.x[i]),
+                to_mm(self.wheel_z[i]),
+                to_mm(self.wheel_y[i]),
+                to_mrad(self.yaw[i]),
+                to_mm(self.rail_z[i]),
+                to_kn(self.wheel_load[i]),
+                to_kn(self.opposite_load[i])
             );
             for c in &self.channels {
                 let _ = write!(
                     out,
                     ",{},{},{},{},{}",
-                    cell(c.normal_force[i], 1e-3),
-                    cell(c.pressure[i], 1e-6),
-                    cell(c.t_gamma[i], 1.0),
-                    cell(c.y_rail[i], 1e3),
-                    cell(c.s_wheel[i], 1e3)
+                    cell(to_kn(c.normal_force[i])),
+                    cell(to_mpa(c.pressure[i])),
+                    cell(c.t_gamma[i]),
+                    cell(to_mm(c.y_rail[i])),
+                    cell(to_mm(c.s_wheel[i]))
                 );
             }
             out.push('\n');

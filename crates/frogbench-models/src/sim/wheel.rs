@@ -10,9 +10,10 @@
 //!   first order (envelope theorem on the gap minimum): `d pen = tan(delta) dy - dz - s droll`.
 //!   The first-order error is below `g'' TOL_Y^2`, about 1e-9 m even at a 10 mm flange-root
 //!   radius; a vertical move alone is exact. The Hertz shape (relative curvatures) of a reused
-//!   candidate is reused with it. After the crossing zone, where the damage indices no longer
-//!   read the series, the integrator sets [`WheelContact::settling`] and the tolerances are
-//!   [`SETTLING_TOL_Y`] and [`SETTLING_TOL_ROLL`] (docs/simulation.md 2).
+//!   candidate is reused with it. After the crossing zone, whose series the damage indices
+//!   read only through the low-pass filter's decaying tail, the integrator sets
+//!   [`WheelContact::settling`] and the tolerances are [`SETTLING_TOL_Y`] and
+//!   [`SETTLING_TOL_ROLL`] (docs/simulation.md 2).
 //! - **Creep forces.** FASTSIM is rerun only when its inputs (semi-axes, load, creepages)
 //!   changed by more than [`TOL_CREEP_REL`] (relative) or [`TOL_CREEPAGE`] (absolute) since it
 //!   last ran for that candidate. In between, the last FASTSIM forces are carried forward
@@ -42,7 +43,7 @@ pub const TOL_CREEP_REL: f64 = 1e-5;
 /// Absolute change of a creepage (xi, eta dimensionless; phi in 1/m) that reruns FASTSIM.
 pub const TOL_CREEPAGE: f64 = 1e-7;
 /// Lateral move after which the search is redone while the wheel is settling
-/// ([`WheelContact::settling`]: after the crossing zone, where no index is scored), m. The
+/// ([`WheelContact::settling`]: after the crossing zone), m. The
 /// first-order penetration update's error stays below `g'' TOL^2`, about 2.5e-9 m at a 10 mm
 /// flange-root radius (against some 1e-4 m of penetration).
 pub const SETTLING_TOL_Y: f64 = 5e-6;
