@@ -11,6 +11,7 @@ use crate::session::{
     Direction, FrameKind, IrregularityKind, IrregularitySpec, RailSide, Session, VehicleKind,
 };
 use crate::sim::series::Channel;
+use crate::sim::wheel::SETTLING_TOL_Y;
 use crate::sim::{DerailmentReason, Passage};
 use crate::vehicle::VehicleData;
 use std::path::Path;
@@ -398,14 +399,14 @@ fn table_step_refinement() {
 }
 
 #[test]
-fn the_settling_reuse_after_the_zone_leaves_the_indices_and_stays_below_the_step_error() {
+fn the_settling_reuse_after_the_zone_leaves_the_indices_and_bounds_the_series() {
     // After the crossing zone (0.5 m past it, where the damage indices no longer read the
     // series) the wheels reuse their search within 5 um and 5e-5 rad instead of 1 um and
     // 1e-5 rad (wheel.rs, docs/simulation.md 2). Every index, the zone's and the whole
     // passage's (smallest contact position on the wheel, check-rail force), stays the same bit
     // for bit for every vehicle model; the leading wheel's load after the zone moves by less
-    // than halving the far step moves it (the discretisation error the series has anyway),
-    // and the searches fall.
+    // than halving the far step moves it (the discretisation error the series has anyway), its
+    // lateral position by less than 1.5 times the settling tolerance, and the searches fall.
     for model in [
         VehicleKind::Wheelset,
         VehicleKind::Bogie,
@@ -430,16 +431,24 @@ fn the_settling_reuse_after_the_zone_leaves_the_indices_and_stays_below_the_step
             "{model:?}"
         );
         // Where the settling begins: the zone ends 1.5 m past TP.
-        let after = |u: &Passage, w: &Passage| {
+        let after = |u: &Passage, w: &Passage, v: fn(&Passage) -> &[f64]| {
             (0..u.series.x.len())
                 .filter(|&i| u.series.x[i] > 2.0)
-                .map(|i| (u.series.wheel_load[i] - w.series.wheel_load[i]).abs())
+                .map(|i| (v(u)[i] - v(w)[i]).abs())
                 .fold(0.0, f64::max)
         };
-        let (moved, step_error) = (after(&settling, &tight), after(&finer, &tight));
+        let load = after(&settling, &tight, |p| &p.series.wheel_load);
+        let step_error = after(&finer, &tight, |p| &p.series.wheel_load);
         assert!(
-            moved > 0.0 && moved < step_error,
-            "{model:?}: {moved} N against {step_error} N"
+            load > 0.0 && load < step_error,
+            "{model:?}: the wheel load moved by {load} N against {step_error} N"
+        );
+        // The lateral position follows the reused geometry: it moves by about the tolerance
+        // itself (5.4 um in the bogie, where halving the far step moves it by 1.1 um).
+        let lateral = after(&settling, &tight, |p| &p.series.wheel_y);
+        assert!(
+            lateral < 1.5 * SETTLING_TOL_Y,
+            "{model:?}: the lateral position moved by {lateral} m"
         );
         assert!(settling.work.searches < tight.work.searches);
     }
