@@ -50,6 +50,12 @@ pub fn to_knm(nm: f64) -> f64 {
     nm * 1e-3
 }
 
+/// Moment: kilonewton metres to newton metres.
+#[inline]
+pub fn from_knm(knm: f64) -> f64 {
+    knm * 1e3
+}
+
 /// Damping: kilonewton seconds per metre to newton seconds per metre.
 #[inline]
 pub fn from_kn_s_per_m(kn_s_per_m: f64) -> f64 {
@@ -182,6 +188,7 @@ mod tests {
             assert!(close(from_mn_per_m(to_mn_per_m(v))));
             assert!(close(from_mn_per_m3(to_mn_per_m3(v))));
             assert!(close(from_ms(to_ms(v))));
+            assert!(close(from_knm(to_knm(v))));
         }
     }
 

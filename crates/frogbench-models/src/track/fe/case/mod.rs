@@ -8,6 +8,7 @@ use super::outputs::{Limits, ObjectiveWeights};
 use super::trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
 use super::vehicle::{FeVehicle, FullVehicle, OneWheel};
 use super::FeError;
+use crate::units::{from_kn, from_kn_s_per_m, from_knm, from_mm, from_mn_per_m};
 pub use csv::{parse_mm_table, read_mm_table, PADS};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
@@ -127,11 +128,11 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
                 accel_point_x: r.accel_point_x_m,
                 accel_cutoff: r.accel_cutoff_hz,
                 limits: Limits {
-                    ur: l.ur_mm * 1e-3,
-                    usl: l.usl_mm * 1e-3,
-                    dp: l.dp_mm * 1e-3,
-                    mr: l.mr_knm * 1e3,
-                    shr: l.shr_kn * 1e3,
+                    ur: from_mm(l.ur_mm),
+                    usl: from_mm(l.usl_mm),
+                    dp: from_mm(l.dp_mm),
+                    mr: from_knm(l.mr_knm),
+                    shr: from_kn(l.shr_kn),
                 },
                 weights: spec.objective.unwrap_or_default(),
                 reference: None,
@@ -247,18 +248,18 @@ fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
             bogie_half_distance: f.bogie_half_distance_m,
             half_wheelbase: f.half_wheelbase_m,
             primary: Kelvin {
-                stiffness: f.primary_stiffness_mn_per_m * 1e6,
-                damping: f.primary_damping_kns_per_m * 1e3,
+                stiffness: from_mn_per_m(f.primary_stiffness_mn_per_m),
+                damping: from_kn_s_per_m(f.primary_damping_kns_per_m),
             },
             secondary: Kelvin {
-                stiffness: f.secondary_stiffness_mn_per_m * 1e6,
-                damping: f.secondary_damping_kns_per_m * 1e3,
+                stiffness: from_mn_per_m(f.secondary_stiffness_mn_per_m),
+                damping: from_kn_s_per_m(f.secondary_damping_kns_per_m),
             },
             hertz_constant: f.hertz_constant_n_per_m1p5,
         }),
         VehicleSpec::OneWheel(w) => FeVehicle::OneWheel(OneWheel {
             unsprung_mass: w.unsprung_mass_kg,
-            static_load: w.static_load_kn * 1e3,
+            static_load: from_kn(w.static_load_kn),
             hertz_constant: w.hertz_constant_n_per_m1p5,
         }),
     };
@@ -360,7 +361,7 @@ fn build_trajectory(
                 } => Irregularity::Dip {
                     centre_x: centre_x_m,
                     length: length_m,
-                    depth: depth_mm * 1e-3,
+                    depth: from_mm(depth_mm),
                 },
                 IrregularitySpec::Sine {
                     start_x_m,
@@ -371,7 +372,7 @@ fn build_trajectory(
                     start_x: start_x_m,
                     end_x: end_x_m,
                     wavelength: wavelength_m,
-                    amplitude: amplitude_mm * 1e-3,
+                    amplitude: from_mm(amplitude_mm),
                 },
             })
         })
@@ -379,7 +380,7 @@ fn build_trajectory(
     let tr = Trajectory {
         base,
         irregularities,
-        smoothing_length: t.smoothing_length_mm * 1e-3,
+        smoothing_length: from_mm(t.smoothing_length_mm),
     };
     tr.validate()?;
     Ok(tr)
