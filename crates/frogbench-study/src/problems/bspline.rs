@@ -62,7 +62,7 @@ impl BsplineProblem {
         let nose = NoseDesign::from_session(session, NoseFamily::BSpline)?;
         let wheels = vec![WheelCase::s1002()?, WheelCase::hit()?];
         let alignments: Vec<String> = ALIGNMENTS.iter().map(|s| s.to_string()).collect();
-        let cases = CaseSet::new_or_carried(
+        let cases = CaseSet::new(
             session,
             base,
             wheels,

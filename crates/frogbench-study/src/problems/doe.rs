@@ -130,6 +130,7 @@ pub fn paper_d_doe_until(
         &alignments,
         [0.5, 0.5],
         &base_design,
+        None,
     )?;
     let runs = design.runs();
     let run = |r: &Vec<i8>| -> Result<[f64; 3], ProblemError> {

@@ -145,37 +145,11 @@ pub struct CaseSet {
 impl CaseSet {
     /// Every wheel on every alignment, with the passages of `session` (vehicle, track, run
     /// settings; its crossing is replaced per design), objective weights `[w1, w2]`, and the
-    /// reference design `reference` run once per case.
+    /// reference design `reference` run once per case, or, when `carried` is given, its
+    /// indices per case taken from it (in case order, as [`Self::references`] of the same cases
+    /// gave them): then no passage runs, and a number of them other than the number of cases is
+    /// an input error.
     pub fn new(
-        session: &Session,
-        base: &Path,
-        wheels: Vec<WheelCase>,
-        alignments: &[String],
-        weights: [f64; 2],
-        reference: &CrossingDesign,
-    ) -> Result<Self, ProblemError> {
-        let mut set = Self::without_references(session, base, wheels, alignments, weights)?;
-        let refs = set.run_all(reference, None);
-        let mut references = Vec::with_capacity(refs.len());
-        for (c, r) in set.cases.iter().zip(refs) {
-            match r {
-                Ok(r) => references.push(r.indices),
-                Err(e) => {
-                    let what = format!("{} on {}: {e}", set.wheels[c.wheel].label, c.alignment);
-                    return Err(match e {
-                        SimError::Input(_) => ProblemError::Input(what),
-                        _ => ProblemError::Reference(what),
-                    });
-                }
-            }
-        }
-        set.references = references;
-        Ok(set)
-    }
-
-    /// [`Self::with_references`] when `carried` is given, else [`Self::new`] (the reference
-    /// design `reference` run once per case).
-    pub fn new_or_carried(
         session: &Session,
         base: &Path,
         wheels: Vec<WheelCase>,
@@ -184,33 +158,38 @@ impl CaseSet {
         reference: &CrossingDesign,
         carried: Option<Vec<Indices>>,
     ) -> Result<Self, ProblemError> {
-        match carried {
-            Some(r) => Self::with_references(session, base, wheels, alignments, weights, r),
-            None => Self::new(session, base, wheels, alignments, weights, reference),
-        }
+        let mut set = Self::without_references(session, base, wheels, alignments, weights)?;
+        set.references = match carried {
+            Some(r) if r.len() != set.cases.len() => {
+                return Err(ProblemError::Input(format!(
+                    "reference.cases: expected the reference's indices of {} cases, found {}",
+                    set.cases.len(),
+                    r.len()
+                )))
+            }
+            Some(r) => r,
+            None => set.reference_indices(reference)?,
+        };
+        Ok(set)
     }
 
-    /// As [`Self::new`] with the reference design's indices per case given (`references`, in
-    /// case order, as [`Self::references`] of the same cases gave them): no passage runs. An
-    /// input error when their number is not the number of cases.
-    pub fn with_references(
-        session: &Session,
-        base: &Path,
-        wheels: Vec<WheelCase>,
-        alignments: &[String],
-        weights: [f64; 2],
-        references: Vec<Indices>,
-    ) -> Result<Self, ProblemError> {
-        let mut set = Self::without_references(session, base, wheels, alignments, weights)?;
-        if references.len() != set.cases.len() {
-            return Err(ProblemError::Input(format!(
-                "reference.cases: expected the reference's indices of {} cases, found {}",
-                set.cases.len(),
-                references.len()
-            )));
+    /// The indices of `reference` in every case, each run once.
+    fn reference_indices(&self, reference: &CrossingDesign) -> Result<Vec<Indices>, ProblemError> {
+        let refs = self.run_all(reference, None);
+        let mut references = Vec::with_capacity(refs.len());
+        for (c, r) in self.cases.iter().zip(refs) {
+            match r {
+                Ok(r) => references.push(r.indices),
+                Err(e) => {
+                    let what = format!("{} on {}: {e}", self.wheels[c.wheel].label, c.alignment);
+                    return Err(match e {
+                        SimError::Input(_) => ProblemError::Input(what),
+                        _ => ProblemError::Reference(what),
+                    });
+                }
+            }
         }
-        set.references = references;
-        Ok(set)
+        Ok(references)
     }
 
     /// The cases checked and the session cleaned for them; no reference yet.

@@ -58,7 +58,7 @@ impl SemiEllipseProblem {
         let nose = NoseDesign::from_session(session, NoseFamily::SemiEllipse)?;
         let weights = weights.unwrap_or(session.run.objective_weights);
         let wheel = WheelCase::of_session(session, base, "session")?;
-        let cases = CaseSet::new_or_carried(
+        let cases = CaseSet::new(
             session,
             base,
             vec![wheel],
