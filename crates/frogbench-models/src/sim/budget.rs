@@ -91,7 +91,7 @@ pub fn stepping(
         fine_sub,
         far_sub,
         zone,
-        settling_from: zone.1 + super::integrate::SETTLE_AFTER_ZONE,
+        settling: true,
         intervals,
     })
 }

@@ -55,10 +55,10 @@ pub struct Stepping {
     pub far_sub: usize,
     /// Crossing zone, m from TP.
     pub zone: (f64, f64),
-    /// Position of the leading wheelset, m from TP, from which every wheel's search is reused
-    /// within the settling tolerances ([`super::wheel::WheelContact::settling`]);
-    /// `f64::INFINITY`: never. [`SETTLE_AFTER_ZONE`] after the zone by default.
-    pub settling_from: f64,
+    /// Whether every wheel's search is reused within the settling tolerances
+    /// ([`super::wheel::WheelContact::settling`]) once the leading wheelset is
+    /// [`SETTLE_AFTER_ZONE`] past the zone (on by default).
+    pub settling: bool,
     /// Number of output intervals.
     pub intervals: usize,
 }
@@ -88,7 +88,7 @@ pub struct ZoneWork {
 }
 
 /// The contact work of every wheel of `m` so far.
-fn work_so_far(m: &Model) -> WorkCounts {
+pub(super) fn work_so_far(m: &Model) -> WorkCounts {
     m.sets
         .iter()
         .flat_map(|s| s.wheels.iter())
@@ -120,7 +120,10 @@ pub fn run(
         // The recorded (leading) wheelset in the zone during this interval (module docs).
         let fine = m.x_of(0, t0 + st.period) >= st.zone.0 && m.x_of(0, t0) <= st.zone.1;
         let sub = if fine { st.fine_sub } else { st.far_sub };
-        set_settling(m, m.x_of(0, t0) >= st.settling_from);
+        set_settling(
+            m,
+            st.settling && m.x_of(0, t0) >= st.zone.1 + SETTLE_AFTER_ZONE,
+        );
         let h = st.period / sub as f64;
         let work_before = work_so_far(m);
         for j in 0..sub {

@@ -357,13 +357,9 @@ impl Prepared {
     }
 
     /// Turns the looser reuse of the searches after the crossing zone on (the default) or off
-    /// (for tests: [`integrate::Stepping::settling_from`]).
+    /// (for tests: [`integrate::Stepping::settling`]).
     pub fn set_settling(&mut self, on: bool) {
-        self.stepping.settling_from = if on {
-            self.stepping.zone.1 + integrate::SETTLE_AFTER_ZONE
-        } else {
-            f64::INFINITY
-        };
+        self.stepping.settling = on;
     }
 
     /// Runs the passage.
@@ -378,12 +374,7 @@ impl Prepared {
             &self.stepping,
             &mut series,
         )?;
-        let mut work = wheel::WorkCounts::default();
-        for s in &m.sets {
-            for w in &s.wheels {
-                work = work.plus(w.contact.work);
-            }
-        }
+        let work = integrate::work_so_far(&m);
         Ok(Passage {
             duration: series.t.last().copied().unwrap_or(0.0),
             series,
