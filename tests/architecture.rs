@@ -138,9 +138,9 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
         &[
             &["num", "linalg", "signal", "units"],
             &["check", "plot"],
-            &["memory", "ranges"],
+            &["memory", "ranges", "toml_lines"],
             &["fsutil"],
-            &["csvfile", "datafile", "fileset"],
+            &["csvfile", "fileset"],
             &["profile"],
             &["geometry"],
             &["contact", "vehicle", "track"],
@@ -151,7 +151,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
-            &["design"],
+            &["data", "design"],
             &["session"],
             &["session_layout", "run"],
             &["export", "problems"],

@@ -16,7 +16,6 @@ pub mod check;
 pub mod contact;
 pub mod csvfile;
 pub mod damage;
-pub mod datafile;
 pub mod fileset;
 pub mod fsutil;
 pub mod geometry;
@@ -28,12 +27,11 @@ pub mod profile;
 pub mod ranges;
 pub mod signal;
 pub mod sim;
+pub mod toml_lines;
 pub mod track;
 pub mod units;
 pub mod vehicle;
 
-#[cfg(test)]
-mod datafile_ranges_tests;
 /// The repository's top folder (profiles, sessions, docs), for the models' tests.
 #[cfg(test)]
 pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");

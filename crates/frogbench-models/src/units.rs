@@ -86,6 +86,14 @@ pub fn from_gpa(gpa: f64) -> f64 {
     gpa * 1e9
 }
 
+/// Bending stiffness `EI`: Young's modulus in gigapascals and second moment of area in cm^4
+/// to newton square metres, `(E I) 1e-8` with `E` in pascals (the product first, in the order
+/// the moving track has always computed it, so that its results keep their bits).
+#[inline]
+pub fn from_gpa_cm4(e_gpa: f64, inertia_cm4: f64) -> f64 {
+    from_gpa(e_gpa) * inertia_cm4 * 1e-8
+}
+
 /// Stiffness: meganewtons per metre to newtons per metre (rail pads, ballast).
 #[inline]
 pub fn from_mn_per_m(mn_per_m: f64) -> f64 {
@@ -208,6 +216,8 @@ mod tests {
         assert_eq!(from_ms(250.0), 0.25);
         assert_eq!(to_us(2e-4), 200.0);
         assert_eq!(from_gn_per_m1_5(0.5), 5e8);
+        // 54E1, EN 13674-1: E = 210 GPa, I = 2346 cm^4 give EI = 4.9266 MN m^2, to one rounding.
+        assert!((from_gpa_cm4(210.0, 2346.0) - 4.9266e6).abs() < 1e-15 * 4.9266e6 * 4.0);
         assert_eq!(to_deg(std::f64::consts::PI), 180.0);
         assert_eq!(edge_unit("m"), (1e3, "mm"));
         assert_eq!(edge_unit("Pa"), (1e-6, "MPa"));

@@ -12,12 +12,13 @@
 // The models' modules, named at this crate's root so that the study code reads
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
-    check, contact, damage, datafile, fileset, fsutil, geometry, memory, num, plot, profile,
-    ranges, signal, sim, track, vehicle,
+    check, contact, damage, fileset, fsutil, geometry, memory, num, plot, profile, ranges, signal,
+    sim, toml_lines, track, vehicle,
 };
 pub(crate) use frogbench_optim as optim;
 
 pub mod campaign;
+pub mod data;
 pub mod design;
 pub mod export;
 pub mod problems;

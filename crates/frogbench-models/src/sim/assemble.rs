@@ -94,18 +94,14 @@ pub fn assemble(
     let ws = &d.wheelset;
     let wheelset = |i: usize, x: f64| Body {
         name: format!("wheelset {}", i + 1),
-        mass: ws.mass_kg,
-        inertia: [
-            ws.roll_inertia_kg_m2,
-            ws.spin_inertia_kg_m2,
-            ws.yaw_inertia_kg_m2,
-        ],
+        mass: ws.mass,
+        inertia: [ws.roll_inertia, ws.spin_inertia, ws.yaw_inertia],
         free: [true; NQ],
         x,
         height: r0,
         is_wheelset: true,
     };
-    let primary_load = q - 0.5 * ws.mass_kg * GRAVITY;
+    let primary_load = q - 0.5 * ws.mass * GRAVITY;
     if primary_load <= 0.0 {
         return Err(AssemblyError(format!(
             "static wheel load {:.1} kN is below half the wheelset weight",
@@ -113,14 +109,14 @@ pub fn assemble(
         )));
     }
     let (p, s) = (&d.primary, &d.secondary);
-    let h_sec = s.height_m.unwrap_or(0.8);
+    let h_sec = s.height.unwrap_or(0.8);
     let primary = |upper: usize, lower: usize, x: f64| -> [Element; 2] {
         [1.0, -1.0].map(|side| Element {
             upper,
             lower,
-            at: [x, side * p.semi_spacing_m, r0],
-            k: p.stiffness(),
-            c: p.damping(),
+            at: [x, side * p.semi_spacing, r0],
+            k: p.stiffness,
+            c: p.damping,
             preload: primary_load,
         })
     };
@@ -128,23 +124,23 @@ pub fn assemble(
         [1.0, -1.0].map(|side| Element {
             upper,
             lower,
-            at: [x, side * s.semi_spacing_m, h_sec],
-            k: s.stiffness(),
-            c: s.damping(),
+            at: [x, side * s.semi_spacing, h_sec],
+            k: s.stiffness,
+            c: s.damping,
             preload: load,
         })
     };
     let bogie = |i: usize, x: f64| Body {
         name: format!("bogie {}", i + 1),
-        mass: d.bogie.mass_kg,
+        mass: d.bogie.mass,
         inertia: [
-            d.bogie.roll_inertia_kg_m2,
-            d.bogie.pitch_inertia_kg_m2,
-            d.bogie.yaw_inertia_kg_m2,
+            d.bogie.roll_inertia,
+            d.bogie.pitch_inertia,
+            d.bogie.yaw_inertia,
         ],
         free: [true; NQ],
         x,
-        height: d.bogie.cog_height_m,
+        height: d.bogie.cog_height,
         is_wheelset: false,
     };
     let fixed = |name: &str, mass: f64, x: f64, height: f64, free_z: bool| Body {
@@ -157,7 +153,7 @@ pub fn assemble(
         is_wheelset: false,
     };
     let offsets = model.wheelset_offsets(d);
-    let a = d.bogie.semi_wheelbase_m;
+    let a = d.bogie.semi_wheelbase;
     let mut out = Assembly {
         bodies: Vec::new(),
         elements: Vec::new(),
@@ -179,7 +175,7 @@ pub fn assemble(
             out.elements.extend(primary(1, 0, 0.0));
         }
         VehicleModel::Bogie => {
-            let load = 0.5 * (4.0 * q - (d.bogie.mass_kg + 2.0 * ws.mass_kg) * GRAVITY);
+            let load = 0.5 * (4.0 * q - (d.bogie.mass + 2.0 * ws.mass) * GRAVITY);
             if load <= 0.0 {
                 return Err(AssemblyError(format!(
                     "static wheel load {:.1} kN cannot carry the bogie",
@@ -188,14 +184,14 @@ pub fn assemble(
             }
             out.bodies.push(bogie(0, -a));
             out.bodies
-                .push(fixed("car body", 0.0, -a, d.car_body.cog_height_m, false));
+                .push(fixed("car body", 0.0, -a, d.car_body.cog_height, false));
             out.elements.extend(primary(2, 0, 0.0));
             out.elements.extend(primary(2, 1, -2.0 * a));
             out.elements.extend(secondary(3, 2, -a, load));
         }
         VehicleModel::Vehicle => {
-            let l = d.car_body.semi_bogie_distance_m;
-            let m_body = 8.0 * q / GRAVITY - 2.0 * d.bogie.mass_kg - 4.0 * ws.mass_kg;
+            let l = d.car_body.semi_bogie_distance;
+            let m_body = 8.0 * q / GRAVITY - 2.0 * d.bogie.mass - 4.0 * ws.mass;
             if m_body <= 0.0 {
                 return Err(AssemblyError(format!(
                     "static wheel load {:.1} kN cannot carry the bogies",
@@ -209,14 +205,10 @@ pub fn assemble(
             out.bodies.push(Body {
                 name: "car body".into(),
                 mass: m_body,
-                inertia: [
-                    cb.roll_inertia_kg_m2,
-                    cb.pitch_inertia_kg_m2,
-                    cb.yaw_inertia_kg_m2,
-                ],
+                inertia: [cb.roll_inertia, cb.pitch_inertia, cb.yaw_inertia],
                 free: [true; NQ],
                 x: -l - a,
-                height: cb.cog_height_m,
+                height: cb.cog_height,
                 is_wheelset: false,
             });
             out.elements.extend(primary(4, 0, 0.0));

@@ -19,7 +19,6 @@ use crate::contact::search::WheelPlacement;
 use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::WheelsetKinematics;
 use crate::track::moving::{CheckRailData, MovingTrack};
-use crate::units::{from_gn_per_m1_5, from_mm};
 use crate::vehicle::GRAVITY;
 
 /// Coordinates of the moving track under one wheel: rail z, sleeper z, rail y, sleeper y.
@@ -40,12 +39,12 @@ impl CheckRail {
     /// From the track data.
     pub fn new(d: &CheckRailData) -> CheckRail {
         CheckRail {
-            start: d.start_m,
-            end: d.end_m,
-            flangeway: from_mm(d.flangeway_mm),
-            flare_length: d.flare_length_m,
-            flare: from_mm(d.flare_mm),
-            constant: from_gn_per_m1_5(d.contact_constant_gn_per_m1_5),
+            start: d.start,
+            end: d.end,
+            flangeway: d.flangeway,
+            flare_length: d.flare_length,
+            flare: d.flare,
+            constant: d.contact_constant,
         }
     }
 

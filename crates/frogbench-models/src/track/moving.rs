@@ -3,7 +3,7 @@
 //! by linear spring-dampers rail-sleeper (rail pad) and sleeper-ground (ballast), vertically and
 //! laterally. Uniform along the track by definition.
 //!
-//! How the masses relate to a beam on discrete supports (the issue asks to say how): a rail of
+//! How the masses relate to a beam on discrete supports: a rail of
 //! bending stiffness `EI` and mass `m'` per metre on supports of pad stiffness `k_pad` and
 //! ballast stiffness `k_bal` (in series, `k_s`) at spacing `a` is, smeared out, a Winkler beam on
 //! a foundation of modulus `k = k_s / a` (docs/parameters.md, closed forms). Its static point
@@ -24,86 +24,58 @@
 //! the lateral pad and ballast values, so the vertical and lateral chains have different
 //! equivalent masses. Rail roll is not modelled.
 
-use crate::check::X_LIMIT_M;
-use crate::datafile;
-use crate::units::{from_gpa, from_kn_s_per_m, from_mn_per_m};
-use serde::Deserialize;
-use std::path::Path;
-
-/// The built-in track data file (`profiles/tracks/ballasted_54e1.toml`).
-pub const DEFAULT_TRACK_TOML: &str =
-    include_str!("../../../../profiles/tracks/ballasted_54e1.toml");
-/// Name of the built-in track data.
-pub const DEFAULT_TRACK_NAME: &str = "ballasted_54e1";
-
-/// Why track data could not be read (file, key and what was expected).
-pub type TrackError = crate::datafile::DataFileError;
-
-/// Rail section data of a track file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The rail of the moving track.
+#[derive(Debug, Clone, PartialEq)]
 pub struct RailData {
     /// Mass per metre, kg/m.
-    pub mass_kg_per_m: f64,
-    /// Young's modulus, GPa.
-    pub youngs_modulus_gpa: f64,
-    /// Second moment of area for vertical bending, cm^4.
-    pub vertical_inertia_cm4: f64,
-    /// Second moment of area for lateral bending, cm^4.
-    pub lateral_inertia_cm4: f64,
+    pub mass_per_m: f64,
+    /// Bending stiffness `EI` in the vertical plane, N m^2.
+    pub vertical_bending_stiffness: f64,
+    /// Bending stiffness `EI` in the lateral plane, N m^2.
+    pub lateral_bending_stiffness: f64,
 }
 
-/// Sleeper data of a track file.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The sleepers of the moving track.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SleeperData {
     /// Sleeper spacing, m.
-    pub spacing_m: f64,
+    pub spacing: f64,
     /// Sleeper mass per rail seat (half a sleeper), kg.
-    pub mass_per_rail_seat_kg: f64,
+    pub mass_per_rail_seat: f64,
 }
 
-/// Lateral supports of a track file (per rail seat).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The lateral supports per rail seat.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LateralData {
-    /// Lateral pad (fastening) stiffness, MN/m.
-    pub pad_stiffness_mn_per_m: f64,
-    /// Lateral pad damping, kN s/m.
-    pub pad_damping_kns_per_m: f64,
-    /// Lateral ballast stiffness, MN/m.
-    pub ballast_stiffness_mn_per_m: f64,
-    /// Lateral ballast damping, kN s/m.
-    pub ballast_damping_kns_per_m: f64,
+    /// Lateral pad (fastening).
+    pub pad: Kelvin,
+    /// Lateral ballast.
+    pub ballast: Kelvin,
 }
 
 /// The check rail on the opposite side of the crossing.
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CheckRailData {
     /// Start of the check rail, m from TP (negative: before).
-    pub start_m: f64,
+    pub start: f64,
     /// End of the check rail, m from TP.
-    pub end_m: f64,
-    /// Check flangeway: gauge point of the stock rail to the check rail's face, mm.
-    pub flangeway_mm: f64,
+    pub end: f64,
+    /// Check flangeway: gauge point of the stock rail to the check rail's face, m.
+    pub flangeway: f64,
     /// Length of the flared ends, m.
-    pub flare_length_m: f64,
-    /// Extra flangeway at the very ends of the flares, mm.
-    pub flare_mm: f64,
-    /// Contact constant `C` of `F = C d^1.5`, GN/m^1.5.
-    pub contact_constant_gn_per_m1_5: f64,
+    pub flare_length: f64,
+    /// Extra flangeway at the very ends of the flares, m.
+    pub flare: f64,
+    /// Contact constant `C` of `F = C d^1.5`, N/m^1.5.
+    pub contact_constant: f64,
 }
 
-/// A track data file (`profiles/tracks/*.toml`).
-#[derive(Debug, Clone, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// The track under the moving track model: rail, sleepers, lateral supports and check rail
+/// (the vertical pad and ballast come with each passage's settings).
+#[derive(Debug, Clone, PartialEq)]
 pub struct TrackData {
     /// Short name.
     pub name: String,
-    /// Free text.
-    #[serde(default)]
-    pub description: String,
     /// Rail section.
     pub rail: RailData,
     /// Sleepers.
@@ -112,102 +84,6 @@ pub struct TrackData {
     pub lateral: LateralData,
     /// Check rail.
     pub check_rail: CheckRailData,
-}
-
-impl TrackData {
-    /// Parses and checks track data; `origin` names the source in errors.
-    pub fn parse(text: &str, origin: &str) -> Result<TrackData, TrackError> {
-        let d: TrackData = datafile::parse(text, origin)?;
-        // Physical ranges, far wider than any track (the built-in 54E1 data sit well inside):
-        // rails of 30-80 kg/m with E = 200-210 GPa and I = 500-4 000 cm^4 (EN 13674-1; 60E1
-        // 3 038 cm^4), crossings up to some 1e4 cm^4; sleepers 0.5-0.75 m apart with
-        // 100-200 kg per rail seat, long bearers heavier; lateral pads and ballast of 5-200
-        // MN/m and 0-100 kN s/m; flangeways of 38-45 mm, flares of some 20 mm over 0.3 m;
-        // the check rail's contact constant of Hertz order 10-100 GN/m^1.5 (Esveld, Modern
-        // Railway Track, 2001, ch. 6, 14; docs/parameters.md).
-        let (r, s, l, c) = (&d.rail, &d.sleeper, &d.lateral, &d.check_rail);
-        let limits = [
-            ("rail.mass_kg_per_m", r.mass_kg_per_m, 10.0, 500.0),
-            ("rail.youngs_modulus_gpa", r.youngs_modulus_gpa, 50.0, 400.0),
-            (
-                "rail.vertical_inertia_cm4",
-                r.vertical_inertia_cm4,
-                10.0,
-                1e5,
-            ),
-            ("rail.lateral_inertia_cm4", r.lateral_inertia_cm4, 10.0, 1e5),
-            ("sleeper.spacing_m", s.spacing_m, 0.2, 2.0),
-            (
-                "sleeper.mass_per_rail_seat_kg",
-                s.mass_per_rail_seat_kg,
-                10.0,
-                2000.0,
-            ),
-            (
-                "lateral.pad_stiffness_mn_per_m",
-                l.pad_stiffness_mn_per_m,
-                0.1,
-                1e5,
-            ),
-            (
-                "lateral.ballast_stiffness_mn_per_m",
-                l.ballast_stiffness_mn_per_m,
-                0.1,
-                1e5,
-            ),
-            (
-                "lateral.pad_damping_kns_per_m",
-                l.pad_damping_kns_per_m,
-                0.0,
-                1e5,
-            ),
-            (
-                "lateral.ballast_damping_kns_per_m",
-                l.ballast_damping_kns_per_m,
-                0.0,
-                1e5,
-            ),
-            ("check_rail.start_m", c.start_m, -X_LIMIT_M, X_LIMIT_M),
-            ("check_rail.end_m", c.end_m, -X_LIMIT_M, X_LIMIT_M),
-            ("check_rail.flangeway_mm", c.flangeway_mm, 10.0, 200.0),
-            ("check_rail.flare_length_m", c.flare_length_m, 0.0, 10.0),
-            ("check_rail.flare_mm", c.flare_mm, 0.0, 200.0),
-            (
-                "check_rail.contact_constant_gn_per_m1_5",
-                c.contact_constant_gn_per_m1_5,
-                0.1,
-                1e4,
-            ),
-        ];
-        datafile::check_within(origin, &limits).map_err(|e| e.with_line(text))?;
-        let c = &d.check_rail;
-        if !(c.start_m.is_finite() && c.end_m.is_finite() && c.end_m > c.start_m) {
-            return Err(datafile::invalid(
-                origin,
-                "check_rail.end_m",
-                c.end_m,
-                "must be beyond start_m",
-            )
-            .with_line(text));
-        }
-        Ok(d)
-    }
-
-    /// The built-in track data.
-    pub fn builtin() -> TrackData {
-        // Checked by a unit test; a failure here is a packaging defect.
-        TrackData::parse(DEFAULT_TRACK_TOML, DEFAULT_TRACK_NAME).expect("built-in track data")
-    }
-
-    /// Track data by session reference: empty or the built-in name gives the built-in data,
-    /// anything else is a file path relative to `base`.
-    pub fn load(file: &str, base: &Path) -> Result<TrackData, TrackError> {
-        if file.is_empty() || file == DEFAULT_TRACK_NAME {
-            return Ok(TrackData::builtin());
-        }
-        let path = crate::fsutil::resolve(base, file);
-        TrackData::parse(&datafile::read(&path)?, &path.display().to_string())
-    }
 }
 
 /// The spring-damper element of the supports (the one of both track models).
@@ -341,27 +217,19 @@ pub struct MovingTrack {
 impl MovingTrack {
     /// The moving track of `data` with the vertical pad and ballast of the session (SI).
     pub fn new(data: &TrackData, pad: Kelvin, ballast: Kelvin) -> MovingTrack {
-        let e = from_gpa(data.rail.youngs_modulus_gpa);
-        let beam = |inertia_cm4: f64, pad: Kelvin, ballast: Kelvin| BeamOnSupports {
-            ei: e * inertia_cm4 * 1e-8,
-            rail_mass_per_m: data.rail.mass_kg_per_m,
-            spacing: data.sleeper.spacing_m,
-            sleeper_mass: data.sleeper.mass_per_rail_seat_kg,
+        let beam = |ei: f64, pad: Kelvin, ballast: Kelvin| BeamOnSupports {
+            ei,
+            rail_mass_per_m: data.rail.mass_per_m,
+            spacing: data.sleeper.spacing,
+            sleeper_mass: data.sleeper.mass_per_rail_seat,
             pad,
             ballast,
         };
-        let l = &data.lateral;
-        let vertical_beam = beam(data.rail.vertical_inertia_cm4, pad, ballast);
+        let vertical_beam = beam(data.rail.vertical_bending_stiffness, pad, ballast);
         let lateral_beam = beam(
-            data.rail.lateral_inertia_cm4,
-            Kelvin {
-                stiffness: from_mn_per_m(l.pad_stiffness_mn_per_m),
-                damping: from_kn_s_per_m(l.pad_damping_kns_per_m),
-            },
-            Kelvin {
-                stiffness: from_mn_per_m(l.ballast_stiffness_mn_per_m),
-                damping: from_kn_s_per_m(l.ballast_damping_kns_per_m),
-            },
+            data.rail.lateral_bending_stiffness,
+            data.lateral.pad,
+            data.lateral.ballast,
         );
         MovingTrack {
             vertical: vertical_beam.equivalent(),
@@ -369,6 +237,41 @@ impl MovingTrack {
             vertical_beam,
             lateral_beam,
         }
+    }
+}
+
+/// The built-in ballasted 54E1 track (`profiles/tracks/ballasted_54e1.toml`) in SI, for the
+/// models' tests; the study layer's tests check that the file reads to exactly this.
+#[cfg(any(test, feature = "test-designs"))]
+pub fn ballasted_54e1() -> TrackData {
+    use crate::units::{from_gn_per_m1_5, from_gpa_cm4, from_kn_s_per_m, from_mm, from_mn_per_m};
+    let kelvin = |k_mn_per_m: f64, c_kns_per_m: f64| Kelvin {
+        stiffness: from_mn_per_m(k_mn_per_m),
+        damping: from_kn_s_per_m(c_kns_per_m),
+    };
+    TrackData {
+        name: "ballasted_54e1".into(),
+        rail: RailData {
+            mass_per_m: 54.77,
+            vertical_bending_stiffness: from_gpa_cm4(210.0, 2346.0),
+            lateral_bending_stiffness: from_gpa_cm4(210.0, 419.0),
+        },
+        sleeper: SleeperData {
+            spacing: 0.6,
+            mass_per_rail_seat: 140.0,
+        },
+        lateral: LateralData {
+            pad: kelvin(40.0, 50.0),
+            ballast: kelvin(25.0, 40.0),
+        },
+        check_rail: CheckRailData {
+            start: -3.0,
+            end: 2.0,
+            flangeway: from_mm(41.0),
+            flare_length: 0.3,
+            flare: from_mm(20.0),
+            contact_constant: from_gn_per_m1_5(50.0),
+        },
     }
 }
 

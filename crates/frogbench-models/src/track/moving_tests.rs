@@ -1,4 +1,4 @@
-//! Tests of the moving track: data file, the equivalence with a beam on discrete supports.
+//! Tests of the moving track: the equivalence with a beam on discrete supports.
 
 use super::*;
 use std::f64::consts::PI;
@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 fn default_track() -> MovingTrack {
     // The defaults of new sessions: pad 200 MN/m, 28 kNs/m; ballast 40 MN/m, 47 kNs/m (railFE).
     MovingTrack::new(
-        &TrackData::builtin(),
+        &ballasted_54e1(),
         Kelvin {
             stiffness: 200e6,
             damping: 28e3,
@@ -16,22 +16,6 @@ fn default_track() -> MovingTrack {
             damping: 47e3,
         },
     )
-}
-
-#[test]
-fn builtin_data_parses_and_bad_values_name_the_key() {
-    let d = TrackData::builtin();
-    assert_eq!(d.name, DEFAULT_TRACK_NAME);
-    let bad = DEFAULT_TRACK_TOML.replacen("spacing_m = 0.6", "spacing_m = -0.6", 1);
-    let e = TrackData::parse(&bad, "t.toml").unwrap_err().to_string();
-    assert!(e.contains("sleeper.spacing_m"), "{e}");
-    let unknown = DEFAULT_TRACK_TOML.replacen("spacing_m = 0.6", "spacing = 0.6", 1);
-    let e = TrackData::parse(&unknown, "t.toml")
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("spacing"), "{e}");
-    let missing = TrackData::load("no/such/track.toml", Path::new("."));
-    assert!(matches!(missing, Err(TrackError::Io { .. })));
 }
 
 #[test]
@@ -176,7 +160,7 @@ fn static_stiffness_agrees_with_a_beam_on_discrete_supports() {
     // Tolerance 2 %.
     for (pad, bal) in [(200e6, 40e6), (65e6, 137.75e6), (300e6, 40e6)] {
         let t = MovingTrack::new(
-            &TrackData::builtin(),
+            &ballasted_54e1(),
             Kelvin {
                 stiffness: pad,
                 damping: 0.0,

@@ -13,7 +13,7 @@ use crate::profile::ProfileKind;
 use crate::run::inputs;
 use crate::session::Session;
 use crate::sim::alignment::Alignment;
-use crate::vehicle::{VehicleData, VehicleKind};
+use crate::vehicle::VehicleKind;
 use std::path::Path;
 
 /// The designs: the reference first, then the axis' entries.
@@ -388,7 +388,7 @@ pub(super) fn vehicles(
             });
             continue;
         }
-        let data = match VehicleData::builtin(v) {
+        let data = match crate::data::vehicle::builtin(v) {
             Some(d) => d,
             None => {
                 let (path, _) = read_text(ctx, &key, v).map_err(|_| {
@@ -397,7 +397,7 @@ pub(super) fn vehicles(
                         format!("{v:?}: expected \"wheelset\", \"bogie\", \"vehicle\" or a vehicle data file"),
                     )
                 })?;
-                VehicleData::load(&path.display().to_string(), ctx.dir())
+                crate::data::vehicle::load(&path.display().to_string(), ctx.dir())
                     .map_err(|e| ctx.bad(&key, e))?
             }
         };

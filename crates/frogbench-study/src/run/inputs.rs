@@ -473,7 +473,7 @@ pub fn vehicle_model(s: &Session) -> VehicleModel {
 
 /// The vehicle data of `vehicle.file` (the built-in coach when empty).
 pub fn vehicle_data(s: &Session, base: &Path) -> Result<VehicleData, SimError> {
-    VehicleData::load(&s.vehicle.file, base)
+    crate::data::vehicle::load(&s.vehicle.file, base)
         .map_err(|e| SimError::Input(format!("vehicle.file: {e}")))
 }
 

@@ -13,7 +13,6 @@ use crate::session::{
 use crate::sim::series::Channel;
 use crate::sim::wheel::SETTLING_TOL_Y;
 use crate::sim::{DerailmentReason, Passage};
-use crate::vehicle::VehicleData;
 use std::path::Path;
 
 fn base() -> &'static Path {
@@ -121,15 +120,10 @@ fn free_conical_wheelset_runs_with_klingels_wavelength() {
         ramp(RailSide::Crossing, 2.0),
         ramp(RailSide::Opposite, -2.0),
     ];
-    let mut v = VehicleData::builtin("virm").unwrap();
-    for k in [
-        &mut v.primary.longitudinal_stiffness_mn_per_m,
-        &mut v.primary.lateral_stiffness_mn_per_m,
-        &mut v.primary.longitudinal_damping_kns_per_m,
-        &mut v.primary.lateral_damping_kns_per_m,
-    ] {
-        *k = 0.0;
-    }
+    let mut v = crate::data::vehicle::builtin("virm").unwrap();
+    // No longitudinal or lateral primary stiffness or damping.
+    v.primary.stiffness[..2].fill(0.0);
+    v.primary.damping[..2].fill(0.0);
     let p = prepare_with(&s, base(), &cone(lambda), &v)
         .unwrap()
         .run()

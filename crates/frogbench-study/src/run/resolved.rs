@@ -295,7 +295,7 @@ fn resolve_with(
         crossing,
         vehicle: vehicle_model(s),
         vehicle_data: vehicle_data(s, base)?,
-        track_data: TrackData::load(&s.track.file, base)
+        track_data: crate::data::track::load(&s.track.file, base)
             .map_err(|e| SimError::Input(format!("track.file: {e}")))?,
         alignment: Alignment::new(&r.alignment, &r.irregularities, base)
             .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?,

@@ -1,9 +1,9 @@
 //! The line of a dotted key (`run.numerics.fine_step_us`, `run.irregularities[1].kind`) in a
 //! session's TOML text, for the messages of range errors found after deserialising (the
-//! lookup itself is [`crate::datafile::key_line`], shared with the data files).
+//! lookup itself is [`crate::data::file::key_line`], shared with the data files).
 
 use super::SessionError;
-pub(crate) use crate::datafile::{key_line, line_at, line_suffix};
+pub(crate) use crate::data::file::{key_line, line_at, line_suffix};
 
 impl SessionError {
     /// The error with the line of its key in the session's TOML `text` (range errors are found

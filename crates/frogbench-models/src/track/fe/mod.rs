@@ -88,7 +88,7 @@ pub enum FeError {
         message: String,
     },
     /// A value in a data file is out of range.
-    #[error("{}{}: {source}", path.display(), crate::datafile::line_suffix(*line))]
+    #[error("{}{}: {source}", path.display(), crate::toml_lines::line_suffix(*line))]
     InFile {
         /// The file.
         path: PathBuf,
@@ -139,7 +139,7 @@ impl FeError {
                 path: path.to_path_buf(),
                 line: match &e {
                     FeError::Invalid { field, .. } if !text.is_empty() => {
-                        crate::datafile::key_line(text, field)
+                        crate::toml_lines::key_line(text, field)
                     }
                     _ => 0,
                 },

@@ -1,12 +1,13 @@
-//! Reading the small TOML data files of the models (moving-track data in `profiles/tracks/`,
-//! vehicle data in `profiles/vehicles/`): one error type that names the file, the dotted key and
-//! what was expected, and the shared steps (read, deserialise with the key path, range checks).
+//! The shared steps of reading the small TOML data files (moving-track data in
+//! `profiles/tracks/`, vehicle data in `profiles/vehicles/`): one error type that names the
+//! file, the dotted key and what was expected; read, deserialise with the key path, range
+//! checks, and the line of a key in the file's text.
 
 use crate::check::{self, RangeError};
+pub use crate::toml_lines::{key_line, line_at, line_suffix};
 use serde::de::DeserializeOwned;
 use std::path::Path;
 use thiserror::Error;
-use toml_edit::{ImDocument, Item, TableLike};
 
 /// Why a data file could not be used.
 #[derive(Debug, Error, Clone, PartialEq)]
@@ -115,63 +116,6 @@ impl DataFileError {
             e => e,
         }
     }
-}
-
-/// `:line` of a message, or nothing for line 0 (unknown).
-pub fn line_suffix(line: usize) -> String {
-    if line == 0 {
-        String::new()
-    } else {
-        format!(":{line}")
-    }
-}
-
-/// 1-based line of byte offset `at` in `text` (offsets past the end: the last line).
-pub fn line_at(text: &str, at: usize) -> usize {
-    text.as_bytes()[..at.min(text.len())]
-        .iter()
-        .filter(|&&c| c == b'\n')
-        .count()
-        + 1
-}
-
-/// 1-based line where `key` is written in `text`; for a key left at its default, the line of
-/// the nearest enclosing table that is written; 0 when not even that is found.
-pub fn key_line(text: &str, key: &str) -> usize {
-    let Ok(doc) = ImDocument::parse(text) else {
-        return 0;
-    };
-    let mut table: Option<&dyn TableLike> = Some(doc.as_table());
-    let mut span = None;
-    for segment in key.split('.') {
-        let mut parts = segment.split('[');
-        let name = parts.next().unwrap_or("");
-        let Some((k, item)) = table.and_then(|t| t.get_key_value(name)) else {
-            break;
-        };
-        span = k.span().or_else(|| item.span()).or(span);
-        table = item.as_table_like();
-        let mut item = Some(item);
-        for index in parts {
-            let i: usize = index.trim_end_matches(']').parse().unwrap_or(usize::MAX);
-            (table, span) = match item {
-                Some(Item::ArrayOfTables(a)) => match a.get(i) {
-                    Some(t) => (Some(t as &dyn TableLike), t.span().or(span)),
-                    None => (None, span),
-                },
-                Some(Item::Value(v)) => match v.as_array().and_then(|a| a.get(i)) {
-                    Some(e) => (
-                        e.as_inline_table().map(|t| t as &dyn TableLike),
-                        e.span().or(span),
-                    ),
-                    None => (None, span),
-                },
-                _ => (None, span),
-            };
-            item = None;
-        }
-    }
-    span.map_or(0, |s| line_at(text, s.start))
 }
 
 #[cfg(test)]

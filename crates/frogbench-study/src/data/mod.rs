@@ -1,0 +1,13 @@
+//! The data files a session names, read into the models' SI types: vehicle data
+//! (`profiles/vehicles/*.toml`, [`vehicle`]) and the moving track's data
+//! (`profiles/tracks/*.toml`, [`track`]), with the shared steps of reading them ([`file`]:
+//! the input primitive, deserialising with the key path, range checks naming the file, the
+//! line and the key). Field names carry their units (`mass_kg`, `flangeway_mm`); each reader
+//! converts them once, through `units`, into the models' fields.
+
+pub mod file;
+pub mod track;
+pub mod vehicle;
+
+#[cfg(test)]
+mod tests;
