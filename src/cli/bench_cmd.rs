@@ -3,11 +3,11 @@
 //! load and core count (figures taken at a load of [`QUIET_LOAD`] or more are flagged: they
 //! are not from a quiet machine).
 
+use super::sim_error;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
 use frogbench_models::sim::integrate::ZoneWork;
 use frogbench_models::sim::wheel::WorkCounts;
-use frogbench_models::sim::SimError;
 use frogbench_models::units;
 use frogbench_models::units::from_ms;
 use frogbench_study::session::VehicleKind;
@@ -192,13 +192,6 @@ fn markdown(
         );
     }
     s
-}
-
-fn sim_error(e: SimError) -> CliError {
-    match e {
-        SimError::Input(m) => CliError::Input(m),
-        other => CliError::Internal(other.to_string()),
-    }
 }
 
 /// Runs `bench`.

@@ -258,6 +258,17 @@ fn counts(command: &'static str, values: &[(&str, Option<usize>)]) -> Result<(),
     Ok(())
 }
 
+/// A simulation's error as the CLI reports it: bad input (exit 2), with a budget refusal
+/// naming the session keys to change, or an internal failure.
+fn sim_error(e: frogbench_models::sim::SimError) -> CliError {
+    use frogbench_models::sim::SimError;
+    match e {
+        SimError::Input(m) => CliError::Input(m),
+        SimError::Budget(b) => CliError::Input(b.render(frogbench_study::run::session_key)),
+        other => CliError::Internal(other.to_string()),
+    }
+}
+
 /// Pretty JSON of a serialisable value, newline-terminated.
 fn to_json<T: serde::Serialize>(v: &T) -> CmdResult {
     serde_json::to_string_pretty(v)

@@ -2,9 +2,9 @@
 //! its damage indices, the objective normalised by the reference design and the constraints.
 
 use super::geometry_cmd::ConstraintReport;
+use super::sim_error;
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::Args;
-use frogbench_models::sim::SimError;
 use frogbench_models::units::{to_kn, to_mm, to_mpa};
 use frogbench_study::run::assess::{reference_of, Assessment, ReferenceCache};
 use frogbench_study::session::{ProfileRef, Session};
@@ -115,13 +115,6 @@ pub struct SimulateReport {
     pub duration_s: f64,
     /// Time steps.
     pub steps: u64,
-}
-
-fn sim_error(e: SimError) -> CliError {
-    match e {
-        SimError::Input(m) => CliError::Input(m),
-        other => CliError::Internal(other.to_string()),
-    }
 }
 
 /// The session with the command-line overrides applied.

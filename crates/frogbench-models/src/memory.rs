@@ -39,8 +39,18 @@ pub const MAX_SET_POINTS: usize = 5_000_000;
 /// series") exceeds [`MEMORY_BUDGET_BYTES`]: "`what` would need about 9.3 GiB, the budget is
 /// 2 GiB: lower `lower`". NaN counts as over the budget.
 pub fn within_budget(what: &str, bytes: f64, lower: &str) -> Result<(), String> {
+    match over_budget(what, bytes) {
+        None => Ok(()),
+        Some(problem) => Err(format!("{problem}: lower {lower}")),
+    }
+}
+
+/// The figure when `bytes` (an estimate for `what`) exceeds [`MEMORY_BUDGET_BYTES`], without
+/// the remedy: "`what` would need about 9.3 GiB, the budget is 2 GiB"; `None` within the
+/// budget. NaN counts as over the budget.
+pub fn over_budget(what: &str, bytes: f64) -> Option<String> {
     if bytes <= MEMORY_BUDGET_BYTES {
-        return Ok(());
+        return None;
     }
     let gib = bytes / GIB;
     let figure = if gib.is_finite() && gib < 1e4 {
@@ -48,8 +58,8 @@ pub fn within_budget(what: &str, bytes: f64, lower: &str) -> Result<(), String> 
     } else {
         show(gib)
     };
-    Err(format!(
-        "{what} would need about {figure} GiB, the budget is {} GiB: lower {lower}",
+    Some(format!(
+        "{what} would need about {figure} GiB, the budget is {} GiB",
         show(MEMORY_BUDGET_BYTES / GIB)
     ))
 }

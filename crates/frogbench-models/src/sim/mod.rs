@@ -61,6 +61,9 @@ pub enum SimError {
         /// Position of the leading wheelset, m from TP.
         x_m: f64,
     },
+    /// The passage would exceed its budget of samples, memory or time steps.
+    #[error(transparent)]
+    Budget(#[from] budget::BudgetError),
 }
 
 /// How a wheel left the track.

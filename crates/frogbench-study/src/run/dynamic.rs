@@ -68,6 +68,7 @@ impl MovingTrack {
 fn run_error(e: SimError) -> RunError {
     match e {
         SimError::Input(m) => RunError::Setup(m),
+        SimError::Budget(b) => RunError::Setup(b.render(super::session_key)),
         SimError::Contact { x_m, source } => RunError::At {
             x_mm: to_mm(x_m),
             why: source.to_string(),

@@ -23,6 +23,7 @@ mod objectives;
 pub mod plot;
 pub mod quasi_static;
 pub mod resolved;
+pub use resolved::session_key;
 mod slice_keys;
 pub mod wheel_input;
 

@@ -15,6 +15,7 @@ use crate::fsutil::resolve as in_folder;
 use crate::profile::Profile;
 use crate::session::{ProfileRef, Session};
 use crate::sim::alignment::Alignment;
+use crate::sim::budget::PassageSetting;
 use crate::sim::{Numerics, PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
@@ -118,7 +119,7 @@ impl Resolved {
         if let Some(c) = cut {
             c.apply(&mut inputs.settings);
         }
-        Prepared::new(inputs)
+        Prepared::new(inputs).map_err(with_session_keys)
     }
 
     /// As [`Self::prepare`] with another wheel profile and vehicle data (the wheel-profile
@@ -128,7 +129,7 @@ impl Resolved {
         wheel: &Profile,
         vehicle_data: &VehicleData,
     ) -> Result<Prepared, SimError> {
-        Prepared::new(self.passage_inputs(wheel, vehicle_data)?)
+        Prepared::new(self.passage_inputs(wheel, vehicle_data)?).map_err(with_session_keys)
     }
 
     /// The crossing this input simulates, tabulated once for every passage over it
@@ -147,6 +148,7 @@ impl Resolved {
         vehicle_data: &VehicleData,
     ) -> Result<Prepared, SimError> {
         Prepared::on_crossing(self.passage_inputs(wheel, vehicle_data)?, crossing)
+            .map_err(with_session_keys)
     }
 
     fn passage_inputs<'a>(
@@ -379,6 +381,26 @@ fn sim_input(e: impl std::fmt::Display) -> SimError {
     SimError::Input(e.to_string())
 }
 
+/// A passage's budget refusal as bad input that names the session keys of the settings to
+/// change; other errors as they are.
+fn with_session_keys(e: SimError) -> SimError {
+    match e {
+        SimError::Budget(b) => SimError::Input(b.render(session_key)),
+        e => e,
+    }
+}
+
+/// The session key of a passage setting.
+pub fn session_key(setting: PassageSetting) -> &'static str {
+    match setting {
+        PassageSetting::Range => "run.x_start_m..run.x_end_m",
+        PassageSetting::OutputRate => "run.output_rate_hz",
+        PassageSetting::Speed => "run.speed_kmh",
+        PassageSetting::FineStep => "run.numerics.fine_step_us",
+        PassageSetting::FarStep => "run.numerics.far_step_us",
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -428,6 +450,30 @@ mod tests {
         std::fs::write(d.join("w.whl"), text).unwrap();
         assert_ne!(input_key(&s, &d), k);
         std::fs::remove_dir_all(&d).unwrap();
+    }
+
+    #[test]
+    fn a_passage_over_its_budget_is_bad_input_naming_the_session_keys() {
+        // The models name the settings plainly; the study names them by their keys.
+        let mut s = Session::default_session();
+        s.run.output_rate_hz = 1e9;
+        let e = resolve(&s, top()).unwrap().prepare().err().unwrap();
+        let SimError::Input(m) = &e else {
+            panic!("{e:?}")
+        };
+        assert!(
+            m.contains("output samples")
+                && m.contains("shorten run.x_start_m..run.x_end_m or lower run.output_rate_hz"),
+            "{m}"
+        );
+        s.run.output_rate_hz = 5000.0;
+        s.run.numerics.far_step_us = 1e-3;
+        let e = resolve(&s, top()).unwrap().prepare().err().unwrap();
+        assert!(
+            e.to_string()
+                .starts_with("run.numerics.far_step_us = 0.001 us divides"),
+            "{e}"
+        );
     }
 
     #[test]
