@@ -156,6 +156,12 @@ pub fn to_us(s: f64) -> f64 {
     s * 1e6
 }
 
+/// Time: microseconds to seconds.
+#[inline]
+pub fn from_us(us: f64) -> f64 {
+    us * 1e-6
+}
+
 /// Time: milliseconds to seconds.
 #[inline]
 pub fn from_ms(ms: f64) -> f64 {
@@ -196,6 +202,7 @@ mod tests {
             assert!(close(from_mn_per_m(to_mn_per_m(v))));
             assert!(close(from_mn_per_m3(to_mn_per_m3(v))));
             assert!(close(from_ms(to_ms(v))));
+            assert!(close(from_us(to_us(v))));
             assert!(close(from_knm(to_knm(v))));
         }
     }

@@ -235,7 +235,7 @@ pub struct RunSettings {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub irregularities: Vec<IrregularitySpec>,
     /// Numerical settings of the simulation.
-    pub numerics: Numerics,
+    pub numerics: NumericsSettings,
 }
 
 impl Default for RunSettings {
@@ -252,7 +252,7 @@ impl Default for RunSettings {
             reference_design: "auto".into(),
             impact_zone_mm: [250.0, 650.0],
             irregularities: Vec::new(),
-            numerics: Numerics::default(),
+            numerics: NumericsSettings::default(),
         }
     }
 }
@@ -450,12 +450,13 @@ pub struct SleeperEdit {
 }
 
 mod lines;
+mod numerics;
 pub(crate) use lines::{key_line, line_at, line_suffix};
 mod validate;
 pub use crate::profile::io::measured::{DatumKind, VerticalAxis};
 pub use crate::sim::alignment::{Direction, IrregularityKind, IrregularitySpec, RailSide};
-pub use crate::sim::Numerics;
 pub use crate::vehicle::{FrameKind, VehicleKind};
+pub use numerics::NumericsSettings;
 pub use validate::{physical_range, PHYSICAL_KEYS, X_LIMIT_M};
 
 #[cfg(test)]

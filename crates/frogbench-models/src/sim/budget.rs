@@ -84,8 +84,8 @@ pub enum BudgetError {
     StepDivision {
         /// The step ([`PassageSetting::FineStep`] or [`PassageSetting::FarStep`]).
         step: PassageSetting,
-        /// Its value as the numerics give it, us.
-        value_us: f64,
+        /// Its value, s.
+        value: f64,
         /// Output period, s.
         period: f64,
     },
@@ -143,12 +143,12 @@ impl BudgetError {
             ),
             BudgetError::StepDivision {
                 step,
-                value_us,
+                value,
                 period,
             } => format!(
                 "{} = {} us divides the output period ({} us) into more than 10000 steps",
                 name(*step),
-                show(*value_us),
+                show(to_us(*value)),
                 show(to_us(*period))
             ),
             BudgetError::Steps { steps } => format!(
@@ -164,14 +164,14 @@ impl BudgetError {
 }
 
 /// The stepping of a passage from `x_start` to `x_end` (m) at `speed` (m/s), sampled at
-/// `output_rate` (Hz) with steps of `fine_us`/`far_us` (us) inside/outside `zone` (m): refused
+/// `output_rate` (Hz) with steps of `fine_step`/`far_step` (s) inside/outside `zone` (m): refused
 /// with the figures when it would exceed [`MAX_OUTPUT_SAMPLES`] or [`MAX_TIME_STEPS`], or
 /// when the passage is shorter than one output period.
 pub fn stepping(
     (x_start, x_end): (f64, f64),
     speed: f64,
     output_rate: f64,
-    (fine_us, far_us): (f64, f64),
+    (fine_step, far_step): (f64, f64),
     zone: (f64, f64),
 ) -> Result<Stepping, BudgetError> {
     let period = 1.0 / output_rate;
@@ -198,15 +198,15 @@ pub fn stepping(
             period,
         });
     }
-    let sub = |us: f64, step: PassageSetting| {
-        count((to_us(period) / us).round().max(1.0), 10_000).ok_or(BudgetError::StepDivision {
+    let sub = |value: f64, step: PassageSetting| {
+        count((period / value).round().max(1.0), 10_000).ok_or(BudgetError::StepDivision {
             step,
-            value_us: us,
+            value,
             period,
         })
     };
-    let fine_sub = sub(fine_us, PassageSetting::FineStep)?;
-    let far_sub = sub(far_us, PassageSetting::FarStep)?;
+    let fine_sub = sub(fine_step, PassageSetting::FineStep)?;
+    let far_sub = sub(far_step, PassageSetting::FarStep)?;
     // Steps: the part of the passage in the crossing zone at the fine step, the rest far.
     let inside = (x_end.min(zone.1) - x_start.max(zone.0)).max(0.0) / (x_end - x_start);
     #[allow(clippy::cast_precision_loss)]
@@ -237,7 +237,7 @@ mod tests {
             (-15.0, 30.0),
             140.0 / 3.6,
             5000.0,
-            (50.0, 200.0),
+            (50e-6, 200e-6),
             (-1.0, 1.5),
         )
         .unwrap();
@@ -258,7 +258,7 @@ mod tests {
 
     #[test]
     fn passages_beyond_the_budget_are_refused_with_the_figure() {
-        let e = stepping((-15.0, 1e300), 38.9, 5000.0, (50.0, 200.0), (-1.0, 1.5))
+        let e = stepping((-15.0, 1e300), 38.9, 5000.0, (50e-6, 200e-6), (-1.0, 1.5))
             .unwrap_err()
             .to_string();
         assert!(e.contains("budget of 1000000") && e.contains("e30"), "{e}");
@@ -271,18 +271,24 @@ mod tests {
             (-15.0, 30.0),
             38.9,
             f64::INFINITY,
-            (50.0, 200.0),
+            (50e-6, 200e-6),
             (-1.0, 1.5),
         )
         .unwrap_err()
         .to_string();
         assert!(e.contains("inf output samples"), "{e}");
-        let e = stepping((-15.0, 30.0), 1e6 / 3.6, 5000.0, (50.0, 200.0), (-1.0, 1.5))
-            .unwrap_err()
-            .to_string();
+        let e = stepping(
+            (-15.0, 30.0),
+            1e6 / 3.6,
+            5000.0,
+            (50e-6, 200e-6),
+            (-1.0, 1.5),
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("lower the speed"), "{e}");
         // 40 m at 1 m/s sampled at 20 kHz with 1 us steps: 800 000 samples, 40 million steps.
-        let e = stepping((-20.0, 20.0), 1.0, 2e4, (1.0, 1.0), (-5.0, 5.0))
+        let e = stepping((-20.0, 20.0), 1.0, 2e4, (1e-6, 1e-6), (-5.0, 5.0))
             .unwrap_err()
             .to_string();
         assert!(e.contains("budget of 20000000"), "{e}");

@@ -36,7 +36,6 @@ use crate::contact::{ContactError, FastsimOptions, TractionBound};
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::profile::Profile;
 use crate::track::moving::{Kelvin, MovingTrack, TrackData};
-use crate::units::from_mm;
 use crate::vehicle::{VehicleData, VehicleModel};
 use std::sync::Arc;
 use thiserror::Error;
@@ -195,9 +194,9 @@ pub struct PreparedCrossing {
 }
 
 impl PreparedCrossing {
-    /// Tabulates `geometry` every `numerics.table_step_mm` along the track.
+    /// Tabulates `geometry` every `numerics.table_step` along the track.
     pub fn new(geometry: Arc<dyn CrossingGeometry>, numerics: &Numerics) -> PreparedCrossing {
-        let table_step = from_mm(numerics.table_step_mm);
+        let table_step = numerics.table_step;
         let tables = Arc::new(rails::RailTables::new(
             geometry.as_ref(),
             table_step,
@@ -253,8 +252,8 @@ impl Prepared {
             (p.x_start, p.x_end),
             p.speed,
             p.output_rate,
-            (n.fine_step_us, n.far_step_us),
-            (n.fine_zone_m[0], n.fine_zone_m[1]),
+            (n.fine_step, n.far_step),
+            (n.fine_zone[0], n.fine_zone[1]),
         )?;
         let r0 = p.wheel_radius;
         let gauge = p.gauge;
@@ -272,7 +271,7 @@ impl Prepared {
         contact.model = n.contact_model;
         let asm =
             assemble::assemble(vehicle, inputs.vehicle_data, q, r0).map_err(|e| input(e.0))?;
-        let step = from_mm(n.table_step_mm);
+        let step = n.table_step;
         let tables = match crossing.filter(|c| c.fits(&geo, step)) {
             Some(c) => Arc::clone(&c.tables),
             None => Arc::new(rails::RailTables::new(geo.as_ref(), step, DEFAULT_GRID)),

@@ -52,7 +52,7 @@ pub fn passage_settings(s: &Session) -> PassageSettings {
         x_start: r.x_start_m,
         x_end: r.x_end_m,
         output_rate: r.output_rate_hz,
-        numerics: r.numerics.clone(),
+        numerics: r.numerics.to_si(),
     }
 }
 
@@ -72,7 +72,7 @@ pub struct PassageCut {
 impl PassageCut {
     /// Cuts the range of `settings` (`x_start`, `x_end`, m from TP).
     pub fn apply(&self, settings: &mut PassageSettings) {
-        let z = settings.numerics.fine_zone_m;
+        let z = settings.numerics.fine_zone;
         settings.x_start = settings.x_start.max(z[0] - self.run_in);
         settings.x_end = settings.x_end.min(z[1] + self.run_out);
     }
@@ -200,7 +200,7 @@ pub fn prepare_design(
             s.crossing.inclination_one_in, design.inclination_one_in
         )));
     };
-    let tables = tabulate(&crossing, &s.run.numerics)?;
+    let tables = tabulate(&crossing, &s.run.numerics.to_si())?;
     Ok((crossing, tables))
 }
 
