@@ -322,7 +322,8 @@ fn elasticity_table() {
 /// simulator per passage (what `ElasticityProblem::evaluate` does) against a kept `Simulator`
 /// whose symbolic factorisation `set_model` re-uses (what a pool of simulators would save).
 fn elasticity(c: &mut Criterion) {
-    use frogbench_models::track::fe::{reference_case, simulate, Simulator};
+    use frogbench_models::track::fe::{simulate, Simulator};
+    use frogbench_study::data::fe_case::reference_case;
     use frogbench_study::problems::elasticity::*;
     elasticity_table();
     let session = frogbench_study::session::Session::default_session();

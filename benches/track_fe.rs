@@ -3,7 +3,8 @@
 //! after one pad edit on a kept `Simulator` (symbolic factorisation reused).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use frogbench_models::track::fe::{load_case, simulate, FeVehicle, OneWheel, Simulator};
+use frogbench_models::track::fe::{simulate, FeVehicle, OneWheel, Simulator};
+use frogbench_study::data::fe_case::load_case;
 use std::hint::black_box;
 use std::path::Path;
 

@@ -151,7 +151,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
-            &["design"],
+            &["data", "design"],
             &["session"],
             &["session_layout", "run"],
             &["export", "problems"],

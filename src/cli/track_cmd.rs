@@ -4,13 +4,13 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
 use frogbench_models::csvfile::{self, Row};
-use frogbench_models::track::fe::case::{check_track_value, PADS};
 use frogbench_models::track::fe::outputs::FeSeries;
 use frogbench_models::track::fe::{
-    receptance, simulate, static_response, FeCase, FeRunResult, FeVehicle, ReferenceForces,
-    SimSettings, TrackModel, Trajectory,
+    receptance, simulate, static_response, FeRunResult, FeVehicle, ReferenceForces, SimSettings,
+    TrackModel, Trajectory,
 };
 use frogbench_models::units::{from_kn, from_mn_per_m, from_mn_per_m3, to_ms};
+use frogbench_study::data::fe_case::{check_track_value, FeCase, PADS};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 

@@ -1,10 +1,8 @@
 //! The physical ranges of the vehicle, track and FE case data files: a value outside
 //! is refused naming the file, the line and the key, the number printed short.
 
-use crate::track::fe::parse_case;
 use crate::track::moving::{TrackData, DEFAULT_TRACK_NAME, DEFAULT_TRACK_TOML};
 use crate::vehicle::{VehicleData, BUILTIN_VEHICLES};
-use std::path::Path;
 
 fn vehicle_error(from: &str, to: &str) -> String {
     let text = BUILTIN_VEHICLES[0].1.replacen(from, to, 1);
@@ -78,53 +76,4 @@ fn track_files_refuse_sleeper_spacing_and_rail_values_out_of_range() {
         "{e}"
     );
     TrackData::parse(DEFAULT_TRACK_TOML, DEFAULT_TRACK_NAME).unwrap();
-}
-
-#[test]
-fn fe_case_files_refuse_counts_and_values_out_of_range_with_the_line() {
-    let path =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../profiles/tracks/fe_1in9_paper_b.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let err = |from: &str, to: &str| {
-        let t = text.replacen(from, to, 1);
-        assert_ne!(t, text, "{from} not in the file");
-        let e = parse_case(&t, &path).unwrap_err().to_string();
-        let name = path.display().to_string();
-        assert!(e.starts_with(&name), "{e}");
-        e.replacen(&name, "case.toml", 1)
-    };
-    // A count: a billion crossing sleepers refused before any is built.
-    let e = err("sleepers = 11 ", "sleepers = 1000000000 ");
-    assert!(
-        e.starts_with("case.toml:47: ") && e.contains("track.crossing.sleepers"),
-        "{e}"
-    );
-    // A per-sleeper value names the sleeper's index and the line of the array.
-    let e = err(
-        "sleeper_mass_kg = [150, 153,",
-        "sleeper_mass_kg = [150, 1.53e300,",
-    );
-    assert!(
-        e.starts_with("case.toml:60: ")
-            && e.contains("track.crossing.sleeper_mass_kg[1]")
-            && e.contains("expected 10..=5000, found 1.53e300"),
-        "{e}"
-    );
-    // The vehicle and the run.
-    let e = err(
-        "hertz_constant_n_per_m1p5 = 9.3e10",
-        "hertz_constant_n_per_m1p5 = 9.3",
-    );
-    assert!(
-        e.starts_with("case.toml:80: ") && e.contains("vehicle.full.hertz_constant_n_per_m1p5"),
-        "{e}"
-    );
-    let e = err("speed_km_per_h = 140.0", "speed_km_per_h = 1e6");
-    assert!(
-        e.starts_with("case.toml:96: ") && e.contains("found 1000000"),
-        "{e}"
-    );
-    let e = err("x_end_m = 25.0", "x_end_m = 1e300");
-    assert!(e.contains("track.x_end_m") && e.contains("1e300"), "{e}");
-    parse_case(&text, &path).unwrap();
 }

@@ -1,7 +1,9 @@
 //! frogbench-study: the study layer of frogbench. The session format and the data files it
-//! names (the crossing design's schema and its resolution into SI: `design`), the runs of the models a session describes (`run`), the thesis' optimisation
-//! problems I-IV on the models (`problems`), campaigns over designs, wheels, alignments,
-//! speeds, loads and friction (`campaign`), and the exports (grinding templates, slice sets).
+//! names (read into the models' SI types: `data`; the crossing design's schema and its
+//! resolution into SI: `design`), the runs of the models a session describes (`run`), the
+//! thesis' optimisation problems I-IV on the models (`problems`), campaigns over designs,
+//! wheels, alignments, speeds, loads and friction (`campaign`), and the exports (grinding
+//! templates, slice sets).
 //!
 //! It sits on the models (`frogbench-models`, SI in and out) and the generic optimisation
 //! library (`frogbench-optim`); the job layer and the binary sit on it. Nothing here prints or
@@ -12,12 +14,13 @@
 // The models' modules, named at this crate's root so that the study code reads
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
-    check, contact, damage, datafile, fileset, fsutil, geometry, memory, num, plot, profile,
-    ranges, signal, sim, track, vehicle,
+    check, contact, csvfile, damage, datafile, fileset, fsutil, geometry, memory, num, plot,
+    profile, ranges, signal, sim, track, units, vehicle,
 };
 pub(crate) use frogbench_optim as optim;
 
 pub mod campaign;
+pub mod data;
 pub mod design;
 pub mod export;
 pub mod problems;

@@ -13,7 +13,7 @@ use frogbench_models::profile::io::{
 };
 use frogbench_models::profile::{Profile, ProfileKind};
 use frogbench_models::sim::alignment::SERIES_TABLE;
-use frogbench_models::track::fe::case::PADS;
+use frogbench_study::data::fe_case::PADS;
 use frogbench_study::session::{Session, DEFAULT_TOML};
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

@@ -9,10 +9,10 @@
 
 use super::inputs::fe_case_data;
 use super::wheel_input;
+use crate::data::fe_case::FeCase;
 use crate::session::{FeWheelInput, Session};
 use crate::track::fe::{
-    FeCase, FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator, Trajectory,
-    TrajectoryBase,
+    FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator, Trajectory, TrajectoryBase,
 };
 use frogbench_models::units::{to_mm, to_mn_per_m, to_mn_per_m3};
 use std::path::{Path, PathBuf};

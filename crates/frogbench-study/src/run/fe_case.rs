@@ -9,10 +9,10 @@
 
 use super::fe_sleepers::apply_sleeper_edits;
 use super::files::{files_key, stamps, Keyed};
+use crate::data::fe_case::{load_case_with_files, reference_case, FeCase, FeCaseError};
 use crate::fsutil::read::DATA_FILE;
 use crate::fsutil::resolve;
 use crate::session::Session;
-use crate::track::fe::{load_case_with_files, reference_case, FeCase, FeError};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
@@ -41,7 +41,7 @@ struct CaseRead {
 impl FeCaseReader {
     /// The session's case as its file gives it, without `track.fe_sleepers`; errors name the
     /// file (and say it is `track.fe_case`'s) and the field.
-    pub fn unedited(&mut self, s: &Session, base: &Path) -> Result<Arc<FeCase>, FeError> {
+    pub fn unedited(&mut self, s: &Session, base: &Path) -> Result<Arc<FeCase>, FeCaseError> {
         let file = if s.track.fe_case.is_empty() {
             PathBuf::new()
         } else {
@@ -54,7 +54,7 @@ impl FeCaseReader {
             (reference_case()?, Vec::new())
         } else {
             load_case_with_files(&file).map_err(|e| match e {
-                FeError::Io { path, message } => FeError::Io {
+                FeCaseError::Io { path, message } => FeCaseError::Io {
                     path,
                     message: format!("{message} (the file of track.fe_case)"),
                 },
@@ -89,7 +89,7 @@ impl FeCaseReader {
 
     /// The session's case with `track.fe_sleepers` applied (its own trajectory kept: no
     /// `track.fe_wheel_input`).
-    pub fn edited(&mut self, s: &Session, base: &Path) -> Result<FeCase, FeError> {
+    pub fn edited(&mut self, s: &Session, base: &Path) -> Result<FeCase, FeCaseError> {
         let mut case = (*self.unedited(s, base)?).clone();
         apply_sleeper_edits(&mut case.model, &s.track.fe_sleepers)?;
         Ok(case)

@@ -3,8 +3,9 @@
 //! optimisation make them, applied in SI to the case's model: each edit's values are checked
 //! against the case file's ranges and converted from MN/m and MN/m3 once, here.
 
+use crate::data::fe_case::check_track_value;
 use crate::session::SleeperEdit;
-use crate::track::fe::{check_track_value, FeError, TrackModel};
+use crate::track::fe::{FeError, TrackModel};
 use frogbench_models::units::{from_mn_per_m, from_mn_per_m3};
 
 /// Applies the session's per-sleeper edits to `model`. Errors name the edit
@@ -43,7 +44,7 @@ pub fn apply_sleeper_edits(model: &mut TrackModel, edits: &[SleeperEdit]) -> Res
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::track::fe::reference_case;
+    use crate::data::fe_case::reference_case;
 
     fn edit(sleeper: usize, pad: Option<f64>, usp: Option<f64>) -> SleeperEdit {
         SleeperEdit {

@@ -9,6 +9,7 @@ use crate::contact::search::{SurfaceTable, WheelPlacement, DEFAULT_GRID};
 use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
+use crate::data::fe_case::{FeCase, FeCaseError};
 use crate::design::{constraints, CrossingDesign};
 use crate::fsutil::resolve;
 use crate::geometry::{
@@ -22,7 +23,6 @@ use crate::profile::io::{read_profile, LengthUnit, ReadOptions};
 use crate::profile::{rail, s1002, Profile, ProfileKind};
 use crate::session::{ProfileRef, Session, SessionError};
 use crate::sim::{Passage, Prepared, SimError};
-use crate::track::fe::{FeCase, FeError};
 use crate::vehicle::{VehicleData, VehicleModel};
 use frogbench_models::units::{from_kn, from_mm, to_mm};
 use std::path::Path;
@@ -502,7 +502,7 @@ pub fn simulate(s: &Session, base: &Path) -> Result<Passage, SimError> {
 /// The FE case of a session: `track.fe_case` (relative to `base`) or the built-in Paper B
 /// reference case when that is empty, with `track.fe_sleepers` applied and the wheel input
 /// of `track.fe_wheel_input` (`run::wheel_input`).
-pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
+pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeCaseError> {
     let mut case = fe_case_data(s, base)?;
     super::wheel_input::apply(&mut case, s, base, None)?;
     Ok(case)
@@ -511,7 +511,7 @@ pub fn fe_case(s: &Session, base: &Path) -> Result<FeCase, FeError> {
 /// The FE case as its file gives it with `track.fe_sleepers` applied, its own trajectory kept
 /// (no `track.fe_wheel_input`): the sleepers and settings without computing a design
 /// trajectory.
-pub fn fe_case_data(s: &Session, base: &Path) -> Result<FeCase, FeError> {
+pub fn fe_case_data(s: &Session, base: &Path) -> Result<FeCase, FeCaseError> {
     super::fe_case::FeCaseReader::default().edited(s, base)
 }
 

@@ -16,9 +16,10 @@ use super::inputs::{
 };
 use crate::contact::search::{touching_height, SurfaceTable, WheelPlacement, DEFAULT_GRID};
 use crate::contact::sweep::{contact_at_shift, WheelContact, WheelsetGeometry};
+use crate::data::fe_case::FeCase;
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::session::{FeWheelInput, Session, SessionError};
-use crate::track::fe::{FeCase, FeError, Trajectory, TrajectoryBase};
+use crate::track::fe::{FeError, Trajectory, TrajectoryBase};
 use frogbench_models::units::to_mm;
 use std::path::Path;
 use std::sync::Arc;

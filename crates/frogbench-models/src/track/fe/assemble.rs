@@ -342,8 +342,8 @@ fn mesh(model: &TrackModel) -> Vec<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::model::tests::plain_support;
     use super::super::model::RailSection;
+    use super::super::test_inputs::plain_support;
     use super::*;
 
     #[test]

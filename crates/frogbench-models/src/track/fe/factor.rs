@@ -235,8 +235,8 @@ mod tests {
         // The Newmark matrix of a uniform track: the band copy is used and agrees with faer's
         // sparse solve to round-off.
         use super::super::assemble::Assembly;
-        use super::super::model::tests::plain_support;
         use super::super::model::{RailSection, TrackModel};
+        use super::super::test_inputs::plain_support;
         let m = TrackModel::uniform(-6.0, 6.0, 0.6, RailSection::uic54(), plain_support());
         let asm = Assembly::new(&m).unwrap();
         let a: Vec<f64> = (0..asm.k.len())

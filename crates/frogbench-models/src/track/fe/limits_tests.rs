@@ -36,8 +36,7 @@ fn a_wheel_travel_beyond_the_tabulated_grid_is_refused_not_allocated() {
 
 #[test]
 fn a_passage_over_the_memory_budget_is_refused_before_it_runs() {
-    use super::model::tests::plain_support;
-    use super::tests::{one_wheel, settings};
+    use super::test_inputs::{one_wheel, plain_support, settings};
     // 1.5 km of plain track without a crossing: every one of its 2 500 sleepers is in the
     // output zone, and 6 s at 0.2 ms keep 30 000 steps of 5 000 series: about 2.2 GiB.
     let m = TrackModel::uniform(0.0, 1500.0, 0.6, RailSection::uic54(), plain_support());
@@ -54,7 +53,7 @@ fn a_passage_over_the_memory_budget_is_refused_before_it_runs() {
 #[test]
 fn settings_messages_print_numbers_short() {
     // A step of 1e-300 s printed in full was 300 digits; check::show prints 1e-300.
-    use super::tests::settings;
+    use super::test_inputs::settings;
     let mut s = settings(2e-4, 0.0, 0.5);
     s.output_rate = 1e300;
     let e = s.validate().unwrap_err().to_string();
@@ -71,42 +70,4 @@ fn settings_messages_print_numbers_short() {
         "{e}"
     );
     assert!(e.len() < 200, "{e}");
-}
-
-#[test]
-fn objective_weights_and_limits_out_of_range_are_refused_at_their_line() {
-    let path = std::path::Path::new(crate::REPO_ROOT).join("profiles/tracks/fe_1in9_paper_b.toml");
-    let text = std::fs::read_to_string(&path).unwrap();
-    let line_of = |t: &str, s: &str| t.lines().position(|l| l.starts_with(s)).unwrap() + 1;
-    let refused = |from: &str, to: &str, expected: &str| {
-        let bad = text.replacen(from, to, 1);
-        assert_ne!(bad, text, "{from}");
-        let e = case::parse_case(&bad, &path).unwrap_err().to_string();
-        let line = line_of(&bad, to);
-        assert!(
-            e.contains("fe_1in9_paper_b.toml")
-                && e.contains(&format!(":{line}"))
-                && e.contains(expected),
-            "{to}: {e}"
-        );
-    };
-    for p1 in ["nan", "0.0", "-1.0", "1e300"] {
-        refused(
-            "p1 = 0.80",
-            &format!("p1 = {p1}"),
-            "`objective.p1`: expected a number in (0, 1]",
-        );
-    }
-    refused(
-        "ur_mm = 2.0",
-        "ur_mm = 1e300",
-        "`limits.ur_mm`: expected 0.01..=50, found 1e300",
-    );
-    refused(
-        "shr_kn = 300.0",
-        "shr_kn = 0.0",
-        "`limits.shr_kn`: expected 1..=10000, found 0",
-    );
-    // The reference case itself loads.
-    case::parse_case(&text, &path).unwrap();
 }

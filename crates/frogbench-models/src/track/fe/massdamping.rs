@@ -94,8 +94,8 @@ impl MassDamping {
 #[cfg(test)]
 mod tests {
     use super::super::assemble::Assembly;
-    use super::super::model::tests::plain_support;
     use super::super::model::{Kelvin, RailSection, TrackModel};
+    use super::super::test_inputs::plain_support;
     use super::*;
 
     #[test]

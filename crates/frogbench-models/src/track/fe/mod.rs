@@ -10,15 +10,17 @@
 //! (faer sparse Cholesky) and the contact solved exactly per step by Newton's method on the
 //! condensed contact compliance. See `docs/track_fe.md`.
 //!
-//! Entry points: [`load_case`], [`load_model`], [`static_response`], [`receptance`],
-//! [`simulate`], and [`Simulator`] to reuse the factorisation when only support values change.
+//! SI in and out: the case files that describe a track, a vehicle and a run are read by the
+//! study layer (`frogbench_study::data::fe_case`) into these types.
+//!
+//! Entry points: [`static_response`], [`receptance`], [`simulate`], and [`Simulator`] to
+//! reuse the factorisation when only support values change.
 
 // Index loops mirror the matrix formulas of the finite-element method.
 #![allow(clippy::needless_range_loop)]
 
 mod assemble;
 pub mod beam;
-pub mod case;
 mod contact;
 mod factor;
 mod massdamping;
@@ -36,11 +38,12 @@ pub mod vehicle;
 
 #[cfg(test)]
 mod limits_tests;
+#[cfg(test)]
+mod plain_track_tests;
+#[cfg(any(test, feature = "test-designs"))]
+#[doc(hidden)]
+pub mod test_inputs;
 
-pub use case::{
-    check_track_value, load_case, load_case_with_files, load_model, parse_case, read_mm_table,
-    reference_case, FeCase,
-};
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};
 pub use newmark::{simulate, Newmark, SimSettings, Simulator};
 pub use outputs::{
@@ -51,13 +54,12 @@ pub use receptance::{receptance, ReceptanceCurve, ReceptanceResult};
 pub use trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
 pub use vehicle::{FeVehicle, FullVehicle, OneWheel};
 
-use std::path::PathBuf;
 use thiserror::Error;
 
 /// Standard gravity used for vehicle weights, m/s2.
 pub const GRAVITY: f64 = 9.81;
 
-/// Why an FE input, file or run was rejected.
+/// Why an FE input or run was rejected.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum FeError {
     /// A value is out of range; `field` names it as in the data (`supports[3].pad.stiffness`,
@@ -68,44 +70,6 @@ pub enum FeError {
         field: String,
         /// What is wrong with it.
         reason: String,
-    },
-    /// A file could not be read.
-    #[error("{}: {message}", path.display())]
-    Io {
-        /// The file.
-        path: PathBuf,
-        /// The operating system's message.
-        message: String,
-    },
-    /// A data file does not parse; `field` is the dotted path where parsing failed.
-    #[error("{}: at `{field}`: {message}", path.display())]
-    Parse {
-        /// The file.
-        path: PathBuf,
-        /// Dotted path of the field (empty at the top level).
-        field: String,
-        /// The parser's message.
-        message: String,
-    },
-    /// A value in a data file is out of range.
-    #[error("{}{}: {source}", path.display(), crate::datafile::line_suffix(*line))]
-    InFile {
-        /// The file.
-        path: PathBuf,
-        /// 1-based line of the field in the file (0: not known).
-        line: usize,
-        /// The validation error.
-        source: Box<FeError>,
-    },
-    /// A CSV table is malformed.
-    #[error("{}: line {line}: {message}", path.display())]
-    Csv {
-        /// The file.
-        path: PathBuf,
-        /// 1-based line number.
-        line: usize,
-        /// What is wrong.
-        message: String,
     },
     /// The linear solver failed (a matrix that is not positive definite).
     #[error("solver: {0}")]
@@ -126,28 +90,4 @@ impl FeError {
             reason: reason.into(),
         }
     }
-
-    /// The same error attributed to the file `path`, at the line of its field in the file's
-    /// TOML `text` (empty: no line).
-    pub fn in_file(self, path: &std::path::Path, text: &str) -> FeError {
-        match self {
-            e @ (FeError::Io { .. }
-            | FeError::Parse { .. }
-            | FeError::Csv { .. }
-            | FeError::InFile { .. }) => e,
-            e => FeError::InFile {
-                path: path.to_path_buf(),
-                line: match &e {
-                    FeError::Invalid { field, .. } if !text.is_empty() => {
-                        crate::datafile::key_line(text, field)
-                    }
-                    _ => 0,
-                },
-                source: Box::new(e),
-            },
-        }
-    }
 }
-
-#[cfg(test)]
-mod tests;

@@ -337,28 +337,9 @@ pub(crate) fn non_negative(field: &str, v: f64) -> Result<(), FeError> {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
+    use super::super::test_inputs::plain_support;
     use super::*;
-
-    /// A plain support: pad 200 MN/m 28 kNs/m, sleeper 140 kg, ballast 40 MN/m 47 kNs/m
-    /// (railFE values quoted in parameters.md).
-    pub fn plain_support() -> Support {
-        Support {
-            x: 0.0,
-            pad: Kelvin {
-                stiffness: 200e6,
-                damping: 28e3,
-            },
-            sleeper_mass: 140.0,
-            usp: None,
-            ballast: Kelvin {
-                stiffness: 40e6,
-                damping: 47e3,
-            },
-            ballast_mass: 0.0,
-            area: 0.39,
-        }
-    }
 
     #[test]
     fn validation_names_fields() {

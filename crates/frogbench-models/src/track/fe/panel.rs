@@ -44,19 +44,3 @@ impl TrackModel {
         s.usp.filter(|_| s.area > 0.0).map(|u| u.stiffness / s.area)
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use super::super::case::reference_case;
-
-    #[test]
-    fn reference_case_has_the_eleven_crossing_sleepers_of_paper_b() {
-        // Paper B Figure B-5: 11 crossing sleepers, 0.6 m apart.
-        let m = reference_case().unwrap().model;
-        let p = m.crossing_supports();
-        assert_eq!(p.len(), 11);
-        for w in p.windows(2) {
-            assert!((m.supports[w[1]].x - m.supports[w[0]].x - 0.6).abs() < 1e-9);
-        }
-    }
-}

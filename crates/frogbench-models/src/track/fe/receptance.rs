@@ -207,8 +207,8 @@ fn interior_peak(f: &[f64], y: &[f64], i: usize) -> Option<f64> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::model::tests::plain_support;
     use super::super::model::{BeamTheory, RailSection};
+    use super::super::test_inputs::plain_support;
     use super::*;
 
     fn track(theory: BeamTheory) -> TrackModel {

@@ -150,8 +150,8 @@ fn argmax(v: &[f64], f: impl Fn(f64) -> f64) -> usize {
 
 #[cfg(test)]
 mod tests {
-    use super::super::model::tests::plain_support;
     use super::super::model::{BeamTheory, RailSection};
+    use super::super::test_inputs::plain_support;
     use super::*;
 
     fn uniform(theory: BeamTheory, spacing: f64, ks_scale: f64) -> TrackModel {

@@ -14,6 +14,7 @@ pub use variant::{
 
 use super::report::{Detail, Detailed, IndexValue};
 use super::{ModelProblem, ProblemError};
+use crate::data::fe_case::FeCaseError;
 use crate::optim::{DesignVariable, Evaluation, Problem};
 use crate::run::inputs::fe_case;
 use crate::session::{Session, SleeperEdit};
@@ -64,7 +65,7 @@ pub struct ElasticityProblem {
     reference_x: Vec<f64>,
 }
 
-fn input(e: FeError) -> ProblemError {
+fn input(e: FeCaseError) -> ProblemError {
     ProblemError::Input(e.to_string())
 }
 

@@ -142,7 +142,7 @@ fn apply_round_trips_through_the_session() {
     let model = crate::run::inputs::fe_case(&applied, base).unwrap().model;
     assert_eq!(model, h.model_at(&[120.0]).unwrap());
     // The problem's evaluation equals a passage of that model.
-    let case = fe::reference_case().unwrap();
+    let case = crate::data::fe_case::reference_case().unwrap();
     let (v, t, st) = (
         case.vehicle.unwrap(),
         case.trajectory.unwrap(),

@@ -1,22 +1,27 @@
-//! TOML case files of the FE model (`profiles/tracks/*.toml`): track, and optionally vehicle,
-//! trajectory, run settings, limits and objective weights. Field names carry their units;
-//! unknown fields are rejected; every error names the file and the field.
+//! TOML case files of the FE model (`profiles/tracks/*.toml`), read into the models' SI
+//! types: track, and optionally vehicle, trajectory, run settings, limits and objective
+//! weights. Field names carry their units; unknown fields are rejected; every error names the
+//! file and the field.
 
-use super::model::{Kelvin, TrackModel};
-use super::newmark::{Newmark, SimSettings};
-use super::outputs::{Limits, ObjectiveWeights};
-use super::trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};
-use super::vehicle::{FeVehicle, FullVehicle, OneWheel};
-use super::FeError;
+use crate::track::fe::{
+    FeError, FeVehicle, FullVehicle, Irregularity, Kelvin, Limits, Newmark, ObjectiveWeights,
+    OneWheel, SimSettings, TrackModel, Trajectory, TrajectoryBase, VdbwnTrajectory,
+};
 use crate::units::{from_kn, from_kn_s_per_m, from_knm, from_mm, from_mn_per_m};
 pub use csv::{parse_mm_table, read_mm_table, PADS};
+pub use error::FeCaseError;
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
 pub use track::check as check_track_value;
 use track::{build_track, ranged};
 
 mod csv;
+mod error;
+#[cfg(test)]
+mod physics_tests;
 mod spec;
+#[cfg(test)]
+mod tests;
 #[cfg(test)]
 mod tests_ranges;
 mod track;
@@ -35,16 +40,16 @@ pub struct FeCase {
 }
 
 /// Loads a case file; errors name the file and the field.
-pub fn load_case(path: &Path) -> Result<FeCase, FeError> {
+pub fn load_case(path: &Path) -> Result<FeCase, FeCaseError> {
     load_case_with_files(path).map(|(case, _)| case)
 }
 
 /// Loads a case file as [`load_case`] does, and names the data files its tables were read
 /// from (trajectory, VDBWN), so that a caller can tell later whether any of them changed.
-pub fn load_case_with_files(path: &Path) -> Result<(FeCase, Vec<std::path::PathBuf>), FeError> {
+pub fn load_case_with_files(path: &Path) -> Result<(FeCase, Vec<std::path::PathBuf>), FeCaseError> {
     let text =
         crate::fsutil::read::read_text(path, crate::fsutil::read::DATA_FILE).map_err(|e| {
-            FeError::Io {
+            FeCaseError::Io {
                 path: path.to_path_buf(),
                 message: e.to_string(),
             }
@@ -58,23 +63,22 @@ pub fn load_case_with_files(path: &Path) -> Result<(FeCase, Vec<std::path::PathB
 }
 
 /// Loads only the track model of a case file.
-pub fn load_model(path: &Path) -> Result<TrackModel, FeError> {
+pub fn load_model(path: &Path) -> Result<TrackModel, FeCaseError> {
     load_case(path).map(|c| c.model)
 }
 
 /// Parses case text; `path` names the file in errors and anchors relative data files.
-pub fn parse_case(text: &str, path: &Path) -> Result<FeCase, FeError> {
+pub fn parse_case(text: &str, path: &Path) -> Result<FeCase, FeCaseError> {
     parse_case_with(text, path, &|p: &Path, h: [&str; 2]| read_mm_table(p, h))
 }
 
 /// The reference case of Paper B (`profiles/tracks/fe_1in9_paper_b.toml` with its VDBWN and wheel trajectory tables),
 /// compiled in, so that it loads from any working directory.
-pub fn reference_case() -> Result<FeCase, FeError> {
-    const CASE: &str = include_str!("../../../../../../profiles/tracks/fe_1in9_paper_b.toml");
-    const VDBWN: &str =
-        include_str!("../../../../../../profiles/tracks/vdbwn_1in9_engineering.csv");
+pub fn reference_case() -> Result<FeCase, FeCaseError> {
+    const CASE: &str = include_str!("../../../../../profiles/tracks/fe_1in9_paper_b.toml");
+    const VDBWN: &str = include_str!("../../../../../profiles/tracks/vdbwn_1in9_engineering.csv");
     const WHEEL: &str =
-        include_str!("../../../../../../profiles/tracks/wheel_1in9_bspline_kinematic.csv");
+        include_str!("../../../../../profiles/tracks/wheel_1in9_bspline_kinematic.csv");
     let path = Path::new("profiles/tracks/fe_1in9_paper_b.toml");
     parse_case_with(CASE, path, &|p: &Path, h: [&str; 2]| {
         let name = p.file_name().and_then(|n| n.to_str());
@@ -87,11 +91,11 @@ pub fn reference_case() -> Result<FeCase, FeError> {
 }
 
 /// Reads an `x_mm,<value>` table named by the case (the header's two names given).
-type TableReader<'a> = &'a dyn Fn(&Path, [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeError>;
+type TableReader<'a> = &'a dyn Fn(&Path, [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeCaseError>;
 
-fn parse_case_with(text: &str, path: &Path, tables: TableReader) -> Result<FeCase, FeError> {
+fn parse_case_with(text: &str, path: &Path, tables: TableReader) -> Result<FeCase, FeCaseError> {
     let de = toml::Deserializer::new(text);
-    let spec: CaseSpec = serde_path_to_error::deserialize(de).map_err(|e| FeError::Parse {
+    let spec: CaseSpec = serde_path_to_error::deserialize(de).map_err(|e| FeCaseError::Parse {
         path: path.to_path_buf(),
         field: e.path().to_string(),
         message: e.inner().message().to_string(),
@@ -100,7 +104,7 @@ fn parse_case_with(text: &str, path: &Path, tables: TableReader) -> Result<FeCas
     build(spec, dir, tables).map_err(|e| e.in_file(path, text))
 }
 
-fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeError> {
+fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeCaseError> {
     let model = build_track(&spec.track)?;
     let vehicle = spec.vehicle.as_ref().map(build_vehicle).transpose()?;
     let trajectory = spec
@@ -110,7 +114,7 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeEr
         .transpose()?;
     let settings = match (&spec.run, &spec.limits) {
         (None, _) => None,
-        (Some(_), None) => return Err(FeError::invalid("limits", "[run] needs [limits]")),
+        (Some(_), None) => return Err(FeError::invalid("limits", "[run] needs [limits]").into()),
         (Some(r), Some(l)) => Some({
             ranged("run.speed_km_per_h", r.speed_km_per_h)?;
             check_limits(l)?;
@@ -306,7 +310,7 @@ fn build_trajectory(
     t: &TrajectorySpec,
     dir: &Path,
     table: TableReader,
-) -> Result<Trajectory, FeError> {
+) -> Result<Trajectory, FeCaseError> {
     let need = |name: &str, v: Option<f64>| {
         let key = format!("trajectory.{name}");
         let v = v.ok_or_else(|| FeError::invalid(key.clone(), "required for this kind"))?;
@@ -332,7 +336,8 @@ fn build_trajectory(
                     return Err(FeError::invalid(
                         "trajectory.transition_end_x_m",
                         "give both transition_start_x_m and transition_end_x_m, or neither",
-                    ))
+                    )
+                    .into())
                 }
             };
             TrajectoryBase::Vdbwn(VdbwnTrajectory {

@@ -1,6 +1,6 @@
 //! Two-column CSV tables of case files (VDBWN, tabulated trajectories).
 
-use super::super::FeError;
+use super::FeCaseError;
 use crate::csvfile::{self, Row, Table};
 use crate::units::from_mm;
 use std::path::Path;
@@ -15,9 +15,9 @@ pub const PADS: Table<'static> = Table::with_header(
 
 /// Reads a two-column CSV table with the header `names` (e.g. `x_mm,vdbwn_mm`), `#` comments
 /// and blank lines allowed; values are returned in metres (both columns in mm in the file).
-pub fn read_mm_table(path: &Path, names: [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeError> {
+pub fn read_mm_table(path: &Path, names: [&str; 2]) -> Result<(Vec<f64>, Vec<f64>), FeCaseError> {
     let text = crate::fsutil::read::read_text(path, crate::fsutil::read::TABLE).map_err(|e| {
-        FeError::Io {
+        FeCaseError::Io {
             path: path.to_path_buf(),
             message: e.to_string(),
         }
@@ -30,10 +30,10 @@ pub fn parse_mm_table(
     text: &str,
     path: &Path,
     names: [&str; 2],
-) -> Result<(Vec<f64>, Vec<f64>), FeError> {
+) -> Result<(Vec<f64>, Vec<f64>), FeCaseError> {
     let table = Table::with_header(&names, 2, 2);
     let rows: Vec<Row<(f64, f64)>> = csvfile::parse(text, &path.display().to_string(), &table)
-        .map_err(|e| FeError::Csv {
+        .map_err(|e| FeCaseError::Csv {
             path: path.to_path_buf(),
             line: e.line,
             message: e.why,
@@ -43,7 +43,7 @@ pub fn parse_mm_table(
         let fe = crate::ranges::Scope::FeCase;
         crate::ranges::check(fe, names[0], x)
             .and_then(|_| crate::ranges::check(fe, names[1], v))
-            .map_err(|e| FeError::Csv {
+            .map_err(|e| FeCaseError::Csv {
                 path: path.to_path_buf(),
                 line: r.line,
                 message: e.to_string(),

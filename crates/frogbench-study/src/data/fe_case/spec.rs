@@ -1,7 +1,6 @@
 //! The serde form of case files: every table and field, unit-suffixed, unknown fields denied.
 
-use super::super::model::BeamTheory;
-use super::super::outputs::ObjectiveWeights;
+use crate::track::fe::{BeamTheory, ObjectiveWeights};
 use serde::Deserialize;
 
 #[derive(Debug, Deserialize)]

@@ -1,9 +1,9 @@
 //! Building the track model from its case-file form: plain sleepers, the crossing's
 //! per-sleeper values, rail sections by sleeper, values checked under their data names.
 
-use super::super::model::{Kelvin, RailSection, RailZone, Support, TrackModel, MAX_ELEMENTS};
-use super::super::FeError;
 use super::spec::{SupportSpec, TrackSpec};
+use crate::track::fe::model::MAX_ELEMENTS;
+use crate::track::fe::{FeError, Kelvin, RailSection, RailZone, Support, TrackModel};
 use crate::units::{from_gpa, from_kn_s_per_m, from_kn_s_per_m3, from_mn_per_m, from_mn_per_m3};
 
 /// The most crossing sleepers of a case (a whole turnout has some 100 bearers; Paper B's
@@ -11,9 +11,9 @@ use crate::units::{from_gpa, from_kn_s_per_m, from_kn_s_per_m3, from_mn_per_m, f
 pub(super) const MAX_CROSSING_SLEEPERS: usize = 1000;
 
 /// `v` when it lies in the physical range of its data name (the range table's FE case
-/// ranges, [`crate::ranges`]; the name of `field` without the tables and index), else an
-/// error naming `field`. Names without a range must be finite and positive, or >= 0 with
-/// `allow_zero`.
+/// ranges, [`frogbench_models::ranges`]; the name of `field` without the tables and index),
+/// else an error naming `field`. Names without a range must be finite and positive, or >= 0
+/// with `allow_zero`.
 pub fn check(field: &str, v: f64, allow_zero: bool) -> Result<f64, FeError> {
     let name = field.rsplit('.').next().unwrap_or(field);
     let name = name.split('[').next().unwrap_or(name);

@@ -2,12 +2,11 @@
 //! the wheel-rail force along the crossing for stiff and soft rail pads (Paper B reference case)
 //! and the track receptance above a sleeper and at mid-span.
 //!
-//! Run: `cargo run --release --example track_fe_plots`.
+//! Run: `cargo run --release -p frogbench-study --example track_fe_plots`.
 
 use frogbench_models::fsutil::atomic_write;
-use frogbench_models::track::fe::{
-    load_case, receptance, simulate, FeRunResult, Kelvin, TrackModel,
-};
+use frogbench_models::track::fe::{receptance, simulate, FeRunResult, Kelvin, TrackModel};
+use frogbench_study::data::fe_case::load_case;
 use std::fmt::Write;
 use std::path::Path;
 

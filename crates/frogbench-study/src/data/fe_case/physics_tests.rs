@@ -1,66 +1,17 @@
-//! Physics and data tests of the passage (simulate): static start, step and mesh refinement,
-//! the Paper B trends, factorisation reuse, loss of contact, the reference case file.
+//! Physics tests of the passage (simulate) on the Paper B case file: step and mesh
+//! refinement, the Paper B trends, factorisation reuse, the reference case with the
+//! locomotive.
 
-use super::model::tests::plain_support;
-use super::*;
-use std::path::Path;
-
-pub(crate) fn one_wheel() -> FeVehicle {
-    FeVehicle::OneWheel(OneWheel {
-        unsprung_mass: 1000.0,
-        static_load: 82e3,
-        hertz_constant: 9.3e10,
-    })
-}
-
-pub(crate) fn settings(dt: f64, start: f64, duration: f64) -> SimSettings {
-    SimSettings {
-        speed: 140.0 / 3.6,
-        duration,
-        leading_wheel_start_x: start,
-        time_step: dt,
-        newmark: Newmark::default(),
-        output_rate: 5000.0,
-        p2_cutoff: 100.0,
-        accel_point_x: 0.3,
-        accel_cutoff: 500.0,
-        limits: Limits {
-            ur: 2e-3,
-            usl: 2e-3,
-            dp: 1.4e-3,
-            mr: 70e3,
-            shr: 300e3,
-        },
-        weights: ObjectiveWeights::default(),
-        reference: None,
-    }
-}
+use super::tests::case_path;
+use super::{load_case, FeCase};
+use crate::track::fe::test_inputs::{dip, one_wheel, settings, short_track};
+use crate::track::fe::{
+    simulate, FeRunResult, Kelvin, ObjectiveWeights, Simulator, TrackModel, Trajectory,
+};
 
 /// Asserts `|a / b - 1| < tol`, naming `what` and both values.
 fn assert_rel(a: f64, b: f64, tol: f64, what: &str) {
     assert!((a / b - 1.0).abs() < tol, "{what}: {a} against {b}");
-}
-
-fn short_track() -> TrackModel {
-    let mut m = TrackModel::uniform(-10.0, 10.0, 0.6, RailSection::uic54(), plain_support());
-    m.crossing_zone = Some((-1.5, 3.0));
-    m
-}
-
-fn dip() -> Trajectory {
-    Trajectory {
-        base: TrajectoryBase::Flat,
-        irregularities: vec![Irregularity::Dip {
-            centre_x: 0.3,
-            length: 0.6,
-            depth: 1e-3,
-        }],
-        smoothing_length: 0.0,
-    }
-}
-
-fn case_path() -> std::path::PathBuf {
-    Path::new(crate::REPO_ROOT).join("profiles/tracks/fe_1in9_paper_b.toml")
 }
 
 fn reference_case() -> FeCase {
@@ -75,30 +26,6 @@ fn short_crossing() -> (TrackModel, Trajectory) {
     m.x_end = 12.0;
     m.supports.retain(|s| s.x > -12.0 && s.x < 12.0);
     (m, c.trajectory.unwrap())
-}
-
-#[test]
-fn static_start_on_level_track_stays_near_the_static_load() {
-    // Starting from static equilibrium on a level uniform track the contact force starts at the
-    // static load exactly and then only varies with the sleeper passing (parametric excitation
-    // at 65 Hz for 0.6 m and 140 km/h; measured 78.7-85.3 kN): within 6 % of 82 kN, and its
-    // time mean equals the static load (momentum balance of the wheel) within 0.5 %.
-    let r = simulate(
-        &short_track(),
-        &one_wheel(),
-        &Trajectory::flat(),
-        &settings(1e-4, -4.0, 0.15),
-    )
-    .unwrap();
-    let f = &r.series.contact_force_kn[0];
-    assert!((f[0] - 82.0).abs() < 1e-9, "{}", f[0]);
-    let (lo, hi) = f
-        .iter()
-        .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
-    assert!(lo > 0.94 * 82.0 && hi < 1.06 * 82.0, "{lo} {hi}");
-    let mean = f.iter().sum::<f64>() / f.len() as f64;
-    assert!((mean / 82.0 - 1.0).abs() < 0.005, "{mean}");
-    assert_eq!(r.contact_loss_s, 0.0);
 }
 
 #[test]
@@ -303,31 +230,6 @@ fn pad_edit_reuses_the_symbolic_factorisation() {
 }
 
 #[test]
-fn the_wheel_may_lose_contact() {
-    // A 2 mm step-down ramp over 5 cm at 140 km/h: the wheel flies (N = 0 for a while), lands,
-    // and the force stays finite and non-negative.
-    let tr = Trajectory {
-        base: TrajectoryBase::Tabulated {
-            x: vec![0.0, 0.05],
-            z: vec![0.0, -2e-3],
-        },
-        irregularities: vec![],
-        smoothing_length: 0.0,
-    };
-    let r = simulate(
-        &short_track(),
-        &one_wheel(),
-        &tr,
-        &settings(1e-4, -4.0, 0.2),
-    )
-    .unwrap();
-    assert!(r.contact_loss_s > 1e-3, "{}", r.contact_loss_s);
-    let f = &r.series.contact_force_kn[0];
-    assert!(f.iter().all(|v| v.is_finite() && *v >= 0.0));
-    assert!(f.contains(&0.0));
-}
-
-#[test]
 fn reference_case_runs_with_the_locomotive() {
     // The data file of Paper B's case: 82 kN static wheel loads, P1 > P2 > static load, the
     // impact just after the wheel's transfer from the wing rail to the nose (the lowest point
@@ -368,80 +270,4 @@ fn reference_case_runs_with_the_locomotive() {
         text.contains("p1_kn = ") && text.contains("fbl_kn = "),
         "{text}"
     );
-}
-
-#[test]
-fn bad_files_name_the_file_and_the_field() {
-    let text = std::fs::read_to_string(case_path()).unwrap();
-    let p = case_path();
-    let err = |t: &str| parse_case(t, &p).unwrap_err().to_string();
-    // A negative pad stiffness under crossing sleeper 4 (index 3).
-    let bad = text.replace(
-        "pad_stiffness_mn_per_m = [3032, 3032, 3032, 3032,",
-        "pad_stiffness_mn_per_m = [3032, 3032, 3032, -5,",
-    );
-    let e = err(&bad);
-    assert!(
-        e.contains("fe_1in9_paper_b.toml")
-            && e.contains("track.crossing.pad_stiffness_mn_per_m[3]"),
-        "{e}"
-    );
-    // Zero sleeper mass.
-    let e = err(&text.replace("sleeper_mass_kg = 140.0", "sleeper_mass_kg = 0.0"));
-    assert!(e.contains("track.plain_support.sleeper_mass_kg"), "{e}");
-    // Mismatched per-sleeper array length.
-    let e = err(&text.replace(
-        "pad_damping_kns_per_m = [120, 120,",
-        "pad_damping_kns_per_m = [120,",
-    ));
-    assert!(
-        e.contains("track.crossing.pad_damping_kns_per_m") && e.contains("11 sleepers"),
-        "{e}"
-    );
-    // Unknown field (a unit-less name).
-    let e = err(&text.replace("spacing_m = 0.6 ", "spacing = 0.6 "));
-    assert!(e.contains("track.plain_support"), "{e}");
-    // A missing file.
-    let e = load_model(Path::new("/no/such/case.toml"))
-        .unwrap_err()
-        .to_string();
-    assert!(e.contains("/no/such/case.toml"), "{e}");
-}
-
-#[test]
-fn tabulated_trajectory_and_one_wheel_from_a_case_file() {
-    // A case whose trajectory is a table exported by another model (x_mm,z_mm) and whose
-    // vehicle is the one-wheel configuration; the table's dip shows in the trajectory.
-    let dir = std::env::temp_dir().join(format!("frogbench-fe-case-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join("traj.csv"), "x_mm,z_mm\n-1000,0\n0,-1.5\n500,0\n").unwrap();
-    let text = std::fs::read_to_string(case_path()).unwrap();
-    let start = text.find("[vehicle.full]").unwrap();
-    let end = text.find("[run]").unwrap();
-    let new = format!(
-        "{}[vehicle.one_wheel]\nunsprung_mass_kg = 1000.0\nstatic_load_kn = 82.0\n\
-         hertz_constant_n_per_m1p5 = 9.3e10\n\n[trajectory]\nkind = \"tabulated\"\n\
-         file = \"traj.csv\"\nirregularities = [{{ sine = {{ start_x_m = 2.0, end_x_m = 3.2, \
-         wavelength_m = 1.2, amplitude_mm = 0.3 }} }}]\n\n{}",
-        &text[..start],
-        &text[end..]
-    );
-    let p = dir.join("case.toml");
-    std::fs::write(&p, &new).unwrap();
-    let c = load_case(&p).unwrap();
-    let tr = c.trajectory.unwrap();
-    assert!((tr.height(0.0) + 1.5e-3).abs() < 1e-15);
-    assert!((tr.height(2.3) - 0.3e-3).abs() < 1e-12);
-    assert!(matches!(c.vehicle, Some(FeVehicle::OneWheel(_))));
-    // Only one of the two transition bounds is an error naming the field.
-    let ts = text.find("[trajectory]").unwrap();
-    let bad = format!(
-        "{}[trajectory]\nkind = \"vdbwn\"\nfile = \"vdbwn_1in9_engineering.csv\"\n\
-         wing_drop_start_x_m = -0.2\nwing_drop_slope = 5.56e-3\ntransition_start_x_m = 0.25\n\n{}",
-        &text[..ts],
-        &text[end..]
-    );
-    let e = parse_case(&bad, &case_path()).unwrap_err().to_string();
-    assert!(e.contains("trajectory.transition_end_x_m"), "{e}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
