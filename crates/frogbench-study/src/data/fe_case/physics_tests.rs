@@ -14,6 +14,7 @@ fn assert_rel(a: f64, b: f64, tol: f64, what: &str) {
     assert!((a / b - 1.0).abs() < tol, "{what}: {a} against {b}");
 }
 
+/// The Paper B case read from its file in the repository (not the compiled-in copy).
 fn reference_case() -> FeCase {
     load_case(&case_path()).unwrap()
 }
