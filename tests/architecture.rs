@@ -138,7 +138,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
         &[
             &["num", "linalg", "signal", "units"],
             &["check", "plot"],
-            &["memory", "ranges", "toml_lines"],
+            &["memory", "ranges"],
             &["fsutil"],
             &["csvfile", "fileset"],
             &["profile"],

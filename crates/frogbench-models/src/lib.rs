@@ -27,7 +27,6 @@ pub mod profile;
 pub mod ranges;
 pub mod signal;
 pub mod sim;
-pub mod toml_lines;
 pub mod track;
 pub mod units;
 pub mod vehicle;
