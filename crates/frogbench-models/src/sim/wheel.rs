@@ -21,7 +21,9 @@
 //!   creepage change (`dFx = -f11 dxi`, `dFy = -f22 deta - f23 dphi`, `f = G c^2 C`, `c^2 =
 //!   a b`). A force held constant instead would remove the creep damping inside the tolerance
 //!   band and let the light lateral rail mass ring at the band's amplitude; the linear update
-//!   keeps the damping, and its error is below `f22 TOL_CREEPAGE`, about 1 N.
+//!   keeps the damping, and its error is below `f22 TOL_CREEPAGE`, about 1 N. While the
+//!   wheel is settling the tolerances are [`SETTLING_TOL_CREEP_REL`] and
+//!   [`SETTLING_TOL_CREEPAGE`] (error below some 100 N, measured 70 N at most).
 //!
 //! `solve` mirrors `WheelRailContact::solve_patch` (tested to agree exactly).
 
@@ -49,6 +51,19 @@ pub const TOL_CREEPAGE: f64 = 1e-7;
 pub const SETTLING_TOL_Y: f64 = 5e-6;
 /// Roll change after which the search is redone while the wheel is settling, rad.
 pub const SETTLING_TOL_ROLL: f64 = 5e-5;
+/// Relative change of a FASTSIM input (semi-axis, load) that reruns FASTSIM while the wheel is
+/// settling ([`WheelContact::settling`]). The carried forces are scaled with the load and
+/// follow Kalker's linear coefficients, so their error is FASTSIM's departure from that
+/// linear update over the band: measured against a fresh FASTSIM at every carried step after
+/// the zone, at most 11 N on the default passages (wheelset, bogie, vehicle) and 70 N over
+/// the irregular alignments, 80 and 200 km/h and friction 0.2 (the bound `f22
+/// SETTLING_TOL_CREEPAGE`, about 100 N, holds). Twice as large moved the leading wheel's load
+/// after the zone by up to 1.7 times what halving the far step moves it on `irr_3`
+/// (docs/simulation.md 2).
+pub const SETTLING_TOL_CREEP_REL: f64 = 1e-3;
+/// Absolute change of a creepage (xi, eta dimensionless; phi in 1/m) that reruns FASTSIM while
+/// the wheel is settling (see [`SETTLING_TOL_CREEP_REL`]).
+pub const SETTLING_TOL_CREEPAGE: f64 = 1e-5;
 
 #[derive(Debug, Clone)]
 struct Candidate {
@@ -125,8 +140,10 @@ pub struct WheelContact {
     /// Whether the caches of the module docs are used.
     pub caching: bool,
     /// Whether the search is reused within the looser [`SETTLING_TOL_Y`] and
-    /// [`SETTLING_TOL_ROLL`] instead of [`TOL_Y`] and [`TOL_ROLL`] (set by the integrator after
-    /// the crossing zone, docs/simulation.md 2).
+    /// [`SETTLING_TOL_ROLL`] instead of [`TOL_Y`] and [`TOL_ROLL`], and the creep forces carried
+    /// within [`SETTLING_TOL_CREEP_REL`] and [`SETTLING_TOL_CREEPAGE`] instead of
+    /// [`TOL_CREEP_REL`] and [`TOL_CREEPAGE`] (set by the integrator after the crossing zone,
+    /// docs/simulation.md 2).
     pub settling: bool,
     cached: Vec<Candidate>,
     key: Option<(u64, WheelPlacement)>,
@@ -155,6 +172,16 @@ impl WheelContact {
         }
     }
 
+    /// The cache tolerances in force: the settling ones while [`WheelContact::settling`] is
+    /// set.
+    fn tolerances(&self) -> Tolerances {
+        if self.settling {
+            SETTLING
+        } else {
+            TIGHT
+        }
+    }
+
     /// Solves the contact at `at` on the bodies of `view`; the loaded patches are left in
     /// [`WheelContact::patches`] (their `body` indexes `view.kinds`).
     pub fn evaluate(
@@ -164,16 +191,12 @@ impl WheelContact {
         kin: &WheelsetKinematics,
     ) -> Result<(), ContactError> {
         self.work.evaluations += 1;
-        let (tol_y, tol_roll) = if self.settling {
-            (SETTLING_TOL_Y, SETTLING_TOL_ROLL)
-        } else {
-            (TOL_Y, TOL_ROLL)
-        };
+        let tol = self.tolerances();
         let reuse = self.caching
             && self.key.is_some_and(|(v, p)| {
                 v == view.version
-                    && (at.y - p.y).abs() <= tol_y
-                    && (at.roll - p.roll).abs() <= tol_roll
+                    && (at.y - p.y).abs() <= tol.y
+                    && (at.roll - p.roll).abs() <= tol.roll
                     && p.z - at.z <= 0.5 * GAP_MARGIN
             });
         let mut dy = 0.0;
@@ -255,7 +278,7 @@ impl WheelContact {
         let [f11, f22, f23] = n.normal.linear_from(&m.material, &kalker);
         let lin = Linear { f11, f22, f23 };
         let forces = match self.cached[i].creep {
-            Some((last, f)) if self.caching && close(&last, &inputs) => {
+            Some((last, f)) if self.caching && self.tolerances().close(&last, &inputs) => {
                 self.work.carried += 1;
                 let scale = if last[2] > 0.0 {
                     inputs[2] / last[2]
@@ -291,11 +314,42 @@ impl WheelContact {
     }
 }
 
-/// FASTSIM inputs equal within the module's tolerances.
-fn close(a: &[f64; 6], b: &[f64; 6]) -> bool {
-    (0..3).all(|k| (a[k] - b[k]).abs() <= TOL_CREEP_REL * a[k].abs().max(b[k].abs()))
-        && (3..6).all(|k| (a[k] - b[k]).abs() <= TOL_CREEPAGE)
+/// The reuse tolerances in force for one evaluation (module docs).
+#[derive(Debug, Clone, Copy)]
+struct Tolerances {
+    /// Lateral move that redoes the search, m.
+    y: f64,
+    /// Roll change that redoes the search, rad.
+    roll: f64,
+    /// Relative change of a semi-axis or the load that reruns FASTSIM.
+    creep_rel: f64,
+    /// Absolute change of a creepage that reruns FASTSIM.
+    creepage: f64,
 }
+
+impl Tolerances {
+    /// FASTSIM inputs `[a, b, load, xi, eta, phi]` equal within these tolerances.
+    fn close(&self, a: &[f64; 6], b: &[f64; 6]) -> bool {
+        (0..3).all(|k| (a[k] - b[k]).abs() <= self.creep_rel * a[k].abs().max(b[k].abs()))
+            && (3..6).all(|k| (a[k] - b[k]).abs() <= self.creepage)
+    }
+}
+
+/// The tolerances of the caches (module docs).
+const TIGHT: Tolerances = Tolerances {
+    y: TOL_Y,
+    roll: TOL_ROLL,
+    creep_rel: TOL_CREEP_REL,
+    creepage: TOL_CREEPAGE,
+};
+
+/// The tolerances of the caches while the wheel is settling ([`WheelContact::settling`]).
+const SETTLING: Tolerances = Tolerances {
+    y: SETTLING_TOL_Y,
+    roll: SETTLING_TOL_ROLL,
+    creep_rel: SETTLING_TOL_CREEP_REL,
+    creepage: SETTLING_TOL_CREEPAGE,
+};
 
 /// Forces of a patch on the wheel in the rail's own frame: `(fx, fy, fz)`, N (fx along the
 /// track, fy towards the rail's field side, fz up). The normal on the wheel is
@@ -418,5 +472,45 @@ mod tests {
         c.evaluate(moved, &view, &kin).unwrap();
         let fresh = c.patches[0].normal.approach;
         assert!((cached - fresh).abs() < 2e-9, "{cached} vs {fresh}");
+    }
+
+    #[test]
+    fn settling_carries_the_creep_forces_within_the_stated_error() {
+        // While settling, a lateral creepage drifting by 2.5e-6 per evaluation (0.1 mm/s at
+        // 38.9 m/s) on a 93 kN tread patch reruns FASTSIM at 5 of 20 evaluations (the rest
+        // carried within SETTLING_TOL_CREEPAGE), where the tight tolerances rerun it at every
+        // one. The carried forces stay within a fifth of f22 SETTLING_TOL_CREEPAGE (118 N, the
+        // constant's bound) of a fresh FASTSIM: measured 10.8 N, FASTSIM's own slope at small
+        // creepage being some 9 % off Kalker's f22; a force held constant would be off by
+        // about the whole bound.
+        let (mut c, view) = setup();
+        let at = WheelPlacement {
+            y: 0.0335,
+            z: 2.2e-4,
+            roll: 0.0,
+        };
+        let mut fresh = c.clone();
+        fresh.caching = false;
+        for settling in [true, false] {
+            c.settling = settling;
+            c.work = WorkCounts::default();
+            c.key = None;
+            let mut worst: f64 = 0.0;
+            let mut bound = f64::INFINITY;
+            for k in 0..20 {
+                let kin = WheelsetKinematics {
+                    lateral_velocity: 2e-3 + 0.97e-4 * k as f64,
+                    ..WheelsetKinematics::straight(38.9, 0.46)
+                };
+                c.evaluate(at, &view, &kin).unwrap();
+                fresh.evaluate(at, &view, &kin).unwrap();
+                let (a, b) = (c.patches[0].forces, fresh.patches[0].forces);
+                worst = worst.max((a.fy - b.fy).abs()).max((a.fx - b.fx).abs());
+                bound = bound.min(c.linear[0].f22 * SETTLING_TOL_CREEPAGE);
+            }
+            assert!(worst < 0.2 * bound, "{worst} N against {bound} N");
+            let expected = if settling { 5 } else { 20 };
+            assert_eq!(c.work.fastsim, expected, "{:?}", c.work);
+        }
     }
 }

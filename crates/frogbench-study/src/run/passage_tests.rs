@@ -402,11 +402,14 @@ fn table_step_refinement() {
 fn the_settling_reuse_after_the_zone_leaves_the_indices_and_bounds_the_series() {
     // After the crossing zone (0.5 m past it, where the damage indices no longer read the
     // series) the wheels reuse their search within 5 um and 5e-5 rad instead of 1 um and
-    // 1e-5 rad (wheel.rs, docs/simulation.md 2). Every index, the zone's and the whole
-    // passage's (smallest contact position on the wheel, check-rail force), stays the same bit
-    // for bit for every vehicle model; the leading wheel's load after the zone moves by less
-    // than halving the far step moves it (the discretisation error the series has anyway), its
-    // lateral position by less than 1.5 times the settling tolerance, and the searches fall.
+    // 1e-5 rad, and carry their creep forces within 1e-3 (relative) and 1e-5 (creepage)
+    // instead of 1e-5 and 1e-7 (wheel.rs, docs/simulation.md 2). Every index, the zone's and
+    // the whole passage's (smallest contact position on the wheel, check-rail force), stays
+    // the same bit for bit for every vehicle model; the leading wheel's load after the zone
+    // moves by less than halving the far step moves it (the discretisation error the series
+    // has anyway), its lateral position by less than the search tolerance plus that step
+    // error (the reused geometry moves it by up to the tolerance, the carried creep forces by
+    // less than the step error), and the searches and FASTSIM runs after the zone fall.
     for model in [
         VehicleKind::Wheelset,
         VehicleKind::Bogie,
@@ -444,12 +447,24 @@ fn the_settling_reuse_after_the_zone_leaves_the_indices_and_bounds_the_series() 
             "{model:?}: the wheel load moved by {load} N against {step_error} N"
         );
         // The lateral position follows the reused geometry: it moves by about the tolerance
-        // itself (5.4 um in the bogie, where halving the far step moves it by 1.1 um).
+        // itself (5.42 um in the bogie, where halving the far step moves it by 1.05 um); the
+        // carried creep forces add at most 0.08 um (measured with the search reuse alone).
         let lateral = after(&settling, &tight, |p| &p.series.wheel_y);
+        let lateral_step = after(&finer, &tight, |p| &p.series.wheel_y);
         assert!(
-            lateral < 1.5 * SETTLING_TOL_Y,
-            "{model:?}: the lateral position moved by {lateral} m"
+            lateral < SETTLING_TOL_Y + lateral_step,
+            "{model:?}: the lateral position moved by {lateral} m against {lateral_step} m"
         );
         assert!(settling.work.searches < tight.work.searches);
+        // The creep settling reruns FASTSIM after the zone at most half as often (measured 30
+        // to 39 %: 636 of 1912 runs in the wheelset, 3153 of 10560 in the bogie); the search
+        // reuse alone does not lower them (10878 in the bogie).
+        let fastsim = |p: &Passage| p.stats.work_by_zone.after.fastsim;
+        assert!(
+            2 * fastsim(&settling) < fastsim(&tight),
+            "{model:?}: {} FASTSIM runs after the zone against {}",
+            fastsim(&settling),
+            fastsim(&tight)
+        );
     }
 }
