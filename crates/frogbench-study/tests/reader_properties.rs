@@ -12,7 +12,7 @@ use frogbench_models::profile::io::{
     parse_profile, read_slcs, write_slcs, Placement, ProfileFormat, ReadOptions,
 };
 use frogbench_models::profile::{Profile, ProfileKind};
-use frogbench_models::sim::alignment::SERIES_TABLE;
+use frogbench_study::data::alignment::SERIES_TABLE;
 use frogbench_study::data::fe_case::PADS;
 use frogbench_study::session::{Session, DEFAULT_TOML};
 use proptest::prelude::*;

@@ -11,17 +11,14 @@
 //! - `irr_3`: gauge narrowed to 1433 mm from 5 m before to 5 m after TP, both rails moved 1 mm
 //!   to the gauge side with 1 m cosine ramps outside that range.
 //!
-//! User-defined components (session `run.irregularities`) add to the named case: `dip`
-//! (`amplitude (1 - cos(2 pi u)) / 2`, u from 0 at `start` to 1 at `end`), `sine`
-//! (`amplitude sin(2 pi (x - start) / wavelength)` between `start` and `end`), `ramp`
-//! (`amplitude (1 - cos(pi u)) / 2` from `start` to `end`, then `amplitude`), `measured` (a
-//! two-column text file `x_m value_mm`, linear, zero outside).
+//! Further components ([`Component::new`]; the study layer's `[[run.irregularities]]`) add to
+//! the named case ([`Shape`]): a dip (`amplitude (1 - cos(2 pi u)) / 2`, u from 0 at `start`
+//! to 1 at `end`), a sine (`amplitude sin(2 pi (x - start) / wavelength)` between `start` and
+//! `end`), a ramp (`amplitude (1 - cos(pi u)) / 2` from `start` to `end`, then `amplitude`), a
+//! measured series (`amplitude` times the series, linear, zero outside).
 
-use crate::csvfile::{self, Row, Table};
-use crate::units::from_mm;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use std::path::Path;
 
 /// Which rails an irregularity moves (session `rail`: "crossing", "opposite", "both").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -45,53 +42,25 @@ pub enum Direction {
     Vertical,
 }
 
-/// Shape of a user-defined irregularity (session `kind`; module docs).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum IrregularityKind {
-    /// A full cosine dip from `start_m` to `end_m`.
-    Dip,
-    /// A sine of `wavelength_m` between `start_m` and `end_m`.
-    Sine,
-    /// A half-cosine ramp from `start_m` to `end_m`, then constant.
-    Ramp,
-    /// A measured file `x_m value_mm`.
-    Measured,
-}
-
-/// A user-defined irregularity of the track alignment (session `[[run.irregularities]]`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IrregularitySpec {
-    /// The shape.
-    pub kind: IrregularityKind,
-    /// Which rails.
-    pub rail: RailSide,
-    /// Lateral (positive towards the rail's field side) or vertical (positive up).
-    pub direction: Direction,
-    /// Start, m from TP.
-    #[serde(default)]
-    pub start_m: f64,
-    /// End, m from TP.
-    #[serde(default)]
-    pub end_m: f64,
-    /// Amplitude (dip depth with its sign, sine amplitude, ramp height), mm.
-    #[serde(default)]
-    pub amplitude_mm: f64,
-    /// Wavelength of a sine, m.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub wavelength_m: Option<f64>,
-    /// Measured file (`x_m value_mm` per line), relative to the session folder.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub file: Option<String>,
-}
-
+/// The shape of a component (module docs).
 #[derive(Debug, Clone, PartialEq)]
-enum Shape {
+pub enum Shape {
+    /// A full cosine dip from `start` to `end`.
     Dip,
-    Sine { wavelength: f64 },
+    /// A sine between `start` and `end`.
+    Sine {
+        /// Wavelength, m.
+        wavelength: f64,
+    },
+    /// A half-cosine ramp from `start` to `end`, then constant.
     Ramp,
-    Measured { x: Vec<f64>, v: Vec<f64> },
+    /// A measured series, linear between its points, zero outside.
+    Measured {
+        /// Positions, m from TP, strictly increasing.
+        x: Vec<f64>,
+        /// Values at `x`, scaled by the component's amplitude.
+        v: Vec<f64>,
+    },
 }
 
 /// One component of an alignment (SI).
@@ -108,6 +77,25 @@ pub struct Component {
 }
 
 impl Component {
+    /// A component on `rail` in `direction` from `start` to `end` (m from TP) of `amplitude`
+    /// (m; a measured series' factor from its values to metres).
+    pub fn new(
+        rail: RailSide,
+        direction: Direction,
+        (start, end): (f64, f64),
+        amplitude: f64,
+        shape: Shape,
+    ) -> Component {
+        Component {
+            rail,
+            direction,
+            start,
+            end,
+            amplitude,
+            shape,
+        }
+    }
+
     fn value(&self, x: f64) -> f64 {
         let span = self.end - self.start;
         match &self.shape {
@@ -157,23 +145,16 @@ pub struct Alignment {
 }
 
 fn comp(rail: RailSide, d: Direction, start: f64, end: f64, amp: f64, shape: Shape) -> Component {
-    Component {
-        rail,
-        direction: d,
-        start,
-        end,
-        amplitude: amp,
-        shape,
-    }
+    Component::new(rail, d, (start, end), amp, shape)
 }
 
 impl Alignment {
-    /// The named case `name` ("ideal", "irr_1", "irr_2", "irr_3") plus the user components
-    /// (measured files relative to `base`). Errors name the problem in words.
-    pub fn new(name: &str, extra: &[IrregularitySpec], base: &Path) -> Result<Alignment, String> {
+    /// The named case `name` ("ideal", "irr_1", "irr_2", "irr_3"); further components are
+    /// pushed onto [`Alignment::components`]. An unknown name is refused in words.
+    pub fn named(name: &str) -> Result<Alignment, String> {
         use Direction::*;
         use RailSide::*;
-        let mut components = match name {
+        let components = match name {
             "ideal" => Vec::new(),
             "irr_1" => vec![comp(Crossing, Vertical, -5.0, 5.0, -8e-3, Shape::Dip)],
             "irr_2" => vec![comp(
@@ -194,9 +175,6 @@ impl Alignment {
                 ))
             }
         };
-        for (i, s) in extra.iter().enumerate() {
-            components.push(component(s, base).map_err(|e| format!("irregularities[{i}]: {e}"))?);
-        }
         Ok(Alignment { components })
     }
 
@@ -222,63 +200,6 @@ impl Alignment {
         }
         o
     }
-}
-
-fn component(s: &IrregularitySpec, base: &Path) -> Result<Component, String> {
-    let shape = match s.kind {
-        IrregularityKind::Dip => Shape::Dip,
-        IrregularityKind::Ramp => Shape::Ramp,
-        IrregularityKind::Sine => match s.wavelength_m {
-            Some(w) if w.is_finite() && w > 0.0 => Shape::Sine { wavelength: w },
-            _ => return Err("a sine needs wavelength_m > 0".into()),
-        },
-        IrregularityKind::Measured => {
-            let Some(f) = &s.file else {
-                return Err("a measured irregularity needs `file`".into());
-            };
-            let (x, v) = read_two_columns(&crate::fsutil::resolve(base, f))?;
-            Shape::Measured { x, v }
-        }
-    };
-    let measured = matches!(shape, Shape::Measured { .. });
-    let span_ok = s.start_m.is_finite() && s.end_m.is_finite() && s.end_m > s.start_m;
-    if !(measured || span_ok) {
-        return Err(format!(
-            "end_m {} must be beyond start_m {}",
-            s.end_m, s.start_m
-        ));
-    }
-    if !s.amplitude_mm.is_finite() {
-        return Err("amplitude_mm must be finite".into());
-    }
-    let amplitude = if measured {
-        1e-3
-    } else {
-        from_mm(s.amplitude_mm)
-    };
-    Ok(comp(
-        s.rail,
-        s.direction,
-        s.start_m,
-        s.end_m,
-        amplitude,
-        shape,
-    ))
-}
-
-/// The layout of a measured series along the track (an alignment or irregularity file):
-/// `x_m value_mm` lines, at least two.
-pub const SERIES_TABLE: Table<'static> = Table::loose(&["x_m", "value_mm"], 2);
-
-/// Reads `x_m value_mm` lines (separated by white space, commas or semicolons; '#' comments
-/// and blank lines skipped), x strictly increasing, at least two points.
-fn read_two_columns(path: &Path) -> Result<(Vec<f64>, Vec<f64>), String> {
-    let rows: Vec<Row<(f64, f64)>> =
-        csvfile::read(path, &SERIES_TABLE).map_err(|e| e.to_string())?;
-    if let Some(w) = rows.windows(2).find(|w| w[1].value.0 <= w[0].value.0) {
-        return Err(format!("{}:{}: x must increase", path.display(), w[1].line));
-    }
-    Ok(rows.iter().map(|r| r.value).unzip())
 }
 
 #[cfg(test)]

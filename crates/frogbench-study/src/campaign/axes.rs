@@ -12,7 +12,6 @@ use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::ProfileKind;
 use crate::run::inputs;
 use crate::session::Session;
-use crate::sim::alignment::Alignment;
 use crate::vehicle::VehicleKind;
 use std::path::Path;
 
@@ -353,7 +352,7 @@ pub(super) fn alignments(
         return Err(ctx.bad("axes.alignments", "expected a non-empty list"));
     }
     for (i, a) in raw.iter().enumerate() {
-        Alignment::new(a, &s.run.irregularities, session_dir)
+        crate::data::alignment::alignment(a, &s.run.irregularities, session_dir)
             .map_err(|e| ctx.bad(&format!("axes.alignments[{i}]"), e))?;
     }
     Ok(raw)

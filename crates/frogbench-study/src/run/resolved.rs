@@ -299,7 +299,7 @@ fn resolve_with(
         vehicle_data: vehicle_data(s, base)?,
         track_data: crate::data::track::load(&s.track.file, base)
             .map_err(|e| SimError::Input(format!("track.file: {e}")))?,
-        alignment: Alignment::new(&r.alignment, &r.irregularities, base)
+        alignment: crate::data::alignment::alignment(&r.alignment, &r.irregularities, base)
             .map_err(|e| SimError::Input(format!("run.alignment: {e}")))?,
         passage: passage_settings(s),
         damage: damage_settings(s),

@@ -6,7 +6,6 @@ use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
 use frogbench_models::ranges::{self, Scope};
 use frogbench_models::units::to_mm;
-use std::path::Path;
 
 pub use crate::check::X_LIMIT_M;
 
@@ -142,7 +141,7 @@ impl Session {
     /// amplitudes and wavelengths within their ranges (the range table's
     /// `run.irregularities.*`), and a span `start_m < end_m` that meets the passage.
     fn validate_irregularities(&self, origin: &str) -> Result<(), SessionError> {
-        use crate::sim::alignment::IrregularityKind;
+        use crate::data::alignment::IrregularityKind;
         let r = &self.run;
         let bad = |key: String, why: String| SessionError::Invalid {
             line: 0,
@@ -309,7 +308,7 @@ impl Session {
         let r = &self.run;
         // The named alignment, checked here so that its error names the file and line (the
         // user components are checked with the irregularities).
-        frogbench_models::sim::alignment::Alignment::new(&r.alignment, &[], Path::new("."))
+        frogbench_models::sim::alignment::Alignment::named(&r.alignment)
             .map_err(|e| bad("run.alignment", e))?;
         let w = r.objective_weights;
         if !(w.iter().all(|v| v.is_finite() && *v >= 0.0) && (w[0] + w[1] - 1.0).abs() <= 1e-6) {
