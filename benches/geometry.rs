@@ -126,8 +126,8 @@ fn measured(c: &mut Criterion) {
 /// (sections every 10 mm over 0-1050 mm, lateral grid 0.1 mm), and the same after a design edit
 /// (a new crossing and its plan: what the workbench does on a key press).
 fn grind(c: &mut Criterion) {
-    use frogbench_models::geometry::{grinding_plan, GrindSettings};
     use frogbench_study::export::slcs::as_measured;
+    use frogbench_study::grinding::{grinding_plan, GrindSettings};
     let d = reference_design("ref_1in15_bspline").unwrap();
     let cr = d.crossing().unwrap();
     let xs: Vec<f64> = (-31..=60).map(|k| k as f64 * 0.02).collect();

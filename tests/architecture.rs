@@ -151,7 +151,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
-            &["data", "design"],
+            &["data", "design", "grinding"],
             &["session"],
             &["session_layout", "run"],
             &["export", "problems"],

@@ -4,8 +4,8 @@
 
 use super::update::Effect;
 use super::{App, Level, Prompt};
-use frogbench_models::geometry::GrindPlan;
 use frogbench_study::export::{fmt_mm, ExportFormat, SessionExport};
+use frogbench_study::grinding::GrindPlan;
 use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;

@@ -6,9 +6,9 @@
 //! cross-section overlay.
 
 use super::{Action, App, Effect};
-use frogbench_models::geometry::grind::{section, GrindSection};
-use frogbench_models::geometry::{grinding_plan, GrindPlan, GrindSettings, MeasuredCrossing};
+use frogbench_models::geometry::MeasuredCrossing;
 use frogbench_models::units::from_mm;
+use frogbench_study::grinding::{grinding_plan, section, GrindPlan, GrindSection, GrindSettings};
 use frogbench_study::session::{ProfileRef, Session};
 use std::sync::Arc;
 

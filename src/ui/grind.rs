@@ -6,9 +6,9 @@
 
 use super::{Role, Theme};
 use crate::app::App;
-use frogbench_models::geometry::grind::GrindSection;
 use frogbench_models::geometry::BodyKind;
 use frogbench_models::units::{from_mm, to_mm, to_mm2, to_mm3};
+use frogbench_study::grinding::GrindSection;
 use ratatui::layout::{Constraint, Rect};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};
@@ -256,8 +256,8 @@ pub fn totals_height(app: &App, width: u16) -> u16 {
 
 /// The totals of the rails the block lists: the nose and the wing rail.
 fn rails(
-    p: &frogbench_models::geometry::GrindPlan,
-) -> impl Iterator<Item = &frogbench_models::geometry::grind::BodyTotals> {
+    p: &frogbench_study::grinding::GrindPlan,
+) -> impl Iterator<Item = &frogbench_study::grinding::BodyTotals> {
     p.totals
         .iter()
         .filter(|t| t.kind == BodyKind::NoseRail || t.kind == BodyKind::WingRail)

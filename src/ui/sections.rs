@@ -8,12 +8,12 @@
 
 use super::{grind, Role, Theme};
 use crate::app::App;
-use frogbench_models::geometry::grind::GrindSection;
 use frogbench_models::geometry::{
     bspline_control_points, BodyKind, Crossing, CrossingGeometry, ResolvedSection, Zone,
     GAUGE_LINE_DEPTH, MIN_SECTION_RADIUS,
 };
 use frogbench_models::units::{from_mm, to_mm};
+use frogbench_study::grinding::GrindSection;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
 use ratatui::widgets::canvas::{Canvas, Context, Line as CLine};

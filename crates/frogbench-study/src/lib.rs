@@ -23,6 +23,7 @@ pub mod campaign;
 pub mod data;
 pub mod design;
 pub mod export;
+pub mod grinding;
 pub mod problems;
 pub mod run;
 pub mod session;

@@ -19,8 +19,6 @@
 mod constraints;
 mod crossing;
 mod design;
-pub mod grind;
-mod grind_plot;
 mod head;
 mod height;
 mod interp;
@@ -42,8 +40,6 @@ pub use constraints::{
 };
 pub use crossing::{Crossing, Zone, RAIL_STEP};
 pub use design::{Interpolation, RailName};
-pub use grind::{grinding_plan, GrindPlan, GrindSettings};
-pub use grind_plot::plan_svg;
 pub use interp::Interp1;
 pub use measured::{MeasuredCrossing, MeasuredSource};
 pub use measured_split::{groove, nose_and_wing, SliceBodies, Split, MIN_GROOVE_DEPTH};

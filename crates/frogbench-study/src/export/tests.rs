@@ -4,8 +4,8 @@
 use super::dxf::{dxf_text, read_dxf};
 use super::*;
 use crate::design::reference_design;
-use crate::geometry::grind::GrindSettings;
-use crate::geometry::{grinding_plan, MeasuredCrossing, MeasuredSource};
+use crate::geometry::{MeasuredCrossing, MeasuredSource};
+use crate::grinding::{grinding_plan, GrindSettings};
 use crate::profile::io::{read_profile, read_slcs, Placement, ReadOptions};
 use std::sync::atomic::{AtomicU64, Ordering};
 

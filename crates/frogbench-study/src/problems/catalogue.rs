@@ -179,7 +179,7 @@ pub fn build_carrying(
             Box::new(GrindFit::new(
                 s,
                 std::sync::Arc::new(measured),
-                crate::geometry::GrindSettings::default(),
+                crate::grinding::GrindSettings::default(),
                 FitGoal::Removal,
             )?)
         }

@@ -17,9 +17,8 @@
 
 use super::nose::{geometric, NoseDesign, NoseFamily};
 use super::{ModelProblem, ProblemError};
-use crate::geometry::{
-    grinding_plan, BodyKind, Crossing, GrindPlan, GrindSettings, MeasuredCrossing,
-};
+use crate::geometry::{BodyKind, Crossing, MeasuredCrossing};
+use crate::grinding::{grinding_plan, GrindPlan, GrindSettings};
 use crate::optim::{
     Cobyla, DesignVariable, Evaluation, Mam, MamSettings, Observer, OptimResult, Termination,
 };

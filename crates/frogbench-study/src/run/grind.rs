@@ -6,7 +6,8 @@
 
 use super::inputs::{self, MeasuredSetReport};
 use crate::geometry::MeasuredCrossing;
-use crate::geometry::{grinding_plan, plan_svg, Crossing, GeometryError, GrindPlan, GrindSettings};
+use crate::geometry::{Crossing, GeometryError};
+use crate::grinding::{grinding_plan, plan_svg, GrindPlan, GrindSettings};
 use crate::session::{Session, SessionError};
 use frogbench_models::units::to_mm;
 use std::fmt::Write;

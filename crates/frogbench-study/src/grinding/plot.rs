@@ -2,10 +2,10 @@
 //! cross-sections with the design, the measured surface and the removal (red) and missing
 //! material (blue) shaded between them. Axes in mm.
 
-use super::grind::{GrindPlan, SectionBody};
-use super::BodyKind;
+use super::{GrindPlan, SectionBody};
+use crate::geometry::BodyKind;
 use crate::plot::{colour, document, text, Axis, Frame, Stroke};
-use crate::units::{to_mm, to_mm2, to_mm3};
+use frogbench_models::units::{to_mm, to_mm2, to_mm3};
 
 /// Fill of the removal.
 const REMOVAL: &str = "#d62728";

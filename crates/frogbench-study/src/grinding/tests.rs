@@ -2,7 +2,8 @@
 //! depth, and bad settings (against its own slice export: `export::tests`).
 
 use super::*;
-use crate::geometry::{reference_design, Crossing};
+use crate::geometry::test_designs::reference_design;
+use crate::geometry::Crossing;
 
 fn reference() -> Crossing {
     Crossing::new(&reference_design("ref_1in15_bspline").unwrap()).unwrap()

@@ -15,8 +15,11 @@
 //! over `y` (trapezoidal), volumes integrals of the areas over `x` (trapezoidal). docs/grind.md
 //! explains the choices.
 
-use super::{Body, BodyKind, CrossingGeometry, GeometryError};
-use crate::units::to_mm;
+use crate::geometry::{Body, BodyKind, CrossingGeometry, GeometryError};
+use frogbench_models::units::to_mm;
+
+mod plot;
+pub use plot::plan_svg;
 
 /// How a grinding plan is taken. Lengths in m.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -528,5 +531,4 @@ fn totals(sections: &[GrindSection]) -> Vec<BodyTotals> {
 }
 
 #[cfg(test)]
-#[path = "grind_tests.rs"]
 mod tests;
