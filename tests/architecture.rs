@@ -138,7 +138,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
         &[
             &["num", "linalg", "signal", "units"],
             &["check", "plot"],
-            &["memory", "ranges"],
+            &["memory"],
             &["fsutil"],
             &["csvfile", "fileset"],
             &["profile"],
@@ -151,6 +151,7 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
+            &["ranges"],
             &["data", "design", "grinding"],
             &["session"],
             &["session_layout", "run"],

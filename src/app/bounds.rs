@@ -1,5 +1,5 @@
 //! The bounds of the editable fields: the ranges of the models' one range table
-//! (`frogbench_models::ranges`: the physical ranges the session loader checks, the nose
+//! (`frogbench_study::ranges`: the physical ranges the session loader checks, the nose
 //! design vector's side limits, the crossing's ranges). A stepped value is clamped to them, a
 //! typed value outside them is refused naming them, so that the workbench never holds (or
 //! saves) a value the loader refuses.
@@ -53,7 +53,7 @@ impl Bounds {
 /// range in the range table; a key without one takes any finite number, a positive one for a
 /// stiffness or a load).
 pub fn of_key(key: &str) -> Bounds {
-    use frogbench_models::ranges::{find, Scope};
+    use frogbench_study::ranges::{find, Scope};
     match find(Scope::Study, key) {
         Some(r) => Bounds {
             lower: r.lower,

@@ -170,8 +170,8 @@ fn radius(flag: &str, r: f64, signed: bool) -> Result<(), CliError> {
     if r == f64::INFINITY || (signed && r == f64::NEG_INFINITY) {
         return Ok(());
     }
-    let range = frogbench_models::ranges::find(
-        frogbench_models::ranges::Scope::Flag("contact hertz"),
+    let range = frogbench_study::ranges::find(
+        frogbench_study::ranges::Scope::Flag("contact hertz"),
         "radius_mm",
     )
     .ok_or_else(|| CliError::Internal("no range of contact hertz radii".into()))?;
@@ -264,7 +264,7 @@ fn fastsim_cmd(a: &FastsimArgs) -> CmdResult {
             ("--poisson", a.poisson),
         ],
     )?;
-    let grid = frogbench_models::ranges::find(frogbench_models::ranges::Scope::Flag(cmd), "--grid");
+    let grid = frogbench_study::ranges::find(frogbench_study::ranges::Scope::Flag(cmd), "--grid");
     let inside = |n: usize| grid.is_some_and(|r| r.contains(n as f64));
     if !(inside(a.grid.0) && inside(a.grid.1)) {
         let (lo, hi) = grid.map_or((1.0, 1.0), |r| (r.lower, r.upper));

@@ -161,7 +161,7 @@ pub fn sample(g: &dyn CrossingGeometry, x: f64) -> Sample {
 /// Parses FROM:TO:STEP (mm) given to `flag` of `command` into the list of positions (m):
 /// FROM and TO within the flag's range in the range table.
 pub fn parse_sweep(command: &'static str, flag: &str, s: &str) -> Result<Vec<f64>, CliError> {
-    use frogbench_models::ranges::{find, Scope};
+    use frogbench_study::ranges::{find, Scope};
     let range = find(Scope::Flag(command), flag)
         .ok_or_else(|| CliError::Internal(format!("{command} {flag}: no range")))?;
     let bad = || {

@@ -241,7 +241,7 @@ fn load_session(
 /// `(flag, value)` of `command` outside its range in the models' range table.
 fn flags(command: &'static str, values: &[(&str, f64)]) -> Result<(), CliError> {
     for &(flag, v) in values {
-        frogbench_models::ranges::check_flag(command, flag, v).map_err(CliError::input)?;
+        frogbench_study::ranges::check_flag(command, flag, v).map_err(CliError::input)?;
     }
     Ok(())
 }
@@ -251,7 +251,7 @@ fn flags(command: &'static str, values: &[(&str, f64)]) -> Result<(), CliError> 
 fn counts(command: &'static str, values: &[(&str, Option<usize>)]) -> Result<(), CliError> {
     for &(flag, v) in values {
         if let Some(v) = v {
-            frogbench_models::ranges::check_count(command, flag, v as u64)
+            frogbench_study::ranges::check_count(command, flag, v as u64)
                 .map_err(CliError::input)?;
         }
     }

@@ -13,8 +13,8 @@ use std::path::{Path, PathBuf};
 use thiserror::Error;
 
 /// The most array tasks of one submission: the range table's
-/// [`frogbench_models::ranges::SLURM_MAX_TASKS`].
-pub const MAX_TASKS: usize = frogbench_models::ranges::SLURM_MAX_TASKS;
+/// [`frogbench_study::ranges::SLURM_MAX_TASKS`].
+pub const MAX_TASKS: usize = frogbench_study::ranges::SLURM_MAX_TASKS;
 
 /// Runs per shard: of `campaign run`'s shard files, and of an array task when the number of
 /// tasks is not given (a kill loses at most this many runs' work).
@@ -92,7 +92,7 @@ impl JobOptions {
     pub fn check(&self) -> Result<(), JobError> {
         // The counts' ranges are the range table's (`slurm` flags).
         let count = |flag: &str, v: usize| {
-            frogbench_models::ranges::check_count("slurm", flag, v as u64)
+            frogbench_study::ranges::check_count("slurm", flag, v as u64)
                 .map_err(|e| JobError::Input(e.to_string()))
         };
         if let Some(k) = self.tasks {

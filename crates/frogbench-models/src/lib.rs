@@ -24,7 +24,6 @@ pub mod memory;
 pub mod num;
 pub mod plot;
 pub mod profile;
-pub mod ranges;
 pub mod signal;
 pub mod sim;
 pub mod track;

@@ -14,8 +14,8 @@
 // The models' modules, named at this crate's root so that the study code reads
 // `crate::geometry` as the models' geometry.
 pub(crate) use frogbench_models::{
-    check, contact, csvfile, damage, fileset, fsutil, geometry, memory, num, plot, profile, ranges,
-    signal, sim, track, units, vehicle,
+    check, contact, csvfile, damage, fileset, fsutil, geometry, memory, num, plot, profile, signal,
+    sim, track, units, vehicle,
 };
 pub(crate) use frogbench_optim as optim;
 
@@ -25,6 +25,7 @@ pub mod design;
 pub mod export;
 pub mod grinding;
 pub mod problems;
+pub mod ranges;
 pub mod run;
 pub mod session;
 pub mod session_layout;

@@ -4,13 +4,13 @@
 use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
 use crate::profile::io::LengthUnit;
-use frogbench_models::ranges::{self, Scope};
+use crate::ranges::{self, Scope};
 use frogbench_models::units::to_mm;
 
 pub use crate::check::X_LIMIT_M;
 
 /// The session keys of plain numbers of the vehicle, track and run settings that have a
-/// physical range in the models' range table (`frogbench_models::ranges::RANGES`, with the
+/// physical range in the range table (`crate::ranges::RANGES`, with the
 /// reasons). The loader refuses anything outside; the workbench's fields take their bounds
 /// from the same table.
 pub const PHYSICAL_KEYS: [&str; 14] = [

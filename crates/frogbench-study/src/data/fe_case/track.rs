@@ -11,7 +11,7 @@ use crate::units::{from_gpa, from_kn_s_per_m, from_kn_s_per_m3, from_mn_per_m, f
 pub(super) const MAX_CROSSING_SLEEPERS: usize = 1000;
 
 /// `v` when it lies in the physical range of its data name (the range table's FE case
-/// ranges, [`frogbench_models::ranges`]; the name of `field` without the tables and index),
+/// ranges, [`crate::ranges`]; the name of `field` without the tables and index),
 /// else an error naming `field`. Names without a range must be finite and positive, or >= 0
 /// with `allow_zero`.
 pub fn check(field: &str, v: f64, allow_zero: bool) -> Result<f64, FeError> {
