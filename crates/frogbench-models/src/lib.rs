@@ -5,8 +5,10 @@
 //! Profiles, crossing geometry, wheel-rail contact, the vehicle, the moving-track and FE track
 //! models, the passage simulation and the damage indices, with the small helpers they share
 //! (range checks, numeric tables, atomic files, the SVG writer, linear algebra). SI units in
-//! and out; no session, no UI. The study layer (`frogbench-study`) turns a session into these
-//! models' inputs; see `docs/architecture.md` for the layers and the data flow.
+//! and out; no session, no UI. The study layer (`frogbench-study`) reads the session and the
+//! data files it names (vehicles, tracks, FE cases, irregularities) and turns them into these
+//! models' inputs; the profile readers and writers (`profile::io`) are still here. See
+//! `docs/architecture.md` for the layers and the data flow.
 
 // Float casts saturate (`1e300 as usize` is usize::MAX): conversions of values that can come
 // from input go through `num`'s checked helpers.
