@@ -249,7 +249,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .map(|i| 20.0 * (3000.0f64 / 20.0).powf(i as f64 / 300.0))
         .collect();
     let mut c = Chart::new((20.0, 3000.0, true), (1e-11, 1e-7, true));
-    let mut std_pads = case.model.clone();
+    // The case's far mesh (one element per sleeper span beyond 1.8 m of the crossing zone, a
+    // speed choice for passages, docs/track_fe.md) has no node at mid-span and is too stiff
+    // for the pinned-pinned mode: the receptance takes the fine mesh along the whole rail.
+    let mut reference = case.model.clone();
+    reference.far_element_length = None;
+    let mut std_pads = reference.clone();
     for s in std_pads.supports.iter_mut() {
         s.pad = Kelvin {
             stiffness: 200e6,
@@ -258,7 +263,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let mut notes = Vec::new();
     for (m, name, col) in [
-        (&case.model, "3032 MN/m", "#c0392b"),
+        (&reference, "3032 MN/m", "#c0392b"),
         (&std_pads, "200 MN/m", "#2471a3"),
     ] {
         let r = receptance(m, &freqs, &[-10.0])?;
