@@ -14,3 +14,14 @@ pub struct Kelvin {
     /// Damping, N s/m.
     pub damping: f64,
 }
+
+impl Kelvin {
+    /// The element of a stiffness in MN/m and a damping in kN s/m, the units of the session and
+    /// the data files, converted through [`crate::units`].
+    pub fn from_mn_per_m(stiffness_mn_per_m: f64, damping_kns_per_m: f64) -> Kelvin {
+        Kelvin {
+            stiffness: crate::units::from_mn_per_m(stiffness_mn_per_m),
+            damping: crate::units::from_kn_s_per_m(damping_kns_per_m),
+        }
+    }
+}

@@ -244,11 +244,7 @@ impl MovingTrack {
 /// models' tests; the study layer's tests check that the file reads to exactly this.
 #[cfg(any(test, feature = "test-designs"))]
 pub fn ballasted_54e1() -> TrackData {
-    use crate::units::{from_gn_per_m1_5, from_gpa_cm4, from_kn_s_per_m, from_mm, from_mn_per_m};
-    let kelvin = |k_mn_per_m: f64, c_kns_per_m: f64| Kelvin {
-        stiffness: from_mn_per_m(k_mn_per_m),
-        damping: from_kn_s_per_m(c_kns_per_m),
-    };
+    use crate::units::{from_gn_per_m1_5, from_gpa_cm4, from_mm};
     TrackData {
         name: "ballasted_54e1".into(),
         rail: RailData {
@@ -261,8 +257,8 @@ pub fn ballasted_54e1() -> TrackData {
             mass_per_rail_seat: 140.0,
         },
         lateral: LateralData {
-            pad: kelvin(40.0, 50.0),
-            ballast: kelvin(25.0, 40.0),
+            pad: Kelvin::from_mn_per_m(40.0, 50.0),
+            ballast: Kelvin::from_mn_per_m(25.0, 40.0),
         },
         check_rail: CheckRailData {
             start: -3.0,

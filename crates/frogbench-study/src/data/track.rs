@@ -7,9 +7,7 @@ use super::file::{self, DataFileError};
 use crate::check::X_LIMIT_M;
 use crate::track::moving::{CheckRailData, LateralData, RailData, SleeperData, TrackData};
 use crate::track::Kelvin;
-use frogbench_models::units::{
-    from_gn_per_m1_5, from_gpa_cm4, from_kn_s_per_m, from_mm, from_mn_per_m,
-};
+use frogbench_models::units::{from_gn_per_m1_5, from_gpa_cm4, from_mm};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -174,10 +172,6 @@ impl TrackFile {
     /// The track in SI.
     fn to_si(&self) -> TrackData {
         let (r, l, c) = (&self.rail, &self.lateral, &self.check_rail);
-        let kelvin = |stiffness_mn_per_m: f64, damping_kns_per_m: f64| Kelvin {
-            stiffness: from_mn_per_m(stiffness_mn_per_m),
-            damping: from_kn_s_per_m(damping_kns_per_m),
-        };
         TrackData {
             name: self.name.clone(),
             rail: RailData {
@@ -196,8 +190,11 @@ impl TrackFile {
                 mass_per_rail_seat: self.sleeper.mass_per_rail_seat_kg,
             },
             lateral: LateralData {
-                pad: kelvin(l.pad_stiffness_mn_per_m, l.pad_damping_kns_per_m),
-                ballast: kelvin(l.ballast_stiffness_mn_per_m, l.ballast_damping_kns_per_m),
+                pad: Kelvin::from_mn_per_m(l.pad_stiffness_mn_per_m, l.pad_damping_kns_per_m),
+                ballast: Kelvin::from_mn_per_m(
+                    l.ballast_stiffness_mn_per_m,
+                    l.ballast_damping_kns_per_m,
+                ),
             },
             check_rail: CheckRailData {
                 start: c.start_m,

@@ -19,7 +19,7 @@ use crate::sim::budget::PassageSetting;
 use crate::sim::{Numerics, PassageInputs, PassageSettings, Prepared, PreparedCrossing, SimError};
 use crate::track::moving::{Kelvin, TrackData};
 use crate::vehicle::{VehicleData, VehicleModel};
-use frogbench_models::units::{from_kn_s_per_m, from_mm, from_mn_per_m};
+use frogbench_models::units::from_mm;
 use std::hash::Hash;
 use std::path::Path;
 
@@ -35,14 +35,11 @@ pub fn passage_settings(s: &Session) -> PassageSettings {
     let t = &s.track;
     let r = &s.run;
     PassageSettings {
-        rail_pad: Kelvin {
-            stiffness: from_mn_per_m(t.rail_pad_stiffness_mn_per_m),
-            damping: from_kn_s_per_m(t.rail_pad_damping_kns_per_m),
-        },
-        ballast: Kelvin {
-            stiffness: from_mn_per_m(t.ballast_stiffness_mn_per_m),
-            damping: from_kn_s_per_m(t.ballast_damping_kns_per_m),
-        },
+        rail_pad: Kelvin::from_mn_per_m(
+            t.rail_pad_stiffness_mn_per_m,
+            t.rail_pad_damping_kns_per_m,
+        ),
+        ballast: Kelvin::from_mn_per_m(t.ballast_stiffness_mn_per_m, t.ballast_damping_kns_per_m),
         gauge: from_mm(t.gauge_mm),
         flange_back_distance: from_mm(s.vehicle.flange_back_distance_mm),
         wheel_radius: from_mm(s.vehicle.wheel_radius_mm),

@@ -7,7 +7,7 @@ use crate::track::fe::{
     FeError, FeVehicle, FullVehicle, Irregularity, Kelvin, Limits, Newmark, ObjectiveWeights,
     OneWheel, SimSettings, TrackModel, Trajectory, TrajectoryBase, VdbwnTrajectory,
 };
-use crate::units::{from_kn, from_kn_s_per_m, from_knm, from_mm, from_mn_per_m};
+use crate::units::{from_kn, from_knm, from_mm};
 pub use csv::{parse_mm_table, read_mm_table, PADS};
 pub use error::FeCaseError;
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
@@ -251,14 +251,14 @@ fn build_vehicle(v: &VehicleSpec) -> Result<FeVehicle, FeError> {
             wheelset_mass: f.wheelset_mass_kg,
             bogie_half_distance: f.bogie_half_distance_m,
             half_wheelbase: f.half_wheelbase_m,
-            primary: Kelvin {
-                stiffness: from_mn_per_m(f.primary_stiffness_mn_per_m),
-                damping: from_kn_s_per_m(f.primary_damping_kns_per_m),
-            },
-            secondary: Kelvin {
-                stiffness: from_mn_per_m(f.secondary_stiffness_mn_per_m),
-                damping: from_kn_s_per_m(f.secondary_damping_kns_per_m),
-            },
+            primary: Kelvin::from_mn_per_m(
+                f.primary_stiffness_mn_per_m,
+                f.primary_damping_kns_per_m,
+            ),
+            secondary: Kelvin::from_mn_per_m(
+                f.secondary_stiffness_mn_per_m,
+                f.secondary_damping_kns_per_m,
+            ),
             hertz_constant: f.hertz_constant_n_per_m1p5,
         }),
         VehicleSpec::OneWheel(w) => FeVehicle::OneWheel(OneWheel {

@@ -4,7 +4,7 @@
 use super::spec::{SupportSpec, TrackSpec};
 use crate::track::fe::model::MAX_ELEMENTS;
 use crate::track::fe::{FeError, Kelvin, RailSection, RailZone, Support, TrackModel};
-use crate::units::{from_gpa, from_kn_s_per_m, from_kn_s_per_m3, from_mn_per_m, from_mn_per_m3};
+use crate::units::{from_gpa, from_kn_s_per_m3, from_mn_per_m3};
 
 /// The most crossing sleepers of a case (a whole turnout has some 100 bearers; Paper B's
 /// crossing 11).
@@ -45,18 +45,10 @@ fn support(get: Lookup<'_>, base: &SupportSpec, x: f64) -> Result<Support, FeErr
     let usp_damp = val("usp_damping_kns_per_m3", base.usp_damping_kns_per_m3, true)?;
     Ok(Support {
         x,
-        pad: Kelvin {
-            stiffness: from_mn_per_m(val(
-                "pad_stiffness_mn_per_m",
-                base.pad_stiffness_mn_per_m,
-                false,
-            )?),
-            damping: from_kn_s_per_m(val(
-                "pad_damping_kns_per_m",
-                base.pad_damping_kns_per_m,
-                true,
-            )?),
-        },
+        pad: Kelvin::from_mn_per_m(
+            val("pad_stiffness_mn_per_m", base.pad_stiffness_mn_per_m, false)?,
+            val("pad_damping_kns_per_m", base.pad_damping_kns_per_m, true)?,
+        ),
         sleeper_mass: val("sleeper_mass_kg", base.sleeper_mass_kg, false)?,
         usp: (usp_mod > 0.0).then_some(Kelvin {
             stiffness: from_mn_per_m3(usp_mod) * area,
