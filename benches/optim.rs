@@ -341,7 +341,7 @@ fn elasticity(c: &mut Criterion) {
         p.model_at(&[120.0]).expect("model"),
     );
     c.bench_function("problem IV passage, new simulator", |b| {
-        b.iter(|| simulate(&soft, &veh, &traj, &st).expect("run").p1_kn)
+        b.iter(|| simulate(&soft, &veh, &traj, &st).expect("run").p1)
     });
     let mut sim = Simulator::new(&soft, st.time_step, st.newmark).expect("simulator");
     let mut flip = false;
@@ -350,7 +350,7 @@ fn elasticity(c: &mut Criterion) {
             flip = !flip;
             sim.set_model(if flip { &stiff } else { &soft })
                 .expect("edit");
-            sim.run(&veh, &traj, &st).expect("run").p1_kn
+            sim.run(&veh, &traj, &st).expect("run").p1
         })
     });
 }

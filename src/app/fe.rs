@@ -4,6 +4,7 @@
 
 use super::{App, Effect, RunStatus};
 use frogbench_models::track::fe::FeRunResult;
+use frogbench_study::data::fe_report::ReferenceForces;
 use frogbench_study::run::fe::{unedited, FePanel, FeRequest};
 use frogbench_study::run::key::{key_of, InputKey};
 use frogbench_study::run::wheel_input::design_key;
@@ -141,9 +142,9 @@ impl FeState {
     /// against the reference run.
     pub fn objective(&self) -> Option<f64> {
         let (_, r) = self.result.as_ref()?;
-        let reference = self.reference.as_ref()?.reference_forces();
+        let reference = ReferenceForces::of(self.reference.as_ref()?);
         let w = self.panel.as_ref().ok()?.weights;
-        Some(r.objective_against(&reference, &w))
+        Some(reference.objective(r, &w))
     }
 }
 

@@ -222,9 +222,9 @@ fn fe_results_latest_wins_stale_marking_and_the_objective() {
     assert!(!a.fe.is_stale());
     // Objective: 0.80 P1/P1* + 0.15 Fbl/Fbl* + 0.05 Fsl/Fsl* (Paper B eq. 5).
     let o = a.fe.objective().unwrap();
-    let want = 0.80 * soft.p1_kn / reference.p1_kn
-        + 0.15 * soft.fbl_kn / reference.fbl_kn
-        + 0.05 * soft.fsl_kn / reference.fsl_kn;
+    let want = 0.80 * soft.p1 / reference.p1
+        + 0.15 * soft.fbl / reference.fbl
+        + 0.05 * soft.fsl / reference.fsl;
     assert!((o - want).abs() < 1e-12, "{o} {want}");
     key(&mut a, Key::ch('+'));
     assert!(a.fe.is_stale());

@@ -4,13 +4,12 @@
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
 use frogbench_models::csvfile::{self, Row};
-use frogbench_models::track::fe::outputs::FeSeries;
 use frogbench_models::track::fe::{
-    receptance, simulate, static_response, FeRunResult, FeVehicle, ReferenceForces, SimSettings,
-    TrackModel, Trajectory,
+    receptance, static_response, FeRunResult, FeVehicle, SimSettings, TrackModel, Trajectory,
 };
 use frogbench_models::units::{from_kn, from_mn_per_m, from_mn_per_m3, to_ms};
-use frogbench_study::data::fe_case::{check_track_value, FeCase, PADS};
+use frogbench_study::data::fe_case::{check_track_value, simulate, FeCase, PADS};
+use frogbench_study::data::fe_report::{FeReport, ReferenceForces, SeriesReport, StaticReport};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -96,6 +95,7 @@ fn static_cmd(a: &StaticArgs) -> CmdResult {
     let case = session_case(a.case.session.as_deref())?;
     let x = a.x_m.unwrap_or_else(|| middle_support(&case.model));
     let r = static_response(&case.model, from_kn(a.load_kn), x).map_err(CliError::input)?;
+    let r = StaticReport::new(&r);
     super::finite::check("track static", &r)?;
     if a.case.json {
         return to_json(&r);
@@ -290,7 +290,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
         .trajectory
         .clone()
         .ok_or_else(|| missing("trajectory"))?;
-    let mut settings = case.settings.clone().ok_or_else(|| missing("run"))?;
+    let settings = case.settings.clone().ok_or_else(|| missing("run"))?;
     let mut model = case.model.clone();
     if let Some(p) = &a.pads {
         apply_pads(&mut model, p)?;
@@ -301,26 +301,24 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     let run = |m: &TrackModel, s: &SimSettings| -> Result<FeRunResult, CliError> {
         simulate(m, &vehicle, &trajectory, s).map_err(CliError::input)
     };
-    let r = if model == case.model {
-        let mut r = run(&model, &settings)?;
-        let rf = r.reference_forces();
+    let (r, reference) = if model == case.model {
+        let r = run(&model, &settings)?;
+        let rf = ReferenceForces::of(&r);
         store_reference(file.as_deref(), &rf);
-        r.reference = Some(rf);
-        r.objective = Some(r.objective_against(&rf, &settings.weights));
-        r
+        (r, rf)
     } else {
         let rf = match cached_reference(file.as_deref()) {
             Some(rf) => rf,
             None => {
-                let rf = run(&case.model, &settings)?.reference_forces();
+                let rf = ReferenceForces::of(&run(&case.model, &settings)?);
                 store_reference(file.as_deref(), &rf);
                 rf
             }
         };
-        settings.reference = Some(rf);
-        run(&model, &settings)?
+        (run(&model, &settings)?, rf)
     };
-    let reference = r.reference.unwrap_or_else(|| r.reference_forces());
+    let r = FeReport::new(&r, Some((&reference, &case.weights)));
+    let reference = reference.report();
     super::finite::check("track simulate", &r)?;
     super::finite::check("track simulate", &reference)?;
     if let Some(path) = &a.series {
@@ -375,7 +373,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
 
 /// The series of a run as CSV: time, per wheel its position, force and P2 force, and the
 /// filtered rail acceleration.
-fn series_csv(r: &FeSeries) -> String {
+fn series_csv(r: &SeriesReport) -> String {
     let wheels = r.wheel_x_m.len();
     let mut s = String::from("time_s");
     for w in 1..=wheels {

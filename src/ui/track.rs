@@ -5,7 +5,7 @@
 use super::design::fields_table;
 use super::{Role, Theme};
 use crate::app::{fe, App, RunStatus, SleeperCell, SleeperColumn, View};
-use frogbench_models::units::to_ms;
+use frogbench_models::units::{to_kn, to_ms};
 use frogbench_study::run::fe::{fe_constraints, FePanel};
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Style;
@@ -293,10 +293,10 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     };
     let mut rows = vec![
         Row::new(vec!["", "value", "ref", "change"]).style(theme.style(Role::Dim)),
-        force("P1", r.p1_kn, reference.map(|x| x.p1_kn)),
-        force("P2", r.p2_kn, reference.map(|x| x.p2_kn)),
-        force("Fbl", r.fbl_kn, reference.map(|x| x.fbl_kn)),
-        force("Fsl", r.fsl_kn, reference.map(|x| x.fsl_kn)),
+        force("P1", to_kn(r.p1), reference.map(|x| to_kn(x.p1))),
+        force("P2", to_kn(r.p2), reference.map(|x| to_kn(x.p2))),
+        force("Fbl", to_kn(r.fbl), reference.map(|x| to_kn(x.fbl))),
+        force("Fsl", to_kn(r.fsl), reference.map(|x| to_kn(x.fsl))),
     ];
     let refs = reference.map(fe_constraints);
     // Narrow (80x24): no reference column (the change is against it), names wrapped.
@@ -332,10 +332,10 @@ fn fe_results(frame: &mut Frame, area: Rect, app: &App, theme: &Theme) {
     rows.extend(loss_row.then(|| {
         Row::new(vec![
             "loss ms".to_string(),
-            format!("{:.1}", to_ms(r.contact_loss_s)),
-            reference.map_or("-".into(), |x| format!("{:.1}", to_ms(x.contact_loss_s))),
+            format!("{:.1}", to_ms(r.contact_loss)),
+            reference.map_or("-".into(), |x| format!("{:.1}", to_ms(x.contact_loss))),
             reference.map_or("-".into(), |x| {
-                format!("{:+.1}", to_ms(r.contact_loss_s - x.contact_loss_s))
+                format!("{:+.1}", to_ms(r.contact_loss - x.contact_loss))
             }),
         ])
         .style(dim(Style::default()))

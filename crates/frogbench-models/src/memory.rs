@@ -72,8 +72,8 @@ mod tests {
     fn estimates_over_the_budget_are_refused_with_the_figure() {
         assert!(within_budget("x", 1e9, "y").is_ok());
         assert_eq!(
-            within_budget("the run", 9.3 * GIB, "run.duration_s").unwrap_err(),
-            "the run would need about 9.3 GiB, the budget is 2 GiB: lower run.duration_s"
+            within_budget("the run", 9.3 * GIB, "the duration").unwrap_err(),
+            "the run would need about 9.3 GiB, the budget is 2 GiB: lower the duration"
         );
         let e = within_budget("the run", 1e300, "z").unwrap_err();
         assert!(e.contains("about 9.31323e290 GiB"), "{e}");

@@ -5,8 +5,9 @@
 //! Run: `cargo run --release -p frogbench-study --example track_fe_plots`.
 
 use frogbench_models::fsutil::atomic_write;
-use frogbench_models::track::fe::{receptance, simulate, FeRunResult, Kelvin, TrackModel};
+use frogbench_models::track::fe::{receptance, simulate, Kelvin, TrackModel};
 use frogbench_study::data::fe_case::load_case;
+use frogbench_study::data::fe_report::FeReport;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -177,7 +178,7 @@ fn soft_pads(m: &TrackModel) -> TrackModel {
     s
 }
 
-fn leading(r: &FeRunResult) -> (&[f64], &[f64], &[f64]) {
+fn leading(r: &FeReport) -> (&[f64], &[f64], &[f64]) {
     (
         &r.series.wheel_x_m[0],
         &r.series.contact_force_kn[0],
@@ -193,8 +194,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         case.trajectory.ok_or("no trajectory")?,
         case.settings.ok_or("no run")?,
     );
-    let stiff = simulate(&case.model, &v, &tr, &st)?;
-    let soft = simulate(&soft_pads(&case.model), &v, &tr, &st)?;
+    let stiff = FeReport::new(&simulate(&case.model, &v, &tr, &st)?, None);
+    let soft = FeReport::new(&simulate(&soft_pads(&case.model), &v, &tr, &st)?, None);
     let mut c = Chart::new((-2.5, 4.5, false), (0.0, 400.0, false));
     let (x, f, p2) = leading(&stiff);
     c.line(

@@ -376,6 +376,9 @@ pub const RANGES: &[Range] = &[
         "m",
     ),
     closed(Fe, "trajectory.wing_drop_slope", -0.1, 0.1, ""),
+    // The moving average over a wheel's contact length (some 10-20 mm, Paper B); 0 is none,
+    // and 1 m (the models' bound) would average fifty contact lengths.
+    closed(Fe, "trajectory.smoothing_length_mm", 0.0, 1000.0, "mm"),
     closed(
         Fe,
         "trajectory.transition_start_x_m",

@@ -9,10 +9,11 @@
 
 use super::inputs::fe_case_data;
 use super::wheel_input;
-use crate::data::fe_case::FeCase;
+use crate::data::fe_case::{in_case_terms, FeCase};
+use crate::data::fe_report::ObjectiveWeights;
 use crate::session::{FeWheelInput, Session};
 use crate::track::fe::{
-    FeRunResult, Limits, ObjectiveWeights, SimSettings, Simulator, Trajectory, TrajectoryBase,
+    FeError, FeRunResult, Limits, SimSettings, Simulator, Trajectory, TrajectoryBase,
 };
 use frogbench_models::units::{to_mm, to_mn_per_m, to_mn_per_m3};
 use std::path::{Path, PathBuf};
@@ -74,10 +75,7 @@ impl FePanel {
             .collect();
         FePanel {
             sleepers,
-            weights: case
-                .settings
-                .as_ref()
-                .map_or_else(ObjectiveWeights::default, |s| s.weights),
+            weights: case.weights,
             limits: case.settings.as_ref().map(|s| s.limits),
             trajectory: case.trajectory.clone(),
         }
@@ -142,20 +140,18 @@ impl FeRunner {
             .trajectory
             .as_ref()
             .ok_or_else(|| missing("trajectory"))?;
-        let mut settings: SimSettings = case.settings.clone().ok_or_else(|| missing("run"))?;
-        settings.reference = None;
+        let settings: &SimSettings = case.settings.as_ref().ok_or_else(|| missing("run"))?;
         let sim = match self.sim.take() {
             Some((dt, mut sim)) if dt == settings.time_step => {
-                sim.set_model(&case.model).map_err(|e| e.to_string())?;
+                sim.set_model(&case.model).map_err(named)?;
                 sim
             }
-            _ => Simulator::new(&case.model, settings.time_step, settings.newmark)
-                .map_err(|e| e.to_string())?,
+            _ => {
+                Simulator::new(&case.model, settings.time_step, settings.newmark).map_err(named)?
+            }
         };
         let (dt, mut sim) = (settings.time_step, sim);
-        let r = sim
-            .run(vehicle, trajectory, &settings)
-            .map_err(|e| e.to_string());
+        let r = sim.run(vehicle, trajectory, settings).map_err(named);
         self.sim = Some((dt, sim));
         r
     }
@@ -182,6 +178,11 @@ impl FeRunner {
     }
 }
 
+/// An error of the models as the FE case file names its fields.
+fn named(e: FeError) -> String {
+    in_case_terms(e).to_string()
+}
+
 /// The FE constraints of a result, `(name, g)`, feasible when `g <= 1`.
 pub fn fe_constraints(r: &FeRunResult) -> [(&'static str, f64); 5] {
     let c = &r.constraints;
@@ -198,6 +199,7 @@ pub fn fe_constraints(r: &FeRunResult) -> [(&'static str, f64); 5] {
 mod tests {
     use super::*;
     use crate::session::SleeperEdit;
+    use crate::units::to_kn;
 
     #[test]
     fn the_default_panel_is_paper_b_table_b1() {
@@ -236,14 +238,14 @@ mod tests {
         });
         let soft = runner.run(&req(&s, 2)).unwrap();
         assert!(
-            soft.p1_kn < stiff.p1_kn - 1.0,
+            to_kn(soft.p1) < to_kn(stiff.p1) - 1.0,
             "{} {}",
-            soft.p1_kn,
-            stiff.p1_kn
+            to_kn(soft.p1),
+            to_kn(stiff.p1)
         );
         // A fresh runner gives the same answer as the reused factorisation.
         let fresh = FeRunner::default().run(&req(&s, 3)).unwrap();
-        assert!((fresh.p1_kn - soft.p1_kn).abs() < 1e-9 * soft.p1_kn);
+        assert!((to_kn(fresh.p1) - to_kn(soft.p1)).abs() < 1e-9 * to_kn(soft.p1));
         s.track.fe_sleepers[0].sleeper = 40;
         let e = runner.run(&req(&s, 4)).unwrap_err();
         assert!(e.contains("track.fe_sleepers[0].sleeper"), "{e}");

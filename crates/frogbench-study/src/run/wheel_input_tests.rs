@@ -6,6 +6,7 @@ use crate::run::fe::{FeRequest, FeRunner};
 use crate::run::inputs::fe_case;
 use crate::session::{FeWheelInput, Session};
 use crate::track::fe::{simulate, TrajectoryBase};
+use crate::units::to_kn;
 use std::path::Path;
 
 /// The default session with the 1:9 B-spline design of the built-in FE case.
@@ -87,13 +88,13 @@ fn design_input_of_the_1in9_design_reproduces_the_reference_passage() {
     let case = run(&session_1in9(FeWheelInput::Case));
     let design = run(&session_1in9(FeWheelInput::Design));
     assert!(
-        (case.p1_kn - design.p1_kn).abs() < 1e-3 * case.p1_kn,
+        (to_kn(case.p1) - to_kn(design.p1)).abs() < 1e-3 * to_kn(case.p1),
         "{} {}",
-        case.p1_kn,
-        design.p1_kn
+        to_kn(case.p1),
+        to_kn(design.p1)
     );
-    assert!((case.fbl_kn - design.fbl_kn).abs() < 1e-3 * case.fbl_kn);
-    assert!((case.contact_loss_s - design.contact_loss_s).abs() < 1e-3);
+    assert!((to_kn(case.fbl) - to_kn(design.fbl)).abs() < 1e-3 * to_kn(case.fbl));
+    assert!((case.contact_loss - design.contact_loss).abs() < 1e-3);
 }
 
 #[test]
@@ -115,10 +116,10 @@ fn the_runner_follows_the_design_and_says_which_wheel_it_uses() {
     }
     let after = runner.run(&req(&higher, 2)).unwrap();
     assert!(
-        (after.p1_kn - before.p1_kn).abs() > 1.0,
+        (to_kn(after.p1) - to_kn(before.p1)).abs() > 1.0,
         "{} {}",
-        after.p1_kn,
-        before.p1_kn
+        to_kn(after.p1),
+        to_kn(before.p1)
     );
     let mut case_input = higher.clone();
     case_input.track.fe_wheel_input = FeWheelInput::Case;
@@ -126,7 +127,7 @@ fn the_runner_follows_the_design_and_says_which_wheel_it_uses() {
     let reference = FeRunner::default()
         .run(&req(&Session::default_session(), 4))
         .unwrap();
-    assert_eq!(case.p1_kn, reference.p1_kn);
+    assert_eq!(to_kn(case.p1), to_kn(reference.p1));
     let c = fe_case(&s, Path::new(".")).unwrap();
     let said = describe(&s, c.trajectory.as_ref());
     assert!(

@@ -16,7 +16,7 @@ fn a_huge_smoothing_length_is_refused_by_its_key() {
     smoothed(0.02).validate().unwrap();
     let e = smoothed(1e9).validate().unwrap_err().to_string();
     assert!(
-        e.contains("trajectory.smoothing_length_mm") && e.contains("1e12 mm"),
+        e.contains("trajectory.smoothing_length") && e.contains("got 1000000000 m"),
         "{e}"
     );
     assert!(smoothed(f64::INFINITY).validate().is_err());
@@ -29,7 +29,7 @@ fn a_wheel_travel_beyond_the_tabulated_grid_is_refused_not_allocated() {
     assert!(t.sampled(-1.0, 1.0).is_ok());
     let e = t.sampled(-1e6, 1e6).unwrap_err().to_string();
     assert!(
-        e.contains("run.duration_s") && e.contains("2000000 m"),
+        e.contains("settings.duration") && e.contains("2000000 m"),
         "{e}"
     );
 }
@@ -45,7 +45,8 @@ fn a_passage_over_the_memory_budget_is_refused_before_it_runs() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("run.duration_s") && e.contains("would need about 2.2 GiB, the budget is 2 GiB"),
+        e.contains("settings.duration")
+            && e.contains("would need about 2.2 GiB, the budget is 2 GiB"),
         "{e}"
     );
 }
@@ -66,7 +67,7 @@ fn settings_messages_print_numbers_short() {
     s.accel_cutoff = 60.0;
     let e = s.validate().unwrap_err().to_string();
     assert!(
-        e.contains("run.accel_cutoff_hz = 60 Hz (Nyquist 50 Hz)"),
+        e.contains("the rail acceleration's cut-off of 60 Hz (Nyquist 50 Hz)"),
         "{e}"
     );
     assert!(e.len() < 200, "{e}");

@@ -46,9 +46,7 @@ pub mod test_inputs;
 
 pub use model::{BeamTheory, Kelvin, RailSection, RailZone, Support, TrackModel};
 pub use newmark::{simulate, Newmark, SimSettings, Simulator};
-pub use outputs::{
-    Constraints, FeRunResult, FeSeries, Limits, ObjectiveWeights, ReferenceForces, SleeperPeaks,
-};
+pub use outputs::{Constraints, FeRunResult, FeSeries, Limits, SleeperPeaks};
 pub use panel::USP_DAMPING_PER_AREA;
 pub use receptance::{receptance, ReceptanceCurve, ReceptanceResult};
 pub use trajectory::{Irregularity, Trajectory, TrajectoryBase, VdbwnTrajectory};

@@ -3,7 +3,6 @@
 use super::assemble::Assembly;
 use super::model::TrackModel;
 use super::outputs::{Constraints, Limits, SleeperPeaks};
-use crate::units::{to_kn, to_mm};
 
 /// A running maximum with where and when.
 #[derive(Debug, Clone, Copy)]
@@ -137,7 +136,7 @@ impl ZoneMonitor {
         self.supports.iter().map(|&s| model.supports[s].x).collect()
     }
 
-    /// Per-support peaks in output units, with the low-frequency pad and ballast force peaks
+    /// Per-support peaks (SI), with the low-frequency pad and ballast force peaks
     /// `low[k] = [fsl, fbl]` (N).
     pub fn sleeper_peaks(&self, model: &TrackModel, low: &[[f64; 2]]) -> Vec<SleeperPeaks> {
         self.supports
@@ -145,13 +144,13 @@ impl ZoneMonitor {
             .zip(&self.per_support)
             .zip(low)
             .map(|((&s, p), l)| SleeperPeaks {
-                x_m: model.supports[s].x,
-                fsl_kn: to_kn(l[0]),
-                fbl_kn: to_kn(l[1]),
-                fsl_raw_kn: to_kn(p[0]),
-                fbl_raw_kn: to_kn(p[1]),
-                usl_mm: to_mm(p[2]),
-                dp_mm: to_mm(p[3]),
+                x: model.supports[s].x,
+                fsl: l[0],
+                fbl: l[1],
+                fsl_raw: p[0],
+                fbl_raw: p[1],
+                usl: p[2],
+                dp: p[3],
             })
             .collect()
     }

@@ -101,7 +101,7 @@ pub struct Simulator {
 impl Simulator {
     /// Assembles `model` and analyses the matrix structure for steps of `time_step` (s).
     pub fn new(model: &TrackModel, time_step: f64, newmark: Newmark) -> Result<Simulator, FeError> {
-        positive("run.time_step_s", time_step)?;
+        positive("settings.time_step", time_step)?;
         let asm = Assembly::new(model)?;
         let factor = SpdFactor::new(&asm.pattern)?;
         Ok(Simulator {
@@ -159,9 +159,9 @@ impl Simulator {
         )
         .ok_or_else(|| {
             FeError::invalid(
-                "run.time_step_s",
+                "settings.time_step",
                 format!(
-                    "run.duration_s / run.time_step_s is {} steps, more than {MAX_STEPS}",
+                    "the duration over the time step is {} steps, more than {MAX_STEPS}",
                     crate::check::show(settings.duration / settings.time_step)
                 ),
             )
@@ -175,10 +175,10 @@ impl Simulator {
         crate::memory::within_budget(
             &format!("the passage ({steps} steps, {kept} series kept at every step)",),
             bytes,
-            "run.duration_s, raise run.time_step_s or give the track a [track.crossing] \
-             (without one, every sleeper's forces are kept)",
+            "the duration, raise the time step or give the track a crossing zone (without \
+             one, every sleeper's forces are kept)",
         )
-        .map_err(|why| FeError::invalid("run.duration_s", why))?;
+        .map_err(|why| FeError::invalid("settings.duration", why))?;
         let t_end = steps as f64 * settings.time_step;
         let x0: Vec<f64> = vm
             .wheel_offset
@@ -190,7 +190,7 @@ impl Simulator {
         let hi = x0.iter().cloned().fold(f64::NEG_INFINITY, f64::max) + settings.speed * t_end;
         if lo < self.model.x_start + 1.0 || hi > self.model.x_end - 1.0 {
             return Err(FeError::invalid(
-                "run.leading_wheel_start_x_m",
+                "settings.leading_wheel_start_x",
                 format!(
                     "the wheels travel over [{lo:.2}, {hi:.2}] m, which must lie 1 m inside the \
                      rail [{:.2}, {:.2}] m",
@@ -207,7 +207,7 @@ impl Simulator {
             .fold(f64::INFINITY, f64::min);
         if settings.speed * settings.time_step > 0.5 * shortest {
             return Err(FeError::invalid(
-                "run.time_step_s",
+                "settings.time_step",
                 format!(
                     "the wheels move {:.4} m per step of {} s, more than half the shortest rail \
                      element ({shortest:.4} m): the scheme cannot resolve the contact; use a \
@@ -229,8 +229,9 @@ impl Simulator {
         let mut zw = vec![0.0; nw];
         for _ in 0..20 {
             let loads: Vec<(f64, f64)> = x0.iter().cloned().zip(q_static.iter().cloned()).collect();
-            u = static_solve(asm, &mut self.factor, &loads)
-                .ok_or_else(|| FeError::invalid("run.leading_wheel_start_x_m", "off the rail"))?;
+            u = static_solve(asm, &mut self.factor, &loads).ok_or_else(|| {
+                FeError::invalid("settings.leading_wheel_start_x", "off the rail")
+            })?;
             for i in 0..nw {
                 let (d, w) = asm.point(x0[i]).unwrap_or(([0; 4], [0.0; 4]));
                 let ur: f64 = (0..4).map(|k| w[k] * u[d[k]]).sum();
@@ -295,7 +296,7 @@ impl Simulator {
         let mut monitor = ZoneMonitor::new(asm, &self.model);
         let (acc_d, acc_w) = asm
             .point(settings.accel_point_x)
-            .ok_or_else(|| FeError::invalid("run.accel_point_x_m", "outside the rail"))?;
+            .ok_or_else(|| FeError::invalid("settings.accel_point_x", "outside the rail"))?;
         let mut accel = vec![0.0];
         let mut n_prev = q_static.clone();
         let mut nf = vec![0.0; nw];

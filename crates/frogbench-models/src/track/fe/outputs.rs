@@ -1,5 +1,5 @@
 //! Run outputs over the crossing zone (Paper B 3, 5): P1, P2, Fbl, Fsl, Ur, Usl, Dp, Mr, Shr
-//! with their locations, the objective and the constraint values, and series for plots.
+//! with their locations, the constraint values and series for plots, in SI.
 //!
 //! Sign conventions of the outputs: forces in compression, displacements downward and pad
 //! compression positive; moments and shear forces as absolute values.
@@ -8,8 +8,7 @@ use super::model::TrackModel;
 use super::monitor::{Peak, ZoneMonitor};
 use super::settings::SimSettings;
 use crate::signal::filter::lowpass_zero_phase;
-use crate::units::{to_kn, to_knm, to_mm};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 /// Limits of the track responses for the constraints `g = value / limit <= 1` (Paper B
 /// Table B-5; the table's values are not printed in the thesis: the data file states its
@@ -28,41 +27,6 @@ pub struct Limits {
     pub shr: f64,
 }
 
-/// Weights of the elasticity objective `w_p1 P1/P1* + w_fbl Fbl/Fbl* + w_fsl Fsl/Fsl*`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ObjectiveWeights {
-    /// Weight of P1.
-    pub p1: f64,
-    /// Weight of the ballast force.
-    pub fbl: f64,
-    /// Weight of the sleeper force.
-    pub fsl: f64,
-}
-
-impl Default for ObjectiveWeights {
-    /// Paper B eq. 5 / thesis eq. 6.1: 0.80, 0.15, 0.05.
-    fn default() -> Self {
-        ObjectiveWeights {
-            p1: 0.80,
-            fbl: 0.15,
-            fsl: 0.05,
-        }
-    }
-}
-
-/// The reference run's forces that normalise the objective (computed by the same model).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ReferenceForces {
-    /// P1*, kN.
-    pub p1_kn: f64,
-    /// Fbl*, kN.
-    pub fbl_kn: f64,
-    /// Fsl*, kN.
-    pub fsl_kn: f64,
-}
-
 /// Constraint values `g = response / limit` (feasible when <= 1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Constraints {
@@ -78,133 +42,112 @@ pub struct Constraints {
     pub shr: f64,
 }
 
-/// Peak responses at one support of the crossing zone.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// Peak responses at one support of the crossing zone (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SleeperPeaks {
     /// Support position, m.
-    pub x_m: f64,
-    /// Largest low-frequency pad (rail-on-sleeper) force, kN (low-passed as P2).
-    pub fsl_kn: f64,
-    /// Largest low-frequency ballast force, kN (low-passed as P2).
-    pub fbl_kn: f64,
-    /// Largest unfiltered pad force, kN.
-    pub fsl_raw_kn: f64,
-    /// Largest unfiltered ballast force, kN.
-    pub fbl_raw_kn: f64,
-    /// Largest sleeper displacement (down), mm.
-    pub usl_mm: f64,
-    /// Largest pad compression, mm.
-    pub dp_mm: f64,
+    pub x: f64,
+    /// Largest low-frequency pad (rail-on-sleeper) force, N (low-passed as P2).
+    pub fsl: f64,
+    /// Largest low-frequency ballast force, N (low-passed as P2).
+    pub fbl: f64,
+    /// Largest unfiltered pad force, N.
+    pub fsl_raw: f64,
+    /// Largest unfiltered ballast force, N.
+    pub fbl_raw: f64,
+    /// Largest sleeper displacement (down), m.
+    pub usl: f64,
+    /// Largest pad compression, m.
+    pub dp: f64,
 }
 
-/// Time series of a run, sampled at the output rate.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// Time series of a run, sampled at the output rate (SI).
+#[derive(Debug, Clone, PartialEq)]
 pub struct FeSeries {
     /// Time, s.
-    pub time_s: Vec<f64>,
+    pub time: Vec<f64>,
     /// Position of each wheel (leading first), m: `[wheel][sample]`.
-    pub wheel_x_m: Vec<Vec<f64>>,
-    /// Wheel-rail contact force of each wheel, kN.
-    pub contact_force_kn: Vec<Vec<f64>>,
-    /// The same low-pass filtered at the P2 cut-off (its low-frequency part), kN.
-    pub contact_force_p2_kn: Vec<Vec<f64>>,
+    pub wheel_x: Vec<Vec<f64>>,
+    /// Wheel-rail contact force of each wheel, N.
+    pub contact_force: Vec<Vec<f64>>,
+    /// The same low-pass filtered at the P2 cut-off (its low-frequency part), N.
+    pub contact_force_p2: Vec<Vec<f64>>,
     /// Where the rail acceleration is taken, m.
-    pub rail_accel_x_m: f64,
+    pub rail_accel_x: f64,
     /// Vertical rail acceleration there, low-pass filtered (zero phase), m/s2 (up positive).
-    pub rail_accel_m_per_s2: Vec<f64>,
+    pub rail_accel: Vec<f64>,
 }
 
-/// Result of one passage.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// Result of one passage (SI). The thesis' elasticity objective, which normalises P1, Fbl
+/// and Fsl by a reference run, is the study layer's.
+#[derive(Debug, Clone, PartialEq)]
 pub struct FeRunResult {
-    /// P1: peak wheel-rail force of any wheel in the crossing zone, kN.
-    pub p1_kn: f64,
+    /// P1: peak wheel-rail force of any wheel in the crossing zone, N.
+    pub p1: f64,
     /// Wheel position at P1, m.
-    pub p1_x_m: f64,
+    pub p1_x: f64,
     /// Wheel (0 = leading) at P1.
     pub p1_wheel: usize,
     /// Time of P1, s.
-    pub p1_time_s: f64,
-    /// P2: peak of the low-pass filtered wheel-rail force in the crossing zone, kN.
-    pub p2_kn: f64,
+    pub p1_time: f64,
+    /// P2: peak of the low-pass filtered wheel-rail force in the crossing zone, N.
+    pub p2: f64,
     /// Wheel position at P2, m.
-    pub p2_x_m: f64,
-    /// Fbl: largest low-frequency ballast force under the crossing, kN (the ballast force
+    pub p2_x: f64,
+    /// Fbl: largest low-frequency ballast force under the crossing, N (the ballast force
     /// low-passed like P2: Paper B 6.1 counts Fbl and Fsl among the low-frequency forces).
-    pub fbl_kn: f64,
+    pub fbl: f64,
     /// Its support position, m.
-    pub fbl_x_m: f64,
+    pub fbl_x: f64,
     /// Fsl: largest low-frequency force on a sleeper (pad force, low-passed like P2) under the
-    /// crossing, kN.
-    pub fsl_kn: f64,
+    /// crossing, N.
+    pub fsl: f64,
     /// Its support position, m.
-    pub fsl_x_m: f64,
-    /// Largest unfiltered ballast force under the crossing, kN.
-    pub fbl_raw_kn: f64,
-    /// Largest unfiltered pad force under the crossing, kN.
-    pub fsl_raw_kn: f64,
-    /// Largest rail deflection in the crossing zone, mm.
-    pub ur_mm: f64,
+    pub fsl_x: f64,
+    /// Largest unfiltered ballast force under the crossing, N.
+    pub fbl_raw: f64,
+    /// Largest unfiltered pad force under the crossing, N.
+    pub fsl_raw: f64,
+    /// Largest rail deflection in the crossing zone, m.
+    pub ur: f64,
     /// Where, m.
-    pub ur_x_m: f64,
-    /// Largest sleeper displacement under the crossing, mm.
-    pub usl_mm: f64,
+    pub ur_x: f64,
+    /// Largest sleeper displacement under the crossing, m.
+    pub usl: f64,
     /// Where, m.
-    pub usl_x_m: f64,
-    /// Largest pad compression under the crossing, mm.
-    pub dp_mm: f64,
+    pub usl_x: f64,
+    /// Largest pad compression under the crossing, m.
+    pub dp: f64,
     /// Where, m.
-    pub dp_x_m: f64,
-    /// Largest absolute rail bending moment in the crossing zone, kNm.
-    pub mr_knm: f64,
+    pub dp_x: f64,
+    /// Largest absolute rail bending moment in the crossing zone, N m.
+    pub mr: f64,
     /// Where, m.
-    pub mr_x_m: f64,
-    /// Largest absolute rail shear force in the crossing zone, kN.
-    pub shr_kn: f64,
+    pub mr_x: f64,
+    /// Largest absolute rail shear force in the crossing zone, N.
+    pub shr: f64,
     /// Where (element midpoint), m.
-    pub shr_x_m: f64,
+    pub shr_x: f64,
     /// Peak positive (up) filtered rail acceleration at the chosen point, m/s2.
-    pub rail_accel_max_m_per_s2: f64,
+    pub rail_accel_max: f64,
     /// Peak negative filtered rail acceleration there, m/s2.
-    pub rail_accel_min_m_per_s2: f64,
+    pub rail_accel_min: f64,
     /// Total time any wheel was out of contact inside the crossing zone, s.
-    pub contact_loss_s: f64,
-    /// Static wheel loads, kN.
-    pub static_wheel_loads_kn: Vec<f64>,
-    /// The objective normalised by `reference` (None without a reference).
-    pub objective: Option<f64>,
-    /// The forces that normalised it.
-    pub reference: Option<ReferenceForces>,
+    pub contact_loss: f64,
+    /// Static wheel loads, N.
+    pub static_wheel_loads: Vec<f64>,
     /// Constraint values `g <= 1`.
     pub constraints: Constraints,
     /// Per-support peaks under the crossing.
     pub per_sleeper: Vec<SleeperPeaks>,
     /// Time step, s.
-    pub time_step_s: f64,
+    pub time_step: f64,
     /// Number of steps.
     pub steps: usize,
     /// Most Newton iterations the contact needed in one step.
     pub max_contact_iterations: usize,
     /// Series for plots.
     pub series: FeSeries,
-}
-
-impl FeRunResult {
-    /// This run's forces, to normalise later runs.
-    pub fn reference_forces(&self) -> ReferenceForces {
-        ReferenceForces {
-            p1_kn: self.p1_kn,
-            fbl_kn: self.fbl_kn,
-            fsl_kn: self.fsl_kn,
-        }
-    }
-
-    /// The objective `w_p1 P1/P1* + w_fbl Fbl/Fbl* + w_fsl Fsl/Fsl*` against `reference`.
-    pub fn objective_against(&self, reference: &ReferenceForces, w: &ObjectiveWeights) -> f64 {
-        w.p1 * self.p1_kn / reference.p1_kn
-            + w.fbl * self.fbl_kn / reference.fbl_kn
-            + w.fsl * self.fsl_kn / reference.fsl_kn
-    }
 }
 
 /// What the passage hands to [`finish`].
@@ -258,7 +201,7 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
     // A stride beyond the run keeps only the first sample, as any larger one would.
     let stride = crate::num::round_index(fs / s.output_rate, f.steps.max(1)).max(1);
     let idx: Vec<usize> = (0..=f.steps).step_by(stride).collect();
-    let pick = |v: &[f64], scale: f64| idx.iter().map(|&k| v[k] * scale).collect::<Vec<f64>>();
+    let pick = |v: &[f64]| idx.iter().map(|&k| v[k]).collect::<Vec<f64>>();
     let m = f.monitor;
     // Low-frequency pad and ballast forces per support (Fsl, Fbl).
     let sx = m.support_x(f.model);
@@ -287,51 +230,47 @@ pub(crate) fn finish(f: FinishInput<'_>) -> FeRunResult {
             [a.get(), b.get()]
         })
         .collect();
-    let mut r = FeRunResult {
-        p1_kn: to_kn(p1.get()),
-        p1_x_m: p1.x,
+    FeRunResult {
+        p1: p1.get(),
+        p1_x: p1.x,
         p1_wheel,
-        p1_time_s: p1.t,
-        p2_kn: to_kn(p2.get()),
-        p2_x_m: p2.x,
-        fbl_kn: to_kn(fbl.get()),
-        fbl_x_m: fbl.x,
-        fsl_kn: to_kn(fsl.get()),
-        fsl_x_m: fsl.x,
-        fbl_raw_kn: to_kn(m.fbl.get()),
-        fsl_raw_kn: to_kn(m.fsl.get()),
-        ur_mm: to_mm(m.ur.get()),
-        ur_x_m: m.ur.x,
-        usl_mm: to_mm(m.usl.get()),
-        usl_x_m: m.usl.x,
-        dp_mm: to_mm(m.dp.get()),
-        dp_x_m: m.dp.x,
-        mr_knm: to_knm(m.mr.get()),
-        mr_x_m: m.mr.x,
-        shr_kn: to_kn(m.shr.get()),
-        shr_x_m: m.shr.x,
-        rail_accel_max_m_per_s2: acc.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
-        rail_accel_min_m_per_s2: acc.iter().cloned().fold(f64::INFINITY, f64::min),
-        contact_loss_s: f.loss_time,
-        static_wheel_loads_kn: f.q_static.iter().map(|&q| to_kn(q)).collect(),
-        objective: None,
-        reference: s.reference,
+        p1_time: p1.t,
+        p2: p2.get(),
+        p2_x: p2.x,
+        fbl: fbl.get(),
+        fbl_x: fbl.x,
+        fsl: fsl.get(),
+        fsl_x: fsl.x,
+        fbl_raw: m.fbl.get(),
+        fsl_raw: m.fsl.get(),
+        ur: m.ur.get(),
+        ur_x: m.ur.x,
+        usl: m.usl.get(),
+        usl_x: m.usl.x,
+        dp: m.dp.get(),
+        dp_x: m.dp.x,
+        mr: m.mr.get(),
+        mr_x: m.mr.x,
+        shr: m.shr.get(),
+        shr_x: m.shr.x,
+        rail_accel_max: acc.iter().cloned().fold(f64::NEG_INFINITY, f64::max),
+        rail_accel_min: acc.iter().cloned().fold(f64::INFINITY, f64::min),
+        contact_loss: f.loss_time,
+        static_wheel_loads: f.q_static.to_vec(),
         constraints: m.constraints(&s.limits),
         per_sleeper: m.sleeper_peaks(f.model, &low),
-        time_step_s: dt,
+        time_step: dt,
         steps: f.steps,
         max_contact_iterations: f.max_it,
         series: FeSeries {
-            time_s: idx.iter().map(|&k| k as f64 * dt).collect(),
-            wheel_x_m: (0..f.forces.len())
+            time: idx.iter().map(|&k| k as f64 * dt).collect(),
+            wheel_x: (0..f.forces.len())
                 .map(|i| idx.iter().map(|&k| xw(i, k)).collect())
                 .collect(),
-            contact_force_kn: f.forces.iter().map(|v| pick(v, 1e-3)).collect(),
-            contact_force_p2_kn: p2_series.iter().map(|v| pick(v, 1e-3)).collect(),
-            rail_accel_x_m: s.accel_point_x,
-            rail_accel_m_per_s2: pick(&acc, 1.0),
+            contact_force: f.forces.iter().map(|v| pick(v)).collect(),
+            contact_force_p2: p2_series.iter().map(|v| pick(v)).collect(),
+            rail_accel_x: s.accel_point_x,
+            rail_accel: pick(&acc),
         },
-    };
-    r.objective = s.reference.map(|rf| r.objective_against(&rf, &s.weights));
-    r
+    }
 }

@@ -17,15 +17,15 @@ fn static_start_on_level_track_stays_near_the_static_load() {
         &settings(1e-4, -4.0, 0.15),
     )
     .unwrap();
-    let f = &r.series.contact_force_kn[0];
-    assert!((f[0] - 82.0).abs() < 1e-9, "{}", f[0]);
+    let f = &r.series.contact_force[0];
+    assert!((f[0] - 82e3).abs() < 1e-6, "{}", f[0]);
     let (lo, hi) = f
         .iter()
         .fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
-    assert!(lo > 0.94 * 82.0 && hi < 1.06 * 82.0, "{lo} {hi}");
+    assert!(lo > 0.94 * 82e3 && hi < 1.06 * 82e3, "{lo} {hi}");
     let mean = f.iter().sum::<f64>() / f.len() as f64;
-    assert!((mean / 82.0 - 1.0).abs() < 0.005, "{mean}");
-    assert_eq!(r.contact_loss_s, 0.0);
+    assert!((mean / 82e3 - 1.0).abs() < 0.005, "{mean}");
+    assert_eq!(r.contact_loss, 0.0);
 }
 
 #[test]
@@ -47,8 +47,8 @@ fn the_wheel_may_lose_contact() {
         &settings(1e-4, -4.0, 0.2),
     )
     .unwrap();
-    assert!(r.contact_loss_s > 1e-3, "{}", r.contact_loss_s);
-    let f = &r.series.contact_force_kn[0];
+    assert!(r.contact_loss > 1e-3, "{}", r.contact_loss);
+    let f = &r.series.contact_force[0];
     assert!(f.iter().all(|v| v.is_finite() && *v >= 0.0));
     assert!(f.contains(&0.0));
 }

@@ -223,7 +223,7 @@ mod tests {
         let m = track(BeamTheory::Timoshenko);
         let r = receptance(&m, &[0.1], &[0.3]).unwrap();
         let s = super::super::static_response(&m, 1.0, 0.3).unwrap();
-        let stat = s.deflection_under_load_mm * 1e-3;
+        let stat = s.deflection_under_load;
         assert!((r.points[0].magnitude_m_per_n[0] / stat - 1.0).abs() < 1e-4);
     }
 

@@ -1,12 +1,12 @@
 //! Settings of a passage (SI): speed, duration, start, time step, Newmark parameters, output
-//! and filter choices, limits and objective weights.
+//! and filter choices and the response limits of the constraints.
 
 use super::model::{finite, positive};
-use super::outputs::{Limits, ObjectiveWeights, ReferenceForces};
+use super::outputs::Limits;
 use super::FeError;
 use crate::check::show;
 
-/// The most time steps of one FE passage (`run.duration_s / run.time_step_s`).
+/// The most time steps of one FE passage (the duration over the time step).
 pub const MAX_STEPS: usize = 5_000_000;
 
 /// Newmark parameters.
@@ -50,50 +50,46 @@ pub struct SimSettings {
     pub accel_cutoff: f64,
     /// Limits for the constraints.
     pub limits: Limits,
-    /// Objective weights.
-    pub weights: ObjectiveWeights,
-    /// Reference forces for the objective (None: no objective).
-    pub reference: Option<ReferenceForces>,
 }
 
 impl SimSettings {
-    /// Checks every value; the error names the FE case file's key (`run.time_step_s`).
+    /// Checks every value; the error names the field (`settings.time_step`, in SI like the
+    /// values its reason quotes).
     pub fn validate(&self) -> Result<(), FeError> {
-        // Named by the FE case file's keys and units (the API's fields are SI: speed m/s).
-        positive("run.speed_km_per_h", self.speed * 3.6)?;
-        positive("run.duration_s", self.duration)?;
-        finite("run.leading_wheel_start_x_m", self.leading_wheel_start_x)?;
-        positive("run.time_step_s", self.time_step)?;
+        positive("settings.speed", self.speed)?;
+        positive("settings.duration", self.duration)?;
+        finite("settings.leading_wheel_start_x", self.leading_wheel_start_x)?;
+        positive("settings.time_step", self.time_step)?;
         #[allow(clippy::cast_precision_loss)] // 5e6 is exact in f64
         if self.duration / self.time_step > MAX_STEPS as f64 {
             return Err(FeError::invalid(
-                "run.time_step_s",
+                "settings.time_step",
                 format!("more than {MAX_STEPS} steps"),
             ));
         }
-        positive("run.newmark_beta", self.newmark.beta)?;
+        positive("settings.newmark.beta", self.newmark.beta)?;
         if self.newmark.gamma < 0.5 || 2.0 * self.newmark.beta < self.newmark.gamma {
             return Err(FeError::invalid(
-                "run.newmark_gamma",
+                "settings.newmark.gamma",
                 "unconditional stability needs 2 beta >= gamma >= 1/2",
             ));
         }
-        positive("run.output_rate_hz", self.output_rate)?;
-        positive("run.p2_cutoff_hz", self.p2_cutoff)?;
-        finite("run.accel_point_x_m", self.accel_point_x)?;
-        positive("run.accel_cutoff_hz", self.accel_cutoff)?;
+        positive("settings.output_rate", self.output_rate)?;
+        positive("settings.p2_cutoff", self.p2_cutoff)?;
+        finite("settings.accel_point_x", self.accel_point_x)?;
+        positive("settings.accel_cutoff", self.accel_cutoff)?;
         // A step the outputs cannot resolve: the filters need their cut-offs below the
         // Nyquist frequency of the step, the series at most one sample per step.
         let nyquist = 0.5 / self.time_step;
         for (f, v) in [
-            ("run.p2_cutoff_hz", self.p2_cutoff),
-            ("run.accel_cutoff_hz", self.accel_cutoff),
+            ("the P2 cut-off", self.p2_cutoff),
+            ("the rail acceleration's cut-off", self.accel_cutoff),
         ] {
             if v >= nyquist {
                 return Err(FeError::invalid(
-                    "run.time_step_s",
+                    "settings.time_step",
                     format!(
-                        "a step of {} s cannot resolve {f} = {} Hz (Nyquist {} Hz); use a \
+                        "a step of {} s cannot resolve {f} of {} Hz (Nyquist {} Hz); use a \
                          step below {} s",
                         show(self.time_step),
                         show(v),
@@ -105,7 +101,7 @@ impl SimSettings {
         }
         if self.output_rate * self.time_step > 1.0 + 1e-9 {
             return Err(FeError::invalid(
-                "run.output_rate_hz",
+                "settings.output_rate",
                 format!(
                     "{} Hz is more than one sample per step of {} s",
                     show(self.output_rate),
@@ -121,12 +117,7 @@ impl SimSettings {
             ("mr", l.mr),
             ("shr", l.shr),
         ] {
-            positive(&format!("limits.{f}"), v)?;
-        }
-        if let Some(r) = &self.reference {
-            positive("reference.p1_kn", r.p1_kn)?;
-            positive("reference.fbl_kn", r.fbl_kn)?;
-            positive("reference.fsl_kn", r.fsl_kn)?;
+            positive(&format!("settings.limits.{f}"), v)?;
         }
         Ok(())
     }

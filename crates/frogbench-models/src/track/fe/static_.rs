@@ -5,52 +5,48 @@ use super::assemble::Assembly;
 use super::factor::SpdFactor;
 use super::model::{finite, TrackModel};
 use super::FeError;
-use crate::units::{to_kn, to_knm, to_mm, to_mn_per_m};
-use serde::Serialize;
 
-/// Static response to one point load (downward positive in every output).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+/// Static response to one point load (downward positive in every output; SI).
+#[derive(Debug, Clone, PartialEq)]
 pub struct StaticResult {
-    /// The load, kN (downward).
-    pub load_kn: f64,
+    /// The load, N (downward).
+    pub load: f64,
     /// Where it acts, m.
-    pub load_x_m: f64,
-    /// Largest downward rail deflection, mm.
-    pub max_deflection_mm: f64,
+    pub load_x: f64,
+    /// Largest downward rail deflection, m.
+    pub max_deflection: f64,
     /// Where, m.
-    pub max_deflection_x_m: f64,
-    /// Rail deflection under the load, mm.
-    pub deflection_under_load_mm: f64,
-    /// Largest absolute rail bending moment (at the nodes), kNm.
-    pub max_moment_knm: f64,
+    pub max_deflection_x: f64,
+    /// Rail deflection under the load, m.
+    pub deflection_under_load: f64,
+    /// Largest absolute rail bending moment (at the nodes), N m.
+    pub max_moment: f64,
     /// Where, m.
-    pub max_moment_x_m: f64,
+    pub max_moment_x: f64,
     /// Support positions, m.
-    pub support_x_m: Vec<f64>,
-    /// Rail-pad forces (compression positive), kN, one per support.
-    pub support_forces_kn: Vec<f64>,
-    /// Sum of the pad forces, kN (equals the load).
-    pub support_forces_sum_kn: f64,
+    pub support_x: Vec<f64>,
+    /// Rail-pad forces (compression positive), N, one per support.
+    pub support_forces: Vec<f64>,
     /// Rail bending stiffness at the load, N m2.
-    pub rail_ei_nm2: f64,
+    pub rail_ei: f64,
     /// Rail mass per length at the load, kg/m.
-    pub rail_mass_kg_per_m: f64,
-    /// Static stiffness of the support nearest the load (pad, USP and ballast in series), MN/m.
-    pub support_stiffness_mn_per_m: f64,
+    pub rail_mass_per_length: f64,
+    /// Static stiffness of the support nearest the load (pad, USP and ballast in series), N/m.
+    pub support_stiffness: f64,
     /// Sleeper spacing at that support, m.
-    pub sleeper_spacing_m: f64,
+    pub sleeper_spacing: f64,
     /// Winkler `beta = (k / 4 EI)^(1/4)` with `k = k_s / a`, 1/m.
-    pub winkler_beta_per_m: f64,
-    /// Winkler deflection under the load `P beta / (2 k)`, mm.
-    pub winkler_deflection_mm: f64,
-    /// Winkler moment under the load `P / (4 beta)`, kNm.
-    pub winkler_moment_knm: f64,
+    pub winkler_beta: f64,
+    /// Winkler deflection under the load `P beta / (2 k)`, m.
+    pub winkler_deflection: f64,
+    /// Winkler moment under the load `P / (4 beta)`, N m.
+    pub winkler_moment: f64,
     /// Rail node positions, m.
-    pub x_m: Vec<f64>,
-    /// Rail deflection at the nodes (downward positive), mm.
-    pub deflection_mm: Vec<f64>,
-    /// Rail bending moment at the nodes (sagging positive), kNm.
-    pub moment_knm: Vec<f64>,
+    pub x: Vec<f64>,
+    /// Rail deflection at the nodes (downward positive), m.
+    pub deflection: Vec<f64>,
+    /// Rail bending moment at the nodes (sagging positive), N m.
+    pub moment: Vec<f64>,
 }
 
 /// Static response of `model` to a downward point load `load_n` (N) at `x` (m).
@@ -63,20 +59,20 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
     let u = static_solve(&asm, &mut fac, &[(x, load_n)])
         .ok_or_else(|| FeError::invalid("x", "outside the rail"))?;
     let nn = asm.nodes_x.len();
-    let deflection_mm: Vec<f64> = (0..nn).map(|i| to_mm(-u[asm.w_dof[i]])).collect();
-    let moment_knm: Vec<f64> = node_moments(&asm, &u).iter().map(|&m| to_knm(m)).collect();
-    let imax = argmax(&deflection_mm, |v| v);
-    let mmax = argmax(&moment_knm, f64::abs);
-    let support_forces_kn: Vec<f64> = asm
+    let deflection: Vec<f64> = (0..nn).map(|i| -u[asm.w_dof[i]]).collect();
+    let moment = node_moments(&asm, &u);
+    let imax = argmax(&deflection, |v| v);
+    let mmax = argmax(&moment, f64::abs);
+    let support_forces: Vec<f64> = asm
         .supports
         .iter()
         .zip(&model.supports)
-        .map(|(sd, s)| to_kn(s.pad.stiffness * (u[sd.sleeper] - u[asm.w_dof[sd.node]])))
+        .map(|(sd, s)| s.pad.stiffness * (u[sd.sleeper] - u[asm.w_dof[sd.node]]))
         .collect();
     let (d, w) = asm
         .point(x)
         .ok_or_else(|| FeError::invalid("x", "outside the rail"))?;
-    let under: f64 = to_mm(-(0..4).map(|k| w[k] * u[d[k]]).sum::<f64>());
+    let under: f64 = -(0..4).map(|k| w[k] * u[d[k]]).sum::<f64>();
     let sec = model.section_at(x);
     let ei = sec.bending_stiffness();
     let js = model.nearest_support(x).unwrap_or(0);
@@ -85,26 +81,25 @@ pub fn static_response(model: &TrackModel, load_n: f64, x: f64) -> Result<Static
     let k = ks / a;
     let beta = (k / (4.0 * ei)).powf(0.25);
     Ok(StaticResult {
-        load_kn: to_kn(load_n),
-        load_x_m: x,
-        max_deflection_mm: deflection_mm[imax],
-        max_deflection_x_m: asm.nodes_x[imax],
-        deflection_under_load_mm: under,
-        max_moment_knm: moment_knm[mmax].abs(),
-        max_moment_x_m: asm.nodes_x[mmax],
-        support_x_m: model.supports.iter().map(|s| s.x).collect(),
-        support_forces_sum_kn: support_forces_kn.iter().sum(),
-        support_forces_kn,
-        rail_ei_nm2: ei,
-        rail_mass_kg_per_m: sec.mass_per_length(),
-        support_stiffness_mn_per_m: to_mn_per_m(ks),
-        sleeper_spacing_m: a,
-        winkler_beta_per_m: beta,
-        winkler_deflection_mm: to_mm(load_n * beta / (2.0 * k)),
-        winkler_moment_knm: to_knm(load_n / (4.0 * beta)),
-        x_m: asm.nodes_x.clone(),
-        deflection_mm,
-        moment_knm,
+        load: load_n,
+        load_x: x,
+        max_deflection: deflection[imax],
+        max_deflection_x: asm.nodes_x[imax],
+        deflection_under_load: under,
+        max_moment: moment[mmax].abs(),
+        max_moment_x: asm.nodes_x[mmax],
+        support_x: model.supports.iter().map(|s| s.x).collect(),
+        support_forces,
+        rail_ei: ei,
+        rail_mass_per_length: sec.mass_per_length(),
+        support_stiffness: ks,
+        sleeper_spacing: a,
+        winkler_beta: beta,
+        winkler_deflection: load_n * beta / (2.0 * k),
+        winkler_moment: load_n / (4.0 * beta),
+        x: asm.nodes_x.clone(),
+        deflection,
+        moment,
     })
 }
 
@@ -169,11 +164,8 @@ mod tests {
         let m = uniform(BeamTheory::Timoshenko, 0.6, 1.0);
         for x in [0.3, 0.0, 0.17] {
             let r = static_response(&m, 100e3, x).unwrap();
-            assert!(
-                (r.support_forces_sum_kn - 100.0).abs() < 1e-6,
-                "{}",
-                r.support_forces_sum_kn
-            );
+            let sum: f64 = r.support_forces.iter().sum();
+            assert!((sum - 100e3).abs() < 1e-3, "{sum}");
         }
     }
 
@@ -190,16 +182,16 @@ mod tests {
         let m = uniform(BeamTheory::EulerBernoulli, 0.6, 1.0);
         let over = static_response(&m, 100e3, 0.3).unwrap();
         let mid = static_response(&m, 100e3, 0.0).unwrap();
-        let w0 = over.winkler_deflection_mm;
-        let m0 = over.winkler_moment_knm;
-        assert!((over.winkler_beta_per_m * 0.6 - 0.78).abs() < 0.01);
-        let dw_over = over.deflection_under_load_mm / w0 - 1.0;
-        let dw_mid = mid.deflection_under_load_mm / w0 - 1.0;
+        let w0 = over.winkler_deflection;
+        let m0 = over.winkler_moment;
+        assert!((over.winkler_beta * 0.6 - 0.78).abs() < 0.01);
+        let dw_over = over.deflection_under_load / w0 - 1.0;
+        let dw_mid = mid.deflection_under_load / w0 - 1.0;
         assert!(dw_over < 0.0 && dw_over > -0.02, "over {dw_over}");
         assert!(dw_mid > 0.0 && dw_mid < 0.02, "mid {dw_mid}");
         assert!((0.5 * (dw_over + dw_mid)).abs() < 0.005);
-        let dm_over = over.max_moment_knm / m0 - 1.0;
-        let dm_mid = mid.max_moment_knm / m0 - 1.0;
+        let dm_over = over.max_moment / m0 - 1.0;
+        let dm_mid = mid.max_moment / m0 - 1.0;
         assert!(dm_over < 0.0 && dm_over > -0.15, "over {dm_over}");
         assert!(dm_mid > 0.0 && dm_mid < 0.15, "mid {dm_mid}");
         assert!((0.5 * (dm_over + dm_mid)).abs() < 0.03);
@@ -211,8 +203,8 @@ mod tests {
         // (moment) of Winkler (the discreteness error falls as (beta a)^2 or faster).
         let m = uniform(BeamTheory::EulerBernoulli, 0.15, 0.25);
         let r = static_response(&m, 100e3, 0.075).unwrap();
-        let dw = r.deflection_under_load_mm / r.winkler_deflection_mm - 1.0;
-        let dm = r.max_moment_knm / r.winkler_moment_knm - 1.0;
+        let dw = r.deflection_under_load / r.winkler_deflection - 1.0;
+        let dm = r.max_moment / r.winkler_moment - 1.0;
         assert!(dw.abs() < 1e-3, "{dw}");
         assert!(dm.abs() < 1e-2, "{dm}");
     }
@@ -223,7 +215,7 @@ mod tests {
         // Euler-Bernoulli, by 0.5-6 % on this track (measured 4.4 %).
         let eb = static_response(&uniform(BeamTheory::EulerBernoulli, 0.6, 1.0), 1e5, 0.3).unwrap();
         let ti = static_response(&uniform(BeamTheory::Timoshenko, 0.6, 1.0), 1e5, 0.3).unwrap();
-        let r = ti.deflection_under_load_mm / eb.deflection_under_load_mm - 1.0;
+        let r = ti.deflection_under_load / eb.deflection_under_load - 1.0;
         assert!(r > 0.005 && r < 0.06, "{r}");
     }
 
@@ -235,7 +227,7 @@ mod tests {
         let r1 = static_response(&a, 1e5, 0.0).unwrap();
         a.element_length = 0.025;
         let r2 = static_response(&a, 1e5, 0.0).unwrap();
-        let d = r1.deflection_under_load_mm / r2.deflection_under_load_mm - 1.0;
+        let d = r1.deflection_under_load / r2.deflection_under_load - 1.0;
         assert!(d.abs() < 1e-9, "{d}");
     }
 

@@ -4,7 +4,7 @@
 
 use super::model::{Kelvin, RailSection, Support, TrackModel};
 use super::newmark::{Newmark, SimSettings};
-use super::outputs::{Limits, ObjectiveWeights};
+use super::outputs::Limits;
 use super::trajectory::{Irregularity, Trajectory, TrajectoryBase};
 use super::vehicle::{FeVehicle, OneWheel};
 
@@ -57,8 +57,6 @@ pub fn settings(dt: f64, start: f64, duration: f64) -> SimSettings {
             mr: 70e3,
             shr: 300e3,
         },
-        weights: ObjectiveWeights::default(),
-        reference: None,
     }
 }
 

@@ -6,7 +6,6 @@ use super::model::{finite, positive};
 use super::FeError;
 use crate::check::show;
 use crate::num::{ceil_index, count, floor_index, MAX_GRID};
-use crate::units::to_mm;
 
 /// Paper A Figure A-4: the trajectory from the measured vertical distance between the top of
 /// the wing rail and the top of the nose (VDBWN). Zone a: the wheel follows the wing rail,
@@ -101,12 +100,12 @@ impl Trajectory {
         let l = self.smoothing_length;
         if !(l.is_finite() && (0.0..=MAX_SMOOTHING_LENGTH).contains(&l)) {
             return Err(FeError::invalid(
-                "trajectory.smoothing_length_mm",
+                "trajectory.smoothing_length",
                 format!(
-                    "must be a length in 0..={} mm (0: no smoothing; a wheel's contact is some \
-                     10-20 mm long), got {} mm",
-                    show(to_mm(MAX_SMOOTHING_LENGTH)),
-                    show(to_mm(l))
+                    "must be a length in 0..={} m (0: no smoothing; a wheel's contact is some \
+                     0.01-0.02 m long), got {} m",
+                    show(MAX_SMOOTHING_LENGTH),
+                    show(l)
                 ),
             ));
         }
@@ -193,13 +192,13 @@ impl Trajectory {
         let half = if l > 0.0 { m.max(1) } else { 0 };
         let n = count(((hi - lo) / SAMPLE_STEP).ceil(), MAX_GRID).ok_or_else(|| {
             FeError::invalid(
-                "run.duration_s",
+                "settings.duration",
                 format!(
                     "the wheels travel {} m, more than the {} m the wheel's geometry is \
-                         tabulated over (every {} mm): shorten run.duration_s",
+                     tabulated over (every {} m): shorten the duration",
                     show(hi - lo),
                     show(MAX_GRID as f64 * SAMPLE_STEP),
-                    show(to_mm(SAMPLE_STEP))
+                    show(SAMPLE_STEP)
                 ),
             )
         })? + 1;

@@ -3,13 +3,14 @@
 //! weights. Field names carry their units; unknown fields are rejected; every error names the
 //! file and the field.
 
+use super::fe_report::ObjectiveWeights;
 use crate::track::fe::{
-    FeError, FeVehicle, FullVehicle, Irregularity, Kelvin, Limits, Newmark, ObjectiveWeights,
-    OneWheel, SimSettings, TrackModel, Trajectory, TrajectoryBase, VdbwnTrajectory,
+    FeError, FeVehicle, FullVehicle, Irregularity, Kelvin, Limits, Newmark, OneWheel, SimSettings,
+    TrackModel, Trajectory, TrajectoryBase, VdbwnTrajectory,
 };
 use crate::units::{from_kn, from_knm, from_mm};
 pub use csv::{parse_mm_table, read_mm_table, PADS};
-pub use error::FeCaseError;
+pub use error::{case_key, in_case_terms, simulate, FeCaseError};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
 pub use track::check as check_track_value;
@@ -37,6 +38,8 @@ pub struct FeCase {
     pub trajectory: Option<Trajectory>,
     /// Run settings, if the file has `[run]` (and then `[limits]`).
     pub settings: Option<SimSettings>,
+    /// The elasticity objective's weights (`[objective]`; Paper B's when the file has none).
+    pub weights: ObjectiveWeights,
 }
 
 /// Loads a case file; errors name the file and the field.
@@ -138,8 +141,6 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeCa
                     mr: from_knm(l.mr_knm),
                     shr: from_kn(l.shr_kn),
                 },
-                weights: spec.objective.unwrap_or_default(),
-                reference: None,
             }
         }),
     };
@@ -154,6 +155,7 @@ fn build(spec: CaseSpec, dir: &Path, tables: TableReader) -> Result<FeCase, FeCa
         vehicle,
         trajectory,
         settings,
+        weights: spec.objective.unwrap_or_default(),
     })
 }
 
@@ -385,7 +387,10 @@ fn build_trajectory(
     let tr = Trajectory {
         base,
         irregularities,
-        smoothing_length: from_mm(t.smoothing_length_mm),
+        smoothing_length: from_mm(ranged(
+            "trajectory.smoothing_length_mm",
+            t.smoothing_length_mm,
+        )?),
     };
     tr.validate()?;
     Ok(tr)

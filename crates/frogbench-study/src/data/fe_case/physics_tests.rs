@@ -4,10 +4,10 @@
 
 use super::tests::case_path;
 use super::{load_case, FeCase};
+use crate::data::fe_report::{FeReport, ObjectiveWeights, ReferenceForces};
 use crate::track::fe::test_inputs::{dip, one_wheel, settings, short_track};
-use crate::track::fe::{
-    simulate, FeRunResult, Kelvin, ObjectiveWeights, Simulator, TrackModel, Trajectory,
-};
+use crate::track::fe::{simulate, FeRunResult, Kelvin, Simulator, TrackModel, Trajectory};
+use crate::units::{to_kn, to_mm};
 
 /// Asserts `|a / b - 1| < tol`, naming `what` and both values.
 fn assert_rel(a: f64, b: f64, tol: f64, what: &str) {
@@ -42,11 +42,11 @@ fn time_step_refinement_converges() {
         let r = simulate(&m, &one_wheel(), &dip(), &s).unwrap();
         let k = r
             .series
-            .time_s
+            .time
             .iter()
             .position(|t| (t - 0.1).abs() < 1e-9)
             .unwrap();
-        vals.push(r.series.contact_force_kn[0][k]);
+        vals.push(to_kn(r.series.contact_force[0][k]));
     }
     let d: Vec<f64> = vals.windows(2).map(|w| (w[1] - w[0]).abs()).collect();
     assert!(d[0] > d[1] && d[1] > d[2], "{d:?}");
@@ -58,9 +58,9 @@ fn time_step_refinement_converges() {
     let (m, tr) = short_crossing();
     let run = |dt: f64| simulate(&m, &one_wheel(), &tr, &settings(dt, -4.0, 0.2)).unwrap();
     let (a, b) = (run(1e-4), run(1.25e-5));
-    assert_rel(a.p1_kn, b.p1_kn, 0.005, "p1_kn");
-    assert_rel(a.fsl_kn, b.fsl_kn, 0.03, "fsl_kn");
-    assert!((a.p2_kn / b.p2_kn - 1.0).abs() < 0.001);
+    assert_rel(to_kn(a.p1), to_kn(b.p1), 0.005, "p1_kn");
+    assert_rel(to_kn(a.fsl), to_kn(b.fsl), 0.03, "fsl_kn");
+    assert!((to_kn(a.p2) / to_kn(b.p2) - 1.0).abs() < 0.001);
 }
 
 #[test]
@@ -80,7 +80,7 @@ fn mesh_refinement_converges() {
         p1.push(
             simulate(&m, &one_wheel(), &tr, &settings(2.5e-5, -4.0, 0.2))
                 .unwrap()
-                .p1_kn,
+                .p1,
         );
     }
     assert!((p1[0] / p1[2] - 1.0).abs() < 0.01, "{p1:?}");
@@ -131,31 +131,32 @@ fn paper_b_trends_soft_pads() {
     let (c, base) = reference_passage();
     let rs = run_case(&c, &with_crossing_pads(&c.model, 100e6));
     let d = |a: f64, b: f64| a / b - 1.0;
-    let dp1 = d(rs.p1_kn, base.p1_kn);
+    let dp1 = d(to_kn(rs.p1), to_kn(base.p1));
     assert!(
         (-0.35..=-0.15).contains(&dp1),
         "P1 {} -> {}",
-        base.p1_kn,
-        rs.p1_kn
+        to_kn(base.p1),
+        to_kn(rs.p1)
     );
     assert!(
-        d(rs.fbl_kn, base.fbl_kn).abs() < dp1.abs(),
+        d(to_kn(rs.fbl), to_kn(base.fbl)).abs() < dp1.abs(),
         "Fbl {} {}",
-        base.fbl_kn,
-        rs.fbl_kn
+        to_kn(base.fbl),
+        to_kn(rs.fbl)
     );
     assert!(
-        d(rs.fsl_kn, base.fsl_kn).abs() < dp1.abs(),
+        d(to_kn(rs.fsl), to_kn(base.fsl)).abs() < dp1.abs(),
         "Fsl {} {}",
-        base.fsl_kn,
-        rs.fsl_kn
+        to_kn(base.fsl),
+        to_kn(rs.fsl)
     );
     // Softer support, larger deflections (Paper B 6: displacement constraints become active).
-    assert!(rs.ur_mm > base.ur_mm);
+    assert!(to_mm(rs.ur) > to_mm(base.ur));
     // The objective of a design against the reference run of the same model.
     let w = ObjectiveWeights::default();
-    assert!((base.objective_against(&base.reference_forces(), &w) - 1.0).abs() < 1e-12);
-    assert!(rs.objective_against(&base.reference_forces(), &w) < 0.9);
+    let reference = ReferenceForces::of(&base);
+    assert!((reference.objective(&base, &w) - 1.0).abs() < 1e-12);
+    assert!(reference.objective(&rs, &w) < 0.9);
 }
 
 #[test]
@@ -175,34 +176,34 @@ fn paper_b_trends_usps() {
     let (c, base) = reference_passage();
     let ru = run_case(&c, &with_crossing_usps(&c.model, 100e6));
     assert!(
-        ru.fbl_kn < 0.85 * base.fbl_kn,
+        to_kn(ru.fbl) < 0.85 * to_kn(base.fbl),
         "Fbl {} {}",
-        base.fbl_kn,
-        ru.fbl_kn
+        to_kn(base.fbl),
+        to_kn(ru.fbl)
     );
     assert!(
-        ru.fsl_kn < 0.85 * base.fsl_kn,
+        to_kn(ru.fsl) < 0.85 * to_kn(base.fsl),
         "Fsl {} {}",
-        base.fsl_kn,
-        ru.fsl_kn
+        to_kn(base.fsl),
+        to_kn(ru.fsl)
     );
     let pads = run_case(&c, &with_crossing_pads(&c.model, 100e6));
-    let dp1 = |r: &FeRunResult| (r.p1_kn / base.p1_kn - 1.0).abs();
+    let dp1 = |r: &FeRunResult| (to_kn(r.p1) / to_kn(base.p1) - 1.0).abs();
     assert!(
         dp1(&ru) < 0.5 * dp1(&pads),
         "P1 {} -> {} (USPs), {} (pads)",
-        base.p1_kn,
-        ru.p1_kn,
-        pads.p1_kn
+        to_kn(base.p1),
+        to_kn(ru.p1),
+        to_kn(pads.p1)
     );
     let (hard, soft) = (
         run_case(&c, &with_crossing_usps(&c.model, 300e6)),
         run_case(&c, &with_crossing_usps(&c.model, 50e6)),
     );
-    assert_rel(hard.p1_kn, soft.p1_kn, 0.05, "p1_kn");
+    assert_rel(to_kn(hard.p1), to_kn(soft.p1), 0.05, "p1_kn");
     // The softer USP is the better one for the ballast (Paper B v03/v05).
-    assert!(soft.fbl_kn < hard.fbl_kn && soft.fsl_kn < hard.fsl_kn);
-    assert!(ru.usl_mm > base.usl_mm);
+    assert!(to_kn(soft.fbl) < to_kn(hard.fbl) && to_kn(soft.fsl) < to_kn(hard.fsl));
+    assert!(to_mm(ru.usl) > to_mm(base.usl));
 }
 
 #[test]
@@ -219,9 +220,9 @@ fn pad_edit_reuses_the_symbolic_factorisation() {
     assert!(sim.set_model(&edited).unwrap());
     let r1 = sim.run(&one_wheel(), &tr, &s).unwrap();
     let fresh = simulate(&edited, &one_wheel(), &tr, &s).unwrap();
-    assert!((r1.p1_kn - fresh.p1_kn).abs() < 1e-9 * fresh.p1_kn);
-    assert!((r1.fsl_kn - fresh.fsl_kn).abs() < 1e-9 * fresh.fsl_kn);
-    assert!(r1.p1_kn != r0.p1_kn);
+    assert!((to_kn(r1.p1) - to_kn(fresh.p1)).abs() < 1e-9 * to_kn(fresh.p1));
+    assert!((to_kn(r1.fsl) - to_kn(fresh.fsl)).abs() < 1e-9 * to_kn(fresh.fsl));
+    assert!(to_kn(r1.p1) != to_kn(r0.p1));
     // A USP changes the dof structure: the symbolic analysis is redone.
     edited.supports[k].usp = Some(Kelvin {
         stiffness: 50e6,
@@ -251,22 +252,24 @@ fn reference_case_runs_with_the_locomotive() {
         c.settings.as_ref().unwrap(),
     )
     .unwrap();
-    assert_eq!(r.static_wheel_loads_kn.len(), 4);
-    assert!((r.static_wheel_loads_kn[0] - 82.04).abs() < 0.01);
+    assert_eq!(r.static_wheel_loads.len(), 4);
+    assert!((to_kn(r.static_wheel_loads[0]) - 82.04).abs() < 0.01);
     assert!(
-        r.p1_kn > r.p2_kn && r.p2_kn > 82.0,
+        to_kn(r.p1) > to_kn(r.p2) && to_kn(r.p2) > 82.0,
         "{} {}",
-        r.p1_kn,
-        r.p2_kn
+        to_kn(r.p1),
+        to_kn(r.p2)
     );
-    assert!(r.p1_x_m > 0.23 && r.p1_x_m < 0.3, "{}", r.p1_x_m);
+    assert!(r.p1_x > 0.23 && r.p1_x < 0.3, "{}", r.p1_x);
     assert_eq!(r.per_sleeper.len(), 11);
     assert!(r.constraints.ur > 0.0 && r.constraints.shr > 0.0);
     // 0.61 s (Paper B) in steps of 2e-4 s (the case file; refinement in docs/track_fe.md).
     assert_eq!(r.steps, 3050);
-    assert!(r.objective.is_none());
-    // The result serialises with its unit-named fields (the CLI writes it as JSON).
-    let text = toml::to_string(&r).unwrap();
+    // Its report serialises with unit-named fields (the CLI writes it as JSON); without a
+    // reference it carries no objective.
+    let report = FeReport::new(&r, None);
+    assert!(report.objective.is_none() && report.reference.is_none());
+    let text = toml::to_string(&report).unwrap();
     assert!(
         text.contains("p1_kn = ") && text.contains("fbl_kn = "),
         "{text}"

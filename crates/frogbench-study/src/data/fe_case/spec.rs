@@ -1,6 +1,7 @@
 //! The serde form of case files: every table and field, unit-suffixed, unknown fields denied.
 
-use crate::track::fe::{BeamTheory, ObjectiveWeights};
+use crate::data::fe_report::ObjectiveWeights;
+use crate::track::fe::BeamTheory;
 use serde::Deserialize;
 
 #[derive(Debug, Deserialize)]

@@ -183,3 +183,45 @@ fn fe_case_files_refuse_counts_and_values_out_of_range_with_the_line() {
     assert!(e.contains("track.x_end_m") && e.contains("1e300"), "{e}");
     parse_case(&text, &path).unwrap();
 }
+
+#[test]
+fn the_fields_the_models_name_are_the_case_files_keys() {
+    // Every FE field the models name and a case file holds has its key in a case file: the
+    // Paper B file (full vehicle), or its one-wheel form for the one-wheel vehicle's keys.
+    let text = std::fs::read_to_string(case_path()).unwrap();
+    let start = text.find("[vehicle.full]").unwrap();
+    let one_wheel = format!(
+        "{}[vehicle.one_wheel]\nunsprung_mass_kg = 1000.0\nstatic_load_kn = 82.0\n\
+         hertz_constant_n_per_m1p5 = 9.3e10\n",
+        &text[..start]
+    );
+    for (field, key) in super::error::CASE_KEYS {
+        let file = if key.starts_with("vehicle.one_wheel.") {
+            &one_wheel
+        } else {
+            &text
+        };
+        assert!(crate::data::file::key_line(file, key) > 0, "{field}: {key}");
+        assert_eq!(case_key(field), Some(key));
+    }
+    assert_eq!(case_key("supports[3].pad.stiffness"), None);
+}
+
+#[test]
+fn a_passage_the_step_cannot_resolve_names_the_case_files_key() {
+    // The models refuse a step of 4 ms (it cannot resolve the P2 cut-off of 100 Hz) naming
+    // their field `settings.time_step`; the case's passage names `run.time_step_s`.
+    let c = reference_case().unwrap();
+    let mut s = c.settings.clone().unwrap();
+    s.time_step = 4e-3;
+    let (v, t) = (c.vehicle.as_ref().unwrap(), c.trajectory.as_ref().unwrap());
+    let e = crate::track::fe::simulate(&c.model, v, t, &s)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`settings.time_step`"), "{e}");
+    let e = simulate(&c.model, v, t, &s).unwrap_err().to_string();
+    assert!(
+        e.contains("`run.time_step_s`") && e.contains("cannot resolve"),
+        "{e}"
+    );
+}

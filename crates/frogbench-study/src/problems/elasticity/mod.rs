@@ -14,14 +14,12 @@ pub use variant::{
 
 use super::report::{Detail, Detailed, IndexValue};
 use super::{ModelProblem, ProblemError};
-use crate::data::fe_case::FeCaseError;
+use crate::data::fe_case::{self, FeCaseError};
+use crate::data::fe_report::{FeReport, ObjectiveWeights, ReferenceForces};
 use crate::optim::{DesignVariable, Evaluation, Problem};
 use crate::run::inputs::fe_case;
 use crate::session::{Session, SleeperEdit};
-use crate::track::fe::{
-    self, FeError, FeRunResult, FeVehicle, ObjectiveWeights, ReferenceForces, SimSettings,
-    TrackModel, Trajectory,
-};
+use crate::track::fe::{FeError, FeRunResult, FeVehicle, SimSettings, TrackModel, Trajectory};
 use frogbench_models::units::{from_mn_per_m, from_mn_per_m3, to_mn_per_m, to_mn_per_m3, to_ms};
 use std::path::{Path, PathBuf};
 
@@ -62,6 +60,7 @@ pub struct ElasticityProblem {
     settings: SimSettings,
     weights: ObjectiveWeights,
     reference: FeRunResult,
+    reference_forces: ReferenceForces,
     reference_x: Vec<f64>,
 }
 
@@ -121,10 +120,11 @@ impl ElasticityProblem {
         let groups = variant
             .groups(panel.len())
             .map_err(|m| ProblemError::Input(format!("track.fe_case: {m}")))?;
-        let reference = fe::simulate(&reference_model, &vehicle, &trajectory, &settings)
+        let reference = fe_case::simulate(&reference_model, &vehicle, &trajectory, &settings)
             .map_err(|e| ProblemError::Reference(e.to_string()))?;
-        let rf = reference.reference_forces();
-        if !(rf.p1_kn > 0.0 && rf.fbl_kn > 0.0 && rf.fsl_kn > 0.0) {
+        let reference_forces = ReferenceForces::of(&reference);
+        if !reference_forces.is_positive() {
+            let rf = reference_forces.report();
             return Err(ProblemError::Reference(format!(
                 "the reference forces must be positive to normalise the objective, found P1* \
                  {} kN, Fbl* {} kN, Fsl* {} kN",
@@ -142,9 +142,10 @@ impl ElasticityProblem {
             panel,
             vehicle,
             trajectory,
-            weights: settings.weights,
+            weights: case.weights,
             settings,
             reference,
+            reference_forces,
             reference_x,
         })
     }
@@ -164,9 +165,14 @@ impl ElasticityProblem {
         &self.reference
     }
 
-    /// The forces that normalise the objective (kN).
+    /// The forces that normalise the objective.
     pub fn reference_forces(&self) -> ReferenceForces {
-        self.reference.reference_forces()
+        self.reference_forces
+    }
+
+    /// The objective's weights (the case's `[objective]`).
+    pub fn weights(&self) -> ObjectiveWeights {
+        self.weights
     }
 
     /// The track model of design `x` (pads in MN/m, USPs in MN/m3 as the variables), the
@@ -186,8 +192,9 @@ impl ElasticityProblem {
         Ok(m)
     }
 
-    /// One passage over the design `x`, with every response (the objective of the result is
-    /// normalised by the reference). Errors: a bad `x` (input) or a failed run (reference).
+    /// One passage over the design `x`, with every response (its objective is
+    /// [`ReferenceForces::objective`] of [`Self::reference_forces`]). Errors: a bad `x`
+    /// (input) or a failed run (reference).
     pub fn run(&self, x: &[f64]) -> Result<FeRunResult, ProblemError> {
         let model = self.model_at(x)?;
         self.passage(&model)
@@ -200,9 +207,7 @@ impl ElasticityProblem {
     /// (`Simulator::set_model`) was measured not to pay: 79.6 against 82.2 ms of CPU per
     /// passage (-3 %; the time loop dominates), not worth a lock and kept state.
     fn passage(&self, model: &TrackModel) -> Result<FeRunResult, FeError> {
-        let mut settings = self.settings.clone();
-        settings.reference = Some(self.reference.reference_forces());
-        fe::simulate(model, &self.vehicle, &self.trajectory, &settings)
+        fe_case::simulate(model, &self.vehicle, &self.trajectory, &self.settings)
     }
 
     /// The evaluation of `model` and its FE run (None when there is none).
@@ -218,7 +223,7 @@ impl ElasticityProblem {
             Ok(r) => {
                 let c = r.constraints;
                 let e = Evaluation::ok(
-                    r.objective_against(&self.reference.reference_forces(), &self.weights),
+                    self.reference_forces.objective(&r, &self.weights),
                     vec![c.ur, c.usl, c.dp, c.mr, c.shr],
                 );
                 (e, Some(r))
@@ -345,7 +350,8 @@ impl ElasticityProblem {
                 }
             }
         };
-        let rf = &self.reference;
+        let rf = FeReport::new(&self.reference, None);
+        let run = FeReport::new(&run, None);
         let v = IndexValue::new;
         let c = run.constraints;
         let values = vec![

@@ -3,6 +3,7 @@
 use super::*;
 use crate::optim::{evaluate_batch, multi_start, Mam, MamSettings};
 use crate::track::fe::simulate;
+use crate::units::to_kn;
 
 fn session() -> Session {
     Session::default_session()
@@ -26,9 +27,18 @@ fn leading_bogie_setting_stays_close_to_the_full_passage() {
     let full = ElasticityProblem::from_session(&session(), Path::new("."), v).unwrap();
     let short = short_problem(v);
     let (rf, rs) = (full.reference_forces(), short.reference_forces());
-    assert!((rs.p1_kn / rf.p1_kn - 1.0).abs() < 3e-3, "{rf:?} {rs:?}");
-    assert!((rs.fbl_kn / rf.fbl_kn - 1.0).abs() < 1e-3, "{rf:?} {rs:?}");
-    assert!((rs.fsl_kn / rf.fsl_kn - 1.0).abs() < 1e-3, "{rf:?} {rs:?}");
+    assert!(
+        (to_kn(rs.p1) / to_kn(rf.p1) - 1.0).abs() < 3e-3,
+        "{rf:?} {rs:?}"
+    );
+    assert!(
+        (to_kn(rs.fbl) / to_kn(rf.fbl) - 1.0).abs() < 1e-3,
+        "{rf:?} {rs:?}"
+    );
+    assert!(
+        (to_kn(rs.fsl) / to_kn(rf.fsl) - 1.0).abs() < 1e-3,
+        "{rf:?} {rs:?}"
+    );
     let pts = vec![vec![114.0, 400.0], vec![60.0, 50.0]];
     let (ef, es) = (evaluate_batch(&full, &pts), evaluate_batch(&short, &pts));
     for (a, b) in ef.iter().zip(&es) {
@@ -151,7 +161,7 @@ fn apply_round_trips_through_the_session() {
     let direct = simulate(&model, &v, &t, &st).unwrap();
     let e = h.evaluate(&[120.0]);
     let rf = h.reference_forces();
-    assert_eq!(e.objective, direct.objective_against(&rf, &st.weights));
+    assert_eq!(e.objective, rf.objective(&direct, &h.weights()));
     assert_eq!(e.constraints[0], direct.constraints.ur);
     assert_eq!(e.constraints[2], direct.constraints.dp);
     assert!(h.apply(&s, &[1.0, 2.0]).is_err());
@@ -189,7 +199,7 @@ fn homogeneous_pads_optimum_improves_the_reference_and_is_reproducible() {
         best.best.constraints
     );
     let r = p.run(&best.best_x).unwrap();
-    assert!(r.p1_kn < p.reference_run().p1_kn);
+    assert!(to_kn(r.p1) < to_kn(p.reference_run().p1));
     let b = multi_start(&mam, &p, Some(&x0), 3, 7).unwrap();
     assert_eq!(a.starts, b.starts);
     for (ra, rb) in a.runs.iter().zip(&b.runs) {
