@@ -6,9 +6,9 @@ use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use frogbench_models::geometry::{
     nose_and_wing, BodyKind, CrossingGeometry, MeasuredCrossing, MeasuredSource,
 };
-use frogbench_models::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use frogbench_models::profile::io::{read_slcs, ReadOptions};
 use frogbench_study::design::reference_design;
+use frogbench_study::profile_io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
+use frogbench_study::profile_io::{read_slcs, ReadOptions};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

@@ -3,8 +3,8 @@
 
 mod common;
 use common::{bad_input, bad_usage, frogbench, json, measured_session, temp_dir};
-use frogbench_models::profile::io::{read_profile, Placement, ReadOptions};
 use frogbench_study::export::dxf::read_dxf;
+use frogbench_study::profile_io::{read_profile, Placement, ReadOptions};
 
 fn s(p: &std::path::Path) -> &str {
     p.to_str().unwrap()
@@ -361,7 +361,7 @@ fn an_slcs_export_to_a_bare_file_name_keeps_its_slices_and_replaces_the_previous
     assert!(d.join("frog.set").is_file() && !d.join("frog.set.lock").exists());
     for set in ["frog_nose.slcs", "frog_wing.slcs"] {
         let p = d.join(set);
-        frogbench_models::profile::io::read_slcs(&p, &ReadOptions::default())
+        frogbench_study::profile_io::read_slcs(&p, &ReadOptions::default())
             .unwrap_or_else(|e| panic!("{set} does not load: {e}"));
     }
 }

@@ -196,7 +196,7 @@ fn external_edits_and_saves_over_a_changed_file_ask_and_keep_the_edits() {
     let edit_file = |from: &str, to: &str| {
         let text = std::fs::read_to_string(&work).unwrap();
         assert!(text.contains(from), "{from} not in the file");
-        frogbench_models::fsutil::atomic_write(&work, text.replace(from, to).as_bytes()).unwrap();
+        frogbench_study::fsutil::atomic_write(&work, text.replace(from, to).as_bytes()).unwrap();
     };
     // An external edit while h is edited: asked; k keeps the edit, s then overwrites.
     t.keys(&["L"]);

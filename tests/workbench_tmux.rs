@@ -121,7 +121,7 @@ fn an_external_edit_reloads_and_an_invalid_one_is_rejected() {
     let text = std::fs::read_to_string(&file).unwrap();
     let edited = text.replace("h_mm = 9.0", "h_mm = 12.0");
     assert_ne!(edited, text);
-    frogbench_models::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
+    frogbench_study::fsutil::atomic_write(&file, edited.as_bytes()).unwrap();
     let s = t.wait("the reload", |s| {
         s.contains("reloaded") && s.contains("12.00")
     });

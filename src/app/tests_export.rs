@@ -4,9 +4,9 @@
 
 use super::tests::{app, key};
 use super::*;
-use frogbench_models::fileset::Manifest;
-use frogbench_models::profile::io::{read_slcs, ReadOptions};
 use frogbench_study::export::ExportFormat;
+use frogbench_study::fileset::Manifest;
+use frogbench_study::profile_io::{read_slcs, ReadOptions};
 use std::path::{Path, PathBuf};
 
 /// Presses `x`, answers the prompt with `out` and writes the export as the terminal does.

@@ -19,7 +19,7 @@ fn measured_session() -> Session {
             )
             .into(),
         ),
-        datum: Some(frogbench_models::profile::io::measured::DatumKind::GaugePoint),
+        datum: Some(frogbench_study::profile_io::measured::DatumKind::GaugePoint),
         ..ProfileRef::default()
     }];
     s

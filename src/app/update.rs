@@ -2,7 +2,7 @@
 
 pub use super::action::{Action, Effect, Loaded};
 use super::{fe, fields, App, Level, Prompt, RunStatus, Target, View};
-use frogbench_models::fsutil::resolve;
+use frogbench_study::fsutil::resolve;
 use frogbench_study::run::{RunRequest, RunResult};
 use frogbench_study::session::Session;
 use std::path::PathBuf;

@@ -165,7 +165,7 @@ pub fn run(a: DoeArgs) -> CmdResult {
                 ]
             })
             .collect();
-        frogbench_models::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
+        frogbench_study::fsutil::atomic_write(path, grid_svg(&panels, 2).as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     let report = DoeReport {

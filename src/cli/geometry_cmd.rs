@@ -406,7 +406,7 @@ fn write_vdbwn(
     for (x, v) in rows {
         let _ = writeln!(text, "{x:.3},{v:.4}");
     }
-    frogbench_models::fsutil::atomic_write(path, text.as_bytes())
+    frogbench_study::fsutil::atomic_write(path, text.as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }
 

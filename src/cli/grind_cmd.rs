@@ -365,7 +365,7 @@ pub fn run(a: GrindArgs) -> CmdResult {
         .map(|_| plan_svg_text(shown, &design_name(&s, fitted.as_ref())));
     for (path, text) in [(&a.csv, &csv), (&a.svg, &svg)] {
         if let (Some(p), Some(t)) = (path, text) {
-            frogbench_models::fsutil::atomic_write(p, t.as_bytes())
+            frogbench_study::fsutil::atomic_write(p, t.as_bytes())
                 .map_err(|e| CliError::Input(format!("{}: {e}", p.display())))?;
         }
     }

@@ -591,7 +591,7 @@ pub fn run(a: OptimiseArgs) -> CmdResult {
     super::finite::check("optimise", &report)?;
     if let Some(path) = &a.plot {
         let svg = plots::history_svg(&best.history, &format!("Problem {}", p.name()));
-        frogbench_models::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_study::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {

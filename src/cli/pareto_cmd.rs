@@ -123,7 +123,7 @@ pub fn run(a: ParetoArgs) -> CmdResult {
     super::finite::check("pareto", &report)?;
     if let Some(path) = &a.plot {
         let svg = plots::sweep_svg(&sweep, ["S/S*", "W/W*"]);
-        frogbench_models::fsutil::atomic_write(path, svg.as_bytes())
+        frogbench_study::fsutil::atomic_write(path, svg.as_bytes())
             .map_err(|e| CliError::Input(format!("--plot {}: {e}", path.display())))?;
     }
     if let Some(path) = &a.save {

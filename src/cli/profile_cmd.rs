@@ -2,8 +2,9 @@
 
 use super::{points_mm, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand, ValueEnum};
-use frogbench_models::profile::{io, rail, s1002, wheel, Profile, ProfileKind};
+use frogbench_models::profile::{rail, s1002, wheel, Profile, ProfileKind};
 use frogbench_models::units::to_mm;
+use frogbench_study::profile_io as io;
 use serde::Serialize;
 use std::fmt::Write;
 

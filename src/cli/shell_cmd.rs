@@ -76,7 +76,7 @@ pub fn man(a: ManArgs) -> CmdResult {
     })?;
     for (name, text) in &all {
         let path = dir.join(name);
-        frogbench_models::fsutil::atomic_write(&path, text)
+        frogbench_study::fsutil::atomic_write(&path, text)
             .map_err(|e| CliError::Input(format!("--out: {}: {e}", path.display())))?;
     }
     Ok(format!(

@@ -301,6 +301,6 @@ pub fn run(a: SimulateArgs) -> CmdResult {
 }
 
 fn write_series(path: &Path, a: &Assessment) -> Result<(), CliError> {
-    frogbench_models::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
+    frogbench_study::fsutil::atomic_write(path, a.passage.series.to_csv().as_bytes())
         .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))
 }

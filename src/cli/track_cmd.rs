@@ -3,13 +3,13 @@
 
 use super::{load_session, round, to_json, CliError, CmdResult};
 use clap::{Args, Subcommand};
-use frogbench_models::csvfile::{self, Row};
 use frogbench_models::track::fe::outputs::FeSeries;
 use frogbench_models::track::fe::{
     receptance, simulate, static_response, FeRunResult, FeVehicle, ReferenceForces, SimSettings,
     TrackModel, Trajectory,
 };
 use frogbench_models::units::{from_kn, from_mn_per_m, from_mn_per_m3, to_ms};
+use frogbench_study::csvfile::{self, Row};
 use frogbench_study::data::fe_case::{check_track_value, FeCase, PADS};
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
@@ -252,7 +252,7 @@ fn cache_file(m: &TrackModel, v: &FeVehicle, t: &Trajectory, s: &SimSettings) ->
         meta.len(),
         meta.modified().ok()
     );
-    let sum = frogbench_models::fsutil::checksum(key.as_bytes()).replace(':', "-");
+    let sum = frogbench_study::fsutil::checksum(key.as_bytes()).replace(':', "-");
     Some(
         cache_dir()?
             .join("fe_reference")
@@ -263,7 +263,7 @@ fn cache_file(m: &TrackModel, v: &FeVehicle, t: &Trajectory, s: &SimSettings) ->
 /// The reference forces of `case` from the cache, if this case was run before.
 fn cached_reference(file: Option<&Path>) -> Option<ReferenceForces> {
     let text =
-        frogbench_models::fsutil::read::read_text(file?, frogbench_models::fsutil::read::DATA_FILE)
+        frogbench_study::fsutil::read::read_text(file?, frogbench_study::fsutil::read::DATA_FILE)
             .ok()?;
     serde_json::from_str(&text).ok()
 }
@@ -274,7 +274,7 @@ fn store_reference(file: Option<&Path>, r: &ReferenceForces) {
         if f.parent()
             .is_some_and(|d| std::fs::create_dir_all(d).is_ok())
         {
-            let _ = frogbench_models::fsutil::atomic_write(f, text.as_bytes());
+            let _ = frogbench_study::fsutil::atomic_write(f, text.as_bytes());
         }
     }
 }
@@ -325,7 +325,7 @@ fn simulate_cmd(a: &SimulateArgs) -> CmdResult {
     super::finite::check("track simulate", &reference)?;
     if let Some(path) = &a.series {
         let text = series_csv(&r.series);
-        frogbench_models::fsutil::atomic_write(path, text.as_bytes())
+        frogbench_study::fsutil::atomic_write(path, text.as_bytes())
             .map_err(|e| CliError::Input(format!("{}: {e}", path.display())))?;
     }
     if a.case.json {

@@ -3,9 +3,9 @@
 
 use crate::app::export::{grind_paths, ExportDone, ExportRequest};
 use crate::app::{Action, FileStamp, Loaded};
-use frogbench_models::fsutil::{atomic_write, checksum};
 use frogbench_models::units::from_mm;
 use frogbench_study::export::{export_session, ExportFormat, ExportOptions, ReferenceChoice};
+use frogbench_study::fsutil::{atomic_write, checksum};
 use frogbench_study::run::grind::{plan_csv, plan_svg_text};
 use frogbench_study::session::Session;
 use frogbench_study::session_layout::save_keeping_layout;
@@ -20,7 +20,7 @@ pub fn sessions_dir() -> PathBuf {
 /// The stamp of the file `path` now (`None`: it cannot be read).
 pub fn stamp(path: &Path) -> Option<FileStamp> {
     let bytes =
-        frogbench_models::fsutil::read::read_bytes(path, frogbench_models::fsutil::read::SESSION)
+        frogbench_study::fsutil::read::read_bytes(path, frogbench_study::fsutil::read::SESSION)
             .ok()?;
     let modified_ms = std::fs::metadata(path)
         .and_then(|m| m.modified())

@@ -7,8 +7,8 @@
 //! its pid alone. A lock of another host cannot be checked and is left to its holder (remove
 //! it by hand when that host is gone).
 
-use frogbench_models::fsutil::atomic_write;
-use frogbench_models::fsutil::read::{read_text, InputKind};
+use frogbench_study::fsutil::atomic_write;
+use frogbench_study::fsutil::read::{read_text, InputKind};
 use std::fs::OpenOptions;
 use std::io::Write;
 use std::path::{Path, PathBuf};

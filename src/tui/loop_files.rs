@@ -61,11 +61,10 @@ impl Loop {
             }
         }
         let original = match &self.app.path {
-            Some(p) => frogbench_models::fsutil::read::read_text(
-                p,
-                frogbench_models::fsutil::read::SESSION,
-            )
-            .ok(),
+            Some(p) => {
+                frogbench_study::fsutil::read::read_text(p, frogbench_study::fsutil::read::SESSION)
+                    .ok()
+            }
             None => Some(frogbench_study::session::DEFAULT_TOML.to_string()),
         };
         let saved = files::save(path, session, original.as_deref());

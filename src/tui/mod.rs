@@ -204,9 +204,9 @@ impl Loop {
             }
             Effect::ReadHistory(path) => {
                 return self.files.spawn("history", move || {
-                    let result = frogbench_models::fsutil::read::read_text(
+                    let result = frogbench_study::fsutil::read::read_text(
                         &path,
-                        frogbench_models::fsutil::read::DATA_FILE,
+                        frogbench_study::fsutil::read::DATA_FILE,
                     )
                     .map_err(|e| e.to_string());
                     Action::HistoryRead { path, result }

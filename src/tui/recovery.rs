@@ -14,7 +14,7 @@
 
 use super::lock::{host, owner_text, read_small, Owner};
 use crate::app::{Recovered, RECOVERY_HEADER};
-use frogbench_models::fsutil::{atomic_write, checksum};
+use frogbench_study::fsutil::{atomic_write, checksum};
 use frogbench_study::session::Session;
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};

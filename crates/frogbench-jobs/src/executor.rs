@@ -7,9 +7,9 @@
 
 use crate::slurm;
 use crate::submission::{absolute, slurm_dir, submit_campaign, JobError, JobOptions, Submitted};
-use frogbench_models::fsutil::atomic_write;
 use frogbench_optim::{DesignVariable, Evaluation, Problem};
 use frogbench_study::campaign::{problem_table, results, status, Campaign};
+use frogbench_study::fsutil::atomic_write;
 use frogbench_study::problems::elasticity::ElasticityVariant;
 use frogbench_study::problems::passage::ReferenceValues;
 use frogbench_study::problems::{reference_key, ModelProblem, ProblemKind};

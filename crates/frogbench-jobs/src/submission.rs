@@ -4,10 +4,10 @@
 //! docs/campaigns.md, "Slurm". Nothing here prints: the CLI turns the values into its text.
 
 use crate::slurm::{self, ArrayJob, SlurmError, TaskState};
-use frogbench_models::fsutil::atomic_write;
-use frogbench_models::fsutil::read::{read_text, DATA_FILE};
 use frogbench_study::campaign::runs::{local_shards, shard_range};
 use frogbench_study::campaign::{pending, Campaign, CampaignError, Status};
+use frogbench_study::fsutil::atomic_write;
+use frogbench_study::fsutil::read::{read_text, DATA_FILE};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use thiserror::Error;

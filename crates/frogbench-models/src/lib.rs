@@ -4,10 +4,10 @@
 //!
 //! Profiles, crossing geometry, wheel-rail contact, the vehicle, the moving-track and FE track
 //! models, the passage simulation and the damage indices, with the small helpers they share
-//! (range checks, numeric tables, atomic files, the SVG writer, linear algebra). SI units in
-//! and out; no session, no UI. The study layer (`frogbench-study`) reads the session and the
-//! data files it names (vehicles, tracks, FE cases, irregularities) and turns them into these
-//! models' inputs; the profile readers and writers (`profile::io`) are still here. See
+//! (range checks, numeric tables, the SVG writer, linear algebra). SI units in and out; no
+//! session, no UI, no file formats and no file system. The study layer (`frogbench-study`)
+//! reads the session, the profile files and the data files it names (vehicles, tracks, FE
+//! cases, irregularities) and turns them into these models' inputs. See
 //! `docs/architecture.md` for the layers and the data flow.
 
 // Float casts saturate (`1e300 as usize` is usize::MAX): conversions of values that can come
@@ -16,10 +16,7 @@
 
 pub mod check;
 pub mod contact;
-pub mod csvfile;
 pub mod damage;
-pub mod fileset;
-pub mod fsutil;
 pub mod geometry;
 mod linalg;
 pub mod memory;

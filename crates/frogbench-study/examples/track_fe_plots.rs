@@ -4,9 +4,9 @@
 //!
 //! Run: `cargo run --release -p frogbench-study --example track_fe_plots`.
 
-use frogbench_models::fsutil::atomic_write;
 use frogbench_models::track::fe::{receptance, simulate, FeRunResult, Kelvin, TrackModel};
 use frogbench_study::data::fe_case::load_case;
+use frogbench_study::fsutil::atomic_write;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -454,7 +454,7 @@ mod numerics;
 pub(crate) use lines::{key_line, line_at, line_suffix};
 mod validate;
 pub use crate::data::alignment::{IrregularityKind, IrregularitySpec};
-pub use crate::profile::io::measured::{DatumKind, VerticalAxis};
+pub use crate::profile_io::measured::{DatumKind, VerticalAxis};
 pub use crate::sim::alignment::{Direction, RailSide};
 pub use crate::vehicle::{FrameKind, VehicleKind};
 pub use numerics::NumericsSettings;

@@ -4,7 +4,7 @@
 //! the slices; a profile checksum of a device is a warning, not a read of the device.
 
 use frogbench_models::memory::{MAX_INPUT_BYTES, MAX_SLICES};
-use frogbench_models::profile::io::{read_slcs, ReadOptions};
+use frogbench_study::profile_io::{read_slcs, ReadOptions};
 use frogbench_study::session::Session;
 use std::path::{Path, PathBuf};
 

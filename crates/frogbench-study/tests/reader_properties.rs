@@ -5,15 +5,15 @@
 //! Case counts are bounded for CI: [`CASES`] per property (override with `PROPTEST_CASES`);
 //! the whole suite runs in well under a minute in release (see docs/reliability.md).
 
-use frogbench_models::csvfile::{self, Table};
-use frogbench_models::profile::io::slcs::parse_slcs;
-use frogbench_models::profile::io::write::plain_text;
-use frogbench_models::profile::io::{
-    parse_profile, read_slcs, write_slcs, Placement, ProfileFormat, ReadOptions,
-};
 use frogbench_models::profile::{Profile, ProfileKind};
+use frogbench_study::csvfile::{self, Table};
 use frogbench_study::data::alignment::SERIES_TABLE;
 use frogbench_study::data::fe_case::PADS;
+use frogbench_study::profile_io::slcs::parse_slcs;
+use frogbench_study::profile_io::write::plain_text;
+use frogbench_study::profile_io::{
+    parse_profile, read_slcs, write_slcs, Placement, ProfileFormat, ReadOptions,
+};
 use frogbench_study::session::{Session, DEFAULT_TOML};
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};

@@ -20,21 +20,15 @@
 pub mod creep;
 pub mod elliptic;
 pub mod fastsim;
-#[cfg(test)]
-pub mod fixtures;
 pub mod gap;
 pub mod hertz;
 pub mod kalker;
 pub mod kp;
 pub mod material;
 pub mod model;
-#[cfg(test)]
-mod oracle_tests;
 pub mod plot;
 pub mod search;
 pub mod sweep;
-#[cfg(test)]
-mod uk_oracle_tests;
 pub mod virail;
 pub mod wheel_rail;
 

@@ -424,7 +424,3 @@ fn cut(pts: &[[f64; 2]], cum: &[f64], i: usize, z: f64) -> f64 {
 #[cfg(test)]
 #[path = "measured_split_tests.rs"]
 mod tests;
-
-#[cfg(test)]
-#[path = "measured_field_tests.rs"]
-mod field_tests;

@@ -1,7 +1,8 @@
 //! The reference designs of `profiles/crossings/` in SI, for the models' own tests (the study
 //! layer reads and resolves those files). Each value is the file's millimetre value times
 //! `1e-3`, as the study layer converts it, and every default the one it fills in. The study
-//! layer's tests (feature `test-designs`) check that each equals its file's resolution.
+//! layer's tests (feature `test-designs`) check that each equals its file's resolution, and
+//! its tests of the models on measured slices read from files use [`chord_lengths`].
 
 use super::design::{Interpolation, RailName};
 use super::resolve::{ResolvedDesign, ResolvedSection};
@@ -158,4 +159,11 @@ pub(crate) fn with_semi_ellipse(
         a2: a2 * 1e-3,
     };
     d
+}
+
+/// Summed chord length at each point of a polyline, m: the measure along a slice's curve in
+/// which slice features are given, for the study layer's tests of the split of measured
+/// slices read from files.
+pub fn chord_lengths(pts: &[[f64; 2]]) -> Vec<f64> {
+    super::measured::chord_lengths(pts)
 }

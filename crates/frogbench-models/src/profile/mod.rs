@@ -13,7 +13,6 @@
 //! profiles. Each piece is a pair of natural cubic splines `y(t)`, `z(t)` in the chord-length
 //! parameter `t`, so evaluation never smooths across a kink.
 
-pub mod io;
 pub mod rail;
 pub mod s1002;
 pub mod slices;

@@ -8,8 +8,8 @@ use super::file::{
 use super::CampaignError;
 use crate::problems::passage::WheelCase;
 use crate::problems::ProblemKind;
-use crate::profile::io::{parse_profile, ReadOptions};
 use crate::profile::ProfileKind;
+use crate::profile_io::{parse_profile, ReadOptions};
 use crate::run::inputs;
 use crate::session::Session;
 use crate::vehicle::VehicleKind;

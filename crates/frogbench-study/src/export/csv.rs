@@ -2,8 +2,8 @@
 //! (track coordinates, mm, 6 decimals) after a `#` header block with the design, crossing
 //! type, date, section position, datum, units, reference design and frogbench version.
 //!
-//! The files are plain tables (docs/geometry.md 14), so [`crate::profile::io::read_profile`] reads
-//! them back (with [`Placement::AsInFile`](crate::profile::io::Placement) to keep the datum); the
+//! The files are plain tables (docs/geometry.md 14), so [`crate::profile_io::read_profile`] reads
+//! them back (with [`Placement::AsInFile`](crate::profile_io::Placement) to keep the datum); the
 //! `# kind:`, `# units:` and `# breaks:` lines are the ones that reader understands.
 
 use super::{

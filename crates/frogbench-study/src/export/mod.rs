@@ -31,7 +31,7 @@ pub(crate) use template::{
 };
 
 use crate::geometry::{BodyKind, Crossing, CrossingGeometry, ResolvedSection};
-use crate::profile::io::IoError;
+use crate::profile_io::IoError;
 use frogbench_models::units::to_mm;
 use std::path::PathBuf;
 use thiserror::Error;
@@ -378,7 +378,7 @@ pub(crate) fn write_drawing(
     text: &str,
     templates: &[Template],
 ) -> Result<Written, ExportError> {
-    crate::profile::io::atomic_write(out, text.as_bytes())?;
+    crate::profile_io::atomic_write(out, text.as_bytes())?;
     Ok(Written {
         path: out.to_path_buf(),
         x: None,

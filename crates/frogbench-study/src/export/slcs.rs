@@ -13,10 +13,10 @@ use super::{kind_tag, kind_words, sibling, ExportError, ExportOptions, ExportRep
 use super::{Written, MAX_SLICES, MIN_STEP, X_TOL};
 use crate::fileset::{FileSet, Member, SetFile};
 use crate::geometry::{BodyKind, CrossingGeometry, MeasuredCrossing, MeasuredSource};
-use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use crate::profile::io::slcs::{index_text, slice_names};
-use crate::profile::io::write::plain_text;
 use crate::profile::slices::{Slice, SliceInterpolation, SliceSet};
+use crate::profile_io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
+use crate::profile_io::slcs::{index_text, slice_names};
+use crate::profile_io::write::plain_text;
 use frogbench_models::units::to_mm;
 use std::path::{Path, PathBuf};
 
@@ -207,7 +207,7 @@ impl SetPlan {
                 None => dir = Some((here, at.clone())),
             }
             let stem = file.strip_suffix(".slcs").unwrap_or(&file).to_string();
-            crate::profile::io::slcs::check_set(&set, &at)?;
+            crate::profile_io::slcs::check_set(&set, &at)?;
             laid.push((kind, file, stem, set));
         }
         Ok(SetPlan {

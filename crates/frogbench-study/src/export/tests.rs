@@ -6,7 +6,7 @@ use super::*;
 use crate::design::reference_design;
 use crate::geometry::{MeasuredCrossing, MeasuredSource};
 use crate::grinding::{grinding_plan, GrindSettings};
-use crate::profile::io::{read_profile, read_slcs, Placement, ReadOptions};
+use crate::profile_io::{read_profile, read_slcs, Placement, ReadOptions};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Round-trip tolerance of the brief: 1e-3 mm (the files carry 1e-6 mm).

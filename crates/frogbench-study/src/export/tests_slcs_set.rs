@@ -6,8 +6,8 @@ use super::slcs::SetPlan;
 use super::*;
 use crate::design::reference_design;
 use crate::fileset::{Plan, SetError};
-use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
 use crate::profile::slices::SliceSet;
+use crate::profile_io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
 use std::path::Path;
 
 fn crossing(name: &str) -> Crossing {

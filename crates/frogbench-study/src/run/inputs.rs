@@ -16,11 +16,11 @@ use crate::geometry::{
     check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
     MeasuredCrossing, MeasuredSource, Split,
 };
-use crate::profile::io::measured::{
+use crate::profile::{rail, s1002, Profile, ProfileKind};
+use crate::profile_io::measured::{
     read_slice_set, DatumKind, LateralDatum, SliceReadOptions, SliceReadReport, VerticalAxis,
 };
-use crate::profile::io::{read_profile, LengthUnit, ReadOptions};
-use crate::profile::{rail, s1002, Profile, ProfileKind};
+use crate::profile_io::{read_profile, LengthUnit, ReadOptions};
 use crate::session::{ProfileRef, Session, SessionError};
 use crate::sim::{Passage, Prepared, SimError};
 use crate::vehicle::{VehicleData, VehicleModel};

@@ -8,7 +8,7 @@ use super::key::{Fnv, InputKey};
 use crate::fileset::member_to_read;
 use crate::fsutil::read::PROFILE;
 use crate::fsutil::resolve as in_folder;
-use crate::profile::io::measured::{slice_files, POSITIONS_FILE};
+use crate::profile_io::measured::{slice_files, POSITIONS_FILE};
 use crate::session::ProfileRef;
 use std::hash::Hash;
 use std::path::{Path, PathBuf};

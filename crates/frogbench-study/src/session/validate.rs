@@ -3,7 +3,7 @@
 
 use super::{DatumKind, Session, SessionError, SCHEMA};
 use crate::check::{self, RangeError};
-use crate::profile::io::LengthUnit;
+use crate::profile_io::LengthUnit;
 use crate::ranges::{self, Scope};
 use frogbench_models::units::to_mm;
 

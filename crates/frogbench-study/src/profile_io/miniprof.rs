@@ -13,7 +13,7 @@
 //! commas; free text after the numbers is a comment (`avg_low2.ban` has one). A text line among
 //! the points is an error.
 //!
-//! Axes (see the module documentation of `profile::io`): wheels have X measured from the flange
+//! Axes (see the module documentation of `profile_io`): wheels have X measured from the flange
 //! back face towards the field side and Y = F, the radial height, pointing down; rails have X
 //! growing towards the gauge face and Y up.
 

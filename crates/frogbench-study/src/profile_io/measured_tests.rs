@@ -4,7 +4,7 @@
 
 use super::super::tests::{measured, temp_dir};
 use super::*;
-use crate::profile::io::read_slcs;
+use crate::profile_io::read_slcs;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -239,14 +239,14 @@ pub(crate) fn uk_slice(name: &str) -> crate::profile::Profile {
     let path = Path::new(crate::REPO_ROOT)
         .join("profiles/measured/uk_crossing")
         .join(name);
-    let opts = crate::profile::io::ReadOptions {
+    let opts = crate::profile_io::ReadOptions {
         kind: Some(crate::profile::ProfileKind::Rail),
-        unit: Some(crate::profile::io::LengthUnit::Metre),
+        unit: Some(crate::profile_io::LengthUnit::Metre),
         flip_z: Some(true),
-        placement: crate::profile::io::Placement::AsInFile,
+        placement: crate::profile_io::Placement::AsInFile,
         ..Default::default()
     };
-    crate::profile::io::read_profile(path, &opts).unwrap_or_else(|e| panic!("{e}"))
+    crate::profile_io::read_profile(path, &opts).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// The slice files of an index are the ones its reader takes: the quoted names of a `.slcs`

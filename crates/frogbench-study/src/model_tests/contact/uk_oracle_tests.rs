@@ -8,11 +8,11 @@
 //! smooth (one Hertz-like region), the lateral extent within 10 %.
 
 use super::fixtures::FixtureInputs;
-use super::search::{SurfaceTable, WheelPlacement, DEFAULT_GRID};
-use super::wheel_rail::WheelRailContact;
+use crate::contact::search::{SurfaceTable, WheelPlacement, DEFAULT_GRID};
+use crate::contact::wheel_rail::WheelRailContact;
 use crate::geometry::{nose_and_wing, BodyKind, CrossingGeometry, MeasuredCrossing};
-use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use crate::profile::io::{read_profile, ReadOptions};
+use crate::profile_io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
+use crate::profile_io::{read_profile, ReadOptions};
 use std::path::Path;
 
 /// One CONTACT patch of a trusted case (SI).

@@ -60,7 +60,7 @@ pub mod write;
 pub use slcs::{read_slcs, write_slcs};
 pub use write::{atomic_write, write_plain};
 
-use super::{rail, wheel, Profile, ProfileError, ProfileKind};
+use crate::profile::{rail, wheel, Profile, ProfileError, ProfileKind};
 use crate::units::to_mm;
 use std::path::{Path, PathBuf};
 use thiserror::Error;

@@ -10,10 +10,10 @@
 //! that these tests keep out of the normal-problem comparison (docs/contact.md).
 
 use super::fixtures::{load_cases, FixtureCase, FixtureInputs, FixturePatch};
-use super::model::{ContactModel, NormalPatch};
-use super::search::WheelPlacement;
-use super::wheel_rail::NormalSolution;
-use super::CreepForces;
+use crate::contact::model::{ContactModel, NormalPatch};
+use crate::contact::search::WheelPlacement;
+use crate::contact::wheel_rail::NormalSolution;
+use crate::contact::CreepForces;
 use std::fmt::Write;
 
 /// The case CONTACT itself answers absurdly: the wheel's field-side rim edge on the chamfered
@@ -44,7 +44,7 @@ fn patch_on(
     inp: &FixtureInputs,
     at: WheelPlacement,
     p: &FixturePatch,
-) -> Option<(super::search::GeometricContact, NormalSolution)> {
+) -> Option<(crate::contact::search::GeometricContact, NormalSolution)> {
     let t = inp.tables();
     inp.candidates(at)
         .into_iter()
@@ -214,7 +214,8 @@ fn kp_is_closer_to_contact_than_hertz_on_the_reference_nose() {
 }
 
 /// Writes `docs/reference/contact/validation.md`: every CONTACT patch beside frogbench's three
-/// models. `cargo test --release -p frogbench-models contact::oracle_tests -- --ignored`.
+/// models. `cargo test --release -p frogbench-study model_tests::contact::oracle_tests --
+/// --ignored`.
 #[test]
 #[ignore]
 fn write_validation_table() {
@@ -285,11 +286,11 @@ fn write_validation_table() {
     let mut curves = vec![("CONTACT (exact)", field)];
     for (m, r) in &runs {
         let c = r.iter().find(|c| c.case.name == case).unwrap();
-        let mut v = super::plot::lateral_profile(&c.at_load.normal, 60);
+        let mut v = crate::contact::plot::lateral_profile(&c.at_load.normal, 60);
         centre(&mut v);
         curves.push((m.name(), v));
     }
-    let svg = super::plot::lateral_pressure_svg(
+    let svg = crate::contact::plot::lateral_pressure_svg(
         "Reference nose, 450 mm from TP, S1002, 90 kN: pressure across the patch",
         "lateral position from each curve's peak [mm] (largest pressure along x at each position)",
         &curves,
@@ -310,7 +311,7 @@ contact position along the track. Force at approach: frogbench's normal force wi
 placed so that the patch's normal approach is CONTACT's; the other columns at the case's
 vertical load (90 kN); lateral extent is twice the half-width; creep forces (on the wheel,
 Kalker's signs) at CONTACT's creepages with friction 0.3. Written by the ignored test
-`contact::oracle_tests::write_validation_table`.
+`model_tests::contact::oracle_tests::write_validation_table` of `frogbench-study`.
 
 | case | patch | body | F_n at approach kN | p_max MPa | lateral extent mm | area mm2 | approach mm | Fx kN | Fy kN |
 |---|---|---|---|---|---|---|---|---|---|

@@ -9,14 +9,16 @@
 //! in frogbench's conventions (forces on the wheel, Kalker's creepages; contact angle positive
 //! towards flange contact); the table's columns are in mm, kN, MPa, degrees.
 
-use super::search::DEFAULT_GRID;
-use super::search::{search, GeometricContact, SearchSettings, SurfaceTable, WheelPlacement};
-use super::wheel_rail::WheelRailContact;
-use super::Creepage;
+use crate::contact::search::DEFAULT_GRID;
+use crate::contact::search::{
+    search, GeometricContact, SearchSettings, SurfaceTable, WheelPlacement,
+};
+use crate::contact::wheel_rail::WheelRailContact;
+use crate::contact::Creepage;
 use crate::geometry::{BodyKind, CrossingGeometry};
 use crate::geometry::{MeasuredCrossing, MeasuredSource};
-use crate::profile::io::{read_profile, read_slcs, ReadOptions};
 use crate::profile::{Profile, ProfileKind};
+use crate::profile_io::{read_profile, read_slcs, ReadOptions};
 use std::path::{Path, PathBuf};
 
 /// The fixture table, relative to the repository root.

@@ -2,12 +2,12 @@
 //! CONTACT's testbank: 56E1 1:9.25, metres, z down, y = 0 on the rail centre, one polyline per
 //! slice, no features): read, split into bodies and interpolated between slices.
 
-use super::*;
+use crate::geometry::{nose_and_wing, BodyKind, SliceBodies, Split};
 use crate::geometry::{CrossingGeometry, MeasuredCrossing};
-use crate::profile::io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
-use crate::profile::io::LengthUnit;
+use crate::profile_io::measured::{read_slice_set, LateralDatum, SliceReadOptions};
+use crate::profile_io::LengthUnit;
 
-type Read = crate::profile::io::measured::SliceReadReport;
+type Read = crate::profile_io::measured::SliceReadReport;
 
 /// The benchmark as a session without `body` reads it: the crossing, its split, what was
 /// detected, and the slice positions (m).
