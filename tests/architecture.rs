@@ -1,6 +1,7 @@
 //! The layout rules of docs/architecture.md, checked on the sources: each crate depends only
 //! on the crates below it, each module of a crate uses only the layers below it (no cycles),
-//! and the models never see a session. (That the library crates depend on no UI crate is
+//! the models never see a session, and the models hold no file format and no file system code
+//! (the study layer reads and writes the files). (That the library crates depend on no UI crate is
 //! checked by `.ci/run` with `cargo tree`.)
 
 use std::collections::{BTreeMap, BTreeSet};
@@ -139,8 +140,6 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
             &["num", "linalg", "signal", "units"],
             &["check", "plot"],
             &["memory"],
-            &["fsutil"],
-            &["csvfile", "fileset"],
             &["profile"],
             &["geometry"],
             &["contact", "vehicle", "track"],
@@ -151,12 +150,16 @@ const LAYERS: &[(&str, &[&[&str]])] = &[
     (
         "crates/frogbench-study/src",
         &[
+            &["fsutil"],
+            &["csvfile", "fileset"],
+            &["profile_io"],
             &["ranges"],
             &["data", "design", "grinding"],
             &["session"],
             &["session_layout", "run"],
             &["export", "problems"],
             &["campaign"],
+            &["model_tests"],
         ],
     ),
     (
@@ -332,5 +335,99 @@ fn only_the_study_layer_reads_sessions() {
         offenders,
         Vec::<String>::new(),
         "these models name a session"
+    );
+}
+
+/// What names file access or a file format in the models' code: the standard library's file
+/// system and I/O, the C library (the non-blocking open of the study's bounded reads), and the
+/// format crates (TOML, CSV, JSON).
+const FILE_ACCESS: &[&str] = &[
+    "std::fs",
+    "std::io",
+    "fs::",
+    "File::",
+    "OpenOptions",
+    "libc::",
+    "toml::",
+    "csv::",
+    "serde_json::",
+];
+
+/// The modules of file access and file formats, which live in the study layer.
+const FILE_MODULES: &[&str] = &["fsutil", "fileset", "csvfile", "profile_io", "io"];
+
+/// The dependencies that only file access and file formats need.
+const FILE_CRATES: &[&str] = &["toml", "toml_edit", "csv", "serde_json", "libc"];
+
+/// What in the source file `rel` (its text `text`) is file access: the file is a file module,
+/// or its code (tests left out) names one of [`FILE_ACCESS`].
+fn file_access(rel: &str, text: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let module = rel.trim_end_matches(".rs").trim_end_matches("/mod");
+    if module.split('/').any(|m| FILE_MODULES.contains(&m)) {
+        out.push(format!("{rel}: a file module"));
+    }
+    if let Some(code) = code(rel, text) {
+        for name in FILE_ACCESS {
+            if code.contains(name) {
+                out.push(format!("{rel}: {name}"));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_file_access_check_finds_file_modules_and_file_calls() {
+    assert_eq!(file_access("profile/io/mod.rs", "").len(), 1);
+    assert_eq!(file_access("fsutil.rs", "").len(), 1);
+    let reads = "fn f() { let t = std::fs::read_to_string(p); }";
+    assert_eq!(file_access("geometry/measured.rs", reads).len(), 2);
+    // Comments and the inline test module are not the module's code.
+    let tested =
+        "// std::fs::write\nfn f() {}\n#[cfg(test)]\nmod tests {\n    std::fs::write(p, s);\n}";
+    assert!(file_access("geometry/plot.rs", tested).is_empty());
+    assert!(file_access("profile/rail.rs", "include_str!(\"a.txt\")").is_empty());
+}
+
+#[test]
+fn the_models_hold_no_file_access_and_no_file_format() {
+    // Their code names no file system, I/O or format crate; no module of theirs is one of the
+    // study layer's file modules; their manifest lists none of the format crates. (Tests of
+    // the models that read the repository's reference files live in the study layer,
+    // `frogbench-study/src/model_tests/`; data tables compiled in with `include_str!`, such
+    // as the rail arcs and Kalker's coefficients, are part of the models.)
+    let src = root().join("crates/frogbench-models/src");
+    let offenders: Vec<String> = sources(&src)
+        .iter()
+        .flat_map(|(rel, text)| file_access(rel, text))
+        .collect();
+    assert_eq!(offenders, Vec::<String>::new(), "file access in the models");
+    let manifest: toml::Value = toml::from_str(
+        &std::fs::read_to_string(root().join("crates/frogbench-models/Cargo.toml")).unwrap(),
+    )
+    .unwrap();
+    let mut deps: Vec<String> = Vec::new();
+    let mut tables = vec![
+        manifest.get("dependencies"),
+        manifest.get("dev-dependencies"),
+    ];
+    if let Some(targets) = manifest.get("target").and_then(|t| t.as_table()) {
+        for t in targets.values() {
+            tables.push(t.get("dependencies"));
+            tables.push(t.get("dev-dependencies"));
+        }
+    }
+    for t in tables.into_iter().flatten().filter_map(|t| t.as_table()) {
+        deps.extend(
+            t.keys()
+                .filter(|k| FILE_CRATES.contains(&k.as_str()))
+                .cloned(),
+        );
+    }
+    assert_eq!(
+        deps,
+        Vec::<String>::new(),
+        "format crates in the models' manifest"
     );
 }
