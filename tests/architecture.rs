@@ -360,18 +360,21 @@ const FILE_MODULES: &[&str] = &["fsutil", "fileset", "csvfile", "profile_io", "i
 const FILE_CRATES: &[&str] = &["toml", "toml_edit", "csv", "serde_json", "libc"];
 
 /// What in the source file `rel` (its text `text`) is file access: the file is a file module,
-/// or its code (tests left out) names one of [`FILE_ACCESS`].
+/// or its code, tests included and comments left out, names one of [`FILE_ACCESS`].
 fn file_access(rel: &str, text: &str) -> Vec<String> {
     let mut out = Vec::new();
     let module = rel.trim_end_matches(".rs").trim_end_matches("/mod");
     if module.split('/').any(|m| FILE_MODULES.contains(&m)) {
         out.push(format!("{rel}: a file module"));
     }
-    if let Some(code) = code(rel, text) {
-        for name in FILE_ACCESS {
-            if code.contains(name) {
-                out.push(format!("{rel}: {name}"));
-            }
+    let code: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with("//"))
+        .collect();
+    let code = code.join("\n");
+    for name in FILE_ACCESS {
+        if code.contains(name) {
+            out.push(format!("{rel}: {name}"));
         }
     }
     out
@@ -383,20 +386,20 @@ fn the_file_access_check_finds_file_modules_and_file_calls() {
     assert_eq!(file_access("fsutil.rs", "").len(), 1);
     let reads = "fn f() { let t = std::fs::read_to_string(p); }";
     assert_eq!(file_access("geometry/measured.rs", reads).len(), 2);
-    // Comments and the inline test module are not the module's code.
-    let tested =
-        "// std::fs::write\nfn f() {}\n#[cfg(test)]\nmod tests {\n    std::fs::write(p, s);\n}";
-    assert!(file_access("geometry/plot.rs", tested).is_empty());
+    // A test that writes a file counts; a comment that names one does not.
+    let tested = "fn f() {}\n#[cfg(test)]\nmod tests {\n    std::fs::write(p, s);\n}";
+    assert_eq!(file_access("geometry/plot.rs", tested).len(), 2);
+    assert!(file_access("geometry/plot.rs", "// std::fs::write\nfn f() {}").is_empty());
     assert!(file_access("profile/rail.rs", "include_str!(\"a.txt\")").is_empty());
 }
 
 #[test]
 fn the_models_hold_no_file_access_and_no_file_format() {
-    // Their code names no file system, I/O or format crate; no module of theirs is one of the
-    // study layer's file modules; their manifest lists none of the format crates. (Tests of
-    // the models that read the repository's reference files live in the study layer,
-    // `frogbench-study/src/model_tests/`; data tables compiled in with `include_str!`, such
-    // as the rail arcs and Kalker's coefficients, are part of the models.)
+    // Their code, tests included, names no file system, I/O or format crate; no module of
+    // theirs is one of the study layer's file modules; their manifest lists none of the format
+    // crates. (Tests of the models that read or write the repository's files live in the study
+    // layer, `frogbench-study/src/model_tests/`; data tables compiled in with `include_str!`,
+    // such as the rail arcs and Kalker's coefficients, are part of the models.)
     let src = root().join("crates/frogbench-models/src");
     let offenders: Vec<String> = sources(&src)
         .iter()

@@ -28,7 +28,3 @@ pub mod sim;
 pub mod track;
 pub mod units;
 pub mod vehicle;
-
-/// The repository's top folder (profiles, sessions, docs), for the models' tests.
-#[cfg(test)]
-pub(crate) const REPO_ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../..");

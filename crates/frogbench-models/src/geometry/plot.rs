@@ -193,46 +193,4 @@ mod tests {
         assert_eq!(s.matches("<polyline").count(), 3);
         crate::plot::well_formed(&s).unwrap();
     }
-
-    /// Writes the reference plots into `docs/plots/` (run with `--ignored`).
-    #[test]
-    #[ignore]
-    fn write_reference_plots() {
-        let (b, e) = refs();
-        let dir = std::path::Path::new(crate::REPO_ROOT).join("docs/plots");
-        std::fs::create_dir_all(&dir).unwrap();
-        let series = [
-            ("B-spline reference [9, 2, 1/3] (Paper E)", &b),
-            ("semi-ellipse reference [4, 4, 9, 9] (Paper C)", &e),
-        ];
-        let s = sections_svg(
-            "54E1 1:15 reference crossings: nose and wing rail at 150, 300, 600, 900 mm",
-            &series,
-            &[0.15, 0.3, 0.6, 0.9],
-        );
-        std::fs::write(dir.join("ref_1in15_sections.svg"), s).unwrap();
-        let d = crate::geometry::with_bspline(
-            reference_design("ref_1in15_bspline").unwrap(),
-            7.030,
-            3.186,
-            0.155,
-        );
-        let opt = Crossing::new(&d).unwrap();
-        let s = half_sections_svg(
-            "Nose half-sections at 300, 600, 900 mm from TP (cf. thesis Figure 5.12)",
-            &[
-                series[0],
-                series[1],
-                ("B-spline optimum [7.030, 3.186, 0.155] (Paper E)", &opt),
-            ],
-            &[0.3, 0.6, 0.9],
-        );
-        std::fs::write(dir.join("ref_1in15_half_sections.svg"), s).unwrap();
-        let s = height_svg(
-            "54E1 1:15 references: nose and wing top above the gauge line, VDBWN",
-            &series,
-            (-0.7, 1.2),
-        );
-        std::fs::write(dir.join("ref_1in15_height.svg"), s).unwrap();
-    }
 }

@@ -127,13 +127,7 @@ pub fn reference_design(name: &str) -> Result<ResolvedDesign, GeometryError> {
 
 /// `d` with the B-spline section `[h, t, lambda]` (mm, mm, -): the heights at III and V are
 /// `h` and `h + t`, gamma its default.
-#[cfg(test)]
-pub(crate) fn with_bspline(
-    mut d: ResolvedDesign,
-    h_mm: f64,
-    t_mm: f64,
-    lambda: f64,
-) -> ResolvedDesign {
+pub fn with_bspline(mut d: ResolvedDesign, h_mm: f64, t_mm: f64, lambda: f64) -> ResolvedDesign {
     d.heights[2] = h_mm * 1e-3;
     d.heights[3] = (h_mm + t_mm) * 1e-3;
     d.section = ResolvedSection::BSpline {
