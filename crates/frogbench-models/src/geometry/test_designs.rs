@@ -1,7 +1,8 @@
 //! The reference designs of `profiles/crossings/` in SI, for the models' own tests (the study
 //! layer reads and resolves those files). Each value is the file's millimetre value times
 //! `1e-3`, as the study layer converts it, and every default the one it fills in. The study
-//! layer's tests (feature `test-designs`) check that each equals its file's resolution.
+//! layer's tests (feature `test-designs`) check that each equals its file's resolution, and
+//! its tests of the models on measured slices read from files use [`chord_lengths`].
 
 use super::design::{Interpolation, RailName};
 use super::resolve::{ResolvedDesign, ResolvedSection};
@@ -126,13 +127,7 @@ pub fn reference_design(name: &str) -> Result<ResolvedDesign, GeometryError> {
 
 /// `d` with the B-spline section `[h, t, lambda]` (mm, mm, -): the heights at III and V are
 /// `h` and `h + t`, gamma its default.
-#[cfg(test)]
-pub(crate) fn with_bspline(
-    mut d: ResolvedDesign,
-    h_mm: f64,
-    t_mm: f64,
-    lambda: f64,
-) -> ResolvedDesign {
+pub fn with_bspline(mut d: ResolvedDesign, h_mm: f64, t_mm: f64, lambda: f64) -> ResolvedDesign {
     d.heights[2] = h_mm * 1e-3;
     d.heights[3] = (h_mm + t_mm) * 1e-3;
     d.section = ResolvedSection::BSpline {
@@ -158,4 +153,11 @@ pub(crate) fn with_semi_ellipse(
         a2: a2 * 1e-3,
     };
     d
+}
+
+/// Summed chord length at each point of a polyline, m: the measure along a slice's curve in
+/// which slice features are given, for the study layer's tests of the split of measured
+/// slices read from files.
+pub fn chord_lengths(pts: &[[f64; 2]]) -> Vec<f64> {
+    super::measured::chord_lengths(pts)
 }
