@@ -654,4 +654,4 @@ fn start_of(pid: &str) -> String {
 
 #[cfg(test)]
 #[path = "fileset_tests.rs"]
-mod tests;
+pub(crate) mod tests;

@@ -48,8 +48,8 @@ fn ok(_: &Path) -> Result<(), String> {
     Ok(())
 }
 
-/// The names in `dir`, sorted.
-fn names(dir: &Path) -> Vec<String> {
+/// The names in `dir`, sorted (the file sets' tests and the exports' share it).
+pub(crate) fn names(dir: &Path) -> Vec<String> {
     let mut v: Vec<String> = std::fs::read_dir(dir)
         .unwrap()
         .flatten()

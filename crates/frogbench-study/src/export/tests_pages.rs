@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::design::reference_design;
+use crate::fileset::tests::names;
 use std::path::Path;
 
 fn scratch(tag: &str) -> PathBuf {
@@ -37,16 +38,6 @@ fn pages_at(out: &Path, xs: &[f64]) -> Vec<PathBuf> {
         .into_iter()
         .map(|w| w.path)
         .collect()
-}
-
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .flatten()
-        .map(|e| e.file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
 }
 
 #[test]
