@@ -39,15 +39,19 @@ impl Default for ObjectiveWeights {
     }
 }
 
-/// The reference run's forces that normalise the objective (computed by the same model), N.
+/// The reference run's forces that normalise the objective (computed by the same model), N;
+/// a file (the CLI's reference cache) names them with their unit (`p1_n`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ReferenceForces {
     /// P1*, N.
+    #[serde(rename = "p1_n")]
     pub p1: f64,
     /// Fbl*, N.
+    #[serde(rename = "fbl_n")]
     pub fbl: f64,
     /// Fsl*, N.
+    #[serde(rename = "fsl_n")]
     pub fsl: f64,
 }
 

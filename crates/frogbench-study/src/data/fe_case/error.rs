@@ -179,14 +179,3 @@ pub fn in_case_terms(e: FeError) -> FeError {
         e => e,
     }
 }
-
-/// One passage of the FE track ([`crate::track::fe::simulate`]), its errors naming the case
-/// file's keys.
-pub fn simulate(
-    model: &crate::track::fe::TrackModel,
-    vehicle: &crate::track::fe::FeVehicle,
-    trajectory: &crate::track::fe::Trajectory,
-    settings: &crate::track::fe::SimSettings,
-) -> Result<crate::track::fe::FeRunResult, FeError> {
-    crate::track::fe::simulate(model, vehicle, trajectory, settings).map_err(in_case_terms)
-}

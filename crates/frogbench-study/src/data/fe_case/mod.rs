@@ -10,7 +10,7 @@ use crate::track::fe::{
 };
 use crate::units::{from_kn, from_knm, from_mm};
 pub use csv::{parse_mm_table, read_mm_table, PADS};
-pub use error::{case_key, in_case_terms, simulate, FeCaseError};
+pub use error::{case_key, in_case_terms, FeCaseError};
 use spec::{CaseSpec, IrregularitySpec, TrajectoryKind, TrajectorySpec, VehicleSpec};
 use std::path::Path;
 pub use track::check as check_track_value;
@@ -394,4 +394,15 @@ fn build_trajectory(
     };
     tr.validate()?;
     Ok(tr)
+}
+
+/// One passage of the FE track ([`crate::track::fe::simulate`]), its errors naming the case
+/// file's keys.
+pub fn simulate(
+    model: &TrackModel,
+    vehicle: &FeVehicle,
+    trajectory: &Trajectory,
+    settings: &SimSettings,
+) -> Result<crate::track::fe::FeRunResult, FeError> {
+    crate::track::fe::simulate(model, vehicle, trajectory, settings).map_err(in_case_terms)
 }
