@@ -127,50 +127,139 @@ fn de_boor<const N: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
 /// are folded at compile time (the same values).
 #[inline(always)]
 fn de_boor_on<const N: usize, const K: usize>(ctrl: &[[f64; N]; 6], t: f64) -> [f64; N] {
-    let u = &BSPLINE_KNOTS;
-    let mut d = [ctrl[K - 3], ctrl[K - 2], ctrl[K - 1], ctrl[K]];
-    for r in 1..=3 {
-        for j in (r..=3).rev() {
-            let lo = u[j + K - 3];
-            let hi = u[j + 1 + K - r];
-            let a = if hi > lo { (t - lo) / (hi - lo) } else { 0.0 };
-            let prev = d[j - 1];
-            for (x, p) in d[j].iter_mut().zip(prev) {
-                *x = (1.0 - a) * p + a * *x;
-            }
-        }
-    }
-    d[3]
+    let (d2, d3, a) = de_boor_last::<N, K>(ctrl, t);
+    lerp(d2, d3, a)
 }
 
-/// The point of the B-spline half-section `ctrl` (m) at lateral position `r` (m, between P0's
-/// and P5's): the control polygon is monotone in `r`, so the curve is a graph over `r`. Solved
-/// for the spline parameter by regula falsi (Illinois), to 1e-13 m, on the lateral coordinate
-/// alone; the point is evaluated once, at the solution.
-fn bspline_at_r(ctrl: &[[f64; 2]; 6], r: f64) -> [f64; 2] {
-    let lateral = ctrl.map(|p| [p[0]]);
-    let (mut a, mut b) = (0.0, 1.0);
-    let (mut fa, mut fb) = (ctrl[0][0] - r, ctrl[5][0] - r);
-    let mut t = 0.5;
-    for _ in 0..60 {
-        t = if fb != fa {
-            (a * fb - b * fa) / (fb - fa)
-        } else {
-            0.5 * (a + b)
-        };
-        let f = de_boor(&lateral, t)[0] - r;
-        if f.abs() < 1e-13 {
-            break;
-        }
-        if (f < 0.0) == (fa < 0.0) {
-            (a, fa) = (t, f);
-            fb *= 0.5;
-        } else {
-            (b, fb) = (t, f);
-            fa *= 0.5;
+/// The first two rounds of [`de_boor_on`] on span `K`: the two points the curve's point at
+/// `t` divides in the ratio `a` (returned), and whose difference is the curve's tangent there.
+#[inline(always)]
+fn de_boor_last<const N: usize, const K: usize>(
+    ctrl: &[[f64; N]; 6],
+    t: f64,
+) -> ([f64; N], [f64; N], f64) {
+    let u = &BSPLINE_KNOTS;
+    let mut d = [ctrl[K - 3], ctrl[K - 2], ctrl[K - 1], ctrl[K]];
+    for r in 1..=2 {
+        for j in (r..=3).rev() {
+            d[j] = lerp(d[j - 1], d[j], ratio(t, u[j + K - 3], u[j + 1 + K - r]));
         }
     }
-    bspline_point(ctrl, t)
+    (d[2], d[3], ratio(t, u[K], u[K + 1]))
+}
+
+/// `(t - lo) / (hi - lo)`, 0 on an empty knot interval.
+#[inline(always)]
+fn ratio(t: f64, lo: f64, hi: f64) -> f64 {
+    if hi > lo {
+        (t - lo) / (hi - lo)
+    } else {
+        0.0
+    }
+}
+
+/// `(1 - a) p + a q`, coordinate by coordinate.
+#[inline(always)]
+fn lerp<const N: usize>(p: [f64; N], q: [f64; N], a: f64) -> [f64; N] {
+    let mut out = q;
+    for (x, p) in out.iter_mut().zip(p) {
+        *x = (1.0 - a) * p + a * *x;
+    }
+    out
+}
+
+/// The lateral position (m) and its derivative along the spline parameter (m) at `t` of the
+/// lateral control coordinates `lateral`, on span `K`: the derivative of a cubic B-spline is
+/// three times the difference of de Boor's last two points over the span's length.
+#[inline(always)]
+fn lateral_and_slope<const K: usize>(lateral: &[[f64; 1]; 6], t: f64) -> (f64, f64) {
+    let u = &BSPLINE_KNOTS;
+    let (d2, d3, a) = de_boor_last::<1, K>(lateral, t);
+    let x = lerp(d2, d3, a)[0];
+    (x, 3.0 * (d3[0] - d2[0]) / (u[K + 1] - u[K]))
+}
+
+/// Residual at which the lateral position of [`NoseGraph::at_r`] counts as found, m.
+const R_TOLERANCE: f64 = 1e-15;
+
+/// A B-spline half-section as a graph over the lateral position: its control points and the
+/// lateral positions at the knots that bound its three spans.
+struct NoseGraph {
+    ctrl: [[f64; 2]; 6],
+    lateral: [[f64; 1]; 6],
+    /// Lateral position at the knots 0, 0.2, 0.7 and 1, m.
+    at_knots: [f64; 4],
+}
+
+impl NoseGraph {
+    /// The graph of the half-section with control points `ctrl` (m).
+    fn new(ctrl: [[f64; 2]; 6]) -> NoseGraph {
+        let lateral = ctrl.map(|p| [p[0]]);
+        let u = &BSPLINE_KNOTS;
+        let at_knots = [
+            ctrl[0][0],
+            de_boor(&lateral, u[4])[0],
+            de_boor(&lateral, u[5])[0],
+            ctrl[5][0],
+        ];
+        NoseGraph {
+            ctrl,
+            lateral,
+            at_knots,
+        }
+    }
+
+    /// The point of the half-section (m) at lateral position `r` (m, between P0's and P5's):
+    /// the control polygon is monotone in `r`, so the curve is a graph over `r`. The knot
+    /// span holding `r` is chosen from the lateral positions at the knots; on it the lateral
+    /// coordinate is one cubic in the spline parameter, solved by Newton's method from the
+    /// chord's estimate, kept inside the span by bisection, to [`R_TOLERANCE`]. The point is
+    /// evaluated once, at the solution.
+    fn at_r(&self, r: f64) -> [f64; 2] {
+        let (u, x) = (&BSPLINE_KNOTS, &self.at_knots);
+        let t = if r < x[1] {
+            self.solve::<3>(r, [u[3], u[4]], [x[0], x[1]])
+        } else if r < x[2] {
+            self.solve::<4>(r, [u[4], u[5]], [x[1], x[2]])
+        } else {
+            self.solve::<5>(r, [u[5], u[6]], [x[2], x[3]])
+        };
+        bspline_point(&self.ctrl, t)
+    }
+
+    /// The parameter on span `K` (between the knots `span`, with lateral positions `ends`, m)
+    /// at which the lateral position is `r` (m).
+    fn solve<const K: usize>(&self, r: f64, span: [f64; 2], ends: [f64; 2]) -> f64 {
+        let [mut lo, mut hi] = span;
+        let mut t = if ends[1] > ends[0] {
+            (lo + (r - ends[0]) / (ends[1] - ends[0]) * (hi - lo)).clamp(lo, hi)
+        } else {
+            0.5 * (lo + hi)
+        };
+        for _ in 0..60 {
+            let (x, slope) = lateral_and_slope::<K>(&self.lateral, t);
+            let f = x - r;
+            if f.abs() < R_TOLERANCE {
+                break;
+            }
+            if f < 0.0 {
+                lo = t;
+            } else {
+                hi = t;
+            }
+            let newton = t - f / slope;
+            let next = if newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if next == t {
+                break;
+            }
+            t = next;
+        }
+        t
+    }
 }
 
 /// The shape family of the nose above the gauge line.
@@ -210,13 +299,13 @@ pub(crate) fn half_section(
             // the spline parameter they crowd at the double point P0, where an interpolation
             // along x could carry one across the centre line). Steps of `1.5 r_f / N` at the
             // top, where the wheel lands, finer on the steep flank towards the foot.
-            let ctrl = bspline_control_points(h, rf, lambda, tan_gamma);
-            out.push(ctrl[0]);
+            let graph = NoseGraph::new(bspline_control_points(h, rf, lambda, tan_gamma));
+            out.push(graph.ctrl[0]);
             for k in 1..N_HALF {
                 let u = 1.0 - (1.0 - k as f64 / N_HALF as f64).powf(1.5);
-                out.push(bspline_at_r(&ctrl, rf * u));
+                out.push(graph.at_r(rf * u));
             }
-            out.push(ctrl[5]);
+            out.push(graph.ctrl[5]);
         }
     }
     if beta > 0.0 {
@@ -239,7 +328,7 @@ mod tests {
 
     #[test]
     fn one_coordinate_of_de_boor_has_the_bits_of_the_point() {
-        // The regula falsi of bspline_at_r iterates on the lateral coordinate alone: it must
+        // The Newton iteration of NoseGraph::at_r works on the lateral coordinate alone: it must
         // be the point's to the bit on every knot span and at the knots.
         let c = ctrl_ref();
         let lateral = c.map(|p| [p[0]]);
@@ -247,6 +336,65 @@ mod tests {
             let t = f64::from(i) / 200.0;
             let p = bspline_point(&c, t);
             assert_eq!(de_boor(&lateral, t)[0].to_bits(), p[0].to_bits(), "t = {t}");
+        }
+    }
+
+    #[test]
+    fn the_lateral_slope_is_the_derivative_of_the_lateral_position() {
+        // Central differences of step 1e-6 on each span (truncation error of order 1e-12 of
+        // the slope, some 0.05 m).
+        let lateral = ctrl_ref().map(|p| [p[0]]);
+        let fd = |t: f64| (de_boor(&lateral, t + 1e-6)[0] - de_boor(&lateral, t - 1e-6)[0]) / 2e-6;
+        for t in [0.05, 0.15, 0.3, 0.6, 0.75, 0.95] {
+            let (x, d) = match t {
+                t if t < 0.2 => lateral_and_slope::<3>(&lateral, t),
+                t if t < 0.7 => lateral_and_slope::<4>(&lateral, t),
+                t => lateral_and_slope::<5>(&lateral, t),
+            };
+            assert_eq!(x.to_bits(), de_boor(&lateral, t)[0].to_bits(), "t = {t}");
+            assert!((d - fd(t)).abs() < 1e-8, "t = {t}: {d} against {}", fd(t));
+        }
+    }
+
+    #[test]
+    fn the_graph_finds_every_lateral_position_to_its_tolerance() {
+        // Across the sections of the reference (II to V, and a low narrow one), the exchange
+        // cases included: the point found lies on the curve, at the lateral position asked
+        // within R_TOLERANCE, and its height is that of a bisection on the whole parameter
+        // range (to 1e-15 m in r, slope below 4: 4e-15 m in z, 1e-14 allowed).
+        for (h, rf) in [
+            (11e-3, 20e-3),
+            (9e-3, 10e-3),
+            (4e-3, 5e-3),
+            (1e-3, 2e-3),
+            (6e-3, 2e-3),
+        ] {
+            let ctrl = bspline_control_points(h, rf, 1.0 / 3.0, 1.0 / 25.0);
+            let graph = NoseGraph::new(ctrl);
+            for i in 1..200 {
+                let r = rf * f64::from(i) / 200.0;
+                let p = graph.at_r(r);
+                assert!(
+                    (p[0] - r).abs() < R_TOLERANCE,
+                    "h {h} rf {rf} r {r}: {}",
+                    p[0]
+                );
+                let (mut a, mut b) = (0.0, 1.0);
+                for _ in 0..200 {
+                    let m = 0.5 * (a + b);
+                    if bspline_point(&ctrl, m)[0] < r {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                let z = bspline_point(&ctrl, 0.5 * (a + b))[1];
+                assert!(
+                    (p[1] - z).abs() < 1e-14,
+                    "h {h} rf {rf} r {r}: {} against {z}",
+                    p[1]
+                );
+            }
         }
     }
 
