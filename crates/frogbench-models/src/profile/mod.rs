@@ -13,6 +13,7 @@
 //! profiles. Each piece is a pair of natural cubic splines `y(t)`, `z(t)` in the chord-length
 //! parameter `t`, so evaluation never smooths across a kink.
 
+mod crossings;
 pub mod rail;
 pub mod s1002;
 pub mod slices;
@@ -21,6 +22,7 @@ mod spline;
 pub mod wheel;
 
 use crate::units::{from_mm, to_mm};
+use crossings::check_self_intersection;
 use serde::Serialize;
 use spline::{Cubic, Span};
 use thiserror::Error;
@@ -711,83 +713,6 @@ fn ceil_index(x: f64, max: usize) -> usize {
 fn wrap_angle(a: f64) -> f64 {
     let tau = std::f64::consts::TAU;
     (a + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI
-}
-
-fn segments_cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
-    let orient = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-    };
-    let (o1, o2) = (orient(a, b, c), orient(a, b, d));
-    let (o3, o4) = (orient(c, d, a), orient(c, d, b));
-    o1 * o2 < 0.0 && o3 * o4 < 0.0
-}
-
-fn check_self_intersection(pts: &[[f64; 2]]) -> Result<(), ProfileError> {
-    let n = pts.len();
-    if n < 4 {
-        return Ok(());
-    }
-    // Segments bucketed on a square grid of about twice their mean length: each is compared
-    // only with those sharing a cell (O(n) for curves of steps of one size, whatever their
-    // direction: vertical faces and flat tops alike). The first crossing in point order is
-    // reported.
-    let total: f64 = pts
-        .windows(2)
-        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
-        .sum();
-    let (lo, hi) = pts.iter().fold(
-        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
-        |(lo, hi), p| {
-            (
-                [lo[0].min(p[0]), lo[1].min(p[1])],
-                [hi[0].max(p[0]), hi[1].max(p[1])],
-            )
-        },
-    );
-    // At most 256 cells across the curve's extent: a few long segments among many short ones
-    // cover a bounded number of cells.
-    let extent = (hi[0] - lo[0]).max(hi[1] - lo[1]);
-    let h = (2.0 * total / (n - 1) as f64).max(extent / 256.0).max(1e-9);
-    let (y0, z0) = (lo[0], lo[1]);
-    // `v >= o` (the extent's low corner): the cast's truncation is the floor.
-    let cell = |v: f64, o: f64| crate::num::unsigned(crate::num::clamp_i64((v - o) / h));
-    // (cell, segment) packed in one key, `(cy * nz + cz) << shift | segment` (at most 257
-    // cells a side), for every cell a segment's bounding box covers, sorted: each cell's
-    // segments are then one run, in increasing segment order.
-    let nz = cell(hi[1], z0) + 1;
-    let shift = usize::BITS - (n - 1).leading_zeros();
-    let segment_mask = (1usize << shift) - 1;
-    let mut entries: Vec<usize> = Vec::with_capacity(2 * n);
-    for i in 0..n - 1 {
-        let (a, b) = (pts[i], pts[i + 1]);
-        for cy in cell(a[0].min(b[0]), y0)..=cell(a[0].max(b[0]), y0) {
-            for cz in cell(a[1].min(b[1]), z0)..=cell(a[1].max(b[1]), z0) {
-                entries.push(((cy * nz + cz) << shift) | i);
-            }
-        }
-    }
-    // The keys are unique, so the stable sort's order is the unstable one's; it takes the
-    // runs the walk along the curve leaves in order as they are.
-    entries.sort();
-    let mut first: Option<(usize, usize)> = None;
-    for run in entries.chunk_by(|p, q| p >> shift == q >> shift) {
-        for (k, &ki) in run.iter().enumerate() {
-            let i = ki & segment_mask;
-            for &kj in &run[k + 1..] {
-                let j = kj & segment_mask;
-                if j == i + 1 || first.is_some_and(|f| f <= (i, j)) {
-                    continue;
-                }
-                if segments_cross(pts[i], pts[i + 1], pts[j], pts[j + 1]) {
-                    first = Some((i, j));
-                }
-            }
-        }
-    }
-    match first {
-        Some((first, second)) => Err(ProfileError::SelfIntersection { first, second }),
-        None => Ok(()),
-    }
 }
 
 #[cfg(test)]
