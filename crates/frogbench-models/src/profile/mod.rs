@@ -298,51 +298,53 @@ impl Profile {
     /// [`Profile::z_at`] at each grid position (only the height is evaluated: no slope or
     /// curvature).
     pub fn envelope_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<f64> {
-        self.walk_grid(
-            y0,
-            dy,
-            n,
-            |piece, k, ends, y| {
-                let t = solve_between(ends, y);
-                piece.z.value_in(k, t)
-            },
-            |z| *z,
-        )
-        .into_iter()
-        .map(|z| z.unwrap_or(f64::NAN))
-        .collect()
+        let mut out = vec![f64::NAN; n];
+        let rail = self.kind == ProfileKind::Rail;
+        self.walk_grid(y0, dy, n, |j, piece, k, ends, y| {
+            let z = piece.z.value_in(k, solve_between(ends, y));
+            // A finite spline gives finite heights, so NaN marks a position not yet reached.
+            let slot = &mut out[j];
+            if slot.is_nan() || (rail && z > *slot) || (!rail && z < *slot) {
+                *slot = z;
+            }
+        });
+        out
     }
 
     /// The running surface at `y0 + i * dy` (m) for `i in 0..n` (`None` where the profile has
     /// no surface), in one pass over the curve: O(points + n), the same points as
     /// [`Profile::surface_at`] at each grid position.
     pub fn surface_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<Option<SurfacePoint>> {
-        self.walk_grid(
-            y0,
-            dy,
-            n,
-            |piece, k, ends, y| self.surface_from(piece, k, solve_between(ends, y), y),
-            |sp| sp.z,
-        )
+        let mut out: Vec<Option<SurfacePoint>> = vec![None; n];
+        let rail = self.kind == ProfileKind::Rail;
+        self.walk_grid(y0, dy, n, |j, piece, k, ends, y| {
+            let v = self.surface_from(piece, k, solve_between(ends, y), y);
+            let better = match &out[j] {
+                None => true,
+                Some(b) if rail => v.z > b.z,
+                Some(b) => v.z < b.z,
+            };
+            if better {
+                out[j] = Some(v);
+            }
+        });
+        out
     }
 
     /// The grid walk behind [`Profile::surface_on_grid`] and [`Profile::envelope_on_grid`]:
-    /// `eval(piece, k, ends, y)` evaluates interval `k` of `piece` at the grid position `y`
-    /// (m), `ends` being the interval's end nodes and their `y` values (computed once per
-    /// interval); of several values at one position the envelope's (by `z`, m) is kept.
-    fn walk_grid<T>(
+    /// `visit(j, piece, k, ends, y)` for every grid position `j` (at `y`, m) within interval
+    /// `k` of `piece`, `ends` being the interval's end nodes and their `y` values (taken once
+    /// per interval); of several values at one position the caller keeps the envelope's.
+    fn walk_grid(
         &self,
         y0: f64,
         dy: f64,
         n: usize,
-        eval: impl Fn(&Piece, usize, IntervalEnds, f64) -> T,
-        z: impl Fn(&T) -> f64,
-    ) -> Vec<Option<T>> {
-        let mut out: Vec<Option<T>> = std::iter::repeat_with(|| None).take(n).collect();
+        mut visit: impl FnMut(usize, &Piece, usize, IntervalEnds, f64),
+    ) {
         if dy.is_nan() || dy <= 0.0 || n == 0 {
-            return out;
+            return;
         }
-        let rail = self.kind == ProfileKind::Rail;
         for (pi, piece) in self.pieces.iter().enumerate() {
             let last = self.piece_last(pi);
             for i in piece.first..last {
@@ -364,21 +366,11 @@ impl Profile {
                 }
                 let k = i - piece.first;
                 let ends = IntervalEnds::of(&piece.y, k);
-                for (j, slot) in out.iter_mut().enumerate().take(i1 + 1).skip(i0) {
-                    let y = y0 + j as f64 * dy;
-                    let v = eval(piece, k, ends, y);
-                    let better = match slot {
-                        None => true,
-                        Some(b) if rail => z(&v) > z(b),
-                        Some(b) => z(&v) < z(b),
-                    };
-                    if better {
-                        *slot = Some(v);
-                    }
+                for j in i0..=i1 {
+                    visit(j, piece, k, ends, y0 + j as f64 * dy);
                 }
             }
         }
-        out
     }
 
     /// Height of the running surface at `y`, m (see [`Profile::surface_at`]).
@@ -621,13 +613,13 @@ struct IntervalEnds {
 impl IntervalEnds {
     fn of(s: &Cubic, k: usize) -> IntervalEnds {
         let span = s.span(k);
-        let [ta, tb] = span.nodes();
+        let ([ta, tb], [fa, fb]) = (span.nodes(), span.node_values());
         IntervalEnds {
             span,
             ta,
             tb,
-            fa: span.value(ta),
-            fb: span.value(tb),
+            fa,
+            fb,
         }
     }
 }

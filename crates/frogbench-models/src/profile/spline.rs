@@ -33,6 +33,12 @@ impl Span {
         self.t
     }
 
+    /// The values at the span's ends: those of [`Span::value`] at [`Span::nodes`] (there the
+    /// weights are exactly 1 and 0, so the cubic terms vanish), up to the sign of a zero.
+    pub fn node_values(&self) -> [f64; 2] {
+        self.v
+    }
+
     #[inline(always)]
     fn weights(&self, t: f64) -> Weights {
         Weights {
@@ -198,6 +204,20 @@ mod tests {
                 let (w, d) = s.span(k).value_slope(x);
                 assert_eq!((w.to_bits(), d.to_bits()), (val.to_bits(), d1.to_bits()));
             }
+        }
+    }
+
+    #[test]
+    fn node_values_are_the_values_at_the_nodes() {
+        // The grid walk reads an interval's end values from its nodes instead of evaluating
+        // the cubic there: equal as numbers, on irregular nodes and curvatures of both signs.
+        let t = [0.0, 0.37, 1.1, 1.15, 2.5, 4.0, 4.0001];
+        let v = [0.3, -1.2, 0.4, 2.9, -0.0, 1e-9, 7.5];
+        let s = Cubic::new(&t, &v);
+        for k in 0..t.len() - 1 {
+            let span = s.span(k);
+            let ([ta, tb], [fa, fb]) = (span.nodes(), span.node_values());
+            assert!(span.value(ta) == fa && span.value(tb) == fb, "interval {k}");
         }
     }
 
