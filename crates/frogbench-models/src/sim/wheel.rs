@@ -233,16 +233,14 @@ impl WheelContact {
             if g.penetration <= 0.0 {
                 continue;
             }
-            if let Some((p, l)) = self.solve(i, &g, &at, &view.tables[g.body], kin)? {
-                self.patches.push(p);
-                self.linear.push(l);
-            }
+            self.solve(i, &g, &at, &view.tables[g.body], kin)?;
         }
         Ok(())
     }
 
-    /// Normal and tangential solution of candidate `i` with geometry `g` (module docs);
-    /// `None` when the contact model finds no overlap.
+    /// Normal and tangential solution of candidate `i` with geometry `g` (module docs), added
+    /// to the patches with its linear creep coefficients; nothing when the contact model finds
+    /// no overlap. The patch (some 700 bytes with its strips) is built in its place.
     fn solve(
         &mut self,
         i: usize,
@@ -250,10 +248,10 @@ impl WheelContact {
         at: &WheelPlacement,
         rail: &SurfaceTable,
         kin: &WheelsetKinematics,
-    ) -> Result<Option<(ContactPatch, Linear)>, ContactError> {
+    ) -> Result<(), ContactError> {
         let m = &self.model;
         let Some(n) = m.normal_patch_with(g, at, rail, &mut self.cached[i].normal)? else {
-            return Ok(None);
+            return Ok(());
         };
         self.work.patches += 1;
         match self.cached[i].normal.outcome {
@@ -310,7 +308,10 @@ impl WheelContact {
                 f
             }
         };
-        Ok(Some((ContactPatch::new(g, &n, creepage, forces), lin)))
+        self.patches
+            .push(ContactPatch::new(g, &n, creepage, forces));
+        self.linear.push(lin);
+        Ok(())
     }
 }
 
