@@ -262,6 +262,13 @@ impl NoseGraph {
     }
 }
 
+/// The lateral positions of the B-spline half-section's points as fractions of its half
+/// width, `u_k = 1 - (1 - k / N_HALF)^1.5` for `k = 0..=N_HALF` (see [`half_section`]),
+/// computed once.
+static HALF_FRACTIONS: std::sync::LazyLock<[f64; N_HALF + 1]> = std::sync::LazyLock::new(|| {
+    std::array::from_fn(|k| 1.0 - (1.0 - k as f64 / N_HALF as f64).powf(1.5))
+});
+
 /// The shape family of the nose above the gauge line.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Shape {
@@ -294,15 +301,15 @@ pub(crate) fn half_section(
             }
         }
         Shape::BSpline { lambda, tan_gamma } => {
-            // At fixed fractions of the half width, `u = 1 - (1 - k/N)^1.5`: the points keep
-            // their lateral order when the thesis' surface interpolates them along x (uniform in
-            // the spline parameter they crowd at the double point P0, where an interpolation
-            // along x could carry one across the centre line). Steps of `1.5 r_f / N` at the
-            // top, where the wheel lands, finer on the steep flank towards the foot.
+            // At fixed fractions of the half width, `u = 1 - (1 - k/N)^1.5` (HALF_FRACTIONS):
+            // the points keep their lateral order when the thesis' surface interpolates them
+            // along x (uniform in the spline parameter they crowd at the double point P0, where
+            // an interpolation along x could carry one across the centre line). Steps of
+            // `1.5 r_f / N` at the top, where the wheel lands, finer on the steep flank towards
+            // the foot.
             let graph = NoseGraph::new(bspline_control_points(h, rf, lambda, tan_gamma));
             out.push(graph.ctrl[0]);
-            for k in 1..N_HALF {
-                let u = 1.0 - (1.0 - k as f64 / N_HALF as f64).powf(1.5);
+            for &u in &HALF_FRACTIONS[1..N_HALF] {
                 out.push(graph.at_r(rf * u));
             }
             out.push(graph.ctrl[5]);
