@@ -49,7 +49,9 @@ pub(crate) fn agm_ks(kp: f64, k2: f64) -> (f64, f64) {
 /// step): the results equal [`agm_ks`]'s to round-off. Every lane does every step and a
 /// converged lane keeps its state by a bit mask ([`select`]), so that the step has no
 /// branch per lane and the compiler can pair the lanes in vector registers; a lane's
-/// result is the same whatever its neighbours.
+/// result is the same whatever its neighbours. Never inlined: inlined into the strip
+/// integrals of the Kik-Piotrowski solution its loop took some 18 % more instructions.
+#[inline(never)]
 pub(crate) fn agm_ks_lanes<const L: usize>(kp: [f64; L], k2: [f64; L]) -> ([f64; L], [f64; L]) {
     let mut a = [1.0_f64; L];
     let mut b = kp;

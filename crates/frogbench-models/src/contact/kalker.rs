@@ -102,7 +102,8 @@ fn from_table(t: &Table, case: usize, g: f64, nu: f64) -> [f64; 3] {
     let (r0, r1) = (&t[case][i - 1], &t[case][i]);
     let mut out = [0.0; 3];
     for (k, o) in out.iter_mut().enumerate() {
-        let c = [0, 1, 2].map(|n| (1.0 - fac) * r0[k][n] + fac * r1[k][n]);
+        let row = |n: usize| (1.0 - fac) * r0[k][n] + fac * r1[k][n];
+        let c = [row(0), row(1), row(2)];
         *o = in_nu(c, nu);
     }
     out
