@@ -111,18 +111,20 @@ impl Constraint {
 /// 34 mm". A design whose geometry cannot be built gives one infeasible constraint
 /// `geometry` with the reason in its name.
 pub fn check(design: &ResolvedDesign) -> Vec<Constraint> {
+    match Crossing::new(design) {
+        Ok(c) => check_crossing(&c),
+        Err(e) => vec![Constraint {
+            name: format!("geometry ({e})"),
+            value: 2.0,
+            feasible: false,
+        }],
+    }
+}
+
+/// The constraints of [`check`] on the crossing `c` already built from its design (the
+/// same values: [`check`] builds it and checks it here).
+pub fn check_crossing(c: &Crossing) -> Vec<Constraint> {
     let mut out = Vec::new();
-    let c = match Crossing::new(design) {
-        Ok(c) => c,
-        Err(e) => {
-            out.push(Constraint {
-                name: format!("geometry ({e})"),
-                value: 2.0,
-                feasible: false,
-            });
-            return out;
-        }
-    };
     let d = c.design();
     // Height profile: the largest drop between consecutive control sections, per mm.
     // Linear and PCHIP interpolation are monotone wherever the data are.

@@ -36,7 +36,8 @@ pub mod test_designs;
 pub(crate) use test_designs::{reference_design, with_bspline, with_semi_ellipse};
 
 pub use constraints::{
-    check, check_geometry, impact_width, Constraint, DENT_TOL, MIN_FLANGEWAY, MIN_IMPACT_WIDTH,
+    check, check_crossing, check_geometry, impact_width, Constraint, DENT_TOL, MIN_FLANGEWAY,
+    MIN_IMPACT_WIDTH,
 };
 pub use crossing::{Crossing, Zone, RAIL_STEP};
 pub use design::{Interpolation, RailName};

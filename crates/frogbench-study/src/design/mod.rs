@@ -7,7 +7,7 @@
 mod constraints;
 mod resolve;
 
-pub use constraints::constraints;
+pub use constraints::{constraints, constraints_on};
 pub use resolve::DEFAULT_PROFILE_SPACING_MM;
 
 use crate::geometry::{Crossing, GeometryError, Interpolation, RailName};

@@ -1,7 +1,7 @@
 //! Tests of the design files' schema, their resolution into SI and the design's constraints.
 
 use super::*;
-use crate::geometry::ResolvedSection;
+use crate::geometry::{Constraint, ResolvedSection};
 
 /// The models' tests build the reference designs in SI by hand (the models read no design
 /// file): each must equal the resolution of its file here, so that a changed reference file
@@ -247,6 +247,33 @@ fn reference_designs_are_feasible() {
         for c in constraints(&d) {
             assert!(c.feasible, "{name}: {} = {}", c.name, c.value);
         }
+    }
+}
+
+#[test]
+fn constraints_on_the_built_crossing_are_those_of_the_design() {
+    // The workbench passes the crossing it built for the design view; the values must be the
+    // ones the design gives alone, bit for bit, for feasible and infeasible designs.
+    let mut designs: Vec<CrossingDesign> = ["ref_1in15_semi_ellipse", "ref_1in15_bspline"]
+        .iter()
+        .map(|n| reference_design(n).unwrap())
+        .collect();
+    let mut zig = designs[1].clone();
+    zig.nose = NoseSection::BSpline {
+        h_mm: 9.0,
+        t_mm: 2.0,
+        lambda: 1.0,
+        gamma_deg: None,
+    };
+    designs.push(zig);
+    for d in &designs {
+        let c = d.crossing().unwrap();
+        let bits = |cs: Vec<Constraint>| -> Vec<(String, u64)> {
+            cs.into_iter()
+                .map(|c| (c.name, c.value.to_bits()))
+                .collect()
+        };
+        assert_eq!(bits(constraints_on(d, Some(&c))), bits(constraints(d)));
     }
 }
 

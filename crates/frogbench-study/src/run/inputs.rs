@@ -10,7 +10,7 @@ use crate::contact::sweep::WheelsetGeometry;
 use crate::contact::wheel_rail::WheelRailContact;
 use crate::damage::DamageSettings;
 use crate::data::fe_case::{FeCase, FeCaseError};
-use crate::design::{constraints, CrossingDesign};
+use crate::design::{constraints_on, CrossingDesign};
 use crate::fsutil::resolve;
 use crate::geometry::{
     check_geometry, nose_and_wing, BodyKind, Constraint, Crossing, CrossingGeometry,
@@ -145,7 +145,9 @@ impl SimulatedCrossing {
     /// measured geometry ([`crate::geometry::check_geometry`]).
     pub fn constraints(&self) -> Vec<Constraint> {
         match self {
-            SimulatedCrossing::Parametric { design, .. } => constraints(design),
+            SimulatedCrossing::Parametric { design, crossing } => {
+                constraints_on(design, crossing.as_deref().ok())
+            }
             SimulatedCrossing::Measured(m) => check_geometry(m.as_ref()),
         }
     }
