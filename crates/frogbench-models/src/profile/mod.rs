@@ -37,6 +37,19 @@ pub enum ProfileKind {
     Rail,
 }
 
+impl ProfileKind {
+    /// Whether a height `z` (m) of the curve lies on the running surface's side of `than`
+    /// (m): above it for a rail, below it for a wheel (of several heights at one lateral
+    /// position, the running surface is the one no other lies beyond).
+    #[inline]
+    fn beyond(self, z: f64, than: f64) -> bool {
+        match self {
+            ProfileKind::Rail => z > than,
+            ProfileKind::Wheel => z < than,
+        }
+    }
+}
+
 /// Why a set of points is not an acceptable profile.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ProfileError {
@@ -280,12 +293,7 @@ impl Profile {
                     continue;
                 }
                 let sp = self.solve_y(piece, i - piece.first, y);
-                let better = match (&best, self.kind) {
-                    (None, _) => true,
-                    (Some(b), ProfileKind::Rail) => sp.z > b.z,
-                    (Some(b), ProfileKind::Wheel) => sp.z < b.z,
-                };
-                if better {
+                if best.as_ref().is_none_or(|b| self.kind.beyond(sp.z, b.z)) {
                     best = Some(sp);
                 }
             }
@@ -299,12 +307,11 @@ impl Profile {
     /// curvature).
     pub fn envelope_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<f64> {
         let mut out = vec![f64::NAN; n];
-        let rail = self.kind == ProfileKind::Rail;
         self.walk_grid(y0, dy, n, |j, piece, k, ends, y| {
             let z = piece.z.value_in(k, solve_between(ends, y));
             // A finite spline gives finite heights, so NaN marks a position not yet reached.
             let slot = &mut out[j];
-            if slot.is_nan() || (rail && z > *slot) || (!rail && z < *slot) {
+            if slot.is_nan() || self.kind.beyond(z, *slot) {
                 *slot = z;
             }
         });
@@ -316,15 +323,9 @@ impl Profile {
     /// [`Profile::surface_at`] at each grid position.
     pub fn surface_on_grid(&self, y0: f64, dy: f64, n: usize) -> Vec<Option<SurfacePoint>> {
         let mut out: Vec<Option<SurfacePoint>> = vec![None; n];
-        let rail = self.kind == ProfileKind::Rail;
         self.walk_grid(y0, dy, n, |j, piece, k, ends, y| {
             let v = self.surface_from(piece, k, solve_between(ends, y), y);
-            let better = match &out[j] {
-                None => true,
-                Some(b) if rail => v.z > b.z,
-                Some(b) => v.z < b.z,
-            };
-            if better {
+            if out[j].as_ref().is_none_or(|b| self.kind.beyond(v.z, b.z)) {
                 out[j] = Some(v);
             }
         });
